@@ -1,0 +1,1 @@
+# The bench arrives with issue 6.

@@ -1,0 +1,1 @@
+# The CAN layer arrives with issue 3.

@@ -1,0 +1,19 @@
+# Controller-side kinematics: closed form, no I/O, no allocation or exceptions per cycle.
+add_library(zenith_controller_kinematics
+  boresight.cpp
+  estimator.cpp
+  inverse_kinematics.cpp
+  mount_geometry.cpp)
+target_include_directories(zenith_controller_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_controller_kinematics PUBLIC Eigen3::Eigen PRIVATE fmt::fmt zenith_warnings)
+
+zenith_add_test(zenith_controller_kinematics_test
+  SOURCES
+    test/boresight_test.cpp
+    test/estimator_test.cpp
+    test/inverse_kinematics_test.cpp
+  LIBS zenith_controller_kinematics)
+
+zenith_add_benchmark(zenith_controller_kinematics_bench
+  SOURCES bench/kinematics_bench.cpp
+  LIBS zenith_controller_kinematics)

@@ -1,0 +1,1 @@
+# Engineer tools arrive below.
