@@ -31,9 +31,9 @@ struct WorkspaceMargins {
 /// (docs/geometry.md); a geometry of its own needs limits of its own.
 struct WorkspaceLimits {
   double min_elevation_rad = deg_to_rad(10.0);
-  double min_leg_transmission = 0.10;
-  double min_middle_radius_m = 0.005;
-  double max_condition = 50.0;
+  double min_leg_transmission = 0.15;
+  double min_middle_radius_m = 0.008;
+  double max_condition = 20.0;
 };
 
 }  // namespace zenith::ctl

@@ -15,7 +15,7 @@ inline constexpr double kHingeRadius_m = 0.100;
 inline constexpr double kLinkLength_m = 0.080;
 /// |OC| at the home pose (all alpha = beta = asin(H / 2L)), m. The plant does not hold it
 /// constant; it only defines the home pose and the solver's cold-start guess.
-inline constexpr double kPlatformSeparation_m = 0.030;
+inline constexpr double kPlatformSeparation_m = 0.024;
 
 /// Hinge angles theta_i of legs 1..3 about z (lower) / Z (upper), rad.
 inline constexpr std::array<double, 3> kHingeAngles_rad = {0.0, 2.0 * std::numbers::pi / 3.0,

@@ -29,7 +29,7 @@ TEST(InverseKinematics, HomePoseIsAsinHOver2L) {
   JointAngles alpha{};
   ASSERT_EQ(solve_ik(kGeometry, {}, {0.0, kPi / 2}, alpha), KinStatus::kOk);
   for (double a : alpha) EXPECT_NEAR(a, home_joint_angle_rad(kGeometry), 1e-15);
-  EXPECT_NEAR(home_joint_angle_rad(kGeometry), std::asin(0.030 / 0.160), 1e-15);
+  EXPECT_NEAR(home_joint_angle_rad(kGeometry), std::asin(0.024 / 0.160), 1e-15);
 }
 
 TEST(InverseKinematics, MiddleJointsLieOnTheMidPlane) {
@@ -156,7 +156,7 @@ TEST(InverseKinematics, MarginsAtHome) {
     EXPECT_NEAR(m.middle_radius_m[leg], 0.100 - 0.080 * std::cos(a0), 1e-14);
   }
   EXPECT_GT(m.condition, 1.0);
-  EXPECT_LT(m.condition, 50.0);
+  EXPECT_LT(m.condition, WorkspaceLimits{}.max_condition);
 }
 
 TEST(MountGeometry, ValidateNamesTheField) {
