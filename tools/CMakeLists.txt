@@ -2,6 +2,15 @@
 add_library(zenith_workspace_analysis zenith_kin/workspace_analysis.cpp)
 target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinematics PRIVATE zenith_warnings)
 
-add_executable(zenith-kin zenith_kin/zenith_kin_main.cpp zenith_kin/fk_command.cpp)
+add_executable(zenith-kin zenith_kin/zenith_kin_main.cpp zenith_kin/fk_command.cpp
+                          zenith_kin/demo_command.cpp)
 target_link_libraries(zenith-kin PRIVATE zenith_workspace_analysis zenith_controller_kinematics
+                                         zenith_plant_kinematics
                                          CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json zenith_warnings)
+
+if(ZENITH_BUILD_TESTS)
+  add_test(NAME zenith_kin_cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/zenith_kin/test/cli_test.sh $<TARGET_FILE:zenith-kin>
+                   ${PROJECT_SOURCE_DIR}/plant/config/geometry_example.yaml)
+  set_tests_properties(zenith_kin_cli PROPERTIES LABELS cli)
+endif()

@@ -2,6 +2,7 @@
 add_library(zenith_controller_kinematics
   boresight.cpp
   estimator.cpp
+  forward_conditioning.cpp
   inverse_kinematics.cpp
   mount_geometry.cpp)
 target_include_directories(zenith_controller_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
@@ -11,6 +12,7 @@ zenith_add_test(zenith_controller_kinematics_test
   SOURCES
     test/boresight_test.cpp
     test/estimator_test.cpp
+    test/forward_conditioning_test.cpp
     test/inverse_kinematics_test.cpp
   LIBS zenith_controller_kinematics)
 

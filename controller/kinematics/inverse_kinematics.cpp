@@ -1,5 +1,7 @@
 #include "controller/kinematics/inverse_kinematics.hpp"
 
+#include "controller/kinematics/forward_conditioning.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -100,13 +102,13 @@ WorkspaceMargins workspace_margins(const MountGeometry& g, const Vec3& n,
   for (int leg = 0; leg < 3; ++leg) {
     const double n_dot_v = n.dot(middle_joint_velocity(leg, alpha_rad[leg]));
     m.leg_transmission[leg] = std::abs(n_dot_v);
-    const Vec3& e = kHingeDirections[leg];
-    const Vec3 outward = (e - e.dot(n) * n).normalized();
-    m.middle_radius_m[leg] = (middle_joint(g, leg, alpha_rad[leg]) - centre).dot(outward);
+    // G_i lies in the mid-plane, so its distance from the axis is |G_i − c|.
+    m.middle_radius_m[leg] = (middle_joint(g, leg, alpha_rad[leg]) - centre).norm();
     if (n_dot_v == 0.0) singular = true;
     // ∂α_i/∂(H/L) = 1 / (2 n·v_i).
     j(leg, 2) = singular ? 0.0 : 1.0 / (2.0 * n_dot_v);
   }
+  m.forward_rcond = forward_rcond(g, n, alpha_rad);
   if (singular) {
     m.condition = std::numeric_limits<double>::infinity();
     return m;
@@ -133,7 +135,8 @@ KinStatus solve_ik(const MountGeometry& g, const WorkspaceLimits& limits, const 
   const WorkspaceMargins m = workspace_margins(g, n, alpha);
   if (margins != nullptr) *margins = m;
   if (m.min_leg_transmission() < limits.min_leg_transmission ||
-      m.min_middle_radius_m() < limits.min_middle_radius_m || !(m.condition <= limits.max_condition)) {
+      m.min_middle_radius_m() < limits.min_middle_radius_m ||
+      !(m.condition <= limits.max_condition) || !(m.forward_rcond >= limits.min_forward_rcond)) {
     return KinStatus::kIllConditioned;
   }
   alpha_rad = alpha;

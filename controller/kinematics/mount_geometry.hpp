@@ -8,8 +8,8 @@ namespace zenith::ctl {
 
 struct MountGeometry {
   double hinge_radius_m = 0.100;         ///< R: radius of both hinge circles
-  double link_length_m = 0.080;          ///< L: all six links
-  double platform_separation_m = 0.024;  ///< H: |OC|, held constant by the IK
+  double link_length_m = 0.300;          ///< L: all six links
+  double platform_separation_m = 0.330;  ///< H: |OC|, held constant by the IK
 };
 
 /// The default geometry; the analysis behind it is in docs/geometry.md.

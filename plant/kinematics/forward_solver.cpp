@@ -1,8 +1,8 @@
 // Newton / continuation forward solver of the real mechanism (maths in the header).
 #include "plant/kinematics/forward_solver.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,16 +20,20 @@ bool valid_angles(const JointAngles& a) noexcept {
                      [](double v) { return std::isfinite(v) && std::abs(v) <= std::numbers::pi; });
 }
 
-// Conditioning of J diag(1,1,1,1/R,1/R,1/R): returns {rcond, sigma_min}.
+// Conditioning of J_s = J diag(1,1,1,1/R,1/R,1/R): returns {rcond, sigma_min}. The singular values
+// come from the eigenvalues of J_s^T J_s (3x cheaper than a 6x6 JacobiSVD; sigma_min is then
+// accurate to ~1e-8 sigma_max, far below any useful threshold).
 std::pair<double, double> conditioning(const Matrix6d& jacobian, double scale_m) noexcept {
   Matrix6d scaled = jacobian;
   scaled.rightCols<3>() /= scale_m;
-  const Eigen::JacobiSVD<Matrix6d> svd(scaled);  // singular values only
-  const auto& s = svd.singularValues();
-  const double s_max = s[0];
-  const double s_min = s[5];
-  if (!(s_max > 0.0) || !std::isfinite(s_max)) return {0.0, 0.0};
-  return {s_min / s_max, s_min};
+  const Matrix6d normal = scaled.transpose() * scaled;
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(normal, Eigen::EigenvaluesOnly);
+  if (eig.info() != Eigen::Success) return {0.0, 0.0};
+  const double lambda_max = eig.eigenvalues()[5];
+  const double lambda_min = std::max(eig.eigenvalues()[0], 0.0);
+  if (!(lambda_max > 0.0) || !std::isfinite(lambda_max)) return {0.0, 0.0};
+  const double sigma_min = std::sqrt(lambda_min);
+  return {sigma_min / std::sqrt(lambda_max), sigma_min};
 }
 
 }  // namespace
@@ -105,8 +109,13 @@ ForwardSolver::ForwardSolver(MechanismGeometry geometry, ForwardSolverConfig con
   if (!(config_.platform_separation_m > 0.0) || !(config_.platform_separation_m < 2.0 * l_m)) {
     throw std::invalid_argument("ForwardSolverConfig: platform_separation_m must be in (0, 2L)");
   }
-  if (config_.max_iterations < 1 || !(config_.residual_tolerance_m > 0.0) ||
-      !(config_.continuation_step_rad >= 1e-4) || !(config_.min_rcond >= 0.0) ||
+  if (config_.max_iterations < 1 || config_.max_continuation_attempts < 1 ||
+      !(config_.residual_tolerance_m > 0.0) || !(config_.continuation_step_rad > 0.0) ||
+      !(config_.min_continuation_step_rad > 0.0) ||
+      !(config_.min_continuation_step_rad <= config_.continuation_step_rad) ||
+      !(config_.corrector_ratio > 0.0) || !(config_.corrector_floor_m >= 0.0) ||
+      !(config_.crossing_guard_rcond >= 0.0) || !(config_.crossing_ratio > 0.0) ||
+      !(config_.crossing_ratio < 1.0) || !(config_.min_rcond >= 0.0) ||
       !(config_.max_branch_deviation_rad > 0.0) || !(config_.max_rotation_step_rad > 0.0) ||
       !(config_.max_translation_step_m > 0.0)) {
     throw std::invalid_argument("ForwardSolverConfig: invalid tolerance, step or iteration limit");
@@ -119,16 +128,25 @@ void ForwardSolver::reset() noexcept {
   last_good_ = ForwardResult{};
   last_good_.pose = home_pose(config_.platform_separation_m);
   last_good_.solved_alpha_rad.fill(home_alpha_rad_);
-  lu_.compute(Matrix6d::Identity());
-  dfda_.setZero();
+  last_point_.alpha = last_good_.solved_alpha_rad;
+  last_point_.pose = last_good_.pose;
+  last_point_.beta = last_good_.solved_alpha_rad;
+  last_point_.lu.compute(Matrix6d::Identity());
+  last_point_.dfda.setZero();
 }
 
-ForwardSolver::StepOutcome ForwardSolver::newton(const JointAngles& alpha, PlatformPose& pose,
-                                                 Eigen::PartialPivLU<Matrix6d>& lu, Matrix63d& dfda,
-                                                 JointAngles& beta) const noexcept {
-  StepOutcome out{SolveStatus::not_converged, 0, 0.0, 0.0, 0.0, false};
-  LoopClosure lc = evaluate_loop_closure(geometry_, alpha, pose);
+double ForwardSolver::move_m(const Vector6d& increment) const noexcept {
+  return increment.head<3>().norm() +
+         geometry_.nominal_hinge_radius_m() * increment.tail<3>().norm();
+}
+
+ForwardSolver::StepOutcome ForwardSolver::newton(Point& point) const noexcept {
+  StepOutcome out;
+  PlatformPose& pose = point.pose;
+  LoopClosure lc = evaluate_loop_closure(geometry_, point.alpha, pose);
   double norm = lc.residual_m.norm();
+  double previous_norm = std::numeric_limits<double>::infinity();
+  constexpr double kSlowContraction = 0.7;
   bool converged = false;
   for (;;) {
     if (!std::isfinite(norm)) break;
@@ -137,9 +155,13 @@ ForwardSolver::StepOutcome ForwardSolver::newton(const JointAngles& alpha, Platf
       break;
     }
     if (out.iterations >= config_.max_iterations) break;
+    // Newton contracts at least linearly (x1/2 even at a double root) when a solution is near;
+    // slower progress after a few iterations means there is none here: give up early.
+    if (out.iterations >= 3 && norm > kSlowContraction * previous_norm) break;
+    previous_norm = norm;
     ++out.iterations;
-    lu.compute(lc.jacobian);
-    Vector6d step = -lu.solve(lc.residual_m);
+    point.lu.compute(lc.jacobian);
+    Vector6d step = -point.lu.solve(lc.residual_m);
     if (!step.allFinite()) break;
     // Cap the step so that Newton cannot leap to another assembly branch.
     const double scale =
@@ -153,11 +175,12 @@ ForwardSolver::StepOutcome ForwardSolver::newton(const JointAngles& alpha, Platf
     for (int halving = 0; halving < 6; ++halving) {
       trial = pose;
       apply_pose_increment(trial, step);
-      trial_lc = evaluate_loop_closure(geometry_, alpha, trial);
+      trial_lc = evaluate_loop_closure(geometry_, point.alpha, trial);
       trial_norm = trial_lc.residual_m.norm();
       if (trial_norm < norm) break;
       step *= 0.5;
     }
+    out.correction_m += move_m(step);
     pose = trial;
     lc = trial_lc;
     norm = trial_norm;
@@ -168,37 +191,37 @@ ForwardSolver::StepOutcome ForwardSolver::newton(const JointAngles& alpha, Platf
   const auto [rcond, sigma_min] = conditioning(lc.jacobian, geometry_.nominal_hinge_radius_m());
   out.rcond = rcond;
   out.sigma_min = sigma_min;
-  lu.compute(lc.jacobian);
-  dfda = lc.d_residual_dalpha;
+  point.lu.compute(lc.jacobian);
+  point.dfda = lc.d_residual_dalpha;
+  point.signed_rcond = point.lu.determinant() < 0.0 ? -rcond : rcond;
 
   // Upper joint angles and branch check.
-  bool branch_ok = pose.rotation(2, 2) > 0.0;
+  bool branch_ok = pose.position_m.z() > 0.0;
   for (int i = 0; i < kNumLegs; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Eigen::Vector3d g_upper = pose.rotation.transpose() *
-                                    (geometry_.lower_middle_joint_m(i, alpha[k]) - pose.position_m);
-    beta[k] = geometry_.upper_joint_angle_rad(i, g_upper);
-    const double deviation = std::remainder(beta[k] - alpha[k], 2.0 * std::numbers::pi);
-    branch_ok = branch_ok && std::cos(beta[k]) > 0.0 &&
+    const double alpha = point.alpha[k];
+    const Eigen::Vector3d g_upper =
+        pose.rotation.transpose() * (geometry_.lower_middle_joint_m(i, alpha) - pose.position_m);
+    const double beta = geometry_.upper_joint_angle_rad(i, g_upper);
+    point.beta[k] = beta;
+    const double deviation = std::remainder(beta - alpha, 2.0 * std::numbers::pi);
+    branch_ok = branch_ok && std::cos(beta) * std::cos(alpha) > 0.0 &&
                 std::abs(deviation) <= config_.max_branch_deviation_rad;
   }
   out.branch_ok = branch_ok;
-  if (!(rcond >= config_.min_rcond)) {
-    out.status = SolveStatus::near_singular;
-  } else if (!branch_ok) {
-    out.status = SolveStatus::branch_flipped;
-  } else {
-    out.status = SolveStatus::ok;
-  }
+  out.status = branch_ok ? SolveStatus::ok : SolveStatus::branch_flipped;
   return out;
 }
 
-ForwardResult ForwardSolver::failure(SolveStatus status, const StepOutcome* attempt,
-                                     int iterations, int steps) const noexcept {
+ForwardResult ForwardSolver::failure(SolveStatus status, const StepOutcome* attempt, int iterations,
+                                     int steps, int rejected,
+                                     double min_path_rcond) const noexcept {
   ForwardResult r = last_good_;
   r.status = status;
   r.iterations = iterations;
   r.continuation_steps = steps;
+  r.rejected_steps = rejected;
+  r.min_path_rcond = min_path_rcond;
   if (attempt != nullptr) {
     r.residual_norm_m = attempt->residual_norm_m;
     r.rcond = attempt->rcond;
@@ -214,73 +237,128 @@ ForwardResult ForwardSolver::failure(SolveStatus status, const StepOutcome* atte
 }
 
 ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
-  if (!valid_angles(alpha_rad)) return failure(SolveStatus::invalid_input, nullptr, 0, 0);
+  if (!valid_angles(alpha_rad)) return failure(SolveStatus::invalid_input, nullptr, 0, 0, 0, 0.0);
 
-  PlatformPose pose = last_good_.pose;
-  JointAngles from = last_good_.solved_alpha_rad;
-  Eigen::PartialPivLU<Matrix6d> lu = lu_;
-  Matrix63d dfda = dfda_;
-  JointAngles beta{};
+  Point current = last_point_;
   int iterations = 0;
   int steps = 0;
-  StepOutcome outcome{};
+  int rejected = 0;
+  StepOutcome outcome;
+  double min_path_rcond = std::numeric_limits<double>::infinity();
 
   if (!last_good_.has_solution) {
     // Cold start: converge at the home joint angles from the home pose first.
-    pose = home_pose(config_.platform_separation_m);
-    from.fill(home_alpha_rad_);
-    outcome = newton(from, pose, lu, dfda, beta);
+    current.alpha.fill(home_alpha_rad_);
+    current.pose = home_pose(config_.platform_separation_m);
+    outcome = newton(current);
     iterations += outcome.iterations;
     if (outcome.status != SolveStatus::ok) {
-      return failure(outcome.status, &outcome, iterations, steps);
+      return failure(outcome.status, &outcome, iterations, steps, rejected, outcome.rcond);
     }
+    min_path_rcond = outcome.rcond;
   }
 
-  double max_change = 0.0;
+  // Predictor-corrector walk from current.alpha to alpha_rad, s in [0, 1].
+  const JointAngles from = current.alpha;
+  double span_rad = 0.0;
   for (std::size_t k = 0; k < from.size(); ++k) {
-    max_change = std::max(max_change, std::abs(alpha_rad[k] - from[k]));
+    span_rad = std::max(span_rad, std::abs(alpha_rad[k] - from[k]));
   }
-  const int n_steps =
-      std::max(1, static_cast<int>(std::ceil(max_change / config_.continuation_step_rad)));
-
-  JointAngles previous = from;
-  for (int k = 1; k <= n_steps; ++k) {
-    JointAngles target{};
+  const double ds_max =
+      span_rad > config_.continuation_step_rad ? config_.continuation_step_rad / span_rad : 1.0;
+  const double ds_min = span_rad > 0.0 ? config_.min_continuation_step_rad / span_rad : 1.0;
+  double s = 0.0;
+  double ds = ds_max;
+  int attempts = 0;
+  int crossing_retries = 0;
+  constexpr int kMaxCrossingRetries = 4;
+  for (;;) {
+    const bool last = s + ds >= 1.0;
+    const double s_next = last ? 1.0 : s + ds;
+    Point trial = current;
     Eigen::Vector3d dalpha;
-    const double fraction = static_cast<double>(k) / static_cast<double>(n_steps);
-    for (std::size_t j = 0; j < target.size(); ++j) {
-      target[j] = (k == n_steps) ? alpha_rad[j] : from[j] + fraction * (alpha_rad[j] - from[j]);
-      dalpha[static_cast<Eigen::Index>(j)] = target[j] - previous[j];
+    for (std::size_t j = 0; j < from.size(); ++j) {
+      trial.alpha[j] = last ? alpha_rad[j] : from[j] + s_next * (alpha_rad[j] - from[j]);
+      dalpha[static_cast<Eigen::Index>(j)] = trial.alpha[j] - current.alpha[j];
     }
     // First-order predictor along the solution curve: J dx + (df/dalpha) dalpha = 0.
-    if (dalpha.squaredNorm() > 0.0) {
-      const Vector6d predicted = -lu.solve(dfda * dalpha);
-      if (predicted.allFinite()) apply_pose_increment(pose, predicted);
+    double predicted_m = 0.0;
+    const Vector6d predicted = -current.lu.solve(current.dfda * dalpha);
+    if (predicted.allFinite()) {
+      apply_pose_increment(trial.pose, predicted);
+      predicted_m = move_m(predicted);
     }
-    ++steps;
-    outcome = newton(target, pose, lu, dfda, beta);
+    ++attempts;
+    outcome = newton(trial);
     iterations += outcome.iterations;
-    if (outcome.status != SolveStatus::ok) {
-      return failure(outcome.status, &outcome, iterations, steps);
+    bool accepted =
+        outcome.status == SolveStatus::ok &&
+        outcome.correction_m <= config_.corrector_ratio * predicted_m + config_.corrector_floor_m;
+    if (accepted) {
+      // Singularity guard (see the header).
+      const double d_from = current.signed_rcond;
+      const double d_to = trial.signed_rcond;
+      const bool guard_ok = std::abs(d_to) >= config_.crossing_guard_rcond ||
+                            std::abs(d_to) >= config_.crossing_ratio * std::abs(d_from);
+      if (!guard_ok && d_from * d_to < 0.0 && crossing_retries < kMaxCrossingRetries && !last) {
+        // Crossed, but landed next to the singular surface: redo the step with the crossing
+        // (linear estimate) mid-step.
+        ++crossing_retries;
+        ++rejected;
+        const double fraction = d_from / (d_from - d_to);
+        ds = std::max(2.0 * fraction * ds, ds_min);
+        continue;
+      }
+      accepted = guard_ok;
     }
-    previous = target;
+    if (accepted) {
+      ++steps;
+      crossing_retries = 0;
+      min_path_rcond = std::min(min_path_rcond, outcome.rcond);
+      current = trial;
+      s = s_next;
+      if (last) break;
+      ds = std::min(2.0 * ds, ds_max);
+    } else {
+      ++rejected;
+      ds *= 0.5;
+      if (ds < ds_min || attempts >= config_.max_continuation_attempts) {
+        // Could not follow the branch any further: the legs cannot close on it (fold), or it is
+        // singular, or it flips; keep the last good solution.
+        // A converged step that the guard or the corrector check rejected: near a singularity.
+        const SolveStatus status =
+            outcome.status == SolveStatus::ok ? SolveStatus::near_singular : outcome.status;
+        return failure(status, &outcome, iterations, steps, rejected,
+                       std::min(min_path_rcond, outcome.rcond));
+      }
+    }
+    if (attempts >= config_.max_continuation_attempts) {
+      return failure(SolveStatus::not_converged, &outcome, iterations, steps, rejected,
+                     min_path_rcond);
+    }
+  }
+
+  if (!(outcome.rcond >= config_.min_rcond)) {
+    return failure(SolveStatus::near_singular, &outcome, iterations, steps, rejected,
+                   min_path_rcond);
   }
 
   ForwardResult r;
   r.status = SolveStatus::ok;
   r.has_solution = true;
-  r.pose = pose;
-  r.beta_rad = beta;
+  r.pose = current.pose;
+  r.beta_rad = current.beta;
   r.solved_alpha_rad = alpha_rad;
   r.iterations = iterations;
   r.continuation_steps = steps;
+  r.rejected_steps = rejected;
   r.residual_norm_m = outcome.residual_norm_m;
   r.rcond = outcome.rcond;
   r.sigma_min = outcome.sigma_min;
   r.branch_ok = outcome.branch_ok;
+  r.min_path_rcond = min_path_rcond;
   last_good_ = r;
-  lu_ = lu;
-  dfda_ = dfda;
+  last_point_ = current;
   return r;
 }
 

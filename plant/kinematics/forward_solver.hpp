@@ -14,19 +14,40 @@
 //   df_{2i+1}/dp = t_i^T,       df_{2i+1}/dphi = (s_i x t_i + t_i x d_i)^T
 //   df_{2i}/dalpha_i = -d_i . G_i' / m_i,   df_{2i+1}/dalpha_i = -t_i . G_i'
 //
-// Solve: Newton with a step cap and backtracking, from a warm start (the previous solution plus a
-// first-order predictor dx = -J^-1 (df/dalpha) dalpha). Changes of alpha larger than
-// continuation_step_rad are walked in equal steps no larger than that; a cold start (first call, or
-// after reset()) converges at the home pose (R = I, p = (0, 0, H), alpha_i = asin(H / 2L)) and
-// walks from there, so the solution stays on the physical, mirror-like assembly branch.
+// Solve: damped Newton (step caps, backtracking) from a warm start: the previous solution moved by
+// the first-order predictor dx = -J^-1 (df/dalpha) dalpha. The change of alpha since the last good
+// solution is walked by predictor-corrector continuation with step-size control: a step is taken
+// no larger than continuation_step_rad (in max |dalpha_i|), and accepted only if the corrector
+// converges and moves the pose by at most corrector_ratio x the predicted move (+ a floor), else it
+// is halved (down to min_continuation_step_rad). Near a singularity (rcond below
+// crossing_guard_rcond) the signed conditioning d = sign(det J) rcond must not drop below
+// crossing_ratio x its value at the step's start: the walk approaches a singular surface in steps
+// that shrink with the distance to it, and crosses it (d changes sign) with a step placed so that
+// the crossing falls mid-step, never landing next to it. This keeps the solver on the branch it is
+// on through the mechanism's bifurcations, where another assembly branch crosses or comes close. A
+// cold start (first call, or after reset()) first converges at the home joint angles alpha_i =
+// asin(H / 2L) from the home pose (R = I, p = (0, 0, H)) and walks from there. At 1 kHz the walk
+// is one step: one predictor, usually one Newton iteration.
 //
 // Conditioning figure: rcond = sigma_min / sigma_max of the column-scaled Jacobian
 // J_s = J diag(1, 1, 1, 1/R, 1/R, 1/R) (R = nominal hinge radius, so that all six columns are in
-// metres per metre); sigma_min of J_s is reported too. rcond < min_rcond gives near_singular.
+// metres per metre), from the eigenvalues of J_s^T J_s; sigma_min of J_s is reported too. A final
+// pose with rcond < min_rcond gives near_singular; intermediate continuation steps may pass closer
+// (the branch is smooth through a crossing, and the step control guards the branch).
 //
-// Branch check (expected: the mirror-like assembly): for every leg cos(beta_i) > 0 (the middle joint
-// is inboard of the upper hinge, like the lower one) and |beta_i - alpha_i| <= max_branch_deviation,
-// and the platform is upright (Z . z > 0).
+// Forward singularities of the default mount (nominal R = 0.1, L = 0.08, H = 0.024, found with
+// this solver; test NominalCrossesTheSingularRingOnTheMirrorBranch): on the mirror branch det J
+// changes sign on a ring around zenith, at zenith angle 13.8 deg towards a leg (2 asin(H / 2R):
+// the mid-plane passes that leg's lower hinge, P_i = Q_i, zero knee angle) to 15.2 deg between
+// legs. There an asymmetric assembly crosses the mirror one (transcritical bifurcation). Geometry
+// errors unfold it: the branch either continues smoothly onto the asymmetric side or ends in a
+// fold the mechanism cannot pass (0.1 mm on one link: at ~5 deg zenith); the solver then returns
+// not_converged / near_singular and keeps the last good pose.
+//
+// Branch check (expected: the mirror-like assembly): for every leg the middle joint is on the
+// same side of its upper hinge as of its lower one (cos(beta_i) cos(alpha_i) > 0) and
+// |beta_i - alpha_i| <= max_branch_deviation_rad, and the upper platform is above the base
+// (C . z > 0).
 //
 // Failure policy: any status other than ok leaves the solver state at the last good solution; the
 // result then carries that last good pose/beta (solved_alpha_rad says which alpha they belong to),
@@ -85,14 +106,23 @@ struct ForwardSolverConfig {
   /// H, for the home pose and home joint angle of the cold start, m.
   double platform_separation_m = nominal::kPlatformSeparation_m;
   /// Newton iterations allowed per continuation step.
-  int max_iterations = 20;
+  int max_iterations = 8;
   /// Convergence: ||f||_2 <= this, m.
-  double residual_tolerance_m = 1e-13;
-  /// Largest change of any alpha solved in one step; larger changes are walked in steps, rad
-  /// (at least 1e-4).
+  double residual_tolerance_m = 1e-15;
+  /// Largest continuation step, in max_i |dalpha_i|, rad.
   double continuation_step_rad = 2.0 * std::numbers::pi / 180.0;
+  /// Smallest continuation step before the walk gives up, rad.
+  double min_continuation_step_rad = 1e-5;
+  /// Continuation attempts (accepted + rejected) allowed per call.
+  int max_continuation_attempts = 500;
+  /// Step acceptance: corrector move <= ratio x predictor move + floor (moves as |dp| + R |dphi|).
+  double corrector_ratio = 0.3;
+  double corrector_floor_m = 1e-9;
+  /// Singularity guard: below this rcond a step may not reduce |d| by more than crossing_ratio.
+  double crossing_guard_rcond = 5e-3;
+  double crossing_ratio = 0.5;
   /// near_singular below this reciprocal condition number of the scaled Jacobian.
-  double min_rcond = 1e-3;
+  double min_rcond = 1e-4;
   /// Branch check: largest accepted |beta_i - alpha_i|, rad.
   double max_branch_deviation_rad = 30.0 * std::numbers::pi / 180.0;
   /// Newton step caps (the step is scaled down to respect both), rad and m.
@@ -108,11 +138,13 @@ struct ForwardResult {
   JointAngles beta_rad{};          ///< upper joint angles of pose
   JointAngles solved_alpha_rad{};  ///< the alpha that pose belongs to (== input when ok)
   int iterations = 0;              ///< Newton iterations spent in this call (all steps)
-  int continuation_steps = 0;      ///< alpha steps walked in this call (1 = direct warm solve)
+  int continuation_steps = 0;      ///< accepted alpha steps in this call (1 = direct warm solve)
+  int rejected_steps = 0;          ///< continuation steps rejected and halved in this call
   double residual_norm_m = 0.0;    ///< ||f||_2 at the end of this call's (last) attempt
   double rcond = 0.0;              ///< sigma_min / sigma_max of the scaled Jacobian, same point
   double sigma_min = 0.0;          ///< sigma_min of the scaled Jacobian, same point
   bool branch_ok = false;          ///< branch check of this call's (last) attempt
+  double min_path_rcond = 0.0;     ///< smallest rcond met on this call's walk
 };
 
 /// Stateful forward solver: keeps the last good solution as the warm start of the next call.
@@ -136,28 +168,36 @@ class ForwardSolver {
   double home_joint_angle_rad() const noexcept { return home_alpha_rad_; }
 
  private:
-  struct StepOutcome {
-    SolveStatus status;
-    int iterations;
-    double residual_norm_m;
-    double rcond;
-    double sigma_min;
-    bool branch_ok;
+  // A converged point of the walk, with what the predictor needs.
+  struct Point {
+    JointAngles alpha{};
+    PlatformPose pose;
+    JointAngles beta{};
+    Eigen::PartialPivLU<Matrix6d> lu;  // of J at (alpha, pose)
+    Matrix63d dfda = Matrix63d::Zero();
+    double signed_rcond = 0.0;  // sign(det J) rcond
   };
-  // Newton at fixed alpha from `pose` (updated in place). On convergence also fills `lu` and
-  // `dfda` at the solution (for the next predictor) and `beta`.
-  StepOutcome newton(const JointAngles& alpha, PlatformPose& pose, Eigen::PartialPivLU<Matrix6d>& lu,
-                     Matrix63d& dfda, JointAngles& beta) const noexcept;
-  ForwardResult failure(SolveStatus status, const StepOutcome* attempt, int iterations,
-                        int steps) const noexcept;
+  struct StepOutcome {
+    SolveStatus status = SolveStatus::not_converged;  // ok, not_converged, branch_flipped
+    int iterations = 0;
+    double residual_norm_m = 0.0;
+    double correction_m = 0.0;  // sum of applied Newton moves, |dp| + R |dphi|
+    double rcond = 0.0;
+    double sigma_min = 0.0;
+    bool branch_ok = false;
+  };
+  // Newton at point.alpha from point.pose (updated in place); on convergence fills lu, dfda, beta
+  // and the conditioning. Never reports near_singular (the caller decides).
+  StepOutcome newton(Point& point) const noexcept;
+  double move_m(const Vector6d& increment) const noexcept;
+  ForwardResult failure(SolveStatus status, const StepOutcome* attempt, int iterations, int steps,
+                        int rejected, double min_path_rcond) const noexcept;
 
   MechanismGeometry geometry_;
   ForwardSolverConfig config_;
   double home_alpha_rad_;
   ForwardResult last_good_;
-  // Warm-start data at last_good_: LU of the Jacobian and df/dalpha, for the predictor.
-  Eigen::PartialPivLU<Matrix6d> lu_;
-  Matrix63d dfda_ = Matrix63d::Zero();
+  Point last_point_;  // warm start: the point of last_good_
 };
 
 }  // namespace zenith::plant

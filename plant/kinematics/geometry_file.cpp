@@ -55,8 +55,7 @@ class Reader {
     return "nothing";
   }
 
-  [[noreturn]] void expected(const YAML::Node& node, const Loc& loc,
-                             std::string_view what) const {
+  [[noreturn]] void expected(const YAML::Node& node, const Loc& loc, std::string_view what) const {
     fail(loc, fmt::format("expected {}, got {}", what, describe(node)));
   }
 
@@ -119,7 +118,9 @@ class Reader {
           fail(key_loc, fmt::format("duplicate key (first given on line {})", e.loc.line));
         }
       }
-      entries.push_back({name, it->second, {line_of(it->second, key_line), key_loc.path}});
+      // A null value's mark points past the key (often to the next line): report the key's line.
+      const int value_line = it->second.IsNull() ? key_line : line_of(it->second, key_line);
+      entries.push_back({name, it->second, {value_line, key_loc.path}});
     }
     return entries;
   }
@@ -251,8 +252,8 @@ GeometryConfig parse_section(const Reader& r, const YAML::Node& node, const Loc&
     for (const auto& [err, l] : {std::pair{leg.lower_link_error_m, deferred.lower_link_error[i]},
                                  std::pair{leg.upper_link_error_m, deferred.upper_link_error[i]}}) {
       if (!(cfg.link_length_m + err > 0.0) && l) {
-        r.fail(*l, fmt::format("expected a value > -link_length_m = {}, got {}",
-                               -cfg.link_length_m, err));
+        r.fail(*l, fmt::format("expected a value > -link_length_m = {}, got {}", -cfg.link_length_m,
+                               err));
       }
     }
   }
@@ -270,8 +271,7 @@ GeometryConfig parse_section(const Reader& r, const YAML::Node& node, const Loc&
 GeometryConfig parse_geometry_node(const YAML::Node& geometry, std::string_view source_name,
                                    std::string_view field_path) {
   const Reader reader(source_name);
-  return parse_section(reader, geometry,
-                       {Reader::line_of(geometry, 0), std::string(field_path)});
+  return parse_section(reader, geometry, {Reader::line_of(geometry, 0), std::string(field_path)});
 }
 
 GeometryConfig parse_geometry_string(std::string_view yaml_text, std::string_view source_name) {

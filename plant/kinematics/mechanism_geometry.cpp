@@ -37,8 +37,9 @@ void check_leg(int i, const LegGeometry& leg) {
     throw std::invalid_argument(fmt::format("leg {}: non-finite geometry value", i + 1));
   }
   if (!(leg.lower_link_m > 0.0) || !(leg.upper_link_m > 0.0)) {
-    throw std::invalid_argument(fmt::format("leg {}: link lengths must be positive (got {} m, {} m)",
-                                            i + 1, leg.lower_link_m, leg.upper_link_m));
+    throw std::invalid_argument(
+        fmt::format("leg {}: link lengths must be positive (got {} m, {} m)", i + 1,
+                    leg.lower_link_m, leg.upper_link_m));
   }
   if (!(leg.lower_axis.norm() > 1e-9) || !(leg.upper_axis.norm() > 1e-9)) {
     throw std::invalid_argument(fmt::format("leg {}: zero-length joint axis", i + 1));
@@ -143,8 +144,8 @@ Eigen::Vector3d MechanismGeometry::upper_middle_joint_m(int i, double beta_rad) 
          leg(i).upper_link_m * (std::cos(beta_rad) * f.upper_u + std::sin(beta_rad) * f.upper_w);
 }
 
-double MechanismGeometry::lower_joint_angle_rad(int i,
-                                                const Eigen::Vector3d& point_base_m) const noexcept {
+double MechanismGeometry::lower_joint_angle_rad(
+    int i, const Eigen::Vector3d& point_base_m) const noexcept {
   const Eigen::Vector3d v = point_base_m - leg(i).lower_hinge_m;
   return std::atan2(v.dot(frame(i).lower_w), v.dot(frame(i).lower_u));
 }

@@ -17,12 +17,13 @@
 //          G_i = P_i + l_i (cos(alpha_i) u_i + sin(alpha_i) w_i)          (base frame)
 //   upper: U_i = normalise(-E_i - (-E_i . T_i) T_i),  W_i = U_i x T_i,
 //          G_i = Q_i + m_i (cos(beta_i) U_i + sin(beta_i) W_i)            (upper frame)
-// With the nominal axes a_i = z x e_i and T_i = Z x E_i this gives u_i = -e_i, w_i = z, U_i = -E_i,
-// W_i = -Z, i.e. exactly the patent's
-//   G_i = R e_i + L(-cos(alpha_i) e_i + sin(alpha_i) z),  G_i = R E_i + L(-cos(beta_i) E_i -
-//   sin(beta_i) Z).
+// With the nominal axes a_i = z x e_i and T_i = Z x E_i this gives u_i = -e_i, w_i = z,
+// U_i = -E_i, W_i = -Z, i.e. exactly the patent's
+//   G_i = R e_i + L(-cos(alpha_i) e_i + sin(alpha_i) z)   (base frame),
+//   G_i = R E_i + L(-cos(beta_i) E_i - sin(beta_i) Z)     (upper frame).
 // The upper construction is the mirror image of the lower one (a reflection reverses the cross
-// product, hence W = U x T against w = a x u), so a mirror-symmetric mechanism has beta_i = alpha_i.
+// product, hence W = U x T against w = a x u), so a mirror-symmetric mechanism has
+// beta_i = alpha_i.
 //
 // Errors (GeometryErrors), all deltas from nominal (hinge radius R, link length L):
 //   P_i = (R + dR_lower) e_i + lower_hinge_offset_m            (base frame)
@@ -30,11 +31,11 @@
 //   a_i = Rot(e_i, tilt[0]) Rot(z, tilt[1]) (z x e_i)          (lower_axis_tilt_rad)
 //   T_i = Rot(E_i, tilt[0]) Rot(Z, tilt[1]) (Z x E_i)          (upper_axis_tilt_rad)
 //   l_i = L + lower_link_error_m,  m_i = L + upper_link_error_m
-// where Rot(k, angle) is the right-handed rotation about the unit vector k. tilt[0] about the radial
-// direction tips the axis out of the platform plane (positive lifts its +tangent end towards +z or
-// +Z); tilt[1] about the platform normal turns it within the plane. Mirror-symmetric errors (which
-// keep beta = alpha) are therefore: equal link errors and radius errors, hinge offsets (dx, dy, dz)
-// below against (dx, dy, -dz) above, and tilts (a, b) below against (-a, b) above.
+// where Rot(k, angle) is the right-handed rotation about the unit vector k. tilt[0] about the
+// radial direction tips the axis out of the platform plane (positive lifts its +tangent end towards
+// +z or +Z); tilt[1] about the platform normal turns it within the plane. Mirror-symmetric errors
+// (which keep beta = alpha) are therefore: equal link errors and radius errors, hinge offsets
+// (dx, dy, dz) below against (dx, dy, -dz) above, and tilts (a, b) below against (-a, b) above.
 //
 // Reflector boresight offset (boresight_offset_rad = [ox, oy]): the RF boresight in the upper frame
 // is b = Rot(X, ox) Rot(Y, oy) Z = (sin oy, -sin ox cos oy, cos ox cos oy).

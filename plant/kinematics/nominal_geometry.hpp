@@ -12,10 +12,10 @@ namespace zenith::plant::nominal {
 /// Radius of both hinge circles (lower and upper platform), m.
 inline constexpr double kHingeRadius_m = 0.100;
 /// Length of all six links, m.
-inline constexpr double kLinkLength_m = 0.080;
+inline constexpr double kLinkLength_m = 0.300;
 /// |OC| at the home pose (all alpha = beta = asin(H / 2L)), m. The plant does not hold it
 /// constant; it only defines the home pose and the solver's cold-start guess.
-inline constexpr double kPlatformSeparation_m = 0.024;
+inline constexpr double kPlatformSeparation_m = 0.330;
 
 /// Hinge angles theta_i of legs 1..3 about z (lower) / Z (upper), rad.
 inline constexpr std::array<double, 3> kHingeAngles_rad = {0.0, 2.0 * std::numbers::pi / 3.0,

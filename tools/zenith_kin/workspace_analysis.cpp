@@ -81,6 +81,7 @@ WorkspaceSummary summarise(const ctl::MountGeometry& g, const std::vector<Worksp
   WorkspaceSummary s;
   s.all_reachable = true;
   s.min_leg_transmission = s.min_middle_radius_m = s.min_hinge_clearance_m = 1e300;
+  s.min_forward_rcond = 1e300;
   for (const WorkspacePoint& p : map) {
     if (!p.reachable) {
       s.all_reachable = false;
@@ -89,12 +90,13 @@ WorkspaceSummary summarise(const ctl::MountGeometry& g, const std::vector<Worksp
     s.min_leg_transmission = std::min(s.min_leg_transmission, p.margins.min_leg_transmission());
     s.min_middle_radius_m = std::min(s.min_middle_radius_m, p.margins.min_middle_radius_m());
     s.max_condition = std::max(s.max_condition, p.margins.condition);
+    s.min_forward_rcond = std::min(s.min_forward_rcond, p.margins.forward_rcond);
     s.min_hinge_clearance_m = std::min(s.min_hinge_clearance_m, p.hinge_clearance_m);
     s.max_encoder_gain = std::max(s.max_encoder_gain, p.encoder_gain);
   }
   s.score = s.all_reachable ? std::min({s.min_leg_transmission,
                                         s.min_middle_radius_m / g.link_length_m,
-                                        5.0 / s.max_condition})
+                                        5.0 / s.max_condition, 10.0 * s.min_forward_rcond})
                             : 0.0;
   return s;
 }
@@ -106,15 +108,16 @@ std::vector<DesignCandidate> scan_designs(double link_length_m, double r_min, do
   const ctl::WorkspaceLimits no_limits{.min_elevation_rad = -ctl::kPi / 2,
                                        .min_leg_transmission = 0.0,
                                        .min_middle_radius_m = -1e9,
-                                       .max_condition = 1e300};
+                                       .max_condition = 1e300,
+                                       .min_forward_rcond = 0.0};
   for (double r = r_min; r <= r_max + 1e-9; r += r_step) {
     for (double h = h_min; h <= h_max + 1e-9; h += h_step) {
       const ctl::MountGeometry g{r * link_length_m, link_length_m, 2.0 * h * link_length_m};
       // The mount repeats every 120° in azimuth and is mirror-symmetric about each leg's
       // plane, so azimuths 0..60° cover every case.
       std::vector<WorkspacePoint> map;
-      for (double el = el_min_deg; el <= 90.0 + 1e-9; el += 2.0) {
-        for (double az = 0.0; az <= 60.0 + 1e-9; az += 2.0) {
+      for (double el = el_min_deg; el <= 90.0 + 1e-9; el += 1.0) {
+        for (double az = 0.0; az <= 60.0 + 1e-9; az += 3.0) {
           map.push_back(evaluate(g, no_limits, az, el));
         }
       }

@@ -31,10 +31,11 @@ struct WorkspaceSummary {
   double min_leg_transmission = 0.0;
   double min_middle_radius_m = 0.0;
   double max_condition = 0.0;
+  double min_forward_rcond = 0.0;
   double min_hinge_clearance_m = 0.0;
   double max_encoder_gain = 0.0;
-  /// The design score: the smallest of the normalised margins (transmission, radius / L and
-  /// 5 / condition). 0 when any pose is unreachable.
+  /// The design score: the smallest of the normalised margins (transmission, radius / L,
+  /// 5 / condition and 10 × forward rcond). 0 when any pose is unreachable.
   double score = 0.0;
 };
 

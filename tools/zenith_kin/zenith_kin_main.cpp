@@ -1,6 +1,6 @@
 // zenith-kin: the mount's kinematics on the command line, for engineers and for checking.
 //   zenith-kin geometry | ik AZ EL | estimate B1 B2 B3 | fk A1 A2 A3 [--plant FILE]
-//   zenith-kin map [--csv FILE] | scan
+//   zenith-kin map [--csv FILE] | scan | demo [--plant FILE]
 // Angles in degrees. With --json every command prints exactly one JSON object on stdout.
 // Bad input: a message on stderr and exit status 2.
 #include <CLI/CLI.hpp>
@@ -18,6 +18,7 @@
 
 #include "controller/kinematics/estimator.hpp"
 #include "controller/kinematics/inverse_kinematics.hpp"
+#include "tools/zenith_kin/demo_command.hpp"
 #include "tools/zenith_kin/fk_command.hpp"
 #include "tools/zenith_kin/workspace_analysis.hpp"
 
@@ -117,24 +118,26 @@ int cmd_map(const std::string& csv_path, double step_deg) {
   }
   std::ostream& out = csv_path.empty() ? std::cout : file;
   out << "az_deg,el_deg,status,reachable,min_leg_transmission,min_middle_radius_m,condition,"
-         "hinge_clearance_m,encoder_gain\n";
+         "forward_rcond,hinge_clearance_m,encoder_gain\n";
   for (const auto& p : map) {
-    out << fmt::format("{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", p.az_deg, p.el_deg,
-                       static_cast<int>(p.status), p.reachable ? 1 : 0,
+    out << fmt::format("{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", p.az_deg,
+                       p.el_deg, static_cast<int>(p.status), p.reachable ? 1 : 0,
                        p.margins.min_leg_transmission(), p.margins.min_middle_radius_m(),
-                       p.margins.condition, p.hinge_clearance_m, p.encoder_gain);
+                       p.margins.condition, p.margins.forward_rcond, p.hinge_clearance_m,
+                       p.encoder_gain);
   }
   return 0;
 }
 
-int cmd_scan(bool as_json, double el_min_deg, double h_min, int top) {
-  if (!(h_min > 0.0 && h_min < 0.6)) throw BadInput("--h-min: expected H/2L in (0, 0.6)");
-  const auto candidates = tools::scan_designs(ctl::kDefaultMountGeometry.link_length_m, 0.80,
-                                              1.60, 0.025, h_min, 0.60, 0.0125, el_min_deg);
+int cmd_scan(bool as_json, double el_min_deg, double r_min, double h_min, int top) {
+  if (!(h_min > 0.0 && h_min < 0.9)) throw BadInput("--h-min: expected H/2L in (0, 0.9)");
+  if (!(r_min > 0.0 && r_min < 1.6)) throw BadInput("--r-min: expected R/L in (0, 1.6)");
+  const auto candidates = tools::scan_designs(ctl::kDefaultMountGeometry.link_length_m, r_min,
+                                              1.60, 0.025, h_min, 0.90, 0.025, el_min_deg);
   json list = json::array();
   std::string text = fmt::format(
-      "{:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7}\n", "R/L", "H/2L", "R_m",
-      "H_m", "score", "min_tr", "min_rad", "max_cond", "min_clr", "enc_gain");
+      "{:>6} {:>7} {:>8} {:>8} {:>7} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "R/L", "H/2L", "R_m",
+      "H_m", "score", "min_tr", "min_rad", "max_cond", "min_fwd", "min_clr", "enc_gain");
   for (int i = 0; i < top && i < static_cast<int>(candidates.size()); ++i) {
     const auto& c = candidates[i];
     const auto& s = c.summary;
@@ -145,14 +148,15 @@ int cmd_scan(bool as_json, double el_min_deg, double h_min, int top) {
                     {"min_leg_transmission", s.min_leg_transmission},
                     {"min_middle_radius_m", s.min_middle_radius_m},
                     {"max_condition", s.max_condition},
+                    {"min_forward_rcond", s.min_forward_rcond},
                     {"min_hinge_clearance_m", s.min_hinge_clearance_m},
                     {"max_encoder_gain", s.max_encoder_gain}});
-    text += fmt::format("{:6.3f} {:7.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:8.2f} {:8.4f} {:7.2f}\n",
+    text += fmt::format("{:6.3f} {:7.4f} {:8.4f} {:8.4f} {:7.4f} {:7.4f} {:8.4f} {:8.2f} {:8.4f} {:8.4f} {:8.2f}\n",
                         c.geometry.hinge_radius_m / c.geometry.link_length_m,
                         c.geometry.platform_separation_m / (2 * c.geometry.link_length_m),
                         c.geometry.hinge_radius_m, c.geometry.platform_separation_m, s.score,
                         s.min_leg_transmission, s.min_middle_radius_m, s.max_condition,
-                        s.min_hinge_clearance_m, s.max_encoder_gain);
+                        s.min_forward_rcond, s.min_hinge_clearance_m, s.max_encoder_gain);
   }
   // The default geometry, evaluated the same way, for comparison.
   const auto def = tools::scan_designs(
@@ -162,9 +166,12 @@ int cmd_scan(bool as_json, double el_min_deg, double h_min, int top) {
       ctl::kDefaultMountGeometry.platform_separation_m / (2 * ctl::kDefaultMountGeometry.link_length_m),
       ctl::kDefaultMountGeometry.platform_separation_m / (2 * ctl::kDefaultMountGeometry.link_length_m),
       1.0, el_min_deg)[0];
-  text += fmt::format("default: score {:.4f} min_tr {:.4f} min_rad {:.4f} m max_cond {:.2f} min_clr {:.4f} m enc_gain {:.2f}\n",
-                      def.summary.score, def.summary.min_leg_transmission, def.summary.min_middle_radius_m,
-                      def.summary.max_condition, def.summary.min_hinge_clearance_m, def.summary.max_encoder_gain);
+  text += fmt::format(
+      "default: score {:.4f} min_tr {:.4f} min_rad {:.4f} m max_cond {:.2f} min_fwd {:.4f} "
+      "min_clr {:.4f} m enc_gain {:.2f}\n",
+      def.summary.score, def.summary.min_leg_transmission, def.summary.min_middle_radius_m,
+      def.summary.max_condition, def.summary.min_forward_rcond, def.summary.min_hinge_clearance_m,
+      def.summary.max_encoder_gain);
   print(as_json, {{"el_min_deg", el_min_deg}, {"candidates", list}, {"default_score", def.summary.score}}, text);
   return 0;
 }
@@ -202,14 +209,23 @@ int main(int argc, char** argv) {
 
   double el_min = 10.0;
   int top = 10;
-  double h_min = 0.15;
+  double h_min = 0.05;
+  double r_min = 1.0 / 3.0;
   auto* scan = app.add_subcommand("scan", "design scan over R/L and H/2L");
   scan->add_option("--el-min-deg", el_min, "lowest required elevation")->capture_default_str();
-  scan->add_option("--h-min", h_min, "smallest H/2L considered (platforms' room at home)")
+  scan->add_option("--h-min", h_min, "smallest H/2L considered")->capture_default_str();
+  scan->add_option("--r-min", r_min, "smallest R/L considered (room for hinges and drives)")
       ->capture_default_str();
   scan->add_option("--top", top, "how many candidates to print")->capture_default_str();
 
-  for (auto* sub : {geometry, ik, estimate, fk, map, scan}) {
+  std::string demo_plant;
+  double demo_offset = 0.05;
+  auto* demo = app.add_subcommand("demo", "an overhead pass: joint-space vs workspace view");
+  demo->add_option("--plant", demo_plant, "plant geometry file (YAML) with mechanical errors");
+  demo->add_option("--drive-offset-deg", demo_offset, "drive-side zero offset scale")
+      ->capture_default_str();
+
+  for (auto* sub : {geometry, ik, estimate, fk, map, scan, demo}) {
     sub->add_flag("--json", as_json, "print exactly one JSON object on stdout");
   }
 
@@ -232,7 +248,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*map) return cmd_map(csv, step);
-    if (*scan) return cmd_scan(as_json, el_min, h_min, top);
+    if (*demo) {
+      if (!std::isfinite(demo_offset) || std::abs(demo_offset) > 5.0) {
+        throw BadInput("--drive-offset-deg: expected a finite value within ±5");
+      }
+      std::cout << tools::run_demo_command(demo_plant, demo_offset, as_json);
+      return 0;
+    }
+    if (*scan) return cmd_scan(as_json, el_min, r_min, h_min, top);
   } catch (const std::exception& e) {
     std::cerr << "zenith-kin " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -29,7 +29,7 @@ TEST(InverseKinematics, HomePoseIsAsinHOver2L) {
   JointAngles alpha{};
   ASSERT_EQ(solve_ik(kGeometry, {}, {0.0, kPi / 2}, alpha), KinStatus::kOk);
   for (double a : alpha) EXPECT_NEAR(a, home_joint_angle_rad(kGeometry), 1e-15);
-  EXPECT_NEAR(home_joint_angle_rad(kGeometry), std::asin(0.024 / 0.160), 1e-15);
+  EXPECT_NEAR(home_joint_angle_rad(kGeometry), std::asin(0.330 / 0.600), 1e-15);
 }
 
 TEST(InverseKinematics, MiddleJointsLieOnTheMidPlane) {
@@ -114,7 +114,8 @@ TEST(InverseKinematics, BelowTheLimitAndUnreachableAreErrorsNotNaN) {
   JointAngles alpha = untouched;
   EXPECT_EQ(solve_ik(kGeometry, {}, {0.0, deg_to_rad(5.0)}, alpha), KinStatus::kBelowElevationLimit);
   WorkspaceLimits no_limits{.min_elevation_rad = -kPi / 2, .min_leg_transmission = 0.0,
-                            .min_middle_radius_m = -1.0, .max_condition = 1e300};
+                            .min_middle_radius_m = -1.0, .max_condition = 1e300,
+                            .min_forward_rcond = 0.0};
   // Far below the horizon some leg cannot reach the mid-plane at all.
   EXPECT_EQ(solve_ik(kGeometry, no_limits, {0.0, deg_to_rad(-60.0)}, alpha), KinStatus::kUnreachable);
   EXPECT_EQ(solve_ik(kGeometry, no_limits, {0.0, std::numeric_limits<double>::quiet_NaN()}, alpha),
@@ -153,7 +154,7 @@ TEST(InverseKinematics, MarginsAtHome) {
   const double a0 = home_joint_angle_rad(kGeometry);
   for (int leg = 0; leg < 3; ++leg) {
     EXPECT_NEAR(m.leg_transmission[leg], std::cos(a0), 1e-14);
-    EXPECT_NEAR(m.middle_radius_m[leg], 0.100 - 0.080 * std::cos(a0), 1e-14);
+    EXPECT_NEAR(m.middle_radius_m[leg], std::abs(0.100 - 0.300 * std::cos(a0)), 1e-14);
   }
   EXPECT_GT(m.condition, 1.0);
   EXPECT_LT(m.condition, WorkspaceLimits{}.max_condition);
@@ -165,7 +166,7 @@ TEST(MountGeometry, ValidateNamesTheField) {
   g.link_length_m = -1.0;
   EXPECT_NE(validate(g).find("link_length_m"), std::string::npos);
   g = {};
-  g.platform_separation_m = 0.2;
+  g.platform_separation_m = 0.7;  // > 2L
   EXPECT_NE(validate(g).find("platform_separation_m"), std::string::npos);
 }
 
