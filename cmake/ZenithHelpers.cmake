@@ -12,6 +12,8 @@ function(zenith_add_test name)
   if(NOT labels)
     set(labels unit)
   endif()
+  # A list inside PROPERTIES must keep its semicolons escaped to reach CTest whole.
+  string(REPLACE ";" "\\;" labels "${labels}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 

@@ -7,8 +7,8 @@
 geometry:
   # Nominal dimensions.
   hinge_radius_m: 0.100          # R, both hinge circles
-  link_length_m: 0.080           # L, all six links
-  platform_separation_m: 0.024   # H = |OC| at the home pose (solver cold start), 0 < H < 2L
+  link_length_m: 0.300           # L, all six links
+  platform_separation_m: 0.330   # H = |OC| at the home pose (solver cold start), 0 < H < 2L
 
   # Platform-wide errors: the hinge circle radius of each platform is R + this.
   lower_hinge_radius_error_m: 0.0

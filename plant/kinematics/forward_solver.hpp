@@ -35,14 +35,16 @@
 // pose with rcond < min_rcond gives near_singular; intermediate continuation steps may pass closer
 // (the branch is smooth through a crossing, and the step control guards the branch).
 //
-// Forward singularities of the default mount (nominal R = 0.1, L = 0.08, H = 0.024, found with
-// this solver; test NominalCrossesTheSingularRingOnTheMirrorBranch): on the mirror branch det J
-// changes sign on a ring around zenith, at zenith angle 13.8 deg towards a leg (2 asin(H / 2R):
-// the mid-plane passes that leg's lower hinge, P_i = Q_i, zero knee angle) to 15.2 deg between
-// legs. There an asymmetric assembly crosses the mirror one (transcritical bifurcation). Geometry
-// errors unfold it: the branch either continues smoothly onto the asymmetric side or ends in a
-// fold the mechanism cannot pass (0.1 mm on one link: at ~5 deg zenith); the solver then returns
-// not_converged / near_singular and keeps the last good pose.
+// Forward singularities met on the mirror branch (found with this solver; tests
+// FlatDesignCrossesItsSingularRing... and DefaultDesignIsWellConditioned...). The project's
+// first, flat design (R 0.1, L 0.08, H 0.024 m) has a ring around zenith where det J changes
+// sign: zenith angle 13.8 deg towards a leg (2 asin(H / 2R): the mid-plane passes that leg's
+// lower hinge, P_i = Q_i) to 15.2 deg between legs. There an asymmetric assembly crosses the
+// mirror one (transcritical bifurcation). Geometry errors unfold it: the branch either continues
+// smoothly onto the asymmetric side or ends in a fold the mechanism cannot pass (0.1 mm on one
+// link: at ~5 deg zenith); the solver then returns not_converged / near_singular and keeps the
+// last good pose. The current default (R 0.1, L 0.3, H 0.33 m) has no such ring down to el 10 deg
+// (rcond >= 0.018).
 //
 // Branch check (expected: the mirror-like assembly): for every leg the middle joint is on the
 // same side of its upper hinge as of its lower one (cos(beta_i) cos(alpha_i) > 0) and

@@ -85,9 +85,17 @@ void BM_ColdSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_ColdSolve);
 
-// Cold start to a target past the singular ring (nominal geometry: the mirror branch crosses it).
+// The project's first, flat design (R 0.1, L 0.08, H 0.024 m), whose mirror branch has a
+// forward-singular ring around zenith (forward_solver.hpp).
+ForwardSolver flat_solver(const GeometryErrors& errors = {}) {
+  zenith::plant::ForwardSolverConfig config;
+  config.platform_separation_m = 0.024;
+  return ForwardSolver(MechanismGeometry::with_errors(errors, 0.100, 0.080), config);
+}
+
+// Cold start to a target past the flat design's singular ring (the walk crosses it).
 void BM_ColdSolveAcrossSingularRing(benchmark::State& state) {
-  ForwardSolver solver(MechanismGeometry::nominal());
+  ForwardSolver solver = flat_solver();
   const double home = solver.home_joint_angle_rad();
   const JointAngles target{home + 6.0 * kDeg, home - 3.0 * kDeg, home - 3.0 * kDeg};
   long steps = 0;
@@ -102,12 +110,12 @@ void BM_ColdSolveAcrossSingularRing(benchmark::State& state) {
 }
 BENCHMARK(BM_ColdSolveAcrossSingularRing);
 
-// The failure path: alpha pushed past the fold of an erroneous mechanism (one lower link 0.1 mm
-// long), from a good solution just before it. Every call walks up to the fold and gives up.
+// The failure path: alpha pushed past the fold of an erroneous flat mechanism (one lower link
+// 0.1 mm long), from a good solution just before it. Every call walks up to the fold, gives up.
 void BM_FailingSolvePastFold(benchmark::State& state) {
   GeometryErrors e;
   e.legs[0].lower_link_error_m = 1e-4;
-  ForwardSolver solver(MechanismGeometry::with_errors(e));
+  ForwardSolver solver = flat_solver(e);
   const double home = solver.home_joint_angle_rad();
   // Along the leg-1 tilt direction: lift legs 2 and 3, lower leg 1.
   JointAngles alpha{home, home, home};

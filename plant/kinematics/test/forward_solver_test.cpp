@@ -57,9 +57,38 @@ void expect_same_pose(const PlatformPose& a, const PlatformPose& b, double tol_r
   EXPECT_LE((a.position_m - b.position_m).norm(), tol_m);
 }
 
-// Joint angles along the ideal (H constant) path at azimuth az, zenith angle from the table.
-JointAngles ideal(double zenith_deg, double azimuth_deg) {
-  return test::ideal_ik(kR, kL, kH, zenith_deg * kDeg, azimuth_deg * kDeg);
+// A mount design: nominal dimensions and the home separation.
+struct Design {
+  double r_m;
+  double l_m;
+  double h_m;
+};
+constexpr Design kDefault{kR, kL, kH};
+// The project's first, flat design (docs/geometry.md, finding 1): kept here because its mirror
+// branch has a forward-singular ring inside the workspace, which these tests need.
+constexpr Design kFlat{0.100, 0.080, 0.024};
+
+ForwardSolver make_solver(const Design& d, const GeometryErrors& errors = {}) {
+  ForwardSolverConfig config;
+  config.platform_separation_m = d.h_m;
+  return ForwardSolver(MechanismGeometry::with_errors(errors, d.r_m, d.l_m), config);
+}
+
+// Joint angles along the ideal (H constant) path at azimuth az and the given zenith angle.
+JointAngles ideal(const Design& d, double zenith_deg, double azimuth_deg) {
+  return test::ideal_ik(d.r_m, d.l_m, d.h_m, zenith_deg * kDeg, azimuth_deg * kDeg);
+}
+
+// First-order move predicted by the tangent at (alpha, pose): |dp| + R |dphi| of -J^-1 F dalpha.
+double tangent_move_m(const MechanismGeometry& g, const JointAngles& alpha,
+                      const PlatformPose& pose, const JointAngles& next_alpha) {
+  const LoopClosure lc = evaluate_loop_closure(g, alpha, pose);
+  Eigen::Vector3d dalpha;
+  for (std::size_t i = 0; i < 3; ++i) {
+    dalpha[static_cast<Eigen::Index>(i)] = next_alpha[i] - alpha[i];
+  }
+  const Vector6d dx = -lc.jacobian.partialPivLu().solve(lc.d_residual_dalpha * dalpha);
+  return dx.head<3>().norm() + g.nominal_hinge_radius_m() * dx.tail<3>().norm();
 }
 
 TEST(PlantForwardSolver, HomeIsTheMirrorOfTheBase) {
@@ -186,8 +215,8 @@ TEST(PlantForwardSolver, PoseIncrementStaysOnSO3) {
   EXPECT_LE(rotation_angle(one.rotation, expected), 1e-15);
 }
 
-// A 1 kHz trajectory inside the singularity-free cap around zenith: one predictor-corrector step
-// per tick, one or two Newton iterations, and the same answer as a cold solve.
+// A 1 kHz trajectory: one predictor-corrector step per tick, one or two Newton iterations, a
+// pose that moves as the tangent predicts (no jumps), and the same answer as a cold solve.
 TEST(PlantForwardSolver, WarmStartFollowsATrajectory) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
@@ -204,7 +233,7 @@ TEST(PlantForwardSolver, WarmStartFollowsATrajectory) {
     JointAngles a{};
     for (std::size_t i = 0; i < 3; ++i) {
       a[i] = home +
-             0.8 * kDeg * std::sin(2 * std::numbers::pi * 0.3 * t_s + 2.1 * static_cast<double>(i));
+             2.0 * kDeg * std::sin(2 * std::numbers::pi * 0.3 * t_s + 2.1 * static_cast<double>(i));
     }
     return a;
   };
@@ -218,14 +247,13 @@ TEST(PlantForwardSolver, WarmStartFollowsATrajectory) {
     EXPECT_EQ(r.continuation_steps, 1);
     EXPECT_EQ(r.rejected_steps, 0);
     EXPECT_LE(r.iterations, 2) << tick;
-    // Continuity: the pose moves by no more than a bounded multiple of the alpha step.
-    double dalpha = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) {
-      dalpha = std::max(dalpha, std::abs(alpha[i] - previous.solved_alpha_rad[i]));
-    }
-    const double move = (r.pose.position_m - previous.pose.position_m).norm() +
-                        kR * rotation_angle(r.pose.rotation, previous.pose.rotation);
-    EXPECT_LE(move, 1.0 * dalpha) << tick;
+    // Continuity: the pose moves as the tangent at the previous solution predicts, to first order.
+    const double predicted =
+        tangent_move_m(g, previous.solved_alpha_rad, previous.pose, r.solved_alpha_rad);
+    const double move =
+        (r.pose.position_m - previous.pose.position_m).norm() +
+        g.nominal_hinge_radius_m() * rotation_angle(r.pose.rotation, previous.pose.rotation);
+    EXPECT_NEAR(move, predicted, 1e-3 * predicted + 1e-12) << tick;
     max_zenith_deg = std::max(max_zenith_deg, true_boresight(g, r.pose).zenith_angle_deg);
     if (tick % 500 == 0) {
       ForwardSolver cold(g);
@@ -235,7 +263,7 @@ TEST(PlantForwardSolver, WarmStartFollowsATrajectory) {
     }
     previous = r;
   }
-  EXPECT_GT(max_zenith_deg, 3.0);  // the trajectory does move the boresight
+  EXPECT_GT(max_zenith_deg, 1.0);  // the trajectory does move the boresight
 }
 
 // Cold start far from home, and a large jump between calls, both end where a slow walk ends:
@@ -286,17 +314,17 @@ TEST(PlantForwardSolver, ColdStartAndLargeJumpsMatchASlowWalk) {
   }
 }
 
-// The default mount has a forward singularity on its mirror branch: towards a leg it sits where
-// the mid-plane passes that leg's lower hinge, zenith angle 2 asin(H / 2R). The solver must cross
-// it on the mirror branch, reporting near_singular only next to it.
-TEST(PlantForwardSolver, NominalCrossesTheSingularRingOnTheMirrorBranch) {
-  ForwardSolver solver(MechanismGeometry::nominal());
+// The flat design has a forward singularity on its mirror branch: towards a leg it sits where the
+// mid-plane passes that leg's lower hinge, zenith angle 2 asin(H / 2R). The solver must cross it
+// on the mirror branch, reporting near_singular only next to it.
+TEST(PlantForwardSolver, FlatDesignCrossesItsSingularRingOnTheMirrorBranch) {
+  ForwardSolver solver = make_solver(kFlat);
   int near_singular = 0;
   double min_rcond = 1.0;
   double min_rcond_zenith_deg = 0.0;
   for (int k = 0; k <= 6000; ++k) {
     const double zenith_deg = 0.005 * k;
-    const JointAngles alpha = ideal(zenith_deg, 0.0);
+    const JointAngles alpha = ideal(kFlat, zenith_deg, 0.0);
     const ForwardResult r = solver.solve(alpha);
     if (r.status == SolveStatus::near_singular) {
       ++near_singular;
@@ -310,7 +338,7 @@ TEST(PlantForwardSolver, NominalCrossesTheSingularRingOnTheMirrorBranch) {
       min_rcond_zenith_deg = zenith_deg;
     }
   }
-  const double ring_deg = 2 * std::asin(kH / (2 * kR)) / kDeg;
+  const double ring_deg = 2 * std::asin(kFlat.h_m / (2 * kFlat.r_m)) / kDeg;
   EXPECT_GT(near_singular, 0);
   EXPECT_LT(near_singular, 40);
   EXPECT_LT(min_rcond, 1e-3);
@@ -318,19 +346,37 @@ TEST(PlantForwardSolver, NominalCrossesTheSingularRingOnTheMirrorBranch) {
   RecordProperty("near_singular_ticks", near_singular);
 }
 
-// With a 0.1 mm asymmetric error the ring unfolds: along this path the mirror-like branch ends in
-// a fold a few degrees from zenith. The solver must report it and keep the last good pose,
-// never jump to the distant assembly.
+// The default design has no such ring: from zenith to el 10 deg at several azimuths the mirror
+// branch stays well conditioned (docs/geometry.md: forward rcond 0.018 at el 10 deg).
+TEST(PlantForwardSolver, DefaultDesignIsWellConditionedOverTheWorkspace) {
+  for (double azimuth_deg : {0.0, 30.0, 60.0, 200.0}) {
+    ForwardSolver solver = make_solver(kDefault);
+    double min_rcond = 1.0;
+    for (int k = 0; k <= 800; ++k) {
+      const double zenith_deg = 0.1 * k;
+      const JointAngles alpha = ideal(kDefault, zenith_deg, azimuth_deg);
+      const ForwardResult r = solver.solve(alpha);
+      ASSERT_EQ(r.status, SolveStatus::ok) << azimuth_deg << " " << zenith_deg;
+      EXPECT_LE(max_beta_minus_alpha(r, alpha), 1e-10);
+      min_rcond = std::min(min_rcond, r.rcond);
+    }
+    EXPECT_GT(min_rcond, 0.01) << azimuth_deg;
+  }
+}
+
+// With a 0.1 mm asymmetric error the flat design's ring unfolds: along this path the mirror-like
+// branch ends in a fold about 5 deg from zenith (no assembly within 15 deg of it beyond). The
+// solver must report it and keep the last good pose, never jump to the distant assembly.
 TEST(PlantForwardSolver, FoldIsReportedAndThePreviousSolutionKept) {
   GeometryErrors e;
   e.legs[0].lower_link_error_m = 1e-4;
-  const MechanismGeometry g = MechanismGeometry::with_errors(e);
-  ForwardSolver solver(g);
+  ForwardSolver solver = make_solver(kFlat, e);
+  const MechanismGeometry& g = solver.geometry();
   ForwardResult last_ok;
   int first_failure = -1;
   Eigen::Vector3d previous_boresight = Eigen::Vector3d::UnitZ();
   for (int k = 0; k <= 3000; k += first_failure < 0 ? 1 : 41) {  // sparse past the fold
-    const JointAngles alpha = ideal(0.005 * k, 0.0);
+    const JointAngles alpha = ideal(kFlat, 0.005 * k, 0.0);
     const ForwardResult r = solver.solve(alpha);
     if (r.status == SolveStatus::ok) {
       ASSERT_LT(first_failure, 0) << "solved again past the fold at tick " << k;
@@ -386,32 +432,38 @@ TEST(PlantForwardSolver, InvalidInputIsReportedNotPropagated) {
 }
 
 TEST(PlantForwardSolver, LegsThatCannotCloseAreReported) {
-  // Upper links 30 mm short: the upper hinge triangle cannot reach the middle joints at all.
+  // Upper links at a tenth of their length: the upper hinge triangle cannot reach the middle
+  // joints at all (checked here: | |Q_i - Q_j| - |G_i - G_j| | > 2 m).
   GeometryErrors short_links;
-  for (auto& leg : short_links.legs) leg.upper_link_error_m = -0.03;
+  for (auto& leg : short_links.legs) leg.upper_link_error_m = -0.9 * kL;
   ForwardSolver cold(MechanismGeometry::with_errors(short_links));
   const double home = cold.home_joint_angle_rad();
+  const Eigen::Vector3d g0 = cold.geometry().lower_middle_joint_m(0, home);
+  const Eigen::Vector3d g1 = cold.geometry().lower_middle_joint_m(1, home);
+  const double q01 =
+      (cold.geometry().leg(0).upper_hinge_m - cold.geometry().leg(1).upper_hinge_m).norm();
+  ASSERT_GT(std::abs(q01 - (g0 - g1).norm()), 2 * cold.geometry().leg(0).upper_link_m);
   const ForwardResult r = cold.solve({home, home, home});
   EXPECT_TRUE(r.status == SolveStatus::not_converged || r.status == SolveStatus::near_singular)
       << to_string(r.status);
   EXPECT_FALSE(r.has_solution);
   EXPECT_TRUE(r.pose.rotation.allFinite() && r.pose.position_m.allFinite());
 
-  // Past the fold of an erroneous mechanism (see FoldIsReported...): a jump there fails and
-  // keeps the previous solution.
+  // Past the fold of an erroneous flat mechanism (see FoldIsReported...): a jump there fails
+  // and keeps the previous solution.
   GeometryErrors e;
   e.legs[0].lower_link_error_m = 1e-4;
-  ForwardSolver solver(MechanismGeometry::with_errors(e));
-  const ForwardResult good = solver.solve(ideal(2.0, 0.0));
+  ForwardSolver solver = make_solver(kFlat, e);
+  const ForwardResult good = solver.solve(ideal(kFlat, 2.0, 0.0));
   ASSERT_EQ(good.status, SolveStatus::ok);
-  const ForwardResult far = solver.solve(ideal(20.0, 0.0));
+  const ForwardResult far = solver.solve(ideal(kFlat, 20.0, 0.0));
   EXPECT_TRUE(far.status == SolveStatus::not_converged || far.status == SolveStatus::near_singular)
       << to_string(far.status);
   EXPECT_EQ(far.pose.position_m, good.pose.position_m);
   EXPECT_EQ(far.pose.rotation, good.pose.rotation);
   EXPECT_EQ(far.solved_alpha_rad, good.solved_alpha_rad);
   // And it is still usable from there.
-  EXPECT_EQ(solver.solve(ideal(2.1, 0.0)).status, SolveStatus::ok);
+  EXPECT_EQ(solver.solve(ideal(kFlat, 2.1, 0.0)).status, SolveStatus::ok);
 }
 
 TEST(PlantForwardSolver, GeometryErrorsMoveThePlatformAsExpected) {
@@ -454,17 +506,22 @@ TEST(PlantForwardSolver, GeometryErrorsMoveThePlatformAsExpected) {
     EXPECT_NEAR(r.pose.position_m.z() - base.pose.position_m.z(), dl, 1e-15);
     EXPECT_LE(max_beta_minus_alpha(r, home), 1e-12);
   }
-  {  // Leg 1's lower link longer: its side of the upper platform drops, the boresight tilts
-     // towards +x (azimuth 0), symmetric about the xz-plane.
-    GeometryErrors e;
-    e.legs[0].lower_link_error_m = dl;
-    ForwardSolver s(MechanismGeometry::with_errors(e));
-    const ForwardResult r = s.solve(home);
-    ASSERT_EQ(r.status, SolveStatus::ok);
-    const Eigen::Vector3d b = r.pose.rotation.col(2);
-    EXPECT_GT(b.x(), 1e-5);
-    EXPECT_NEAR(b.y(), 0.0, 1e-13);
-    EXPECT_LT(r.beta_rad[0], a);  // its upper link flattens
+  {  // Leg 1's lower link alone: the platform tilts, symmetrically about the xz-plane (legs 2 and
+     // 3 are mirror images), by an amount linear in the error.
+    const auto tilt = [&](double error_m) {
+      GeometryErrors e;
+      e.legs[0].lower_link_error_m = error_m;
+      ForwardSolver s(MechanismGeometry::with_errors(e));
+      const ForwardResult r = s.solve(home);
+      EXPECT_EQ(r.status, SolveStatus::ok);
+      EXPECT_NEAR(r.pose.rotation(1, 2), 0.0, 1e-13);
+      EXPECT_NEAR(r.beta_rad[1], r.beta_rad[2], 1e-12);
+      return r.pose.rotation(0, 2);  // Z_x
+    };
+    const double t1 = tilt(dl);
+    EXPECT_GT(std::abs(t1), 1e-7);
+    EXPECT_NEAR(tilt(2 * dl), 2 * t1, 0.01 * std::abs(t1));
+    EXPECT_NEAR(tilt(-dl), -t1, 0.01 * std::abs(t1));
   }
 }
 
@@ -509,11 +566,12 @@ TEST(PlantForwardSolver, SolveDoesNotAllocate) {
   ForwardSolver solver(MechanismGeometry::nominal());
   const double home = solver.home_joint_angle_rad();
   const long before = g_allocations.load();
-  ForwardResult r = solver.solve(ideal(8.0, 30.0));  // cold start with continuation
-  for (int tick = 0; tick < 1000; ++tick) r = solver.solve(ideal(8.0 + 0.001 * tick, 30.0));
+  ForwardResult r = solver.solve(ideal(kDefault, 30.0, 30.0));  // cold start, continuation
+  for (int tick = 0; tick < 1000; ++tick)
+    r = solver.solve(ideal(kDefault, 30.0 + 0.001 * tick, 30.0));
   r = solver.solve({std::numeric_limits<double>::quiet_NaN(), home, home});
   solver.reset();
-  r = solver.solve(ideal(20.0, 100.0));
+  r = solver.solve(ideal(kDefault, 60.0, 100.0));
   const long after = g_allocations.load();
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(r.status, SolveStatus::ok);

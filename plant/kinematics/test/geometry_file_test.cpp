@@ -28,9 +28,10 @@ std::string error_of(const std::string& text, const std::string& name = "geom.ya
 TEST(PlantGeometryFile, ShippedExampleLoads) {
   const GeometryConfig c =
       load_geometry_file(std::filesystem::path(ZENITH_PLANT_CONFIG_DIR) / "geometry_example.yaml");
-  EXPECT_DOUBLE_EQ(c.hinge_radius_m, 0.100);
-  EXPECT_DOUBLE_EQ(c.link_length_m, 0.080);
-  EXPECT_DOUBLE_EQ(c.platform_separation_m, 0.024);
+  // The example states the defaults of nominal_geometry.hpp.
+  EXPECT_EQ(c.hinge_radius_m, nominal::kHingeRadius_m);
+  EXPECT_EQ(c.link_length_m, nominal::kLinkLength_m);
+  EXPECT_EQ(c.platform_separation_m, nominal::kPlatformSeparation_m);
   EXPECT_DOUBLE_EQ(c.errors.legs[0].lower_link_error_m, 0.00005);
   EXPECT_DOUBLE_EQ(c.errors.legs[1].lower_hinge_offset_m.x(), 0.00002);
   EXPECT_DOUBLE_EQ(c.errors.legs[1].lower_hinge_offset_m.y(), -0.00001);
@@ -179,11 +180,13 @@ INSTANTIATE_TEST_SUITE_P(
                   "t.yaml:2: geometry.boresight_offset_rad[1]: expected a small angle"},
         ErrorCase{"negative_radius", "geometry:\n  link_length_m: 0.1\n  hinge_radius_m: -1\n",
                   "t.yaml:3: geometry.hinge_radius_m: expected a positive radius, got -1"},
-        ErrorCase{"separation_too_large", "geometry:\n  platform_separation_m: 0.2\n",
-                  "t.yaml:2: geometry.platform_separation_m: expected 0 < value < 2 * "
+        ErrorCase{"separation_too_large",
+                  "geometry:\n  link_length_m: 0.08\n  platform_separation_m: 0.2\n",
+                  "t.yaml:3: geometry.platform_separation_m: expected 0 < value < 2 * "
                   "link_length_m = 0.16, got 0.2"},
         ErrorCase{"link_error_too_negative",
-                  "geometry:\n  legs:\n    - {}\n    - {}\n    - upper_link_error_m: -0.09\n",
+                  "geometry:\n  legs:\n    - {}\n    - {}\n    - upper_link_error_m: -0.09\n"
+                  "  link_length_m: 0.08\n  platform_separation_m: 0.03\n",
                   "t.yaml:5: geometry.legs[2].upper_link_error_m: expected a value > "
                   "-link_length_m = -0.08, got -0.09"},
         ErrorCase{"radius_error_too_negative", "geometry:\n  upper_hinge_radius_error_m: -0.2\n",

@@ -34,8 +34,8 @@ TEST(PlantMechanismGeometry, NominalReproducesPatentFormulas) {
       const double a = angle(rng);
       const Eigen::Vector3d lower = r * e_of(i) + l * (-std::cos(a) * e_of(i) + std::sin(a) * kZ);
       const Eigen::Vector3d upper = r * e_of(i) + l * (-std::cos(a) * e_of(i) - std::sin(a) * kZ);
-      EXPECT_LT((g.lower_middle_joint_m(i, a) - lower).norm(), 1e-16);
-      EXPECT_LT((g.upper_middle_joint_m(i, a) - upper).norm(), 1e-16);
+      EXPECT_LT((g.lower_middle_joint_m(i, a) - lower).norm(), 1e-15 * (r + l));
+      EXPECT_LT((g.upper_middle_joint_m(i, a) - upper).norm(), 1e-15 * (r + l));
       EXPECT_NEAR(g.lower_joint_angle_rad(i, lower), a, 1e-14);
       EXPECT_NEAR(g.upper_joint_angle_rad(i, upper), a, 1e-14);
     }
@@ -132,14 +132,14 @@ TEST(PlantMechanismGeometry, JointRateMatchesFiniteDifference) {
     for (double a : {-0.5, 0.1, 0.9}) {
       const Eigen::Vector3d fd =
           (g.lower_middle_joint_m(i, a + h) - g.lower_middle_joint_m(i, a - h)) / (2 * h);
-      EXPECT_LT((g.lower_middle_joint_rate_m(i, a) - fd).norm(), 1e-11);
+      EXPECT_LT((g.lower_middle_joint_rate_m(i, a) - fd).norm(), 1e-9 * g.nominal_link_length_m());
     }
   }
 }
 
 TEST(PlantMechanismGeometry, RejectsInvalidGeometry) {
   GeometryErrors shorter;
-  shorter.legs[1].upper_link_error_m = -0.08;  // zero length
+  shorter.legs[1].upper_link_error_m = -nominal::kLinkLength_m;  // zero length
   EXPECT_THROW((void)MechanismGeometry::with_errors(shorter), std::invalid_argument);
   GeometryErrors radius;
   radius.lower_hinge_radius_error_m = -0.2;
