@@ -4,17 +4,16 @@ function(zenith_add_test name)
   if(NOT ZENITH_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABELS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
                                         zenith_warnings)
-  set(labels ${ARG_LABELS})
-  if(NOT labels)
-    set(labels unit)
+  # One label per executable: gtest_discover_tests cannot pass a list through PROPERTIES.
+  set(label ${ARG_LABELS})
+  if(NOT label)
+    set(label unit)
   endif()
-  # A list inside PROPERTIES must keep its semicolons escaped to reach CTest whole.
-  string(REPLACE ";" "\\;" labels "${labels}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${label}")
 endfunction()
 
 # zenith_add_benchmark(NAME SOURCES src... LIBS lib...)

@@ -1,4 +1,9 @@
 # Engineer tools.
+
+# Test support: a global operator new that counts, for no-allocation tests of real-time paths.
+add_library(zenith_allocation_counter STATIC testing/allocation_counter.cpp)
+target_include_directories(zenith_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_allocation_counter PRIVATE zenith_warnings)
 add_library(zenith_workspace_analysis zenith_kin/workspace_analysis.cpp)
 target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinematics PRIVATE zenith_warnings)
 

@@ -14,7 +14,9 @@ zenith_add_test(zenith_controller_kinematics_test
     test/estimator_test.cpp
     test/forward_conditioning_test.cpp
     test/inverse_kinematics_test.cpp
-  LIBS zenith_controller_kinematics)
+    test/no_allocation_test.cpp
+  LIBS zenith_controller_kinematics zenith_allocation_counter
+  LABELS controller)
 
 zenith_add_benchmark(zenith_controller_kinematics_bench
   SOURCES bench/kinematics_bench.cpp

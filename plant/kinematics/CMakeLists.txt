@@ -16,8 +16,8 @@ zenith_add_test(zenith_plant_kinematics_test
     test/forward_solver_test.cpp
     test/boresight_test.cpp
     test/geometry_file_test.cpp
-  LIBS zenith_plant_kinematics
-  LABELS unit plant)
+  LIBS zenith_plant_kinematics zenith_allocation_counter
+  LABELS plant)
 if(TARGET zenith_plant_kinematics_test)
   target_compile_definitions(zenith_plant_kinematics_test PRIVATE
     ZENITH_PLANT_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config")

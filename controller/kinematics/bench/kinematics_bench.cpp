@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "controller/kinematics/estimator.hpp"
+#include "controller/kinematics/forward_conditioning.hpp"
 #include "controller/kinematics/inverse_kinematics.hpp"
 
 namespace zenith::ctl {
@@ -70,6 +71,27 @@ void BM_IkJacobian(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IkJacobian);
+
+void BM_WorkspaceMargins(benchmark::State& state) {
+  const Vec3 n = mid_plane_normal_from_boresight(boresight_from_pointing({1.0, 0.7}));
+  JointAngles a{};
+  ik_from_normal(kDefaultMountGeometry, n, a);
+  for (auto _ : state) {
+    auto m = workspace_margins(kDefaultMountGeometry, n, a);
+    benchmark::DoNotOptimize(m);
+  }
+}
+BENCHMARK(BM_WorkspaceMargins);
+
+void BM_ForwardRcond(benchmark::State& state) {
+  const Vec3 n = mid_plane_normal_from_boresight(boresight_from_pointing({1.0, 0.7}));
+  JointAngles a{};
+  ik_from_normal(kDefaultMountGeometry, n, a);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(forward_rcond(kDefaultMountGeometry, n, a));
+  }
+}
+BENCHMARK(BM_ForwardRcond);
 
 void BM_PointingError(benchmark::State& state) {
   const Vec3 c = boresight_from_pointing({1.0, 0.7});

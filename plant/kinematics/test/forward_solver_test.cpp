@@ -15,22 +15,7 @@
 #include "plant/kinematics/boresight.hpp"
 #include "plant/kinematics/nominal_geometry.hpp"
 #include "plant/kinematics/test/kinematics_test_util.hpp"
-
-// Counts heap allocations made through operator new in this test binary. (GCC cannot tell that
-// this replacement pairs malloc with free.)
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tools/testing/allocation_counter.hpp"
 
 namespace zenith::plant {
 namespace {
@@ -565,19 +550,19 @@ TEST(PlantForwardSolver, MirrorSymmetricErrorsKeepBetaEqualAlpha) {
 TEST(PlantForwardSolver, SolveDoesNotAllocate) {
   ForwardSolver solver(MechanismGeometry::nominal());
   const double home = solver.home_joint_angle_rad();
-  const long before = g_allocations.load();
+  const long before = zenith::testing::allocation_count();
   ForwardResult r = solver.solve(ideal(kDefault, 30.0, 30.0));  // cold start, continuation
   for (int tick = 0; tick < 1000; ++tick)
     r = solver.solve(ideal(kDefault, 30.0 + 0.001 * tick, 30.0));
   r = solver.solve({std::numeric_limits<double>::quiet_NaN(), home, home});
   solver.reset();
   r = solver.solve(ideal(kDefault, 60.0, 100.0));
-  const long after = g_allocations.load();
+  const long after = zenith::testing::allocation_count();
   EXPECT_EQ(after - before, 0);
   EXPECT_EQ(r.status, SolveStatus::ok);
   // The counter does count (the test can fail).
   auto* p = new int(3);
-  EXPECT_GT(g_allocations.load(), after);
+  EXPECT_GT(zenith::testing::allocation_count(), after);
   delete p;
 }
 
