@@ -21,6 +21,9 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Cyclone DDS and its IDL compiler: used from the plant and controller issues on; found here so
+# that set-up problems show at the first configure.
+find_package(CycloneDDS REQUIRED)
 if(ZENITH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -40,8 +40,8 @@ double angle_between_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 plant::ForwardSolver nominal_solver() {
   plant::ForwardSolverConfig config;
   config.platform_separation_m = kMount.platform_separation_m;
-  return plant::ForwardSolver(plant::MechanismGeometry::nominal(kMount.hinge_radius_m, kMount.link_length_m),
-                              config);
+  return plant::ForwardSolver(
+      plant::MechanismGeometry::nominal(kMount.hinge_radius_m, kMount.link_length_m), config);
 }
 
 TEST(Crosscheck, BothSidesShareTheDefaultGeometry) {
@@ -78,8 +78,9 @@ TEST(Crosscheck, IdealGeometryRoundTripsOverThousandsOfPoses) {
   EXPECT_LE(worst_pointing_rad, 1e-9);
   EXPECT_LE(worst_beta_rad, 1e-9);
   EXPECT_LE(worst_estimate_rad, 1e-9);
-  std::printf("ideal: worst pointing %.3g rad, worst |beta-alpha| %.3g rad, worst estimate %.3g rad\n",
-              worst_pointing_rad, worst_beta_rad, worst_estimate_rad);
+  std::printf(
+      "ideal: worst pointing %.3g rad, worst |beta-alpha| %.3g rad, worst estimate %.3g rad\n",
+      worst_pointing_rad, worst_beta_rad, worst_estimate_rad);
 }
 
 // The controller's closed-form forward conditioning at the symmetric pose and the plant solver's
@@ -137,16 +138,19 @@ TEST(Crosscheck, EstimatorIsBlindToDriveSideErrors) {
     const plant::ForwardResult fk = solver.solve(real);
     ASSERT_EQ(fk.status, plant::SolveStatus::ok);
     const Eigen::Vector3d truth = plant::boresight_base(solver.geometry(), fk.pose);
-    worst_joint_space_deg = std::max(
-        worst_joint_space_deg, rad_to_deg(angle_between_rad(truth, ctl::boresight_from_pointing(cmd))));
+    worst_joint_space_deg =
+        std::max(worst_joint_space_deg,
+                 rad_to_deg(angle_between_rad(truth, ctl::boresight_from_pointing(cmd))));
     ctl::PointingEstimate est;
     ASSERT_EQ(ctl::estimate_pointing(kMount, to_ctl(fk.beta_rad), est), ctl::KinStatus::kOk);
-    worst_estimate_deg = std::max(worst_estimate_deg, rad_to_deg(angle_between_rad(truth, est.boresight)));
+    worst_estimate_deg =
+        std::max(worst_estimate_deg, rad_to_deg(angle_between_rad(truth, est.boresight)));
   }
   EXPECT_GT(worst_joint_space_deg, 0.1) << "±0.1° drive errors must show in joint-space pointing";
   EXPECT_LE(worst_estimate_deg, 1e-7);
-  std::printf("drive-side ±0.1°: joint-space pointing error up to %.4f°, estimator error up to %.3g°\n",
-              worst_joint_space_deg, worst_estimate_deg);
+  std::printf(
+      "drive-side ±0.1°: joint-space pointing error up to %.4f°, estimator error up to %.3g°\n",
+      worst_joint_space_deg, worst_estimate_deg);
 }
 
 struct ErrorFigures {
@@ -162,7 +166,8 @@ ErrorFigures estimator_error(const plant::GeometryErrors& errors, std::uint64_t 
   plant::ForwardSolverConfig config;
   config.platform_separation_m = kMount.platform_separation_m;
   plant::ForwardSolver solver(
-      plant::MechanismGeometry::with_errors(errors, kMount.hinge_radius_m, kMount.link_length_m), config);
+      plant::MechanismGeometry::with_errors(errors, kMount.hinge_radius_m, kMount.link_length_m),
+      config);
   std::mt19937_64 rng(seed);
   ErrorFigures f;
   double sum2 = 0;
@@ -238,7 +243,8 @@ TEST(Crosscheck, SymmetricErrorsKeepBetaEqualAlpha) {
   plant::ForwardSolverConfig config;
   config.platform_separation_m = kMount.platform_separation_m;
   plant::ForwardSolver solver(
-      plant::MechanismGeometry::with_errors(sym, kMount.hinge_radius_m, kMount.link_length_m), config);
+      plant::MechanismGeometry::with_errors(sym, kMount.hinge_radius_m, kMount.link_length_m),
+      config);
   std::mt19937_64 rng(41);
   for (int i = 0; i < 500; ++i) {
     ctl::JointAngles alpha{};

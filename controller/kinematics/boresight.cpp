@@ -13,7 +13,8 @@ double wrap_two_pi(double angle_rad) noexcept {
 
 Vec3 boresight_from_pointing(const Pointing& pointing) noexcept {
   const double ce = std::cos(pointing.el_rad);
-  return {ce * std::cos(pointing.az_rad), ce * std::sin(pointing.az_rad), std::sin(pointing.el_rad)};
+  return {ce * std::cos(pointing.az_rad), ce * std::sin(pointing.az_rad),
+          std::sin(pointing.el_rad)};
 }
 
 Pointing pointing_from_boresight(const Vec3& b) noexcept {

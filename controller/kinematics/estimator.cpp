@@ -34,7 +34,9 @@ KinStatus estimate_pointing(const MountGeometry& g, const JointAngles& beta_rad,
   const double zenith_rad = 2.0 * std::atan2(horizontal, n_u.z());
   out.pointing.el_rad = 0.5 * kPi - zenith_rad;
   out.pointing.az_rad =
-      horizontal == 0.0 ? 0.0 : wrap_two_pi(std::atan2(out.mid_plane_normal.y(), out.mid_plane_normal.x()));
+      horizontal == 0.0
+          ? 0.0
+          : wrap_two_pi(std::atan2(out.mid_plane_normal.y(), out.mid_plane_normal.x()));
   out.platform_separation_m = -2.0 * n_u.dot(mid[0]);
   // The mid-plane must lie between the platforms: below C, as seen from the upper platform.
   if (!(out.platform_separation_m > 0.0)) return KinStatus::kUnreachable;

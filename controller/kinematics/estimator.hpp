@@ -25,14 +25,15 @@ namespace zenith::ctl {
 
 struct PointingEstimate {
   Pointing pointing;
-  Vec3 boresight = Vec3::UnitZ();   ///< mount frame
+  Vec3 boresight = Vec3::UnitZ();         ///< mount frame
   Vec3 mid_plane_normal = Vec3::UnitZ();  ///< n, mount frame
-  double platform_separation_m = 0.0;  ///< H implied by β; constant in ideal motion
+  double platform_separation_m = 0.0;     ///< H implied by β; constant in ideal motion
 };
 
 /// Estimates the pointing from β (rad). kInvalidInput for non-finite β; kDegenerate when the
 /// middle joints are (nearly) collinear; kUnreachable when β comes from no physical pose (the
-/// implied mid-plane faces away from the base, n·z ≤ 0, or lies above the upper platform, H ≤ 0). `estimate` is written only on kOk.
+/// implied mid-plane faces away from the base, n·z ≤ 0, or lies above the upper platform, H ≤ 0).
+/// `estimate` is written only on kOk.
 KinStatus estimate_pointing(const MountGeometry& g, const JointAngles& beta_rad,
                             PointingEstimate& estimate) noexcept;
 

@@ -34,12 +34,18 @@ Vec3 middle_joint_velocity(int leg, double alpha_rad) noexcept {
 
 std::string_view to_string(KinStatus status) noexcept {
   switch (status) {
-    case KinStatus::kOk: return "ok";
-    case KinStatus::kInvalidInput: return "invalid input";
-    case KinStatus::kBelowElevationLimit: return "below the elevation limit";
-    case KinStatus::kUnreachable: return "unreachable";
-    case KinStatus::kIllConditioned: return "ill-conditioned (inside the singularity margin)";
-    case KinStatus::kDegenerate: return "degenerate (middle joints collinear)";
+    case KinStatus::kOk:
+      return "ok";
+    case KinStatus::kInvalidInput:
+      return "invalid input";
+    case KinStatus::kBelowElevationLimit:
+      return "below the elevation limit";
+    case KinStatus::kUnreachable:
+      return "unreachable";
+    case KinStatus::kIllConditioned:
+      return "ill-conditioned (inside the singularity margin)";
+    case KinStatus::kDegenerate:
+      return "degenerate (middle joints collinear)";
   }
   return "unknown";
 }

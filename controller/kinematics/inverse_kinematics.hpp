@@ -20,7 +20,8 @@ namespace zenith::ctl {
 /// Joint angles α (rad) of the symmetric pose with mid-plane normal n. Checks reachability only:
 /// kInvalidInput for a non-finite or non-unit n or n·z ≤ 0, kUnreachable if a leg cannot close.
 /// `alpha_rad` is written only on kOk.
-KinStatus ik_from_normal(const MountGeometry& g, const Vec3& normal, JointAngles& alpha_rad) noexcept;
+KinStatus ik_from_normal(const MountGeometry& g, const Vec3& normal,
+                         JointAngles& alpha_rad) noexcept;
 
 /// Margins (see WorkspaceMargins) of the symmetric pose (n, α), α from ik_from_normal.
 WorkspaceMargins workspace_margins(const MountGeometry& g, const Vec3& normal,

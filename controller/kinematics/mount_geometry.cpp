@@ -1,7 +1,7 @@
 #include "controller/kinematics/mount_geometry.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace zenith::ctl {
 namespace {

@@ -42,31 +42,37 @@ std::string run_demo_command(const std::string& plant_file, double drive_offset_
     ctl::JointAngles alpha{};
     const ctl::KinStatus status = ctl::solve_ik(mount, {}, cmd, alpha);
     if (status != ctl::KinStatus::kOk) {
-      throw std::runtime_error(fmt::format("demo: IK failed at tilt {}°: {}", tilt_deg, ctl::to_string(status)));
+      throw std::runtime_error(
+          fmt::format("demo: IK failed at tilt {}°: {}", tilt_deg, ctl::to_string(status)));
     }
     plant::JointAngles real{};
     for (int i = 0; i < 3; ++i) real[i] = alpha[i] + drive_offset_rad[i];
     const plant::ForwardResult fk = solver.solve(real);
     if (fk.status != plant::SolveStatus::ok) {
-      throw std::runtime_error(fmt::format("demo: plant solver at tilt {}°: {}", tilt_deg, plant::to_string(fk.status)));
+      throw std::runtime_error(
+          fmt::format("demo: plant solver at tilt {}°: {}", tilt_deg, plant::to_string(fk.status)));
     }
     const plant::Pointing truth = plant::true_boresight(solver.geometry(), fk.pose);
     ctl::PointingEstimate est;
     const ctl::KinStatus est_status =
         ctl::estimate_pointing(mount, {fk.beta_rad[0], fk.beta_rad[1], fk.beta_rad[2]}, est);
     if (est_status != ctl::KinStatus::kOk) {
-      throw std::runtime_error(fmt::format("demo: estimator at tilt {}°: {}", tilt_deg, ctl::to_string(est_status)));
+      throw std::runtime_error(
+          fmt::format("demo: estimator at tilt {}°: {}", tilt_deg, ctl::to_string(est_status)));
     }
     const ctl::Vec3 cmd_b = ctl::boresight_from_pointing(cmd);
     const double joint_err = ctl::rad_to_deg(ctl::great_circle_rad(cmd_b, truth.direction_base));
-    const double est_err = ctl::rad_to_deg(ctl::great_circle_rad(est.boresight, truth.direction_base));
+    const double est_err =
+        ctl::rad_to_deg(ctl::great_circle_rad(est.boresight, truth.direction_base));
     worst_joint = std::max(worst_joint, joint_err);
     worst_est = std::max(worst_est, est_err);
     text += fmt::format(
-        "{:7.2f} {:7.2f} | {:8.4f} {:8.4f} {:8.4f} | {:8.3f} {:7.3f} | {:8.3f} {:7.3f} | {:10.5f} {:10.5f}\n",
+        "{:7.2f} {:7.2f} | {:8.4f} {:8.4f} {:8.4f} | {:8.3f} {:7.3f} | {:8.3f} {:7.3f} | {:10.5f} "
+        "{:10.5f}\n",
         ctl::rad_to_deg(cmd.az_rad), ctl::rad_to_deg(cmd.el_rad), ctl::rad_to_deg(alpha[0]),
-        ctl::rad_to_deg(alpha[1]), ctl::rad_to_deg(alpha[2]), truth.azimuth_deg, truth.elevation_deg,
-        ctl::rad_to_deg(est.pointing.az_rad), ctl::rad_to_deg(est.pointing.el_rad), joint_err, est_err);
+        ctl::rad_to_deg(alpha[1]), ctl::rad_to_deg(alpha[2]), truth.azimuth_deg,
+        truth.elevation_deg, ctl::rad_to_deg(est.pointing.az_rad),
+        ctl::rad_to_deg(est.pointing.el_rad), joint_err, est_err);
     rows.push_back({{"cmd_az_deg", ctl::rad_to_deg(cmd.az_rad)},
                     {"cmd_el_deg", ctl::rad_to_deg(cmd.el_rad)},
                     {"true_az_deg", truth.azimuth_deg},

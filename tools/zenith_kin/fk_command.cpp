@@ -31,23 +31,22 @@ std::string run_fk_command(const std::vector<double>& alpha_deg, const std::stri
   // A cold start walks from the home pose to alpha, so the answer is on the physical branch.
   const plant::ForwardResult result = solver.solve(alpha);
   if (result.status != plant::SolveStatus::ok) {
-    throw std::runtime_error(fmt::format(
-        "alpha {} {} {} deg: {} (residual {:.3g} m, rcond {:.3g}, branch {})", alpha_deg[0],
-        alpha_deg[1], alpha_deg[2], plant::to_string(result.status), result.residual_norm_m,
-        result.rcond, result.branch_ok ? "ok" : "flipped"));
+    throw std::runtime_error(
+        fmt::format("alpha {} {} {} deg: {} (residual {:.3g} m, rcond {:.3g}, branch {})",
+                    alpha_deg[0], alpha_deg[1], alpha_deg[2], plant::to_string(result.status),
+                    result.residual_norm_m, result.rcond, result.branch_ok ? "ok" : "flipped"));
   }
   const plant::Pointing p = plant::true_boresight(solver.geometry(), result.pose);
   const double b1 = result.beta_rad[0] / kDegToRad, b2 = result.beta_rad[1] / kDegToRad,
                b3 = result.beta_rad[2] / kDegToRad;
   if (as_json) {
-    return nlohmann::json{{"az_deg", p.azimuth_deg},
-                          {"el_deg", p.elevation_deg},
-                          {"beta_deg", {b1, b2, b3}}}
+    return nlohmann::json{
+               {"az_deg", p.azimuth_deg}, {"el_deg", p.elevation_deg}, {"beta_deg", {b1, b2, b3}}}
                .dump() +
            "\n";
   }
-  return fmt::format("az_deg {:.9f}\nel_deg {:.9f}\nbeta_deg {:.9f} {:.9f} {:.9f}\n",
-                     p.azimuth_deg, p.elevation_deg, b1, b2, b3);
+  return fmt::format("az_deg {:.9f}\nel_deg {:.9f}\nbeta_deg {:.9f} {:.9f} {:.9f}\n", p.azimuth_deg,
+                     p.elevation_deg, b1, b2, b3);
 }
 
 }  // namespace zenith::tools

@@ -17,7 +17,8 @@ double hinge_clearance_m(const ctl::MountGeometry& g, const Vec3& n) {
   for (int leg = 0; leg < 3; ++leg) {
     const double theta = deg_to_rad(120.0 * leg);
     const double s = n.x() * std::cos(theta) + n.y() * std::sin(theta);
-    clearance = std::min(clearance, 2.0 * std::abs(g.hinge_radius_m * s - 0.5 * g.platform_separation_m));
+    clearance =
+        std::min(clearance, 2.0 * std::abs(g.hinge_radius_m * s - 0.5 * g.platform_separation_m));
   }
   return clearance;
 }
@@ -35,7 +36,9 @@ double encoder_gain(const ctl::MountGeometry& g, const ctl::JointAngles& beta, c
         ctl::estimate_pointing(g, minus, em) != ctl::KinStatus::kOk) {
       return INFINITY;
     }
-    j.col(k) = (ctl::pointing_error_rad(b, ep.boresight) - ctl::pointing_error_rad(b, em.boresight)) / (2 * h);
+    j.col(k) =
+        (ctl::pointing_error_rad(b, ep.boresight) - ctl::pointing_error_rad(b, em.boresight)) /
+        (2 * h);
   }
   const Eigen::Matrix2d jjt = j * j.transpose();
   const double tr = jjt.trace(), det = jjt.determinant();
@@ -94,16 +97,16 @@ WorkspaceSummary summarise(const ctl::MountGeometry& g, const std::vector<Worksp
     s.min_hinge_clearance_m = std::min(s.min_hinge_clearance_m, p.hinge_clearance_m);
     s.max_encoder_gain = std::max(s.max_encoder_gain, p.encoder_gain);
   }
-  s.score = s.all_reachable ? std::min({s.min_leg_transmission,
-                                        s.min_middle_radius_m / g.link_length_m,
-                                        5.0 / s.max_condition, 10.0 * s.min_forward_rcond})
-                            : 0.0;
+  s.score = s.all_reachable
+                ? std::min({s.min_leg_transmission, s.min_middle_radius_m / g.link_length_m,
+                            5.0 / s.max_condition, 10.0 * s.min_forward_rcond})
+                : 0.0;
   return s;
 }
 
 std::vector<DesignCandidate> scan_designs(double link_length_m, double r_min, double r_max,
-                                          double r_step, double h_min, double h_max,
-                                          double h_step, double el_min_deg) {
+                                          double r_step, double h_min, double h_max, double h_step,
+                                          double el_min_deg) {
   std::vector<DesignCandidate> out;
   const ctl::WorkspaceLimits no_limits{.min_elevation_rad = -ctl::kPi / 2,
                                        .min_leg_transmission = 0.0,

@@ -50,7 +50,7 @@ struct DesignCandidate {
 /// Scans R/L ∈ [r_min, r_max] and H/2L ∈ [h_min, h_max] at link length L over the required
 /// workspace (el ≥ el_min_deg), using the 60° symmetry of the mount, best score first.
 std::vector<DesignCandidate> scan_designs(double link_length_m, double r_min, double r_max,
-                                          double r_step, double h_min, double h_max,
-                                          double h_step, double el_min_deg);
+                                          double r_step, double h_min, double h_max, double h_step,
+                                          double el_min_deg);
 
 }  // namespace zenith::tools

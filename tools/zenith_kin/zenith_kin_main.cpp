@@ -3,9 +3,9 @@
 //   zenith-kin map [--csv FILE] | scan | demo [--plant FILE]
 // Angles in degrees. With --json every command prints exactly one JSON object on stdout.
 // Bad input: a message on stderr and exit status 2.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -35,7 +35,8 @@ struct BadInput : std::runtime_error {
 };
 
 void require_finite(const char* what, double value) {
-  if (!std::isfinite(value)) throw BadInput(fmt::format("{}: expected a finite number of degrees", what));
+  if (!std::isfinite(value))
+    throw BadInput(fmt::format("{}: expected a finite number of degrees", what));
 }
 
 void print(bool as_json, const json& object, const std::string& text) {
@@ -69,7 +70,8 @@ int cmd_ik(double az_deg, double el_deg, bool as_json) {
   ctl::JointAngles alpha{};
   ctl::WorkspaceMargins margins;
   const ctl::Pointing p{ctl::wrap_two_pi(ctl::deg_to_rad(az_deg)), ctl::deg_to_rad(el_deg)};
-  const ctl::KinStatus status = ctl::solve_ik(ctl::kDefaultMountGeometry, limits, p, alpha, &margins);
+  const ctl::KinStatus status =
+      ctl::solve_ik(ctl::kDefaultMountGeometry, limits, p, alpha, &margins);
   if (status != ctl::KinStatus::kOk) {
     std::string detail;
     if (status == ctl::KinStatus::kBelowElevationLimit) {
@@ -82,9 +84,11 @@ int cmd_ik(double az_deg, double el_deg, bool as_json) {
           margins.min_middle_radius_m(), limits.min_middle_radius_m, margins.condition,
           limits.max_condition);
     }
-    throw BadInput(fmt::format("az {} deg, el {} deg: {}{}", az_deg, el_deg, ctl::to_string(status), detail));
+    throw BadInput(
+        fmt::format("az {} deg, el {} deg: {}{}", az_deg, el_deg, ctl::to_string(status), detail));
   }
-  const json deg = {ctl::rad_to_deg(alpha[0]), ctl::rad_to_deg(alpha[1]), ctl::rad_to_deg(alpha[2])};
+  const json deg = {ctl::rad_to_deg(alpha[0]), ctl::rad_to_deg(alpha[1]),
+                    ctl::rad_to_deg(alpha[2])};
   print(as_json, {{"alpha_deg", deg}},
         fmt::format("alpha_deg {:.9f} {:.9f} {:.9f}\n", ctl::rad_to_deg(alpha[0]),
                     ctl::rad_to_deg(alpha[1]), ctl::rad_to_deg(alpha[2])));
@@ -100,7 +104,8 @@ int cmd_estimate(const std::vector<double>& beta_deg, bool as_json) {
   ctl::PointingEstimate est;
   const ctl::KinStatus status = ctl::estimate_pointing(ctl::kDefaultMountGeometry, beta, est);
   if (status != ctl::KinStatus::kOk) {
-    throw BadInput(fmt::format("beta {} deg: {}", fmt::join(beta_deg, " "), ctl::to_string(status)));
+    throw BadInput(
+        fmt::format("beta {} deg: {}", fmt::join(beta_deg, " "), ctl::to_string(status)));
   }
   const double az = ctl::rad_to_deg(est.pointing.az_rad), el = ctl::rad_to_deg(est.pointing.el_rad);
   print(as_json, {{"az_deg", az}, {"el_deg", el}},
@@ -132,8 +137,8 @@ int cmd_map(const std::string& csv_path, double step_deg) {
 int cmd_scan(bool as_json, double el_min_deg, double r_min, double h_min, int top) {
   if (!(h_min > 0.0 && h_min < 0.9)) throw BadInput("--h-min: expected H/2L in (0, 0.9)");
   if (!(r_min > 0.0 && r_min < 1.6)) throw BadInput("--r-min: expected R/L in (0, 1.6)");
-  const auto candidates = tools::scan_designs(ctl::kDefaultMountGeometry.link_length_m, r_min,
-                                              1.60, 0.025, h_min, 0.90, 0.025, el_min_deg);
+  const auto candidates = tools::scan_designs(ctl::kDefaultMountGeometry.link_length_m, r_min, 1.60,
+                                              0.025, h_min, 0.90, 0.025, el_min_deg);
   json list = json::array();
   std::string text = fmt::format(
       "{:>6} {:>7} {:>8} {:>8} {:>7} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "R/L", "H/2L", "R_m",
@@ -151,20 +156,23 @@ int cmd_scan(bool as_json, double el_min_deg, double r_min, double h_min, int to
                     {"min_forward_rcond", s.min_forward_rcond},
                     {"min_hinge_clearance_m", s.min_hinge_clearance_m},
                     {"max_encoder_gain", s.max_encoder_gain}});
-    text += fmt::format("{:6.3f} {:7.4f} {:8.4f} {:8.4f} {:7.4f} {:7.4f} {:8.4f} {:8.2f} {:8.4f} {:8.4f} {:8.2f}\n",
-                        c.geometry.hinge_radius_m / c.geometry.link_length_m,
-                        c.geometry.platform_separation_m / (2 * c.geometry.link_length_m),
-                        c.geometry.hinge_radius_m, c.geometry.platform_separation_m, s.score,
-                        s.min_leg_transmission, s.min_middle_radius_m, s.max_condition,
-                        s.min_forward_rcond, s.min_hinge_clearance_m, s.max_encoder_gain);
+    text += fmt::format(
+        "{:6.3f} {:7.4f} {:8.4f} {:8.4f} {:7.4f} {:7.4f} {:8.4f} {:8.2f} {:8.4f} {:8.4f} {:8.2f}\n",
+        c.geometry.hinge_radius_m / c.geometry.link_length_m,
+        c.geometry.platform_separation_m / (2 * c.geometry.link_length_m),
+        c.geometry.hinge_radius_m, c.geometry.platform_separation_m, s.score,
+        s.min_leg_transmission, s.min_middle_radius_m, s.max_condition, s.min_forward_rcond,
+        s.min_hinge_clearance_m, s.max_encoder_gain);
   }
   // The default geometry, evaluated the same way, for comparison.
   const auto def = tools::scan_designs(
       ctl::kDefaultMountGeometry.link_length_m,
       ctl::kDefaultMountGeometry.hinge_radius_m / ctl::kDefaultMountGeometry.link_length_m,
       ctl::kDefaultMountGeometry.hinge_radius_m / ctl::kDefaultMountGeometry.link_length_m, 1.0,
-      ctl::kDefaultMountGeometry.platform_separation_m / (2 * ctl::kDefaultMountGeometry.link_length_m),
-      ctl::kDefaultMountGeometry.platform_separation_m / (2 * ctl::kDefaultMountGeometry.link_length_m),
+      ctl::kDefaultMountGeometry.platform_separation_m /
+          (2 * ctl::kDefaultMountGeometry.link_length_m),
+      ctl::kDefaultMountGeometry.platform_separation_m /
+          (2 * ctl::kDefaultMountGeometry.link_length_m),
       1.0, el_min_deg)[0];
   text += fmt::format(
       "default: score {:.4f} min_tr {:.4f} min_rad {:.4f} m max_cond {:.2f} min_fwd {:.4f} "
@@ -172,7 +180,9 @@ int cmd_scan(bool as_json, double el_min_deg, double r_min, double h_min, int to
       def.summary.score, def.summary.min_leg_transmission, def.summary.min_middle_radius_m,
       def.summary.max_condition, def.summary.min_forward_rcond, def.summary.min_hinge_clearance_m,
       def.summary.max_encoder_gain);
-  print(as_json, {{"el_min_deg", el_min_deg}, {"candidates", list}, {"default_score", def.summary.score}}, text);
+  print(as_json,
+        {{"el_min_deg", el_min_deg}, {"candidates", list}, {"default_score", def.summary.score}},
+        text);
   return 0;
 }
 
@@ -257,7 +267,8 @@ int main(int argc, char** argv) {
     }
     if (*scan) return cmd_scan(as_json, el_min, r_min, h_min, top);
   } catch (const std::exception& e) {
-    std::cerr << "zenith-kin " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
+    std::cerr << "zenith-kin " << app.get_subcommands().front()->get_name() << ": " << e.what()
+              << "\n";
     return kExitBadInput;
   }
   return kExitBadInput;

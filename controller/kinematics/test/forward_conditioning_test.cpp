@@ -17,8 +17,8 @@ Eigen::Matrix<double, 6, 1> constraints(const MountGeometry& g, const JointAngle
   for (int i = 0; i < 3; ++i) {
     const double th = deg_to_rad(120.0 * i);
     const Vec3 e(std::cos(th), std::sin(th), 0.0), t(-std::sin(th), std::cos(th), 0.0);
-    const Vec3 mid = g.hinge_radius_m * e +
-                     g.link_length_m * (-std::cos(alpha[i]) * e + std::sin(alpha[i]) * Vec3::UnitZ());
+    const Vec3 mid = g.hinge_radius_m * e + g.link_length_m * (-std::cos(alpha[i]) * e +
+                                                               std::sin(alpha[i]) * Vec3::UnitZ());
     const Vec3 q = c + rot * (g.hinge_radius_m * e);
     f(2 * i) = (q - mid).squaredNorm() / (2.0 * g.link_length_m) - 0.5 * g.link_length_m;
     f(2 * i + 1) = (q - mid).dot(rot * t);
@@ -47,9 +47,14 @@ TEST(ForwardConditioning, JacobianMatchesFiniteDifferencesOfTheConstraints) {
     const double h = 1e-7;
     for (int col = 0; col < 6; ++col) {
       Vec3 dp = Vec3::Zero(), dphi = Vec3::Zero();
-      if (col < 3) dp[col] = h; else dphi[col - 3] = h / g.hinge_radius_m;  // scaled columns
-      const Eigen::Matrix3d rot_plus = Eigen::AngleAxisd(dphi.norm(), dphi.normalized()).toRotationMatrix() * rot;
-      const Eigen::Matrix3d rot_minus = Eigen::AngleAxisd(-dphi.norm(), dphi.normalized()).toRotationMatrix() * rot;
+      if (col < 3)
+        dp[col] = h;
+      else
+        dphi[col - 3] = h / g.hinge_radius_m;  // scaled columns
+      const Eigen::Matrix3d rot_plus =
+          Eigen::AngleAxisd(dphi.norm(), dphi.normalized()).toRotationMatrix() * rot;
+      const Eigen::Matrix3d rot_minus =
+          Eigen::AngleAxisd(-dphi.norm(), dphi.normalized()).toRotationMatrix() * rot;
       const auto plus = constraints(g, alpha, col < 3 ? rot : rot_plus, c + dp);
       const auto minus = constraints(g, alpha, col < 3 ? rot : rot_minus, c - dp);
       const Eigen::Matrix<double, 6, 1> numeric = (plus - minus) / (2 * h);
@@ -80,7 +85,8 @@ TEST(ForwardConditioning, FindsTheSingularRingOfTheFlatDesign) {
   const MountGeometry flat{0.100, 0.080, 0.024};
   double worst = 1.0, worst_el = 0.0;
   for (double el_deg = 60.0; el_deg <= 90.0; el_deg += 0.05) {
-    const Vec3 n = mid_plane_normal_from_boresight(boresight_from_pointing({0.0, deg_to_rad(el_deg)}));
+    const Vec3 n =
+        mid_plane_normal_from_boresight(boresight_from_pointing({0.0, deg_to_rad(el_deg)}));
     JointAngles alpha{};
     ASSERT_EQ(ik_from_normal(flat, n, alpha), KinStatus::kOk);
     const double rc = forward_rcond(flat, n, alpha);

@@ -74,9 +74,11 @@ TEST(InverseKinematics, JacobianMatchesFiniteDifferences) {
       Vec2 step = Vec2::Zero();
       step[k] = h;
       JointAngles plus{}, minus{};
-      ASSERT_EQ(ik_from_normal(kGeometry, mid_plane_normal_from_boresight(offset_boresight(b, step)), plus),
+      ASSERT_EQ(ik_from_normal(kGeometry,
+                               mid_plane_normal_from_boresight(offset_boresight(b, step)), plus),
                 KinStatus::kOk);
-      ASSERT_EQ(ik_from_normal(kGeometry, mid_plane_normal_from_boresight(offset_boresight(b, -step)), minus),
+      ASSERT_EQ(ik_from_normal(kGeometry,
+                               mid_plane_normal_from_boresight(offset_boresight(b, -step)), minus),
                 KinStatus::kOk);
       for (int leg = 0; leg < 3; ++leg) {
         EXPECT_NEAR(j(leg, k), (plus[leg] - minus[leg]) / (2 * h), 1e-6);
@@ -112,12 +114,16 @@ TEST(InverseKinematics, WholeRequiredWorkspaceIsInsideTheLimits) {
 TEST(InverseKinematics, BelowTheLimitAndUnreachableAreErrorsNotNaN) {
   const JointAngles untouched{7.0, 7.0, 7.0};
   JointAngles alpha = untouched;
-  EXPECT_EQ(solve_ik(kGeometry, {}, {0.0, deg_to_rad(5.0)}, alpha), KinStatus::kBelowElevationLimit);
-  WorkspaceLimits no_limits{.min_elevation_rad = -kPi / 2, .min_leg_transmission = 0.0,
-                            .min_middle_radius_m = -1.0, .max_condition = 1e300,
+  EXPECT_EQ(solve_ik(kGeometry, {}, {0.0, deg_to_rad(5.0)}, alpha),
+            KinStatus::kBelowElevationLimit);
+  WorkspaceLimits no_limits{.min_elevation_rad = -kPi / 2,
+                            .min_leg_transmission = 0.0,
+                            .min_middle_radius_m = -1.0,
+                            .max_condition = 1e300,
                             .min_forward_rcond = 0.0};
   // Far below the horizon some leg cannot reach the mid-plane at all.
-  EXPECT_EQ(solve_ik(kGeometry, no_limits, {0.0, deg_to_rad(-60.0)}, alpha), KinStatus::kUnreachable);
+  EXPECT_EQ(solve_ik(kGeometry, no_limits, {0.0, deg_to_rad(-60.0)}, alpha),
+            KinStatus::kUnreachable);
   EXPECT_EQ(solve_ik(kGeometry, no_limits, {0.0, std::numeric_limits<double>::quiet_NaN()}, alpha),
             KinStatus::kInvalidInput);
   EXPECT_EQ(solve_ik(kGeometry, no_limits, {std::numeric_limits<double>::infinity(), 1.0}, alpha),

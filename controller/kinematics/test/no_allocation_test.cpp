@@ -22,7 +22,8 @@ TEST(NoAllocation, PerCycleKinematicsAllocatesNothing) {
     ASSERT_EQ(estimate_pointing(g, alpha, est), KinStatus::kOk);
     const Vec3 b = boresight_from_pointing(p);
     sink += pointing_error_rad(b, est.boresight).norm() + offset_boresight(b, Vec2(1e-3, 0)).x();
-    sink += ik_jacobian(g, est.mid_plane_normal, alpha).norm() + forward_rcond(g, est.mid_plane_normal, alpha);
+    sink += ik_jacobian(g, est.mid_plane_normal, alpha).norm() +
+            forward_rcond(g, est.mid_plane_normal, alpha);
     sink += tangent_velocity_rad_s(p, 0.01, 0.02).norm();
   }
   EXPECT_EQ(zenith::testing::allocation_count(), before);
