@@ -1,0 +1,20 @@
+# The built-in bus: daemon, wire protocol, client backend, control API, frame timing.
+add_library(zenith_can_sim
+  bus_daemon.cpp
+  frame_timing.cpp
+  sim_bus.cpp
+  wire_protocol.cpp)
+target_include_directories(zenith_can_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_can_sim PUBLIC fmt::fmt PRIVATE zenith_warnings)
+
+add_executable(zenith-canbus canbus_main.cpp)
+target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
+
+zenith_add_test(zenith_can_sim_test
+  SOURCES test/frame_timing_test.cpp test/sim_bus_test.cpp test/daemon_process.cpp
+  LIBS zenith_can_sim
+  LABELS can)
+if(TARGET zenith_can_sim_test)
+  target_compile_definitions(zenith_can_sim_test PRIVATE ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_can_sim_test zenith-canbus)
+endif()

@@ -1,0 +1,53 @@
+// zenith-canbus --socket PATH [--bitrate BPS] [--virtual-time] [--verbose]
+// The built-in CAN bus daemon. Ends on SIGTERM/SIGINT or a control client's shutdown.
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "can_frames/sim/bus_daemon.hpp"
+
+namespace {
+zenith::can::sim::BusDaemon* g_daemon = nullptr;
+void on_signal(int) {
+  if (g_daemon) g_daemon->request_stop();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"zenith-canbus: the built-in CAN bus (Unix socket, optional virtual time)"};
+  zenith::can::sim::DaemonOptions options;
+  app.add_option("--socket", options.socket_path, "socket path, in a private (0700) directory")
+      ->required();
+  app.add_option("--bitrate", options.bitrate_bps, "bit rate, bit/s")->capture_default_str();
+  app.add_flag("--virtual-time", options.virtual_time,
+               "lockstep virtual time: the daemon is a discrete-event scheduler");
+  app.add_flag("--verbose", options.verbose, "report clients joining and leaving on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "zenith-canbus: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    zenith::can::sim::BusDaemon daemon(options);
+    g_daemon = &daemon;
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGINT, &sa, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+    std::fprintf(stderr, "zenith-canbus: listening on %s (%s, %lld bit/s)\n",
+                 options.socket_path.c_str(), options.virtual_time ? "virtual time" : "real time",
+                 static_cast<long long>(options.bitrate_bps));
+    const int rc = daemon.run();
+    g_daemon = nullptr;
+    return rc;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,115 @@
+// The built-in bus's client backend (`sim:PATH`): a Bus talking to zenith-canbus over its Unix
+// socket. In real time its clock is CLOCK_MONOTONIC and it waits with poll(); in virtual time
+// every wait (receive, sleep_until) is a BLOCK message to the daemon, and the clock is the
+// daemon's virtual clock, so the caller's code is the same in both.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/wire_protocol.hpp"
+
+namespace zenith::can::sim {
+
+class SimBus final : public Bus {
+ public:
+  /// Connects to the daemon at socket_path. Throws BusError.
+  /// In virtual time a participant holds the bus clock whenever it is not blocked in receive()
+  /// or sleep_until(): keep calling them, or destroy the SimBus to leave.
+  /// `observer`: receive every frame without ever holding back virtual time (a bus monitor);
+  /// an observer cannot send, and its clock() is real time (frames keep their bus timestamps).
+  SimBus(const std::string& socket_path, const BusOptions& options, bool observer = false);
+  ~SimBus() override;
+  SimBus(const SimBus&) = delete;
+  SimBus& operator=(const SimBus&) = delete;
+
+  BusStatus send(const CanFrame& frame) noexcept override;
+  BusStatus receive(TimedFrame& out, std::int64_t deadline_ns) noexcept override;
+  BusStatus set_filters(std::span<const CanFilter> filters) noexcept override;
+  BusStats stats() const noexcept override { return stats_; }
+  Clock& clock() noexcept override { return clock_; }
+  const std::string& uri() const noexcept override { return uri_; }
+
+  bool virtual_time() const noexcept { return virtual_; }
+
+ private:
+  class SimClock final : public Clock {
+   public:
+    explicit SimClock(SimBus& bus) : bus_(bus) {}
+    std::int64_t now_ns() noexcept override;
+    BusStatus sleep_until(std::int64_t t_ns) noexcept override;
+
+   private:
+    SimBus& bus_;
+  };
+
+  // Reads one daemon message; frames go to the local queue unless `wanted` takes them.
+  BusStatus read_message(WireMessage& m, bool nonblocking) noexcept;
+  void note_frame(const WireMessage& m) noexcept;
+  bool queue_push(const TimedFrame& f) noexcept;
+  bool queue_pop(TimedFrame& f) noexcept;
+
+  std::string uri_;
+  int fd_ = -1;
+  bool virtual_ = false;
+  bool closed_ = false;
+  std::int64_t virtual_now_ns_ = 0;
+  SimClock clock_{*this};
+  BusStats stats_;
+  // Frames that arrived while we slept (virtual time) or were read ahead: a fixed ring.
+  static constexpr std::size_t kQueueCapacity = 8192;
+  std::array<TimedFrame, kQueueCapacity> queue_{};
+  std::size_t queue_head_ = 0, queue_size_ = 0;
+};
+
+/// Statistics of the built-in bus, from a control connection.
+struct SimBusStatistics {
+  struct PerId {
+    std::uint32_t id;
+    std::uint64_t frames, bits, dropped;
+  };
+  struct PerClient {
+    std::string name;
+    std::uint64_t sent, received, dropped, overruns;
+  };
+  std::vector<PerId> ids;
+  std::vector<PerClient> clients;
+  std::int64_t busy_ns = 0;
+  std::int64_t elapsed_ns = 0;
+  std::uint64_t dropped = 0;
+  std::int64_t now_ns = 0;
+  double load() const {
+    return elapsed_ns > 0 ? static_cast<double>(busy_ns) / static_cast<double>(elapsed_ns) : 0.0;
+  }
+};
+
+/// A control connection to zenith-canbus: start virtual time, inject faults, read statistics,
+/// shut the daemon down. Not a participant: it never holds back virtual time.
+class SimBusControl {
+ public:
+  explicit SimBusControl(const std::string& socket_path);  ///< throws BusError
+  ~SimBusControl();
+  SimBusControl(const SimBusControl&) = delete;
+  SimBusControl& operator=(const SimBusControl&) = delete;
+
+  /// Virtual time starts once `expected_participants` participants have joined.
+  void start(int expected_participants);
+  void add_fault(const FaultRule& rule);
+  void clear_faults();
+  SimBusStatistics statistics();  ///< throws BusError if the daemon went away
+  void shutdown();
+
+ private:
+  void send(const WireMessage& m);
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// Connects a SOCK_SEQPACKET socket to the daemon and exchanges HELLO/WELCOME. Throws BusError.
+int connect_to_daemon(const std::string& socket_path, const WireMessage& hello,
+                      WireMessage& welcome);
+
+}  // namespace zenith::can::sim

@@ -1,0 +1,109 @@
+// The built-in bus's wire protocol between zenith-canbus and its clients: fixed-layout
+// messages over a Unix SOCK_SEQPACKET socket (message boundaries kept, reliable, local only).
+//
+// Virtual time rests on one rule: the daemon sends a participant messages only while that
+// participant is blocked (frames, then exactly one wake-up: a FRAME it was waiting for, or a
+// WAKE). So a woken client has read everything up to "now" and its next BLOCK cannot race a
+// delivery; and time never advances while any participant runs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "can_frames/bus/bus.hpp"
+#include "can_frames/bus/can_frame.hpp"
+
+namespace zenith::can::sim {
+
+inline constexpr std::uint32_t kProtocolVersion = 1;
+
+enum class MsgType : std::uint8_t {
+  // client → daemon
+  kHello = 1,     ///< name, flags (HelloFlags), filters; version in arg
+  kSend,          ///< frame to transmit
+  kFilters,       ///< replace receive filters (n, filters)
+  kBlock,         ///< virtual time: block until t_ns; arg = 1 to wake on a matching frame
+  kStart,         ///< control: start virtual time once arg participants have joined
+  kFaultAdd,      ///< control: add a fault rule (fault)
+  kFaultClear,    ///< control: remove every fault rule
+  kStatsRequest,  ///< control: ask for statistics (answered by kStats messages, then kStatsEnd)
+  kShutdown,      ///< control: end the daemon
+  // daemon → client
+  kWelcome = 64,  ///< t_ns = now, arg = 1 in virtual time; flags: 1 when time has started
+  kFrame,         ///< a delivered frame, t_ns = end of transmission
+  kWake,          ///< virtual time: the block ended at t_ns without a frame
+  kStats,         ///< one statistics record (stats)
+  kStatsEnd,
+  kError,  ///< text in name; the daemon closes the connection after it
+};
+
+enum HelloFlags : std::uint8_t {
+  kHelloReceiveOwn = 0x1,
+  kHelloReceiveErrors = 0x2,
+  kHelloObserver = 0x4,  ///< receives everything, never sends, never holds back virtual time
+  kHelloControl = 0x8,   ///< control connection: no frames, not a participant
+};
+
+/// What a fault rule does to the frames it matches.
+enum class FaultAction : std::uint8_t {
+  kDrop = 1,    ///< never delivered (the sender still sees it sent)
+  kDelay,       ///< delivered `value` ns later (re-arbitrated then)
+  kCorrupt,     ///< data byte `byte_index` XOR `value` (receivers see a wrong payload)
+  kErrorFrame,  ///< an error frame on the bus at `start_ns` (no filter)
+  kBusOff,      ///< no transmission in [start_ns, end_ns): frames sent then are lost
+  kBabble,      ///< a babbling node sends `frame` back to back in [start_ns, end_ns)
+};
+
+struct FaultRule {
+  FaultAction action = FaultAction::kDrop;
+  std::uint8_t byte_index = 0;
+  std::uint32_t filter_id = 0;
+  std::uint32_t filter_mask = 0;  ///< 0 matches every frame
+  std::int64_t start_ns = 0;      ///< bus time the rule becomes active
+  std::int64_t end_ns = INT64_MAX;
+  std::int64_t value = 0;       ///< delay ns, or XOR mask
+  std::uint32_t max_count = 0;  ///< frames affected at most (0: unlimited)
+  CanFrame frame;               ///< kBabble: the frame the babbling node sends
+};
+
+/// One statistics record: per identifier (kind 0), per client (kind 1), or the bus (kind 2).
+struct StatsRecord {
+  std::uint8_t kind = 0;
+  std::uint32_t id = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t bits = 0;
+  std::uint64_t dropped = 0;    ///< by faults or bus-off
+  std::uint64_t overruns = 0;   ///< deliveries lost (observer too slow)
+  std::int64_t busy_ns = 0;     ///< kind 2: time the bus was busy
+  std::int64_t elapsed_ns = 0;  ///< kind 2: bus time since start
+  char name[32] = {};           ///< kind 1: client name
+};
+
+struct WireMessage {
+  MsgType type = MsgType::kHello;
+  std::uint8_t flags = 0;
+  std::uint16_t n = 0;
+  std::uint32_t reserved = 0;
+  std::int64_t t_ns = 0;
+  std::int64_t arg = 0;
+  CanFrame frame;
+  char name[32] = {};
+  union {
+    CanFilter filters[kMaxFilters];
+    FaultRule fault;
+    StatsRecord stats;
+  };
+  WireMessage() : filters{} {}
+};
+
+/// Bytes worth sending for a message: the payload union only when the type carries one.
+std::size_t wire_size(const WireMessage& m) noexcept;
+
+/// Sends one message; MSG_DONTWAIT when `nonblocking`. Returns 0, or the errno.
+int send_message(int fd, const WireMessage& m, bool nonblocking) noexcept;
+
+/// Receives one message (blocking unless `nonblocking`). Returns 0, EAGAIN, ECONNRESET for an
+/// orderly close, EPROTO for a malformed message, or the errno.
+int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept;
+
+}  // namespace zenith::can::sim
