@@ -58,6 +58,9 @@ struct BusOptions {
   std::string client_name = "zenith";  ///< shown in the built-in bus's statistics and logs
   bool receive_own_frames = false;  ///< echo our own sent frames back (like CAN_RAW_RECV_OWN_MSGS)
   bool receive_error_frames = false;
+  /// Built-in bus only: a monitor that receives every frame, cannot send and never holds back
+  /// virtual time (its clock is then real time; frames keep their bus timestamps).
+  bool observer = false;
 };
 
 class Bus {

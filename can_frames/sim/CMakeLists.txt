@@ -1,6 +1,7 @@
 # The built-in bus: daemon, wire protocol, client backend, control API, frame timing.
 add_library(zenith_can_sim
   bus_daemon.cpp
+  daemon_process.cpp
   frame_timing.cpp
   sim_bus.cpp
   wire_protocol.cpp)
@@ -11,10 +12,17 @@ add_executable(zenith-canbus canbus_main.cpp)
 target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
 
 zenith_add_test(zenith_can_sim_test
-  SOURCES test/frame_timing_test.cpp test/sim_bus_test.cpp test/daemon_process.cpp
+  SOURCES test/frame_timing_test.cpp test/sim_bus_test.cpp
   LIBS zenith_can_sim
   LABELS can)
 if(TARGET zenith_can_sim_test)
   target_compile_definitions(zenith_can_sim_test PRIVATE ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
   add_dependencies(zenith_can_sim_test zenith-canbus)
 endif()
+
+add_executable(zenith-canbus-bench bench/canbus_bench.cpp)
+target_link_libraries(zenith-canbus-bench PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
+add_dependencies(zenith-canbus-bench zenith-canbus)
+
+add_executable(zenith-canbus-ctl canbus_ctl_main.cpp)
+target_link_libraries(zenith-canbus-ctl PRIVATE zenith_can_sim CLI11::CLI11 nlohmann_json::nlohmann_json zenith_warnings)

@@ -196,13 +196,16 @@ bool BusDaemon::all_participants_blocked() const {
     any = true;
     if (!c->blocked) return false;
   }
-  return any;
+  // With nobody left to hold it, time runs only to send what departed clients had queued.
+  return any || in_flight_ || !held_.empty();
 }
 
 void BusDaemon::drop_client(std::uint32_t id, const char* why) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
   log(fmt::format("client {} '{}' left ({})", id, it->second->name, why));
+  // Frames it queued are on their way, as with a CAN controller's transmit buffer: they still go.
+  for (Pending& p : it->second->tx_queue) held_.push_back(p);
   ::close(it->second->fd);
   if (in_flight_ && in_flight_->client == id)
     in_flight_->client = std::numeric_limits<std::uint32_t>::max();
@@ -396,8 +399,10 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   }
   Pending babble;
   bool babbling = false;
+  const bool anyone_listening = participant_count() > 0;
   for (const FaultRule& f : faults_) {
-    if (f.action == FaultAction::kBabble && f.start_ns <= now && now < f.end_ns) {
+    if (anyone_listening && f.action == FaultAction::kBabble && f.start_ns <= now &&
+        now < f.end_ns) {
       babble = {f.frame, 0, now, false};
       babbling = true;
     }
@@ -542,15 +547,19 @@ int BusDaemon::run() {
       fds.push_back({c->fd, static_cast<short>(POLLIN | (c->outbox.empty() ? 0 : POLLOUT)), 0});
       ids.push_back(id);
     }
-    int timeout_ms = -1;
+    // Real time: wake exactly at the next end of transmission (ppoll has ns resolution).
+    timespec timeout{};
+    timespec* timeout_ptr = nullptr;
     if (!options_.virtual_time) {
       const std::int64_t t = next_event_ns();
       if (t != kNever) {
-        const std::int64_t wait_ns = t - real_now_ns();
-        timeout_ms = wait_ns <= 0 ? 0 : static_cast<int>((wait_ns + 999'999) / 1'000'000);
+        const std::int64_t wait_ns = std::max<std::int64_t>(0, t - real_now_ns());
+        timeout = {static_cast<time_t>(wait_ns / 1'000'000'000),
+                   static_cast<long>(wait_ns % 1'000'000'000)};
+        timeout_ptr = &timeout;
       }
     }
-    const int r = ::poll(fds.data(), fds.size(), timeout_ms);
+    const int r = ::ppoll(fds.data(), fds.size(), timeout_ptr, nullptr);
     if (r < 0 && errno != EINTR) {
       std::fprintf(stderr, "zenith-canbus: poll: %s\n", errno_text(errno).c_str());
       return 1;

@@ -20,11 +20,10 @@ std::int64_t monotonic_ns() noexcept {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-// poll() timeout in ms until an absolute CLOCK_MONOTONIC deadline (rounded up, capped).
-int timeout_ms_until(std::int64_t deadline_ns) noexcept {
-  const std::int64_t left = deadline_ns - monotonic_ns();
-  if (left <= 0) return 0;
-  return static_cast<int>(std::min<std::int64_t>((left + 999'999) / 1'000'000, 1'000'000));
+// ppoll() timeout until an absolute CLOCK_MONOTONIC deadline.
+timespec timeout_until(std::int64_t deadline_ns) noexcept {
+  const std::int64_t left = std::max<std::int64_t>(0, deadline_ns - monotonic_ns());
+  return {static_cast<time_t>(left / 1'000'000'000), static_cast<long>(left % 1'000'000'000)};
 }
 
 }  // namespace
@@ -182,7 +181,8 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   }
   for (;;) {
     pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, timeout_ms_until(deadline_ns));
+    const timespec timeout = timeout_until(deadline_ns);
+    const int r = ::ppoll(&p, 1, &timeout, nullptr);
     if (r < 0 && errno != EINTR) {
       ++stats_.io_errors;
       return BusStatus::kError;

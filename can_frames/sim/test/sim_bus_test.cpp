@@ -9,14 +9,17 @@
 #include <thread>
 #include <vector>
 
+#include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
-#include "can_frames/sim/test/daemon_process.hpp"
 
 namespace zenith::can::sim {
 namespace {
 
-using test::DaemonProcess;
+// The daemon under test, started fresh for each test.
+struct TestDaemon : DaemonProcess {
+  explicit TestDaemon(bool virtual_time) : DaemonProcess(ZENITH_CANBUS_PATH, virtual_time) {}
+};
 constexpr std::int64_t kMs = 1'000'000;
 
 CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
@@ -37,7 +40,7 @@ BusOptions named(const char* name, bool own = false) {
 std::int64_t real_deadline(SimBus& bus, std::int64_t ms) { return bus.clock().now_ns() + ms * kMs; }
 
 TEST(SimBus, BroadcastsToEveryOtherNodeInRealTime) {
-  DaemonProcess daemon(false);
+  TestDaemon daemon(false);
   SimBus a(daemon.socket_path(), named("a")), b(daemon.socket_path(), named("b")),
       c(daemon.socket_path(), named("c", true));
   ASSERT_FALSE(a.virtual_time());
@@ -57,7 +60,7 @@ TEST(SimBus, BroadcastsToEveryOtherNodeInRealTime) {
 }
 
 TEST(SimBus, FiltersSelectIdentifiers) {
-  DaemonProcess daemon(false);
+  TestDaemon daemon(false);
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
   const CanFilter only_encoders[] = {{0x180, 0x780}};  // 0x180..0x1FF
   ASSERT_EQ(rx.set_filters(only_encoders), BusStatus::kOk);
@@ -69,7 +72,7 @@ TEST(SimBus, FiltersSelectIdentifiers) {
 }
 
 TEST(SimBus, InvalidFramesAreRefusedAtTheClient) {
-  DaemonProcess daemon(false);
+  TestDaemon daemon(false);
   SimBus a(daemon.socket_path(), named("a"));
   CanFrame bad = frame(0x800, {1});
   EXPECT_EQ(a.send(bad), BusStatus::kInvalidFrame);
@@ -92,7 +95,7 @@ TEST(SimBus, OpenErrorsNameThePath) {
 // Virtual time: frames queued at the same instant go out in identifier order, back to back,
 // each taking exactly its bit time.
 TEST(SimBusVirtualTime, ArbitrationOrderAndExactBitTiming) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus a(daemon.socket_path(), named("a")), b(daemon.socket_path(), named("b")),
       rx(daemon.socket_path(), named("rx"));
@@ -129,7 +132,7 @@ TEST(SimBusVirtualTime, ArbitrationOrderAndExactBitTiming) {
 }
 
 TEST(SimBusVirtualTime, SleepUntilAdvancesExactlyAndQueuesFrames) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus a(daemon.socket_path(), named("a")), b(daemon.socket_path(), named("b"));
   control.start(2);
@@ -157,7 +160,7 @@ TEST(SimBusVirtualTime, SleepUntilAdvancesExactlyAndQueuesFrames) {
 
 // The bench's schedule in miniature, run twice: the same frames and timestamps, bit for bit.
 std::vector<TimedFrame> run_schedule() {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus master(daemon.socket_path(), named("master")), slave(daemon.socket_path(), named("slave")),
       monitor(daemon.socket_path(), named("monitor"), true);
@@ -211,7 +214,7 @@ TEST(SimBusVirtualTime, RunsAreDeterministic) {
 }
 
 TEST(SimBusVirtualTime, ADyingClientLeavesTheBarrier) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   const pid_t child = ::fork();
   if (child == 0) {
@@ -234,7 +237,7 @@ TEST(SimBusVirtualTime, ADyingClientLeavesTheBarrier) {
 }
 
 TEST(SimBusVirtualTime, FaultsDropDelayCorruptAndBusOff) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
   FaultRule drop{};
@@ -289,7 +292,7 @@ TEST(SimBusVirtualTime, FaultsDropDelayCorruptAndBusOff) {
 }
 
 TEST(SimBusVirtualTime, BabblingNodeStarvesHigherIdentifiers) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
   FaultRule babble{};
@@ -319,7 +322,7 @@ TEST(SimBusVirtualTime, BabblingNodeStarvesHigherIdentifiers) {
 }
 
 TEST(SimBusVirtualTime, ErrorFramesReachSubscribersOnly) {
-  DaemonProcess daemon(true);
+  TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   BusOptions wants_errors = named("err");
   wants_errors.receive_error_frames = true;
@@ -357,7 +360,7 @@ TEST(SimBusDaemon, RefusesASharedDirectory) {
 }
 
 TEST(SimBusDaemon, ShutsDownOnRequest) {
-  DaemonProcess daemon(false);
+  TestDaemon daemon(false);
   SimBusControl control(daemon.socket_path());
   control.shutdown();
   EXPECT_EQ(daemon.wait_exit(3000), 0);

@@ -1,16 +1,19 @@
-// Test fixture: a real zenith-canbus process in a private temporary directory, ended (SIGTERM,
-// then SIGKILL) when the fixture goes.
+// A zenith-canbus process of our own in a private temporary directory, ended (SIGTERM, then
+// SIGKILL) with the object. For tests, benchmarks and tools that need a bus for themselves.
 #pragma once
 
 #include <sys/types.h>
 #include <string>
 #include <vector>
 
-namespace zenith::can::sim::test {
+namespace zenith::can::sim {
 
 class DaemonProcess {
  public:
-  explicit DaemonProcess(bool virtual_time, std::vector<std::string> extra_args = {});
+  /// Starts `daemon_path` (the zenith-canbus binary) and waits until its socket accepts
+  /// connections. Throws BusError when it does not come up within 5 s.
+  DaemonProcess(const std::string& daemon_path, bool virtual_time,
+                std::vector<std::string> extra_args = {});
   ~DaemonProcess();
   DaemonProcess(const DaemonProcess&) = delete;
   DaemonProcess& operator=(const DaemonProcess&) = delete;
@@ -26,4 +29,4 @@ class DaemonProcess {
   pid_t pid_ = -1;
 };
 
-}  // namespace zenith::can::sim::test
+}  // namespace zenith::can::sim

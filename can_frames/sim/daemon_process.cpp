@@ -1,4 +1,6 @@
-#include "can_frames/sim/test/daemon_process.hpp"
+#include "can_frames/sim/daemon_process.hpp"
+
+#include "can_frames/bus/bus.hpp"
 
 #include <signal.h>
 #include <sys/socket.h>
@@ -6,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -13,14 +16,15 @@
 #include <stdexcept>
 #include <thread>
 
-namespace zenith::can::sim::test {
+namespace zenith::can::sim {
 
-DaemonProcess::DaemonProcess(bool virtual_time, std::vector<std::string> extra_args) {
+DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
+                             std::vector<std::string> extra_args) {
   char tmpl[] = "/tmp/zenith-canbus-test-XXXXXX";
-  if (!::mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
+  if (!::mkdtemp(tmpl)) throw BusError(std::string("mkdtemp: ") + std::strerror(errno));
   dir_ = tmpl;
   socket_ = dir_ + "/bus.sock";
-  std::vector<std::string> args = {ZENITH_CANBUS_PATH, "--socket", socket_};
+  std::vector<std::string> args = {daemon_path, "--socket", socket_};
   if (virtual_time) args.push_back("--virtual-time");
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   pid_ = ::fork();
@@ -42,7 +46,9 @@ DaemonProcess::DaemonProcess(bool virtual_time, std::vector<std::string> extra_a
     if (ok) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  throw std::runtime_error("zenith-canbus did not come up at " + socket_);
+  ::kill(pid_, SIGKILL);
+  ::waitpid(pid_, nullptr, 0);
+  throw BusError(daemon_path + " did not come up at " + socket_);
 }
 
 int DaemonProcess::wait_exit(int timeout_ms) {
@@ -69,4 +75,4 @@ DaemonProcess::~DaemonProcess() {
   std::filesystem::remove_all(dir_, ec);
 }
 
-}  // namespace zenith::can::sim::test
+}  // namespace zenith::can::sim

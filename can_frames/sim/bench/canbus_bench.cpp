@@ -1,0 +1,173 @@
+// zenith-canbus-bench [--frames N] [--sim-seconds S] [--canbus PATH]
+// Figures of the built-in bus for docs/PERFORMANCE.md:
+//  1. real-time send-to-receive latency (median, p99), paced frames, with and without the
+//     frame's own time on the wire;
+//  2. real-time throughput, back to back;
+//  3. virtual-time speed for the bench's schedule: every 10 ms a SYNC, 3 encoder positions,
+//     3 drive targets and 6 drive status frames, as simulated seconds per wall second.
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "can_frames/sim/daemon_process.hpp"
+#include "can_frames/sim/frame_timing.hpp"
+#include "can_frames/sim/sim_bus.hpp"
+
+namespace {
+
+using namespace zenith::can;
+using namespace zenith::can::sim;
+constexpr std::int64_t kMs = 1'000'000, kUs = 1'000;
+
+CanFrame frame(std::uint32_t id, std::uint8_t len, std::uint8_t fill) {
+  CanFrame f;
+  f.id = id;
+  f.len = len;
+  f.data.fill(fill);
+  return f;
+}
+
+BusOptions named(const char* n) {
+  BusOptions o;
+  o.client_name = n;
+  return o;
+}
+
+double percentile(std::vector<std::int64_t> v, double p) {
+  std::sort(v.begin(), v.end());
+  return static_cast<double>(v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))]);
+}
+
+void latency(const std::string& canbus, int n) {
+  DaemonProcess daemon(canbus, false);
+  SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
+  const CanFrame f = frame(0x185, 4, 0x5A);
+  const std::int64_t wire_ns = bits_to_ns(frame_bits(f), 1'000'000);
+  std::vector<std::int64_t> total, overhead;
+  for (int i = 0; i < n; ++i) {
+    const std::int64_t t0 = tx.clock().now_ns();
+    tx.send(f);
+    TimedFrame got;
+    if (rx.receive(got, t0 + 100 * kMs) != BusStatus::kOk) continue;
+    const std::int64_t dt = rx.clock().now_ns() - t0;
+    total.push_back(dt);
+    overhead.push_back(dt - wire_ns);
+    tx.clock().sleep_until(t0 + 500 * kUs);  // paced: measure latency, not queueing
+  }
+  fmt::print("real-time latency, {} frames of 4 bytes (wire time {:.1f} us):\n", total.size(),
+             static_cast<double>(wire_ns) / 1e3);
+  fmt::print("  send to receive: median {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
+             percentile(total, 0.5) / 1e3, percentile(total, 0.99) / 1e3,
+             percentile(total, 1.0) / 1e3);
+  fmt::print("  beyond the wire time: median {:.1f} us, p99 {:.1f} us\n",
+             percentile(overhead, 0.5) / 1e3, percentile(overhead, 0.99) / 1e3);
+}
+
+void throughput(const std::string& canbus, int n) {
+  DaemonProcess daemon(canbus, false);
+  SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
+  const CanFrame f = frame(0x281, 8, 0x33);
+  int received = 0;
+  std::thread reader([&] {
+    TimedFrame got;
+    while (received < n && rx.receive(got, rx.clock().now_ns() + 2000 * kMs) == BusStatus::kOk)
+      ++received;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  int sent = 0;
+  while (sent < n) {
+    if (tx.send(f) == BusStatus::kOk) {
+      ++sent;
+    } else {
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  }
+  reader.join();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double capacity = 1e9 / static_cast<double>(bits_to_ns(frame_bits(f), 1'000'000));
+  fmt::print(
+      "real-time throughput: {} of {} 8-byte frames in {:.3f} s = {:.0f} frames/s "
+      "(a 1 Mbit/s bus carries at most {:.0f}/s of this frame)\n",
+      received, n, s, received / s, capacity);
+}
+
+void virtual_speed(const std::string& canbus, double sim_seconds) {
+  DaemonProcess daemon(canbus, true);
+  SimBusControl control(daemon.socket_path());
+  SimBus acu(daemon.socket_path(), named("acu")), plant(daemon.socket_path(), named("plant"));
+  control.start(2);
+  const std::int64_t end = static_cast<std::int64_t>(sim_seconds * 1e9);
+  const auto start = std::chrono::steady_clock::now();
+  std::thread t_plant([&] {
+    // The plant: answers each SYNC with 3 encoder positions and 6 drive status frames, and
+    // takes the 3 targets.
+    TimedFrame f;
+    while (plant.clock().now_ns() < end) {
+      if (plant.receive(f, end) != BusStatus::kOk) continue;
+      if (f.frame.id != 0x080) continue;
+      for (std::uint32_t n = 1; n <= 3; ++n)
+        plant.send(frame(0x190 + n, 4, static_cast<std::uint8_t>(n)));
+      for (std::uint32_t n = 1; n <= 3; ++n) {
+        plant.send(frame(0x180 + n, 6, 0x11));
+        plant.send(frame(0x280 + n, 8, 0x22));
+      }
+    }
+    plant.clock().sleep_until(end + 10 * kMs);  // keep blocking until the controller is done
+  });
+  // The controller: SYNC every 10 ms, reads what came during the cycle, sends 3 targets.
+  std::int64_t frames = 0;
+  for (std::int64_t t = 10 * kMs; t < end; t += 10 * kMs) {
+    acu.clock().sleep_until(t);
+    TimedFrame f;
+    while (acu.receive(f, t) == BusStatus::kOk) ++frames;  // drain what arrived while asleep
+    acu.send(frame(0x080, 1, 1));
+    acu.clock().sleep_until(t + 2 * kMs);
+    while (acu.receive(f, t + 2 * kMs) == BusStatus::kOk) ++frames;
+    for (std::uint32_t n = 1; n <= 3; ++n) acu.send(frame(0x200 + n, 6, 0x44));
+  }
+  acu.clock().sleep_until(end + 10 * kMs);
+  t_plant.join();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const SimBusStatistics stats = control.statistics();
+  fmt::print(
+      "virtual time: {:.1f} simulated s in {:.3f} wall s = {:.0f}x real time "
+      "({} frames on the bus, load {:.1f}%, {} frames read by the controller)\n",
+      sim_seconds, wall, sim_seconds / wall,
+      [&] {
+        std::uint64_t n = 0;
+        for (const auto& s : stats.ids) n += s.frames;
+        return n;
+      }(),
+      100 * stats.load(), frames);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"zenith-canbus-bench: figures of the built-in bus"};
+  int frames = 20000;
+  double sim_seconds = 60.0;
+  std::string canbus = (std::filesystem::path(argv[0]).parent_path() / "zenith-canbus").string();
+  app.add_option("--frames", frames, "frames for latency and throughput")->capture_default_str();
+  app.add_option("--sim-seconds", sim_seconds, "simulated time for the virtual-time run")
+      ->capture_default_str();
+  app.add_option("--canbus", canbus, "the zenith-canbus binary")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  try {
+    latency(canbus, frames);
+    throughput(canbus, frames);
+    virtual_speed(canbus, sim_seconds);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "zenith-canbus-bench: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,146 @@
+// zenith-canbus-ctl --socket PATH COMMAND: control a running zenith-canbus.
+//   start N                 start virtual time once N participants have joined
+//   stats [--json]          per-identifier and per-client statistics, bus load
+//   fault ACTION [options]  inject a fault at run time: drop, delay, corrupt (frames matching
+//                           --id/--mask), error-frame, bus-off, babble
+//   clear-faults | shutdown
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "can_frames/sim/sim_bus.hpp"
+
+namespace {
+std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(ms * 1e6); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace zenith::can;
+  using namespace zenith::can::sim;
+  CLI::App app{"zenith-canbus-ctl: control a running zenith-canbus"};
+  app.require_subcommand(1);
+  std::string socket;
+  app.add_option("--socket", socket, "the bus's socket path")->required();
+
+  int expected = 0;
+  auto* start = app.add_subcommand("start", "start virtual time once N participants have joined");
+  start->add_option("N", expected, "participants to wait for")->required();
+
+  bool as_json = false;
+  auto* stats = app.add_subcommand("stats", "statistics");
+  stats->add_flag("--json", as_json, "one JSON object");
+
+  std::string action;
+  std::uint32_t id = 0, mask = 0x7FF;
+  double start_ms = 0, end_ms = -1, value = 0;
+  int byte = 0;
+  std::uint32_t count = 0;
+  std::string data_hex;
+  auto* fault = app.add_subcommand("fault", "inject a fault");
+  fault->add_option("ACTION", action, "drop, delay, corrupt, error-frame, bus-off, babble")
+      ->required()
+      ->check(CLI::IsMember({"drop", "delay", "corrupt", "error-frame", "bus-off", "babble"}));
+  fault->add_option("--id", id, "identifier to match (or the babbling node's identifier)");
+  fault->add_option("--mask", mask, "identifier mask (0 matches every frame)")
+      ->capture_default_str();
+  fault->add_option("--start-ms", start_ms, "bus time the fault begins, ms");
+  fault->add_option("--end-ms", end_ms, "bus time the fault ends, ms (default: never)");
+  fault->add_option("--value", value, "delay in ms, or the XOR mask for corrupt");
+  fault->add_option("--byte", byte, "data byte to corrupt (0..7)");
+  fault->add_option("--count", count, "affect at most this many frames (0: all)");
+  fault->add_option("--data", data_hex, "babble: data bytes in hex, e.g. AABB");
+
+  auto* clear = app.add_subcommand("clear-faults", "remove every fault rule");
+  auto* shutdown = app.add_subcommand("shutdown", "end the daemon");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "zenith-canbus-ctl: %s\n", e.what());
+    return 2;
+  }
+  try {
+    SimBusControl control(socket);
+    if (*start) control.start(expected);
+    if (*clear) control.clear_faults();
+    if (*shutdown) control.shutdown();
+    if (*fault) {
+      FaultRule r{};
+      r.filter_id = id;
+      r.filter_mask = mask;
+      r.start_ns = ms_to_ns(start_ms);
+      r.end_ns = end_ms < 0 ? INT64_MAX : ms_to_ns(end_ms);
+      r.max_count = count;
+      if (byte < 0 || byte > 7) throw std::invalid_argument("--byte: expected 0..7");
+      r.byte_index = static_cast<std::uint8_t>(byte);
+      if (action == "drop") r.action = FaultAction::kDrop;
+      if (action == "delay") {
+        r.action = FaultAction::kDelay;
+        r.value = ms_to_ns(value);
+      }
+      if (action == "corrupt") {
+        r.action = FaultAction::kCorrupt;
+        r.value = static_cast<std::int64_t>(value);
+      }
+      if (action == "error-frame") r.action = FaultAction::kErrorFrame;
+      if (action == "bus-off") r.action = FaultAction::kBusOff;
+      if (action == "babble") {
+        r.action = FaultAction::kBabble;
+        if (data_hex.size() % 2 != 0 || data_hex.size() > 16) {
+          throw std::invalid_argument("--data: expected up to 8 bytes as hex digits");
+        }
+        r.frame.id = id;
+        r.frame.len = static_cast<std::uint8_t>(data_hex.size() / 2);
+        for (std::size_t i = 0; i < data_hex.size() / 2; ++i) {
+          r.frame.data[i] =
+              static_cast<std::uint8_t>(std::stoul(data_hex.substr(2 * i, 2), nullptr, 16));
+        }
+        if (!is_valid(r.frame)) throw std::invalid_argument("--id: not a valid 11-bit identifier");
+      }
+      control.add_fault(r);
+    }
+    if (*stats) {
+      const SimBusStatistics s = control.statistics();
+      if (as_json) {
+        nlohmann::json ids = nlohmann::json::array(), clients = nlohmann::json::array();
+        for (const auto& i : s.ids) {
+          ids.push_back(
+              {{"id", i.id}, {"frames", i.frames}, {"bits", i.bits}, {"dropped", i.dropped}});
+        }
+        for (const auto& c : s.clients) {
+          clients.push_back({{"name", c.name},
+                             {"sent", c.sent},
+                             {"received", c.received},
+                             {"dropped", c.dropped},
+                             {"overruns", c.overruns}});
+        }
+        std::puts(nlohmann::json{{"now_ns", s.now_ns},
+                                 {"load", s.load()},
+                                 {"busy_ns", s.busy_ns},
+                                 {"elapsed_ns", s.elapsed_ns},
+                                 {"dropped", s.dropped},
+                                 {"ids", ids},
+                                 {"clients", clients}}
+                      .dump()
+                      .c_str());
+      } else {
+        fmt::print("bus time {:.6f} s, load {:.1f}%, {} frames lost\n",
+                   static_cast<double>(s.now_ns) / 1e9, 100 * s.load(), s.dropped);
+        for (const auto& i : s.ids)
+          fmt::print("  id {:03X}: {} frames, {} bits, {} lost\n", i.id, i.frames, i.bits,
+                     i.dropped);
+        for (const auto& c : s.clients) {
+          fmt::print("  client {}: sent {}, received {}, refused {}, overruns {}\n", c.name, c.sent,
+                     c.received, c.dropped, c.overruns);
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-canbus-ctl: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
