@@ -175,11 +175,15 @@ void BusDaemon::queue_to(Client& c, const WireMessage& m) {
 }
 
 void BusDaemon::flush(Client& c) {
+  // One sendmmsg per batch: in virtual time a wake-up usually carries several frames with it.
   while (!c.outbox.empty()) {
-    const int e = send_message(c.fd, c.outbox.front(), true);
-    if (e == EAGAIN || e == EWOULDBLOCK) return;  // poll for POLLOUT and retry
-    if (e != 0) return;                           // the read side will see the hang-up
-    c.outbox.pop_front();
+    const WireMessage* batch[64];
+    const std::size_t n = std::min<std::size_t>(64, c.outbox.size());
+    for (std::size_t i = 0; i < n; ++i) batch[i] = &c.outbox[i];
+    std::size_t sent = 0;
+    const int e = send_messages(c.fd, batch, n, true, sent);
+    c.outbox.erase(c.outbox.begin(), c.outbox.begin() + static_cast<std::ptrdiff_t>(sent));
+    if (e != 0) return;  // EAGAIN: poll for POLLOUT and retry; else the read side sees the hang-up
   }
 }
 
@@ -538,6 +542,7 @@ void BusDaemon::advance_virtual_time() {
 int BusDaemon::run() {
   std::vector<pollfd> fds;
   std::vector<std::uint32_t> ids;
+  std::vector<WireMessage> inbox(64);
   while (!stop_.load()) {
     fds.clear();
     ids.clear();
@@ -579,14 +584,15 @@ int BusDaemon::run() {
         if (ev & POLLOUT) flush(c);
         if (ev & (POLLIN | POLLHUP | POLLERR)) {
           for (;;) {
-            WireMessage m;
-            const int e = receive_message(c.fd, m, true);
+            std::size_t n = 0;
+            const int e = receive_messages(c.fd, inbox.data(), inbox.size(), true, n);
+            for (std::size_t k = 0; k < n; ++k) handle_message(c, inbox[k]);
             if (e == EAGAIN || e == EWOULDBLOCK) break;
             if (e != 0) {
               drop_client(ids[i], e == ECONNRESET ? "closed" : errno_text(e).c_str());
               break;
             }
-            handle_message(c, m);
+            if (n < inbox.size()) break;
           }
         }
       }

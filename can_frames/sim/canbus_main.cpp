@@ -2,6 +2,8 @@
 // The built-in CAN bus daemon. Ends on SIGTERM/SIGINT or a control client's shutdown.
 #include <CLI/CLI.hpp>
 
+#include <sys/prctl.h>
+
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
     sigaction(SIGTERM, &sa, nullptr);
     sigaction(SIGINT, &sa, nullptr);
     std::signal(SIGPIPE, SIG_IGN);
+    // Wake at the end of each transmission to the ns, not with the default 50 µs timer slack.
+    ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     std::fprintf(stderr, "zenith-canbus: listening on %s (%s, %lld bit/s)\n",
                  options.socket_path.c_str(), options.virtual_time ? "virtual time" : "real time",
                  static_cast<long long>(options.bitrate_bps));

@@ -87,7 +87,10 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
 }
 
 SimBus::~SimBus() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) {
+    flush_sends();  // frames sent just before leaving still go out
+    ::close(fd_);
+  }
 }
 
 bool SimBus::queue_push(const TimedFrame& f) noexcept {
@@ -132,6 +135,14 @@ BusStatus SimBus::read_message(WireMessage& m, bool nonblocking) noexcept {
 BusStatus SimBus::send(const CanFrame& frame) noexcept {
   if (!is_valid(frame)) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
+  if (virtual_) {
+    if (sends_count_ == kSendBatch && flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
+    WireMessage& m = sends_[sends_count_++];
+    m.type = MsgType::kSend;
+    m.frame = frame;
+    ++stats_.tx_frames;
+    return BusStatus::kOk;
+  }
   WireMessage m;
   m.type = MsgType::kSend;
   m.frame = frame;
@@ -149,36 +160,68 @@ BusStatus SimBus::send(const CanFrame& frame) noexcept {
   return BusStatus::kClosed;
 }
 
-BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
-  if (queue_pop(out)) return BusStatus::kOk;
-  if (closed_) return BusStatus::kClosed;
-  WireMessage m;
-  if (virtual_) {
-    if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
-    WireMessage block;
-    block.type = MsgType::kBlock;
-    block.t_ns = deadline_ns;
-    block.arg = 1;
-    if (send_message(fd_, block, false) != 0) {
+BusStatus SimBus::flush_sends() noexcept {
+  if (sends_count_ == 0) return BusStatus::kOk;
+  const WireMessage* batch[kSendBatch + 1];
+  for (std::size_t i = 0; i < sends_count_; ++i) batch[i] = &sends_[i];
+  std::size_t sent = 0;
+  const int e = send_messages(fd_, batch, sends_count_, false, sent);
+  sends_count_ = 0;
+  if (e != 0) {
+    ++stats_.io_errors;
+    closed_ = true;
+    return BusStatus::kClosed;
+  }
+  return BusStatus::kOk;
+}
+
+BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes, TimedFrame* woken_by) noexcept {
+  WireMessage& block = sends_[sends_count_++];  // there is always room for the BLOCK
+  block = WireMessage{};
+  block.type = MsgType::kBlock;
+  block.t_ns = t_ns;
+  block.arg = frame_wakes ? 1 : 0;
+  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
+  for (;;) {
+    std::size_t n = 0;
+    const int e = receive_messages(fd_, inbox_.data(), inbox_.size(), false, n);
+    if (e != 0) {
       closed_ = true;
+      if (e != ECONNRESET) ++stats_.io_errors;
       return BusStatus::kClosed;
     }
-    for (;;) {
-      const BusStatus s = read_message(m, false);
-      if (s != BusStatus::kOk) return s;
-      if (m.type == MsgType::kFrame) {
-        note_frame(m);
-        stats_.rx_overruns =
-            std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
-        out = {m.frame, m.t_ns};
-        return BusStatus::kOk;
+    // The protocol puts the wake-up last: everything before it is a frame for the queue.
+    for (std::size_t i = 0; i < n; ++i) {
+      const WireMessage& m = inbox_[i];
+      if (m.type == MsgType::kError) {
+        closed_ = true;
+        return BusStatus::kClosed;
       }
       if (m.type == MsgType::kWake) {
         virtual_now_ns_ = std::max(virtual_now_ns_, m.t_ns);
         return BusStatus::kTimeout;
       }
+      if (m.type != MsgType::kFrame) continue;
+      note_frame(m);
+      stats_.rx_overruns =
+          std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
+      if (frame_wakes && woken_by) {
+        *woken_by = {m.frame, m.t_ns};
+        return BusStatus::kOk;
+      }
+      queue_push({m.frame, m.t_ns});
     }
   }
+}
+
+BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
+  if (queue_pop(out)) return BusStatus::kOk;
+  if (closed_) return BusStatus::kClosed;
+  if (virtual_) {
+    if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
+    return block_until(deadline_ns, true, &out);
+  }
+  WireMessage m;
   for (;;) {
     pollfd p{fd_, POLLIN, 0};
     const timespec timeout = timeout_until(deadline_ns);
@@ -203,6 +246,7 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
 BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
+  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;  // keep the order
   WireMessage m;
   m.type = MsgType::kFilters;
   m.n = static_cast<std::uint16_t>(filters.size());
@@ -227,26 +271,8 @@ BusStatus SimBus::SimClock::sleep_until(std::int64_t t_ns) noexcept {
   }
   if (t_ns <= bus_.virtual_now_ns_) return BusStatus::kOk;
   if (bus_.closed_) return BusStatus::kClosed;
-  WireMessage block;
-  block.type = MsgType::kBlock;
-  block.t_ns = t_ns;
-  block.arg = 0;
-  if (send_message(bus_.fd_, block, false) != 0) {
-    bus_.closed_ = true;
-    return BusStatus::kClosed;
-  }
-  WireMessage m;
-  for (;;) {
-    const BusStatus s = bus_.read_message(m, false);
-    if (s != BusStatus::kOk) return s;
-    if (m.type == MsgType::kFrame) {
-      bus_.note_frame(m);
-      bus_.queue_push({m.frame, m.t_ns});
-    } else if (m.type == MsgType::kWake) {
-      bus_.virtual_now_ns_ = std::max(bus_.virtual_now_ns_, m.t_ns);
-      return BusStatus::kOk;
-    }
-  }
+  const BusStatus s = bus_.block_until(t_ns, false, nullptr);
+  return s == BusStatus::kTimeout ? BusStatus::kOk : s;
 }
 
 SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path) {

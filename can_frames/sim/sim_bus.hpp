@@ -46,8 +46,12 @@ class SimBus final : public Bus {
     SimBus& bus_;
   };
 
-  // Reads one daemon message; frames go to the local queue unless `wanted` takes them.
   BusStatus read_message(WireMessage& m, bool nonblocking) noexcept;
+  // Virtual time: sends the batched SENDs, then `block`, in one sendmmsg; then reads until the
+  // wake-up. Frames that are not the wake-up go to the local queue. Returns kOk with `woken_by`
+  // set to the waking frame (when `frame_wakes`), or kTimeout for a WAKE.
+  BusStatus block_until(std::int64_t t_ns, bool frame_wakes, TimedFrame* woken_by) noexcept;
+  BusStatus flush_sends() noexcept;
   void note_frame(const WireMessage& m) noexcept;
   bool queue_push(const TimedFrame& f) noexcept;
   bool queue_pop(TimedFrame& f) noexcept;
@@ -63,6 +67,12 @@ class SimBus final : public Bus {
   static constexpr std::size_t kQueueCapacity = 8192;
   std::array<TimedFrame, kQueueCapacity> queue_{};
   std::size_t queue_head_ = 0, queue_size_ = 0;
+  // Virtual time: frames sent while running reach the daemon with the next BLOCK, in one call
+  // (the daemon cannot act on them earlier anyway: time stands still while we run).
+  static constexpr std::size_t kSendBatch = 63;
+  std::array<WireMessage, kSendBatch + 1> sends_{};
+  std::size_t sends_count_ = 0;
+  std::array<WireMessage, 32> inbox_{};
 };
 
 /// Statistics of the built-in bus, from a control connection.

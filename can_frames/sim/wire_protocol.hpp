@@ -102,6 +102,16 @@ std::size_t wire_size(const WireMessage& m) noexcept;
 /// Sends one message; MSG_DONTWAIT when `nonblocking`. Returns 0, or the errno.
 int send_message(int fd, const WireMessage& m, bool nonblocking) noexcept;
 
+/// Sends up to `count` messages in one sendmmsg call; `sent` says how many went. Returns 0, or
+/// the errno of the first message that did not go (EAGAIN when the socket is full).
+int send_messages(int fd, const WireMessage* const* messages, std::size_t count, bool nonblocking,
+                  std::size_t& sent) noexcept;
+
+/// Receives up to `capacity` messages in one recvmmsg call, waiting for the first unless
+/// `nonblocking`. `received` says how many; the return value is as for receive_message.
+int receive_messages(int fd, WireMessage* messages, std::size_t capacity, bool nonblocking,
+                     std::size_t& received) noexcept;
+
 /// Receives one message (blocking unless `nonblocking`). Returns 0, EAGAIN, ECONNRESET for an
 /// orderly close, EPROTO for a malformed message, or the errno.
 int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept;
