@@ -70,7 +70,8 @@ struct BusDaemon::Client {
   std::uint8_t flags = 0;
   bool hello_done = false;
   std::vector<CanFilter> filters;
-  bool blocked = false;  // virtual time: waiting in receive or sleep_until
+  std::vector<CanFilter> wake_filters;  // empty: every delivered frame wakes a blocked receive
+  bool blocked = false;                 // virtual time: waiting in receive or sleep_until
   std::int64_t wake_ns = 0;
   bool wake_on_frame = false;
   std::deque<WireMessage> outbox;
@@ -266,6 +267,9 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
     }
     case MsgType::kFilters:
       c.filters.assign(m.filters, m.filters + m.n);
+      break;
+    case MsgType::kWakeFilters:
+      c.wake_filters.assign(m.filters, m.filters + m.n);
       break;
     case MsgType::kBlock:
       c.blocked = true;
@@ -480,8 +484,15 @@ void BusDaemon::finish_transmission() {
     if (!(c->flags & kHelloObserver) && !matches(*c, done.frame)) continue;
     ++c->rx_frames;
     m.arg = static_cast<std::int64_t>(c->overruns);
+    const bool wakes =
+        options_.virtual_time && c->blocked && c->wake_on_frame &&
+        (c->wake_filters.empty() ||
+         std::any_of(c->wake_filters.begin(), c->wake_filters.end(), [&](const CanFilter& w) {
+           return (done.frame.id & w.mask) == (w.id & w.mask);
+         }));
+    m.flags = wakes ? 1 : 0;
     queue_to(*c, m);
-    if (options_.virtual_time && c->blocked && c->wake_on_frame) c->blocked = false;
+    if (wakes) c->blocked = false;
   }
 }
 

@@ -175,7 +175,7 @@ BusStatus SimBus::flush_sends() noexcept {
   return BusStatus::kOk;
 }
 
-BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes, TimedFrame* woken_by) noexcept {
+BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
   WireMessage& block = sends_[sends_count_++];  // there is always room for the BLOCK
   block = WireMessage{};
   block.type = MsgType::kBlock;
@@ -205,11 +205,8 @@ BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes, TimedFrame* w
       note_frame(m);
       stats_.rx_overruns =
           std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
-      if (frame_wakes && woken_by) {
-        *woken_by = {m.frame, m.t_ns};
-        return BusStatus::kOk;
-      }
       queue_push({m.frame, m.t_ns});
+      if (frame_wakes && (m.flags & 1)) return BusStatus::kOk;
     }
   }
 }
@@ -219,7 +216,10 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   if (closed_) return BusStatus::kClosed;
   if (virtual_) {
     if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
-    return block_until(deadline_ns, true, &out);
+    const BusStatus s = block_until(deadline_ns, true);
+    if (s == BusStatus::kClosed) return s;
+    // Woken by a frame, or at the deadline with frames that did not wake us: oldest first.
+    return queue_pop(out) ? BusStatus::kOk : BusStatus::kTimeout;
   }
   WireMessage m;
   for (;;) {
@@ -258,6 +258,18 @@ BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   return BusStatus::kOk;
 }
 
+BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters) noexcept {
+  if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
+  if (closed_) return BusStatus::kClosed;
+  if (!virtual_) return BusStatus::kOk;
+  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
+  WireMessage m;
+  m.type = MsgType::kWakeFilters;
+  m.n = static_cast<std::uint16_t>(filters.size());
+  std::copy(filters.begin(), filters.end(), m.filters);
+  return send_message(fd_, m, false) == 0 ? BusStatus::kOk : BusStatus::kClosed;
+}
+
 std::int64_t SimBus::SimClock::now_ns() noexcept {
   return bus_.virtual_ ? bus_.virtual_now_ns_ : monotonic_ns();
 }
@@ -271,7 +283,7 @@ BusStatus SimBus::SimClock::sleep_until(std::int64_t t_ns) noexcept {
   }
   if (t_ns <= bus_.virtual_now_ns_) return BusStatus::kOk;
   if (bus_.closed_) return BusStatus::kClosed;
-  const BusStatus s = bus_.block_until(t_ns, false, nullptr);
+  const BusStatus s = bus_.block_until(t_ns, false);
   return s == BusStatus::kTimeout ? BusStatus::kOk : s;
 }
 

@@ -35,6 +35,12 @@ class SimBus final : public Bus {
 
   bool virtual_time() const noexcept { return virtual_; }
 
+  /// Virtual time: only frames matching these wake a receive() blocked on the daemon; others
+  /// (still subject to set_filters) queue and are returned first, in order, once something
+  /// wakes it or its deadline passes. Saves a wake-up per frame for a node that acts on SYNC
+  /// only. Empty (the default): every frame wakes. No effect in real time.
+  BusStatus set_wake_filters(std::span<const CanFilter> filters) noexcept;
+
  private:
   class SimClock final : public Clock {
    public:
@@ -47,10 +53,10 @@ class SimBus final : public Bus {
   };
 
   BusStatus read_message(WireMessage& m, bool nonblocking) noexcept;
-  // Virtual time: sends the batched SENDs, then `block`, in one sendmmsg; then reads until the
-  // wake-up. Frames that are not the wake-up go to the local queue. Returns kOk with `woken_by`
-  // set to the waking frame (when `frame_wakes`), or kTimeout for a WAKE.
-  BusStatus block_until(std::int64_t t_ns, bool frame_wakes, TimedFrame* woken_by) noexcept;
+  // Virtual time: sends the batched SENDs, then a BLOCK, in one sendmmsg; then reads until the
+  // wake-up. Every frame, the waking one last, goes to the local queue. kOk when a frame woke
+  // us, kTimeout for a WAKE at t_ns.
+  BusStatus block_until(std::int64_t t_ns, bool frame_wakes) noexcept;
   BusStatus flush_sends() noexcept;
   void note_frame(const WireMessage& m) noexcept;
   bool queue_push(const TimedFrame& f) noexcept;

@@ -12,6 +12,7 @@ std::size_t wire_size(const WireMessage& m) noexcept {
   switch (m.type) {
     case MsgType::kHello:
     case MsgType::kFilters:
+    case MsgType::kWakeFilters:
       return offsetof(WireMessage, filters) + m.n * sizeof(CanFilter);
     case MsgType::kFaultAdd:
       return offsetof(WireMessage, fault) + sizeof(FaultRule);

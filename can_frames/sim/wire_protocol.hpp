@@ -23,6 +23,7 @@ enum class MsgType : std::uint8_t {
   kSend,          ///< frame to transmit
   kFilters,       ///< replace receive filters (n, filters)
   kBlock,         ///< virtual time: block until t_ns; arg = 1 to wake on a matching frame
+  kWakeFilters,   ///< virtual time: only frames matching these wake a blocked receive
   kStart,         ///< control: start virtual time once arg participants have joined
   kFaultAdd,      ///< control: add a fault rule (fault)
   kFaultClear,    ///< control: remove every fault rule
@@ -30,7 +31,7 @@ enum class MsgType : std::uint8_t {
   kShutdown,      ///< control: end the daemon
   // daemon → client
   kWelcome = 64,  ///< t_ns = now, arg = 1 in virtual time; flags: 1 when time has started
-  kFrame,         ///< a delivered frame, t_ns = end of transmission
+  kFrame,         ///< a delivered frame, t_ns = end of transmission; flags 1: the wake-up
   kWake,          ///< virtual time: the block ended at t_ns without a frame
   kStats,         ///< one statistics record (stats)
   kStatsEnd,

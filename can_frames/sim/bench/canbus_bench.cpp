@@ -97,10 +97,14 @@ void throughput(const std::string& canbus, int n) {
       received, n, s, received / s, capacity);
 }
 
-void virtual_speed(const std::string& canbus, double sim_seconds) {
+void virtual_speed(const std::string& canbus, double sim_seconds, bool wake_on_sync_only) {
   DaemonProcess daemon(canbus, true);
   SimBusControl control(daemon.socket_path());
   SimBus acu(daemon.socket_path(), named("acu")), plant(daemon.socket_path(), named("plant"));
+  // The plant acts on SYNC only: the targets queue until it (the SYNC does not wake the ACU
+  // either: it sleeps through each cycle and drains).
+  const CanFilter sync_only[] = {{0x080, 0x7FF}};
+  if (wake_on_sync_only) plant.set_wake_filters(sync_only);
   control.start(2);
   const std::int64_t end = static_cast<std::int64_t>(sim_seconds * 1e9);
   const auto start = std::chrono::steady_clock::now();
@@ -137,9 +141,10 @@ void virtual_speed(const std::string& canbus, double sim_seconds) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const SimBusStatistics stats = control.statistics();
   fmt::print(
-      "virtual time: {:.1f} simulated s in {:.3f} wall s = {:.0f}x real time "
+      "virtual time ({}): {:.1f} simulated s in {:.3f} wall s = {:.0f}x real time "
       "({} frames on the bus, load {:.1f}%, {} frames read by the controller)\n",
-      sim_seconds, wall, sim_seconds / wall,
+      wake_on_sync_only ? "plant woken by SYNC only" : "plant woken by every frame", sim_seconds,
+      wall, sim_seconds / wall,
       [&] {
         std::uint64_t n = 0;
         for (const auto& s : stats.ids) n += s.frames;
@@ -164,7 +169,8 @@ int main(int argc, char** argv) {
   try {
     latency(canbus, frames);
     throughput(canbus, frames);
-    virtual_speed(canbus, sim_seconds);
+    virtual_speed(canbus, sim_seconds, false);
+    virtual_speed(canbus, sim_seconds, true);
   } catch (const std::exception& e) {
     fmt::print(stderr, "zenith-canbus-bench: {}\n", e.what());
     return 2;

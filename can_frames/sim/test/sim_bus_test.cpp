@@ -213,6 +213,36 @@ TEST(SimBusVirtualTime, RunsAreDeterministic) {
   }
 }
 
+// A node woken by SYNC only: the targets queue without waking it and come out first, in order,
+// when the SYNC arrives; its clock then stands at the SYNC's time.
+TEST(SimBusVirtualTime, WakeFiltersQueueOtherFramesWithoutWaking) {
+  TestDaemon daemon(true);
+  SimBusControl control(daemon.socket_path());
+  SimBus acu(daemon.socket_path(), named("acu")), plant(daemon.socket_path(), named("plant"));
+  const CanFilter sync_only[] = {{0x080, 0x7FF}};
+  ASSERT_EQ(plant.set_wake_filters(sync_only), BusStatus::kOk);
+  control.start(2);
+  std::thread t([&] {
+    acu.send(frame(0x201, {1}));
+    acu.send(frame(0x202, {2}));
+    acu.clock().sleep_until(5 * kMs);
+    acu.send(frame(0x080, {1}));
+    acu.clock().sleep_until(20 * kMs);
+  });
+  TimedFrame f;
+  ASSERT_EQ(plant.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.id, 0x201u);
+  EXPECT_LT(f.t_ns, 1 * kMs);
+  EXPECT_GT(plant.clock().now_ns(), 5 * kMs) << "woken by the SYNC, not by the first target";
+  ASSERT_EQ(plant.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.id, 0x202u);
+  ASSERT_EQ(plant.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.id, 0x080u);
+  EXPECT_EQ(plant.receive(f, 10 * kMs), BusStatus::kTimeout);
+  plant.clock().sleep_until(20 * kMs);
+  t.join();
+}
+
 TEST(SimBusVirtualTime, ADyingClientLeavesTheBarrier) {
   TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
