@@ -8,6 +8,10 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -42,6 +46,36 @@ BusOptions named(const char* n) {
 double percentile(std::vector<std::int64_t> v, double p) {
   std::sort(v.begin(), v.end());
   return static_cast<double>(v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))]);
+}
+
+// The machine's floor: a message to another process and back over a Unix SOCK_SEQPACKET pair,
+// no daemon. Every figure below is made of such wake-ups.
+void process_round_trip(int n) {
+  int sv[2];
+  if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv) != 0) return;
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::close(sv[0]);  // so that the parent's close ends our loop
+    char buf[72];
+    while (::recv(sv[1], buf, sizeof(buf), 0) > 0) ::send(sv[1], buf, sizeof(buf), 0);
+    ::_exit(0);
+  }
+  ::close(sv[1]);
+  char buf[72] = {};
+  std::vector<std::int64_t> rtt;
+  for (int i = 0; i < n; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    ::send(sv[0], buf, sizeof(buf), 0);
+    ::recv(sv[0], buf, sizeof(buf), 0);
+    rtt.push_back(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - a)
+            .count());
+  }
+  ::close(sv[0]);
+  ::waitpid(child, nullptr, 0);
+  fmt::print(
+      "machine floor: process round trip over a Unix socket: median {:.1f} us, p99 {:.1f} us\n",
+      percentile(rtt, 0.5) / 1e3, percentile(rtt, 0.99) / 1e3);
 }
 
 void latency(const std::string& canbus, int n) {
@@ -167,6 +201,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
+    process_round_trip(frames);
     latency(canbus, frames);
     throughput(canbus, frames);
     virtual_speed(canbus, sim_seconds, false);
