@@ -1,5 +1,7 @@
 #include "can_frames/sim/sim_bus.hpp"
 
+#include "can_frames/bus/real_time_clock.hpp"
+
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -14,11 +16,7 @@
 namespace zenith::can::sim {
 namespace {
 
-std::int64_t monotonic_ns() noexcept {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+std::int64_t monotonic_ns() noexcept { return monotonic_now_ns(); }
 
 // ppoll() timeout until an absolute CLOCK_MONOTONIC deadline.
 timespec timeout_until(std::int64_t deadline_ns) noexcept {
@@ -276,10 +274,8 @@ std::int64_t SimBus::SimClock::now_ns() noexcept {
 
 BusStatus SimBus::SimClock::sleep_until(std::int64_t t_ns) noexcept {
   if (!bus_.virtual_) {
-    timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
-    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
-    return BusStatus::kOk;
+    RealTimeClock real;
+    return real.sleep_until(t_ns);
   }
   if (t_ns <= bus_.virtual_now_ns_) return BusStatus::kOk;
   if (bus_.closed_) return BusStatus::kClosed;

@@ -1,13 +1,11 @@
-# The SocketCAN backend (socketcan:IFACE) and the real-time clock it shares with the built-in
-# bus client. Its bus tests need a kernel with CAN and a vcan interface (ZENITH_VCAN, default
+# The SocketCAN backend (socketcan:IFACE). Its bus tests need a kernel with CAN and a vcan interface (ZENITH_VCAN, default
 # vcan0); without them they skip with the reason (set ZENITH_REQUIRE_VCAN=1 to fail instead).
 add_library(zenith_can_socketcan
-  real_time_clock.cpp
   realtime_to_monotonic.cpp
   socketcan_bus.cpp
   socketcan_support.cpp)
 target_include_directories(zenith_can_socketcan PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(zenith_can_socketcan PRIVATE fmt::fmt zenith_warnings)
+target_link_libraries(zenith_can_socketcan PUBLIC zenith_can_clock PRIVATE fmt::fmt zenith_warnings)
 
 zenith_add_test(zenith_can_socketcan_test
   SOURCES

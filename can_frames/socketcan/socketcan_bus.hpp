@@ -32,7 +32,7 @@
 #include <string_view>
 
 #include "can_frames/bus/bus.hpp"
-#include "can_frames/socketcan/real_time_clock.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/socketcan/realtime_to_monotonic.hpp"
 
 namespace zenith::can {

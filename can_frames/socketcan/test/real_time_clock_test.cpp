@@ -5,7 +5,7 @@
 
 #include <ctime>
 
-#include "can_frames/socketcan/real_time_clock.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/socketcan/realtime_to_monotonic.hpp"
 #include "can_frames/socketcan/test/vcan_test_support.hpp"
 #include "tools/testing/allocation_counter.hpp"

@@ -12,7 +12,7 @@
 #include <array>
 #include <vector>
 
-#include "can_frames/socketcan/real_time_clock.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/socketcan/socketcan_bus.hpp"
 #include "can_frames/socketcan/test/vcan_test_support.hpp"
 #include "tools/testing/allocation_counter.hpp"

@@ -5,7 +5,7 @@
 #include <csignal>
 #include <cstdlib>
 
-#include "can_frames/socketcan/real_time_clock.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/socketcan/socketcan_support.hpp"
 
 namespace zenith::can::vcan_test {

@@ -1,4 +1,4 @@
-#include "can_frames/socketcan/real_time_clock.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
 
 #include <cerrno>
 #include <ctime>
