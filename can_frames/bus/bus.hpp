@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "can_frames/bus/can_frame.hpp"
 
@@ -61,6 +62,9 @@ struct BusOptions {
   /// Built-in bus only: a monitor that receives every frame, cannot send and never holds back
   /// virtual time (its clock is then real time; frames keep their bus timestamps).
   bool observer = false;
+  /// Receive filters applied before the first frame can arrive (set_filters later may let a
+  /// few unfiltered frames in first). Up to kMaxFilters.
+  std::vector<CanFilter> filters;
 };
 
 class Bus {

@@ -13,7 +13,7 @@ target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_w
 
 zenith_add_test(zenith_can_sim_test
   SOURCES test/frame_timing_test.cpp test/sim_bus_test.cpp
-  LIBS zenith_can_sim
+  LIBS zenith_can_sim zenith_can_bus
   LABELS can)
 if(TARGET zenith_can_sim_test)
   target_compile_definitions(zenith_can_sim_test PRIVATE ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")

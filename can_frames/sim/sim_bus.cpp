@@ -76,6 +76,12 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
                                           (options.receive_error_frames ? kHelloReceiveErrors : 0) |
                                           (observer ? kHelloObserver : 0));
   std::snprintf(hello.name, sizeof(hello.name), "%s", options.client_name.c_str());
+  if (options.filters.size() > kMaxFilters) {
+    throw BusError(fmt::format("sim:{}: {} filters, at most {}", socket_path,
+                               options.filters.size(), kMaxFilters));
+  }
+  hello.n = static_cast<std::uint16_t>(options.filters.size());
+  std::copy(options.filters.begin(), options.filters.end(), hello.filters);
   WireMessage welcome;
   fd_ = connect_to_daemon(socket_path, hello, welcome);
   // An observer keeps a real-time clock even on a virtual-time bus: it never blocks the

@@ -335,7 +335,7 @@ BusStats SocketCanBus::stats() const noexcept {
 }
 
 std::unique_ptr<Bus> open_socketcan(std::string_view iface, const BusOptions& options) {
-  return std::make_unique<SocketCanBus>(iface, options);
+  return std::make_unique<SocketCanBus>(iface, options, options.filters);
 }
 
 }  // namespace zenith::can

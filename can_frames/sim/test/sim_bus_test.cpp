@@ -71,6 +71,19 @@ TEST(SimBus, FiltersSelectIdentifiers) {
   EXPECT_EQ(ids, (std::vector<std::uint32_t>{0x191, 0x192}));
 }
 
+TEST(SimBus, FiltersGivenAtOpenApplyFromTheFirstFrame) {
+  TestDaemon daemon(false);
+  BusOptions only_sync = named("rx");
+  only_sync.filters = {{0x080, 0x7FF}};
+  auto rx = open_bus(daemon.uri(), only_sync);
+  SimBus tx(daemon.socket_path(), named("tx"));
+  tx.send(frame(0x191, {1}));
+  tx.send(frame(0x080, {2}));
+  TimedFrame got;
+  ASSERT_EQ(rx->receive(got, rx->clock().now_ns() + 2000 * kMs), BusStatus::kOk);
+  EXPECT_EQ(got.frame.id, 0x080u);
+}
+
 TEST(SimBus, InvalidFramesAreRefusedAtTheClient) {
   TestDaemon daemon(false);
   SimBus a(daemon.socket_path(), named("a"));

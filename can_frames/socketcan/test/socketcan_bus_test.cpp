@@ -30,8 +30,20 @@ constexpr std::uint32_t kRangeMask = 0x7F0;  // a range is 16 ids
 
 using SocketCanBusTest = VcanTest;
 
+BusOptions own_frames(bool on) {
+  BusOptions o;
+  o.receive_own_frames = on;
+  return o;
+}
+
+BusOptions error_frames(bool on) {
+  BusOptions o;
+  o.receive_error_frames = on;
+  return o;
+}
+
 TEST_F(SocketCanBusTest, TheOtherSocketReceivesTheSenderDoesNot) {
-  auto sender = open_filtered(0x110, kRangeMask, {.receive_own_frames = false});
+  auto sender = open_filtered(0x110, kRangeMask, own_frames(false));
   auto receiver = open_filtered(0x110, kRangeMask);
   const CanFrame rtr4 = [] {
     CanFrame f = frame(0x114, kFlagRtr, {});
@@ -64,7 +76,7 @@ TEST_F(SocketCanBusTest, TheOtherSocketReceivesTheSenderDoesNot) {
 }
 
 TEST_F(SocketCanBusTest, TheSenderGetsItsEchoWhenAsked) {
-  auto sender = open_filtered(0x120, kRangeMask, {.receive_own_frames = true});
+  auto sender = open_filtered(0x120, kRangeMask, own_frames(true));
   auto other = open_filtered(0x120, kRangeMask);
   const CanFrame f = frame(0x121, 0, {0xCA, 0xFE});
   ASSERT_EQ(sender->send(f), BusStatus::kOk);
@@ -179,8 +191,8 @@ TEST_F(SocketCanBusTest, ReceiveOverrunsAreCountedNotLost) {
 }
 
 TEST_F(SocketCanBusTest, ErrorFramesArriveWhenSubscribed) {
-  auto subscribed = open_filtered(0x190, kRangeMask, {.receive_error_frames = true});
-  auto unsubscribed = open_filtered(0x190, kRangeMask, {.receive_error_frames = false});
+  auto subscribed = open_filtered(0x190, kRangeMask, error_frames(true));
+  auto unsubscribed = open_filtered(0x190, kRangeMask, error_frames(false));
   can_err_mask_t mask = 0;
   socklen_t size = sizeof mask;
   ASSERT_EQ(getsockopt(subscribed->native_handle(), SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &mask, &size),
