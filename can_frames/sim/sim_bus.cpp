@@ -16,11 +16,9 @@
 namespace zenith::can::sim {
 namespace {
 
-std::int64_t monotonic_ns() noexcept { return monotonic_now_ns(); }
-
 // ppoll() timeout until an absolute CLOCK_MONOTONIC deadline.
 timespec timeout_until(std::int64_t deadline_ns) noexcept {
-  const std::int64_t left = std::max<std::int64_t>(0, deadline_ns - monotonic_ns());
+  const std::int64_t left = std::max<std::int64_t>(0, deadline_ns - monotonic_now_ns());
   return {static_cast<time_t>(left / 1'000'000'000), static_cast<long>(left % 1'000'000'000)};
 }
 
@@ -243,7 +241,7 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
         return BusStatus::kOk;
       }
     }
-    if (monotonic_ns() >= deadline_ns) return BusStatus::kTimeout;
+    if (monotonic_now_ns() >= deadline_ns) return BusStatus::kTimeout;
   }
 }
 
@@ -275,7 +273,7 @@ BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters) noexcept 
 }
 
 std::int64_t SimBus::SimClock::now_ns() noexcept {
-  return bus_.virtual_ ? bus_.virtual_now_ns_ : monotonic_ns();
+  return bus_.virtual_ ? bus_.virtual_now_ns_ : monotonic_now_ns();
 }
 
 BusStatus SimBus::SimClock::sleep_until(std::int64_t t_ns) noexcept {

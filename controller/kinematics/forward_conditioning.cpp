@@ -1,5 +1,7 @@
 #include "controller/kinematics/forward_conditioning.hpp"
 
+#include "controller/kinematics/leg_geometry.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -12,12 +14,9 @@ Mat6 forward_constraint_jacobian(const MountGeometry& g, const Vec3& n,
   const Vec3 centre_upper = g.platform_separation_m * n;  // C = H n
   Mat6 j;
   for (int i = 0; i < 3; ++i) {
-    const double theta = (2.0 * kPi / 3.0) * i;
-    const Vec3 e(std::cos(theta), std::sin(theta), 0.0);
-    const Vec3 tangent(-std::sin(theta), std::cos(theta), 0.0);
-    const Vec3 lower_hinge = R * e;
-    const Vec3 middle =
-        lower_hinge + L * (-std::cos(alpha_rad[i]) * e + std::sin(alpha_rad[i]) * Vec3::UnitZ());
+    const Vec3 tangent = leg::hinge_axis(i);
+    const Vec3 lower_hinge = R * leg::kHingeDirections[i];
+    const Vec3 middle = leg::middle_joint(g, i, alpha_rad[i]);
     // The upper hinge and axis are the mirror images of the lower ones in the mid-plane.
     const Vec3 upper_hinge = lower_hinge - 2.0 * (n.dot(lower_hinge) - half_h) * n;
     const Vec3 upper_axis = tangent - 2.0 * n.dot(tangent) * n;

@@ -1,6 +1,7 @@
 #include "controller/kinematics/inverse_kinematics.hpp"
 
 #include "controller/kinematics/forward_conditioning.hpp"
+#include "controller/kinematics/leg_geometry.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -8,27 +9,13 @@
 #include <limits>
 
 namespace zenith::ctl {
+using leg::kHingeDirections;
+using leg::middle_joint;
+using leg::middle_joint_velocity;
+
 namespace {
 
-// Unit vectors e_i towards the hinges at 0°, 120°, 240°.
-const std::array<Vec3, 3> kHingeDirections = {
-    Vec3(1.0, 0.0, 0.0),
-    Vec3(-0.5, 0.5 * std::sqrt(3.0), 0.0),
-    Vec3(-0.5, -0.5 * std::sqrt(3.0), 0.0),
-};
-
 bool finite(const Vec3& v) noexcept { return v.allFinite(); }
-
-Vec3 middle_joint(const MountGeometry& g, int leg, double alpha_rad) noexcept {
-  const Vec3& e = kHingeDirections[leg];
-  const double r = g.hinge_radius_m - g.link_length_m * std::cos(alpha_rad);
-  return r * e + g.link_length_m * std::sin(alpha_rad) * Vec3::UnitZ();
-}
-
-// Unit velocity of the middle joint as α grows: ∂G/∂α / L.
-Vec3 middle_joint_velocity(int leg, double alpha_rad) noexcept {
-  return std::sin(alpha_rad) * kHingeDirections[leg] + std::cos(alpha_rad) * Vec3::UnitZ();
-}
 
 }  // namespace
 
