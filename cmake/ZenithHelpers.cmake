@@ -25,3 +25,16 @@ function(zenith_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark zenith_warnings)
 endfunction()
+
+# zenith_add_idl(NAME FILES file.idl...)
+# Generates C types from IDL with Cyclone's idlc and compiles them once into a static library
+# NAME, which links Cyclone DDS. Consumers include "<file>.h".
+function(zenith_add_idl name)
+  cmake_parse_arguments(ARG "" "" "FILES" ${ARGN})
+  idlc_generate(TARGET ${name}_idlc FILES ${ARG_FILES} WARNINGS no-implicit-extensibility)
+  get_target_property(generated ${name}_idlc INTERFACE_SOURCES)
+  add_library(${name} STATIC ${generated})
+  add_dependencies(${name} ${name}_idlc_generate)
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(${name} PUBLIC CycloneDDS::ddsc)
+endfunction()

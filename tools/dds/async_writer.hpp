@@ -1,0 +1,145 @@
+// Publishing from a real-time path without blocking: publish() copies the sample into a
+// preallocated single-producer ring and returns; a thread of its own hands the samples to
+// dds_write. A full ring refuses the sample and counts it (the sequence numbers inside the
+// samples let the reader see the gap too). Nothing on the publish() path allocates, locks or
+// makes a system call unless the writer thread is asleep.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace zenith::dds {
+
+struct AsyncWriterStats {
+  std::uint64_t published = 0;     ///< accepted into the ring
+  std::uint64_t written = 0;       ///< handed to DDS successfully
+  std::uint64_t dropped_full = 0;  ///< refused: the ring was full
+  std::uint64_t write_errors = 0;  ///< dds_write failed (timeout or error)
+};
+
+enum class DrainMode : std::uint8_t {
+  kThread,  ///< a thread drains the ring (production)
+  kManual,  ///< the owner calls drain() (tests and single-threaded tools)
+};
+
+template <class T>
+class AsyncWriter {
+ public:
+  /// `writer` is a DDS data writer of T; the ring holds `capacity` samples (rounded up to a
+  /// power of two).
+  AsyncWriter(dds_entity_t writer, std::size_t capacity, DrainMode mode = DrainMode::kThread)
+      : writer_(writer), slots_(round_up_pow2(capacity)), mask_(slots_.size() - 1) {
+    if (mode == DrainMode::kThread) thread_ = std::thread([this] { run(); });
+  }
+
+  ~AsyncWriter() {
+    stop_.store(true, std::memory_order_seq_cst);
+    wake();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  AsyncWriter(const AsyncWriter&) = delete;
+  AsyncWriter& operator=(const AsyncWriter&) = delete;
+
+  /// Single producer. False (and counted) when the ring is full.
+  bool publish(const T& sample) noexcept {
+    const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail - head_.load(std::memory_order_acquire) > mask_) {
+      dropped_full_.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
+    slots_[tail & mask_] = sample;
+    tail_.store(tail + 1, std::memory_order_seq_cst);
+    published_.fetch_add(1, std::memory_order_relaxed);
+    if (sleeping_.load(std::memory_order_seq_cst)) wake();
+    return true;
+  }
+
+  /// Writes everything queued; returns how many samples it took from the ring. kManual only, or
+  /// from the thread itself.
+  std::size_t drain() noexcept {
+    std::size_t n = 0;
+    for (;;) {
+      const std::uint64_t head = head_.load(std::memory_order_relaxed);
+      if (head == tail_.load(std::memory_order_acquire)) return n;
+      if (dds_write(writer_, &slots_[head & mask_]) == DDS_RETCODE_OK) {
+        written_.fetch_add(1, std::memory_order_relaxed);
+      } else {
+        write_errors_.fetch_add(1, std::memory_order_relaxed);
+      }
+      head_.store(head + 1, std::memory_order_release);
+      ++n;
+    }
+  }
+
+  /// Waits until the ring is empty and every reader acknowledged (or the timeout passed).
+  /// True when both happened.
+  bool flush(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (head_.load(std::memory_order_acquire) != tail_.load(std::memory_order_acquire)) {
+      if (!thread_.joinable()) drain();
+      if (std::chrono::steady_clock::now() >= deadline) return false;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    return dds_wait_for_acks(writer_, DDS_MSECS(left.count() > 0 ? left.count() : 0)) ==
+           DDS_RETCODE_OK;
+  }
+
+  AsyncWriterStats stats() const noexcept {
+    return {published_.load(std::memory_order_relaxed), written_.load(std::memory_order_relaxed),
+            dropped_full_.load(std::memory_order_relaxed),
+            write_errors_.load(std::memory_order_relaxed)};
+  }
+
+  std::size_t capacity() const noexcept { return slots_.size(); }
+
+ private:
+  static std::size_t round_up_pow2(std::size_t n) {
+    std::size_t p = 1;
+    while (p < n) p <<= 1;
+    return p;
+  }
+
+  void wake() noexcept {
+    sleeping_.store(false, std::memory_order_seq_cst);
+    signal_.fetch_add(1, std::memory_order_seq_cst);
+    signal_.notify_one();
+  }
+
+  void run() noexcept {
+    for (;;) {
+      drain();
+      const std::uint32_t seen = signal_.load(std::memory_order_seq_cst);
+      sleeping_.store(true, std::memory_order_seq_cst);
+      // Dekker-style re-check: either publish() sees sleeping_ and wakes us, or we see its tail.
+      if (head_.load(std::memory_order_relaxed) != tail_.load(std::memory_order_seq_cst)) {
+        sleeping_.store(false, std::memory_order_relaxed);
+        continue;
+      }
+      if (stop_.load(std::memory_order_seq_cst)) break;
+      signal_.wait(seen, std::memory_order_seq_cst);
+    }
+    drain();
+  }
+
+  dds_entity_t writer_;
+  std::vector<T> slots_;
+  std::size_t mask_;
+  alignas(64) std::atomic<std::uint64_t> head_{0};
+  alignas(64) std::atomic<std::uint64_t> tail_{0};
+  alignas(64) std::atomic<bool> sleeping_{false};
+  std::atomic<std::uint32_t> signal_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> published_{0}, written_{0}, dropped_full_{0}, write_errors_{0};
+  std::thread thread_;
+};
+
+}  // namespace zenith::dds

@@ -1,0 +1,24 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Cyclone DDS configuration used by every Zenith process and test (DESIGN.md §6).
+     Everything stays on loopback: the defaults would pick the external interface and multicast.
+     Loopback on Linux has no multicast, so discovery is unicast to 127.0.0.1, probing the
+     participant indices up to MaxAutoParticipantIndex (the default 9 admits about ten processes
+     per host; a bench running cases in parallel has more). The domain id comes from the process
+     (each bench case has its own), so this file applies to any domain. -->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain Id="any">
+    <General>
+      <Interfaces>
+        <NetworkInterface address="127.0.0.1" multicast="false"/>
+      </Interfaces>
+      <AllowMulticast>false</AllowMulticast>
+    </General>
+    <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>60</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="127.0.0.1"/>
+      </Peers>
+    </Discovery>
+  </Domain>
+</CycloneDDS>

@@ -1,0 +1,135 @@
+// The DDS layer on Zenith's loopback configuration: participants, a reliable stream in one
+// process and between two, the non-blocking writer's accounting, and clear set-up errors.
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dds_test_types.h"
+#include "tools/dds/async_writer.hpp"
+#include "tools/dds/entity.hpp"
+
+extern char** environ;
+
+namespace zd = zenith::dds;
+using Ping = zenith_ddstest_Ping;
+
+namespace {
+
+// CTest runs test cases as parallel processes: each gets its own domain.
+dds_domainid_t test_domain() { return static_cast<dds_domainid_t>(150 + getpid() % 80); }
+
+Ping make_ping(unsigned long long seq) {
+  Ping p{};
+  p.seq = seq;
+  p.t_ns = static_cast<long long>(seq) * 1000;
+  p.value[2] = static_cast<double>(seq);
+  return p;
+}
+
+}  // namespace
+
+TEST(DdsConfig, DefaultFileKeepsTrafficOnLoopbackWithoutMulticast) {
+  std::ifstream in(zd::config_path());
+  ASSERT_TRUE(in) << zd::config_path();
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xml = text.str();
+  EXPECT_NE(xml.find("<NetworkInterface address=\"127.0.0.1\""), std::string::npos);
+  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
+  EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>"), std::string::npos);
+}
+
+TEST(DdsConfig, EnvironmentOverridesTheFile) {
+  setenv("ZENITH_DDS_CONFIG", "/nonexistent/zenith.xml", 1);
+  EXPECT_EQ(zd::config_path(), "/nonexistent/zenith.xml");
+  try {
+    zd::Participant p(test_domain());
+    FAIL() << "a missing configuration file must be refused";
+  } catch (const zd::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/zenith.xml"), std::string::npos) << e.what();
+  }
+  unsetenv("ZENITH_DDS_CONFIG");
+}
+
+TEST(DdsParticipant, RefusesADomainIdOutsideThePortMapping) {
+  try {
+    zd::Participant p(300);
+    FAIL() << "domain 300 must be refused";
+  } catch (const zd::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("0..232"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DdsStream, EverySampleArrivesInOrderWithinOneProcess) {
+  zd::Participant pub(test_domain());
+  zd::Participant sub(test_domain());  // a second participant shares the process's domain
+  const auto qos = zd::reliable_stream_qos();
+  zd::Reader<Ping> reader(sub, zenith_ddstest_Ping_desc, "ping", qos.get());
+  zd::Entity writer = zd::make_writer(pub, zenith_ddstest_Ping_desc, "ping", qos.get());
+  ASSERT_TRUE(zd::wait_for_matches(writer.get(), 1, std::chrono::seconds(10)));
+
+  constexpr unsigned long long kCount = 2000;
+  std::vector<Ping> got;
+  {
+    zd::AsyncWriter<Ping> async(writer.get(), 4096);
+    for (unsigned long long i = 0; i < kCount; ++i) ASSERT_TRUE(async.publish(make_ping(i)));
+    ASSERT_TRUE(async.flush(std::chrono::seconds(10)));
+    EXPECT_EQ(async.stats().written, kCount);
+    EXPECT_EQ(async.stats().dropped_full, 0u);
+  }
+  while (got.size() < kCount && reader.wait(std::chrono::seconds(5))) reader.take(got);
+  ASSERT_EQ(got.size(), kCount);
+  for (unsigned long long i = 0; i < kCount; ++i) {
+    ASSERT_EQ(got[i].seq, i);
+    ASSERT_EQ(got[i].value[2], static_cast<double>(i));
+  }
+  EXPECT_EQ(reader.samples_lost(), 0u);
+}
+
+TEST(DdsAsyncWriter, AFullRingRefusesAndCountsInsteadOfBlocking) {
+  zd::Participant pub(test_domain());
+  const auto qos = zd::reliable_stream_qos();
+  zd::Entity writer = zd::make_writer(pub, zenith_ddstest_Ping_desc, "ring", qos.get());
+  zd::AsyncWriter<Ping> async(writer.get(), 6, zd::DrainMode::kManual);
+  ASSERT_EQ(async.capacity(), 8u);
+  int accepted = 0;
+  for (int i = 0; i < 11; ++i) accepted += async.publish(make_ping(static_cast<unsigned>(i)));
+  EXPECT_EQ(accepted, 8);
+  EXPECT_EQ(async.stats().dropped_full, 3u);
+  EXPECT_EQ(async.drain(), 8u);
+  EXPECT_EQ(async.stats().written, 8u);
+  EXPECT_TRUE(async.publish(make_ping(99)));  // room again after the drain
+  EXPECT_EQ(async.stats().published, 9u);
+}
+
+TEST(DdsStream, SamplesCrossProcessesOnLoopback) {
+  const dds_domainid_t domain = test_domain();
+  zd::Participant sub(domain);
+  const auto qos = zd::reliable_stream_qos();
+  zd::Reader<Ping> reader(sub, zenith_ddstest_Ping_desc, "cross", qos.get());
+
+  const std::string domain_arg = std::to_string(domain);
+  const char* argv[] = {ZENITH_DDS_TEST_PUBLISHER, domain_arg.c_str(), "cross", "500", nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+
+  std::vector<Ping> got;
+  while (got.size() < 500 && reader.wait(std::chrono::seconds(20))) reader.take(got);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  ASSERT_EQ(got.size(), 500u);
+  for (unsigned long long i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i].seq, i);
+    ASSERT_STREQ(got[i].name, "child");
+  }
+}
