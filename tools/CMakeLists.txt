@@ -7,6 +7,7 @@ target_link_libraries(zenith_allocation_counter PRIVATE zenith_warnings)
 add_library(zenith_workspace_analysis zenith_kin/workspace_analysis.cpp)
 target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinematics PRIVATE zenith_warnings)
 
+add_subdirectory(config)
 add_subdirectory(dds)
 
 add_executable(zenith-kin zenith_kin/zenith_kin_main.cpp zenith_kin/fk_command.cpp
