@@ -1,2 +1,3 @@
 add_subdirectory(kinematics)
 add_subdirectory(faults)
+add_subdirectory(truth)

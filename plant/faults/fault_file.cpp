@@ -60,7 +60,7 @@ FaultSpec parse_one(const config::YamlReader& r, const YAML::Node& node, const c
     } else if (e.key == "kind") {
       // read above
     } else {  // the kind's parameter
-      f.value = f.kind == FaultKind::kDriveFault
+      f.value = (f.kind == FaultKind::kDriveFault || f.kind == FaultKind::kBusCorrupt)
                     ? static_cast<double>(r.integer(e.value, e.loc,
                                                     static_cast<std::int64_t>(ki.parameter_min),
                                                     static_cast<std::int64_t>(ki.parameter_max)))

@@ -22,9 +22,9 @@ enum class FaultKind : std::uint8_t {
   kFollowingError,  ///< drive: the joint lags its motor by offset_deg
   kJam,             ///< leg: the lower joint locked
   kWindGust,        ///< mechanism: a gust of speed_m_s
-  kBusDrop,         ///< bus: frames of the node dropped with probability
+  kBusDrop,         ///< bus: frames of the node dropped
   kBusDelay,        ///< bus: frames of the node delayed by delay_ms
-  kBusCorrupt,      ///< bus: frames of the node corrupted with probability
+  kBusCorrupt,      ///< bus: data byte 0 of the node's frames XOR xor_mask
 };
 inline constexpr std::size_t kFaultKindCount = 14;
 
@@ -71,12 +71,12 @@ inline constexpr std::array<FaultKindInfo, kFaultKindCount> kFaultKinds{{
    "the leg's lower joint is locked mechanically"},
   {FaultKind::kWindGust, "wind_gust", false, false, false, true, "speed_m_s", true, 0, 0.1, 80,
    "a gust of this speed on top of the mean wind"},
-  {FaultKind::kBusDrop, "bus_drop", true, true, false, false, "probability", false, 1, 1e-6, 1,
-   "the built-in bus drops the node's frames"},
+  {FaultKind::kBusDrop, "bus_drop", true, true, false, false, "", false, 0, 0, 0,
+   "the built-in bus drops every frame of the node (its id & 0x7F)"},
   {FaultKind::kBusDelay, "bus_delay", true, true, false, false, "delay_ms", true, 0, 0.001, 1000,
    "the built-in bus delays the node's frames"},
-  {FaultKind::kBusCorrupt, "bus_corrupt", true, true, false, false, "probability", false, 1,
-   1e-6, 1, "the built-in bus corrupts the node's frames (receivers see error frames)"},
+  {FaultKind::kBusCorrupt, "bus_corrupt", true, true, false, false, "xor_mask", false, 1, 1,
+   255, "the built-in bus XORs data byte 0 of the node's frames with this mask"},
 }};
 // clang-format on
 

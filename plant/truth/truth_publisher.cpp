@@ -1,0 +1,60 @@
+#include "plant/truth/truth_publisher.hpp"
+
+namespace zenith::plant {
+
+TruthPublisher::TruthPublisher(dds_domainid_t domain, std::size_t ring_samples)
+    : participant_(domain),
+      truth_writer_(dds::make_writer(participant_, zenith_plant_PlantTruth_desc, kTruthTopic,
+                                     dds::reliable_stream_qos().get())),
+      event_writer_(dds::make_writer(participant_, zenith_plant_PlantEvent_desc, kEventTopic,
+                                     dds::reliable_stream_qos().get())),
+      commands_(participant_, zenith_plant_PlantFaultCommand_desc, kFaultCommandTopic,
+                dds::reliable_stream_qos().get()),
+      truth_(std::make_unique<dds::AsyncWriter<PlantTruth>>(truth_writer_.get(), ring_samples)),
+      events_(std::make_unique<dds::AsyncWriter<PlantEvent>>(event_writer_.get(), 1024)) {}
+
+TruthPublisher::~TruthPublisher() {
+  // The writers' threads drain before the DDS writers go.
+  truth_.reset();
+  events_.reset();
+}
+
+bool TruthPublisher::publish(PlantTruth& truth) noexcept {
+  truth.seq = truth_seq_;
+  truth.events_published = event_seq_;
+  if (!truth_->publish(truth)) return false;
+  ++truth_seq_;
+  return true;
+}
+
+bool TruthPublisher::event(std::int64_t t_ns, std::string_view kind, std::string_view target,
+                           std::string_view fault, std::string_view detail, double value) noexcept {
+  PlantEvent e{};
+  e.seq = event_seq_;
+  e.t_ns = t_ns;
+  copy_bounded(e.kind, kind);
+  copy_bounded(e.target, target);
+  copy_bounded(e.fault, fault);
+  copy_bounded(e.detail, detail);
+  e.value = value;
+  if (!events_->publish(e)) return false;
+  ++event_seq_;
+  return true;
+}
+
+std::vector<PlantFaultCommand> TruthPublisher::take_fault_commands() {
+  std::vector<PlantFaultCommand> out;
+  commands_.take(out);
+  return out;
+}
+
+bool TruthPublisher::flush(std::chrono::milliseconds timeout) {
+  const bool events_ok = events_->flush(timeout);
+  return truth_->flush(timeout) && events_ok;
+}
+
+TruthPublisherStats TruthPublisher::stats() const noexcept {
+  return {truth_->stats(), events_->stats()};
+}
+
+}  // namespace zenith::plant
