@@ -1,0 +1,33 @@
+# CANopen slaves of the plant emulator: CiA 301 node (NMT, heartbeat, SDO server, EMCY), CiA 406
+# encoders and CiA 402 drives in CSP. Pure logic: frames in, frames out, time passed in.
+add_library(zenith_plant_canopen
+  cia402_state_machine.cpp
+  drive_node.cpp
+  encoder_node.cpp
+  error_state.cpp
+  object_table.cpp
+  object_dictionary.cpp
+  sdo_server.cpp
+  slave_node.cpp)
+target_include_directories(zenith_plant_canopen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_plant_canopen PUBLIC zenith_can_frames PRIVATE zenith_warnings)
+
+zenith_add_test(zenith_plant_canopen_test
+  SOURCES
+    test/cia402_state_machine_test.cpp
+    test/drive_csp_test.cpp
+    test/drive_state_test.cpp
+    test/emcy_test.cpp
+    test/encoder_node_test.cpp
+    test/heartbeat_test.cpp
+    test/no_allocation_test.cpp
+    test/object_dictionary_test.cpp
+    test/object_table_test.cpp
+    test/sdo_server_test.cpp
+    test/slave_nmt_test.cpp
+  LIBS zenith_plant_canopen zenith_allocation_counter
+  LABELS unit)
+if(TARGET zenith_plant_canopen_test)
+  target_compile_definitions(zenith_plant_canopen_test PRIVATE
+    ZENITH_PLANT_CANOPEN_DOC="${PROJECT_SOURCE_DIR}/docs/plant-canopen.md")
+endif()
