@@ -1,4 +1,7 @@
 add_subdirectory(kinematics)
 add_subdirectory(faults)
 add_subdirectory(truth)
+add_subdirectory(sensors)
 add_subdirectory(canopen)
+add_subdirectory(physics)
+add_subdirectory(app)

@@ -10,8 +10,8 @@ TruthPublisher::TruthPublisher(dds_domainid_t domain, std::size_t ring_samples)
                                      dds::reliable_stream_qos().get())),
       commands_(participant_, zenith_plant_PlantFaultCommand_desc, kFaultCommandTopic,
                 dds::reliable_stream_qos().get()),
-      truth_(std::make_unique<dds::AsyncWriter<PlantTruth>>(truth_writer_.get(), ring_samples)),
-      events_(std::make_unique<dds::AsyncWriter<PlantEvent>>(event_writer_.get(), 1024)) {}
+      truth_(std::make_unique<dds::AsyncWriter<TruthSample>>(truth_writer_.get(), ring_samples)),
+      events_(std::make_unique<dds::AsyncWriter<TruthEvent>>(event_writer_.get(), 1024)) {}
 
 TruthPublisher::~TruthPublisher() {
   // The writers' threads drain before the DDS writers go.
@@ -19,7 +19,7 @@ TruthPublisher::~TruthPublisher() {
   events_.reset();
 }
 
-bool TruthPublisher::publish(PlantTruth& truth) noexcept {
+bool TruthPublisher::publish(TruthSample& truth) noexcept {
   truth.seq = truth_seq_;
   truth.events_published = event_seq_;
   if (!truth_->publish(truth)) return false;
@@ -29,7 +29,7 @@ bool TruthPublisher::publish(PlantTruth& truth) noexcept {
 
 bool TruthPublisher::event(std::int64_t t_ns, std::string_view kind, std::string_view target,
                            std::string_view fault, std::string_view detail, double value) noexcept {
-  PlantEvent e{};
+  TruthEvent e{};
   e.seq = event_seq_;
   e.t_ns = t_ns;
   copy_bounded(e.kind, kind);
@@ -42,8 +42,8 @@ bool TruthPublisher::event(std::int64_t t_ns, std::string_view kind, std::string
   return true;
 }
 
-std::vector<PlantFaultCommand> TruthPublisher::take_fault_commands() {
-  std::vector<PlantFaultCommand> out;
+std::vector<FaultCommandSample> TruthPublisher::take_fault_commands() {
+  std::vector<FaultCommandSample> out;
   commands_.take(out);
   return out;
 }

@@ -1,0 +1,62 @@
+// Everything zenith-plant is configured with, from one YAML file (or the defaults: the typical
+// profile and the default node ids). The file is flat; its keys:
+//
+//   profile, physics, drives, sensors, loads   the plant model (plant/physics/plant_config.hpp)
+//   geometry:                                  the mechanism (plant/kinematics/geometry_file.hpp)
+//   nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}     CANopen node ids, legs 1..3
+//   canopen:                                   power-on values of the slaves' objects
+//     heartbeat_ms: 0                          0x1017 of every node (the master sets its own)
+//     drive_pu_per_rev: 1048576                drive position units per joint revolution
+//     rpdo_timeout_ms: 0                       0x1400:05 of the drives (0: off until set)
+//     following_error_window_pu: 8192          0x6065
+//     following_error_timeout_ms: 50           0x6066
+//     encoder_transmission_type: 254           0x1800:02 (254: cyclic on 0x6200; 1..240: SYNC)
+//     encoder_cyclic_timer_ms: 10              0x6200
+//   truth: {rate_hz: 100}                      ground truth over DDS, 1..1000 Hz
+//   faults: [...]                              the fault timeline (plant/faults/fault_file.hpp)
+//
+// Fault times are seconds from the plant's start on the bus clock. Errors name file, line and
+// field; they are thrown as std::runtime_error subclasses (config::ConfigError,
+// PlantConfigError, GeometryFileError).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "can_frames/frames/node_map.hpp"
+#include "plant/faults/fault_timeline.hpp"
+#include "plant/kinematics/geometry_file.hpp"
+#include "plant/physics/plant_params.hpp"
+
+namespace zenith::plant {
+
+struct CanopenSettings {
+  std::uint16_t heartbeat_ms = 0;
+  std::uint32_t drive_pu_per_rev = 1u << 20;
+  std::uint16_t rpdo_timeout_ms = 0;
+  std::uint32_t following_error_window_pu = 8192;
+  std::uint16_t following_error_timeout_ms = 50;
+  std::uint8_t encoder_transmission_type = 254;
+  std::uint16_t encoder_cyclic_timer_ms = 10;
+};
+
+struct PlantSetup {
+  std::string source = "<defaults>";  ///< the file it came from
+  PlantParams params = profile("typical");
+  GeometryConfig geometry;
+  can::NodeMap nodes = can::kDefaultNodeMap;
+  CanopenSettings canopen;
+  double truth_rate_hz = 100.0;
+  std::vector<FaultSpec> faults;
+};
+
+/// The defaults: typical profile, nominal geometry, default node ids, no faults.
+PlantSetup default_plant_setup();
+/// Throws (see above).
+PlantSetup load_plant_setup(const std::filesystem::path& path);
+PlantSetup parse_plant_setup_string(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace zenith::plant

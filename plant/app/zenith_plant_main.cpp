@@ -1,0 +1,142 @@
+// zenith-plant: the plant emulator. Three CiA 406 encoders and three CiA 402 drives on the bus,
+// moving an emulated mechanism with realistic errors; ground truth over DDS.
+//
+//   zenith-plant --bus URI [--config FILE] [--seed N] [--dds-domain N | --no-dds]
+//                [--duration-s S] [--check-config] [--quiet]
+//
+// Exit status: 0 after a stop request, the bus closing or --duration-s; 1 when the bus failed;
+// 2 for bad arguments or configuration (the message names the file, line and field).
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/sim_bus.hpp"
+#include "plant/app/plant_runner.hpp"
+#include "plant/app/plant_setup.hpp"
+#include "plant/truth/truth_publisher.hpp"
+#include "tools/process/stop_signal.hpp"
+
+namespace {
+
+using namespace zenith;
+
+// The frames the plant acts on: NMT, SYNC, the drives' RPDO1 and SDO requests to its nodes.
+// Only NMT, SYNC and SDO need to wake it; RPDOs take effect at the next SYNC.
+std::vector<can::CanFilter> receive_filters(const can::NodeMap& nodes) {
+  std::vector<can::CanFilter> f = {{0x000, 0x7FF}, {0x080, 0x7FF}};
+  for (const auto n : nodes.drive_nodes) f.push_back({0x200u + n, 0x7FF});
+  for (const auto n : nodes.drive_nodes) f.push_back({0x600u + n, 0x7FF});
+  for (const auto n : nodes.encoder_nodes) f.push_back({0x600u + n, 0x7FF});
+  return f;
+}
+
+std::vector<can::CanFilter> wake_filters(const can::NodeMap& nodes) {
+  std::vector<can::CanFilter> f = {{0x000, 0x7FF}, {0x080, 0x7FF}};
+  for (const auto n : nodes.drive_nodes) f.push_back({0x600u + n, 0x7FF});
+  for (const auto n : nodes.encoder_nodes) f.push_back({0x600u + n, 0x7FF});
+  return f;
+}
+
+void print_setup(const plant::PlantSetup& s, const std::string& uri, std::optional<int> domain) {
+  std::fprintf(
+      stderr,
+      "zenith-plant: bus %s, config %s, profile %s, seed %llu, drives %u/%u/%u, "
+      "encoders 0x%02X/0x%02X/0x%02X, %zu fault(s), truth %s\n",
+      uri.c_str(), s.source.c_str(), s.params.profile.c_str(),
+      static_cast<unsigned long long>(s.params.physics.seed), s.nodes.drive_nodes[0],
+      s.nodes.drive_nodes[1], s.nodes.drive_nodes[2], s.nodes.encoder_nodes[0],
+      s.nodes.encoder_nodes[1], s.nodes.encoder_nodes[2], s.faults.size(),
+      domain ? fmt::format("on DDS domain {} at {} Hz", *domain, s.truth_rate_hz).c_str() : "off");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
+  std::string uri, config_path;
+  std::optional<std::uint64_t> seed;
+  int dds_domain = 0;
+  bool no_dds = false, check_only = false, quiet = false;
+  double duration_s = 0.0;
+  app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
+  app.add_option("--config", config_path, "plant configuration (YAML); default: typical profile");
+  app.add_option("--seed", seed, "seed of every random draw (overrides physics.seed)");
+  app.add_option("--dds-domain", dds_domain, "DDS domain of the ground truth (0..232)")
+      ->check(CLI::Range(0, 232));
+  app.add_flag("--no-dds", no_dds, "publish no ground truth");
+  app.add_option("--duration-s", duration_s, "stop after this long on the bus clock")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
+  app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 2;
+  }
+
+  plant::PlantSetup setup;
+  try {
+    setup =
+        config_path.empty() ? plant::default_plant_setup() : plant::load_plant_setup(config_path);
+    if (seed) setup.params.physics.seed = *seed;
+    plant::validate(setup.params);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 2;
+  }
+  const std::optional<int> domain = no_dds ? std::nullopt : std::optional<int>(dds_domain);
+  if (!quiet || check_only) print_setup(setup, uri, domain);
+  if (check_only) return 0;
+
+  try {
+    process::install_stop_handlers();
+    can::BusOptions options;
+    options.client_name = "plant";
+    options.filters = receive_filters(setup.nodes);
+    const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
+    std::unique_ptr<can::sim::SimBusControl> control;
+    if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
+      const auto wake = wake_filters(setup.nodes);
+      sim->set_wake_filters(wake);
+      control = std::make_unique<can::sim::SimBusControl>(uri.substr(4));
+    }
+    std::unique_ptr<plant::TruthPublisher> truth;
+    if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain);
+    plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
+    const plant::RunEnd end =
+        runner.run(duration_s > 0 ? static_cast<std::int64_t>(duration_s * 1e9) : plant::kNever);
+    bool flushed = true;
+    if (truth) flushed = truth->flush(std::chrono::seconds(2));
+    const auto& st = runner.stats();
+    if (!quiet) {
+      std::fprintf(stderr,
+                   "zenith-plant: %s after %.3f s: %llu frames in, %llu out, %llu send failures, "
+                   "%llu physics steps, %llu wake-ups, %llu truth samples (%llu dropped%s)\n",
+                   plant::to_string(end),
+                   static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
+                   static_cast<unsigned long long>(st.frames_received),
+                   static_cast<unsigned long long>(st.frames_sent),
+                   static_cast<unsigned long long>(st.send_failures),
+                   static_cast<unsigned long long>(st.physics_steps),
+                   static_cast<unsigned long long>(st.wakeups),
+                   static_cast<unsigned long long>(st.truth_samples),
+                   static_cast<unsigned long long>(st.truth_dropped),
+                   flushed ? "" : ", not all acknowledged");
+    }
+    return end == plant::RunEnd::kBusError ? 1 : 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,71 @@
+// Reads the plant-model part of the plant config from YAML: a profile plus overrides of any field.
+//
+//   profile: typical                 # ideal | typical | worn | misassembled (default: typical)
+//   physics:                         # PhysicsParams (plant_params.hpp)
+//     seed: 42
+//     geometry_tolerance: {hinge_position_m: 5e-5}
+//     geometry_draw: {min_fraction: 0, max_fraction: 1}
+//   drives:                          # DriveParams (drive_params.hpp) for all three drives ...
+//     backlash_arcmin: 4
+//     legs:                          # ... and per drive (absent, or exactly 3 entries)
+//       - {backlash_arcmin: 6}
+//       - {}
+//       - {}
+//   sensors:
+//     upper_encoder: {resolution_bits: 17, legs: [...]}   # UpperEncoderParams, same pattern
+//     motor_encoder: {counts_per_rev: 131072}             # MotorEncoderParams, same pattern
+//     upper_zero_tolerance_rad: 1.5e-4
+//     homing_tolerance_joint_rad: 1e-4
+//     zero_offset_draw: {min_fraction: 0, max_fraction: 1}
+//   loads:
+//     payload: {mass_kg: 6, com_upper_m: [0, 0, 0.1]}     # PayloadParams
+//     wind: {mean_speed_m_s: 8}                          # WindParams
+//
+// Keys are the C++ field names (units in the names). Unknown or duplicate keys, wrong types,
+// quoted numbers, non-finite numbers, wrong list lengths and out-of-range values are errors, as
+// are combinations the models reject. Every message reads
+//   <source>:<line>: <field path>: <what was expected>, got <what was found>
+// e.g. `plant.yaml:7: drives.legs[1].backlash_arcmin: expected a number in [0, 120], got "abc"`.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <filesystem>
+#include <initializer_list>
+#include <stdexcept>
+#include <string_view>
+
+#include "plant/kinematics/geometry_file.hpp"
+#include "plant/physics/plant_params.hpp"
+
+namespace zenith::plant {
+
+class PlantConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The plant-model keys of a plant config (profile, physics, drives, sensors, loads).
+inline constexpr std::array<std::string_view, 5> kPlantModelKeys = {"profile", "physics", "drives",
+                                                                    "sensors", "loads"};
+
+/// Reads the plant-model keys of `config`, a mapping (or null: the default profile). Other keys
+/// are errors unless listed in `other_keys` (the sections the caller reads itself, e.g.
+/// "geometry", "canopen"). Throws PlantConfigError.
+PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view source_name,
+                                   std::initializer_list<std::string_view> other_keys = {});
+
+/// A whole plant-model file: the keys above plus an optional `geometry:` section
+/// (plant/kinematics/geometry_file.hpp).
+struct PlantModelConfig {
+  PlantParams params;
+  GeometryConfig geometry;
+};
+
+/// Parses such a file's text; `source_name` stands for the file name in messages.
+PlantModelConfig parse_plant_model_string(std::string_view yaml_text, std::string_view source_name);
+/// Reads such a file. Throws PlantConfigError (geometry errors come as GeometryFileError).
+PlantModelConfig load_plant_model_file(const std::filesystem::path& path);
+
+}  // namespace zenith::plant

@@ -1,0 +1,76 @@
+// Everything that defines one emulated plant, as plain data: the physics settings (seed, rates,
+// geometry tolerances), the three drives, the sensors and the loads. profile() gives the named
+// starting points (ideal, typical, worn, misassembled); plant_config.hpp reads them from YAML
+// with overrides. Defaults (= the typical profile) and their sources: docs/plant-model.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "plant/physics/drive_params.hpp"
+#include "plant/physics/payload.hpp"
+#include "plant/sensors/motor_encoder.hpp"
+#include "plant/sensors/upper_encoder.hpp"
+
+namespace zenith::plant {
+
+/// Manufacturing tolerances of the mechanism (each a +- bound per component).
+struct GeometryTolerances {
+  double hinge_position_m = 5e-5;        ///< each coordinate of each hinge
+  double hinge_radius_m = 3e-5;          ///< lower and upper hinge circle radius
+  double axis_tilt_rad = 2e-4;           ///< each tilt angle of each joint axis
+  double link_length_m = 2e-5;           ///< each link
+  double boresight_offset_rad = 8.7e-4;  ///< reflector on the platform (0.05 deg)
+};
+
+/// How errors are drawn from tolerances: |error| uniform in [min_fraction, max_fraction] x
+/// tolerance, with a random sign. {0, 0} draws nothing (the explicit values only).
+struct ToleranceDraw {
+  double min_fraction = 0.0;
+  double max_fraction = 0.0;
+};
+
+struct PhysicsParams {
+  std::uint64_t seed = 1;            ///< every random draw of the plant derives from it
+  std::int64_t step_ns = 1'000'000;  ///< physics step (1 kHz)
+  int substeps = 4;                  ///< drive loop / mechanics substeps per step (4 kHz)
+  /// Full forward solve at least every this many steps, and whenever alpha moved more than
+  /// linearisation_limit_rad since the last one; in between beta and the pose are the solve's
+  /// first-order update (plant_physics.hpp). 1 = solve every step.
+  int kinematics_every_steps = 10;
+  double linearisation_limit_rad = 1e-3;
+  /// Initial alpha of all three joints; NaN = the home angle asin(H / 2L).
+  double initial_joint_rad = std::numeric_limits<double>::quiet_NaN();
+  GeometryTolerances geometry_tolerance;
+  ToleranceDraw geometry_draw{0.0, 1.0};
+};
+
+struct SensorParams {
+  std::array<UpperEncoderParams, 3> upper{};
+  std::array<MotorEncoderParams, 3> motor{};
+  double upper_zero_tolerance_rad = 1.5e-4;  ///< encoder zeroing at assembly (~1.6 counts)
+  double homing_tolerance_joint_rad = 1e-4;  ///< drive homing, joint side
+  ToleranceDraw zero_offset_draw{0.0, 1.0};  ///< applies to both kinds of zero offset
+};
+
+struct PlantParams {
+  std::string profile = "typical";  ///< the profile these started from (informational)
+  PhysicsParams physics;
+  std::array<DriveParams, 3> drives{};
+  SensorParams sensors;
+  LoadParams loads;
+};
+
+/// The named profiles: ideal, typical, worn, misassembled. Throws std::invalid_argument for any
+/// other name (the message lists the valid ones).
+PlantParams profile(std::string_view name);
+std::span<const std::string_view> profile_names() noexcept;
+
+/// Checks what the constructors would reject, naming the field (std::invalid_argument).
+void validate(const PlantParams& params);
+
+}  // namespace zenith::plant
