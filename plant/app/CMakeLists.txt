@@ -10,3 +10,12 @@ target_link_libraries(zenith_plant_app
 add_executable(zenith-plant zenith_plant_main.cpp)
 target_link_libraries(zenith-plant PRIVATE zenith_plant_app zenith_process CLI11::CLI11 fmt::fmt
                                            zenith_warnings)
+
+if(ZENITH_BUILD_TESTS)
+  zenith_add_test(zenith_plant_process_test SOURCES test/plant_process_test.cpp
+                  LIBS zenith_can_sim zenith_can_frames LABELS integration)
+  target_compile_definitions(zenith_plant_process_test PRIVATE
+    ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
+    ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_plant_process_test zenith-plant zenith-canbus)
+endif()
