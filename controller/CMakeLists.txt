@@ -1,1 +1,2 @@
 add_subdirectory(kinematics)
+add_subdirectory(canopen)
