@@ -104,7 +104,6 @@ PlantRunner::~PlantRunner() = default;
 
 void PlantRunner::power_on(std::int64_t now_ns) {
   t0_ns_ = now_ns;
-  next_truth_ns_ = now_ns;  // the first sample describes the start
   next_command_poll_ns_ = now_ns;
   // Fault times are relative to the start: rebuild the timeline on the bus clock.
   std::vector<FaultSpec> absolute = setup_.faults;
@@ -115,6 +114,7 @@ void PlantRunner::power_on(std::int64_t now_ns) {
   faults_ = FaultTimeline(std::move(absolute));
   install_bus_faults();
   publish_truth();
+  next_truth_ns_ = now_ns + truth_period_ns_;
   for (auto& node : drives_) node->power_on(now_ns, sink_);
   for (auto& node : encoders_) node->power_on(now_ns, sink_);
   send_emitted();

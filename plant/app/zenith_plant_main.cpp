@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   int dds_domain = 0;
   bool no_dds = false, check_only = false, quiet = false;
   double duration_s = 0.0;
+  int wait_readers = 0;
   app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
   app.add_option("--config", config_path, "plant configuration (YAML); default: typical profile");
   app.add_option("--seed", seed, "seed of every random draw (overrides physics.seed)");
@@ -71,6 +72,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-dds", no_dds, "publish no ground truth");
   app.add_option("--duration-s", duration_s, "stop after this long on the bus clock")
       ->check(CLI::PositiveNumber);
+  app.add_option("--wait-for-truth-readers", wait_readers,
+                 "before powering on, wait up to 20 s for this many truth readers")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
   app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
   try {
@@ -110,6 +114,12 @@ int main(int argc, char** argv) {
     }
     std::unique_ptr<plant::TruthPublisher> truth;
     if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain);
+    if (truth && wait_readers > 0 &&
+        !truth->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
+      std::fprintf(stderr, "zenith-plant: %d truth reader(s) did not appear within 20 s\n",
+                   wait_readers);
+      return 1;
+    }
     plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
     const plant::RunEnd end =
         runner.run(duration_s > 0 ? static_cast<std::int64_t>(duration_s * 1e9) : plant::kNever);

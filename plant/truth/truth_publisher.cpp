@@ -48,6 +48,15 @@ std::vector<FaultCommandSample> TruthPublisher::take_fault_commands() {
   return out;
 }
 
+bool TruthPublisher::wait_for_readers(int count, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  if (!dds::wait_for_matches(truth_writer_.get(), count, timeout)) return false;
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now());
+  return dds::wait_for_matches(event_writer_.get(), count,
+                               left.count() > 0 ? left : std::chrono::milliseconds(0));
+}
+
 bool TruthPublisher::flush(std::chrono::milliseconds timeout) {
   const bool events_ok = events_->flush(timeout);
   return truth_->flush(timeout) && events_ok;

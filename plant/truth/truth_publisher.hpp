@@ -43,6 +43,10 @@ class TruthPublisher {
   /// Fault commands that arrived since the last call (not for the 10 ms path: it allocates).
   std::vector<FaultCommandSample> take_fault_commands();
 
+  /// Waits until `count` readers matched both the truth and the event topic (so that nothing
+  /// published from now on is missed). False on timeout.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout);
+
   /// Waits until everything queued reached every reader (or the timeout passed).
   bool flush(std::chrono::milliseconds timeout);
   TruthPublisherStats stats() const noexcept;
