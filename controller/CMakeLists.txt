@@ -1,2 +1,3 @@
 add_subdirectory(kinematics)
+add_subdirectory(control)
 add_subdirectory(canopen)

@@ -1,0 +1,247 @@
+#include "controller/control/control_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "controller/kinematics/estimator.hpp"
+#include "controller/kinematics/inverse_kinematics.hpp"
+
+namespace zenith::ctl {
+namespace {
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+const ControlConfig& checked(const ControlConfig& config) {
+  if (auto error = validate(config); !error.empty()) {
+    throw std::invalid_argument("ControlConfig: " + error);
+  }
+  return config;
+}
+
+}  // namespace
+
+ControlLaw::ControlLaw(const ControlConfig& config)
+    : config_(checked(config)),
+      cycle_s_(seconds(config.cycle_ns)),
+      pi_(config.gains),
+      limiter_(config.joints, seconds(config.cycle_ns)) {}
+
+double ControlLaw::transfer_weight(std::int64_t sync_ns) const noexcept {
+  const double s = seconds(sync_ns - transfer_start_ns_) / config_.mode_transfer_time_s;
+  if (s <= 0.0) return 1.0;
+  return s > 50.0 ? 0.0 : (1.0 + s) * std::exp(-s);
+}
+
+void ControlLaw::reset(const ControlInputs& in) {
+  mode_ = requested_mode_;
+  const MountGeometry& g = config_.geometry;
+  PointingEstimate alpha_estimate, beta_estimate;
+  const bool alpha_ok = in.alpha_actual_valid &&
+                        estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
+  const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
+                                                   config_.max_beta_age_ns);
+  const bool beta_ok =
+      beta.valid && estimate_pointing(g, beta.beta_rad, beta_estimate) == KinStatus::kOk;
+
+  Vec3 hold = Vec3::UnitZ();
+  if (mode_ == ControlMode::kWorkspace && beta_ok) {
+    hold = beta_estimate.boresight;
+  } else if (alpha_ok) {
+    hold = alpha_estimate.boresight;
+  } else if (beta_ok) {
+    hold = beta_estimate.boresight;
+  }
+  trajectory_ = Trajectory::hold(hold);
+
+  // Targets start where the drives are; the correction is whatever makes the hold pointing map
+  // onto them (the drive-side error as the β estimate sees it), so that nothing moves.
+  JointAngles start = in.alpha_actual_rad;
+  if (!in.alpha_actual_valid) {
+    solve_ik(g, config_.workspace, pointing_from_boresight(hold), start);
+  }
+  limiter_.reset(start);
+  last_valid_wanted_rad_ = start;
+  const Vec2 correction =
+      alpha_ok ? pointing_error_rad(hold, alpha_estimate.boresight) : Vec2(Vec2::Zero());
+  pi_.reset();
+  transfer_correction_rad_.setZero();
+  if (mode_ == ControlMode::kWorkspace) {
+    pi_.initialise(correction, Vec2::Zero());
+  } else {
+    transfer_correction_rad_ = correction;
+  }
+  last_correction_rad_ = correction;
+  transfer_start_ns_ = in.sync_ns - 1'000'000'000'000;  // no transfer in progress
+  last_alpha_rad_ = in.alpha_actual_rad;
+  last_alpha_valid_ = in.alpha_actual_valid;
+  last_sync_ns_ = in.sync_ns;
+  started_ = true;
+}
+
+ValidationResult ControlLaw::command(const Command& command, AcuState state, std::int64_t now_ns) {
+  return apply(prepare(config_, command, state, now_ns, trajectory_.evaluate(now_ns).boresight),
+               now_ns);
+}
+
+PreparedCommand ControlLaw::prepare(const ControlConfig& config, const Command& command,
+                                    AcuState state, std::int64_t now_ns,
+                                    const Vec3& current_boresight) {
+  PreparedCommand out;
+  out.result = validate_command(command, {&config, state, now_ns, current_boresight});
+  if (!out.result.accepted) return out;
+  std::visit(
+      [&](const auto& cmd) {
+        using T = std::decay_t<decltype(cmd)>;
+        if constexpr (std::is_same_v<T, ProgramTrackCommand>) {
+          std::vector<TrackKnot> knots;
+          knots.reserve(cmd.points.size());
+          for (const TrackPoint& p : cmd.points) {
+            knots.push_back({p.t_ns, mount_boresight_from_site(config.alignment, p.site)});
+          }
+          out.action = ProgramTrack(std::move(knots));
+        } else {
+          out.action = cmd;
+        }
+      },
+      command);
+  return out;
+}
+
+ValidationResult ControlLaw::apply(PreparedCommand&& prepared, std::int64_t now_ns) {
+  if (!prepared.result.accepted) return std::move(prepared.result);
+  const Vec3 current = trajectory_.evaluate(now_ns).boresight;
+  std::visit(
+      [&](auto& action) {
+        using T = std::decay_t<decltype(action)>;
+        if constexpr (std::is_same_v<T, HoldCommand>) {
+          trajectory_ = Trajectory::hold(current);
+        } else if constexpr (std::is_same_v<T, PointToCommand>) {
+          const Vec3 target = mount_boresight_from_site(config_.alignment, action.target);
+          trajectory_ = Trajectory::point_to(current, target, config_.slew, now_ns);
+        } else if constexpr (std::is_same_v<T, StowCommand>) {
+          trajectory_ = Trajectory::stow(current, boresight_from_pointing(config_.stow_mount),
+                                         config_.slew, now_ns);
+        } else if constexpr (std::is_same_v<T, ProgramTrack>) {
+          trajectory_ = Trajectory::program_track(std::move(action), current, config_.slew, now_ns);
+        } else {
+          requested_mode_ = action.mode;
+        }
+      },
+      prepared.action);
+  return std::move(prepared.result);
+}
+
+void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
+  const MountGeometry& g = config_.geometry;
+  const LoopGains& k = config_.gains;
+  out = ControlOutputs{};
+  // The measured period drives the integrator and the rate estimate; a missed or doubled cycle
+  // is bounded so that one bad timestamp cannot kick the loop.
+  const double dt_s =
+      started_ ? std::clamp(seconds(in.sync_ns - last_sync_ns_), 0.5 * cycle_s_, 2.0 * cycle_s_)
+               : cycle_s_;
+
+  // Joint rates for the β age compensation: the drives' position actual, else what was commanded.
+  JointAngles rate_rad_s = limiter_.velocity_rad_s();
+  if (in.alpha_actual_valid && last_alpha_valid_) {
+    for (int j = 0; j < 3; ++j)
+      rate_rad_s[j] = (in.alpha_actual_rad[j] - last_alpha_rad_[j]) / dt_s;
+  }
+
+  const ReferenceSample now = trajectory_.evaluate(in.sync_ns);
+  const ReferenceSample ahead = trajectory_.evaluate(in.sync_ns + config_.target_lead_ns);
+  out.commanded = now;
+  out.commanded_mount = pointing_from_boresight(now.boresight);
+  out.trajectory = trajectory_.kind();
+
+  PointingEstimate alpha_estimate;
+  out.alpha_estimate_valid =
+      in.alpha_actual_valid &&
+      estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
+  if (out.alpha_estimate_valid) out.alpha_estimate = alpha_estimate.boresight;
+
+  const CompensatedBeta beta = compensate_beta_age(
+      in.beta, rate_rad_s, in.sync_ns, config_.beta_latency_ns, config_.max_beta_age_ns);
+  out.beta_age_ns = beta.oldest_age_ns;
+  PointingEstimate beta_estimate;
+  bool estimate_ok =
+      beta.valid && estimate_pointing(g, beta.beta_rad, beta_estimate) == KinStatus::kOk;
+  Vec2 error = Vec2::Zero();
+  if (estimate_ok) {
+    error = pointing_error_rad(now.boresight, beta_estimate.boresight);
+    out.beta_estimate = beta_estimate.boresight;
+    if (!(error.norm() <= config_.max_plausible_error_rad)) estimate_ok = false;
+  }
+  out.flags.estimate_invalid = !estimate_ok;
+  if (estimate_ok) out.pointing_error_rad = error;
+
+  // Bumpless switching: the correction carries over, whichever way.
+  if (requested_mode_ != mode_) {
+    if (requested_mode_ == ControlMode::kWorkspace) {
+      pi_.initialise(last_correction_rad_, estimate_ok ? error : Vec2(Vec2::Zero()));
+    } else {
+      transfer_correction_rad_ = last_correction_rad_;
+    }
+    transfer_start_ns_ = in.sync_ns;
+    mode_ = requested_mode_;
+  }
+  out.mode = mode_;
+
+  Vec2 correction = Vec2::Zero();
+  TangentPi::Update pi_update;
+  const bool integrate = mode_ == ControlMode::kWorkspace && estimate_ok;
+  if (mode_ == ControlMode::kWorkspace) {
+    if (integrate) {
+      // Dead zone and input filter at rest, both fading out with the reference's rate.
+      const double at_rest =
+          1.0 - std::min(1.0, now.velocity_rad_s.norm() / k.deadzone_fade_rate_rad_s);
+      // The integral action fades in after a switch from joint mode.
+      pi_update = pi_.update(error, dt_s * (1.0 - transfer_weight(in.sync_ns)),
+                             at_rest * k.rest_deadzone_rad, at_rest * k.rest_filter_s);
+      correction = pi_update.correction_rad;
+      out.flags.integrator_clamped = pi_update.clamped;
+    } else {
+      correction = pi_.held_correction_rad();  // no fresh error: hold, no proportional kick
+    }
+  } else {
+    correction = transfer_weight(in.sync_ns) * transfer_correction_rad_;
+  }
+
+  const Vec2 feedforward =
+      k.velocity_feedforward_s * ahead.velocity_rad_s + k.accel_feedforward_s2 * ahead.accel_rad_s2;
+  out.target_boresight = offset_boresight(ahead.boresight, feedforward + correction);
+
+  JointAngles wanted{};
+  JointAngles wanted_velocity{};
+  out.ik_status =
+      solve_ik(g, config_.workspace, pointing_from_boresight(out.target_boresight), wanted);
+  if (out.ik_status == KinStatus::kOk) {
+    last_valid_wanted_rad_ = wanted;
+    const Vec3 normal = mid_plane_normal_from_boresight(out.target_boresight);
+    const Eigen::Vector3d v = ik_jacobian(g, normal, wanted) * ahead.velocity_rad_s;
+    wanted_velocity = {v.x(), v.y(), v.z()};
+  } else {
+    wanted = last_valid_wanted_rad_;
+    out.flags.workspace_limited = true;
+  }
+
+  const JointLimiterFlags limited = limiter_.apply(wanted, wanted_velocity, out.target_rad);
+  out.target_velocity_rad_s = limiter_.velocity_rad_s();
+  out.flags.rate_limited = limited.rate_limited;
+  out.flags.accel_limited = limited.accel_limited;
+  out.flags.joint_limited = limited.position_limited;
+
+  // Conditional integration: a cycle whose targets were held back does not feed the integrator.
+  if (integrate) pi_.commit(pi_update, !out.flags.target_limited());
+  out.integrator_rad = pi_.integrator_rad();
+  out.correction_rad = correction;
+  last_correction_rad_ = correction;
+
+  last_alpha_rad_ = in.alpha_actual_rad;
+  last_alpha_valid_ = in.alpha_actual_valid;
+  last_sync_ns_ = in.sync_ns;
+  started_ = true;
+}
+
+}  // namespace zenith::ctl

@@ -1,0 +1,133 @@
+// The control law: one step() per 10 ms cycle, after the cycle's SYNC and the drives' and
+// encoders' PDOs have been received. Pure computation; step() never allocates or throws.
+//
+// Per cycle (docs/control-tuning.md has the block diagram and the tuning):
+//   1. reference r(t_sync) for the error and r(t_sync + lead) for the targets (the drives reach
+//      a target two SYNCs after it is computed, see ControlConfig::target_lead_ns);
+//   2. estimates: the patent's from β (each sample carried forward to the SYNC, beta_samples.hpp)
+//      and the prior art's from the drives' position actual through β = α;
+//   3. error e = Log_r(b̂_β) in the tangent plane at r (boresight.hpp);
+//   4. correction u: workspace mode, the PI of tangent_pi.hpp; joint mode, none (after a switch
+//      from workspace mode, the last correction bled out with mode_transfer_time_s);
+//   5. target boresight = Exp_r(lead)(k_v·ṙ + k_a·r̈ + u) → solve_ik → α wanted; when the IK refuses
+//      it, the last valid wanted α is held and workspace_limited is flagged;
+//   6. joint limiter (joint_target_limiter.hpp) → drive targets; when it binds, the integrator
+//      update of this cycle is dropped (anti-windup).
+#pragma once
+
+#include <cstdint>
+
+#include "controller/control/beta_samples.hpp"
+#include "controller/control/command.hpp"
+#include "controller/control/command_validation.hpp"
+#include "controller/control/control_config.hpp"
+#include "controller/control/joint_target_limiter.hpp"
+#include "controller/control/tangent_pi.hpp"
+#include "controller/control/trajectory.hpp"
+#include "controller/kinematics/status.hpp"
+
+namespace zenith::ctl {
+
+struct ControlInputs {
+  std::int64_t sync_ns = 0;        ///< bus time of this cycle's SYNC
+  BetaSamples beta{};              ///< newest sample of each upper encoder
+  JointAngles alpha_actual_rad{};  ///< drives' position actual (0x6064) at the SYNC, joint rad
+  bool alpha_actual_valid = false;
+};
+
+struct ControlFlags {
+  bool rate_limited = false;        ///< a target was held to the joint rate limit
+  bool accel_limited = false;       ///< ... to the joint acceleration limit (or braking curve)
+  bool workspace_limited = false;   ///< IK refused the target pointing; last valid target held
+  bool joint_limited = false;       ///< a target was clamped to the joint position limits
+  bool integrator_clamped = false;  ///< the integrator sits on its limit
+  bool estimate_invalid = false;  ///< no usable β estimate this cycle (missing, stale, implausible)
+
+  bool target_limited() const noexcept {
+    return rate_limited || accel_limited || workspace_limited || joint_limited;
+  }
+};
+
+struct ControlOutputs {
+  JointAngles target_rad{};             ///< drive targets (0x607A), joint rad
+  JointAngles target_velocity_rad_s{};  ///< their rate
+  ControlMode mode = ControlMode::kJoint;
+  TrajectoryKind trajectory = TrajectoryKind::kHold;
+  ReferenceSample commanded;              ///< r(t_sync), mount frame
+  Pointing commanded_mount;               ///< the same in mount az/el (telemetry)
+  Vec3 target_boresight = Vec3::UnitZ();  ///< corrected pointing the targets stand for (t + lead)
+  Vec3 beta_estimate = Vec3::UnitZ();     ///< patent estimate at the SYNC (when valid)
+  Vec3 alpha_estimate = Vec3::UnitZ();    ///< prior-art estimate, β = α
+  bool alpha_estimate_valid = false;
+  Vec2 pointing_error_rad = Vec2::Zero();  ///< Log_r(b̂_β): β estimate − command (when valid)
+  Vec2 correction_rad = Vec2::Zero();      ///< u, tangent plane
+  Vec2 integrator_rad = Vec2::Zero();
+  std::int64_t beta_age_ns = 0;          ///< oldest β sample at the SYNC
+  KinStatus ik_status = KinStatus::kOk;  ///< of the target pointing
+  ControlFlags flags;
+};
+
+/// A validated command, ready to become the active trajectory (see ControlLaw::prepare).
+struct PreparedCommand {
+  ValidationResult result;
+  /// What to do; a program track already converted to the mount frame and splined.
+  std::variant<HoldCommand, PointToCommand, StowCommand, ProgramTrack, ModeCommand> action;
+};
+
+class ControlLaw {
+ public:
+  /// Throws std::invalid_argument with validate(config)'s message for an unusable config.
+  explicit ControlLaw(const ControlConfig& config);
+
+  /// Starts (or restarts) on the mount as it is: holds the current pointing (the β estimate in
+  /// workspace mode, the α estimate in joint mode) with the targets at the position actual, so
+  /// nothing moves. Call once the drives report valid positions.
+  void reset(const ControlInputs& inputs);
+
+  /// Validates a command against the state and, when accepted, makes it the active trajectory
+  /// from `now_ns` (mode commands take effect, bumplessly, at the next step). Allocates.
+  /// prepare() + apply() in one; a long program track costs ≈ 7 µs per point to validate, so a
+  /// loop thread should take tables through prepare() elsewhere and only apply() them.
+  ValidationResult command(const Command& command, AcuState state, std::int64_t now_ns);
+
+  /// Validation and the expensive part of acceptance, on any thread: needs only the config and
+  /// where the antenna is commanded now (ControlOutputs::commanded of the last cycle).
+  static PreparedCommand prepare(const ControlConfig& config, const Command& command,
+                                 AcuState state, std::int64_t now_ns,
+                                 const Vec3& current_boresight);
+
+  /// Makes a prepared command the active trajectory from `now_ns`, if it was accepted. Cheap
+  /// (no validation, no spline), but it may free the previous table. Returns its result.
+  ValidationResult apply(PreparedCommand&& prepared, std::int64_t now_ns);
+
+  /// One control cycle. Never allocates, never throws.
+  void step(const ControlInputs& inputs, ControlOutputs& outputs) noexcept;
+
+  ControlMode mode() const noexcept { return requested_mode_; }
+  const Trajectory& trajectory() const noexcept { return trajectory_; }
+  const ControlConfig& config() const noexcept { return config_; }
+
+ private:
+  ControlConfig config_;
+  double cycle_s_;
+  Trajectory trajectory_;
+  TangentPi pi_;
+  JointTargetLimiter limiter_;
+  ControlMode mode_ = ControlMode::kWorkspace;
+  ControlMode requested_mode_ = ControlMode::kWorkspace;
+  // Mode transfer: the correction is handed over and blended with the weight
+  // w(s) = (1 + s)·e^(−s), s = time since the switch / mode_transfer_time_s, which starts at 1
+  // with zero slope, so that neither the targets nor their rate step. Joint mode bleeds the last
+  // workspace correction out with it; workspace mode fades its integral gain in with 1 − w.
+  double transfer_weight(std::int64_t sync_ns) const noexcept;
+  Vec2 transfer_correction_rad_ = Vec2::Zero();  ///< joint mode: correction being bled out
+  std::int64_t transfer_start_ns_ = 0;
+  Vec2 last_correction_rad_ = Vec2::Zero();
+  JointAngles last_valid_wanted_rad_{};
+  JointAngles last_alpha_rad_{};
+  bool last_alpha_valid_ = false;
+  std::int64_t last_sync_ns_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace zenith::ctl
