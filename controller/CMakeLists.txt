@@ -1,3 +1,4 @@
 add_subdirectory(kinematics)
 add_subdirectory(control)
 add_subdirectory(canopen)
+add_subdirectory(supervision)
