@@ -25,3 +25,7 @@ if(ZENITH_BUILD_TESTS)
     ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
   add_dependencies(zenith_plant_truth_test zenith-plant zenith-canbus)
 endif()
+
+add_executable(zenith-plant-bench bench/plant_bench.cpp)
+target_link_libraries(zenith-plant-bench PRIVATE zenith_can_sim zenith_can_frames CLI11::CLI11
+                                                 fmt::fmt zenith_warnings)
