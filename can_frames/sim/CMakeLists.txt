@@ -1,8 +1,13 @@
-# The built-in bus: daemon, wire protocol, client backend, control API, frame timing.
+# The built-in bus: daemon, wire protocol, shared-memory transport, client backend, control API,
+# frame timing.
 add_library(zenith_can_sim
   bus_daemon.cpp
+  bus_timeline.cpp
   daemon_process.cpp
+  doorbell.cpp
   frame_timing.cpp
+  shm_channel.cpp
+  shm_ring.cpp
   sim_bus.cpp
   wire_protocol.cpp)
 target_include_directories(zenith_can_sim PUBLIC ${PROJECT_SOURCE_DIR})
@@ -12,7 +17,8 @@ add_executable(zenith-canbus canbus_main.cpp)
 target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
 
 zenith_add_test(zenith_can_sim_test
-  SOURCES test/frame_timing_test.cpp test/sim_bus_test.cpp
+  SOURCES test/frame_timing_test.cpp test/shm_transport_test.cpp test/sim_bus_test.cpp
+          test/sim_bus_transport_test.cpp
   LIBS zenith_can_sim zenith_can_bus
   LABELS can)
 if(TARGET zenith_can_sim_test)

@@ -1,7 +1,9 @@
+// The daemon's connections and transport: the Unix socket (joins, hang-ups, control), the
+// shared-memory channels of participants and observers, and the loop that waits on the bell.
 #include "can_frames/sim/bus_daemon.hpp"
 
-#include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -15,15 +17,31 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <new>
 
-#include "can_frames/sim/frame_timing.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
+#include "can_frames/sim/bus_daemon_client.hpp"
 
 namespace zenith::can::sim {
 namespace {
 
-constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
-// An observer that falls this far behind loses frames (counted) rather than stalling the bus.
+constexpr std::int64_t kMaxWaitTuningNs = 10'000'000;
+// An observer (or anyone in real time) that falls this far behind loses frames (counted)
+// rather than stalling the bus.
 constexpr std::size_t kObserverOutboxLimit = 65536;
+// Real time: a client's transmit queue in the daemon, like a controller's FIFO. Beyond it,
+// its sends stay in its ring, which then fills and refuses frames (counted by the client).
+constexpr std::size_t kRealTimeTxQueueLimit = 1024;
+// The sockets are looked at this often while the bus is busy, backing off to the maximum
+// when idle. That bounds how long a join or a dead client's hang-up waits to be noticed.
+constexpr std::int64_t kPollMinNs = 1'000'000, kPollMaxNs = 8'000'000;
+
+std::size_t usable_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) != 0) return 1;
+  return static_cast<std::size_t>(CPU_COUNT(&set));
+}
 
 std::string errno_text(int e) { return std::strerror(e); }
 
@@ -52,39 +70,16 @@ void prepare_private_directory(const std::string& socket_path) {
   }
 }
 
-int arbitration_key(const CanFrame& f) noexcept {
-  // Lower wins. Standard and extended compare on the 11 base bits; at a tie the standard frame
-  // wins (its IDE bit is dominant); then the remaining 18 bits.
-  if (f.flags & kFlagExtended) {
-    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
-  }
-  return static_cast<int>((f.id & 0x7FF) << 19);
-}
-
 }  // namespace
-
-struct BusDaemon::Client {
-  int fd = -1;
-  std::uint32_t id = 0;
-  std::string name;
-  std::uint8_t flags = 0;
-  bool hello_done = false;
-  std::vector<CanFilter> filters;
-  std::vector<CanFilter> wake_filters;  // empty: every delivered frame wakes a blocked receive
-  bool blocked = false;                 // virtual time: waiting in receive or sleep_until
-  std::int64_t wake_ns = 0;
-  bool wake_on_frame = false;
-  std::deque<WireMessage> outbox;
-  std::deque<Pending> tx_queue;
-  std::uint64_t tx_frames = 0, rx_frames = 0, overruns = 0, dropped = 0;
-
-  bool participant() const { return hello_done && !(flags & (kHelloObserver | kHelloControl)); }
-};
 
 BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
   if (options_.bitrate_bps < 10'000 || options_.bitrate_bps > 1'000'000) {
     throw BusError(fmt::format("zenith-canbus: --bitrate {}: expected 10000..1000000 bit/s",
                                options_.bitrate_bps));
+  }
+  if (options_.spin_ns < 0 || options_.spin_ns > kMaxWaitTuningNs || options_.timer_lead_ns < 0 ||
+      options_.timer_lead_ns > kMaxWaitTuningNs) {
+    throw BusError("zenith-canbus: --spin-us and --timer-lead-us: expected 0..10000");
   }
   sockaddr_un addr{};
   if (options_.socket_path.empty() || options_.socket_path.size() >= sizeof(addr.sun_path)) {
@@ -105,6 +100,8 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
     if (probe >= 0) ::close(probe);
     ::unlink(options_.socket_path.c_str());
   }
+  bell_memory_ = SharedMemory::create("zenith-canbus-bell", 4096);
+  bell_page_ = new (bell_memory_.data()) BellPage;
   listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   if (listen_fd_ < 0 || ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
       ::listen(listen_fd_, 64) != 0) {
@@ -114,35 +111,35 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
         fmt::format("zenith-canbus: cannot listen on {}: {}", options_.socket_path, errno_text(e)));
   }
   ::chmod(options_.socket_path.c_str(), 0600);
-  if (::pipe2(wake_pipe_, O_CLOEXEC | O_NONBLOCK) != 0) {
-    throw BusError(fmt::format("zenith-canbus: pipe: {}", errno_text(errno)));
-  }
   started_ = !options_.virtual_time;
   start_ns_ = options_.virtual_time ? 0 : real_now_ns();
+  bus_free_ns_ = start_ns_;
+  poll_interval_ns_ = kPollMinNs;
+  // On one CPU a spinner only delays the one it waits for.
+  if (usable_cpus() < 2) options_.spin_ns = 0;
 }
 
 BusDaemon::~BusDaemon() {
-  for (auto& [id, c] : clients_) ::close(c->fd);
+  for (auto& [id, c] : clients_) {
+    // Clients waiting on their bell learn at once that the bus is gone.
+    if (c->has_channel()) {
+      c->channel.header->closed.store(1, std::memory_order_seq_cst);
+      ring_client(*c);
+    }
+    ::close(c->fd);
+  }
   if (listen_fd_ >= 0) {
     ::close(listen_fd_);
     ::unlink(options_.socket_path.c_str());
-  }
-  for (int fd : wake_pipe_) {
-    if (fd >= 0) ::close(fd);
   }
 }
 
 void BusDaemon::request_stop() noexcept {
   stop_.store(true);
-  const char byte = 1;
-  [[maybe_unused]] const ssize_t r = ::write(wake_pipe_[1], &byte, 1);
+  if (bell_page_) ring(bell_page_->bell, &bell_page_->waking);
 }
 
-std::int64_t BusDaemon::real_now_ns() const noexcept {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+std::int64_t BusDaemon::real_now_ns() const noexcept { return monotonic_now_ns(); }
 
 std::int64_t BusDaemon::now_ns() const noexcept {
   return options_.virtual_time ? virtual_now_ns_ : real_now_ns();
@@ -164,19 +161,56 @@ void BusDaemon::accept_client() {
 }
 
 void BusDaemon::queue_to(Client& c, const WireMessage& m) {
-  // In virtual time a participant's outbox is never cut (determinism); an observer, or anyone in
-  // real time, that stops reading loses frames as a kernel socket would, and they are counted.
+  // In virtual time a participant's messages are never cut (determinism); an observer, or
+  // anyone in real time, that stops reading loses frames as a kernel socket would, counted.
   const bool may_drop = (c.flags & kHelloObserver) || !options_.virtual_time;
+  if (c.has_channel() && c.outbox.empty()) {
+    const std::size_t bytes = wire_size(m);
+    const RingWriter::Push r = c.channel.out.push(&m, bytes);
+    if (r == RingWriter::Push::kOk) {
+      // A blocked participant needs its bell only for its wake-up (it reads the frames before
+      // it then), or to make room: ringing it for every frame would wake it for nothing.
+      c.unrung_bytes += ring_record_size(bytes);
+      const bool wakes = m.type == MsgType::kWake || (m.type == MsgType::kFrame && m.flags & 1);
+      if (!options_.virtual_time || !c.participant() || !c.blocked || wakes ||
+          c.unrung_bytes > kToClientRingBytes / 2)
+        c.notify = true;
+      return;
+    }
+    if (r == RingWriter::Push::kCorrupt) {
+      c.to_drop = true;
+      c.drop_reason = "corrupted its shared memory";
+      any_to_drop_ = true;
+      return;
+    }
+  }
   if (may_drop && m.type == MsgType::kFrame && c.outbox.size() >= kObserverOutboxLimit) {
     ++c.overruns;
     return;
   }
   c.outbox.push_back(m);
-  flush(c);
+  if (c.has_channel()) {
+    // The client rings us when it has made room; notify_clients() pushes the rest.
+    c.channel.header->backlog.store(1, std::memory_order_seq_cst);
+    c.notify = true;
+  } else {
+    flush(c);
+  }
 }
 
 void BusDaemon::flush(Client& c) {
-  // One sendmmsg per batch: in virtual time a wake-up usually carries several frames with it.
+  if (c.has_channel()) {
+    while (!c.outbox.empty()) {
+      const WireMessage& m = c.outbox.front();
+      const RingWriter::Push r = c.channel.out.push(&m, wire_size(m));
+      if (r != RingWriter::Push::kOk) return;  // still full: backlog stays set
+      c.outbox.pop_front();
+      c.notify = true;
+    }
+    c.channel.header->backlog.store(0, std::memory_order_relaxed);
+    return;
+  }
+  // Control connections: one sendmmsg per batch of statistics records.
   while (!c.outbox.empty()) {
     const WireMessage* batch[64];
     const std::size_t n = std::min<std::size_t>(64, c.outbox.size());
@@ -188,41 +222,107 @@ void BusDaemon::flush(Client& c) {
   }
 }
 
-std::size_t BusDaemon::participant_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      clients_.begin(), clients_.end(), [](const auto& kv) { return kv.second->participant(); }));
+void BusDaemon::notify_clients() {
+  if (woke_participant_) {
+    // Virtual time: somebody runs now, so the others will not be woken before it blocks again.
+    // Those spinning on its CPU would keep it from running: they are `crowded` and yield every
+    // round. (Those on another CPU spin on undisturbed: their next wake-up is a memory write.)
+    woke_participant_ = false;
+    for (auto& [id, c] : clients_) {
+      if (c->has_channel() && c->participant() && c->blocked &&
+          c->channel.header->spinning_cpu.load(std::memory_order_relaxed) == woken_cpu_)
+        c->channel.header->client_bell.crowded.store(1, std::memory_order_relaxed);
+    }
+  }
+  for (auto& [id, c] : clients_) {
+    if (!c->has_channel()) continue;
+    if (!c->outbox.empty()) {
+      std::atomic_thread_fence(std::memory_order_seq_cst);  // pairs with the client's drain
+      flush(*c);
+    }
+    if (c->notify) {
+      c->notify = false;
+      c->unrung_bytes = 0;
+      ring_client(*c);
+    }
+  }
 }
 
-bool BusDaemon::all_participants_blocked() const {
-  bool any = false;
-  for (const auto& [id, c] : clients_) {
-    if (!c->hello_done) return false;  // a joining client holds time until it says who it is
-    if (!c->participant()) continue;
-    any = true;
-    if (!c->blocked) return false;
+void BusDaemon::ring_client(Client& c) noexcept {
+  ring(c.channel.header->client_bell, &bell_page_->waking);
+}
+
+void BusDaemon::welcome(Client& c) {
+  WireMessage w;
+  w.type = MsgType::kWelcome;
+  w.t_ns = now_ns();
+  w.arg = options_.virtual_time ? 1 : 0;
+  w.flags = started_ ? 1 : 0;
+  int fds[2] = {bell_memory_.fd(), -1};
+  std::size_t count = 1;
+  if (!(c.flags & kHelloControl)) {
+    try {
+      c.channel_memory = SharedMemory::create("zenith-canbus-channel", channel_bytes());
+    } catch (const BusError& e) {
+      std::fprintf(stderr, "%s (client '%s')\n", e.what(), c.name.c_str());
+      WireMessage err;
+      err.type = MsgType::kError;
+      std::snprintf(err.name, sizeof(err.name), "the bus has no shared memory");
+      send_message(c.fd, err, true);
+      c.to_drop = true;
+      c.drop_reason = "no shared memory";
+      any_to_drop_ = true;
+      return;
+    }
+    fds[1] = c.channel_memory.fd();
+    count = 2;
   }
-  // With nobody left to hold it, time runs only to send what departed clients had queued.
-  return any || in_flight_ || !held_.empty();
+  const ChannelEnd end = c.channel_memory.data()
+                             ? init_channel_as_daemon(c.channel_memory, options_.spin_ns)
+                             : ChannelEnd{};
+  if (const int e = send_message_with_fds(c.fd, w, fds, count); e != 0) {
+    c.to_drop = true;
+    c.drop_reason = "could not be welcomed";
+    any_to_drop_ = true;
+    return;
+  }
+  c.channel_memory.close_fd();  // the client has its own; the mapping stays
+  c.channel = end;              // from now on its messages go through the rings
 }
 
 void BusDaemon::drop_client(std::uint32_t id, const char* why) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
-  log(fmt::format("client {} '{}' left ({})", id, it->second->name, why));
+  Client& c = *it->second;
+  if (c.has_channel()) {
+    // What it wrote before leaving or dying still counts: frames it sent still go out.
+    c.to_drop = false;
+    WireMessage m;
+    std::size_t len = 0;
+    while (c.channel.in.pop(&m, sizeof(m), len) == RingReader::Pop::kOk && !c.to_drop) {
+      if (!is_well_formed(m, len)) break;
+      handle_message(c, m);
+    }
+    c.channel.header->closed.store(1, std::memory_order_seq_cst);
+    ring_client(c);
+  }
+  log(fmt::format("client {} '{}' left ({})", id, c.name, why));
   // Frames it queued are on their way, as with a CAN controller's transmit buffer: they still go.
-  for (Pending& p : it->second->tx_queue) held_.push_back(p);
-  ::close(it->second->fd);
+  for (Pending& p : c.tx_queue) held_.push_back(p);
+  ::close(c.fd);
   if (in_flight_ && in_flight_->client == id)
     in_flight_->client = std::numeric_limits<std::uint32_t>::max();
   clients_.erase(it);
 }
 
-bool BusDaemon::matches(const Client& c, const CanFrame& f) const {
-  if (f.flags & kFlagError) return (c.flags & kHelloReceiveErrors) != 0;
-  if (c.filters.empty()) return true;
-  return std::any_of(c.filters.begin(), c.filters.end(), [&](const CanFilter& flt) {
-    return (f.id & flt.mask) == (flt.id & flt.mask);
-  });
+void BusDaemon::drop_marked_clients() {
+  if (!any_to_drop_) return;
+  any_to_drop_ = false;
+  for (auto it = clients_.begin(); it != clients_.end();) {
+    const auto next = std::next(it);
+    if (it->second->to_drop) drop_client(it->first, it->second->drop_reason);
+    it = next;
+  }
 }
 
 void BusDaemon::handle_message(Client& c, const WireMessage& m) {
@@ -235,6 +335,7 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
   }
   switch (m.type) {
     case MsgType::kHello: {
+      if (c.hello_done) break;
       if (m.arg != kProtocolVersion) {
         WireMessage err;
         err.type = MsgType::kError;
@@ -247,12 +348,7 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       c.flags = m.flags;
       c.filters.assign(m.filters, m.filters + m.n);
       c.hello_done = true;
-      WireMessage w;
-      w.type = MsgType::kWelcome;
-      w.t_ns = now_ns();
-      w.arg = options_.virtual_time ? 1 : 0;
-      w.flags = started_ ? 1 : 0;
-      queue_to(c, w);
+      welcome(c);
       log(fmt::format("client {} '{}' joined", c.id, c.name));
       break;
     }
@@ -261,7 +357,14 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
         ++c.dropped;
         break;
       }
-      c.tx_queue.push_back({m.frame, c.id, now_ns(), false});
+      std::int64_t ready = virtual_now_ns_;
+      if (!options_.virtual_time) {
+        // The sender's own stamp, within reason: it cannot be in the future, and a frame
+        // stamped long ago (a stalled daemon) starts no earlier than a second back.
+        const std::int64_t now = real_now_ns();
+        ready = std::clamp(m.t_ns, now - 1'000'000'000, now);
+      }
+      c.tx_queue.push_back({m.frame, c.id, ready, false});
       ++c.tx_frames;
       break;
     }
@@ -275,6 +378,11 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       c.blocked = true;
       c.wake_ns = m.t_ns;
       c.wake_on_frame = m.arg != 0;
+      break;
+    case MsgType::kBye:
+      c.to_drop = true;
+      c.drop_reason = "closed";
+      any_to_drop_ = true;
       break;
     case MsgType::kStart:
       start_requested_ = true;
@@ -301,325 +409,140 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
   }
 }
 
-void BusDaemon::send_stats(Client& c) {
-  for (const auto& [id, s] : id_stats_) {
-    WireMessage m;
-    m.type = MsgType::kStats;
-    m.stats = {};
-    m.stats.kind = 0;
-    m.stats.id = id;
-    m.stats.frames = s.frames;
-    m.stats.bits = s.bits;
-    m.stats.dropped = s.dropped;
-    queue_to(c, m);
-  }
-  for (const auto& [id, cl] : clients_) {
-    if (!cl->hello_done) continue;
-    WireMessage m;
-    m.type = MsgType::kStats;
-    m.stats = {};
-    m.stats.kind = 1;
-    m.stats.id = id;
-    m.stats.frames = cl->tx_frames;
-    m.stats.bits = cl->rx_frames;
-    m.stats.dropped = cl->dropped;
-    m.stats.overruns = cl->overruns;
-    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl->name.c_str());
-    queue_to(c, m);
-  }
-  WireMessage bus;
-  bus.type = MsgType::kStats;
-  bus.stats = {};
-  bus.stats.kind = 2;
-  bus.stats.busy_ns = busy_ns_;
-  bus.stats.elapsed_ns = now_ns() - start_ns_;
-  bus.stats.dropped = bus_dropped_;
-  queue_to(c, bus);
-  WireMessage end;
-  end.type = MsgType::kStatsEnd;
-  end.t_ns = now_ns();
-  queue_to(c, end);
-}
-
-void BusDaemon::try_start_transmission(std::int64_t now) {
-  if (in_flight_ || !started_) return;
-  // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
-  // error frame whose time has come.
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultRule& f = faults_[i];
-    if (f.action == FaultAction::kErrorFrame && !error_frame_done_[i] && f.start_ns <= now) {
-      error_frame_done_[i] = true;
-      CanFrame ef;
-      ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
-      ef.flags = kFlagError;
-      ef.len = 8;
-      const int bits = frame_bits(ef);
-      in_flight_ = InFlight{ef, 0, now + bits_to_ns(bits, options_.bitrate_bps), false};
-      busy_ns_ += bits_to_ns(bits, options_.bitrate_bps);
-      return;
-    }
-  }
-  bool bus_off = false;
-  for (const FaultRule& f : faults_) {
-    if (f.action == FaultAction::kBusOff && f.start_ns <= now && now < f.end_ns) bus_off = true;
-  }
-  const Pending* best = nullptr;
-  Client* best_client = nullptr;
-  std::size_t best_held = held_.size();
-  auto better = [&](const Pending& p, const Client* owner) {
-    if (!best) return true;
-    const int a = arbitration_key(p.frame), b = arbitration_key(best->frame);
-    if (a != b) return a < b;
-    const std::string& na = owner ? owner->name : std::string();
-    const std::string& nb = best_client ? best_client->name : std::string();
-    if (na != nb) return na < nb;
-    return p.client < best->client;
-  };
-  for (auto& [id, c] : clients_) {
-    if (c->tx_queue.empty()) continue;
-    if (c->tx_queue.front().ready_ns > now) continue;  // real time: sent after `now`
-    if (bus_off) {
-      // The controllers are bus-off: what they send now is lost, and counted.
-      for (const Pending& p : c->tx_queue) {
-        ++id_stats_[p.frame.id].dropped;
-        ++c->dropped;
-        ++bus_dropped_;
-      }
-      c->tx_queue.clear();
-      continue;
-    }
-    if (better(c->tx_queue.front(), c.get())) {
-      best = &c->tx_queue.front();
-      best_client = c.get();
-      best_held = held_.size();
-    }
-  }
-  if (bus_off) return;
-  for (std::size_t i = 0; i < held_.size(); ++i) {
-    if (held_[i].ready_ns > now) continue;
-    auto it = clients_.find(held_[i].client);
-    Client* owner = it == clients_.end() ? nullptr : it->second.get();
-    if (better(held_[i], owner)) {
-      best = &held_[i];
-      best_client = owner;
-      best_held = i;
-    }
-  }
-  Pending babble;
-  bool babbling = false;
-  const bool anyone_listening = participant_count() > 0;
-  for (const FaultRule& f : faults_) {
-    if (anyone_listening && f.action == FaultAction::kBabble && f.start_ns <= now &&
-        now < f.end_ns) {
-      babble = {f.frame, 0, now, false};
-      babbling = true;
-    }
-  }
-  if (babbling && better(babble, nullptr)) {
-    best = &babble;
-    best_client = nullptr;
-    best_held = held_.size();
-  }
-  if (!best) return;
-
-  Pending chosen = *best;
-  if (best == &babble) {
-    // The babbling node's frames are not anybody's; they occupy the bus.
-  } else if (best_held < held_.size()) {
-    held_.erase(held_.begin() + static_cast<std::ptrdiff_t>(best_held));
-  } else {
-    best_client->tx_queue.pop_front();
-  }
-  // Faults that act on this frame.
-  bool drop = false;
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    FaultRule& f = faults_[i];
-    if (f.action != FaultAction::kDrop && f.action != FaultAction::kDelay &&
-        f.action != FaultAction::kCorrupt)
-      continue;
-    if (now < f.start_ns || now >= f.end_ns) continue;
-    if ((chosen.frame.id & f.filter_mask) != (f.filter_id & f.filter_mask)) continue;
-    if (f.max_count != 0 && fault_counts_[i] >= f.max_count) continue;
-    if (f.action == FaultAction::kDelay) {
-      if (chosen.delayed) continue;
-      ++fault_counts_[i];
-      chosen.delayed = true;
-      chosen.ready_ns = now + f.value;
-      held_.push_back(chosen);
-      try_start_transmission(now);  // the bus is free for somebody else
-      return;
-    }
-    ++fault_counts_[i];
-    if (f.action == FaultAction::kDrop) drop = true;
-    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
-      chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
-    }
-  }
-  const int bits = frame_bits(chosen.frame);
-  const std::int64_t duration = bits_to_ns(bits, options_.bitrate_bps);
-  in_flight_ = InFlight{chosen.frame, chosen.client, now + duration, drop};
-  busy_ns_ += duration;
-  IdStats& s = id_stats_[chosen.frame.id];
-  ++s.frames;
-  s.bits += static_cast<std::uint64_t>(bits);
-  if (drop) {
-    ++s.dropped;
-    ++bus_dropped_;
-  }
-}
-
-void BusDaemon::finish_transmission() {
-  const InFlight done = *in_flight_;
-  in_flight_.reset();
-  if (done.drop) return;
+void BusDaemon::service_channel(Client& c) {
   WireMessage m;
-  m.type = MsgType::kFrame;
-  m.frame = done.frame;
-  // In real time the frame reaches receivers now (at or just after its end of transmission).
-  m.t_ns = options_.virtual_time ? done.end_ns : std::max(done.end_ns, real_now_ns());
+  std::size_t len = 0;
+  while (!c.to_drop) {
+    // Real time: a full transmit queue leaves the rest in the ring (the sender sees it full).
+    if (!options_.virtual_time && c.tx_queue.size() >= kRealTimeTxQueueLimit) return;
+    const RingReader::Pop r = c.channel.in.pop(&m, sizeof(m), len);
+    if (r == RingReader::Pop::kEmpty) return;
+    if (r == RingReader::Pop::kCorrupt || !is_well_formed(m, len)) {
+      c.to_drop = true;
+      c.drop_reason = "broke the shared-memory protocol";
+      any_to_drop_ = true;
+      return;
+    }
+    handle_message(c, m);
+  }
+}
+
+bool BusDaemon::service_channels() {
+  bool any = false;
   for (auto& [id, c] : clients_) {
-    if (!c->hello_done || (c->flags & kHelloControl)) continue;
-    const bool own = id == done.client;
-    if (own && !(c->flags & (kHelloReceiveOwn | kHelloObserver))) continue;
-    if (!(c->flags & kHelloObserver) && !matches(*c, done.frame)) continue;
-    ++c->rx_frames;
-    m.arg = static_cast<std::int64_t>(c->overruns);
-    const bool wakes =
-        options_.virtual_time && c->blocked && c->wake_on_frame &&
-        (c->wake_filters.empty() ||
-         std::any_of(c->wake_filters.begin(), c->wake_filters.end(), [&](const CanFilter& w) {
-           return (done.frame.id & w.mask) == (w.id & w.mask);
-         }));
-    m.flags = wakes ? 1 : 0;
-    queue_to(*c, m);
-    if (wakes) c->blocked = false;
+    if (c->has_channel() && c->channel.in.has_data()) {
+      any = true;
+      service_channel(*c);
+    }
+  }
+  return any;
+}
+
+void BusDaemon::read_socket(Client& c) {
+  WireMessage inbox[16];
+  for (;;) {
+    std::size_t n = 0;
+    const int e = receive_messages(c.fd, inbox, std::size(inbox), true, n);
+    for (std::size_t k = 0; k < n; ++k) handle_message(c, inbox[k]);
+    if (e == EAGAIN || e == EWOULDBLOCK) return;
+    if (e != 0) {
+      c.to_drop = true;
+      c.drop_reason = e == ECONNRESET ? "closed" : "socket error";
+      any_to_drop_ = true;
+      return;
+    }
+    if (n < std::size(inbox)) return;
   }
 }
 
-void BusDaemon::wake_due_clients(std::int64_t now) {
+bool BusDaemon::poll_sockets() {
+  poll_fds_.clear();
+  poll_ids_.clear();
+  poll_fds_.push_back({listen_fd_, POLLIN, 0});
   for (auto& [id, c] : clients_) {
-    if (c->participant() && c->blocked && c->wake_ns <= now) {
-      c->blocked = false;
-      WireMessage w;
-      w.type = MsgType::kWake;
-      w.t_ns = now;
-      queue_to(*c, w);
-    }
+    const bool out = !c->has_channel() && !c->outbox.empty();
+    poll_fds_.push_back({c->fd, static_cast<short>(POLLIN | (out ? POLLOUT : 0)), 0});
+    poll_ids_.push_back(id);
   }
-}
-
-std::int64_t BusDaemon::next_event_ns() const {
-  std::int64_t t = kNever;
-  if (in_flight_) t = std::min(t, in_flight_->end_ns);
-  for (const Pending& p : held_) t = std::min(t, p.ready_ns);
-  const std::int64_t now = now_ns();
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultRule& f = faults_[i];
-    if (f.start_ns > now &&
-        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
-         f.action == FaultAction::kBusOff)) {
-      t = std::min(t, f.start_ns);
-    }
-    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
-      t = std::min(t, f.end_ns);
+  const timespec zero{};
+  const int r = ::ppoll(poll_fds_.data(), poll_fds_.size(), &zero, nullptr);
+  if (r <= 0) return false;
+  if (poll_fds_[0].revents & POLLIN) accept_client();
+  for (std::size_t i = 0; i < poll_ids_.size(); ++i) {
+    auto it = clients_.find(poll_ids_[i]);
+    if (it == clients_.end()) continue;
+    const short ev = poll_fds_[i + 1].revents;
+    if (ev & POLLOUT) flush(*it->second);
+    if (ev & (POLLIN | POLLHUP | POLLERR)) read_socket(*it->second);
   }
-  if (options_.virtual_time) {
-    for (const auto& [id, c] : clients_) {
-      if (c->participant() && c->blocked) t = std::min(t, c->wake_ns);
-    }
-  }
-  return t;
-}
-
-void BusDaemon::advance_virtual_time() {
-  if (!started_ && start_requested_ &&
-      participant_count() >=
-          static_cast<std::size_t>(std::max<std::int64_t>(expected_participants_, 0))) {
-    started_ = true;
-    log(fmt::format("virtual time started with {} participants", participant_count()));
-  }
-  if (!started_) return;
-  while (all_participants_blocked()) {
-    // Everyone has said what they do at this instant: arbitrate what was queued.
-    try_start_transmission(virtual_now_ns_);
-    const std::int64_t t = next_event_ns();
-    if (t == kNever) return;  // nothing will ever happen: wait for a client
-    virtual_now_ns_ = std::max(virtual_now_ns_, t);
-    if (in_flight_ && in_flight_->end_ns <= virtual_now_ns_) finish_transmission();
-    wake_due_clients(virtual_now_ns_);
-  }
+  return true;
 }
 
 int BusDaemon::run() {
-  std::vector<pollfd> fds;
-  std::vector<std::uint32_t> ids;
-  std::vector<WireMessage> inbox(64);
+  Doorbell& bell = bell_page_->bell;
+  std::int64_t last_activity_ns = real_now_ns();
+  next_poll_ns_ = last_activity_ns;
   while (!stop_.load()) {
-    fds.clear();
-    ids.clear();
-    fds.push_back({listen_fd_, POLLIN, 0});
-    fds.push_back({wake_pipe_[0], POLLIN, 0});
-    for (auto& [id, c] : clients_) {
-      fds.push_back({c->fd, static_cast<short>(POLLIN | (c->outbox.empty() ? 0 : POLLOUT)), 0});
-      ids.push_back(id);
+    // The key first: a ring after it makes the wait below return at once.
+    const std::uint32_t key = doorbell_key(bell);
+    // Where we are, for the clients' spinners, and whether one of them spins here (then our
+    // own spin yields to it).
+    const std::int32_t cpu = current_cpu();
+    if (bell_page_->daemon_cpu.load(std::memory_order_relaxed) != cpu)
+      bell_page_->daemon_cpu.store(cpu, std::memory_order_relaxed);
+    const bool shared = std::any_of(clients_.begin(), clients_.end(), [&](const auto& kv) {
+      return kv.second->has_channel() &&
+             kv.second->channel.header->spinning_cpu.load(std::memory_order_relaxed) == cpu;
+    });
+    ringer_cpu_.store(shared ? cpu : -1, std::memory_order_relaxed);
+    bool active = service_channels();
+    const std::int64_t now = real_now_ns();
+    // (A plain load first: the exchange would take the clients' cache line every round.)
+    const bool hinted = bell.hint.load(std::memory_order_relaxed) != 0 && bell.hint.exchange(0);
+    if (hinted || now >= next_poll_ns_) {
+      active |= poll_sockets();
+      const bool backlog = std::any_of(clients_.begin(), clients_.end(),
+                                       [](const auto& kv) { return !kv.second->outbox.empty(); });
+      poll_interval_ns_ = active || backlog || now - last_activity_ns < kPollMaxNs
+                              ? kPollMinNs
+                              : std::min(kPollMaxNs, 2 * poll_interval_ns_);
+      next_poll_ns_ = now + poll_interval_ns_;
+      // A client killed between being woken and running leaves the count up for good; a
+      // real one is gone within microseconds, so a count that outlives a poll is taken as
+      // stale. (If that was wrong, the late settle drives it below zero: reset that too. It
+      // only decides whether spinners yield.)
+      const std::int32_t waking = bell_page_->waking.load(std::memory_order_relaxed);
+      if (waking < 0 || (waking != 0 && waking == waking_at_last_poll_))
+        bell_page_->waking.store(0, std::memory_order_relaxed);
+      waking_at_last_poll_ = waking;
     }
-    // Real time: wake exactly at the next end of transmission (ppoll has ns resolution).
-    timespec timeout{};
-    timespec* timeout_ptr = nullptr;
-    if (!options_.virtual_time) {
-      const std::int64_t t = next_event_ns();
-      if (t != kNever) {
-        const std::int64_t wait_ns = std::max<std::int64_t>(0, t - real_now_ns());
-        timeout = {static_cast<time_t>(wait_ns / 1'000'000'000),
-                   static_cast<long>(wait_ns % 1'000'000'000)};
-        timeout_ptr = &timeout;
-      }
-    }
-    const int r = ::ppoll(fds.data(), fds.size(), timeout_ptr, nullptr);
-    if (r < 0 && errno != EINTR) {
-      std::fprintf(stderr, "zenith-canbus: poll: %s\n", errno_text(errno).c_str());
-      return 1;
-    }
-    if (r > 0) {
-      if (fds[0].revents & POLLIN) accept_client();
-      if (fds[1].revents & POLLIN) {
-        char buf[16];
-        while (::read(wake_pipe_[0], buf, sizeof(buf)) > 0) {
-        }
-      }
-      for (std::size_t i = 0; i < ids.size(); ++i) {
-        auto it = clients_.find(ids[i]);
-        if (it == clients_.end()) continue;
-        Client& c = *it->second;
-        const short ev = fds[i + 2].revents;
-        if (ev & POLLOUT) flush(c);
-        if (ev & (POLLIN | POLLHUP | POLLERR)) {
-          for (;;) {
-            std::size_t n = 0;
-            const int e = receive_messages(c.fd, inbox.data(), inbox.size(), true, n);
-            for (std::size_t k = 0; k < n; ++k) handle_message(c, inbox[k]);
-            if (e == EAGAIN || e == EWOULDBLOCK) break;
-            if (e != 0) {
-              drop_client(ids[i], e == ECONNRESET ? "closed" : errno_text(e).c_str());
-              break;
-            }
-            if (n < inbox.size()) break;
-          }
-        }
-      }
-    }
+    drop_marked_clients();
     if (options_.virtual_time) {
       advance_virtual_time();
     } else {
-      const std::int64_t now = real_now_ns();
-      // Frames queued behind one that ended start at its end, back to back, not at `now`.
-      while (in_flight_ && in_flight_->end_ns <= now) {
-        const std::int64_t end = in_flight_->end_ns;
-        finish_transmission();
-        try_start_transmission(end);
-      }
-      try_start_transmission(now);
+      advance_real_time(real_now_ns());
     }
+    notify_clients();
+    drop_marked_clients();
+    if (active) {
+      last_activity_ns = now;
+      continue;  // look again before sleeping
+    }
+    // Spin only while the bus is busy (a reply is likely within the spin); an idle daemon
+    // sleeps at once.
+    SpinPolicy policy;
+    policy.spin_ns = now - last_activity_ns < kPollMinNs ? options_.spin_ns : 0;
+    policy.waking = &bell_page_->waking;
+    policy.ringer_cpu = &ringer_cpu_;
+    std::int64_t deadline = next_poll_ns_;
+    if (!options_.virtual_time) {
+      const std::int64_t t = next_event_ns();
+      if (t <= deadline) {
+        deadline = t;
+        policy.lead_ns = options_.timer_lead_ns;
+      }
+    }
+    wait(bell, key, deadline, policy);
   }
   return 0;
 }

@@ -9,7 +9,15 @@
 // and delivers it. Ties are broken by fixed rules (frame end before wake-ups; arbitration by
 // identifier, then client name), so the same inputs give the same frames and timestamps, bit for
 // bit, under any machine load.
+//
+// Transport: a client connects over the Unix socket; participants and observers then talk
+// through shared-memory rings with futex doorbells (shm_channel.hpp). The daemon waits on its
+// one doorbell for all of them, and looks at the sockets (joins, hang-ups, control) when a
+// control client hints so and every few milliseconds. Connections are in bus_daemon.cpp, the
+// bus itself (arbitration, faults, time) in bus_timeline.cpp.
 #pragma once
+
+#include <poll.h>
 
 #include <atomic>
 #include <cstdint>
@@ -20,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
 
 namespace zenith::can::sim {
@@ -29,6 +38,11 @@ struct DaemonOptions {
   std::int64_t bitrate_bps = 1'000'000;
   bool virtual_time = false;
   bool verbose = false;  ///< client joins and leaves on stderr
+  /// Waits spin this long before sleeping (the daemon's, and its advice to clients). Bounded:
+  /// on two cores with three processes, spinning takes the CPU from the one that has work.
+  std::int64_t spin_ns = 50'000;
+  /// Real time: wake this long before an end of transmission and spin to it (timer precision).
+  std::int64_t timer_lead_ns = 40'000;
 };
 
 class BusDaemon {
@@ -63,36 +77,65 @@ class BusDaemon {
     std::uint64_t frames = 0, bits = 0, dropped = 0;
   };
 
+  // Connections and transport (bus_daemon.cpp).
   std::int64_t real_now_ns() const noexcept;
   std::int64_t now_ns() const noexcept;
   void accept_client();
+  bool poll_sockets();
+  bool service_channels();
+  void service_channel(Client& c);
+  void read_socket(Client& c);
+  void welcome(Client& c);
   void handle_message(Client& c, const WireMessage& m);
   void drop_client(std::uint32_t id, const char* why);
+  void drop_marked_clients();
   void queue_to(Client& c, const WireMessage& m);
   void flush(Client& c);
-  bool all_participants_blocked() const;
-  std::size_t participant_count() const;
-  void advance_virtual_time();
-  void try_start_transmission(std::int64_t now);
-  void finish_transmission();
-  void wake_due_clients(std::int64_t now);
-  std::int64_t next_event_ns() const;
-  bool matches(const Client& c, const CanFrame& f) const;
+  void notify_clients();
+  void ring_client(Client& c) noexcept;
   void send_stats(Client& c);
   void log(const std::string& text) const;
 
+  // The bus (bus_timeline.cpp).
+  bool all_participants_blocked() const;
+  std::size_t participant_count() const;
+  void advance_virtual_time();
+  void advance_real_time(std::int64_t now);
+  void try_start_transmission(std::int64_t now);
+  void finish_transmission();
+  void wake_due_clients(std::int64_t now);
+  void woke(Client& c);
+  std::int64_t next_event_ns() const;
+  std::int64_t earliest_ready_ns() const;
+  bool matches(const Client& c, const CanFrame& f) const;
+  bool receives(const Client& c, std::uint32_t sender, const CanFrame& f) const;
+  void announce_delivery(const InFlight& t);
+
   DaemonOptions options_;
   int listen_fd_ = -1;
-  int wake_pipe_[2] = {-1, -1};
   std::atomic<bool> stop_{false};
+  SharedMemory bell_memory_;
+  BellPage* bell_page_ = nullptr;
   std::map<std::uint32_t, std::unique_ptr<Client>> clients_;
   std::uint32_t next_client_id_ = 1;
+  std::vector<pollfd> poll_fds_;
+  std::vector<std::uint32_t> poll_ids_;
+  std::int64_t poll_interval_ns_ = 0;
+  std::int64_t next_poll_ns_ = 0;
+  bool any_to_drop_ = false;
+  bool woke_participant_ = false;             ///< virtual time: since the last notify_clients()
+  std::int32_t woken_cpu_ = -1;               ///< where the participant woken last waited
+  std::atomic<std::int32_t> ringer_cpu_{-1};  ///< our CPU if a client spins there, else -1
+  std::int32_t waking_at_last_poll_ = 0;
 
   bool started_ = false;
   bool start_requested_ = false;
   std::int64_t expected_participants_ = 0;
   std::int64_t virtual_now_ns_ = 0;
   std::int64_t start_ns_ = 0;
+  std::int64_t bus_free_ns_ = 0;  ///< real time: when the last transmission ended
+  std::uint64_t progress_ = 0;    ///< bumped by every start, end, loss and wake-up
+  bool stalled_ = false;
 
   std::vector<Pending> held_;  ///< delayed frames, waiting for their ready time
   std::optional<InFlight> in_flight_;

@@ -1,4 +1,5 @@
-// zenith-canbus --socket PATH [--bitrate BPS] [--virtual-time] [--verbose]
+// zenith-canbus --socket PATH [--bitrate BPS] [--virtual-time] [--verbose] [--spin-us N]
+//               [--timer-lead-us N]
 // The built-in CAN bus daemon. Ends on SIGTERM/SIGINT or a control client's shutdown.
 #include <CLI/CLI.hpp>
 
@@ -26,6 +27,13 @@ int main(int argc, char** argv) {
   app.add_flag("--virtual-time", options.virtual_time,
                "lockstep virtual time: the daemon is a discrete-event scheduler");
   app.add_flag("--verbose", options.verbose, "report clients joining and leaving on stderr");
+  std::int64_t spin_us = options.spin_ns / 1000, lead_us = options.timer_lead_ns / 1000;
+  app.add_option("--spin-us", spin_us,
+                 "waits (the daemon's and its clients') spin this long before sleeping")
+      ->capture_default_str();
+  app.add_option("--timer-lead-us", lead_us,
+                 "real time: wake this early before an end of transmission and spin to it")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +42,8 @@ int main(int argc, char** argv) {
     std::cerr << "zenith-canbus: " << e.what() << "\n";
     return 2;
   }
+  options.spin_ns = spin_us * 1000;
+  options.timer_lead_ns = lead_us * 1000;
   try {
     zenith::can::sim::BusDaemon daemon(options);
     g_daemon = &daemon;

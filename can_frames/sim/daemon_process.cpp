@@ -3,6 +3,7 @@
 #include "can_frames/bus/bus.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
@@ -27,8 +28,12 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
   std::vector<std::string> args = {daemon_path, "--socket", socket_};
   if (virtual_time) args.push_back("--virtual-time");
   args.insert(args.end(), extra_args.begin(), extra_args.end());
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ == 0) {
+    // A test killed at its timeout must not leave its bus behind.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

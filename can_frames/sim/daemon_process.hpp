@@ -1,5 +1,6 @@
 // A zenith-canbus process of our own in a private temporary directory, ended (SIGTERM, then
-// SIGKILL) with the object. For tests, benchmarks and tools that need a bus for themselves.
+// SIGKILL) with the object, or by the kernel (SIGTERM) when the thread that started it dies.
+// For tests, benchmarks and tools that need a bus for themselves.
 #pragma once
 
 #include <sys/types.h>

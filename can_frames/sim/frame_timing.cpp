@@ -5,45 +5,102 @@
 namespace zenith::can::sim {
 namespace {
 
-struct BitString {
-  std::array<std::uint8_t, 160> bits{};
-  int count = 0;
-  void push(std::uint32_t value, int width) noexcept {
-    for (int i = width - 1; i >= 0; --i)
-      bits[count++] = static_cast<std::uint8_t>((value >> i) & 1u);
+// The daemon times every frame, so this is on its per-frame path: the bits go into one
+// 128-bit word, the CRC takes 8 bits a step (a table), stuffing 4 bits a step (a state table).
+// Both tables are generated from the bit-serial rules below, which crc15() keeps as written.
+__extension__ using Bits128 = unsigned __int128;
+
+constexpr std::uint16_t crc_step(std::uint16_t crc, unsigned bit) noexcept {
+  const unsigned next = (bit ^ (crc >> 14)) & 1u;
+  crc = static_cast<std::uint16_t>((crc << 1) & 0x7FFF);
+  return next ? static_cast<std::uint16_t>(crc ^ 0x4599) : crc;
+}
+
+// CRC of 8 bits MSB first: crc' = (crc << 8) ^ T[(crc >> 7) ^ byte] (mod 2^15).
+constexpr std::array<std::uint16_t, 256> kCrcTable = [] {
+  std::array<std::uint16_t, 256> t{};
+  for (unsigned i = 0; i < 256; ++i) {
+    std::uint16_t crc = static_cast<std::uint16_t>(i << 7);
+    for (int b = 0; b < 8; ++b) crc = crc_step(crc, 0);
+    t[i] = crc;
   }
+  return t;
+}();
+
+// Stuffing: after five equal bits the transmitter inserts the complement, which itself starts
+// the next run. The state of a run: 0 before the first bit, else 1 + 4·last + (run − 1) for a
+// run of 1..4 equal bits.
+struct Run {
+  int last = 2, length = 0, stuffed = 0;
+  constexpr explicit Run(int state)
+      : last(state == 0 ? 2 : (state - 1) / 4), length(state == 0 ? 0 : (state - 1) % 4 + 1) {}
+  constexpr void add(int bit) {
+    length = bit == last ? length + 1 : 1;
+    last = bit;
+    if (length == 5) {
+      ++stuffed;
+      last = 1 - last;
+      length = 1;
+    }
+  }
+  constexpr int state() const { return 1 + 4 * last + length - 1; }
 };
 
-// Stuff bits needed for a bit string: after five equal bits the transmitter inserts the
-// complement, which itself starts the next run.
-int stuff_bits(const BitString& s) noexcept {
-  int stuffed = 0, run = 0;
-  std::uint8_t last = 2;
-  for (int i = 0; i < s.count; ++i) {
-    if (s.bits[i] == last) {
-      ++run;
-    } else {
-      last = s.bits[i];
-      run = 1;
-    }
-    if (run == 5) {
-      ++stuffed;
-      last = static_cast<std::uint8_t>(1 - last);
-      run = 1;
+struct StuffStep {
+  std::uint8_t state, stuffed;
+};
+constexpr std::array<std::array<StuffStep, 16>, 9> kStuffTable = [] {
+  std::array<std::array<StuffStep, 16>, 9> t{};
+  for (int state = 0; state < 9; ++state) {
+    for (unsigned nibble = 0; nibble < 16; ++nibble) {
+      Run run(state);
+      for (int b = 3; b >= 0; --b) run.add(static_cast<int>((nibble >> b) & 1u));
+      t[state][nibble] = {static_cast<std::uint8_t>(run.state()),
+                          static_cast<std::uint8_t>(run.stuffed)};
     }
   }
-  return stuffed;
-}
+  return t;
+}();
+
+struct BitString {
+  Bits128 bits = 0;
+  int count = 0;
+  void push(std::uint32_t value, int width) noexcept {
+    bits = (bits << width) | value;
+    count += width;
+  }
+  // `width` bits starting at bit `from` (0 = the first pushed), MSB first.
+  unsigned take(int from, int width) const noexcept {
+    return static_cast<unsigned>(bits >> (count - from - width)) & ((1u << width) - 1);
+  }
+  std::uint16_t crc() const noexcept {
+    std::uint16_t crc = 0;
+    int i = 0;
+    for (; i + 8 <= count; i += 8) {
+      crc = static_cast<std::uint16_t>(((crc << 8) ^ kCrcTable[((crc >> 7) ^ take(i, 8)) & 0xFF]) &
+                                       0x7FFF);
+    }
+    for (; i < count; ++i) crc = crc_step(crc, take(i, 1));
+    return crc;
+  }
+  int stuff_bits() const noexcept {
+    int stuffed = 0, state = 0, i = 0;
+    for (; i + 4 <= count; i += 4) {
+      const StuffStep s = kStuffTable[state][take(i, 4)];
+      state = s.state;
+      stuffed += s.stuffed;
+    }
+    Run tail(state);  // the last 1..3 bits, one at a time
+    for (; i < count; ++i) tail.add(static_cast<int>(take(i, 1)));
+    return stuffed + tail.stuffed;
+  }
+};
 
 }  // namespace
 
 std::uint16_t crc15(const std::uint8_t* bits, int count) noexcept {
   std::uint16_t crc = 0;
-  for (int i = 0; i < count; ++i) {
-    const bool next = (bits[i] ^ (crc >> 14)) & 1u;
-    crc = static_cast<std::uint16_t>((crc << 1) & 0x7FFF);
-    if (next) crc ^= 0x4599;
-  }
+  for (int i = 0; i < count; ++i) crc = crc_step(crc, bits[i]);
   return crc;
 }
 
@@ -67,9 +124,9 @@ int frame_bits(const CanFrame& f) noexcept {
   }
   s.push(f.len > 8 ? 8 : f.len, 4);
   for (int i = 0; i < data_bytes; ++i) s.push(f.data[i], 8);
-  s.push(crc15(s.bits.data(), s.count), 15);
+  s.push(s.crc(), 15);
   // Stuffed region SOF..CRC, then CRC delimiter, ACK slot and delimiter, 7 EOF, 3 intermission.
-  return s.count + stuff_bits(s) + 1 + 2 + 7 + 3;
+  return s.count + s.stuff_bits() + 1 + 2 + 7 + 3;
 }
 
 std::int64_t bits_to_ns(int bits, std::int64_t bitrate_bps) noexcept {

@@ -12,19 +12,29 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <limits>
+#include <utility>
 
 namespace zenith::can::sim {
 namespace {
 
-// ppoll() timeout until an absolute CLOCK_MONOTONIC deadline.
-timespec timeout_until(std::int64_t deadline_ns) noexcept {
-  const std::int64_t left = std::max<std::int64_t>(0, deadline_ns - monotonic_now_ns());
-  return {static_cast<time_t>(left / 1'000'000'000), static_cast<long>(left % 1'000'000'000)};
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+// A dead daemon rings no bell: long waits look at its socket this often.
+constexpr std::int64_t kLivenessCheckNs = 100'000'000;
+// Virtual time: room always kept in the ring for the BLOCK (and a skip marker before it).
+constexpr std::size_t kBlockReserve = 2 * ring_record_size(offsetof(WireMessage, filters));
+
+void close_all(const int* fds, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fds[i] >= 0) ::close(fds[i]);
+  }
 }
 
 }  // namespace
 
-int connect_to_daemon(const std::string& path, const WireMessage& hello, WireMessage& welcome) {
+int connect_to_daemon(const std::string& path, const WireMessage& hello, WireMessage& welcome,
+                      int* fds, std::size_t max_fds, std::size_t& received_fds) {
+  received_fds = 0;
   sockaddr_un addr{};
   if (path.empty() || path.size() >= sizeof(addr.sun_path)) {
     throw BusError(fmt::format("sim:{}: socket path must be 1..{} characters", path,
@@ -54,9 +64,11 @@ int connect_to_daemon(const std::string& path, const WireMessage& hello, WireMes
     ::close(fd);
     throw BusError(fmt::format("sim:{}: the bus did not answer within 10 s", path));
   }
-  const int e = receive_message(fd, welcome, false);
+  const int e = receive_message_with_fds(fd, welcome, fds, max_fds, received_fds);
   if (e != 0 || welcome.type != MsgType::kWelcome) {
     ::close(fd);
+    close_all(fds, received_fds);
+    received_fds = 0;
     const std::string why =
         e != 0 ? std::strerror(e)
                : std::string(welcome.name, strnlen(welcome.name, sizeof(welcome.name)));
@@ -81,18 +93,50 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
   hello.n = static_cast<std::uint16_t>(options.filters.size());
   std::copy(options.filters.begin(), options.filters.end(), hello.filters);
   WireMessage welcome;
-  fd_ = connect_to_daemon(socket_path, hello, welcome);
+  int fds[2] = {-1, -1};
+  std::size_t nfds = 0;
+  fd_ = connect_to_daemon(socket_path, hello, welcome, fds, 2, nfds);
+  try {
+    if (nfds != 2) {
+      throw BusError(
+          fmt::format("{}: the bus passed no shared memory (a zenith-canbus of another "
+                      "version?)",
+                      uri_));
+    }
+    bell_memory_ = SharedMemory::map(std::exchange(fds[0], -1), sizeof(BellPage), uri_);
+    channel_memory_ = SharedMemory::map(std::exchange(fds[1], -1), channel_bytes(), uri_);
+    channel_ = open_channel_as_client(channel_memory_, uri_);
+    if (static_cast<BellPage*>(bell_memory_.data())->magic != kChannelMagic)
+      throw BusError(fmt::format("{}: the bus's bell page has an unexpected layout", uri_));
+  } catch (...) {
+    close_all(fds, 2);
+    ::close(fd_);
+    throw;
+  }
+  auto* page = static_cast<BellPage*>(bell_memory_.data());
+  daemon_bell_ = &page->bell;
+  waking_ = &page->waking;
+  daemon_cpu_ = &page->daemon_cpu;
+  spin_ns_ = std::clamp<std::int64_t>(channel_.header->spin_ns, 0, 10'000'000);
   // An observer keeps a real-time clock even on a virtual-time bus: it never blocks the
   // daemon, it just reads frames (with their virtual timestamps) as they come.
   virtual_ = welcome.arg == 1 && !observer;
+  // An observer of virtual time holds nobody up: spinning, it would only take a CPU from
+  // the participants.
+  if (welcome.arg == 1 && observer) spin_ns_ = 0;
   virtual_now_ns_ = welcome.t_ns;
+  // Virtual time: what fits in the ring must not depend on how fast the daemon reads it.
+  if (virtual_) channel_.out.pin_reader_position();
+  scratch_.type = MsgType::kSend;
 }
 
 SimBus::~SimBus() {
-  if (fd_ >= 0) {
-    flush_sends();  // frames sent just before leaving still go out
-    ::close(fd_);
-  }
+  // Frames sent just before leaving are in the ring ahead of the BYE: they still go out.
+  WireMessage bye;
+  bye.type = MsgType::kBye;
+  if (!closed_ && channel_.out.push(&bye, wire_size(bye)) == RingWriter::Push::kOk)
+    ring(*daemon_bell_, waking_);
+  ::close(fd_);
 }
 
 bool SimBus::queue_push(const TimedFrame& f) noexcept {
@@ -117,99 +161,116 @@ void SimBus::note_frame(const WireMessage& m) noexcept {
   ++stats_.rx_frames;
   if (m.frame.flags & kFlagError) ++stats_.error_frames;
   if (virtual_) virtual_now_ns_ = std::max(virtual_now_ns_, m.t_ns);
+  stats_.rx_overruns =
+      std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
 }
 
-BusStatus SimBus::read_message(WireMessage& m, bool nonblocking) noexcept {
-  const int e = receive_message(fd_, m, nonblocking);
-  if (e == 0) {
-    if (m.type == MsgType::kError) {
-      closed_ = true;
-      return BusStatus::kClosed;
-    }
-    return BusStatus::kOk;
-  }
-  if (e == EAGAIN || e == EWOULDBLOCK) return BusStatus::kTimeout;
-  closed_ = true;
-  if (e != ECONNRESET) ++stats_.io_errors;
-  return BusStatus::kClosed;
-}
-
-BusStatus SimBus::send(const CanFrame& frame) noexcept {
-  if (!is_valid(frame)) return BusStatus::kInvalidFrame;
-  if (closed_) return BusStatus::kClosed;
-  if (virtual_) {
-    if (sends_count_ == kSendBatch && flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
-    WireMessage& m = sends_[sends_count_++];
-    m.type = MsgType::kSend;
-    m.frame = frame;
-    ++stats_.tx_frames;
-    return BusStatus::kOk;
-  }
-  WireMessage m;
-  m.type = MsgType::kSend;
-  m.frame = frame;
-  const int e = send_message(fd_, m, true);
-  if (e == 0) {
-    ++stats_.tx_frames;
-    return BusStatus::kOk;
-  }
-  if (e == EAGAIN || e == EWOULDBLOCK) {
-    ++stats_.tx_dropped;
-    return BusStatus::kBufferFull;
+BusStatus SimBus::push(const WireMessage& m) noexcept {
+  switch (channel_.out.push(&m, wire_size(m), virtual_ ? kBlockReserve : 0)) {
+    case RingWriter::Push::kOk:
+      return BusStatus::kOk;
+    case RingWriter::Push::kFull:
+      return BusStatus::kBufferFull;
+    case RingWriter::Push::kCorrupt:
+      break;
   }
   ++stats_.io_errors;
   closed_ = true;
   return BusStatus::kClosed;
 }
 
-BusStatus SimBus::flush_sends() noexcept {
-  if (sends_count_ == 0) return BusStatus::kOk;
-  const WireMessage* batch[kSendBatch + 1];
-  for (std::size_t i = 0; i < sends_count_; ++i) batch[i] = &sends_[i];
-  std::size_t sent = 0;
-  const int e = send_messages(fd_, batch, sends_count_, false, sent);
-  sends_count_ = 0;
-  if (e != 0) {
+bool SimBus::take(WireMessage& m) noexcept {
+  std::size_t len = 0;
+  const RingReader::Pop r = channel_.in.pop(&m, sizeof(m), len);
+  if (r == RingReader::Pop::kEmpty) return false;
+  if (r == RingReader::Pop::kCorrupt || !is_well_formed(m, len) || m.type == MsgType::kError) {
+    if (m.type != MsgType::kError) ++stats_.io_errors;
+    closed_ = true;
+    return false;
+  }
+  // The daemon waits for room when it has more for us: tell it we made some.
+  std::atomic_thread_fence(std::memory_order_seq_cst);
+  if (channel_.header->backlog.load(std::memory_order_relaxed) != 0) ring(*daemon_bell_, waking_);
+  return true;
+}
+
+bool SimBus::daemon_gone() noexcept {
+  if (channel_.header->closed.load(std::memory_order_acquire) != 0) return true;
+  // After the WELCOME the daemon writes to the socket only to close it (or to say why first).
+  pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP | POLLERR)) != 0;
+}
+
+void SimBus::wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexcept {
+  const std::int64_t check = monotonic_now_ns() + kLivenessCheckNs;
+  channel_.header->client_cpu.store(current_cpu(), std::memory_order_relaxed);
+  SpinPolicy policy;
+  policy.spin_ns = spin_ns_;
+  policy.waking = waking_;
+  policy.ringer_cpu = daemon_cpu_;
+  policy.spinning_cpu = &channel_.header->spinning_cpu;
+  if (!virtual_) policy.expected_ns = &channel_.header->next_delivery_ns;
+  if (wait(channel_.header->client_bell, key, std::min(deadline_ns, check), policy)) return;
+  if (check < deadline_ns && daemon_gone()) closed_ = true;
+}
+
+BusStatus SimBus::send(const CanFrame& frame) noexcept {
+  if (!is_valid(frame)) return BusStatus::kInvalidFrame;
+  if (closed_) return BusStatus::kClosed;
+  scratch_.frame = frame;
+  scratch_.t_ns = virtual_ ? 0 : monotonic_now_ns();  // the bus starts it from this stamp
+  const BusStatus s = push(scratch_);
+  if (s == BusStatus::kOk) {
+    ++stats_.tx_frames;
+    // Virtual time: the daemon cannot act on it before our BLOCK anyway, which rings.
+    if (!virtual_) ring(*daemon_bell_, waking_);
+  } else if (s == BusStatus::kBufferFull) {
+    ++stats_.tx_dropped;
+  }
+  return s;
+}
+
+void SimBus::woken() noexcept {
+  // Before our next BLOCK, so that the daemon's next `crowded` (after it) is not lost.
+  channel_.header->client_bell.crowded.store(0, std::memory_order_relaxed);
+  channel_.out.pin_reader_position();  // the daemon has read all we sent
+}
+
+BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
+  WireMessage block;
+  block.type = MsgType::kBlock;
+  block.t_ns = t_ns;
+  block.arg = frame_wakes ? 1 : 0;
+  // The reserve kept by every other push guarantees the room.
+  if (channel_.out.push(&block, wire_size(block)) != RingWriter::Push::kOk) {
     ++stats_.io_errors;
     closed_ = true;
     return BusStatus::kClosed;
   }
-  return BusStatus::kOk;
-}
-
-BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
-  WireMessage& block = sends_[sends_count_++];  // there is always room for the BLOCK
-  block = WireMessage{};
-  block.type = MsgType::kBlock;
-  block.t_ns = t_ns;
-  block.arg = frame_wakes ? 1 : 0;
-  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
+  ring(*daemon_bell_, waking_);
+  WireMessage m;
   for (;;) {
-    std::size_t n = 0;
-    const int e = receive_messages(fd_, inbox_.data(), inbox_.size(), false, n);
-    if (e != 0) {
-      closed_ = true;
-      if (e != ECONNRESET) ++stats_.io_errors;
-      return BusStatus::kClosed;
-    }
-    // The protocol puts the wake-up last: everything before it is a frame for the queue.
-    for (std::size_t i = 0; i < n; ++i) {
-      const WireMessage& m = inbox_[i];
-      if (m.type == MsgType::kError) {
-        closed_ = true;
-        return BusStatus::kClosed;
-      }
+    const std::uint32_t key = doorbell_key(channel_.header->client_bell);
+    while (take(m)) {
+      // The protocol puts the wake-up last: everything before it is a frame for the queue.
       if (m.type == MsgType::kWake) {
         virtual_now_ns_ = std::max(virtual_now_ns_, m.t_ns);
+        woken();
         return BusStatus::kTimeout;
       }
       if (m.type != MsgType::kFrame) continue;
       note_frame(m);
-      stats_.rx_overruns =
-          std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
       queue_push({m.frame, m.t_ns});
-      if (frame_wakes && (m.flags & 1)) return BusStatus::kOk;
+      if (frame_wakes && (m.flags & 1)) {
+        woken();
+        return BusStatus::kOk;
+      }
     }
+    if (closed_ || channel_.header->closed.load(std::memory_order_acquire) != 0) {
+      closed_ = true;
+      return BusStatus::kClosed;
+    }
+    wait_for_daemon(key, kNever);
   }
 }
 
@@ -225,51 +286,43 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   }
   WireMessage m;
   for (;;) {
-    pollfd p{fd_, POLLIN, 0};
-    const timespec timeout = timeout_until(deadline_ns);
-    const int r = ::ppoll(&p, 1, &timeout, nullptr);
-    if (r < 0 && errno != EINTR) {
-      ++stats_.io_errors;
-      return BusStatus::kError;
+    const std::uint32_t key = doorbell_key(channel_.header->client_bell);
+    while (take(m)) {
+      if (m.type != MsgType::kFrame) continue;
+      note_frame(m);
+      out = {m.frame, m.t_ns};
+      return BusStatus::kOk;
     }
-    if (r > 0) {
-      const BusStatus s = read_message(m, true);
-      if (s == BusStatus::kClosed) return s;
-      if (s == BusStatus::kOk && m.type == MsgType::kFrame) {
-        note_frame(m);
-        out = {m.frame, m.t_ns};
-        return BusStatus::kOk;
-      }
+    if (closed_ || channel_.header->closed.load(std::memory_order_acquire) != 0) {
+      closed_ = true;
+      return BusStatus::kClosed;
     }
     if (monotonic_now_ns() >= deadline_ns) return BusStatus::kTimeout;
+    wait_for_daemon(key, deadline_ns);
   }
 }
 
 BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
-  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;  // keep the order
   WireMessage m;
   m.type = MsgType::kFilters;
   m.n = static_cast<std::uint16_t>(filters.size());
   std::copy(filters.begin(), filters.end(), m.filters);
-  if (send_message(fd_, m, false) != 0) {
-    ++stats_.io_errors;
-    return BusStatus::kError;
-  }
-  return BusStatus::kOk;
+  const BusStatus s = push(m);  // in the ring, in order with the sends
+  if (s == BusStatus::kOk && !virtual_) ring(*daemon_bell_, waking_);
+  return s;
 }
 
 BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters) noexcept {
   if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
   if (!virtual_) return BusStatus::kOk;
-  if (flush_sends() != BusStatus::kOk) return BusStatus::kClosed;
   WireMessage m;
   m.type = MsgType::kWakeFilters;
   m.n = static_cast<std::uint16_t>(filters.size());
   std::copy(filters.begin(), filters.end(), m.filters);
-  return send_message(fd_, m, false) == 0 ? BusStatus::kOk : BusStatus::kClosed;
+  return push(m);
 }
 
 std::int64_t SimBus::SimClock::now_ns() noexcept {
@@ -294,7 +347,17 @@ SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path
   hello.flags = kHelloControl;
   std::snprintf(hello.name, sizeof(hello.name), "control");
   WireMessage welcome;
-  fd_ = connect_to_daemon(socket_path, hello, welcome);
+  int bell_fd = -1;
+  std::size_t nfds = 0;
+  fd_ = connect_to_daemon(socket_path, hello, welcome, &bell_fd, 1, nfds);
+  if (nfds == 1) {
+    try {
+      bell_memory_ = SharedMemory::map(bell_fd, sizeof(BellPage), "sim:" + socket_path);
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
+  }
 }
 
 SimBusControl::~SimBusControl() {
@@ -304,6 +367,12 @@ SimBusControl::~SimBusControl() {
 void SimBusControl::send(const WireMessage& m) {
   if (const int e = send_message(fd_, m, false); e != 0) {
     throw BusError(fmt::format("sim:{}: control: {}", path_, std::strerror(e)));
+  }
+  // The daemon waits on its bell, not on our socket: say that a message waits there.
+  if (bell_memory_.data()) {
+    auto* page = static_cast<BellPage*>(bell_memory_.data());
+    page->bell.hint.store(1, std::memory_order_seq_cst);
+    ring(page->bell, &page->waking);
   }
 }
 

@@ -1,7 +1,12 @@
-// The built-in bus's client backend (`sim:PATH`): a Bus talking to zenith-canbus over its Unix
-// socket. In real time its clock is CLOCK_MONOTONIC and it waits with poll(); in virtual time
-// every wait (receive, sleep_until) is a BLOCK message to the daemon, and the clock is the
-// daemon's virtual clock, so the caller's code is the same in both.
+// The built-in bus's client backend (`sim:PATH`): a Bus talking to zenith-canbus. It connects
+// over the daemon's Unix socket, which then only tells each side the other is alive; frames
+// and waits go through shared-memory rings with futex doorbells (shm_channel.hpp). In real
+// time its clock is CLOCK_MONOTONIC and it waits on its doorbell; in virtual time every wait
+// (receive, sleep_until) is a BLOCK message to the daemon, and the clock is the daemon's
+// virtual clock, so the caller's code is the same in both.
+//
+// One thread may send while another receives (they use different rings); two threads must
+// not send (or receive) on the same SimBus at once.
 #pragma once
 
 #include <array>
@@ -10,6 +15,8 @@
 #include <vector>
 
 #include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/doorbell.hpp"
+#include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
 
 namespace zenith::can::sim {
@@ -26,6 +33,9 @@ class SimBus final : public Bus {
   SimBus(const SimBus&) = delete;
   SimBus& operator=(const SimBus&) = delete;
 
+  /// Never blocks. kBufferFull (counted in tx_dropped) when the ring to the daemon is full; in
+  /// virtual time that is after about 3000 frames sent at one instant, whatever the daemon's
+  /// speed, so that runs stay deterministic.
   BusStatus send(const CanFrame& frame) noexcept override;
   BusStatus receive(TimedFrame& out, std::int64_t deadline_ns) noexcept override;
   BusStatus set_filters(std::span<const CanFilter> filters) noexcept override;
@@ -52,12 +62,18 @@ class SimBus final : public Bus {
     SimBus& bus_;
   };
 
-  BusStatus read_message(WireMessage& m, bool nonblocking) noexcept;
-  // Virtual time: sends the batched SENDs, then a BLOCK, in one sendmmsg; then reads until the
+  BusStatus push(const WireMessage& m) noexcept;
+  // Takes the next message from the daemon, if any.
+  bool take(WireMessage& m) noexcept;
+  // Waits on our doorbell until it rings or the deadline; checks now and then that the daemon
+  // still lives (its socket), since a dead daemon rings no bell.
+  void wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexcept;
+  bool daemon_gone() noexcept;
+  // Virtual time: publishes a BLOCK (after the sends already in the ring) and reads until the
   // wake-up. Every frame, the waking one last, goes to the local queue. kOk when a frame woke
   // us, kTimeout for a WAKE at t_ns.
   BusStatus block_until(std::int64_t t_ns, bool frame_wakes) noexcept;
-  BusStatus flush_sends() noexcept;
+  void woken() noexcept;
   void note_frame(const WireMessage& m) noexcept;
   bool queue_push(const TimedFrame& f) noexcept;
   bool queue_pop(TimedFrame& f) noexcept;
@@ -69,16 +85,17 @@ class SimBus final : public Bus {
   std::int64_t virtual_now_ns_ = 0;
   SimClock clock_{*this};
   BusStats stats_;
-  // Frames that arrived while we slept (virtual time) or were read ahead: a fixed ring.
+  SharedMemory bell_memory_, channel_memory_;
+  Doorbell* daemon_bell_ = nullptr;
+  std::atomic<std::int32_t>* waking_ = nullptr;
+  const std::atomic<std::int32_t>* daemon_cpu_ = nullptr;
+  ChannelEnd channel_;
+  std::int64_t spin_ns_ = 0;
+  // Frames that arrived while we slept (virtual time): a fixed ring.
   static constexpr std::size_t kQueueCapacity = 8192;
   std::array<TimedFrame, kQueueCapacity> queue_{};
   std::size_t queue_head_ = 0, queue_size_ = 0;
-  // Virtual time: frames sent while running reach the daemon with the next BLOCK, in one call
-  // (the daemon cannot act on them earlier anyway: time stands still while we run).
-  static constexpr std::size_t kSendBatch = 63;
-  std::array<WireMessage, kSendBatch + 1> sends_{};
-  std::size_t sends_count_ = 0;
-  std::array<WireMessage, 32> inbox_{};
+  WireMessage scratch_;  // reused for sends: no per-frame zeroing of the whole message
 };
 
 /// Statistics of the built-in bus, from a control connection.
@@ -122,10 +139,13 @@ class SimBusControl {
   void send(const WireMessage& m);
   std::string path_;
   int fd_ = -1;
+  SharedMemory bell_memory_;  // to tell the daemon a message waits on the socket
 };
 
-/// Connects a SOCK_SEQPACKET socket to the daemon and exchanges HELLO/WELCOME. Throws BusError.
+/// Connects a SOCK_SEQPACKET socket to the daemon and exchanges HELLO/WELCOME; the WELCOME's
+/// descriptors (up to max_fds) land in fds, their number in received_fds. Throws BusError.
 int connect_to_daemon(const std::string& socket_path, const WireMessage& hello,
-                      WireMessage& welcome);
+                      WireMessage& welcome, int* fds, std::size_t max_fds,
+                      std::size_t& received_fds);
 
 }  // namespace zenith::can::sim

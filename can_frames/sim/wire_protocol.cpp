@@ -1,6 +1,7 @@
 #include "can_frames/sim/wire_protocol.hpp"
 
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -21,6 +22,11 @@ std::size_t wire_size(const WireMessage& m) noexcept {
     default:
       return offsetof(WireMessage, filters);
   }
+}
+
+bool is_well_formed(const WireMessage& m, std::size_t len) noexcept {
+  return len >= offsetof(WireMessage, filters) && len <= sizeof(WireMessage) &&
+         m.n <= kMaxFilters && len >= wire_size(m);
 }
 
 int send_message(int fd, const WireMessage& m, bool nonblocking) noexcept {
@@ -87,6 +93,65 @@ int receive_messages(int fd, WireMessage* messages, std::size_t capacity, bool n
     received = static_cast<std::size_t>(r);
     return 0;
   }
+}
+
+int send_message_with_fds(int fd, const WireMessage& m, const int* fds,
+                          std::size_t count) noexcept {
+  constexpr std::size_t kMaxFds = 4;
+  if (count > kMaxFds) return EINVAL;
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int) * kMaxFds)] = {};
+  iovec iov{const_cast<WireMessage*>(&m), wire_size(m)};
+  msghdr h{};
+  h.msg_iov = &iov;
+  h.msg_iovlen = 1;
+  if (count > 0) {
+    h.msg_control = control;
+    h.msg_controllen = CMSG_SPACE(sizeof(int) * count);
+    cmsghdr* c = CMSG_FIRSTHDR(&h);
+    c->cmsg_level = SOL_SOCKET;
+    c->cmsg_type = SCM_RIGHTS;
+    c->cmsg_len = CMSG_LEN(sizeof(int) * count);
+    std::memcpy(CMSG_DATA(c), fds, sizeof(int) * count);
+  }
+  for (;;) {
+    if (::sendmsg(fd, &h, MSG_NOSIGNAL) >= 0) return 0;
+    if (errno != EINTR) return errno;
+  }
+}
+
+int receive_message_with_fds(int fd, WireMessage& m, int* fds, std::size_t max_fds,
+                             std::size_t& received_fds) noexcept {
+  constexpr std::size_t kMaxFds = 4;
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int) * kMaxFds)] = {};
+  iovec iov{&m, sizeof(m)};
+  msghdr h{};
+  h.msg_iov = &iov;
+  h.msg_iovlen = 1;
+  h.msg_control = control;
+  h.msg_controllen = sizeof(control);
+  received_fds = 0;
+  ssize_t r;
+  do {
+    r = ::recvmsg(fd, &h, MSG_CMSG_CLOEXEC);
+  } while (r < 0 && errno == EINTR);
+  if (r < 0) return errno;
+  // Keep what fits, close the rest: descriptors must never leak.
+  for (cmsghdr* c = CMSG_FIRSTHDR(&h); c; c = CMSG_NXTHDR(&h, c)) {
+    if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SCM_RIGHTS) continue;
+    const std::size_t n = (c->cmsg_len - CMSG_LEN(0)) / sizeof(int);
+    for (std::size_t i = 0; i < n; ++i) {
+      int passed = -1;
+      std::memcpy(&passed, CMSG_DATA(c) + i * sizeof(int), sizeof(int));
+      if (received_fds < max_fds) {
+        fds[received_fds++] = passed;
+      } else {
+        ::close(passed);
+      }
+    }
+  }
+  if (r == 0) return ECONNRESET;
+  if (!is_well_formed(m, static_cast<std::size_t>(r))) return EPROTO;
+  return 0;
 }
 
 int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept {

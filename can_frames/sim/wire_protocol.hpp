@@ -1,5 +1,8 @@
 // The built-in bus's wire protocol between zenith-canbus and its clients: fixed-layout
-// messages over a Unix SOCK_SEQPACKET socket (message boundaries kept, reliable, local only).
+// messages. A client connects over a Unix SOCK_SEQPACKET socket (HELLO, then a WELCOME that
+// carries the shared memory, shm_channel.hpp); a participant or observer then exchanges every
+// message through its channel's rings, and the socket only tells the daemon that it is alive.
+// Control connections keep to the socket.
 //
 // Virtual time rests on one rule: the daemon sends a participant messages only while that
 // participant is blocked (frames, then exactly one wake-up: a FRAME it was waiting for, or a
@@ -15,12 +18,12 @@
 
 namespace zenith::can::sim {
 
-inline constexpr std::uint32_t kProtocolVersion = 1;
+inline constexpr std::uint32_t kProtocolVersion = 2;
 
 enum class MsgType : std::uint8_t {
   // client → daemon
   kHello = 1,     ///< name, flags (HelloFlags), filters; version in arg
-  kSend,          ///< frame to transmit
+  kSend,          ///< frame to transmit; t_ns = when it was sent (real time, CLOCK_MONOTONIC)
   kFilters,       ///< replace receive filters (n, filters)
   kBlock,         ///< virtual time: block until t_ns; arg = 1 to wake on a matching frame
   kWakeFilters,   ///< virtual time: only frames matching these wake a blocked receive
@@ -29,8 +32,10 @@ enum class MsgType : std::uint8_t {
   kFaultClear,    ///< control: remove every fault rule
   kStatsRequest,  ///< control: ask for statistics (answered by kStats messages, then kStatsEnd)
   kShutdown,      ///< control: end the daemon
+  kBye,           ///< leaving: the frames before it still go out
   // daemon → client
-  kWelcome = 64,  ///< t_ns = now, arg = 1 in virtual time; flags: 1 when time has started
+  kWelcome = 64,  ///< t_ns = now, arg = 1 in virtual time; flags: 1 when time has started;
+                  ///< carries the bell page's fd, then (not for control) the channel's fd
   kFrame,         ///< a delivered frame, t_ns = end of transmission; flags 1: the wake-up
   kWake,          ///< virtual time: the block ended at t_ns without a frame
   kStats,         ///< one statistics record (stats)
@@ -100,6 +105,9 @@ struct WireMessage {
 /// Bytes worth sending for a message: the payload union only when the type carries one.
 std::size_t wire_size(const WireMessage& m) noexcept;
 
+/// True when `len` bytes received (from a socket or a ring) make a whole message of its type.
+bool is_well_formed(const WireMessage& m, std::size_t len) noexcept;
+
 /// Sends one message; MSG_DONTWAIT when `nonblocking`. Returns 0, or the errno.
 int send_message(int fd, const WireMessage& m, bool nonblocking) noexcept;
 
@@ -112,6 +120,14 @@ int send_messages(int fd, const WireMessage* const* messages, std::size_t count,
 /// `nonblocking`. `received` says how many; the return value is as for receive_message.
 int receive_messages(int fd, WireMessage* messages, std::size_t capacity, bool nonblocking,
                      std::size_t& received) noexcept;
+
+/// Sends one message with file descriptors (SCM_RIGHTS). Returns 0, or the errno.
+int send_message_with_fds(int fd, const WireMessage& m, const int* fds, std::size_t count) noexcept;
+
+/// Receives one message (blocking) and up to `max_fds` descriptors passed with it (close-on-
+/// exec); `received_fds` says how many. Returns as receive_message.
+int receive_message_with_fds(int fd, WireMessage& m, int* fds, std::size_t max_fds,
+                             std::size_t& received_fds) noexcept;
 
 /// Receives one message (blocking unless `nonblocking`). Returns 0, EAGAIN, ECONNRESET for an
 /// orderly close, EPROTO for a malformed message, or the errno.

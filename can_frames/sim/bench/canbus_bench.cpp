@@ -1,10 +1,12 @@
-// zenith-canbus-bench [--frames N] [--sim-seconds S] [--canbus PATH]
+// zenith-canbus-bench [--frames N] [--sim-seconds S] [--canbus PATH] [--daemon-arg ARG ...]
+//                     [--only floor|latency|throughput|virtual]
 // Figures of the built-in bus for docs/PERFORMANCE.md:
 //  1. real-time send-to-receive latency (median, p99), paced frames, with and without the
 //     frame's own time on the wire;
 //  2. real-time throughput, back to back;
-//  3. virtual-time speed for the bench's schedule: every 10 ms a SYNC, 3 encoder positions,
-//     3 drive targets and 6 drive status frames, as simulated seconds per wall second.
+//  3. virtual-time speed for the bench's schedule, as simulated seconds per wall second: every
+//     10 ms the controller wakes once and sends SYNC and 3 drive targets, the plant answers
+//     the SYNC with 6 drive status frames, and its 3 encoders send on their own 10 ms timer.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -78,8 +80,8 @@ void process_round_trip(int n) {
       percentile(rtt, 0.5) / 1e3, percentile(rtt, 0.99) / 1e3);
 }
 
-void latency(const std::string& canbus, int n) {
-  DaemonProcess daemon(canbus, false);
+void latency(const std::string& canbus, const std::vector<std::string>& daemon_args, int n) {
+  DaemonProcess daemon(canbus, false, daemon_args);
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
   const CanFrame f = frame(0x185, 4, 0x5A);
   const std::int64_t wire_ns = bits_to_ns(frame_bits(f), 1'000'000);
@@ -103,8 +105,8 @@ void latency(const std::string& canbus, int n) {
              percentile(overhead, 0.5) / 1e3, percentile(overhead, 0.99) / 1e3);
 }
 
-void throughput(const std::string& canbus, int n) {
-  DaemonProcess daemon(canbus, false);
+void throughput(const std::string& canbus, const std::vector<std::string>& daemon_args, int n) {
+  DaemonProcess daemon(canbus, false, daemon_args);
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
   const CanFrame f = frame(0x281, 8, 0x33);
   int received = 0;
@@ -131,42 +133,50 @@ void throughput(const std::string& canbus, int n) {
       received, n, s, received / s, capacity);
 }
 
-void virtual_speed(const std::string& canbus, double sim_seconds, bool wake_on_sync_only) {
-  DaemonProcess daemon(canbus, true);
+void virtual_speed(const std::string& canbus, const std::vector<std::string>& daemon_args,
+                   double sim_seconds, bool wake_on_sync_only) {
+  DaemonProcess daemon(canbus, true, daemon_args);
   SimBusControl control(daemon.socket_path());
   SimBus acu(daemon.socket_path(), named("acu")), plant(daemon.socket_path(), named("plant"));
-  // The plant acts on SYNC only: the targets queue until it (the SYNC does not wake the ACU
-  // either: it sleeps through each cycle and drains).
+  // The plant acts on SYNC only: the targets queue until it.
   const CanFilter sync_only[] = {{0x080, 0x7FF}};
   if (wake_on_sync_only) plant.set_wake_filters(sync_only);
   control.start(2);
   const std::int64_t end = static_cast<std::int64_t>(sim_seconds * 1e9);
   const auto start = std::chrono::steady_clock::now();
   std::thread t_plant([&] {
-    // The plant: answers each SYNC with 3 encoder positions and 6 drive status frames, and
-    // takes the 3 targets.
+    // The plant: answers each SYNC with the 6 drive status frames (TPDO1 and TPDO2 of 3 drives)
+    // and takes the targets; its 3 encoders send their positions on their own 10 ms timer,
+    // out of phase with SYNC.
+    constexpr std::int64_t kEncoderPhase = 3 * kMs;
+    std::int64_t next_encoders = kEncoderPhase;
     TimedFrame f;
     while (plant.clock().now_ns() < end) {
-      if (plant.receive(f, end) != BusStatus::kOk) continue;
-      if (f.frame.id != 0x080) continue;
-      for (std::uint32_t n = 1; n <= 3; ++n)
-        plant.send(frame(0x190 + n, 4, static_cast<std::uint8_t>(n)));
-      for (std::uint32_t n = 1; n <= 3; ++n) {
-        plant.send(frame(0x180 + n, 6, 0x11));
-        plant.send(frame(0x280 + n, 8, 0x22));
+      const BusStatus s = plant.receive(f, next_encoders);
+      if (s == BusStatus::kOk) {
+        if (f.frame.id != 0x080) continue;
+        for (std::uint32_t n = 1; n <= 3; ++n) {
+          plant.send(frame(0x180 + n, 6, 0x11));
+          plant.send(frame(0x280 + n, 8, 0x22));
+        }
+      } else if (s == BusStatus::kTimeout) {
+        for (std::uint32_t n = 1; n <= 3; ++n)
+          plant.send(frame(0x190 + n, 4, static_cast<std::uint8_t>(n)));
+        next_encoders += 10 * kMs;
+      } else {
+        break;
       }
     }
     plant.clock().sleep_until(end + 10 * kMs);  // keep blocking until the controller is done
   });
-  // The controller: SYNC every 10 ms, reads what came during the cycle, sends 3 targets.
+  // The controller: one wake-up per cycle. It sleeps until the cycle starts, reads what came
+  // during the last one, and sends SYNC and its 3 targets together.
   std::int64_t frames = 0;
-  for (std::int64_t t = 10 * kMs; t < end; t += 10 * kMs) {
+  for (std::int64_t t = 0; t < end; t += 10 * kMs) {
     acu.clock().sleep_until(t);
     TimedFrame f;
-    while (acu.receive(f, t) == BusStatus::kOk) ++frames;  // drain what arrived while asleep
+    while (acu.receive(f, t) == BusStatus::kOk) ++frames;  // what arrived while asleep
     acu.send(frame(0x080, 1, 1));
-    acu.clock().sleep_until(t + 2 * kMs);
-    while (acu.receive(f, t + 2 * kMs) == BusStatus::kOk) ++frames;
     for (std::uint32_t n = 1; n <= 3; ++n) acu.send(frame(0x200 + n, 6, 0x44));
   }
   acu.clock().sleep_until(end + 10 * kMs);
@@ -174,17 +184,14 @@ void virtual_speed(const std::string& canbus, double sim_seconds, bool wake_on_s
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const SimBusStatistics stats = control.statistics();
+  std::uint64_t on_bus = 0;
+  for (const auto& s : stats.ids) on_bus += s.frames;
+  const double cycles = sim_seconds / 0.010;
   fmt::print(
-      "virtual time ({}): {:.1f} simulated s in {:.3f} wall s = {:.0f}x real time "
-      "({} frames on the bus, load {:.1f}%, {} frames read by the controller)\n",
+      "virtual time ({}): {:.1f} simulated s in {:.3f} wall s = {:.0f}x real time, {:.1f} us "
+      "per 10 ms cycle ({} frames on the bus, load {:.1f}%, {} frames read by the controller)\n",
       wake_on_sync_only ? "plant woken by SYNC only" : "plant woken by every frame", sim_seconds,
-      wall, sim_seconds / wall,
-      [&] {
-        std::uint64_t n = 0;
-        for (const auto& s : stats.ids) n += s.frames;
-        return n;
-      }(),
-      100 * stats.load(), frames);
+      wall, sim_seconds / wall, wall * 1e6 / cycles, on_bus, 100 * stats.load(), frames);
 }
 
 }  // namespace
@@ -198,14 +205,23 @@ int main(int argc, char** argv) {
   app.add_option("--sim-seconds", sim_seconds, "simulated time for the virtual-time run")
       ->capture_default_str();
   app.add_option("--canbus", canbus, "the zenith-canbus binary")->capture_default_str();
+  std::vector<std::string> daemon_args;
+  app.add_option("--daemon-arg", daemon_args,
+                 "an argument for zenith-canbus, e.g. --daemon-arg=--spin-us=20 (repeatable)");
+  std::string only;
+  app.add_option("--only", only, "run one part: floor, latency, throughput or virtual")
+      ->check(CLI::IsMember({"floor", "latency", "throughput", "virtual"}));
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
-    process_round_trip(frames);
-    latency(canbus, frames);
-    throughput(canbus, frames);
-    virtual_speed(canbus, sim_seconds, false);
-    virtual_speed(canbus, sim_seconds, true);
+    auto wanted = [&](const char* part) { return only.empty() || only == part; };
+    if (wanted("floor")) process_round_trip(frames);
+    if (wanted("latency")) latency(canbus, daemon_args, frames);
+    if (wanted("throughput")) throughput(canbus, daemon_args, frames);
+    if (wanted("virtual")) {
+      virtual_speed(canbus, daemon_args, sim_seconds, false);
+      virtual_speed(canbus, daemon_args, sim_seconds, true);
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "zenith-canbus-bench: {}\n", e.what());
     return 2;

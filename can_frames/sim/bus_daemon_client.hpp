@@ -1,0 +1,41 @@
+// The daemon's record of one connection (internal to bus_daemon.cpp and bus_timeline.cpp).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "can_frames/sim/bus_daemon.hpp"
+
+namespace zenith::can::sim {
+
+struct BusDaemon::Client {
+  int fd = -1;
+  std::uint32_t id = 0;
+  std::string name;
+  std::uint8_t flags = 0;
+  bool hello_done = false;
+  std::vector<CanFilter> filters;
+  std::vector<CanFilter> wake_filters;  // empty: every delivered frame wakes a blocked receive
+  bool blocked = false;                 // virtual time: waiting in receive or sleep_until
+  std::int64_t wake_ns = 0;
+  bool wake_on_frame = false;
+  // Participants and observers: the shared-memory channel (the socket then only carries
+  // liveness). Control connections have none and use the socket.
+  SharedMemory channel_memory;
+  ChannelEnd channel;
+  bool notify = false;           // its bell is to be rung after this round
+  std::size_t unrung_bytes = 0;  // pushed since we last rang it
+  bool to_drop = false;          // said BYE, or broke the protocol: dropped after this round
+  const char* drop_reason = "";
+  // What the ring (or the socket) could not take yet, in order.
+  std::deque<WireMessage> outbox;
+  std::deque<Pending> tx_queue;
+  std::uint64_t tx_frames = 0, rx_frames = 0, overruns = 0, dropped = 0;
+
+  bool has_channel() const { return channel.header != nullptr; }
+  bool participant() const { return hello_done && !(flags & (kHelloObserver | kHelloControl)); }
+};
+
+}  // namespace zenith::can::sim

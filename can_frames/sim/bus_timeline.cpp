@@ -1,0 +1,387 @@
+// The bus itself: arbitration, transmissions, faults, statistics, and how time advances (the
+// virtual-time scheduler, and real time driven by the clients' send stamps).
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "can_frames/sim/bus_daemon.hpp"
+#include "can_frames/sim/bus_daemon_client.hpp"
+#include "can_frames/sim/frame_timing.hpp"
+
+namespace zenith::can::sim {
+namespace {
+
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
+int arbitration_key(const CanFrame& f) noexcept {
+  // Lower wins. Standard and extended compare on the 11 base bits; at a tie the standard frame
+  // wins (its IDE bit is dominant); then the remaining 18 bits.
+  if (f.flags & kFlagExtended) {
+    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
+  }
+  return static_cast<int>((f.id & 0x7FF) << 19);
+}
+
+}  // namespace
+
+std::size_t BusDaemon::participant_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      clients_.begin(), clients_.end(), [](const auto& kv) { return kv.second->participant(); }));
+}
+
+bool BusDaemon::all_participants_blocked() const {
+  bool any = false;
+  for (const auto& [id, c] : clients_) {
+    if (!c->hello_done) return false;  // a joining client holds time until it says who it is
+    if (!c->participant()) continue;
+    any = true;
+    if (!c->blocked) return false;
+  }
+  // With nobody left to hold it, time runs only to send what departed clients had queued.
+  return any || in_flight_ || !held_.empty();
+}
+
+bool BusDaemon::matches(const Client& c, const CanFrame& f) const {
+  if (f.flags & kFlagError) return (c.flags & kHelloReceiveErrors) != 0;
+  if (c.filters.empty()) return true;
+  return std::any_of(c.filters.begin(), c.filters.end(), [&](const CanFilter& flt) {
+    return (f.id & flt.mask) == (flt.id & flt.mask);
+  });
+}
+
+void BusDaemon::try_start_transmission(std::int64_t now) {
+  if (in_flight_ || !started_) return;
+  // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
+  // error frame whose time has come.
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultRule& f = faults_[i];
+    if (f.action == FaultAction::kErrorFrame && !error_frame_done_[i] && f.start_ns <= now) {
+      error_frame_done_[i] = true;
+      CanFrame ef;
+      ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
+      ef.flags = kFlagError;
+      ef.len = 8;
+      const int bits = frame_bits(ef);
+      in_flight_ = InFlight{ef, 0, now + bits_to_ns(bits, options_.bitrate_bps), false};
+      busy_ns_ += bits_to_ns(bits, options_.bitrate_bps);
+      ++progress_;
+      return;
+    }
+  }
+  bool bus_off = false;
+  for (const FaultRule& f : faults_) {
+    if (f.action == FaultAction::kBusOff && f.start_ns <= now && now < f.end_ns) bus_off = true;
+  }
+  const Pending* best = nullptr;
+  Client* best_client = nullptr;
+  std::size_t best_held = held_.size();
+  auto better = [&](const Pending& p, const Client* owner) {
+    if (!best) return true;
+    const int a = arbitration_key(p.frame), b = arbitration_key(best->frame);
+    if (a != b) return a < b;
+    const std::string& na = owner ? owner->name : std::string();
+    const std::string& nb = best_client ? best_client->name : std::string();
+    if (na != nb) return na < nb;
+    return p.client < best->client;
+  };
+  for (auto& [id, c] : clients_) {
+    if (c->tx_queue.empty()) continue;
+    if (c->tx_queue.front().ready_ns > now) continue;  // real time: sent after `now`
+    if (bus_off) {
+      // The controllers are bus-off: what they send now is lost, and counted.
+      for (const Pending& p : c->tx_queue) {
+        ++id_stats_[p.frame.id].dropped;
+        ++c->dropped;
+        ++bus_dropped_;
+      }
+      c->tx_queue.clear();
+      ++progress_;
+      continue;
+    }
+    if (better(c->tx_queue.front(), c.get())) {
+      best = &c->tx_queue.front();
+      best_client = c.get();
+      best_held = held_.size();
+    }
+  }
+  if (bus_off) {
+    // Delayed frames coming due now are lost as well (time used to stand still at their ready
+    // time: next_event_ns() kept returning it).
+    for (auto it = held_.begin(); it != held_.end();) {
+      if (it->ready_ns > now) {
+        ++it;
+        continue;
+      }
+      ++id_stats_[it->frame.id].dropped;
+      ++bus_dropped_;
+      if (auto owner = clients_.find(it->client); owner != clients_.end()) ++owner->second->dropped;
+      it = held_.erase(it);
+      ++progress_;
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    if (held_[i].ready_ns > now) continue;
+    auto it = clients_.find(held_[i].client);
+    Client* owner = it == clients_.end() ? nullptr : it->second.get();
+    if (better(held_[i], owner)) {
+      best = &held_[i];
+      best_client = owner;
+      best_held = i;
+    }
+  }
+  Pending babble;
+  bool babbling = false;
+  for (const FaultRule& f : faults_) {
+    if (f.action == FaultAction::kBabble && f.start_ns <= now && now < f.end_ns &&
+        participant_count() > 0) {
+      babble = {f.frame, 0, now, false};
+      babbling = true;
+    }
+  }
+  if (babbling && better(babble, nullptr)) {
+    best = &babble;
+    best_client = nullptr;
+    best_held = held_.size();
+  }
+  if (!best) return;
+
+  Pending chosen = *best;
+  if (best == &babble) {
+    // The babbling node's frames are not anybody's; they occupy the bus.
+  } else if (best_held < held_.size()) {
+    held_.erase(held_.begin() + static_cast<std::ptrdiff_t>(best_held));
+  } else {
+    best_client->tx_queue.pop_front();
+  }
+  // Faults that act on this frame.
+  bool drop = false;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    FaultRule& f = faults_[i];
+    if (f.action != FaultAction::kDrop && f.action != FaultAction::kDelay &&
+        f.action != FaultAction::kCorrupt)
+      continue;
+    if (now < f.start_ns || now >= f.end_ns) continue;
+    if ((chosen.frame.id & f.filter_mask) != (f.filter_id & f.filter_mask)) continue;
+    if (f.max_count != 0 && fault_counts_[i] >= f.max_count) continue;
+    if (f.action == FaultAction::kDelay) {
+      if (chosen.delayed) continue;
+      ++fault_counts_[i];
+      chosen.delayed = true;
+      chosen.ready_ns = now + f.value;
+      held_.push_back(chosen);
+      try_start_transmission(now);  // the bus is free for somebody else
+      return;
+    }
+    ++fault_counts_[i];
+    if (f.action == FaultAction::kDrop) drop = true;
+    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
+      chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
+    }
+  }
+  const int bits = frame_bits(chosen.frame);
+  const std::int64_t duration = bits_to_ns(bits, options_.bitrate_bps);
+  in_flight_ = InFlight{chosen.frame, chosen.client, now + duration, drop};
+  ++progress_;
+  if (!options_.virtual_time && !drop) announce_delivery(*in_flight_);
+  busy_ns_ += duration;
+  IdStats& s = id_stats_[chosen.frame.id];
+  ++s.frames;
+  s.bits += static_cast<std::uint64_t>(bits);
+  if (drop) {
+    ++s.dropped;
+    ++bus_dropped_;
+  }
+}
+
+bool BusDaemon::receives(const Client& c, std::uint32_t sender, const CanFrame& f) const {
+  if (!c.hello_done || (c.flags & kHelloControl)) return false;
+  if (c.id == sender && !(c.flags & (kHelloReceiveOwn | kHelloObserver))) return false;
+  return (c.flags & kHelloObserver) || matches(c, f);
+}
+
+void BusDaemon::announce_delivery(const InFlight& t) {
+  // Receivers still spinning when it comes pick the frame up without a futex wake-up.
+  for (auto& [id, c] : clients_) {
+    if (c->has_channel() && receives(*c, t.client, t.frame))
+      c->channel.header->next_delivery_ns.store(t.end_ns, std::memory_order_relaxed);
+  }
+}
+
+void BusDaemon::finish_transmission() {
+  const InFlight done = *in_flight_;
+  in_flight_.reset();
+  ++progress_;
+  if (done.drop) return;
+  WireMessage m;
+  m.type = MsgType::kFrame;
+  m.frame = done.frame;
+  // In real time the frame reaches receivers now (at or just after its end of transmission).
+  m.t_ns = options_.virtual_time ? done.end_ns : std::max(done.end_ns, real_now_ns());
+  for (auto& [id, c] : clients_) {
+    if (!receives(*c, done.client, done.frame)) continue;
+    ++c->rx_frames;
+    m.arg = static_cast<std::int64_t>(c->overruns);
+    const bool wakes =
+        options_.virtual_time && c->blocked && c->wake_on_frame &&
+        (c->wake_filters.empty() ||
+         std::any_of(c->wake_filters.begin(), c->wake_filters.end(), [&](const CanFilter& w) {
+           return (done.frame.id & w.mask) == (w.id & w.mask);
+         }));
+    m.flags = wakes ? 1 : 0;
+    queue_to(*c, m);
+    if (wakes) {
+      c->blocked = false;
+      woke(*c);
+    }
+  }
+}
+
+void BusDaemon::woke(Client& c) {
+  // It runs where it last waited, most likely: spinners there must make way (crowded).
+  woke_participant_ = true;
+  if (c.has_channel()) woken_cpu_ = c.channel.header->client_cpu.load(std::memory_order_relaxed);
+}
+
+void BusDaemon::wake_due_clients(std::int64_t now) {
+  for (auto& [id, c] : clients_) {
+    if (c->participant() && c->blocked && c->wake_ns <= now) {
+      c->blocked = false;
+      ++progress_;
+      WireMessage w;
+      w.type = MsgType::kWake;
+      w.t_ns = now;
+      queue_to(*c, w);
+      woke(*c);
+    }
+  }
+}
+
+std::int64_t BusDaemon::next_event_ns() const {
+  std::int64_t t = kNever;
+  if (in_flight_) t = std::min(t, in_flight_->end_ns);
+  for (const Pending& p : held_) t = std::min(t, p.ready_ns);
+  const std::int64_t now = now_ns();
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultRule& f = faults_[i];
+    if (f.start_ns > now &&
+        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
+         f.action == FaultAction::kBusOff)) {
+      t = std::min(t, f.start_ns);
+    }
+    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
+      t = std::min(t, f.end_ns);
+  }
+  if (options_.virtual_time) {
+    for (const auto& [id, c] : clients_) {
+      if (c->participant() && c->blocked) t = std::min(t, c->wake_ns);
+    }
+  }
+  return t;
+}
+
+std::int64_t BusDaemon::earliest_ready_ns() const {
+  std::int64_t t = kNever;
+  for (const auto& [id, c] : clients_) {
+    if (!c->tx_queue.empty()) t = std::min(t, c->tx_queue.front().ready_ns);
+  }
+  for (const Pending& p : held_) t = std::min(t, p.ready_ns);
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultRule& f = faults_[i];
+    if ((f.action == FaultAction::kBabble && f.end_ns > bus_free_ns_) ||
+        (f.action == FaultAction::kErrorFrame && !error_frame_done_[i]))
+      t = std::min(t, f.start_ns);
+  }
+  return t;
+}
+
+void BusDaemon::advance_virtual_time() {
+  if (!started_ && start_requested_ &&
+      participant_count() >=
+          static_cast<std::size_t>(std::max<std::int64_t>(expected_participants_, 0))) {
+    started_ = true;
+    log(fmt::format("virtual time started with {} participants", participant_count()));
+  }
+  if (!started_) return;
+  while (all_participants_blocked() && !stop_.load(std::memory_order_relaxed)) {
+    const std::uint64_t progress = progress_;
+    const std::int64_t before = virtual_now_ns_;
+    // Everyone has said what they do at this instant: arbitrate what was queued.
+    try_start_transmission(virtual_now_ns_);
+    const std::int64_t t = next_event_ns();
+    if (t == kNever) return;  // nothing will ever happen: wait for a client
+    virtual_now_ns_ = std::max(virtual_now_ns_, t);
+    if (in_flight_ && in_flight_->end_ns <= virtual_now_ns_) finish_transmission();
+    wake_due_clients(virtual_now_ns_);
+    if (virtual_now_ns_ == before && progress_ == progress) {
+      // An event that changes nothing would repeat forever: a bug. Say so once, and wait for
+      // a client instead of spinning.
+      if (!stalled_)
+        std::fprintf(stderr, "zenith-canbus: virtual time stalled at %lld ns\n",
+                     static_cast<long long>(virtual_now_ns_));
+      stalled_ = true;
+      return;
+    }
+  }
+}
+
+void BusDaemon::advance_real_time(std::int64_t now) {
+  for (;;) {
+    if (in_flight_) {
+      if (in_flight_->end_ns > now) return;
+      bus_free_ns_ = in_flight_->end_ns;
+      finish_transmission();
+    }
+    // The bus has been free since bus_free_ns_. Clients stamp their sends, so the next frame
+    // starts when it was sent (or when the bus freed), not when the daemon got round to it;
+    // frames sent back to back stay back to back.
+    const std::int64_t t = std::clamp(earliest_ready_ns(), bus_free_ns_, now);
+    try_start_transmission(t);
+    if (!in_flight_ && t < now) try_start_transmission(now);
+    if (!in_flight_) return;
+  }
+}
+
+void BusDaemon::send_stats(Client& c) {
+  for (const auto& [id, s] : id_stats_) {
+    WireMessage m;
+    m.type = MsgType::kStats;
+    m.stats = {};
+    m.stats.kind = 0;
+    m.stats.id = id;
+    m.stats.frames = s.frames;
+    m.stats.bits = s.bits;
+    m.stats.dropped = s.dropped;
+    queue_to(c, m);
+  }
+  for (const auto& [id, cl] : clients_) {
+    if (!cl->hello_done) continue;
+    WireMessage m;
+    m.type = MsgType::kStats;
+    m.stats = {};
+    m.stats.kind = 1;
+    m.stats.id = id;
+    m.stats.frames = cl->tx_frames;
+    m.stats.bits = cl->rx_frames;
+    m.stats.dropped = cl->dropped;
+    m.stats.overruns = cl->overruns;
+    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl->name.c_str());
+    queue_to(c, m);
+  }
+  WireMessage bus;
+  bus.type = MsgType::kStats;
+  bus.stats = {};
+  bus.stats.kind = 2;
+  bus.stats.busy_ns = busy_ns_;
+  bus.stats.elapsed_ns = now_ns() - start_ns_;
+  bus.stats.dropped = bus_dropped_;
+  queue_to(c, bus);
+  WireMessage end;
+  end.type = MsgType::kStatsEnd;
+  end.t_ns = now_ns();
+  queue_to(c, end);
+}
+
+}  // namespace zenith::can::sim

@@ -1,0 +1,180 @@
+#include "can_frames/sim/doorbell.hpp"
+
+#include <linux/futex.h>
+#include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <ctime>
+#include <limits>
+
+#include "can_frames/bus/real_time_clock.hpp"
+
+namespace zenith::can::sim {
+namespace {
+
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+// A gap this long between two looks at the clock means we were descheduled: somebody else
+// needs the CPU, so spinning on has stopped paying.
+constexpr std::int64_t kDescheduledNs = 30'000;
+// A ring expected this soon is worth spinning for (a frame's time on the wire at 1 Mbit/s is
+// at most 160 µs); the spin then lasts this margin past the expected time.
+constexpr std::int64_t kMaxExpectedSpinNs = 200'000, kExpectedMarginNs = 20'000;
+
+// Shared (not FUTEX_PRIVATE): the word is in a MAP_SHARED mapping of another process.
+std::uint32_t* futex_word(std::atomic<std::uint32_t>& a) noexcept {
+  return reinterpret_cast<std::uint32_t*>(&a);
+}
+
+// Returns 0 when woken (or the value had changed), else the errno (ETIMEDOUT, EINTR).
+int futex_wait_until(std::atomic<std::uint32_t>& word, std::uint32_t expected,
+                     std::int64_t deadline_ns) noexcept {
+  timespec ts{};
+  const timespec* tp = nullptr;
+  if (deadline_ns != kNever) {
+    ts.tv_sec = static_cast<time_t>(deadline_ns / 1'000'000'000);
+    ts.tv_nsec = static_cast<long>(deadline_ns % 1'000'000'000);
+    tp = &ts;
+  }
+  // FUTEX_WAIT_BITSET takes an absolute CLOCK_MONOTONIC deadline: no drift over retries.
+  const long r = ::syscall(SYS_futex, futex_word(word), FUTEX_WAIT_BITSET, expected, tp, nullptr,
+                           FUTEX_BITSET_MATCH_ANY);
+  if (r == 0 || errno == EAGAIN) return 0;
+  return errno;
+}
+
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+enum class Spin : std::uint8_t { kRang, kEnded, kDescheduled };
+
+// Spins until the bell rings or the clock reaches end_ns. Reads the clock every 16 pauses
+// (about 0.3 µs here) so that the bound holds without a clock read per iteration.
+Spin spin_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns,
+                const SpinPolicy& policy) noexcept {
+  std::int64_t last = monotonic_now_ns();
+  for (;;) {
+    for (int i = 0; i < 16; ++i) {
+      if (bell.seq.load(std::memory_order_acquire) != key) return Spin::kRang;
+      cpu_relax();
+    }
+    // Yield every round while a thread that has work may be queued behind us on this CPU:
+    // one just woken from its futex, the ringer itself, or (`crowded`, set by the ringer) the
+    // one it woke. A yield hands the CPU over in ~1.5 µs here; a sleep would cost the next
+    // wake-up ~15 µs.
+    if (bell.crowded.load(std::memory_order_relaxed) != 0 ||
+        (policy.waking && policy.waking->load(std::memory_order_relaxed) > 0) ||
+        (policy.ringer_cpu && policy.ringer_cpu->load(std::memory_order_relaxed) == current_cpu()))
+      ::sched_yield();
+    const std::int64_t now = monotonic_now_ns();
+    if (now >= end_ns) return Spin::kEnded;
+    if (now - last > kDescheduledNs) return Spin::kDescheduled;
+    last = now;
+  }
+}
+
+// After a sleep: if a ringer claimed our wake-up, it counted it in `waking`; we have run now.
+void settle_after_sleep(Doorbell& bell, std::atomic<std::int32_t>* waking) noexcept {
+  if (bell.sleeping.exchange(0, std::memory_order_seq_cst) == 0 && waking)
+    waking->fetch_sub(1, std::memory_order_relaxed);
+}
+
+}  // namespace
+
+std::int32_t current_cpu() noexcept { return ::sched_getcpu(); }
+
+void ring(Doorbell& bell, std::atomic<std::int32_t>* waking) noexcept {
+  // seq_cst on both sides: either the waiter's re-check after announcing sleep sees this bump,
+  // or this load sees its announcement. Exactly one ringer claims a sleeper (the exchange).
+  bell.seq.fetch_add(1, std::memory_order_seq_cst);
+  if (bell.sleeping.load(std::memory_order_seq_cst) != 0 &&
+      bell.sleeping.exchange(0, std::memory_order_seq_cst) != 0) {
+    if (waking) waking->fetch_add(1, std::memory_order_relaxed);
+    ::syscall(SYS_futex, futex_word(bell.seq), FUTEX_WAKE, INT_MAX, nullptr, nullptr, 0);
+  }
+}
+
+namespace {
+
+// Publishes where we spin while it lives.
+class SpinningHere {
+ public:
+  explicit SpinningHere(std::atomic<std::int32_t>* where) noexcept : where_(where) {
+    if (where_) where_->store(current_cpu(), std::memory_order_relaxed);
+  }
+  ~SpinningHere() { stop(); }
+  void stop() noexcept {
+    if (where_) where_->store(-1, std::memory_order_relaxed);
+    where_ = nullptr;
+  }
+
+ private:
+  std::atomic<std::int32_t>* where_;
+};
+
+bool wait_spinning(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
+                   const SpinPolicy& policy, SpinningHere& spinning) noexcept {
+  const std::int64_t start = monotonic_now_ns();
+  // On the ringer's CPU a spin only delays the ring: sleep at once (the ringer yields to a
+  // woken thread, see `waking`).
+  const bool shared =
+      policy.ringer_cpu && policy.ringer_cpu->load(std::memory_order_relaxed) == current_cpu();
+  if (policy.spin_ns > 0 && !shared) {
+    const std::int64_t spin_end =
+        deadline_ns - start < policy.spin_ns ? deadline_ns : start + policy.spin_ns;
+    Spin s = spin_until(bell, key, spin_end, policy);
+    if (s == Spin::kRang) return true;
+    if (s == Spin::kEnded && policy.expected_ns) {
+      const std::int64_t expected = policy.expected_ns->load(std::memory_order_relaxed);
+      const std::int64_t now = monotonic_now_ns();
+      if (expected > now && expected - now <= kMaxExpectedSpinNs) {
+        s = spin_until(bell, key, std::min(deadline_ns, expected + kExpectedMarginNs), policy);
+        if (s == Spin::kRang) return true;
+      }
+    }
+  }
+  for (;;) {
+    const std::int64_t now = monotonic_now_ns();
+    if (now >= deadline_ns) return false;
+    const std::int64_t sleep_end =
+        deadline_ns != kNever && policy.lead_ns > 0 ? deadline_ns - policy.lead_ns : deadline_ns;
+    if (sleep_end <= now) {
+      // The lead before a precise deadline: spin to it, even if descheduled once.
+      Spin s;
+      do {
+        s = spin_until(bell, key, deadline_ns, policy);
+      } while (s == Spin::kDescheduled);
+      return s == Spin::kRang;
+    }
+    spinning.stop();
+    bell.sleeping.store(1, std::memory_order_seq_cst);
+    if (bell.seq.load(std::memory_order_seq_cst) != key) {
+      settle_after_sleep(bell, policy.waking);
+      return true;
+    }
+    const int e = futex_wait_until(bell.seq, key, sleep_end);
+    settle_after_sleep(bell, policy.waking);
+    if (bell.seq.load(std::memory_order_acquire) != key) return true;
+    if (e == EINTR) return true;  // let the caller look at its stop flag
+    // ETIMEDOUT (or a spurious wake-up): the loop spins the lead, or sleeps on.
+  }
+}
+
+}  // namespace
+
+bool wait(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
+          const SpinPolicy& policy) noexcept {
+  if (bell.seq.load(std::memory_order_acquire) != key) return true;
+  SpinningHere spinning(policy.spinning_cpu);
+  return wait_spinning(bell, key, deadline_ns, policy, spinning);
+}
+
+}  // namespace zenith::can::sim

@@ -1,0 +1,70 @@
+// A doorbell between processes on a shared page: the waiter spins briefly on a sequence word,
+// then sleeps in FUTEX_WAIT; the ringer issues FUTEX_WAKE only when the waiter said it sleeps.
+// On this project's VMs a futex hand-off to a sleeping process costs ~10 µs, to a spinning one
+// well under 1 µs, so short waits (a virtual-time round trip) stay in the spin phase.
+//
+// It is an event count, so no wake-up is lost: take a key, check your condition, then wait
+// with the key; a ring after the key was taken makes the wait return at once.
+//
+// Spinning only pays while the spinner has a CPU of its own. A spinner that is runnable but
+// not running is worse than a sleeper: it triggers no wake-up preemption, so the thread with
+// work waits for the spinner's time slice. Hence `waking`: a count, shared by every bell of a
+// bus, of threads woken from FUTEX_WAIT that have not run yet; spinners yield while it is
+// non-zero. This VM's kernel also packs threads onto few CPUs (sched_vcpu_pack), so waiter and
+// ringer often share one: each publishes the CPU it spins on, a waiter on its ringer's CPU
+// sleeps at once, and a ringer that spins where a waiter spins yields every round. A ringer that
+// knows it woke somebody else on a spinner's CPU marks the spinner `crowded` (yield every
+// round). A spinner that finds itself descheduled (a gap in its clock) stops spinning.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+namespace zenith::can::sim {
+
+/// One waiter at a time, any number of ringers. Lives in shared memory: plain atomics only.
+struct alignas(64) Doorbell {
+  std::atomic<std::uint32_t> seq{0};       ///< bumped by every ring (the futex word)
+  std::atomic<std::uint32_t> sleeping{0};  ///< the waiter is (about to be) in FUTEX_WAIT
+  std::atomic<std::uint32_t> hint{0};      ///< free for the owner's protocol (a flag)
+  std::atomic<std::uint32_t> crowded{0};  ///< set by a ringer: yield while spinning (waiter clears)
+};
+static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
+
+/// How a wait spends its time before the deadline.
+struct SpinPolicy {
+  std::int64_t spin_ns = 0;  ///< spin this long after the wait starts before sleeping
+  /// Precise deadlines: sleep only until deadline − lead_ns, then spin to the deadline, since a
+  /// futex timeout here fires 18 µs late (median; 34 µs p99). 0: trust the kernel's timer.
+  std::int64_t lead_ns = 0;
+  /// The bus's count of woken threads waiting for a CPU (see above); may be null.
+  std::atomic<std::int32_t>* waking = nullptr;
+  /// When the next ring is expected (CLOCK_MONOTONIC), published by the ringer; may be null.
+  /// A spin that would end shortly before it goes on to it instead of falling asleep.
+  const std::atomic<std::int64_t>* expected_ns = nullptr;
+  /// The CPU of the thread that will ring (-1: none); may be null. A waiter on that CPU does
+  /// not spin (the ringer could not run meanwhile), and yields if it finds the ringer there.
+  const std::atomic<std::int32_t>* ringer_cpu = nullptr;
+  /// Where this waiter spins, published for the ringer (-1 while it does not); may be null.
+  std::atomic<std::int32_t>* spinning_cpu = nullptr;
+};
+
+/// The CPU this thread runs on (rseq: a memory read), -1 if unknown.
+std::int32_t current_cpu() noexcept;
+
+/// The key to wait with: take it before checking the condition the bell announces.
+inline std::uint32_t doorbell_key(const Doorbell& bell) noexcept {
+  return bell.seq.load(std::memory_order_acquire);
+}
+
+/// Announces new data (publish it first). Async-signal-safe. A system call only when the
+/// waiter sleeps, and then by one ringer only (it counts the wake-up in `waking`).
+void ring(Doorbell& bell, std::atomic<std::int32_t>* waking) noexcept;
+
+/// Waits until the bell rings after `key` was taken, or until `deadline_ns` on CLOCK_MONOTONIC
+/// (INT64_MAX: no deadline). True when it rang (or may have: a signal also returns true, so
+/// the caller re-checks its condition), false at the deadline.
+bool wait(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
+          const SpinPolicy& policy) noexcept;
+
+}  // namespace zenith::can::sim
