@@ -8,7 +8,7 @@ add_library(zenith_plant_kinematics
 target_include_directories(zenith_plant_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_kinematics
   PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt
-  PRIVATE zenith_warnings)
+  PRIVATE zenith_yaml_reader zenith_warnings)
 
 zenith_add_test(zenith_plant_kinematics_test
   SOURCES

@@ -1,6 +1,8 @@
 // YAML reader of the plant geometry section, with file:line:field error messages.
 #include "plant/kinematics/geometry_file.hpp"
 
+#include "tools/config/yaml_reader.hpp"
+
 #include <fmt/format.h>
 
 #include <charconv>
@@ -16,120 +18,24 @@ namespace {
 
 constexpr double kMaxErrorAngle_rad = 0.5;
 
-// Where a value came from, for messages raised after the whole section is read.
-struct Loc {
-  int line = 0;  // 1-based, 0 = unknown
-  std::string path;
-};
+using config::Loc;
 
-class Reader {
+// The shared reader (tools/config), plus fixed-size Eigen vectors. Its errors come as
+// config::ConfigError; the public functions below turn them into GeometryFileError.
+class Reader : public config::YamlReader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
-
-  [[noreturn]] void fail(const Loc& loc, std::string_view what) const {
-    if (loc.line > 0) {
-      throw GeometryFileError(fmt::format("{}:{}: {}: {}", source_, loc.line, loc.path, what));
-    }
-    throw GeometryFileError(fmt::format("{}: {}: {}", source_, loc.path, what));
-  }
-
-  static int line_of(const YAML::Node& node, int fallback_line) {
-    const YAML::Mark mark = node.Mark();
-    return mark.is_null() ? fallback_line : mark.line + 1;
-  }
-
-  static std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-      case YAML::NodeType::Null:
-        return "nothing (null)";
-      case YAML::NodeType::Scalar:
-        return node.Tag() == "!" ? fmt::format("{:?} (a quoted string)", node.Scalar())
-                                 : fmt::format("{:?}", node.Scalar());
-      case YAML::NodeType::Sequence:
-        return fmt::format("a list of {} item{}", node.size(), node.size() == 1 ? "" : "s");
-      case YAML::NodeType::Map:
-        return "a mapping";
-      case YAML::NodeType::Undefined:
-        break;
-    }
-    return "nothing";
-  }
-
-  [[noreturn]] void expected(const YAML::Node& node, const Loc& loc, std::string_view what) const {
-    fail(loc, fmt::format("expected {}, got {}", what, describe(node)));
-  }
-
-  double number(const YAML::Node& node, const Loc& loc) const {
-    if (!node.IsScalar() || node.Tag() == "!") expected(node, loc, "a number");
-    std::string_view text = node.Scalar();
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) {
-      expected(node, loc, "a number");
-    }
-    if (!std::isfinite(value)) expected(node, loc, "a finite number");
-    return value;
-  }
+  explicit Reader(std::string_view source) : YamlReader(std::string(source)) {}
 
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const YAML::Node& node, const Loc& loc) const {
-    const std::string what = fmt::format("a list of {} numbers", N);
-    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
-      expected(node, loc, what);
-    }
+    const std::vector<double> values = numbers(node, loc, static_cast<std::size_t>(N));
     Eigen::Matrix<double, N, 1> v;
-    for (int k = 0; k < N; ++k) {
-      const YAML::Node item = node[static_cast<std::size_t>(k)];
-      v[k] = number(item, {line_of(item, loc.line), fmt::format("{}[{}]", loc.path, k)});
-    }
+    for (int k = 0; k < N; ++k) v[k] = values[static_cast<std::size_t>(k)];
     return v;
   }
-
-  struct Entry {
-    std::string key;
-    YAML::Node value;
-    Loc loc;  // of the value (falls back to the key's line)
-  };
-
-  // Entries of a mapping, rejecting unknown, duplicate and non-scalar keys. Null = empty.
-  std::vector<Entry> mapping(const YAML::Node& node, const Loc& loc,
-                             const std::vector<std::string_view>& allowed) const {
-    std::vector<Entry> entries;
-    if (node.IsNull()) return entries;
-    if (!node.IsMap()) expected(node, loc, "a mapping");
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const int key_line = line_of(key, loc.line);
-      if (!key.IsScalar()) {
-        fail({key_line, loc.path}, fmt::format("expected a field name, got {}", describe(key)));
-      }
-      const std::string name = key.Scalar();
-      const Loc key_loc{key_line, fmt::format("{}.{}", loc.path, name)};
-      bool known = false;
-      for (const auto a : allowed) known = known || a == name;
-      if (!known) {
-        std::string list;
-        for (const auto a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
-        fail(key_loc, fmt::format("unknown key (expected one of: {})", list));
-      }
-      for (const Entry& e : entries) {
-        if (e.key == name) {
-          fail(key_loc, fmt::format("duplicate key (first given on line {})", e.loc.line));
-        }
-      }
-      // A null value's mark points past the key (often to the next line): report the key's line.
-      const int value_line = it->second.IsNull() ? key_line : line_of(it->second, key_line);
-      entries.push_back({name, it->second, {value_line, key_loc.path}});
-    }
-    return entries;
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
 };
+
+void check_root(const Reader& reader, const YAML::Node& root);
 
 const std::vector<std::string_view> kGeometryKeys = {
     "hinge_radius_m",
@@ -270,8 +176,12 @@ GeometryConfig parse_section(const Reader& r, const YAML::Node& node, const Loc&
 
 GeometryConfig parse_geometry_node(const YAML::Node& geometry, std::string_view source_name,
                                    std::string_view field_path) {
-  const Reader reader(source_name);
-  return parse_section(reader, geometry, {Reader::line_of(geometry, 0), std::string(field_path)});
+  try {
+    const Reader reader(source_name);
+    return parse_section(reader, geometry, {Reader::line_of(geometry, 0), std::string(field_path)});
+  } catch (const config::ConfigError& e) {
+    throw GeometryFileError(e.what());
+  }
 }
 
 GeometryConfig parse_geometry_string(std::string_view yaml_text, std::string_view source_name) {
@@ -287,9 +197,19 @@ GeometryConfig parse_geometry_string(std::string_view yaml_text, std::string_vie
     }
     throw GeometryFileError(fmt::format("{}: YAML syntax error: {}", source_name, ex.msg));
   }
+  try {
+    check_root(reader, root);
+  } catch (const config::ConfigError& e) {
+    throw GeometryFileError(e.what());
+  }
+  return parse_geometry_node(root["geometry"], source_name, "geometry");
+}
+
+namespace {
+// The root holds exactly one key, `geometry`.
+void check_root(const Reader& reader, const YAML::Node& root) {
   const Loc root_loc{Reader::line_of(root, 1), "<root>"};
   if (!root.IsMap()) reader.expected(root, root_loc, "a mapping with the key 'geometry'");
-  YAML::Node section;
   bool found = false;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const YAML::Node key = it->first;
@@ -300,11 +220,10 @@ GeometryConfig parse_geometry_string(std::string_view yaml_text, std::string_vie
     }
     if (found) reader.fail({key_line, "geometry"}, "duplicate key");
     found = true;
-    section = it->second;
   }
   if (!found) reader.fail(root_loc, "missing key 'geometry'");
-  return parse_geometry_node(section, source_name, "geometry");
 }
+}  // namespace
 
 GeometryConfig load_geometry_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
