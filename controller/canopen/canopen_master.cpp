@@ -288,12 +288,19 @@ void CanopenMaster::cycle(std::int64_t now_ns, FrameOutput& out) noexcept {
       return;
     }
   }
-  if (state_ == MasterState::kOperational || state_ == MasterState::kShuttingDown) {
+  if (config_.cycle.rpdos_in_cycle &&
+      (state_ == MasterState::kOperational || state_ == MasterState::kShuttingDown)) {
     send_rpdos(now_ns, o);
   }
   const bool running = state_ == MasterState::kStartingUp || state_ == MasterState::kOperational ||
                        state_ == MasterState::kShuttingDown;
   if (config_.cycle.produce_sync && running) (void)o.send(sync_.next());
+}
+
+void CanopenMaster::send_drive_rpdos(std::int64_t now_ns, FrameOutput& out) noexcept {
+  if (state_ != MasterState::kOperational && state_ != MasterState::kShuttingDown) return;
+  CountingOutput o(out, counters_);
+  send_rpdos(now_ns, o);
 }
 
 bool CanopenMaster::enable_drives(std::int64_t now_ns) noexcept {

@@ -79,6 +79,9 @@ class CanopenMaster {
   /// A drive target for the next RPDOs; false unless that drive is enabled (see DriveCommander).
   bool set_target_pu(int leg_index, std::int32_t target_pu, std::int64_t now_ns) noexcept;
   bool set_target_rad(int leg_index, double alpha_rad, std::int64_t now_ns) noexcept;
+  /// The RPDO of every drive whose state is known (drive sequences advanced with the latest
+  /// statusword), when operational or shutting down; for CycleConfig::rpdos_in_cycle = false.
+  void send_drive_rpdos(std::int64_t now_ns, FrameOutput& out) noexcept;
   /// Stops motion, disables every drive, then the NMT command; keep calling cycle until
   /// state() is kShutDown. Before the network is operational: abandons the start-up at once.
   void shutdown(std::int64_t now_ns, NmtAfterShutdown after, FrameOutput& out) noexcept;

@@ -40,6 +40,10 @@ struct StartupConfig {
 struct CycleConfig {
   /// The master sends SYNC each cycle (real time). False in lockstep, where the plant does.
   bool produce_sync = true;
+  /// cycle() sends the drives' RPDOs just before its SYNC. False: the lead sends them itself
+  /// with send_drive_rpdos() once its targets are computed (after the SYNC's TPDOs arrived), so
+  /// they reach the drives well before the next SYNC and their latency after SYNC is visible.
+  bool rpdos_in_cycle = true;
   std::uint8_t sync_counter_overflow = 240;    ///< 0: SYNC without counter; 2..240
   std::uint32_t pdo_missing_limit_cycles = 3;  ///< kPdoMissing after this many empty cycles
 };
