@@ -1,0 +1,21 @@
+# zenith-acu: the antenna control unit process. The cycle logic (core) is I/O-free; the loop
+# runs it over a bus; the DDS side carries commands, acknowledgements, telemetry and status.
+zenith_add_idl(zenith_acu_types FILES acu.idl)
+
+add_library(zenith_acu
+  acu_core.cpp
+  acu_dds.cpp
+  acu_loop.cpp
+  acu_phase.cpp
+  command_decode.cpp
+  telemetry_fill.cpp)
+target_include_directories(zenith_acu PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_acu
+  PUBLIC zenith_acu_config zenith_controller_canopen zenith_controller_control
+         zenith_controller_supervision_canopen zenith_controller_realtime zenith_can_bus
+         zenith_dds zenith_acu_types
+  PRIVATE fmt::fmt zenith_warnings)
+
+add_executable(zenith-acu zenith_acu_main.cpp)
+target_link_libraries(zenith-acu PRIVATE zenith_acu zenith_process CLI11::CLI11 fmt::fmt
+                                         zenith_warnings)

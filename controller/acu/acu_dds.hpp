@@ -1,0 +1,109 @@
+// zenith-acu's DDS side (issue 5 §4): telemetry every cycle, status on change and command
+// acknowledgements from the loop, through non-blocking AsyncWriter rings; commands read,
+// decoded and prepared on a thread of their own and handed to the loop through a CommandRing.
+//
+// The command thread never waits for the loop: it validates against a snapshot the loop
+// publishes each cycle (phase, last SYNC, commanded boresight) and acknowledges at once
+// (accepted or rejected). That keeps the acknowledgement independent of the bus clock, so a
+// bench holding virtual time still gets its answer. The loop acknowledges again when the
+// command takes effect (applied, or refused if the state changed meanwhile).
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <thread>
+
+#include "acu.h"
+#include "controller/acu/command_decode.hpp"
+#include "controller/acu/loop_command.hpp"
+#include "tools/dds/async_writer.hpp"
+#include "tools/dds/entity.hpp"
+
+namespace zenith::ctl {
+
+inline constexpr const char* kAcuCommandTopic = "zenith/acu/command";
+inline constexpr const char* kAcuAckTopic = "zenith/acu/ack";
+inline constexpr const char* kAcuTelemetryTopic = "zenith/acu/telemetry";
+inline constexpr const char* kAcuStatusTopic = "zenith/acu/status";
+
+using AcuTelemetrySample = zenith_acu_AcuTelemetry;
+using AcuStatusSample = zenith_acu_AcuStatus;
+using AcuAckSample = zenith_acu_AcuCommandAck;
+using AcuCommandSample = zenith_acu_AcuCommand;
+
+inline constexpr std::size_t kCommandRingSize = 64;
+using AcuCommandRing = CommandRing<kCommandRingSize>;
+
+/// What the loop tells the command thread each cycle (lock-free, torn reads are harmless:
+/// the values only feed validation, which the loop re-checks when applying).
+struct LoopSnapshot {
+  std::atomic<std::uint8_t> phase{0};
+  std::atomic<std::int64_t> sync_ns{0};
+  std::atomic<double> boresight[3] = {0.0, 0.0, 1.0};
+
+  void store(AcuPhase p, std::int64_t t_ns, const Vec3& b) noexcept;
+  CommandContext load(const ControlConfig& control) const noexcept;
+};
+
+struct AcuDdsStats {
+  dds::AsyncWriterStats telemetry, status, acks;
+  std::uint64_t commands_received = 0;
+  std::uint64_t commands_rejected = 0;
+  std::uint64_t ring_full = 0;
+};
+
+class AcuDds {
+ public:
+  /// Throws dds::DdsError. Starts the command thread, which pushes into `commands`.
+  AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRing& commands,
+         const LoopSnapshot& snapshot, std::size_t telemetry_ring_samples);
+  ~AcuDds();
+  AcuDds(const AcuDds&) = delete;
+  AcuDds& operator=(const AcuDds&) = delete;
+
+  // Loop thread: never block, never allocate.
+  bool publish_telemetry(AcuTelemetrySample& sample) noexcept;  ///< sets seq
+  bool publish_status(AcuStatusSample& sample) noexcept;        ///< sets seq
+  bool publish_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
+                   std::int64_t t_ns, std::string_view reason) noexcept;
+
+  /// Waits until `count` readers matched telemetry, status and acks. False on timeout.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout);
+  /// Waits until everything queued reached every reader (or the timeout passed).
+  bool flush(std::chrono::milliseconds timeout);
+  AcuDdsStats stats() const noexcept;
+  std::uint64_t telemetry_published() const noexcept { return telemetry_seq_; }
+
+ private:
+  void command_thread() noexcept;
+  void handle(const AcuCommandSample& sample);
+  void ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result, std::int64_t t_ns,
+               std::string_view reason) noexcept;
+
+  const ControlConfig& control_;
+  AcuCommandRing& commands_;
+  const LoopSnapshot& snapshot_;
+  dds::Participant participant_;
+  dds::Entity telemetry_writer_, status_writer_, ack_writer_, command_reader_;
+  std::unique_ptr<dds::AsyncWriter<AcuTelemetrySample>> telemetry_;
+  std::unique_ptr<dds::AsyncWriter<AcuStatusSample>> status_;
+  std::unique_ptr<dds::AsyncWriter<AcuAckSample>> acks_;
+  std::uint64_t telemetry_seq_ = 0, status_seq_ = 0;
+  std::atomic<std::uint64_t> ack_seq_{0};
+  std::atomic<std::uint64_t> received_{0}, rejected_{0}, ring_full_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+/// Copies text into a fixed char array, truncating, always terminated.
+template <std::size_t N>
+void copy_text(char (&dst)[N], std::string_view text) noexcept {
+  const std::size_t n = text.size() < N - 1 ? text.size() : N - 1;
+  for (std::size_t i = 0; i < n; ++i) dst[i] = text[i];
+  dst[n] = '\0';
+}
+
+}  // namespace zenith::ctl

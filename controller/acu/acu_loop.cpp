@@ -1,0 +1,188 @@
+#include "controller/acu/acu_loop.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+
+namespace zenith::ctl {
+namespace {
+
+std::int64_t monotonic_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+}  // namespace
+
+const char* to_string(LoopEnd end) noexcept {
+  switch (end) {
+    case LoopEnd::kShutDown:
+      return "shut down";
+    case LoopEnd::kShutdownTimeout:
+      return "shutdown timed out";
+    case LoopEnd::kEndTime:
+      return "end time reached";
+    case LoopEnd::kBusClosed:
+      return "bus closed";
+    case LoopEnd::kBusError:
+      return "bus error";
+  }
+  return "?";
+}
+
+AcuLoop::AcuLoop(AcuCore& core, can::Bus& bus, AcuDds* dds, AcuCommandRing* commands,
+                 LoopSnapshot* snapshot, StopPredicate stop_requested)
+    : core_(core),
+      bus_(bus),
+      dds_(dds),
+      commands_(commands),
+      snapshot_(snapshot),
+      stop_requested_(stop_requested),
+      out_(bus),
+      timing_(core.config().loop.cycle_ns) {}
+
+bool AcuLoop::wait_until(std::int64_t deadline_ns) noexcept {
+  can::TimedFrame f;
+  for (;;) {
+    const can::BusStatus st = bus_.receive(f, deadline_ns);
+    if (st == can::BusStatus::kOk) {
+      ++counters_.rx_frames;
+      core_.on_frame(f, out_);
+      continue;
+    }
+    if (st == can::BusStatus::kTimeout) return true;
+    last_status_ = st;
+    return false;
+  }
+}
+
+void AcuLoop::wait_for_inputs(std::int64_t window_end_ns) noexcept {
+  can::TimedFrame f;
+  while (!core_.inputs_complete()) {
+    const can::BusStatus st = bus_.receive(f, window_end_ns);
+    if (st != can::BusStatus::kOk) {
+      if (st != can::BusStatus::kTimeout) last_status_ = st;
+      return;
+    }
+    ++counters_.rx_frames;
+    core_.on_frame(f, out_);
+  }
+}
+
+void AcuLoop::take_commands() noexcept {
+  if (commands_ == nullptr) return;
+  while (pending_count_ < kPendingMax && commands_->pop(pending_[pending_count_])) {
+    ++pending_count_;
+  }
+}
+
+void AcuLoop::apply_due_commands() noexcept {
+  const std::int64_t t = core_.sync_ns();
+  // Due commands in order of their time, then of arrival (stable: insertion order kept).
+  for (;;) {
+    std::size_t best = kPendingMax;
+    for (std::size_t i = 0; i < pending_count_; ++i) {
+      if (pending_[i].at_ns <= t &&
+          (best == kPendingMax || pending_[i].at_ns < pending_[best].at_ns)) {
+        best = i;
+      }
+    }
+    if (best == kPendingMax) return;
+    LoopCommand& c = pending_[best];
+    const CommandResult r = core_.execute(c, t);
+    if (dds_ != nullptr) {
+      dds_->publish_ack(
+          c.seq, c.kind,
+          r.outcome == CommandOutcome::kApplied ? zenith_acu_kAckApplied : zenith_acu_kAckRefused,
+          t, r.reason);
+    }
+    // Keep arrival order of the rest: shift down (at most 64 small moves).
+    for (std::size_t i = best; i + 1 < pending_count_; ++i)
+      pending_[i] = std::move(pending_[i + 1]);
+    --pending_count_;
+  }
+}
+
+void AcuLoop::publish(const CycleFigures& figures) noexcept {
+  if (snapshot_ != nullptr) {
+    snapshot_->store(core_.phase(), core_.sync_ns(), core_.outputs().commanded.boresight);
+  }
+  if (dds_ == nullptr) return;
+  counters_.tx_frames = out_.sent();
+  counters_.tx_failed = out_.failed();
+  fill_telemetry(core_, figures, counters_, telemetry_);
+  if (!dds_->publish_telemetry(telemetry_)) ++counters_.telemetry_dropped;
+  const std::uint8_t state = telemetry_.state;
+  if (state != last_state_ || telemetry_.faults != last_faults_ || telemetry_.mode != last_mode_) {
+    fill_status(core_, counters_.cycle, status_);
+    if (dds_->publish_status(status_)) {
+      last_state_ = state;
+      last_faults_ = telemetry_.faults;
+      last_mode_ = telemetry_.mode;
+    }
+  }
+}
+
+LoopEnd AcuLoop::run(std::int64_t duration_ns) {
+  can::Clock& clock = bus_.clock();
+  const std::int64_t cycle_ns = core_.config().loop.cycle_ns;
+  const std::int64_t window_ns = core_.config().loop.input_window_ns;
+  const std::int64_t start_ns = clock.now_ns();
+  const std::int64_t end_ns = duration_ns == kNever ? kNever : start_ns + duration_ns;
+  std::int64_t shutdown_deadline_ns = kNever;
+  bool end_time_reached = false;
+
+  core_.start(start_ns, out_);
+  std::int64_t deadline = start_ns + cycle_ns;
+  for (;;) {
+    if (!wait_until(deadline)) {
+      return last_status_ == can::BusStatus::kClosed ? LoopEnd::kBusClosed : LoopEnd::kBusError;
+    }
+    const std::int64_t woke = clock.now_ns();
+    // Deadlines already gone by are skipped, not run back to back.
+    if (woke >= deadline + cycle_ns) {
+      const std::int64_t skipped = (woke - deadline) / cycle_ns;
+      counters_.skipped_cycles += static_cast<std::uint64_t>(skipped);
+      counters_.cycle += static_cast<std::uint64_t>(skipped);
+      timing_.note_skipped_cycles(static_cast<std::uint64_t>(skipped));
+      deadline += skipped * cycle_ns;
+    }
+
+    if (!core_.shutdown_requested()) {
+      const bool stop = stop_requested_ != nullptr && stop_requested_();
+      if (woke >= end_ns) end_time_reached = true;
+      if (stop || end_time_reached) {
+        core_.request_shutdown(woke, out_);
+        shutdown_deadline_ns = woke + core_.config().loop.shutdown_timeout_ns;
+      }
+    }
+
+    core_.begin_cycle(woke, out_);
+    wait_for_inputs(deadline + window_ns);
+    const std::int64_t compute_start_mono = monotonic_ns();
+    take_commands();
+    apply_due_commands();
+    core_.end_cycle(clock.now_ns(), out_);
+    const std::int64_t compute_end_mono = monotonic_ns();
+
+    // Compute is measured on CLOCK_MONOTONIC (in virtual time the bus clock stands still while
+    // we compute) and placed on the bus timeline for the overrun test.
+    CycleSample s;
+    s.deadline_ns = deadline;
+    s.woke_ns = woke;
+    s.compute_start_ns = clock.now_ns() - (compute_end_mono - compute_start_mono);
+    s.compute_end_ns = clock.now_ns();
+    const CycleFigures figures = timing_.add(s);
+    if (figures.overrun) ++counters_.overruns;
+    publish(figures);
+    ++counters_.cycle;
+    if (hook_ != nullptr) hook_(hook_context_, core_);
+
+    if (core_.shut_down()) return end_time_reached ? LoopEnd::kEndTime : LoopEnd::kShutDown;
+    if (woke >= shutdown_deadline_ns) return LoopEnd::kShutdownTimeout;
+    deadline += cycle_ns;
+  }
+}
+
+}  // namespace zenith::ctl

@@ -1,0 +1,120 @@
+#include "controller/acu/telemetry_fill.hpp"
+
+#include <cstdio>
+
+#include "controller/control/site_frame.hpp"
+
+namespace zenith::ctl {
+namespace {
+
+void put3(double (&dst)[3], const Vec3& v) noexcept {
+  for (int i = 0; i < 3; ++i) dst[i] = v[i];
+}
+
+std::uint32_t flag_bits(const ControlFlags& f) noexcept {
+  return (f.rate_limited ? 1u : 0u) | (f.accel_limited ? 2u : 0u) |
+         (f.workspace_limited ? 4u : 0u) | (f.joint_limited ? 8u : 0u) |
+         (f.integrator_clamped ? 16u : 0u) | (f.estimate_invalid ? 32u : 0u);
+}
+
+}  // namespace
+
+std::uint8_t phase_code(AcuPhase phase) noexcept {
+  switch (phase) {
+    case AcuPhase::kInit:
+      return zenith_acu_kStateInit;
+    case AcuPhase::kStandby:
+      return zenith_acu_kStateStandby;
+    case AcuPhase::kTracking:
+      return zenith_acu_kStateTracking;
+    case AcuPhase::kHolding:
+      return zenith_acu_kStateHolding;
+    case AcuPhase::kFault:
+      return zenith_acu_kStateFault;
+    case AcuPhase::kStopped:
+      return zenith_acu_kStateStopped;
+  }
+  return zenith_acu_kStateFault;
+}
+
+void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopCounters& counters,
+                    AcuTelemetrySample& t) noexcept {
+  const ControlOutputs& o = core.outputs();
+  const ControlInputs& in = core.inputs();
+  const auto& master = core.master();
+  const auto& pdo = master.inputs();
+  t.cycle = counters.cycle;
+  t.t_ns = core.sync_ns();
+  t.state = phase_code(core.phase());
+  t.mode = core.mode() == ControlMode::kJoint ? 0 : 1;
+  t.trajectory = static_cast<std::uint8_t>(o.trajectory);
+  put3(t.commanded_boresight, o.commanded.boresight);
+  const SitePointing site =
+      site_pointing_from_mount(core.config().control.alignment, o.commanded.boresight);
+  t.commanded_az_deg = rad_to_deg(site.az_rad);
+  t.commanded_el_deg = rad_to_deg(site.el_rad);
+  put3(t.beta_estimate, o.beta_estimate);
+  t.beta_estimate_valid = !o.flags.estimate_invalid;
+  put3(t.alpha_estimate, o.alpha_estimate);
+  t.alpha_estimate_valid = o.alpha_estimate_valid;
+  put3(t.target_boresight, o.target_boresight);
+  t.pointing_error_deg[0] = rad_to_deg(o.pointing_error_rad[0]);
+  t.pointing_error_deg[1] = rad_to_deg(o.pointing_error_rad[1]);
+  t.pointing_error_norm_deg = rad_to_deg(o.pointing_error_rad.norm());
+  t.correction_deg[0] = rad_to_deg(o.correction_rad[0]);
+  t.correction_deg[1] = rad_to_deg(o.correction_rad[1]);
+  t.integrator_deg[0] = rad_to_deg(o.integrator_rad[0]);
+  t.integrator_deg[1] = rad_to_deg(o.integrator_rad[1]);
+  const auto& drive_scaling = core.config().canopen.can.drive;
+  for (int leg = 0; leg < 3; ++leg) {
+    const auto i = static_cast<unsigned>(leg);
+    t.target_rad[i] = core.sent_target_rad()[i];
+    t.target_sent[i] = core.target_sent()[i];
+    t.alpha_rad[i] = in.alpha_actual_rad[i];
+    t.beta_rad[i] = in.beta[i].beta_rad;
+    t.beta_receive_ns[i] = in.beta[i].receive_ns;
+    t.drive_state[i] = static_cast<std::uint8_t>(master.drive(leg).state());
+    t.statusword[i] = pdo.drive_status(leg).statusword;
+    t.controlword[i] = master.drive(leg).controlword();
+    t.following_error_rad[i] =
+        can::drive_pu_to_rad(drive_scaling, pdo.drive_velocity(leg).following_error_pu);
+  }
+  t.beta_age_ns = o.beta_age_ns;
+  t.faults = core.faults();
+  t.reaction = static_cast<std::uint8_t>(core.reaction());
+  t.control_flags = flag_bits(o.flags);
+  t.wake_latency_ns = timing.wake_latency_ns;
+  t.compute_ns = timing.compute_ns;
+  t.period_ns = timing.period_ns;
+  t.input_wait_ns = core.inputs_complete_ns() - core.sync_ns();
+  t.overrun = timing.overrun;
+  t.overruns = counters.overruns;
+  t.skipped_cycles = counters.skipped_cycles;
+  t.inputs_complete = core.inputs_were_complete();
+  const auto& mc = master.counters();
+  t.rx_frames = counters.rx_frames;
+  t.tx_frames = counters.tx_frames;
+  t.tx_failed = counters.tx_failed + mc.tx_failed;
+  t.rx_ignored = mc.rx_unknown_id + mc.rx_wrong_length + mc.rx_master_ids + mc.rx_invalid +
+                 mc.rx_bad_value + mc.rx_extended + mc.rx_remote;
+  t.input_timeouts = core.counters().input_timeouts;
+  t.telemetry_dropped = counters.telemetry_dropped;
+  t.commands_applied = core.counters().commands_applied;
+  t.events = master.events().total();
+}
+
+void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& s) noexcept {
+  s.t_ns = core.sync_ns();
+  s.cycle = cycle;
+  s.state = phase_code(core.phase());
+  s.mode = core.mode() == ControlMode::kJoint ? 0 : 1;
+  s.faults = core.faults();
+  s.reaction = static_cast<std::uint8_t>(core.reaction());
+  char names[sizeof(s.detail) - 16];
+  fault_mask_text(s.faults, names, sizeof(names));
+  const std::string_view phase = to_string(core.phase());
+  std::snprintf(s.detail, sizeof(s.detail), "%.*s%s%s", static_cast<int>(phase.size()),
+                phase.data(), names[0] ? ": " : "", names);
+}
+
+}  // namespace zenith::ctl

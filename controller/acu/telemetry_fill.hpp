@@ -1,0 +1,27 @@
+// The loop's view of a cycle into the fixed-size DDS samples (no allocation).
+#pragma once
+
+#include "controller/acu/acu_core.hpp"
+#include "controller/acu/acu_dds.hpp"
+#include "controller/realtime/cycle_timing.hpp"
+
+namespace zenith::ctl {
+
+struct LoopCounters {
+  std::uint64_t cycle = 0;  ///< cycles since start, skipped deadlines included
+  std::uint64_t overruns = 0;
+  std::uint64_t skipped_cycles = 0;
+  std::uint64_t rx_frames = 0;
+  std::uint64_t tx_frames = 0;
+  std::uint64_t tx_failed = 0;
+  std::uint64_t telemetry_dropped = 0;
+};
+
+std::uint8_t phase_code(AcuPhase phase) noexcept;
+
+void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopCounters& counters,
+                    AcuTelemetrySample& out) noexcept;
+
+void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& out) noexcept;
+
+}  // namespace zenith::ctl

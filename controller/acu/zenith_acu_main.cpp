@@ -1,0 +1,180 @@
+// zenith-acu: the antenna control unit. CANopen master of three encoders and three drives,
+// 10 ms loop, joint-space or workspace closed loop; commands and telemetry over DDS.
+//
+//   zenith-acu --bus URI [--config FILE] [--dds-domain N | --no-dds] [--wait-for-readers N]
+//              [--rt-priority P] [--cpus LIST] [--no-lock-memory] [--mode joint|workspace]
+//              [--duration-s S] [--check-config] [--quiet]
+//
+// Exit status: 0 after a stop request (drives disabled), the end of --duration-s or the bus
+// closing; 1 when the bus failed or the drives could not be shut down in time; 2 for bad
+// arguments or configuration (the message names the file, line and field).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "can_frames/bus/bus.hpp"
+#include "controller/acu/acu_core.hpp"
+#include "controller/acu/acu_dds.hpp"
+#include "controller/acu/acu_loop.hpp"
+#include "controller/config/acu_config.hpp"
+#include "controller/realtime/realtime_setup.hpp"
+#include "tools/process/stop_signal.hpp"
+
+namespace {
+
+using namespace zenith;
+
+bool stop_requested() noexcept { return process::stop_requested(); }
+
+void print_setup(const ctl::AcuConfig& c, const std::string& uri, std::optional<int> domain) {
+  const auto& n = c.canopen.can.nodes;
+  std::fprintf(stderr,
+               "zenith-acu: bus %s, config %s, mode %s, drives %u/%u/%u, encoders "
+               "0x%02X/0x%02X/0x%02X, cycle %.1f ms, DDS %s\n",
+               uri.c_str(), c.source.c_str(), to_string(c.loop.initial_mode).data(),
+               n.drive_nodes[0], n.drive_nodes[1], n.drive_nodes[2], n.encoder_nodes[0],
+               n.encoder_nodes[1], n.encoder_nodes[2], static_cast<double>(c.loop.cycle_ns) * 1e-6,
+               domain ? fmt::format("domain {}", *domain).c_str() : "off");
+}
+
+double us(std::int64_t ns) { return static_cast<double>(ns) * 1e-3; }
+
+void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::LoopEnd end,
+                   const ctl::AcuDds* dds) {
+  const auto t = loop.timing().summary();
+  std::fprintf(stderr,
+               "zenith-acu: %s after %llu cycles (%llu overruns, %llu skipped), state %s; "
+               "compute p50 %.1f us p99 %.1f us max %.1f us; wake latency p99 %.1f us max %.1f "
+               "us; %llu input timeouts; %llu telemetry samples dropped\n",
+               to_string(end), static_cast<unsigned long long>(loop.counters().cycle),
+               static_cast<unsigned long long>(t.overruns),
+               static_cast<unsigned long long>(t.skipped), to_string(core.phase()).data(),
+               us(t.compute.p50_ns), us(t.compute.p99_ns), us(t.compute.max_ns),
+               us(t.wake_latency.p99_ns), us(t.wake_latency.max_ns),
+               static_cast<unsigned long long>(core.counters().input_timeouts),
+               static_cast<unsigned long long>(loop.counters().telemetry_dropped));
+  if (dds != nullptr) {
+    const auto s = dds->stats();
+    std::fprintf(stderr, "zenith-acu: DDS: %llu telemetry written, %llu commands (%llu rejected)\n",
+                 static_cast<unsigned long long>(s.telemetry.written),
+                 static_cast<unsigned long long>(s.commands_received),
+                 static_cast<unsigned long long>(s.commands_rejected));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"zenith-acu: the antenna control unit (CANopen master, 10 ms workspace loop)"};
+  std::string uri, config_path, mode;
+  int dds_domain = 0, wait_readers = 0;
+  bool no_dds = false, check_only = false, quiet = false, no_lock = false;
+  std::optional<int> rt_priority;
+  std::optional<std::vector<int>> cpus;
+  double duration_s = 0.0;
+  app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
+  app.add_option("--config", config_path, "ACU configuration (YAML, docs/acu-config.md)");
+  app.add_option("--dds-domain", dds_domain, "DDS domain of commands and telemetry (0..232)")
+      ->check(CLI::Range(0, 232));
+  app.add_flag("--no-dds", no_dds, "no commands, no telemetry (holds where it starts)");
+  app.add_option("--wait-for-readers", wait_readers,
+                 "before starting, wait up to 20 s for this many telemetry readers")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority of the loop (1..99, 0: off)")
+      ->check(CLI::Range(0, 99));
+  app.add_option("--cpus", cpus, "CPU affinity of the loop, e.g. --cpus 1")->delimiter(',');
+  app.add_flag("--no-lock-memory", no_lock, "do not mlockall and prefault");
+  app.add_option("--mode", mode, "initial control mode")
+      ->check(CLI::IsMember({"joint", "workspace"}));
+  app.add_option("--duration-s", duration_s, "shut down after this long on the bus clock")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
+  app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 2;
+  }
+
+  ctl::AcuConfig config;
+  try {
+    config = config_path.empty() ? ctl::default_acu_config() : ctl::load_acu_config(config_path);
+    if (rt_priority) config.loop.rt_priority = *rt_priority;
+    if (cpus) config.loop.cpus = *cpus;
+    if (no_lock) config.loop.lock_memory = false;
+    if (!mode.empty()) {
+      config.loop.initial_mode =
+          mode == "joint" ? ctl::ControlMode::kJoint : ctl::ControlMode::kWorkspace;
+    }
+    if (const std::string problem = ctl::validate(config); !problem.empty()) {
+      throw std::invalid_argument(config.source + ": " + problem);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 2;
+  }
+  const std::optional<int> domain = no_dds ? std::nullopt : std::optional<int>(dds_domain);
+  if (!quiet || check_only) print_setup(config, uri, domain);
+  if (check_only) return 0;
+
+  try {
+    process::install_stop_handlers();
+    ctl::AcuCore core(config);
+    can::BusOptions options;
+    options.client_name = "acu";
+    const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
+
+    ctl::AcuCommandRing commands;
+    ctl::LoopSnapshot snapshot;
+    std::unique_ptr<ctl::AcuDds> dds;
+    if (domain) {
+      dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
+                                          config.loop.telemetry_ring_samples);
+      if (wait_readers > 0 && !dds->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
+        std::fprintf(stderr, "zenith-acu: %d telemetry reader(s) did not appear within 20 s\n",
+                     wait_readers);
+        return 1;
+      }
+    }
+
+    // After the DDS threads exist, so that only the loop thread gets the real-time policy.
+    ctl::RealtimeRequest rt;
+    rt.rt_priority = config.loop.rt_priority;
+    rt.cpus = config.loop.cpus;
+    rt.lock_memory = config.loop.lock_memory;
+    const ctl::RealtimeReport report = ctl::apply_realtime(rt);
+    for (const auto& w : report.warnings)
+      std::fprintf(stderr, "zenith-acu: warning: %s\n", w.c_str());
+    if (!quiet) std::fprintf(stderr, "zenith-acu: loop thread: %s\n", report.summary().c_str());
+
+    ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
+                      &stop_requested);
+    const ctl::LoopEnd end = loop.run(duration_s > 0 ? static_cast<std::int64_t>(duration_s * 1e9)
+                                                     : ctl::AcuLoop::kNever);
+    if (dds && !dds->flush(std::chrono::seconds(2)) && !quiet) {
+      std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
+    }
+    if (!quiet) print_summary(loop, core, end, dds.get());
+    switch (end) {
+      case ctl::LoopEnd::kShutDown:
+      case ctl::LoopEnd::kEndTime:
+      case ctl::LoopEnd::kBusClosed:
+        return 0;
+      default:
+        return 1;
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 1;
+  }
+}

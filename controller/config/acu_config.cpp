@@ -1,0 +1,148 @@
+#include "controller/config/acu_config.hpp"
+
+#include <fmt/format.h>
+
+#include "controller/config/acu_sections.hpp"
+
+namespace zenith::ctl {
+namespace acu_yaml {
+
+void read_supervision(const Fields& f, const Entry& section, SupervisionConfig& s) {
+  constexpr Range kAngle = Range::above(0.0, 180.0);
+  f.read(section,
+         {f.integer("encoder_missing_hold_cycles", s.encoder_missing_hold_cycles, 1, kMaxCycles),
+          f.integer("encoder_missing_quick_stop_cycles", s.encoder_missing_quick_stop_cycles, 0,
+                    kMaxCycles),
+          f.degrees("beta_alpha_threshold_deg", s.beta_alpha_threshold_rad, kAngle),
+          f.integer("beta_alpha_debounce_cycles", s.beta_alpha_debounce_cycles, 1, kMaxCycles),
+          f.degrees("following_error_threshold_deg", s.following_error_threshold_rad, kAngle),
+          f.integer("following_error_debounce_cycles", s.following_error_debounce_cycles, 1,
+                    kMaxCycles),
+          f.integer("command_limited_cycles", s.command_limited_cycles, 0, kMaxCycles)});
+}
+
+namespace {
+
+void read_cpus(const Fields& f, const Entry& section, std::vector<int>& cpus) {
+  const YamlReader& r = f.reader();
+  const auto items = r.list(section.value, section.loc);
+  cpus.clear();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto cpu = static_cast<int>(r.integer(items[i].value, items[i].loc, 0, 1023));
+    for (std::size_t k = 0; k < i; ++k) {
+      if (cpus[k] == cpu) {
+        r.fail(items[i].loc,
+               fmt::format("CPU {} is listed twice (also {})", cpu, items[k].loc.path));
+      }
+    }
+    cpus.push_back(cpu);
+  }
+}
+
+}  // namespace
+
+void read_loop(const Fields& f, const Entry& section, LoopConfig& l,
+               std::int64_t& control_cycle_ns) {
+  const YamlReader& r = f.reader();
+  const auto given = f.read(
+      section,
+      {f.ms_as_ns("cycle_ms", l.cycle_ns, Range::above(0.0, 1000.0)),
+       f.ms_as_ns("input_window_ms", l.input_window_ns, Range::above(0.0, 1000.0)),
+       f.integer("rt_priority", l.rt_priority, 0, 99), f.section("cpus", read_cpus, l.cpus),
+       f.flag("lock_memory", l.lock_memory), f.flag("enable_on_start", l.enable_on_start),
+       f.s_as_ns("shutdown_timeout_s", l.shutdown_timeout_ns, Range::above(0.0, kMaxDurationS)),
+       f.integer("telemetry_ring_samples", l.telemetry_ring_samples, 1, 1 << 20)});
+  control_cycle_ns = l.cycle_ns;
+  // The window ends before the next SYNC, or the loop would compute after it.
+  if (l.input_window_ns >= l.cycle_ns) {
+    r.fail(loc_of(given, {"input_window_ms", "cycle_ms"}, section.loc),
+           fmt::format("input_window_ms ({} ms) must be shorter than cycle_ms ({} ms)",
+                       static_cast<double>(l.input_window_ns) * 1e-6,
+                       static_cast<double>(l.cycle_ns) * 1e-6));
+  }
+}
+
+}  // namespace acu_yaml
+
+namespace {
+
+std::string validate_loop(const LoopConfig& l, std::int64_t control_cycle_ns) {
+  if (l.cycle_ns <= 0) return fmt::format("loop.cycle_ns: expected > 0, got {}", l.cycle_ns);
+  if (l.cycle_ns != control_cycle_ns) {
+    return fmt::format("loop.cycle_ns: {} differs from control.cycle_ns ({})", l.cycle_ns,
+                       control_cycle_ns);
+  }
+  if (l.input_window_ns <= 0 || l.input_window_ns >= l.cycle_ns) {
+    return fmt::format("loop.input_window_ns: expected > 0 and < cycle_ns ({}), got {}", l.cycle_ns,
+                       l.input_window_ns);
+  }
+  if (l.rt_priority < 0 || l.rt_priority > 99) {
+    return fmt::format("loop.rt_priority: expected 0..99, got {}", l.rt_priority);
+  }
+  for (std::size_t i = 0; i < l.cpus.size(); ++i) {
+    if (l.cpus[i] < 0 || l.cpus[i] > 1023) {
+      return fmt::format("loop.cpus[{}]: expected 0..1023, got {}", i, l.cpus[i]);
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (l.cpus[k] == l.cpus[i]) {
+        return fmt::format("loop.cpus[{}]: CPU {} is also cpus[{}]", i, l.cpus[i], k);
+      }
+    }
+  }
+  if (l.initial_mode != ControlMode::kJoint && l.initial_mode != ControlMode::kWorkspace) {
+    return "loop.initial_mode: not a ControlMode";
+  }
+  if (l.shutdown_timeout_ns <= 0) {
+    return fmt::format("loop.shutdown_timeout_ns: expected > 0, got {}", l.shutdown_timeout_ns);
+  }
+  if (l.telemetry_ring_samples == 0) return "loop.telemetry_ring_samples: expected > 0, got 0";
+  return {};
+}
+
+AcuConfig from_yaml(const YAML::Node& root, const std::string& source) {
+  using acu_yaml::Entry;
+  using acu_yaml::Fields;
+  const config::YamlReader r(source);
+  if (!root.IsNull() && !root.IsMap()) r.expected(root, {1, "<root>"}, "a mapping");
+  AcuConfig c = default_acu_config();
+  c.source = source;
+  const Fields f(r);
+  f.read(Entry{"", root, {1, ""}},
+         {f.section("canopen", acu_yaml::read_canopen, c.canopen),
+          Fields::custom("control",
+                         [&](const Entry& e) {
+                           acu_yaml::read_control(f, e, c.control, c.loop.initial_mode);
+                         }),
+          f.section("supervision", acu_yaml::read_supervision, c.supervision),
+          Fields::custom("loop", [&](const Entry& e) {
+            acu_yaml::read_loop(f, e, c.loop, c.control.cycle_ns);
+          })});
+  // What the sections cannot check alone (e.g. the integral gain against the cycle).
+  if (const std::string problem = validate(c); !problem.empty()) {
+    throw config::ConfigError(fmt::format("{}: {}", source, problem));
+  }
+  return c;
+}
+
+}  // namespace
+
+AcuConfig default_acu_config() { return AcuConfig{}; }
+
+std::string validate(const AcuConfig& c) {
+  if (const std::string e = canopen::validate(c.canopen); !e.empty()) return "canopen: " + e;
+  if (const std::string e = validate(c.control); !e.empty()) return "control: " + e;
+  if (const std::string_view e = check(c.supervision); !e.empty()) {
+    return fmt::format("supervision: {}", e);
+  }
+  return validate_loop(c.loop, c.control.cycle_ns);
+}
+
+AcuConfig load_acu_config(const std::filesystem::path& path) {
+  return from_yaml(config::load_yaml_file(path), path.string());
+}
+
+AcuConfig parse_acu_config_string(const std::string& yaml_text, const std::string& source_name) {
+  return from_yaml(config::load_yaml_text(yaml_text, source_name), source_name);
+}
+
+}  // namespace zenith::ctl

@@ -1,0 +1,82 @@
+# zenith-acu's configuration with every key at its default (docs/acu-config.md). Omitted keys
+# keep their defaults, so a real file names only what differs. Angles in degrees, times in the
+# unit of their suffix.
+
+canopen:
+  nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}   # legs 1..3
+  # One mapping for all three encoders, or a list of three (legs 1..3).
+  encoders: {counts_per_rev: 65536, zero_offset_counts: 0, range: plus_minus_pi}
+  drive: {pu_per_rev: 1048576}          # position units per joint revolution
+  startup:
+    sdo: {response_timeout_ms: 200, retries: 2}
+    boot_timeout_ms: 2000
+    operational_timeout_ms: 1000
+    max_boot_ups_per_node: 3
+    heartbeat_producer_ms: 100          # 0x1017 on every node
+    heartbeat_timeout_factor: 3         # the master's consumer timeout: 3 x 100 ms
+    encoder_cyclic_timer_ms: 10         # 0x6200
+    encoder_transmission_type: 254      # 0x1800:02; 1..240: every n SYNCs
+    following_error_window_pu: 8192     # 0x6065
+    following_error_timeout_ms: 50      # 0x6066
+    rpdo_timeout_ms: 100                # 0x1400:05
+    mode_display_reads: 5
+    mode_display_reread_ms: 10
+  cycle: {sync_counter_overflow: 240, pdo_missing_limit_cycles: 3}
+  drive_commander:
+    state_timeout_ms: 500
+    quick_stop_wait_ms: 2000
+    disable_timeout_ms: 1000
+    fault_reset_attempts: 3
+    max_target_step_pu: 0               # 0: no limit
+  shutdown: {standstill_velocity_pu_s: 1024, standstill_timeout_ms: 2000, disable_timeout_ms: 1500}
+  node_fault_reaction: quick_stop_drives   # or report_only
+
+control:
+  mode: workspace                       # or joint
+  geometry: {hinge_radius_m: 0.100, link_length_m: 0.300, platform_separation_m: 0.330}
+  alignment: {heading_deg: 0, tilt_about_x_deg: 0, tilt_about_y_deg: 0}
+  joints: {min_deg: 5, max_deg: 65, max_rate_deg_s: 10, max_accel_deg_s2: 20}
+  slew: {max_rate_deg_s: 5, max_accel_deg_s2: 5}
+  track: {max_rate_deg_s: 8, max_accel_deg_s2: 8}
+  gains:
+    kp: 0
+    ki_1_s: 10
+    rest_deadzone_deg: 0.016
+    deadzone_fade_rate_deg_s: 0.1
+    rest_filter_s: 0.05
+    integrator_limit_deg: 1
+    integrator_leak_1_s: 0
+    velocity_feedforward_s: 0
+    accel_feedforward_s2: 0
+  stow: {az_deg: 0, el_deg: 90}         # mount frame
+  workspace:
+    min_elevation_deg: 10
+    min_leg_transmission: 0.25
+    min_middle_radius_m: 0.050
+    max_condition: 12
+    min_forward_rcond: 0.009
+  target_lead_ms: 20
+  beta_latency_ms: 0.6
+  max_beta_age_ms: 30
+  max_plausible_error_deg: 2
+  mode_transfer_time_s: 1.0
+  max_track_points: 100000
+
+supervision:
+  encoder_missing_hold_cycles: 3
+  encoder_missing_quick_stop_cycles: 5
+  beta_alpha_threshold_deg: 0.5
+  beta_alpha_debounce_cycles: 3
+  following_error_threshold_deg: 1.1459155902616465   # 0.02 rad
+  following_error_debounce_cycles: 2
+  command_limited_cycles: 100
+
+loop:
+  cycle_ms: 10                          # also the control law's cycle
+  input_window_ms: 3
+  rt_priority: 0                        # 1..99: SCHED_FIFO; 0: normal policy
+  cpus: []                              # empty: any
+  lock_memory: true
+  enable_on_start: true
+  shutdown_timeout_s: 5
+  telemetry_ring_samples: 4096
