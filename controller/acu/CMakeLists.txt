@@ -19,3 +19,22 @@ target_link_libraries(zenith_acu
 add_executable(zenith-acu zenith_acu_main.cpp)
 target_link_libraries(zenith-acu PRIVATE zenith_acu zenith_process CLI11::CLI11 fmt::fmt
                                          zenith_warnings)
+
+if(ZENITH_BUILD_TESTS)
+  zenith_add_test(zenith_acu_process_test
+    SOURCES test/acu_process_test.cpp
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_controller_control_sim
+    LABELS integration)
+  target_compile_definitions(zenith_acu_process_test PRIVATE
+    ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
+    ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
+    ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_acu_process_test zenith-acu zenith-plant zenith-canbus)
+endif()
+
+if(ZENITH_BUILD_TESTS)
+  zenith_add_test(zenith_acu_core_test
+    SOURCES test/acu_core_test.cpp
+    LIBS zenith_acu zenith_plant_canopen zenith_plant_physics zenith_plant_app zenith_allocation_counter
+    LABELS unit)
+endif()

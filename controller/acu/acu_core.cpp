@@ -114,44 +114,53 @@ CommandResult AcuCore::execute(LoopCommand& command, std::int64_t now_ns) noexce
     }
     case LoopAction::kStop:
       if (phase_ == AcuPhase::kInit) return refuse("state: the network is not up yet");
-      if (phase_ == AcuPhase::kStopped || phase_ == AcuPhase::kStandby) {
-        if (!enabling_) break;  // nothing moves: already stopped
+      if (phase_ == AcuPhase::kFault) {
+        // The faults stay latched: the drives go off, the reaction's frozen targets stay.
+        reset_pending_ = false;
+        master_.disable_drives(now_ns);
+        applied_reaction_ = Reaction::kDisable;
+        break;
       }
+      if ((phase_ == AcuPhase::kStopped || phase_ == AcuPhase::kStandby) && !enabling_) break;
       stopping_ = true;
       disable_sent_ = false;
       enabling_ = false;
       stop_since_ns_ = now_ns;
-      if (law_running_)
+      if (law_running_) {
         (void)law_.apply(PreparedCommand{ValidationResult::accept(), HoldCommand{}}, sync_ns_);
+      }
       break;
     case LoopAction::kEnable:
       if (phase_ != AcuPhase::kStandby && phase_ != AcuPhase::kStopped) {
         return refuse("state: enable needs standby or stopped");
       }
       if (stopping_) return refuse("state: a stop is in progress");
-      begin_enable(now_ns);
+      if (!begin_enable(now_ns)) return refuse("network: a node is faulted, drives not enabled");
       break;
-    case LoopAction::kFaultReset: {
+    case LoopAction::kFaultReset:
       if (phase_ != AcuPhase::kFault) return refuse("state: no fault is latched");
-      const ResetOutcome r = supervisor_.fault_reset();
-      if (r != ResetOutcome::kAccepted) {
-        ++counters_.commands_refused;
-        return {CommandOutcome::kRefused, to_string(r).data()};
+      if (reset_pending_) return refuse("state: a fault reset is in progress");
+      // Drives in fault need their CiA 402 fault reset before the supervisor can see them
+      // healthy; the enable sequence starts with it. The supervisor decides once they are up.
+      if (!master_.all_drives_enabled() && !master_.enable_drives(now_ns)) {
+        return refuse("network: a node is faulted, drives cannot be reset");
       }
-      acu_faults_ = 0;
-      begin_enable(now_ns);
+      reset_pending_ = true;
+      reset_since_ns_ = now_ns;
+      reset_failure_ = "";
       break;
-    }
   }
   ++counters_.commands_applied;
   return {};
 }
 
-void AcuCore::begin_enable(std::int64_t now_ns) noexcept {
-  enabling_ = master_.enable_drives(now_ns);
+bool AcuCore::begin_enable(std::int64_t now_ns) noexcept {
+  if (!master_.enable_drives(now_ns)) return false;
+  enabling_ = true;
   enable_since_ns_ = now_ns;
   law_running_ = false;
   phase_ = AcuPhase::kStandby;
+  return true;
 }
 
 void AcuCore::request_shutdown(std::int64_t now_ns, canopen::FrameOutput& out) noexcept {
@@ -197,24 +206,72 @@ void AcuCore::follow_network(std::int64_t now_ns, canopen::FrameOutput& out) noe
   switch (master_.state()) {
     case MasterState::kStartupFailed:
       acu_faults_ |= kFaultStartupFailed;
-      if (startup_failed_ns_ == 0) startup_failed_ns_ = now_ns;
+      if (!startup_failed_seen_) {
+        startup_failed_seen_ = true;
+        startup_failed_ns_ = now_ns;
+      }
       // A node may come up late (power sequencing): start again after a pause.
       if (!shutdown_requested_ && now_ns - startup_failed_ns_ >= kStartupRetryNs) {
-        startup_failed_ns_ = 0;
+        startup_failed_seen_ = false;
         start(now_ns, out);
       }
       phase_ = AcuPhase::kInit;
       return;
     case MasterState::kOperational:
-      startup_failed_ns_ = 0;
+      startup_failed_seen_ = false;
       acu_faults_ &= ~kFaultStartupFailed;
       if (phase_ == AcuPhase::kInit) {
         phase_ = AcuPhase::kStandby;
-        if (config_.loop.enable_on_start) begin_enable(now_ns);
+        if (config_.loop.enable_on_start) (void)begin_enable(now_ns);
       }
       return;
     default:
       return;
+  }
+}
+
+Reaction AcuCore::supervise() noexcept {
+  SupervisionInputs& in = supervision_in_;
+  fill_from_master(master_, config_.canopen.can.drive, in);
+  in.t_ns = sync_ns_;
+  in.beta_alpha_angle_rad = (!outputs_.flags.estimate_invalid && outputs_.alpha_estimate_valid)
+                                ? great_circle_rad(outputs_.beta_estimate, outputs_.alpha_estimate)
+                                : std::numeric_limits<double>::quiet_NaN();
+  in.target_held_by_limits =
+      law_running_ && (outputs_.flags.workspace_limited || outputs_.flags.joint_limited);
+  for (unsigned i = 0; i < 3; ++i) in.target_rad[i] = outputs_.target_rad[i];
+  return supervisor_.step(in);
+}
+
+void AcuCore::react(Reaction reaction, std::int64_t now_ns) noexcept {
+  if (reaction <= applied_reaction_) return;
+  if (reaction == Reaction::kQuickStop) master_.quick_stop_drives(now_ns);
+  if (reaction == Reaction::kDisable) master_.disable_drives(now_ns);
+  applied_reaction_ = reaction;
+}
+
+void AcuCore::follow_fault_reset(std::int64_t now_ns) noexcept {
+  if (master_.all_drives_enabled()) {
+    const ResetOutcome r = supervisor_.fault_reset();
+    if (r == ResetOutcome::kAccepted) {
+      reset_pending_ = false;
+      acu_faults_ = 0;
+      applied_reaction_ = Reaction::kNone;
+      // Hold where the mount is now, not where the frozen targets or the old trajectory were.
+      law_.reset(inputs_);
+      law_.step(inputs_, outputs_);
+      law_running_ = true;
+      return;
+    }
+    reset_failure_ = to_string(r).data();
+  }
+  if (now_ns - reset_since_ns_ > 4 * config_.canopen.drive.state_timeout_ns) {
+    reset_pending_ = false;
+    if (*reset_failure_ == '\0') reset_failure_ = "drives did not reach operation enabled";
+    // The reset enabled drives that the reaction had stopped: stop them again.
+    const Reaction again = applied_reaction_;
+    applied_reaction_ = Reaction::kNone;
+    react(again, now_ns);
   }
 }
 
@@ -227,75 +284,67 @@ void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept
   }
   follow_network(now_ns, out);
 
-  if (!shutdown_requested_ && master_.state() == canopen::MasterState::kOperational) {
-    if (enabling_ && master_.all_drives_enabled()) {
-      enabling_ = false;
-      law_.reset(inputs_);
-      law_running_ = true;
-      phase_ = AcuPhase::kHolding;
-    } else if (enabling_ &&
-               now_ns - enable_since_ns_ > config_.canopen.drive.state_timeout_ns * 4) {
-      enabling_ = false;
-      acu_faults_ |= kFaultDriveNotEnabled;
+  if (shutdown_requested_ || master_.state() != canopen::MasterState::kOperational) {
+    if (shut_down()) phase_ = AcuPhase::kStopped;
+    master_.send_drive_rpdos(now_ns, out);
+    return;
+  }
+
+  if (enabling_ && master_.all_drives_enabled()) {
+    enabling_ = false;
+    law_.reset(inputs_);
+    law_running_ = true;
+  } else if (enabling_ && now_ns - enable_since_ns_ > 4 * config_.canopen.drive.state_timeout_ns) {
+    enabling_ = false;
+    acu_faults_ |= kFaultDriveNotEnabled;
+  }
+  if (law_running_) {
+    law_.step(inputs_, outputs_);
+  } else if (inputs_.alpha_actual_valid) {
+    // Drives off: keep the law on the present pose, so that the estimates reach the telemetry
+    // and an enable starts from where the mount is.
+    law_.reset(inputs_);
+    law_.step(inputs_, outputs_);
+  }
+  // Every operational cycle, drives on or off: a fault in standby blocks the next enable.
+  Reaction reaction = supervise();
+  if (law_running_ && !stopping_ && !reset_pending_ && !master_.all_drives_enabled()) {
+    acu_faults_ |= kFaultDriveNotEnabled;  // a drive left operation enabled by itself
+  }
+  if (reset_pending_) {
+    follow_fault_reset(now_ns);
+    reaction = supervisor_.reaction();
+  }
+  // A drive that will not run stops the others: no motion on two legs of three.
+  const Reaction effective = (acu_faults_ & kFaultDriveNotEnabled) != 0
+                                 ? std::max(reaction, Reaction::kQuickStop)
+                                 : reaction;
+
+  if (effective != Reaction::kNone) {
+    if (phase_ != AcuPhase::kFault) {
       phase_ = AcuPhase::kFault;
+      stopping_ = false;
+      enabling_ = false;
+      applied_reaction_ = Reaction::kNone;
     }
-    if (stopping_) {
-      run_stopping(now_ns);
-    } else if (law_running_) {
-      run_enabled(now_ns);
-    } else if (inputs_.alpha_actual_valid) {
-      // Drives off: keep the law on the present pose so that estimates reach the telemetry and
-      // an enable starts from where the mount is.
-      law_.reset(inputs_);
-      law_.step(inputs_, outputs_);
-    }
-  } else if (shutdown_requested_) {
-    phase_ = shut_down() ? AcuPhase::kStopped : phase_;
+    if (!reset_pending_) react(effective, now_ns);
+    // Enabled drives (a hold) keep the last good targets; others refuse them.
+    const auto& frozen = supervisor_.commanded_targets();
+    send_targets({frozen[0], frozen[1], frozen[2]}, now_ns);
+  } else if (stopping_) {
+    run_stopping(now_ns);
+  } else if (law_running_) {
+    send_targets(outputs_.target_rad, now_ns);
+    const bool moving = outputs_.commanded.velocity_rad_s.norm() > 1e-9;
+    phase_ = moving ? AcuPhase::kTracking : AcuPhase::kHolding;
+  } else if (phase_ == AcuPhase::kFault) {
+    phase_ = AcuPhase::kStandby;
   }
   master_.send_drive_rpdos(now_ns, out);
 }
 
-void AcuCore::run_enabled(std::int64_t now_ns) noexcept {
-  law_.step(inputs_, outputs_);
-
-  SupervisionInputs& in = supervision_in_;
-  fill_from_master(master_, config_.canopen.can.drive, in);
-  in.t_ns = sync_ns_;
-  in.beta_alpha_angle_rad = (!outputs_.flags.estimate_invalid && outputs_.alpha_estimate_valid)
-                                ? great_circle_rad(outputs_.beta_estimate, outputs_.alpha_estimate)
-                                : std::numeric_limits<double>::quiet_NaN();
-  in.target_held_by_limits = outputs_.flags.workspace_limited || outputs_.flags.joint_limited;
-  for (unsigned i = 0; i < 3; ++i) in.target_rad[i] = outputs_.target_rad[i];
-  const Reaction reaction = supervisor_.step(in);
-
-  if (phase_ != AcuPhase::kFault && !master_.all_drives_enabled()) {
-    acu_faults_ |= kFaultDriveNotEnabled;  // a drive left operation enabled by itself
-  }
-  const bool fault = reaction != Reaction::kNone || acu_faults_ != 0;
-  if (!fault) {
-    send_targets(outputs_.target_rad, now_ns);
-    const bool moving = outputs_.commanded.velocity_rad_s.norm() > 1e-9;
-    phase_ = moving ? AcuPhase::kTracking : AcuPhase::kHolding;
-    return;
-  }
-  if (phase_ != AcuPhase::kFault) {
-    phase_ = AcuPhase::kFault;
-    if (reaction == Reaction::kQuickStop) master_.quick_stop_drives(now_ns);
-    if (reaction == Reaction::kDisable) master_.disable_drives(now_ns);
-  } else if (reaction == Reaction::kQuickStop || reaction == Reaction::kDisable) {
-    // Escalation while latched (a hold that became a quick stop).
-    if (reaction == Reaction::kQuickStop) master_.quick_stop_drives(now_ns);
-    if (reaction == Reaction::kDisable) master_.disable_drives(now_ns);
-  }
-  if (reaction == Reaction::kHold || reaction == Reaction::kNone) {
-    const auto& frozen = supervisor_.commanded_targets();
-    send_targets({frozen[0], frozen[1], frozen[2]}, now_ns);
-  }
-}
-
 void AcuCore::run_stopping(std::int64_t now_ns) noexcept {
   if (law_running_ && !disable_sent_) {
-    law_.step(inputs_, outputs_);
     send_targets(outputs_.target_rad, now_ns);
   }
   const bool timed_out = now_ns - stop_since_ns_ > config_.canopen.shutdown.standstill_timeout_ns;

@@ -60,6 +60,9 @@ class AcuCore {
   void request_shutdown(std::int64_t now_ns, canopen::FrameOutput& out) noexcept;
   bool shutdown_requested() const noexcept { return shutdown_requested_; }
   bool shut_down() const noexcept;
+  bool fault_reset_pending() const noexcept { return reset_pending_; }
+  /// Why the last fault reset left the faults latched (a ResetOutcome name); "" if it cleared.
+  const char* last_reset_failure() const noexcept { return reset_failure_; }
 
   AcuPhase phase() const noexcept { return phase_; }
   /// AcuStatus.faults: the supervisor's latched faults and the ACU's own bits.
@@ -85,9 +88,11 @@ class AcuCore {
  private:
   void read_inputs() noexcept;
   void follow_network(std::int64_t now_ns, canopen::FrameOutput& out) noexcept;
-  void run_enabled(std::int64_t now_ns) noexcept;
+  Reaction supervise() noexcept;
+  void follow_fault_reset(std::int64_t now_ns) noexcept;
+  void react(Reaction reaction, std::int64_t now_ns) noexcept;
   void run_stopping(std::int64_t now_ns) noexcept;
-  void begin_enable(std::int64_t now_ns) noexcept;
+  bool begin_enable(std::int64_t now_ns) noexcept;
   void send_targets(const JointAngles& target_rad, std::int64_t now_ns) noexcept;
   bool drives_at_standstill() const noexcept;
   bool drives_power_off() const noexcept;
@@ -107,6 +112,11 @@ class AcuCore {
   std::int64_t stop_since_ns_ = 0;
   std::int64_t enable_since_ns_ = 0;
   std::int64_t startup_failed_ns_ = 0;
+  bool startup_failed_seen_ = false;
+  bool reset_pending_ = false;  ///< fault reset: drives being reset and enabled, then supervisor
+  std::int64_t reset_since_ns_ = 0;
+  const char* reset_failure_ = "";  ///< why the last fault reset did not clear the faults
+  Reaction applied_reaction_ = Reaction::kNone;  ///< what was done to the drives in this fault
   std::uint32_t acu_faults_ = 0;
 
   std::int64_t sync_ns_ = 0;

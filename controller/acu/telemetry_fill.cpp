@@ -113,8 +113,10 @@ void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& s) n
   char names[sizeof(s.detail) - 16];
   fault_mask_text(s.faults, names, sizeof(names));
   const std::string_view phase = to_string(core.phase());
-  std::snprintf(s.detail, sizeof(s.detail), "%.*s%s%s", static_cast<int>(phase.size()),
-                phase.data(), names[0] ? ": " : "", names);
+  const char* reset = core.last_reset_failure();
+  std::snprintf(s.detail, sizeof(s.detail), "%.*s%s%s%s%s", static_cast<int>(phase.size()),
+                phase.data(), names[0] ? ": " : "", names, reset[0] ? "; reset refused: " : "",
+                reset);
 }
 
 }  // namespace zenith::ctl
