@@ -1,5 +1,7 @@
 #include "controller/acu/telemetry_fill.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 
 #include "controller/control/site_frame.hpp"
@@ -114,9 +116,11 @@ void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& s) n
   fault_mask_text(s.faults, names, sizeof(names));
   const std::string_view phase = to_string(core.phase());
   const char* reset = core.last_reset_failure();
-  std::snprintf(s.detail, sizeof(s.detail), "%.*s%s%s%s%s", static_cast<int>(phase.size()),
-                phase.data(), names[0] ? ": " : "", names, reset[0] ? "; reset refused: " : "",
-                reset);
+  // format_to_n writes into the fixed array (no allocation) and truncates.
+  const auto r =
+      fmt::format_to_n(s.detail, sizeof(s.detail) - 1, "{}{}{}{}{}", phase, names[0] ? ": " : "",
+                       names, reset[0] ? "; reset refused: " : "", reset);
+  *r.out = '\0';
 }
 
 }  // namespace zenith::ctl

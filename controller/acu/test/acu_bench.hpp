@@ -161,16 +161,21 @@ class AcuBench {
   void wait_for_clients(int expected) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (std::chrono::steady_clock::now() < deadline) {
-      if (static_cast<int>(control_.statistics().clients.size()) >= expected) return;
-      if (plant_->wait_exit(std::chrono::milliseconds(0)) != -2) {
+      int participants = 0;  // the control connections are clients too
+      for (const auto& c : control_.statistics().clients) {
+        participants += (c.name == "plant" || c.name == "acu" || c.name == "test") ? 1 : 0;
+      }
+      if (participants == expected) return;
+      if (plant_->running() && plant_->wait_exit(std::chrono::milliseconds(0)) != -2) {
         throw std::runtime_error("zenith-plant exited before joining the bus");
       }
-      if (acu_->wait_exit(std::chrono::milliseconds(0)) != -2) {
+      if (acu_->running() && acu_->wait_exit(std::chrono::milliseconds(0)) != -2) {
         throw std::runtime_error("zenith-acu exited before joining the bus");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    throw std::runtime_error("the plant and the ACU did not join the bus within 30 s");
+    throw std::runtime_error("the bus did not reach " + std::to_string(expected) +
+                             " clients within 30 s");
   }
 
   std::int64_t now() { return keeper_->clock().now_ns(); }
@@ -239,6 +244,7 @@ class AcuBench {
     for (;;) {
       telemetry_.take(telemetry_log_, 100000);
       if (!telemetry_log_.empty() && telemetry_log_.back().t_ns + 10 * kMs > t - 10 * kMs) break;
+      if (!acu_->running()) break;  // killed: nothing more will come
       if (std::chrono::steady_clock::now() > deadline) break;
       telemetry_.wait(std::chrono::milliseconds(20));
     }
@@ -249,7 +255,8 @@ class AcuBench {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     for (;;) {
       truth_.take(truth_log_, 100000);
-      if (!truth_log_.empty() && truth_log_.back().t_ns + 20 * kMs >= t) break;
+      // Without SYNC the plant wakes (and publishes) only every 100 ms.
+      if (!truth_log_.empty() && truth_log_.back().t_ns + 110 * kMs >= t) break;
       if (std::chrono::steady_clock::now() > deadline) break;
       truth_.wait(std::chrono::milliseconds(20));
     }
