@@ -38,3 +38,24 @@ if(ZENITH_BUILD_TESTS)
     LIBS zenith_acu zenith_plant_canopen zenith_plant_physics zenith_plant_app zenith_allocation_counter
     LABELS unit)
 endif()
+
+if(ZENITH_BUILD_TESTS)
+  # The overhead pass of zenith_acu_process_test in one process, against the real plant's nodes
+  # and physics (test/in_process_plant.hpp): figures and bursts for tuning (docs/control-tuning.md).
+  add_executable(zenith-acu-pass-tuning tools/pass_tuning_main.cpp)
+  target_link_libraries(zenith-acu-pass-tuning PRIVATE zenith_acu zenith_plant_canopen
+    zenith_plant_physics zenith_plant_app zenith_allocation_counter
+    zenith_controller_control_sim fmt::fmt zenith_warnings)
+endif()
+
+if(ZENITH_BUILD_TESTS)
+  zenith_add_test(zenith_acu_loop_alloc_test
+    SOURCES test/acu_loop_alloc_test.cpp
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_allocation_counter
+    LABELS integration)
+  target_compile_definitions(zenith_acu_loop_alloc_test PRIVATE
+    ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
+    ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
+    ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_acu_loop_alloc_test zenith-plant zenith-canbus)
+endif()

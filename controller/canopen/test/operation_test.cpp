@@ -23,6 +23,38 @@ std::vector<can::DriveCommand> rpdos(const Rig& rig, int leg, std::size_t from =
   return v;
 }
 
+// rpdos_in_cycle = false: cycle() sends SYNC only; the lead's send_drive_rpdos() sends the
+// RPDOs after its compute, between two SYNCs, and the drives still go through their sequence.
+TEST(Operation, RpdosOnRequestGoOutBetweenSyncs) {
+  RigOptions options;
+  options.master.cycle.rpdos_in_cycle = false;
+  Rig rig(options);
+  rig.start();
+  const auto cycle_and_send = [&] {
+    rig.cycle();
+    rig.bus.run_until(rig.t_ns + 2 * kMs);
+    rig.master->send_drive_rpdos(rig.t_ns + 2 * kMs, rig.bus.master_output());
+  };
+  for (int i = 0; i < 500 && rig.master->state() != MasterState::kOperational; ++i)
+    cycle_and_send();
+  ASSERT_EQ(rig.master->state(), MasterState::kOperational);
+  ASSERT_TRUE(rig.master->enable_drives(rig.t_ns));
+  for (int i = 0; i < 100 && !rig.master->all_drives_enabled(); ++i) cycle_and_send();
+  ASSERT_TRUE(rig.master->all_drives_enabled());
+  const auto syncs = rig.frames_with_id(0x080);
+  const auto rpdos = rig.frames_with_id(0x201);
+  ASSERT_GT(rpdos.size(), 3u);
+  for (const auto& r : rpdos) {
+    // Each RPDO lies 2 ms (plus wire time) after a SYNC, never right before one.
+    std::int64_t after_sync = INT64_MAX;
+    for (const auto& s : syncs) {
+      if (s.frame.t_ns <= r.frame.t_ns) after_sync = r.frame.t_ns - s.frame.t_ns;
+    }
+    EXPECT_GE(after_sync, 2 * kMs);
+    EXPECT_LT(after_sync, 3 * kMs);
+  }
+}
+
 TEST(Operation, EnablingFollowsTheCia402SequenceWithoutAJump) {
   Rig rig;
   rig.startup_and_enable();
