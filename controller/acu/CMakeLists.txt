@@ -17,7 +17,7 @@ target_link_libraries(zenith_acu
   PRIVATE fmt::fmt zenith_warnings)
 
 add_executable(zenith-acu zenith_acu_main.cpp)
-target_link_libraries(zenith-acu PRIVATE zenith_acu zenith_process CLI11::CLI11 fmt::fmt
+target_link_libraries(zenith-acu PRIVATE zenith_acu zenith_can_sim zenith_process CLI11::CLI11 fmt::fmt
                                          zenith_warnings)
 
 if(ZENITH_BUILD_TESTS)

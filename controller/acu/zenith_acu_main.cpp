@@ -12,11 +12,13 @@
 #include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_core.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "controller/acu/acu_loop.hpp"
@@ -29,6 +31,24 @@ namespace {
 using namespace zenith;
 
 bool stop_requested() noexcept { return process::stop_requested(); }
+
+// Virtual time: frames that need the loop awake at once. The drives answer SYNC in identifier
+// order, so the highest drive's TPDO2 closes the input window; SDO answers, heartbeats (boot-up)
+// and EMCY drive the start-up and the supervision. Encoder samples and the other TPDOs queue and
+// are read with their timestamps at the next wake-up: about one wake-up per cycle instead of ten.
+std::vector<can::CanFilter> wake_filters(const can::NodeMap& nodes) {
+  std::uint32_t last_drive = 0;
+  for (const auto n : nodes.drive_nodes) last_drive = std::max<std::uint32_t>(last_drive, n);
+  std::vector<can::CanFilter> f = {{0x280u + last_drive, 0x7FF}};
+  for (const auto& ids : {nodes.drive_nodes, nodes.encoder_nodes}) {
+    for (const auto n : ids) {
+      f.push_back({0x580u + n, 0x7FF});
+      f.push_back({0x700u + n, 0x7FF});
+      f.push_back({0x080u + n, 0x7FF});
+    }
+  }
+  return f;
+}
 
 void print_setup(const ctl::AcuConfig& c, const std::string& uri, std::optional<int> domain) {
   const auto& n = c.canopen.can.nodes;
@@ -130,6 +150,10 @@ int main(int argc, char** argv) {
     can::BusOptions options;
     options.client_name = "acu";
     const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
+    if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
+      const auto wake = wake_filters(config.canopen.can.nodes);
+      sim->set_wake_filters(wake);
+    }
 
     ctl::AcuCommandRing commands;
     ctl::LoopSnapshot snapshot;
