@@ -188,9 +188,9 @@ TEST_P(AcuProcessModes, OverheadPassThroughZenith) {
   const ErrorStats e = pointing_error(bench, 20 * kS, 60 * kS);
   ASSERT_GT(e.samples, 3900);
   EXPECT_EQ(bench.latest().faults, 0u);
-  // Issue 5 asks for 0.01° RMS in workspace mode; on the full plant it is 0.0124° today
-  // (backlash crossings as the azimuth swings past zenith; docs/acu.md). This bound catches
-  // regressions; the figure itself is printed and recorded.
+  // With the typical 5 m/s wind the workspace figure is 0.0124°: the wind balances gravity on
+  // one leg and throws the joint across its backlash (docs/acu.md, docs/control-tuning.md); the
+  // issue's condition without wind is WorkspacePassWithoutWind... This bound catches regressions.
   if (workspace()) {
     EXPECT_LT(e.rms_deg, 0.015);
   } else {
@@ -303,4 +303,81 @@ TEST(AcuProcess, CommandsAreRejectedWithTheirReason) {
   EXPECT_NE(std::string(final_reset.reason).find("no fault"), std::string::npos)
       << final_reset.reason;
   EXPECT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+}
+
+TEST(AcuProcess, StowModeSwitchStopAndEnableOverDds) {
+  // Ideal geometry: the truth check below is about the loop, not about assembly errors the
+  // upper encoders cannot see (a boresight offset of the reflector).
+  BenchOptions options;
+  options.plant_yaml = plant_yaml_ideal_geometry();
+  AcuBench bench(options);
+  bench.run_until(1005 * kMs);
+  ASSERT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+  // Away from the stow pointing first, then stow (mount zenith by default).
+  ASSERT_EQ(bench.command(zenith_acu_kCommandPointTo, 1100 * kMs, 120.0, 60.0).result,
+            zenith_acu_kAckAccepted);
+  bench.run_until(9005 * kMs);
+  ASSERT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+  ASSERT_EQ(bench.command(zenith_acu_kCommandStow, 9100 * kMs).result, zenith_acu_kAckAccepted);
+  bench.run_until(19005 * kMs);
+  EXPECT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+  EXPECT_NEAR(bench.latest().commanded_el_deg, 90.0, 1e-6);
+  EXPECT_LT(pointing_error(bench, 18 * kS, 19 * kS).max_deg, 0.02);
+
+  // Workspace → joint while holding: bumpless, no target steps beyond the holding noise.
+  ASSERT_EQ(bench.command(zenith_acu_kCommandMode, 19100 * kMs, 0, 0, 0).result,
+            zenith_acu_kAckAccepted);
+  bench.run_until(21005 * kMs);
+  EXPECT_EQ(bench.latest().mode, 0);
+  double max_step_rad = 0;
+  const zenith_acu_AcuTelemetry* previous = nullptr;
+  for (const auto& t : bench.telemetry()) {
+    if (t.t_ns < 19 * kS) continue;
+    if (previous != nullptr) {
+      for (int leg = 0; leg < 3; ++leg) {
+        max_step_rad =
+            std::max(max_step_rad, std::abs(t.target_rad[leg] - previous->target_rad[leg]));
+      }
+    }
+    previous = &t;
+  }
+  EXPECT_LT(max_step_rad, ctl::deg_to_rad(0.002)) << "a target step at the mode switch";
+
+  // Stop: hold, standstill, drives disabled; enable brings them back where they stand.
+  ASSERT_EQ(bench.command(zenith_acu_kCommandStop, 21100 * kMs).result, zenith_acu_kAckAccepted);
+  bench.run_until(24005 * kMs);
+  EXPECT_EQ(bench.latest().state, zenith_acu_kStateStopped);
+  for (int leg = 0; leg < 3; ++leg) EXPECT_NE(bench.latest().drive_state[leg], kOperationEnabled);
+  const auto refused = bench.command(zenith_acu_kCommandPointTo, 24100 * kMs, 10.0, 60.0);
+  EXPECT_EQ(refused.result, zenith_acu_kAckRejected) << "motion needs enabled drives";
+  ASSERT_EQ(bench.command(zenith_acu_kCommandEnable, 24100 * kMs).result, zenith_acu_kAckAccepted);
+  bench.run_until(25005 * kMs);
+  EXPECT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+  for (int leg = 0; leg < 3; ++leg) EXPECT_EQ(bench.latest().drive_state[leg], kOperationEnabled);
+}
+
+// The issue's tuning condition read literally: typical drive-side errors (backlash, compliance,
+// friction, transmission error, homing), typical encoders, ideal geometry, no wind load. With the
+// typical 5 m/s wind the figure is 0.0124° (OverheadPassThroughZenith/workspace, docs/acu.md).
+TEST(AcuProcess, WorkspacePassWithoutWindIsWithinAHundredthOfADegree) {
+  BenchOptions options;
+  options.plant_yaml = plant_yaml_ideal_geometry() + "loads: {wind: {mean_speed_m_s: 0}}\n";
+  options.acu_args = {"--mode", "workspace"};
+  AcuBench bench(options);
+  bench.run_until(1005 * kMs);
+  ASSERT_EQ(bench.latest().state, zenith_acu_kStateHolding);
+  ctl::OverheadPass pass;
+  pass.culmination_ns = 40 * kS;
+  std::vector<zenith_acu_TrackPoint> points;
+  for (const auto& p : ctl::pass_table(pass, 10 * kS, 70 * kS, 1 * kS).points) {
+    points.push_back({p.t_ns, ctl::rad_to_deg(p.site.az_rad), ctl::rad_to_deg(p.site.el_rad)});
+  }
+  ASSERT_EQ(
+      bench.command(zenith_acu_kCommandProgramTrack, 1100 * kMs, 0, 0, 1, std::move(points)).result,
+      zenith_acu_kAckAccepted);
+  bench.run_until(70 * kS);
+  const ErrorStats e = pointing_error(bench, 20 * kS, 60 * kS);
+  ASSERT_GT(e.samples, 3900);
+  EXPECT_LT(e.rms_deg, 0.01);
+  std::printf("workspace pass, no wind: error rms %.5f deg max %.5f deg\n", e.rms_deg, e.max_deg);
 }

@@ -2,15 +2,18 @@
 // virtual time, deterministic: the ACU core against the real plant (its CANopen nodes and
 // physics, controller/acu/test/in_process_plant.hpp), typical drive side, ideal geometry
 // (the process test's plant.yaml), seed 1. Prints the pointing error over culmination ± 20 s
-// (true boresight at each SYNC against the commanded one), the bursts above a threshold with
-// what the legs and the limiter did meanwhile, and when each leg reversed.
+// (true boresight at each SYNC against the commanded one), the bursts above a threshold, and on
+// request where the squared error comes from, when each leg's target, joint and gear flank
+// reversed, the joints' loads, and a per-cycle trace (targets, joints, shaft torques, β errors,
+// the gears' twist as the plant has it and as α_actual − β measures it).
 //
 //   zenith-acu-pass-tuning                         defaults, workspace mode
 //   zenith-acu-pass-tuning --mode joint
 //   zenith-acu-pass-tuning --config acu.yaml       an ACU config file (docs/acu-config.md)
 //   zenith-acu-pass-tuning --ki 20 --kp 0.1 --max-accel-deg-s2 40 --lead-ms 20
 //   zenith-acu-pass-tuning --trace-from 40.5 --trace-to 43   per-cycle trace (seconds)
-//   zenith-acu-pass-tuning --burst-deg 0.02 --reversals --loads
+//   zenith-acu-pass-tuning --burst-deg 0.02 --reversals --loads --energy
+//   zenith-acu-pass-tuning --seed 2                  another draw of wind turbulence and noise
 //   zenith-acu-pass-tuning --plant-yaml "loads: {wind: {mean_speed_m_s: 0}}"   more plant.yaml
 //
 // The harness's link delay (130 µs each way, fixed) differs from the built-in bus's, so the
@@ -88,7 +91,8 @@ struct Cycle {
   double err_deg = 0, est_err_deg = 0;
   ControlFlags flags;
   std::array<double, 3> target_v{}, target_a{}, joint_v{}, shaft_torque{}, twist{};
-  std::array<double, 3> beta_err{};  ///< age-compensated β − true β at the SYNC, rad
+  std::array<double, 3> measured_twist{};
+  std::array<double, 3> beta_err{};         ///< age-compensated β − true β at the SYNC, rad
   std::array<double, 3> gravity{}, wind{};  ///< external torques on the joints, N m
   Vec2 correction = Vec2::Zero();
   Vec2 error = Vec2::Zero();
@@ -101,8 +105,8 @@ int main(int argc, char** argv) {
   if (const char* path = find_arg(argc, argv, "--config")) acu = load_acu_config(path);
   ControlConfig& cc = acu.control;
   if (const char* m = find_arg(argc, argv, "--mode")) {
-    acu.loop.initial_mode = std::string_view(m) == "joint" ? ControlMode::kJoint
-                                                           : ControlMode::kWorkspace;
+    acu.loop.initial_mode =
+        std::string_view(m) == "joint" ? ControlMode::kJoint : ControlMode::kWorkspace;
   }
   cc.gains.ki_1_s = arg(argc, argv, "--ki", cc.gains.ki_1_s);
   cc.gains.kp = arg(argc, argv, "--kp", cc.gains.kp);
@@ -110,8 +114,8 @@ int main(int argc, char** argv) {
       deg_to_rad(arg(argc, argv, "--max-accel-deg-s2", rad_to_deg(cc.joints.max_accel_rad_s2)));
   cc.joints.max_rate_rad_s =
       deg_to_rad(arg(argc, argv, "--max-rate-deg-s", rad_to_deg(cc.joints.max_rate_rad_s)));
-  cc.target_lead_ns =
-      std::llround(arg(argc, argv, "--lead-ms", 1e-6 * static_cast<double>(cc.target_lead_ns)) * 1e6);
+  cc.target_lead_ns = std::llround(
+      arg(argc, argv, "--lead-ms", 1e-6 * static_cast<double>(cc.target_lead_ns)) * 1e6);
   cc.beta_latency_ns = std::llround(
       arg(argc, argv, "--beta-latency-ms", 1e-6 * static_cast<double>(cc.beta_latency_ns)) * 1e6);
   if (const std::string e = validate(acu); !e.empty()) {
@@ -124,7 +128,8 @@ int main(int argc, char** argv) {
   const double seed = arg(argc, argv, "--seed", 1.0);
 
   std::string plant_yaml = kPlantYaml;
-  if (const char* extra = find_arg(argc, argv, "--plant-yaml")) plant_yaml += std::string(extra) + "\n";
+  if (const char* extra = find_arg(argc, argv, "--plant-yaml"))
+    plant_yaml += std::string(extra) + "\n";
   plant::PlantSetup setup = plant::parse_plant_setup_string(plant_yaml, "<pass tuning>");
   setup.params.physics.seed = static_cast<std::uint64_t>(seed);
 
@@ -182,8 +187,8 @@ int main(int argc, char** argv) {
     Cycle c;
     c.t_s = static_cast<double>(core.sync_ns() - t0) * 1e-9;
     c.err_deg = angle_deg(true_boresight, o.commanded.boresight);
-    c.est_err_deg = o.flags.estimate_invalid ? std::nan("")
-                                             : angle_deg(true_boresight, o.beta_estimate);
+    c.est_err_deg =
+        o.flags.estimate_invalid ? std::nan("") : angle_deg(true_boresight, o.beta_estimate);
     c.flags = o.flags;
     c.correction = o.correction_rad;
     c.error = o.pointing_error_rad;
@@ -199,11 +204,12 @@ int main(int argc, char** argv) {
       c.wind[i] = truth.wind_torque_Nm[i];
       rate[j] = have_last ? (in.alpha_actual_rad[j] - last_alpha[i]) / period_s : 0.0;
     }
-    const CompensatedBeta cb = compensate_beta_age(in.beta, rate, in.sync_ns, cc.beta_latency_ns,
-                                                   cc.max_beta_age_ns);
+    const CompensatedBeta cb =
+        compensate_beta_age(in.beta, rate, in.sync_ns, cc.beta_latency_ns, cc.max_beta_age_ns);
     for (int j = 0; j < 3; ++j) {
       const auto i = static_cast<std::size_t>(j);
       c.beta_err[i] = cb.beta_rad[j] - truth.beta_rad[j];
+      c.measured_twist[i] = in.alpha_actual_rad[j] - cb.beta_rad[j];
       last_alpha[i] = in.alpha_actual_rad[j];
       last_tv[i] = o.target_velocity_rad_s[j];
     }
@@ -213,7 +219,7 @@ int main(int argc, char** argv) {
   if (core.faults() != 0) fmt::print("FAULTS 0x{:x}\n", core.faults());
 
   // Statistics over culmination ± 20 s.
-  double sum = 0, max = 0, max_t = 0, est_sum = 0;
+  double sum = 0, max = 0, max_t = 0, est_sum = 0, max_accel = 0;
   int n = 0, n_est = 0, accel_cycles = 0, rate_cycles = 0;
   for (const Cycle& c : log) {
     if (c.t_s < 20.0 - 1e-9 || c.t_s >= 60.0 - 1e-9) continue;
@@ -227,14 +233,17 @@ int main(int argc, char** argv) {
       ++n_est;
     }
     accel_cycles += c.flags.accel_limited ? 1 : 0;
+    for (std::size_t i = 0; i < 3; ++i) max_accel = std::max(max_accel, std::abs(c.target_a[i]));
     rate_cycles += c.flags.rate_limited ? 1 : 0;
     ++n;
   }
   const double rms = std::sqrt(sum / std::max(n, 1));
-  fmt::print("{} pass (in-process): error rms {:.5f} deg max {:.5f} deg at {:.2f} s; est rms "
-             "{:.5f} deg; {} samples; accel-limited {} cycles, rate-limited {}\n",
-             to_string(acu.loop.initial_mode), rms, max, max_t,
-             std::sqrt(est_sum / std::max(n_est, 1)), n, accel_cycles, rate_cycles);
+  fmt::print(
+      "{} pass (in-process): error rms {:.5f} deg max {:.5f} deg at {:.2f} s; est rms "
+      "{:.5f} deg; {} samples; accel-limited {} cycles, rate-limited {}; max target accel {:.1f} "
+      "deg/s2\n",
+      to_string(acu.loop.initial_mode), rms, max, max_t, std::sqrt(est_sum / std::max(n_est, 1)), n,
+      accel_cycles, rate_cycles, deg(max_accel));
 
   // Without the bursts: the RMS of the cycles below the threshold.
   double quiet_sum = 0;
@@ -246,6 +255,18 @@ int main(int argc, char** argv) {
   }
   fmt::print("  below {:.3f} deg: rms {:.5f} deg over {} samples ({} above)\n", burst_deg,
              std::sqrt(quiet_sum / std::max(quiet_n, 1)), quiet_n, n - quiet_n);
+
+  if (flag(argc, argv, "--energy")) {
+    // Share of the squared error per 0.5 s.
+    fmt::print("\nsquared error per 0.5 s, share of the window's total (bins above 1%):\n");
+    for (double from = 20.0; from < 60.0 - 1e-9; from += 0.5) {
+      double e2 = 0;
+      for (const Cycle& c : log) {
+        if (c.t_s >= from - 1e-9 && c.t_s < from + 0.5 - 1e-9) e2 += c.err_deg * c.err_deg;
+      }
+      if (e2 > 0.01 * sum) fmt::print("  {:5.1f} s: {:5.1f}%\n", from, 100.0 * e2 / sum);
+    }
+  }
 
   // Bursts: runs of cycles above the threshold (gaps of up to 3 cycles joined).
   fmt::print("\nbursts above {:.3f} deg (t from power-on, culmination at 40 s):\n", burst_deg);
@@ -269,8 +290,9 @@ int main(int argc, char** argv) {
       }
       accel = accel || log[m].flags.accel_limited;
     }
-    fmt::print("  {:.2f}..{:.2f} s: peak {:.4f} deg at {:.2f} s (est err {:.4f}), accel-limited {}\n",
-               log[i].t_s, log[end].t_s, peak, peak_t, peak_est, accel ? "yes" : "no");
+    fmt::print(
+        "  {:.2f}..{:.2f} s: peak {:.4f} deg at {:.2f} s (est err {:.4f}), accel-limited {}\n",
+        log[i].t_s, log[end].t_s, peak, peak_t, peak_est, accel ? "yes" : "no");
     i = end + 1;
   }
 
@@ -285,9 +307,12 @@ int main(int argc, char** argv) {
         if (c.t_s < 20.0 || c.t_s >= 60.0) continue;
         const int a = sign(c.target_v[i], 1e-6), b = sign(c.joint_v[i], 1e-4),
                   d = sign(c.shaft_torque[i], 1e-3);
-        if (a != 0 && last_tv_sign != 0 && a != last_tv_sign) tv.push_back(fmt::format("{:.2f}", c.t_s));
-        if (b != 0 && last_jv_sign != 0 && b != last_jv_sign) jv.push_back(fmt::format("{:.2f}", c.t_s));
-        if (d != 0 && last_tq_sign != 0 && d != last_tq_sign) tq.push_back(fmt::format("{:.2f}", c.t_s));
+        if (a != 0 && last_tv_sign != 0 && a != last_tv_sign)
+          tv.push_back(fmt::format("{:.2f}", c.t_s));
+        if (b != 0 && last_jv_sign != 0 && b != last_jv_sign)
+          jv.push_back(fmt::format("{:.2f}", c.t_s));
+        if (d != 0 && last_tq_sign != 0 && d != last_tq_sign)
+          tq.push_back(fmt::format("{:.2f}", c.t_s));
         if (a != 0) last_tv_sign = a;
         if (b != 0) last_jv_sign = b;
         if (d != 0) last_tq_sign = d;
@@ -298,37 +323,49 @@ int main(int argc, char** argv) {
         if (v.size() > 40) s += fmt::format(" ... ({} in all)", v.size());
         return s;
       };
-      fmt::print("  leg {}: target rate {} [{}]\n         joint rate  {} [{}]\n         flank       {} [{}]\n",
-                 j + 1, tv.size(), list(tv), jv.size(), list(jv), tq.size(), list(tq));
+      fmt::print(
+          "  leg {}: target rate {} [{}]\n         joint rate  {} [{}]\n         flank       {} "
+          "[{}]\n",
+          j + 1, tv.size(), list(tv), jv.size(), list(jv), tq.size(), list(tq));
     }
   }
 
   // The joints' loads: where a leg's gravity torque is small, wind can move it in the backlash.
   if (flag(argc, argv, "--loads")) {
-    fmt::print("\nloads every 0.5 s (gravity / wind torque per joint, N m; twist = motor - joint, arcmin):\n");
+    fmt::print(
+        "\nloads every 0.5 s (gravity / wind torque per joint, N m; twist = motor - joint, "
+        "arcmin):\n");
     for (const Cycle& c : log) {
       const double k = c.t_s * 2.0;
       if (c.t_s < 20.0 || c.t_s >= 60.0 || std::abs(k - std::round(k)) > 1e-6) continue;
-      fmt::print("  {:6.2f} s: grav {:7.2f} {:7.2f} {:7.2f}  wind {:6.2f} {:6.2f} {:6.2f}  twist {:6.2f} {:6.2f} {:6.2f}\n",
-                 c.t_s, c.gravity[0], c.gravity[1], c.gravity[2], c.wind[0], c.wind[1], c.wind[2],
-                 deg(c.twist[0]) * 60, deg(c.twist[1]) * 60, deg(c.twist[2]) * 60);
+      fmt::print(
+          "  {:6.2f} s: grav {:7.2f} {:7.2f} {:7.2f}  wind {:6.2f} {:6.2f} {:6.2f}  twist {:6.2f} "
+          "{:6.2f} {:6.2f}\n",
+          c.t_s, c.gravity[0], c.gravity[1], c.gravity[2], c.wind[0], c.wind[1], c.wind[2],
+          deg(c.twist[0]) * 60, deg(c.twist[1]) * 60, deg(c.twist[2]) * 60);
     }
   }
 
   if (trace_from >= 0.0) {
     fmt::print(
-        "\n   t s    err°    est°  flags | target v °/s (1 2 3) | target a °/s² (1 2 3) | joint v °/s "
-        "(1 2 3) | shaft Nm (1 2 3) | β err ° (1 2 3) | corr ° | e °\n");
+        "\n   t s    err°    est°  flags | target v °/s (1 2 3) | target a °/s² (1 2 3) | joint v "
+        "°/s "
+        "(1 2 3) | shaft Nm (1 2 3) | β err ° (1 2 3) | corr ° | e ° | twist ' true / measured (1 "
+        "2 3)\n");
     for (const Cycle& c : log) {
       if (c.t_s < trace_from || c.t_s > trace_to) continue;
       fmt::print(
           "{:7.2f} {:7.4f} {:7.4f} {:>5} | {:7.3f} {:7.3f} {:7.3f} | {:7.1f} {:7.1f} {:7.1f} | "
-          "{:7.3f} {:7.3f} {:7.3f} | {:6.2f} {:6.2f} {:6.2f} | {:7.4f} {:7.4f} {:7.4f} | {:.4f} | {:.4f}\n",
+          "{:7.3f} {:7.3f} {:7.3f} | {:6.2f} {:6.2f} {:6.2f} | {:7.4f} {:7.4f} {:7.4f} | {:.4f} | "
+          "{:.4f} | {:5.2f} {:5.2f} {:5.2f} / {:5.2f} {:5.2f} {:5.2f}\n",
           c.t_s, c.err_deg, c.est_err_deg, flag_text(c.flags), deg(c.target_v[0]),
           deg(c.target_v[1]), deg(c.target_v[2]), deg(c.target_a[0]), deg(c.target_a[1]),
           deg(c.target_a[2]), deg(c.joint_v[0]), deg(c.joint_v[1]), deg(c.joint_v[2]),
           c.shaft_torque[0], c.shaft_torque[1], c.shaft_torque[2], deg(c.beta_err[0]),
-          deg(c.beta_err[1]), deg(c.beta_err[2]), deg(c.correction.norm()), deg(c.error.norm()));
+          deg(c.beta_err[1]), deg(c.beta_err[2]), deg(c.correction.norm()), deg(c.error.norm()),
+          60 * deg(c.twist[0]), 60 * deg(c.twist[1]), 60 * deg(c.twist[2]),
+          60 * deg(c.measured_twist[0]), 60 * deg(c.measured_twist[1]),
+          60 * deg(c.measured_twist[2]));
     }
   }
   return 0;
