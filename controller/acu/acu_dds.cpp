@@ -63,27 +63,26 @@ bool AcuDds::publish_status(AcuStatusSample& sample) noexcept {
   return true;
 }
 
-bool AcuDds::publish_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
-                         std::int64_t t_ns, std::string_view reason) noexcept {
+AcuAckSample AcuDds::make_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
+                              std::int64_t t_ns, std::string_view reason) noexcept {
   AcuAckSample a{};
   a.seq = ack_seq_.fetch_add(1);
   a.command_seq = command_seq;
   a.kind = kind;
   a.result = result;
   a.t_ns = t_ns;
-  copy_text(a.reason, reason);
-  return acks_->publish(a);
+  dds::copy_bounded(a.reason, reason);
+  return a;
+}
+
+bool AcuDds::publish_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
+                         std::int64_t t_ns, std::string_view reason) noexcept {
+  return acks_->publish(make_ack(command_seq, kind, result, t_ns, reason));
 }
 
 void AcuDds::ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
                      std::int64_t t_ns, std::string_view reason) noexcept {
-  AcuAckSample a{};
-  a.seq = ack_seq_.fetch_add(1);
-  a.command_seq = command_seq;
-  a.kind = kind;
-  a.result = result;
-  a.t_ns = t_ns;
-  copy_text(a.reason, reason);
+  const AcuAckSample a = make_ack(command_seq, kind, result, t_ns, reason);
   // The command thread may block here (a slow reader); the loop's acks go through its ring.
   (void)dds_write(ack_writer_.get(), &a);
 }

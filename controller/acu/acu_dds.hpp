@@ -20,6 +20,7 @@
 #include "controller/acu/command_decode.hpp"
 #include "controller/acu/loop_command.hpp"
 #include "tools/dds/async_writer.hpp"
+#include "tools/dds/bounded_string.hpp"
 #include "tools/dds/entity.hpp"
 
 namespace zenith::ctl {
@@ -80,6 +81,8 @@ class AcuDds {
  private:
   void command_thread() noexcept;
   void handle(const AcuCommandSample& sample);
+  AcuAckSample make_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
+                        std::int64_t t_ns, std::string_view reason) noexcept;
   void ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result, std::int64_t t_ns,
                std::string_view reason) noexcept;
 
@@ -97,13 +100,5 @@ class AcuDds {
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
-
-/// Copies text into a fixed char array, truncating, always terminated.
-template <std::size_t N>
-void copy_text(char (&dst)[N], std::string_view text) noexcept {
-  const std::size_t n = text.size() < N - 1 ? text.size() : N - 1;
-  for (std::size_t i = 0; i < n; ++i) dst[i] = text[i];
-  dst[n] = '\0';
-}
 
 }  // namespace zenith::ctl

@@ -11,6 +11,7 @@
 
 #include "plant_truth.h"
 #include "tools/dds/async_writer.hpp"
+#include "tools/dds/bounded_string.hpp"
 #include "tools/dds/entity.hpp"
 
 namespace zenith::plant {
@@ -62,12 +63,6 @@ class TruthPublisher {
   std::uint64_t truth_seq_ = 0, event_seq_ = 0;
 };
 
-/// Copies `text` into a fixed char array, truncating, always terminated.
-template <std::size_t N>
-void copy_bounded(char (&dst)[N], std::string_view text) noexcept {
-  const std::size_t n = text.size() < N - 1 ? text.size() : N - 1;
-  for (std::size_t i = 0; i < n; ++i) dst[i] = text[i];
-  dst[n] = '\0';
-}
+using dds::copy_bounded;
 
 }  // namespace zenith::plant

@@ -293,8 +293,8 @@ class AcuBench {
     f.seq = ++fault_seq_;
     f.at_ns = at_ns;
     f.duration_ns = duration_ns;
-    plant::copy_bounded(f.target, target);
-    plant::copy_bounded(f.kind, kind);
+    dds::copy_bounded(f.target, target);
+    dds::copy_bounded(f.kind, kind);
     f.value = value;
     f.code = code;
     dds_write(fault_writer_.get(), &f);
