@@ -4,3 +4,4 @@ zenith_add_test(zenith_kinematics_crosscheck_test
   SOURCES crosscheck/kinematics_crosscheck_test.cpp
   LIBS zenith_controller_kinematics zenith_plant_kinematics
   LABELS crosscheck)
+add_subdirectory(cases)

@@ -1,0 +1,408 @@
+#include "bench/cases/case_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <system_error>
+
+#include "bench/cases/ephemeris_csv.hpp"
+
+namespace zenith::bench {
+namespace {
+
+using config::ConfigError;
+using config::Loc;
+using config::YamlReader;
+using Entry = YamlReader::Entry;
+
+/// The entries of a mapping read with YamlReader::mapping, looked up by key.
+class Fields {
+ public:
+  Fields(const YamlReader& r, const YAML::Node& node, const Loc& loc,
+         const std::vector<std::string_view>& allowed)
+      : r_(r), loc_(loc), entries_(r.mapping(node, loc, allowed)) {}
+
+  const Entry* find(std::string_view key) const {
+    for (const Entry& e : entries_) {
+      if (e.key == key) return &e;
+    }
+    return nullptr;
+  }
+  const Entry& require(std::string_view key) const {
+    if (const Entry* e = find(key)) return *e;
+    r_.fail(loc_.child(key, loc_.line), "missing required field");
+  }
+  const Loc& loc() const { return loc_; }
+
+ private:
+  const YamlReader& r_;
+  Loc loc_;
+  std::vector<Entry> entries_;
+};
+
+bool matches(std::string_view text, std::string_view extra) {
+  if (text.empty()) return false;
+  return std::all_of(text.begin(), text.end(), [&](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           extra.find(c) != std::string_view::npos;
+  });
+}
+
+std::string identifier(const YamlReader& r, const Entry& e, std::string_view extra,
+                       std::string_view what) {
+  if (!e.value.IsScalar() || !matches(e.value.Scalar(), extra)) r.expected(e.value, e.loc, what);
+  return e.value.Scalar();
+}
+
+double azimuth(const YamlReader& r, const Entry& e) {
+  const double v = r.number(e.value, e.loc);
+  if (v < 0.0 || v >= 360.0) r.expected(e.value, e.loc, "an azimuth in [0, 360)");
+  return v;
+}
+
+double elevation(const YamlReader& r, const Entry& e) {
+  return r.number_in(e.value, e.loc, -90.0, 90.0);
+}
+
+double positive(const YamlReader& r, const Entry& e) {
+  const double v = r.number(e.value, e.loc);
+  if (!(v > 0.0)) r.expected(e.value, e.loc, "a number > 0");
+  return v;
+}
+
+double non_negative(const YamlReader& r, const Entry& e) {
+  const double v = r.number(e.value, e.loc);
+  if (v < 0.0) r.expected(e.value, e.loc, "a number >= 0");
+  return v;
+}
+
+SiteDeg site(const YamlReader& r, const Entry& e) {
+  const Fields f(r, e.value, e.loc, {"az_deg", "el_deg"});
+  if (!e.value.IsMap()) r.expected(e.value, e.loc, "a mapping {az_deg, el_deg}");
+  return {azimuth(r, f.require("az_deg")), elevation(r, f.require("el_deg"))};
+}
+
+double wrap_deg(double deg) {
+  const double w = std::fmod(deg, 360.0);
+  return w < 0.0 ? w + 360.0 : (w >= 360.0 ? 0.0 : w);
+}
+
+PassTrajectory parse_pass(const YamlReader& r, const Fields& f) {
+  PassTrajectory p;
+  if (const Entry* e = f.find("altitude_km"))
+    p.altitude_km = r.number_in(e->value, e->loc, 100.0, 50000.0);
+  {
+    const Entry& e = f.require("max_elevation_deg");
+    p.max_elevation_deg = r.number(e.value, e.loc);
+    if (!(p.max_elevation_deg > 0.0 && p.max_elevation_deg <= 90.0)) {
+      r.expected(e.value, e.loc, "a number in (0, 90]");
+    }
+  }
+  const Entry* az = f.find("culmination_az_deg");
+  const Entry* dir = f.find("direction");
+  const Entry* heading = f.find("heading_deg");
+  if ((dir != nullptr) == (heading != nullptr)) {
+    r.fail(f.loc(), "give exactly one of direction (ascending|descending) and heading_deg");
+  }
+  if (az != nullptr) p.culmination_az_deg = azimuth(r, *az);
+  if (dir != nullptr) {
+    if (az == nullptr)
+      r.fail(f.loc().child("culmination_az_deg", f.loc().line),
+             "missing required field (with direction)");
+    p.direction = r.choice(dir->value, dir->loc, {"ascending", "descending"}) == "ascending"
+                      ? PassDirection::kAscending
+                      : PassDirection::kDescending;
+    // Motion perpendicular to the culmination azimuth, northwards when ascending.
+    const double s = std::sin(p.culmination_az_deg * std::numbers::pi / 180.0);
+    if (std::abs(s) < 1e-9) {
+      r.fail(az->loc,
+             "a pass culminating due north or south moves east-west: it is neither "
+             "ascending nor descending, give heading_deg instead");
+    }
+    const bool left = (*p.direction == PassDirection::kAscending) == (s < 0.0);
+    p.heading_deg = wrap_deg(p.culmination_az_deg + (left ? 90.0 : -90.0));
+  } else {
+    p.heading_deg = azimuth(r, *heading);
+    if (az == nullptr) {
+      p.culmination_az_deg = wrap_deg(p.heading_deg - 90.0);
+    } else {
+      const double d = wrap_deg(p.culmination_az_deg - p.heading_deg);
+      if (std::abs(d - 90.0) > 1e-6 && std::abs(d - 270.0) > 1e-6) {
+        r.fail(az->loc,
+               fmt::format("the culmination azimuth must be heading_deg ± 90 ({} or {})",
+                           wrap_deg(p.heading_deg - 90.0), wrap_deg(p.heading_deg + 90.0)));
+      }
+    }
+  }
+  // The model culminates to the left of its heading (azimuth heading - 90).
+  const double left_az = wrap_deg(p.heading_deg - 90.0);
+  const double gap = std::abs(wrap_deg(p.culmination_az_deg - left_az + 180.0) - 180.0);
+  p.time_reversed = gap > 1.0;
+  p.model_heading_deg = p.time_reversed ? wrap_deg(p.heading_deg + 180.0) : p.heading_deg;
+  if (const Entry* e = f.find("culmination_s")) p.culmination_s = r.number(e->value, e->loc);
+  return p;
+}
+
+Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::filesystem::path& dir,
+                            bool& culmination_given) {
+  if (!t.value.IsMap()) r.expected(t.value, t.loc, "a mapping with a kind");
+  const YAML::Node kind_node = t.value["kind"];
+  if (!kind_node) r.fail(t.loc.child("kind", t.loc.line), "missing required field");
+  const Loc kind_loc = t.loc.child("kind", YamlReader::line_of(kind_node, t.loc.line));
+  const std::string kind = r.choice(
+      kind_node, kind_loc, {"hold", "points", "step", "sinusoid", "scan", "pass", "ephemeris"});
+  if (kind == "hold") {
+    const Fields f(r, t.value, t.loc, {"kind", "az_deg", "el_deg"});
+    const Entry* az = f.find("az_deg");
+    const Entry* el = f.find("el_deg");
+    if ((az != nullptr) != (el != nullptr)) {
+      r.fail(t.loc, "give both az_deg and el_deg, or neither to hold where the antenna is");
+    }
+    HoldTrajectory h;
+    if (az != nullptr) h.at = SiteDeg{azimuth(r, *az), elevation(r, *el)};
+    return h;
+  }
+  if (kind == "points") {
+    const Fields f(r, t.value, t.loc, {"kind", "points"});
+    const Entry& list = f.require("points");
+    PointsTrajectory p;
+    for (const Entry& item : r.list(list.value, list.loc)) {
+      const Fields pf(r, item.value, item.loc, {"az_deg", "el_deg", "dwell_s"});
+      if (!item.value.IsMap())
+        r.expected(item.value, item.loc, "a mapping {az_deg, el_deg, dwell_s}");
+      p.points.push_back({{azimuth(r, pf.require("az_deg")), elevation(r, pf.require("el_deg"))},
+                          positive(r, pf.require("dwell_s"))});
+    }
+    if (p.points.empty()) r.expected(list.value, list.loc, "a list of at least 1 point");
+    return p;
+  }
+  if (kind == "step") {
+    const Fields f(r, t.value, t.loc, {"kind", "from", "to", "at_s"});
+    return StepTrajectory{site(r, f.require("from")), site(r, f.require("to")),
+                          non_negative(r, f.require("at_s"))};
+  }
+  if (kind == "sinusoid") {
+    const Fields f(r, t.value, t.loc, {"kind", "centre", "amplitude_deg", "period_s"});
+    SinusoidTrajectory s;
+    s.centre = site(r, f.require("centre"));
+    const Entry& a = f.require("amplitude_deg");
+    const Fields af(r, a.value, a.loc, {"az", "el"});
+    if (!a.value.IsMap()) r.expected(a.value, a.loc, "a mapping {az, el}");
+    s.amplitude_az_deg = r.number_in(af.require("az").value, af.require("az").loc, 0.0, 180.0);
+    s.amplitude_el_deg = r.number_in(af.require("el").value, af.require("el").loc, 0.0, 90.0);
+    if (std::abs(s.centre.el_deg) + s.amplitude_el_deg > 90.0) {
+      r.fail(af.require("el").loc, "centre.el_deg ± amplitude leaves [-90, 90]");
+    }
+    s.period_s = positive(r, f.require("period_s"));
+    return s;
+  }
+  if (kind == "scan") {
+    const Fields f(r, t.value, t.loc, {"kind", "start", "rate_deg_s", "duration_s"});
+    ScanTrajectory s;
+    s.start = site(r, f.require("start"));
+    const Entry& rate = f.require("rate_deg_s");
+    const Fields rf(r, rate.value, rate.loc, {"az", "el"});
+    if (!rate.value.IsMap()) r.expected(rate.value, rate.loc, "a mapping {az, el}");
+    s.rate_az_deg_s = r.number(rf.require("az").value, rf.require("az").loc);
+    s.rate_el_deg_s = r.number(rf.require("el").value, rf.require("el").loc);
+    s.duration_s = positive(r, f.require("duration_s"));
+    const double end_el = s.start.el_deg + s.rate_el_deg_s * s.duration_s;
+    if (end_el < -90.0 || end_el > 90.0) {
+      r.fail(rate.loc, fmt::format("the scan ends at elevation {} deg, outside [-90, 90]", end_el));
+    }
+    return s;
+  }
+  if (kind == "pass") {
+    const Fields f(r, t.value, t.loc,
+                   {"kind", "altitude_km", "max_elevation_deg", "culmination_az_deg", "direction",
+                    "heading_deg", "culmination_s"});
+    culmination_given = f.find("culmination_s") != nullptr;
+    return parse_pass(r, f);
+  }
+  const Fields f(r, t.value, t.loc, {"kind", "file"});
+  const Entry& file = f.require("file");
+  EphemerisTrajectory e;
+  const std::filesystem::path relative = r.string(file.value, file.loc);
+  if (relative.empty()) r.expected(file.value, file.loc, "a file name");
+  e.file = relative.is_absolute() ? relative : dir / relative;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(e.file, ec)) {
+    r.fail(file.loc, fmt::format("cannot open {:?}", e.file.string()));
+  }
+  try {
+    e.points = load_ephemeris_csv(e.file);
+  } catch (const ConfigError& ex) {
+    throw ConfigError(
+        fmt::format("{} (the ephemeris of {}:{})", ex.what(), r.source(), file.loc.line));
+  }
+  return e;
+}
+
+std::optional<Window> parse_window(const YamlReader& r, const Entry& w, double duration_s) {
+  const Fields f(r, w.value, w.loc, {"from_s", "to_s"});
+  if (!w.value.IsMap()) r.expected(w.value, w.loc, "a mapping {from_s, to_s}");
+  Window win{0.0, duration_s};
+  if (const Entry* e = f.find("from_s"))
+    win.from_s = r.number_in(e->value, e->loc, 0.0, duration_s);
+  if (const Entry* e = f.find("to_s")) win.to_s = r.number_in(e->value, e->loc, 0.0, duration_s);
+  if (!(win.from_s < win.to_s)) r.fail(w.loc, "from_s must be before to_s");
+  return win;
+}
+
+Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s) {
+  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "window"});
+  if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
+  Criterion c;
+  c.line = item.loc.line;
+  const Entry& m = f.require("metric");
+  std::string names;
+  bool known = false;
+  for (const auto n : kMetricNames) {
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", n);
+    known = known || (m.value.IsScalar() && m.value.Scalar() == n);
+  }
+  if (!known) r.expected(m.value, m.loc, fmt::format("a metric (one of {})", names));
+  c.metric = m.value.Scalar();
+  const Entry* max = f.find("max");
+  const Entry* min = f.find("min");
+  if ((max != nullptr) == (min != nullptr)) r.fail(item.loc, "give exactly one of max and min");
+  c.bound = max != nullptr ? Criterion::Bound::kMax : Criterion::Bound::kMin;
+  const Entry& b = max != nullptr ? *max : *min;
+  c.value = r.number(b.value, b.loc);
+  if (const Entry* w = f.find("window")) c.window = parse_window(r, *w, duration_s);
+  return c;
+}
+
+Fault parse_fault(const YamlReader& r, const Entry& item) {
+  if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {at_s, target, kind, ...}");
+  Fault fault;
+  fault.node = {item.value, item.loc.line};
+  const auto field = [&](std::string_view key) -> Entry {
+    const YAML::Node v = item.value[std::string(key)];
+    if (!v) r.fail(item.loc.child(key, item.loc.line), "missing required field");
+    const Loc loc = item.loc.child(key, YamlReader::line_of(v, item.loc.line));
+    return {std::string(key), v, loc};
+  };
+  const Entry at = field("at_s");
+  fault.at_s = non_negative(r, at);
+  const Entry target = field("target");
+  fault.target = r.string(target.value, target.loc);
+  const Entry kind = field("kind");
+  fault.kind = r.string(kind.value, kind.loc);
+  return fault;
+}
+
+}  // namespace
+
+std::string_view trajectory_kind(const Trajectory& trajectory) noexcept {
+  static constexpr std::array<std::string_view, 7> kKinds = {
+      "hold", "points", "step", "sinusoid", "scan", "pass", "ephemeris"};
+  return kKinds[trajectory.index()];
+}
+
+TestCase load_case(const std::filesystem::path& path) {
+  const YAML::Node root = config::load_yaml_file(path);
+  const YamlReader r(path.string());
+  const Loc root_loc{1, "<case>"};
+  if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
+  const Fields f(r, root, {1, ""},
+                 {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
+                  "plant", "faults", "controller", "criteria"});
+  TestCase tc;
+  tc.source = path;
+  tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
+  tc.description = r.string(f.require("description").value, f.require("description").loc);
+  if (const Entry* e = f.find("tags")) {
+    for (const Entry& item : r.list(e->value, e->loc)) {
+      tc.tags.push_back(identifier(r, item, "_-", "a tag of [a-z0-9_-]+"));
+    }
+  }
+  if (const Entry* e = f.find("time")) {
+    tc.time = r.choice(e->value, e->loc, {"virtual", "realtime"}) == "virtual"
+                  ? TimeMode::kVirtual
+                  : TimeMode::kRealtime;
+  }
+  tc.duration_s = positive(r, f.require("duration_s"));
+  const Entry& t = f.require("trajectory");
+  tc.trajectory_line = t.loc.line;
+  bool culmination_given = false;
+  tc.trajectory = parse_trajectory(r, t, path.parent_path(), culmination_given);
+  const bool ephemeris = std::holds_alternative<EphemerisTrajectory>(tc.trajectory);
+  if (const Entry* e = f.find("start_s")) {
+    if (ephemeris) r.fail(e->loc, "not used with an ephemeris (its t_s are from case start)");
+    tc.start_s = r.number(e->value, e->loc);
+    if (tc.start_s < 0.0 || tc.start_s >= tc.duration_s) {
+      r.expected(e->value, e->loc, fmt::format("a number in [0, duration_s = {})", tc.duration_s));
+    }
+  } else if (ephemeris) {
+    tc.start_s = 0.0;
+  } else if (tc.start_s >= tc.duration_s) {
+    r.fail(f.require("duration_s").loc, "must be longer than start_s (default 1)");
+  }
+  if (auto* pass = std::get_if<PassTrajectory>(&tc.trajectory); pass && !culmination_given) {
+    pass->culmination_s = 0.5 * (tc.duration_s - tc.start_s);
+  }
+  if (const Entry* e = f.find("plant")) {
+    if (!e->value.IsNull() && !e->value.IsMap()) r.expected(e->value, e->loc, "a mapping");
+    tc.plant = {e->value, e->loc.line};
+    if (e->value.IsMap()) {
+      if (const YAML::Node p = e->value["profile"]) {
+        tc.plant_profile = r.choice(p, e->loc.child("profile", YamlReader::line_of(p, e->loc.line)),
+                                    {"ideal", "typical", "worn", "misassembled"});
+      }
+      if (const YAML::Node s = e->value["seed"]) {
+        tc.plant_seed =
+            r.integer(s, e->loc.child("seed", YamlReader::line_of(s, e->loc.line)), 0, INT64_MAX);
+      }
+    }
+  }
+  if (const Entry* e = f.find("faults")) {
+    for (const Entry& item : r.list(e->value, e->loc)) tc.faults.push_back(parse_fault(r, item));
+  }
+  if (const Entry* e = f.find("controller")) {
+    const Fields cf(r, e->value, e->loc, {"mode", "config"});
+    if (const Entry* m = cf.find("mode")) {
+      tc.controller_mode = r.choice(m->value, m->loc, {"joint", "workspace"}) == "joint"
+                               ? ControllerMode::kJoint
+                               : ControllerMode::kWorkspace;
+    }
+    if (const Entry* c = cf.find("config")) {
+      if (!c->value.IsNull() && !c->value.IsMap()) r.expected(c->value, c->loc, "a mapping");
+      tc.controller_config = {c->value, c->loc.line};
+    }
+  }
+  if (const Entry* e = f.find("criteria")) {
+    for (const Entry& item : r.list(e->value, e->loc)) {
+      tc.criteria.push_back(parse_criterion(r, item, tc.duration_s));
+    }
+  }
+  return tc;
+}
+
+std::vector<std::filesystem::path> find_cases(const std::vector<std::string>& files_or_dirs) {
+  std::vector<std::filesystem::path> out;
+  for (const std::string& name : files_or_dirs) {
+    const std::filesystem::path p(name);
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) {
+      throw ConfigError(fmt::format("{}: no such file or directory", name));
+    }
+    if (!std::filesystem::is_directory(p, ec)) {
+      out.push_back(p);
+      continue;
+    }
+    std::vector<std::filesystem::path> found;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(p)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+        found.push_back(entry.path());
+      }
+    }
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+}  // namespace zenith::bench

@@ -1,0 +1,364 @@
+#include "bench/cases/case_loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bench/cases/test/case_files.hpp"
+
+namespace zenith::bench {
+namespace {
+
+using test::test_dir;
+using test::write_file;
+using ::testing::HasSubstr;
+
+constexpr const char* kHeader = R"(name: a-case
+description: "A case"
+duration_s: 20
+)";
+
+std::string load_error(const std::filesystem::path& path) {
+  try {
+    load_case(path);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(CaseLoader, ReadsEveryTopLevelField) {
+  const auto dir = test_dir();
+  const auto path = write_file(dir / "case.yaml", R"(name: overhead-leo-pass
+description: "An overhead LEO pass"
+tags: [accuracy, pass, leo_500-km]
+time: realtime
+duration_s: 70
+start_s: 2.5
+trajectory:
+  kind: hold
+  az_deg: 10
+  el_deg: 45
+plant:
+  profile: typical
+  seed: 7
+  drives: {backlash_deg: 0.01}
+faults:
+  - {at_s: 10, duration_s: 2, target: encoder1, kind: dropout, extra: 3}
+controller:
+  mode: joint
+  config:
+    loop: {rate_hz: 100}
+criteria:
+  - {metric: pointing_error_rms_deg, max: 0.01, window: {from_s: 10}}
+  - metric: deadline_misses
+    min: 0
+)");
+  const TestCase tc = load_case(path);
+  EXPECT_EQ(tc.source, path);
+  EXPECT_EQ(tc.name, "overhead-leo-pass");
+  EXPECT_EQ(tc.description, "An overhead LEO pass");
+  EXPECT_EQ(tc.tags, (std::vector<std::string>{"accuracy", "pass", "leo_500-km"}));
+  EXPECT_EQ(tc.time, TimeMode::kRealtime);
+  EXPECT_DOUBLE_EQ(tc.duration_s, 70.0);
+  EXPECT_DOUBLE_EQ(tc.start_s, 2.5);
+  EXPECT_EQ(trajectory_kind(tc.trajectory), "hold");
+  EXPECT_EQ(tc.trajectory_line, 8);
+  const auto& hold = std::get<HoldTrajectory>(tc.trajectory);
+  ASSERT_TRUE(hold.at.has_value());
+  EXPECT_DOUBLE_EQ(hold.at->az_deg, 10.0);
+  EXPECT_DOUBLE_EQ(hold.at->el_deg, 45.0);
+  EXPECT_EQ(tc.plant.line, 12);
+  EXPECT_EQ(tc.plant.node["drives"]["backlash_deg"].as<double>(), 0.01);
+  EXPECT_EQ(tc.plant_profile, "typical");
+  EXPECT_EQ(tc.plant_seed, 7);
+  ASSERT_EQ(tc.faults.size(), 1U);
+  EXPECT_DOUBLE_EQ(tc.faults[0].at_s, 10.0);
+  EXPECT_EQ(tc.faults[0].target, "encoder1");
+  EXPECT_EQ(tc.faults[0].kind, "dropout");
+  EXPECT_EQ(tc.faults[0].node.line, 16);
+  EXPECT_EQ(tc.faults[0].node.node["extra"].as<int>(), 3);
+  EXPECT_EQ(tc.controller_mode, ControllerMode::kJoint);
+  EXPECT_EQ(tc.controller_config.node["loop"]["rate_hz"].as<int>(), 100);
+  ASSERT_EQ(tc.criteria.size(), 2U);
+  EXPECT_EQ(tc.criteria[0].metric, "pointing_error_rms_deg");
+  EXPECT_EQ(tc.criteria[0].bound, Criterion::Bound::kMax);
+  EXPECT_DOUBLE_EQ(tc.criteria[0].value, 0.01);
+  ASSERT_TRUE(tc.criteria[0].window.has_value());
+  EXPECT_DOUBLE_EQ(tc.criteria[0].window->from_s, 10.0);
+  EXPECT_DOUBLE_EQ(tc.criteria[0].window->to_s, 70.0);
+  EXPECT_EQ(tc.criteria[1].bound, Criterion::Bound::kMin);
+  EXPECT_EQ(tc.criteria[1].line, 23);
+}
+
+TEST(CaseLoader, Defaults) {
+  const auto dir = test_dir();
+  const TestCase tc =
+      load_case(write_file(dir / "case.yaml", std::string(kHeader) + "trajectory: {kind: hold}\n"));
+  EXPECT_TRUE(tc.tags.empty());
+  EXPECT_EQ(tc.time, TimeMode::kVirtual);
+  EXPECT_DOUBLE_EQ(tc.start_s, 1.0);
+  EXPECT_FALSE(std::get<HoldTrajectory>(tc.trajectory).at.has_value());
+  EXPECT_TRUE(tc.plant.node.IsNull() || !tc.plant.node.IsDefined());
+  EXPECT_FALSE(tc.plant_profile.has_value());
+  EXPECT_EQ(tc.controller_mode, ControllerMode::kWorkspace);
+  EXPECT_TRUE(tc.criteria.empty());
+  EXPECT_TRUE(tc.faults.empty());
+}
+
+TEST(CaseLoader, EveryKindParses) {
+  const auto dir = test_dir();
+  write_file(dir / "pass.csv", "t_s,az_deg,el_deg\n0,10,20\n1.5,11,21\n");
+  const std::vector<std::pair<std::string, std::string>> kinds = {
+      {"points",
+       "{kind: points, points: [{az_deg: 0, el_deg: 30, dwell_s: 2}, "
+       "{az_deg: 90, el_deg: 60, dwell_s: 3}]}"},
+      {"step", "{kind: step, from: {az_deg: 0, el_deg: 40}, to: {az_deg: 0, el_deg: 45}, at_s: 2}"},
+      {"sinusoid",
+       "{kind: sinusoid, centre: {az_deg: 180, el_deg: 45}, "
+       "amplitude_deg: {az: 2, el: 1}, period_s: 10}"},
+      {"scan",
+       "{kind: scan, start: {az_deg: 350, el_deg: 30}, rate_deg_s: {az: 1, el: 0.5}, "
+       "duration_s: 10}"},
+      {"pass",
+       "{kind: pass, max_elevation_deg: 60, culmination_az_deg: 270, "
+       "direction: ascending, culmination_s: 5}"},
+      {"ephemeris", "{kind: ephemeris, file: pass.csv}"},
+  };
+  for (const auto& [kind, yaml] : kinds) {
+    SCOPED_TRACE(kind);
+    const TestCase tc = load_case(
+        write_file(dir / (kind + ".yaml"), std::string(kHeader) + "trajectory: " + yaml + "\n"));
+    EXPECT_EQ(trajectory_kind(tc.trajectory), kind);
+  }
+  const auto pts = std::get<PointsTrajectory>(load_case(dir / "points.yaml").trajectory);
+  ASSERT_EQ(pts.points.size(), 2U);
+  EXPECT_DOUBLE_EQ(pts.points[1].at.az_deg, 90.0);
+  EXPECT_DOUBLE_EQ(pts.points[1].dwell_s, 3.0);
+  const auto pass = std::get<PassTrajectory>(load_case(dir / "pass.yaml").trajectory);
+  EXPECT_DOUBLE_EQ(pass.altitude_km, 500.0);
+  EXPECT_EQ(pass.direction, PassDirection::kAscending);
+  EXPECT_DOUBLE_EQ(pass.heading_deg, 0.0);  // west of the site, moving north
+  const TestCase eph = load_case(dir / "ephemeris.yaml");
+  EXPECT_DOUBLE_EQ(eph.start_s, 0.0);
+  const auto& e = std::get<EphemerisTrajectory>(eph.trajectory);
+  EXPECT_EQ(e.file, dir / "pass.csv");
+  ASSERT_EQ(e.points.size(), 2U);
+  EXPECT_DOUBLE_EQ(e.points[1].t_s, 1.5);
+  EXPECT_DOUBLE_EQ(e.points[1].el_deg, 21.0);
+}
+
+TEST(CaseLoader, PassDirectionsAndHeadings) {
+  const auto dir = test_dir();
+  const auto pass = [&](const std::string& fields) {
+    return std::get<PassTrajectory>(
+        load_case(write_file(dir / "case.yaml", std::string(kHeader) +
+                                                    "trajectory: {kind: pass, max_elevation_deg: "
+                                                    "45, " +
+                                                    fields + "}\n"))
+            .trajectory);
+  };
+  const PassTrajectory desc_west = pass("culmination_az_deg: 270, direction: descending");
+  EXPECT_DOUBLE_EQ(desc_west.heading_deg, 180.0);
+  EXPECT_TRUE(desc_west.time_reversed);
+  const PassTrajectory asc_east = pass("culmination_az_deg: 90, direction: ascending");
+  EXPECT_DOUBLE_EQ(asc_east.heading_deg, 0.0);
+  EXPECT_TRUE(asc_east.time_reversed);
+  const PassTrajectory heading = pass("heading_deg: 30");
+  EXPECT_DOUBLE_EQ(heading.culmination_az_deg, 300.0);
+  EXPECT_FALSE(heading.time_reversed);
+  EXPECT_DOUBLE_EQ(heading.culmination_s, 9.5);  // the middle of [start_s, duration_s]
+  EXPECT_THAT(load_error(write_file(dir / "bad.yaml",
+                                    std::string(kHeader) +
+                                        "trajectory: {kind: pass, max_elevation_deg: 45, "
+                                        "culmination_az_deg: 0, direction: ascending}\n")),
+              HasSubstr("bad.yaml:4: trajectory.culmination_az_deg: a pass culminating due north"));
+  EXPECT_THAT(load_error(write_file(dir / "both.yaml",
+                                    std::string(kHeader) +
+                                        "trajectory: {kind: pass, max_elevation_deg: 45, "
+                                        "heading_deg: 0, direction: ascending}\n")),
+              HasSubstr("both.yaml:4: trajectory: give exactly one of direction"));
+  EXPECT_THAT(
+      load_error(write_file(dir / "el.yaml", std::string(kHeader) +
+                                                 "trajectory: {kind: pass, max_elevation_deg: 95, "
+                                                 "heading_deg: 0}\n")),
+      HasSubstr("el.yaml:4: trajectory.max_elevation_deg: expected a number in (0, 90]"));
+}
+
+TEST(CaseLoaderErrors, MissingName) {
+  const auto dir = test_dir();
+  EXPECT_EQ(load_error(write_file(dir / "case.yaml",
+                                  "description: x\nduration_s: 5\ntrajectory: {kind: hold}\n")),
+            (dir / "case.yaml").string() + ":1: name: missing required field");
+}
+
+TEST(CaseLoaderErrors, BadName) {
+  const auto dir = test_dir();
+  EXPECT_THAT(load_error(write_file(dir / "case.yaml", "name: Bad_Name\n")),
+              HasSubstr("case.yaml:1: name: expected a name of [a-z0-9-]+, got \"Bad_Name\""));
+}
+
+TEST(CaseLoaderErrors, UnknownKeys) {
+  const auto dir = test_dir();
+  EXPECT_THAT(load_error(write_file(dir / "top.yaml", std::string(kHeader) + "colour: red\n")),
+              HasSubstr("top.yaml:4: colour: unknown key (expected one of: name, description"));
+  EXPECT_THAT(
+      load_error(write_file(dir / "nested.yaml",
+                            std::string(kHeader) +
+                                "trajectory:\n  kind: step\n  from: {az_deg: 0, el_deg: 40, "
+                                "x: 1}\n  to: {az_deg: 0, el_deg: 45}\n  at_s: 1\n")),
+      HasSubstr("nested.yaml:6: trajectory.from.x: unknown key (expected one of: az_deg, el_deg)"));
+  EXPECT_THAT(load_error(write_file(dir / "ctl.yaml", std::string(kHeader) +
+                                                          "trajectory: {kind: hold}\n"
+                                                          "controller: {mode: joint, gain: 2}\n")),
+              HasSubstr("ctl.yaml:5: controller.gain: unknown key"));
+}
+
+TEST(CaseLoaderErrors, BadKind) {
+  const auto dir = test_dir();
+  EXPECT_THAT(load_error(write_file(dir / "case.yaml",
+                                    std::string(kHeader) + "trajectory:\n  kind: spiral\n")),
+              HasSubstr("case.yaml:5: trajectory.kind: expected one of hold, points, step, "
+                        "sinusoid, scan, pass, ephemeris, got \"spiral\""));
+  EXPECT_THAT(load_error(write_file(dir / "nokind.yaml",
+                                    std::string(kHeader) + "trajectory:\n  az_deg: 3\n")),
+              HasSubstr("nokind.yaml:5: trajectory.kind: missing required field"));
+}
+
+TEST(CaseLoaderErrors, BadNumberNamesTheListItem) {
+  const auto dir = test_dir();
+  EXPECT_THAT(load_error(write_file(dir / "case.yaml", std::string(kHeader) + R"(trajectory:
+  kind: points
+  points:
+    - {az_deg: 0, el_deg: 30, dwell_s: 2}
+    - {az_deg: 0, el_deg: 30, dwell_s: abc}
+)")),
+              HasSubstr("case.yaml:8: trajectory.points[1].dwell_s: expected a number, got "
+                        "\"abc\""));
+  EXPECT_THAT(
+      load_error(write_file(dir / "empty.yaml",
+                            std::string(kHeader) + "trajectory: {kind: points, points: []}\n")),
+      HasSubstr("empty.yaml:4: trajectory.points: expected a list of at least 1 point"));
+  EXPECT_THAT(load_error(write_file(
+                  dir / "az.yaml",
+                  std::string(kHeader) + "trajectory: {kind: hold, az_deg: 360, el_deg: 0}\n")),
+              HasSubstr("az.yaml:4: trajectory.az_deg: expected an azimuth in [0, 360), got "
+                        "\"360\""));
+}
+
+TEST(CaseLoaderErrors, BadCsvHeader) {
+  const auto dir = test_dir();
+  write_file(dir / "pass.csv", "t,az,el\n0,1,2\n");
+  const std::string error = load_error(write_file(
+      dir / "case.yaml", std::string(kHeader) + "trajectory: {kind: ephemeris, file: pass.csv}\n"));
+  EXPECT_THAT(error, HasSubstr((dir / "pass.csv").string() +
+                               ":1: expected the header \"t_s,az_deg,el_deg\", got \"t,az,el\""));
+  EXPECT_THAT(error, HasSubstr("(the ephemeris of " + (dir / "case.yaml").string() + ":4)"));
+}
+
+TEST(CaseLoaderErrors, CsvTimesMustIncrease) {
+  const auto dir = test_dir();
+  write_file(dir / "pass.csv", "t_s,az_deg,el_deg\n0,1,2\n1,1,2\n1,1,3\n");
+  EXPECT_THAT(load_error(write_file(
+                  dir / "case.yaml",
+                  std::string(kHeader) + "trajectory: {kind: ephemeris, file: pass.csv}\n")),
+              HasSubstr((dir / "pass.csv").string() +
+                        ":4: t_s: must be strictly increasing, got 1 after 1 (line 3)"));
+}
+
+TEST(CaseLoaderErrors, CsvValues) {
+  const auto dir = test_dir();
+  write_file(dir / "a.csv", "t_s,az_deg,el_deg\n0,1,95\n");
+  write_file(dir / "b.csv", "t_s,az_deg,el_deg\n0,x,5\n");
+  write_file(dir / "c.csv", "t_s,az_deg,el_deg\n0,1\n");
+  const auto err = [&](const std::string& csv) {
+    return load_error(
+        write_file(dir / "case.yaml",
+                   std::string(kHeader) + "trajectory: {kind: ephemeris, file: " + csv + "}\n"));
+  };
+  EXPECT_THAT(err("a.csv"), HasSubstr("a.csv:2: el_deg: expected [-90, 90], got 95"));
+  EXPECT_THAT(err("b.csv"), HasSubstr("b.csv:2: az_deg: expected a number, got \"x\""));
+  EXPECT_THAT(err("c.csv"), HasSubstr("c.csv:2: expected 3 comma-separated values"));
+  EXPECT_THAT(err("none.csv"), HasSubstr("case.yaml:4: trajectory.file: cannot open \"" +
+                                         (dir / "none.csv").string() + "\""));
+}
+
+TEST(CaseLoader, EphemerisPathIsRelativeToTheCaseFile) {
+  const auto dir = test_dir();
+  write_file(dir / "sub" / "data" / "pass.csv", "t_s,az_deg,el_deg\n0,10,20\n");
+  write_file(dir / "data" / "pass.csv", "t_s,az_deg,el_deg\n0,99,20\n");  // not this one
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const TestCase tc =
+      load_case(write_file(std::filesystem::path("sub") / "case.yaml",
+                           std::string(kHeader) + "trajectory: {kind: ephemeris, file: "
+                                                  "data/pass.csv}\n"));
+  std::filesystem::current_path(cwd);
+  const auto& e = std::get<EphemerisTrajectory>(tc.trajectory);
+  EXPECT_EQ(e.file, std::filesystem::path("sub") / "data" / "pass.csv");
+  ASSERT_EQ(e.points.size(), 1U);
+  EXPECT_DOUBLE_EQ(e.points[0].az_deg, 10.0);
+}
+
+TEST(CaseLoaderErrors, StartWithEphemeris) {
+  const auto dir = test_dir();
+  write_file(dir / "pass.csv", "t_s,az_deg,el_deg\n0,10,20\n");
+  EXPECT_THAT(
+      load_error(write_file(dir / "case.yaml", std::string(kHeader) +
+                                                   "trajectory: {kind: ephemeris, file: pass.csv}\n"
+                                                   "start_s: 2\n")),
+      HasSubstr("case.yaml:5: start_s: not used with an ephemeris"));
+}
+
+TEST(CaseLoaderErrors, BadCriterion) {
+  const auto dir = test_dir();
+  const std::string base = std::string(kHeader) + "trajectory: {kind: hold}\ncriteria:\n";
+  EXPECT_THAT(load_error(write_file(dir / "metric.yaml",
+                                    base + "  - {metric: pointing_error_rms_deg, max: 1}\n"
+                                           "  - {metric: pointing_accuracy, max: 1}\n")),
+              HasSubstr("metric.yaml:7: criteria[1].metric: expected a metric (one of "
+                        "pointing_error_rms_deg, "));
+  EXPECT_THAT(load_error(write_file(dir / "both.yaml",
+                                    base + "  - {metric: settle_time_s, max: 1, min: 0}\n")),
+              HasSubstr("both.yaml:6: criteria[0]: give exactly one of max and min"));
+  EXPECT_THAT(load_error(write_file(dir / "window.yaml",
+                                    base + "  - {metric: settle_time_s, max: 1, window: "
+                                           "{from_s: 5, to_s: 30}}\n")),
+              HasSubstr("window.yaml:6: criteria[0].window.to_s: expected a number in [0, 20]"));
+}
+
+TEST(CaseLoaderErrors, PlantAndFaults) {
+  const auto dir = test_dir();
+  const std::string base = std::string(kHeader) + "trajectory: {kind: hold}\n";
+  EXPECT_THAT(load_error(write_file(dir / "profile.yaml", base + "plant:\n  profile: new\n")),
+              HasSubstr("profile.yaml:6: plant.profile: expected one of ideal, typical, worn, "
+                        "misassembled, got \"new\""));
+  EXPECT_THAT(load_error(write_file(dir / "seed.yaml", base + "plant: {seed: 1.5}\n")),
+              HasSubstr("seed.yaml:5: plant.seed: expected an integer"));
+  EXPECT_THAT(load_error(write_file(dir / "fault.yaml",
+                                    base + "faults:\n  - {at_s: 1, target: drive1, kind: stop}\n"
+                                           "  - {at_s: 2, kind: stop}\n")),
+              HasSubstr("fault.yaml:7: faults[1].target: missing required field"));
+  EXPECT_THAT(load_error(write_file(dir / "at.yaml",
+                                    base + "faults:\n  - {at_s: -1, target: drive1, kind: x}\n")),
+              HasSubstr("at.yaml:6: faults[0].at_s: expected a number >= 0, got \"-1\""));
+}
+
+TEST(FindCases, DirectoriesAreSortedAndMissingPathsNamed) {
+  const auto dir = test_dir();
+  write_file(dir / "b.yaml", "");
+  write_file(dir / "a" / "z.yaml", "");
+  write_file(dir / "a" / "notes.txt", "");
+  write_file(dir / "c.yaml", "");
+  const auto found = find_cases({(dir / "c.yaml").string(), dir.string()});
+  EXPECT_EQ(found, (std::vector<std::filesystem::path>{dir / "c.yaml", dir / "a" / "z.yaml",
+                                                       dir / "b.yaml", dir / "c.yaml"}));
+  try {
+    find_cases({(dir / "nope").string()});
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "nope").string() + ": no such file or directory");
+  }
+}
+
+}  // namespace
+}  // namespace zenith::bench

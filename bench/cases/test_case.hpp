@@ -1,0 +1,154 @@
+// A test case of zenith-bench (issue 6 §3), as read from its YAML file. The schema, with an example
+// of every trajectory kind, is in docs/test-cases.md; case_loader.hpp reads and validates it.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace zenith::bench {
+
+/// A site direction in degrees: azimuth clockwise from north in [0, 360), elevation above the
+/// horizon in [-90, 90].
+struct SiteDeg {
+  double az_deg = 0.0;
+  double el_deg = 0.0;
+};
+
+/// One row of a trajectory table: seconds from case start and a site direction.
+struct TablePoint {
+  double t_s = 0.0;
+  double az_deg = 0.0;
+  double el_deg = 0.0;
+};
+
+/// Stay at `at`, or where the antenna is when omitted.
+struct HoldTrajectory {
+  std::optional<SiteDeg> at;
+};
+
+struct DwellPoint {
+  SiteDeg at;
+  double dwell_s = 0.0;
+};
+
+/// Each point in turn, held for its dwell time.
+struct PointsTrajectory {
+  std::vector<DwellPoint> points;
+};
+
+/// `from` until `at_s` (trajectory time), then `to`.
+struct StepTrajectory {
+  SiteDeg from;
+  SiteDeg to;
+  double at_s = 0.0;
+};
+
+/// centre + amplitude·sin(2π τ / period) on each axis.
+struct SinusoidTrajectory {
+  SiteDeg centre;
+  double amplitude_az_deg = 0.0;
+  double amplitude_el_deg = 0.0;
+  double period_s = 0.0;
+};
+
+/// start + rate·τ for τ in [0, duration_s], azimuth wrapped into [0, 360).
+struct ScanTrajectory {
+  SiteDeg start;
+  double rate_az_deg_s = 0.0;
+  double rate_el_deg_s = 0.0;
+  double duration_s = 0.0;
+};
+
+enum class PassDirection { kAscending, kDescending };
+
+/// A circular-orbit pass (controller/control/overhead_pass.hpp).
+struct PassTrajectory {
+  double altitude_km = 500.0;
+  double max_elevation_deg = 0.0;
+  double culmination_az_deg = 0.0;         ///< site azimuth of the satellite at culmination
+  double heading_deg = 0.0;                ///< site azimuth of the motion at culmination
+  std::optional<PassDirection> direction;  ///< when given instead of heading_deg
+  double culmination_s = 0.0;              ///< trajectory time of the culmination
+  // Derived: the OverheadPass model culminates to the left of its heading; a pass culminating to
+  // the right is the model with heading + 180°, run backwards in time.
+  double model_heading_deg = 0.0;
+  bool time_reversed = false;
+};
+
+/// A table from a CSV file (t_s from case start, az_deg, el_deg).
+struct EphemerisTrajectory {
+  std::filesystem::path file;  ///< resolved against the case file's folder
+  std::vector<TablePoint> points;
+};
+
+using Trajectory =
+    std::variant<HoldTrajectory, PointsTrajectory, StepTrajectory, SinusoidTrajectory,
+                 ScanTrajectory, PassTrajectory, EphemerisTrajectory>;
+
+/// The `kind` of a trajectory as written in the case file.
+std::string_view trajectory_kind(const Trajectory& trajectory) noexcept;
+
+enum class TimeMode { kVirtual, kRealtime };
+enum class ControllerMode { kJoint, kWorkspace };
+
+/// A YAML node passed through unread (to the plant or the controller), with its source line.
+struct OpaqueNode {
+  YAML::Node node;  ///< null when absent
+  int line = 0;
+};
+
+struct Fault {
+  double at_s = 0.0;
+  std::string target;
+  std::string kind;
+  OpaqueNode node;  ///< the whole entry, validated by the plant
+};
+
+inline constexpr std::array<std::string_view, 11> kMetricNames = {
+    "pointing_error_rms_deg",   "pointing_error_p95_deg", "pointing_error_max_deg",
+    "estimation_error_rms_deg", "settle_time_s",          "sync_jitter_p99_us",
+    "sync_jitter_max_us",       "deadline_misses",        "telemetry_lost",
+    "fault_detect_ms",          "safe_state_ms"};
+
+struct Window {
+  double from_s = 0.0;
+  double to_s = 0.0;
+};
+
+struct Criterion {
+  enum class Bound { kMax, kMin };
+  std::string metric;
+  Bound bound = Bound::kMax;
+  double value = 0.0;
+  std::optional<Window> window;  ///< seconds from case start; the whole case when absent
+  int line = 0;
+};
+
+struct TestCase {
+  std::filesystem::path source;  ///< the case file
+  std::string name;
+  std::string description;
+  std::vector<std::string> tags;
+  TimeMode time = TimeMode::kVirtual;
+  double duration_s = 0.0;
+  double start_s = 1.0;  ///< trajectory start, seconds from case start (not for ephemeris)
+  Trajectory trajectory;
+  int trajectory_line = 0;
+  OpaqueNode plant;  ///< zenith-plant configuration
+  std::optional<std::string> plant_profile;
+  std::optional<std::int64_t> plant_seed;
+  std::vector<Fault> faults;
+  ControllerMode controller_mode = ControllerMode::kWorkspace;
+  OpaqueNode controller_config;  ///< zenith-acu configuration (docs/acu-config.md)
+  std::vector<Criterion> criteria;
+};
+
+}  // namespace zenith::bench
