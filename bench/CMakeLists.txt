@@ -5,3 +5,4 @@ zenith_add_test(zenith_kinematics_crosscheck_test
   LIBS zenith_controller_kinematics zenith_plant_kinematics
   LABELS crosscheck)
 add_subdirectory(cases)
+add_subdirectory(app)

@@ -1,0 +1,13 @@
+name: patent-claim-joint
+description: "The patent's claim, baseline: the overhead pass in joint mode (prior art)"
+tags: [accuracy, pass, patent]
+duration_s: 70
+trajectory: {kind: pass, max_elevation_deg: 89.9, heading_deg: 30, culmination_s: 39}
+plant:
+  profile: typical
+  physics: {geometry_draw: {max_fraction: 0}}
+  sensors: {zero_offset_draw: {max_fraction: 0}}
+controller: {mode: joint}
+criteria:
+  # The comparison with patent-claim-workspace (at least 5x better) needs comparison criteria.
+  - {metric: pointing_error_rms_deg, max: 0.2, window: {from_s: 20, to_s: 60}}

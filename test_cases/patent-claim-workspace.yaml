@@ -1,0 +1,12 @@
+name: patent-claim-workspace
+description: "The patent's claim, the same pass closed in the workspace on the upper encoders"
+tags: [accuracy, pass, patent]
+duration_s: 70
+trajectory: {kind: pass, max_elevation_deg: 89.9, heading_deg: 30, culmination_s: 39}
+plant:
+  profile: typical
+  physics: {geometry_draw: {max_fraction: 0}}
+  sensors: {zero_offset_draw: {max_fraction: 0}}
+controller: {mode: workspace}
+criteria:
+  - {metric: pointing_error_rms_deg, max: 0.015, window: {from_s: 20, to_s: 60}}
