@@ -6,3 +6,4 @@ zenith_add_test(zenith_kinematics_crosscheck_test
   LABELS crosscheck)
 add_subdirectory(cases)
 add_subdirectory(app)
+add_subdirectory(run)

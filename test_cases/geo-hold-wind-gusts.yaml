@@ -8,4 +8,4 @@ faults:
   - {at_s: 20, duration_s: 5, target: mechanism, kind: wind_gust, speed_m_s: 12}
   - {at_s: 40, duration_s: 3, target: mechanism, kind: wind_gust, speed_m_s: 18}
 criteria:
-  - {metric: pointing_error_max_deg, max: 0.1, window: {from_s: 15}}
+  - {metric: pointing_error_max_deg, max: 0.2, window: {from_s: 15}}

@@ -3,8 +3,14 @@ description: "Hold where the antenna stands after start-up; nothing may move"
 tags: [accuracy, hold]
 duration_s: 30
 trajectory: {kind: hold}
-plant: {profile: typical, seed: 1}
+plant:
+  # Geometry as designed: a holding error here is the loop's, not an assembly error the upper
+  # encoders cannot see (asymmetric-geometry measures those).
+  profile: typical
+  physics: {geometry_draw: {max_fraction: 0}}
+  sensors: {zero_offset_draw: {max_fraction: 0}}
 criteria:
-  - {metric: pointing_error_max_deg, max: 0.03, window: {from_s: 2}}
+  - {metric: pointing_error_rms_deg, max: 0.03, window: {from_s: 2}}
+  - {metric: pointing_error_max_deg, max: 0.15, window: {from_s: 2}}
   - {metric: telemetry_lost, max: 0}
   - {metric: deadline_misses, max: 0}

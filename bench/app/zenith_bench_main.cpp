@@ -1,21 +1,29 @@
 // zenith-bench: validates controller releases against the test-case catalogue (issue 6).
-// Today: `validate` and `list`; `run` arrives with the runner.
 //
+//   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH] [--out DIR]
+//                                           virtual-time cases, one after the other (so far)
 //   zenith-bench validate CASE_OR_DIR ...   every case read and checked, the plant's and the
 //                                           controller's sections by their own parsers
 //   zenith-bench list CASE_OR_DIR ...       one line per case
 //
-// Exit status: 0 when every case is valid, 2 for invalid input (each error printed with file,
-// line and field).
+// Exit status: 0 when every case passed (or is valid), 1 when a case failed, 2 for invalid
+// input or set-up errors (each error printed with file, line and field).
 #include <fmt/format.h>
 
+#include <fmt/chrono.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "bench/app/process_configs.hpp"
 #include "bench/cases/case_loader.hpp"
+#include "bench/run/case_run.hpp"
+#include "bench/run/summary_json.hpp"
 
 namespace {
 
@@ -41,6 +49,17 @@ int main(int argc, char** argv) {
   validate->add_option("CASE_OR_DIR", paths, "case files or folders of them")->required();
   auto* list = app.add_subcommand("list", "list test cases");
   list->add_option("CASE_OR_DIR", paths, "case files or folders of them")->required();
+  auto* run = app.add_subcommand("run", "run test cases (default: the catalogue)");
+  run->add_option("CASE_OR_DIR", paths, "case files or folders of them");
+  bench::RunOptions options;
+  options.controller_path = ZENITH_ACU_PATH;
+  options.plant_path = ZENITH_PLANT_PATH;
+  options.canbus_path = ZENITH_CANBUS_PATH;
+  std::string out_dir;
+  run->add_option("--controller", options.controller_path, "the controller binary under test")
+      ->check(CLI::ExistingFile);
+  run->add_option("--plant", options.plant_path, "the plant emulator")->check(CLI::ExistingFile);
+  run->add_option("--out", out_dir, "results folder (default: a new one under out/)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -50,6 +69,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (run->parsed() && paths.empty()) paths.push_back(ZENITH_CATALOGUE_DIR);
   std::vector<std::filesystem::path> files;
   try {
     files = bench::find_cases(paths);
@@ -62,10 +82,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   int invalid = 0;
+  std::vector<bench::TestCase> cases;
   for (const auto& f : files) {
     try {
       const bench::TestCase c = bench::load_case(f);
       bench::check_process_configs(c);
+      cases.push_back(c);
       if (list->parsed()) {
         std::printf("%-32s %-8s %6.1f s  %-10s %-28s %s\n", c.name.c_str(), time_name(c.time),
                     c.duration_s, std::string(bench::trajectory_kind(c.trajectory)).c_str(),
@@ -80,5 +102,51 @@ int main(int argc, char** argv) {
     std::printf("zenith-bench: %zu case(s), %zu valid, %d invalid\n", files.size(),
                 files.size() - static_cast<std::size_t>(invalid), invalid);
   }
-  return invalid == 0 ? 0 : 2;
+  if (!run->parsed()) return invalid == 0 ? 0 : 2;
+  if (invalid > 0) return 2;
+
+  // Every case has its own folder and DDS domain; they run one after the other for now.
+  if (out_dir.empty()) {
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    out_dir = fmt::format("out/run-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
+  }
+  std::vector<bench::CaseOutcome> outcomes;
+  int failed = 0, errors = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const bench::TestCase& c = cases[i];
+    bench::RunOptions o = options;
+    o.out_dir = std::filesystem::path(out_dir) / c.name;
+    o.dds_domain = static_cast<int>(1 + (static_cast<std::size_t>(getpid()) + i) % 100);
+    std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s (%.0f s %s) ...\n", i + 1, cases.size(),
+                 c.name.c_str(), c.duration_s, time_name(c.time));
+    outcomes.push_back(bench::run_case(c, o));
+    const auto& r = outcomes.back();
+    failed += r.verdict == bench::Verdict::kFail ? 1 : 0;
+    errors += r.verdict == bench::Verdict::kError ? 1 : 0;
+    std::fprintf(stderr, "zenith-bench:   %s in %.1f s%s%s\n", bench::to_string(r.verdict),
+                 r.wall_s, r.error.empty() ? "" : ": ", r.error.c_str());
+  }
+  std::filesystem::create_directories(out_dir);
+  bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
+  std::printf("%-28s %-7s %12s %12s %12s  %s\n", "case", "verdict", "rms_deg", "max_deg",
+              "fault_ms", "failed criteria");
+  for (const auto& r : outcomes) {
+    std::string failing;
+    for (const auto& cr : r.criteria) {
+      if (!cr.passed)
+        failing += fmt::format("{}{}={:.4g} ({} {})", failing.empty() ? "" : ", ", cr.metric,
+                               cr.value, cr.bound, cr.limit);
+    }
+    const auto get = [&](const char* k) {
+      const auto it = r.metrics.find(k);
+      return it == r.metrics.end() ? std::nan("") : it->second;
+    };
+    std::printf("%-28s %-7s %12.5f %12.5f %12.1f  %s\n", r.name.c_str(),
+                bench::to_string(r.verdict), get("pointing_error_rms_deg"),
+                get("pointing_error_max_deg"), get("fault_detect_ms"), failing.c_str());
+  }
+  std::printf("zenith-bench: %zu case(s): %zu passed, %d failed, %d errors; %s/summary.json\n",
+              outcomes.size(), outcomes.size() - static_cast<std::size_t>(failed + errors), failed,
+              errors, out_dir.c_str());
+  return errors > 0 ? 2 : (failed > 0 ? 1 : 0);
 }

@@ -34,6 +34,9 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
     // A test killed at its timeout must not leave its bus behind.
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
+    // Only stdio goes along: an inherited socket (the parent's DDS ports) would be shared with
+    // the daemon and could swallow the parent's traffic.
+    ::close_range(3, ~0U, 0);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

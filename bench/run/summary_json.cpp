@@ -1,0 +1,58 @@
+#include "bench/run/summary_json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+namespace zenith::bench {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (static_cast<unsigned char>(ch) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<unsigned char>(ch));
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
+
+}  // namespace
+
+void write_summary_json(const std::filesystem::path& path, const std::vector<CaseOutcome>& cases) {
+  std::ofstream out(path);
+  out << "{\"cases\": [";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseOutcome& c = cases[i];
+    out << (i ? ",\n  " : "\n  ") << "{\"name\": " << quoted(c.name)
+        << ", \"verdict\": " << quoted(to_string(c.verdict))
+        << ", \"wall_s\": " << number(c.wall_s);
+    if (!c.error.empty()) out << ", \"error\": " << quoted(c.error);
+    out << ", \"metrics\": {";
+    bool first = true;
+    for (const auto& [k, v] : c.metrics) {
+      out << (first ? "" : ", ") << quoted(k) << ": " << number(v);
+      first = false;
+    }
+    out << "}, \"criteria\": [";
+    for (std::size_t j = 0; j < c.criteria.size(); ++j) {
+      const CriterionResult& r = c.criteria[j];
+      out << (j ? ", " : "") << "{\"metric\": " << quoted(r.metric) << ", " << quoted(r.bound)
+          << ": " << number(r.limit) << ", \"value\": " << number(r.value)
+          << ", \"passed\": " << (r.passed ? "true" : "false") << "}";
+    }
+    out << "]}";
+  }
+  out << "\n]}\n";
+}
+
+}  // namespace zenith::bench
