@@ -23,6 +23,7 @@
 #include "bench/app/process_configs.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/case_run.hpp"
+#include "bench/run/junit_xml.hpp"
 #include "bench/run/summary_json.hpp"
 
 namespace {
@@ -128,6 +129,7 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(out_dir);
   bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
+  bench::write_junit_xml(std::filesystem::path(out_dir) / "junit.xml", outcomes);
   std::printf("%-28s %-7s %12s %12s %12s  %s\n", "case", "verdict", "rms_deg", "max_deg",
               "fault_ms", "failed criteria");
   for (const auto& r : outcomes) {

@@ -1,0 +1,66 @@
+#include "bench/run/junit_xml.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <string>
+
+namespace zenith::bench {
+namespace {
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOutcome>& cases) {
+  int failures = 0, errors = 0;
+  double total_s = 0;
+  for (const auto& c : cases) {
+    failures += c.verdict == Verdict::kFail ? 1 : 0;
+    errors += c.verdict == Verdict::kError ? 1 : 0;
+    total_s += c.wall_s;
+  }
+  std::ofstream out(path);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << fmt::format(
+      "<testsuite name=\"zenith-bench\" tests=\"{}\" failures=\"{}\" errors=\"{}\" "
+      "time=\"{:.3f}\">\n",
+      cases.size(), failures, errors, total_s);
+  for (const auto& c : cases) {
+    out << fmt::format("  <testcase classname=\"zenith-bench\" name=\"{}\" time=\"{:.3f}\">\n",
+                       escaped(c.name), c.wall_s);
+    if (c.verdict == Verdict::kError) {
+      out << fmt::format("    <error message=\"{}\"/>\n", escaped(c.error));
+    }
+    for (const auto& r : c.criteria) {
+      if (r.passed) continue;
+      out << fmt::format("    <failure message=\"{} = {} ({} {})\"/>\n", escaped(r.metric), r.value,
+                         r.bound, r.limit);
+    }
+    out << "  </testcase>\n";
+  }
+  out << "</testsuite>\n";
+}
+
+}  // namespace zenith::bench
