@@ -117,7 +117,6 @@ int main(int argc, char** argv) {
     const bench::TestCase& c = cases[i];
     bench::RunOptions o = options;
     o.out_dir = std::filesystem::path(out_dir) / c.name;
-    o.dds_domain = static_cast<int>(1 + (static_cast<std::size_t>(getpid()) + i) % 100);
     std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s (%.0f s %s) ...\n", i + 1, cases.size(),
                  c.name.c_str(), c.duration_s, time_name(c.time));
     outcomes.push_back(bench::run_case(c, o));

@@ -24,6 +24,7 @@
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/dds/domain_lease.hpp"
 #include "tools/dds/entity.hpp"
 
 namespace zenith::bench {
@@ -474,7 +475,11 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
   try {
     if (c.time != TimeMode::kVirtual)
       throw std::runtime_error("real-time cases need the timing runner (issue 7)");
-    Session s(c, o);
+    // A DDS domain no other run on this machine uses while this case runs.
+    const dds::DomainLease lease;
+    RunOptions leased = o;
+    if (leased.dds_domain == 0) leased.dds_domain = lease.id();
+    Session s(c, leased);
     // Commands go out at mid-cycle instants, while the controller waits for its next deadline,
     // each before its time (docs/acu.md, "Lockstep").
     for (const Command& cmd : commands_for(c)) {

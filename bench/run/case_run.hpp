@@ -19,7 +19,7 @@ struct RunOptions {
   std::string plant_path;
   std::string canbus_path;
   std::filesystem::path out_dir;  ///< the case's private run directory (created)
-  int dds_domain = 1;
+  int dds_domain = 0;  ///< 0: lease a free one (tools/dds/domain_lease.hpp)
 };
 
 struct CriterionResult {

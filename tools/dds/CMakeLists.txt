@@ -1,6 +1,6 @@
 # Zenith's thin layer over the Cyclone DDS C API: loopback-only participants, QoS, typed readers
 # and a non-blocking writer for real-time paths.
-add_library(zenith_dds participant.cpp entity.cpp qos.cpp)
+add_library(zenith_dds participant.cpp entity.cpp qos.cpp domain_lease.cpp)
 target_include_directories(zenith_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(zenith_dds PRIVATE
   ZENITH_DDS_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")

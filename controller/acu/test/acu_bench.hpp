@@ -25,6 +25,7 @@
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/dds/domain_lease.hpp"
 #include "tools/dds/entity.hpp"
 
 extern char** environ;
@@ -97,7 +98,7 @@ struct BenchOptions {
 class AcuBench {
  public:
   explicit AcuBench(const BenchOptions& options = {})
-      : domain_(static_cast<dds_domainid_t>(1 + getpid() % 230)),
+      : domain_(lease_.id()),
         participant_(domain_),
         daemon_(ZENITH_CANBUS_PATH, true),
         control_(daemon_.socket_path()),
@@ -324,6 +325,7 @@ class AcuBench {
     out << text;
   }
 
+  dds::DomainLease lease_;  // first: the domain is ours while the bench lives
   dds_domainid_t domain_;
   dds::Participant participant_;
   can::sim::DaemonProcess daemon_;

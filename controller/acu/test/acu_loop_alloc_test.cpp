@@ -7,6 +7,7 @@
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_loop.hpp"
+#include "tools/dds/domain_lease.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
 #include "acu_bench.hpp"
@@ -43,7 +44,8 @@ bool never_stop() noexcept { return false; }
 TEST(AcuLoopAllocation, TheLoopAllocatesNothingAfterStartUp) {
   can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
   can::sim::SimBusControl control(daemon.socket_path());
-  const dds_domainid_t domain = static_cast<dds_domainid_t>(1 + (getpid() + 97) % 230);
+  const dds::DomainLease lease;
+  const dds_domainid_t domain = lease.id();
   acu_test::Child plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"});
 
   ctl::AcuConfig config = ctl::default_acu_config();

@@ -13,6 +13,7 @@
 #include "can_frames/sim/daemon_process.hpp"
 #include "plant/truth/truth_publisher.hpp"
 #include "plant_process.hpp"
+#include "tools/dds/domain_lease.hpp"
 
 using namespace zenith;
 using namespace zenith::plant::test;
@@ -63,8 +64,10 @@ std::string write_config() {
   return path;
 }
 
-dds_domainid_t domain_for(int k) {
-  return static_cast<dds_domainid_t>(10 + (getpid() * 2 + k) % 120);
+// A domain of this test process's own (ctest runs tests in parallel), the same for every run.
+dds_domainid_t domain_for(int) {
+  static const dds::DomainLease lease;
+  return lease.id();
 }
 
 }  // namespace

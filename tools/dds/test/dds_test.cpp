@@ -13,6 +13,7 @@
 
 #include "dds_test_types.h"
 #include "tools/dds/async_writer.hpp"
+#include "tools/dds/domain_lease.hpp"
 #include "tools/dds/entity.hpp"
 
 extern char** environ;
@@ -22,8 +23,11 @@ using Ping = zenith_ddstest_Ping;
 
 namespace {
 
-// CTest runs test cases as parallel processes: each gets its own domain.
-dds_domainid_t test_domain() { return static_cast<dds_domainid_t>(150 + getpid() % 80); }
+// CTest runs test cases as parallel processes: each leases its own domain for its lifetime.
+dds_domainid_t test_domain() {
+  static const zd::DomainLease lease;
+  return lease.id();
+}
 
 Ping make_ping(unsigned long long seq) {
   Ping p{};
