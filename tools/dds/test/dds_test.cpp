@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -136,4 +137,15 @@ TEST(DdsStream, SamplesCrossProcessesOnLoopback) {
     ASSERT_EQ(got[i].seq, i);
     ASSERT_STREQ(got[i].name, "child");
   }
+}
+
+TEST(DomainLease, LeasesAreExclusiveUntilReleased) {
+  std::optional<zd::DomainLease> a(std::in_place, 201, 203);
+  const zd::DomainLease b(201, 203);
+  EXPECT_NE(a->id(), b.id());
+  const dds_domainid_t freed = a->id();
+  a.reset();
+  const zd::DomainLease c(freed, freed);
+  EXPECT_EQ(c.id(), freed);
+  EXPECT_THROW(zd::DomainLease(b.id(), b.id()), zd::DdsError) << "taken";
 }
