@@ -1,7 +1,7 @@
 // zenith-bench: validates controller releases against the test-case catalogue (issue 6).
 //
-//   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH] [--out DIR]
-//                                           virtual-time cases, one after the other (so far)
+//   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH] [--out DIR] [--jobs N]
+//                                           virtual-time cases (real time: issue 7)
 //   zenith-bench validate CASE_OR_DIR ...   every case read and checked, the plant's and the
 //                                           controller's sections by their own parsers
 //   zenith-bench list CASE_OR_DIR ...       one line per case
@@ -14,10 +14,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench/app/process_configs.hpp"
@@ -61,6 +64,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--plant", options.plant_path, "the plant emulator")->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "results folder (default: a new one under out/)");
+  int jobs = 1;
+  run->add_option("--jobs", jobs, "cases run in parallel (each with its own bus and DDS domain)")
+      ->check(CLI::Range(1, 64));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -106,25 +112,41 @@ int main(int argc, char** argv) {
   if (!run->parsed()) return invalid == 0 ? 0 : 2;
   if (invalid > 0) return 2;
 
-  // Every case has its own folder and DDS domain; they run one after the other for now.
+  // Every case has its own folder, bus and DDS domain.
   if (out_dir.empty()) {
     const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     out_dir = fmt::format("out/run-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
   }
-  std::vector<bench::CaseOutcome> outcomes;
+  std::vector<bench::CaseOutcome> outcomes(cases.size());
+  std::mutex console;
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < cases.size(); i = next++) {
+      const bench::TestCase& c = cases[i];
+      bench::RunOptions o = options;
+      o.out_dir = std::filesystem::path(out_dir) / c.name;
+      {
+        const std::lock_guard<std::mutex> lock(console);
+        std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s (%.0f s %s) ...\n", i + 1, cases.size(),
+                     c.name.c_str(), c.duration_s, time_name(c.time));
+      }
+      outcomes[i] = bench::run_case(c, o);
+      const auto& r = outcomes[i];
+      const std::lock_guard<std::mutex> lock(console);
+      std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s: %s in %.1f s%s%s\n", i + 1, cases.size(),
+                   c.name.c_str(), bench::to_string(r.verdict), r.wall_s,
+                   r.error.empty() ? "" : ": ", r.error.c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cases.size())); ++j) {
+    pool.emplace_back(worker);
+  }
+  for (auto& t : pool) t.join();
   int failed = 0, errors = 0;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const bench::TestCase& c = cases[i];
-    bench::RunOptions o = options;
-    o.out_dir = std::filesystem::path(out_dir) / c.name;
-    std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s (%.0f s %s) ...\n", i + 1, cases.size(),
-                 c.name.c_str(), c.duration_s, time_name(c.time));
-    outcomes.push_back(bench::run_case(c, o));
-    const auto& r = outcomes.back();
+  for (const auto& r : outcomes) {
     failed += r.verdict == bench::Verdict::kFail ? 1 : 0;
     errors += r.verdict == bench::Verdict::kError ? 1 : 0;
-    std::fprintf(stderr, "zenith-bench:   %s in %.1f s%s%s\n", bench::to_string(r.verdict),
-                 r.wall_s, r.error.empty() ? "" : ": ", r.error.c_str());
   }
   std::filesystem::create_directories(out_dir);
   bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
