@@ -428,7 +428,8 @@ class Session {
       telemetry_.take(data_.telemetry, 1'000'000);
       truth_.take(data_.truth, 1'000'000);
       const bool t_ok = !data_.telemetry.empty() && data_.telemetry.back().t_ns + 20 * kMs >= end;
-      const bool p_ok = !data_.truth.empty() && data_.truth.back().t_ns + 110 * kMs >= end;
+      // The controller still produces SYNC, so the plant has published up to the last cycle.
+      const bool p_ok = !data_.truth.empty() && data_.truth.back().t_ns + 20 * kMs >= end;
       if ((t_ok && p_ok) || std::chrono::steady_clock::now() > deadline) break;
       telemetry_.wait(std::chrono::milliseconds(20));
     }

@@ -261,8 +261,10 @@ class AcuBench {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     for (;;) {
       truth_.take(truth_log_, 100000);
-      // Without SYNC the plant wakes (and publishes) only every 100 ms.
-      if (!truth_log_.empty() && truth_log_.back().t_ns + 110 * kMs >= t) break;
+      // With the ACU's SYNC the plant publishes every cycle; without it, it wakes (and
+      // publishes) only every 100 ms.
+      const std::int64_t lag = acu_ && acu_->running() ? 20 * kMs : 110 * kMs;
+      if (!truth_log_.empty() && truth_log_.back().t_ns + lag >= t) break;
       if (std::chrono::steady_clock::now() > deadline) break;
       truth_.wait(std::chrono::milliseconds(20));
     }
