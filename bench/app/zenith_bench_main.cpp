@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include <fmt/chrono.h>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>

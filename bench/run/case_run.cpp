@@ -290,9 +290,7 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d) {
 class Session {
  public:
   Session(const TestCase& c, const RunOptions& o)
-      : case_(c),
-        options_(o),
-        participant_(o.dds_domain),
+      : participant_(o.dds_domain),
         daemon_(o.canbus_path, true),
         control_(daemon_.socket_path()),
         command_writer_(dds::make_writer(participant_, zenith_acu_AcuCommand_desc,
@@ -437,8 +435,6 @@ class Session {
   }
 
  private:
-  const TestCase& case_;
-  RunOptions options_;
   dds::Participant participant_;
   can::sim::DaemonProcess daemon_;
   can::sim::SimBusControl control_;
