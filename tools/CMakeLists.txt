@@ -10,6 +10,7 @@ target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinemat
 add_subdirectory(config)
 add_subdirectory(dds)
 add_subdirectory(process)
+add_subdirectory(report)
 
 add_executable(zenith-kin zenith_kin/zenith_kin_main.cpp zenith_kin/fk_command.cpp
                           zenith_kin/demo_command.cpp)

@@ -1,0 +1,1 @@
+"""zenith-report: the offline HTML report of a zenith-bench results folder."""

@@ -1,0 +1,140 @@
+"""The series the plots show, computed from the loaded tables with numpy."""
+from dataclasses import dataclass
+
+import numpy as np
+
+# AcuTelemetry.state values (controller/acu/acu.idl, kState*): pointing is judged only while the
+# drives follow a reference, as the bench's own metrics do.
+STATE_TRACKING = 2
+STATE_HOLDING = 3
+
+MATCH_TOLERANCE_US = 10_000  # real-time runs: nearest truth sample within one cycle
+SYNC_ID = "080"
+TARGET_IDS = ("201", "202", "203")  # RPDO1 (drive target) of drive nodes 1..3, docs/can-frames.md
+SYNC_PERIOD_US = 10_000
+ZENITH_MASK_DEG = 1.0  # azimuth is undefined at zenith and noise-dominated near it: not drawn
+
+
+@dataclass
+class Matching:
+    """For each telemetry sample, the index of its truth sample (-1: none)."""
+
+    index: np.ndarray
+    mode: str  # how it was matched: "exact" or "nearest within 10 ms"
+
+    @property
+    def matched(self):
+        return self.index >= 0
+
+
+def times_us(seconds):
+    # Integer µs so that equal printed times compare equal.
+    return np.rint(seconds * 1e6).astype(np.int64)
+
+
+def match_truth(tel_t_us, truth_t_us, time_mode=None):
+    """Pairs telemetry with truth by time.
+
+    Virtual time stamps both with the same SYNC, so only exact matches count; real-time runs
+    stamp them apart, so the nearest truth sample within MATCH_TOLERANCE_US is taken. Without
+    the summary's "time" key, a run where most samples match exactly is taken as virtual.
+    """
+    none = np.full(len(tel_t_us), -1, dtype=np.int64)
+    if len(truth_t_us) == 0 or len(tel_t_us) == 0:
+        return Matching(none, "exact")
+    order = np.argsort(truth_t_us, kind="stable")
+    sorted_t = truth_t_us[order]
+    pos = np.searchsorted(sorted_t, tel_t_us)
+    lo = np.clip(pos - 1, 0, len(sorted_t) - 1)
+    hi = np.clip(pos, 0, len(sorted_t) - 1)
+    nearest = np.where(np.abs(sorted_t[hi] - tel_t_us) <= np.abs(tel_t_us - sorted_t[lo]), hi, lo)
+    dt = np.abs(sorted_t[nearest] - tel_t_us)
+    if time_mode is None:
+        time_mode = "virtual" if np.mean(dt == 0) >= 0.5 else "realtime"
+    if time_mode == "virtual":
+        return Matching(np.where(dt == 0, order[nearest], none), "exact")
+    return Matching(np.where(dt <= MATCH_TOLERANCE_US, order[nearest], none),
+                    "nearest within 10 ms")
+
+
+def angle_deg(a, b):
+    """Angle between rows of two (N, 3) arrays; atan2 stays accurate for tiny angles."""
+    cross = np.linalg.norm(np.cross(a, b), axis=1)
+    return np.degrees(np.arctan2(cross, np.einsum("ij,ij->i", a, b)))
+
+
+def vectors(table, names):
+    return np.column_stack([table[n] for n in names])
+
+
+@dataclass
+class Pointing:
+    t_s: np.ndarray
+    pointing_deg: np.ndarray  # NaN where not holding/tracking or unmatched
+    estimation_deg: np.ndarray  # NaN where the estimate is invalid or unmatched
+    matching: Matching
+
+
+def pointing(tel, truth, time_mode=None):
+    """Pointing (command vs truth) and estimation (estimate vs truth) errors per telemetry cycle."""
+    match = match_truth(times_us(tel["t_s"]), times_us(truth["t_s"]), time_mode)
+    true_b = vectors(truth, ("x", "y", "z"))[np.maximum(match.index, 0)]
+    judged = match.matched & np.isin(tel["state"], (STATE_TRACKING, STATE_HOLDING))
+    err = np.where(judged, angle_deg(vectors(tel, ("cmd_x", "cmd_y", "cmd_z")), true_b), np.nan)
+    est = np.full(len(err), np.nan)
+    if tel.has("est_x", "est_y", "est_z", "est_valid"):
+        valid = match.matched & (tel["est_valid"] != 0)
+        est = np.where(valid, angle_deg(vectors(tel, ("est_x", "est_y", "est_z")), true_b), np.nan)
+    return Pointing(tel["t_s"], err, est, match)
+
+
+def az_el_deg(x, y, z):
+    """Mount-frame azimuth (counter-clockwise from +x, [0, 360)) and elevation of vectors."""
+    az = np.degrees(np.arctan2(y, x)) % 360.0
+    el = np.degrees(np.arctan2(z, np.hypot(x, y)))
+    return az, el
+
+
+def mask_zenith(az, el):
+    return np.where(el >= 90.0 - ZENITH_MASK_DEG, np.nan, az)
+
+
+def unwrap_deg(az):
+    """Azimuth made continuous in time (finite samples only): 359° → 1° is no full-scale jump."""
+    out = az.copy()
+    finite = np.isfinite(out)
+    out[finite] = np.unwrap(out[finite], period=360.0)
+    return out
+
+
+def near(az, reference):
+    """`az` shifted by whole turns to lie within 180° of `reference`."""
+    return reference + (az - reference + 180.0) % 360.0 - 180.0
+
+
+def sync_deviation_us(sync_us):
+    """SYNC period minus the nominal 10 ms, per successive pair of SYNC frames."""
+    return np.diff(np.sort(sync_us)) - SYNC_PERIOD_US
+
+
+def target_latency_us(sync_us, target_us):
+    """Time from the latest SYNC to each drive-target frame (frames before the first SYNC dropped).
+
+    Taking the latest SYNC at or before the frame is the same as pairing each SYNC with the
+    frames that follow it before the next one.
+    """
+    sync = np.sort(sync_us)
+    if len(sync) == 0:
+        return np.array([], dtype=np.int64)
+    k = np.searchsorted(sync, target_us, side="right") - 1
+    return target_us[k >= 0] - sync[k[k >= 0]]
+
+
+def runs(t_s, mask):
+    """(start, end) times of the runs where mask is true; a run lasts to the next sample."""
+    if len(t_s) == 0 or not mask.any():
+        return []
+    step = np.median(np.diff(t_s)) if len(t_s) > 1 else 0.01
+    edges = np.diff(np.concatenate(([0], mask.astype(np.int8), [0])))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    return [(t_s[a], t_s[b] + step) for a, b in zip(starts, ends)]

@@ -1,0 +1,246 @@
+"""Reads a zenith-bench results folder: summary.json, the per-case CSVs and bus.log.
+
+Only summary.json is required. Every other file may be missing or partly broken: the loaders
+record what became of it in a Source (shown on the page) instead of raising.
+"""
+import json
+import pathlib
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Malformed lines named one by one (page and stderr); beyond that they are only counted, so a
+# corrupted 1 M-line log cannot flood either.
+MAX_NAMED = 10
+
+KNOWN_CASE_KEYS = {"name", "verdict", "wall_s", "error", "metrics", "criteria"}
+
+
+class InputError(Exception):
+    """RESULTS_DIR or summary.json is missing or unreadable: nothing to report (exit 2)."""
+
+
+@dataclass
+class Source:
+    """What became of one input file: loaded, missing or unusable, and the lines skipped."""
+
+    path: pathlib.Path
+    status: str = "ok"  # "ok", "missing" or "unusable"
+    detail: str = ""
+    rows: int = 0
+    malformed: int = 0
+    named: list = field(default_factory=list)  # (line number, reason) of the first few
+
+    @property
+    def ok(self):
+        return self.status == "ok"
+
+    def skip(self, line, reason):
+        self.malformed += 1
+        if len(self.named) < MAX_NAMED:
+            self.named.append((line, reason))
+            warn(f"{self.path}:{line}: {reason} (line skipped)")
+
+    def fail(self, status, detail):
+        self.status, self.detail = status, detail
+        if status != "missing":
+            warn(f"{self.path}: {detail}")
+
+
+@dataclass
+class Table:
+    """Numeric CSV columns by header name; absent columns are simply not in `columns`."""
+
+    source: Source
+    columns: dict = field(default_factory=dict)
+
+    def has(self, *names):
+        return all(n in self.columns for n in names)
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __len__(self):
+        return self.source.rows
+
+
+@dataclass
+class Case:
+    """One entry of summary.json, with the fields the report knows normalised."""
+
+    name: str
+    verdict: str
+    wall_s: object = None
+    error: str = ""
+    metrics: dict = field(default_factory=dict)
+    criteria: list = field(default_factory=list)
+    extra_numbers: dict = field(default_factory=dict)  # unknown keys with numeric values
+    extra_text: dict = field(default_factory=dict)  # unknown keys with strings ("time", "bus")
+
+
+def warn(message):
+    print(f"zenith-report: {message}", file=sys.stderr)
+
+
+def is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def read_summary(results_dir):
+    """The cases of RESULTS_DIR/summary.json; raises InputError naming the file."""
+    results_dir = pathlib.Path(results_dir)
+    if not results_dir.is_dir():
+        raise InputError(f"{results_dir}: no such results directory")
+    path = results_dir / "summary.json"
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{path}: missing (is {results_dir} a zenith-bench results folder?)")
+    except (OSError, UnicodeDecodeError) as e:
+        raise InputError(f"{path}: unreadable: {e}")
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}:{e.lineno}: invalid JSON: {e.msg}")
+    if not isinstance(doc, dict) or not isinstance(doc.get("cases"), list):
+        raise InputError(f'{path}: no "cases" list at the top level')
+    cases = []
+    for i, entry in enumerate(doc["cases"]):
+        if not isinstance(entry, dict):
+            warn(f"{path}: cases[{i}] is not an object (skipped)")
+            continue
+        cases.append(_case_of(entry, i))
+    extras = {k: v for k, v in doc.items() if k != "cases" and is_number(v)}
+    return cases, extras
+
+
+def _case_of(entry, index):
+    metrics = entry.get("metrics")
+    criteria = entry.get("criteria")
+    return Case(
+        name=str(entry.get("name") or f"case-{index + 1}"),
+        verdict=str(entry.get("verdict", "unknown")),
+        wall_s=entry.get("wall_s"),
+        error=str(entry.get("error") or ""),
+        metrics=dict(metrics) if isinstance(metrics, dict) else {},
+        criteria=[c for c in criteria if isinstance(c, dict)] if isinstance(criteria, list) else [],
+        extra_numbers={k: v for k, v in entry.items()
+                       if k not in KNOWN_CASE_KEYS and is_number(v)},
+        extra_text={k: v for k, v in entry.items()
+                    if k not in KNOWN_CASE_KEYS and isinstance(v, str)},
+    )
+
+
+def read_csv(path, wanted):
+    """The `wanted` columns of a headed CSV as float arrays, read by header name.
+
+    A row whose field count differs from the header's or whose wanted field is not a number
+    is skipped and counted. The bench writes plain CSV (no quoting), so a split suffices and
+    is faster than the csv module on 60 000 rows.
+    """
+    source = Source(pathlib.Path(path))
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return _read_csv_lines(f, source, wanted)
+    except FileNotFoundError:
+        source.fail("missing", "missing")
+    except OSError as e:
+        source.fail("unusable", f"unreadable: {e}")
+    return Table(source)
+
+
+def _read_csv_lines(f, source, wanted):
+    header_line = f.readline()
+    if not header_line.strip():
+        source.fail("unusable", "empty (no header line)")
+        return Table(source)
+    header = [h.strip() for h in header_line.rstrip("\r\n").split(",")]
+    picked = [(name, header.index(name)) for name in wanted if name in header]
+    values = [[] for _ in picked]
+    width = len(header)
+    accepted = 0
+    for number, line in enumerate(f, start=2):
+        fields = line.rstrip("\r\n").split(",")
+        if len(fields) == 1 and not fields[0].strip():
+            continue  # a blank line (e.g. at the end) carries no sample
+        if len(fields) != width:
+            source.skip(number, f"{len(fields)} fields, the header has {width}")
+            continue
+        try:
+            row = [float(fields[i]) for _, i in picked]
+        except ValueError:
+            bad = next(n for n, i in picked if not _parses(fields[i]))
+            source.skip(number, f"{bad} is {fields[header.index(bad)]!r}, not a number")
+            continue
+        for column, v in zip(values, row):
+            column.append(v)
+        accepted += 1
+    source.rows = accepted
+    return Table(source, {name: np.array(v, dtype=float) for (name, _), v in zip(picked, values)})
+
+
+def _parses(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
+def read_bus_log(path, ids):
+    """Frame times (integer µs) per CAN id in `ids` (3-digit hex strings, e.g. "080").
+
+    Each line is checked for the candump -L shape `(S.U) IFACE ID#DATA`; only frames with a
+    wanted id have their timestamp parsed, which keeps a 1 M-frame log to about a second.
+    """
+    source = Source(pathlib.Path(path))
+    times = {i: [] for i in ids}
+    try:
+        with open(path, encoding="ascii", errors="replace") as f:
+            _read_bus_lines(f, source, times)
+    except FileNotFoundError:
+        source.fail("missing", "missing")
+    except OSError as e:
+        source.fail("unusable", f"unreadable: {e}")
+    return source, {i: np.array(t, dtype=np.int64) for i, t in times.items()}
+
+
+def _read_bus_lines(f, source, times):
+    frames = 0
+    for number, line in enumerate(f, start=1):
+        parts = line.split()
+        if not parts:
+            continue
+        if len(parts) != 3 or parts[0][:1] != "(" or parts[0][-1:] != ")" or "#" not in parts[2]:
+            source.skip(number, "not a candump -L line '(seconds) interface id#data'")
+            continue
+        bucket = times.get(parts[2].partition("#")[0].upper())
+        if bucket is not None:
+            stamp = _stamp_us(parts[0][1:-1])
+            if stamp is None:
+                source.skip(number, f"timestamp {parts[0]!r} is not seconds.microseconds")
+                continue
+            bucket.append(stamp)
+        frames += 1
+    source.rows = frames
+
+
+def _stamp_us(text):
+    # Integer µs, not float seconds: exact differences whatever the run's length.
+    seconds, _, fraction = text.partition(".")
+    if not seconds.isdigit() or not fraction.isdigit():
+        return None
+    return int(seconds) * 1_000_000 + int(fraction.ljust(6, "0")[:6])
+
+
+def read_text(path, max_lines=200):
+    """The last `max_lines` lines of a small text artifact (stderr, yaml), or None if missing."""
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            lines = f.readlines()
+    except OSError:
+        return None
+    cut = len(lines) - max_lines
+    text = "".join(lines[-max_lines:])
+    return f"[... {cut} earlier lines not shown]\n{text}" if cut > 0 else text

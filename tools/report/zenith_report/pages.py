@@ -1,0 +1,223 @@
+"""The HTML pages: self-contained (inline CSS, PNGs as base64 data URIs) for offline viewing."""
+import base64
+import html
+import math
+import urllib.parse
+
+from .loaders import is_number
+
+# Shown on the campaign page when at least one case has them, in this order.
+KEY_METRICS = ("pointing_error_rms_deg", "pointing_error_max_deg", "estimation_error_rms_deg",
+               "settle_time_s", "sync_jitter_p99_us", "deadline_misses", "telemetry_lost")
+
+STYLE = """
+body { font-family: sans-serif; margin: 1.5em auto; max-width: 1150px; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.2em; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: left; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+th { background: #f0f0f0; }
+.verdict { font-weight: bold; padding: 0.1em 0.5em; border-radius: 0.3em; color: white; }
+.verdict-pass { background: #2e7d32; } .verdict-fail { background: #c62828; }
+.verdict-error { background: #ef6c00; } .verdict-other { background: #616161; }
+tr.failed td { background: #fdecea; }
+.missing { color: #b71c1c; } .malformed { color: #e65100; font-weight: bold; }
+figure { margin: 1em 0 2em; } figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { color: #555; font-size: 0.9em; max-width: 60em; }
+pre { background: #f7f7f7; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
+"""
+
+
+def esc(v):
+    return html.escape(str(v), quote=True)
+
+
+def fmt(v):
+    """A metric value for a table: integers as such, others to 4 significant digits."""
+    if v is None:
+        return "—"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if is_number(v):
+        if not math.isfinite(v):
+            return str(v)
+        return str(int(v)) if float(v).is_integer() and abs(v) < 1e12 else f"{v:.4g}"
+    return str(v)
+
+
+def verdict_badge(verdict):
+    kind = verdict if verdict in ("pass", "fail", "error") else "other"
+    return f'<span class="verdict verdict-{kind}">{esc(verdict)}</span>'
+
+
+def page(title, body):
+    return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+            f"<title>{esc(title)}</title><style>{STYLE}</style></head>\n"
+            f"<body>\n{body}\n</body></html>\n")
+
+
+def table(headers, rows, row_classes=None):
+    """`rows` hold HTML cells already (see cell()); `row_classes` optional per row."""
+    head = "".join(f"<th>{esc(h)}</th>" for h in headers)
+    lines = []
+    for i, row in enumerate(rows):
+        cls = row_classes[i] if row_classes else ""
+        lines.append((f'<tr class="{cls}">' if cls else "<tr>") + "".join(row) + "</tr>")
+    return f"<table><thead><tr>{head}</tr></thead><tbody>\n" + "\n".join(lines) + \
+        "\n</tbody></table>"
+
+
+def cell(v, raw=False):
+    if raw:
+        return f"<td>{v}</td>"
+    if is_number(v) or v is None or isinstance(v, bool):
+        return f'<td class="num">{esc(fmt(v))}</td>'
+    return f"<td>{esc(v)}</td>"
+
+
+def bound_of(criterion):
+    """('≤', limit) for a max criterion, ('≥', limit) for a min one, else (None, None)."""
+    if "max" in criterion:
+        return "≤", criterion["max"]
+    if "min" in criterion:
+        return "≥", criterion["min"]
+    return None, None
+
+
+def describe_failure(criterion):
+    sign, limit = bound_of(criterion)
+    bound = f" (needs {sign} {fmt(limit)})" if sign else ""
+    return f"{criterion.get('metric', '?')} = {fmt(criterion.get('value'))}{bound}"
+
+
+# ---- case page ----------------------------------------------------------------------------
+
+def case_page(case, data):
+    parts = ['<p><a href="../report.html">← campaign</a></p>',
+             f"<h1>{esc(case.name)} {verdict_badge(case.verdict)}</h1>",
+             _case_header(case),
+             "<h2>Criteria</h2>", _criteria_table(case),
+             "<h2>Metrics</h2>", _metrics_table(case),
+             "<h2>Input files</h2>", _sources(data),
+             "<h2>Plots</h2>", _plots(data),
+             "<h2>Configuration and logs</h2>", _texts(data)]
+    return page(f"{case.name}: {case.verdict}", "\n".join(parts))
+
+
+def _case_header(case):
+    items = [f"<li>wall time: {esc(fmt(case.wall_s))} s</li>"]
+    items += [f"<li>{esc(k)}: {esc(v)}</li>" for k, v in sorted(case.extra_text.items())]
+    if case.error:
+        items.append(f'<li class="missing">error: {esc(case.error)}</li>')
+    return "<ul>" + "".join(items) + "</ul>"
+
+
+def _criteria_table(case):
+    if not case.criteria:
+        return "<p>No criteria.</p>"
+    rows, classes = [], []
+    for c in case.criteria:
+        sign, limit = bound_of(c)
+        passed = c.get("passed")
+        rows.append([cell(c.get("metric", "?")),
+                     cell(f"{sign} {fmt(limit)}" if sign else "?"),
+                     cell(c.get("value")),
+                     cell("✔ pass" if passed else "✘ fail")])
+        classes.append("criterion" + ("" if passed else " failed"))
+    return table(("metric", "bound", "value", "pass"), rows, classes)
+
+
+def _metrics_table(case):
+    entries = sorted(case.metrics.items()) + \
+        [(f"{k} (case field)", v) for k, v in sorted(case.extra_numbers.items())]
+    if not entries:
+        return "<p>No metrics.</p>"
+    return table(("metric", "value"), [[cell(k), cell(v)] for k, v in entries])
+
+
+def _sources(data):
+    items = []
+    if not data.folder_exists:
+        items.append(f'<li class="missing">case folder {esc(data.folder)} does not exist: '
+                     "no telemetry, truth, bus log or logs</li>")
+    for s in data.sources:
+        items.append(f"<li>{_source_line(s)}</li>")
+    for label, text in data.facts:
+        items.append(f"<li>{esc(label)}: {esc(text)}</li>")
+    return "<ul>" + "\n".join(items) + "</ul>"
+
+
+def _source_line(s):
+    name = f"<code>{esc(s.path.name)}</code>"
+    if s.status == "missing":
+        return f'{name}: <span class="missing">missing</span>'
+    if not s.ok:
+        return f'{name}: <span class="missing">{esc(s.detail)}</span>'
+    unit = "frames" if s.path.name == "bus.log" else "rows"
+    line = f"{name}: {s.rows} {unit}"
+    if s.malformed:
+        plural = "s" if s.malformed != 1 else ""
+        named = "; ".join(f"line {n}: {esc(r)}" for n, r in s.named)
+        more = f"; {s.malformed - len(s.named)} more" if s.malformed > len(s.named) else ""
+        line += (f', <span class="malformed">{s.malformed} malformed line{plural} skipped'
+                 f"</span> ({named}{more})")
+    return line
+
+
+def _plots(data):
+    out = []
+    for p in data.plots:
+        if p.png is None:
+            out.append(f'<p><b>{esc(p.title)}</b>: <span class="missing">not drawn: '
+                       f"{esc(p.note)}</span></p>")
+            continue
+        uri = "data:image/png;base64," + base64.b64encode(p.png).decode("ascii")
+        note = f' <span class="missing">({esc(p.note)})</span>' if p.note else ""
+        out.append(f'<figure><img src="{uri}" alt="{esc(p.title)}">'
+                   f"<figcaption><b>{esc(p.title)}.</b> {esc(p.caption)}{note}</figcaption>"
+                   "</figure>")
+    return "\n".join(out)
+
+
+def _texts(data):
+    out = []
+    for name, text in data.texts.items():
+        if text is None:
+            out.append(f'<p><code>{esc(name)}</code>: <span class="missing">missing</span></p>')
+        else:
+            out.append(f"<details><summary><code>{esc(name)}</code></summary>"
+                       f"<pre>{esc(text)}</pre></details>")
+    return "\n".join(out)
+
+
+# ---- campaign page ------------------------------------------------------------------------
+
+def campaign_page(results_dir, cases, extras, linked):
+    """`linked`: names of the cases whose page exists."""
+    counts = {}
+    for c in cases:
+        counts[c.verdict] = counts.get(c.verdict, 0) + 1
+    tally = ", ".join(f"{n} {esc(v)}" for v, n in sorted(counts.items()))
+    metrics = [m for m in KEY_METRICS if any(m in c.metrics for c in cases)]
+    rows = [_campaign_row(c, metrics, c.name in linked) for c in cases]
+    classes = ["failed" if c.verdict != "pass" else "" for c in cases]
+    body = ["<h1>Zenith bench campaign</h1>",
+            f"<p>Results: <code>{esc(results_dir)}</code>: {len(cases)} case"
+            f"{'' if len(cases) == 1 else 's'} ({tally or 'none'}).</p>",
+            table(["case", "verdict", "wall (s)"] + metrics + ["failed criteria / error"],
+                  rows, classes)]
+    if extras:
+        body += ["<h2>Campaign fields</h2>",
+                 table(("field", "value"), [[cell(k), cell(v)] for k, v in sorted(extras.items())])]
+    return page("Zenith bench campaign", "\n".join(body))
+
+
+def _campaign_row(case, metrics, linked):
+    name = esc(case.name)
+    if linked:
+        name = f'<a href="{esc(urllib.parse.quote(case.name))}/report.html">{name}</a>'
+    failed = [describe_failure(c) for c in case.criteria if not c.get("passed")]
+    if case.error:
+        failed.append(f"error: {case.error}")
+    return [cell(name, raw=True), cell(verdict_badge(case.verdict), raw=True),
+            cell(case.wall_s)] + [cell(case.metrics.get(m)) for m in metrics] + \
+        [cell("<br>".join(esc(f) for f in failed) or "—", raw=True)]
