@@ -17,13 +17,15 @@ add_executable(zenith-canbus canbus_main.cpp)
 target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
 
 zenith_add_test(zenith_can_sim_test
-  SOURCES test/frame_timing_test.cpp test/shm_transport_test.cpp test/sim_bus_test.cpp
-          test/sim_bus_transport_test.cpp
+  SOURCES test/fault_probability_test.cpp test/frame_timing_test.cpp test/shm_transport_test.cpp
+          test/sim_bus_test.cpp test/sim_bus_transport_test.cpp
   LIBS zenith_can_sim zenith_can_bus
   LABELS can)
 if(TARGET zenith_can_sim_test)
-  target_compile_definitions(zenith_can_sim_test PRIVATE ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
-  add_dependencies(zenith_can_sim_test zenith-canbus)
+  target_compile_definitions(zenith_can_sim_test PRIVATE
+    ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>"
+    ZENITH_CANBUS_CTL_PATH="$<TARGET_FILE:zenith-canbus-ctl>")
+  add_dependencies(zenith_can_sim_test zenith-canbus zenith-canbus-ctl)
 endif()
 
 add_executable(zenith-canbus-bench bench/canbus_bench.cpp)
@@ -32,3 +34,4 @@ add_dependencies(zenith-canbus-bench zenith-canbus)
 
 add_executable(zenith-canbus-ctl canbus_ctl_main.cpp)
 target_link_libraries(zenith-canbus-ctl PRIVATE zenith_can_sim CLI11::CLI11 nlohmann_json::nlohmann_json zenith_warnings)
+

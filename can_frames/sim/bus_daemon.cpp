@@ -388,15 +388,22 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       start_requested_ = true;
       expected_participants_ = m.arg;
       break;
-    case MsgType::kFaultAdd:
-      faults_.push_back(m.fault);
-      fault_counts_.push_back(0);
-      error_frame_done_.push_back(false);
+    case MsgType::kFaultAdd: {
+      if (const std::string why = fault_rule_error(m.fault); !why.empty()) {
+        // SimBusControl checks first, so this is a foreign or broken client: refuse the rule.
+        std::fprintf(stderr, "zenith-canbus: client '%s': %s: refused\n", c.name.c_str(),
+                     why.c_str());
+        WireMessage err;
+        err.type = MsgType::kError;
+        std::snprintf(err.name, sizeof(err.name), "fault rule refused (see daemon)");
+        queue_to(c, err);
+        break;
+      }
+      faults_.emplace_back(m.fault);
       break;
+    }
     case MsgType::kFaultClear:
       faults_.clear();
-      fault_counts_.clear();
-      error_frame_done_.clear();
       break;
     case MsgType::kStatsRequest:
       send_stats(c);

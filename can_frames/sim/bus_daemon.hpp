@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "can_frames/sim/fault_rules.hpp"
 #include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
 
@@ -139,9 +140,7 @@ class BusDaemon {
 
   std::vector<Pending> held_;  ///< delayed frames, waiting for their ready time
   std::optional<InFlight> in_flight_;
-  std::vector<FaultRule> faults_;
-  std::vector<std::uint32_t> fault_counts_;
-  std::vector<bool> error_frame_done_;
+  std::vector<ActiveFault> faults_;  ///< in the order they were added (and applied)
 
   std::map<std::uint32_t, IdStats> id_stats_;
   std::int64_t busy_ns_ = 0;

@@ -55,10 +55,10 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   if (in_flight_ || !started_) return;
   // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
   // error frame whose time has come.
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultRule& f = faults_[i];
-    if (f.action == FaultAction::kErrorFrame && !error_frame_done_[i] && f.start_ns <= now) {
-      error_frame_done_[i] = true;
+  for (ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
+    if (f.action == FaultAction::kErrorFrame && !active.error_frame_done && f.start_ns <= now) {
+      active.error_frame_done = true;
       CanFrame ef;
       ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
       ef.flags = kFlagError;
@@ -71,7 +71,8 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
     }
   }
   bool bus_off = false;
-  for (const FaultRule& f : faults_) {
+  for (const ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
     if (f.action == FaultAction::kBusOff && f.start_ns <= now && now < f.end_ns) bus_off = true;
   }
   const Pending* best = nullptr;
@@ -134,7 +135,8 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   }
   Pending babble;
   bool babbling = false;
-  for (const FaultRule& f : faults_) {
+  for (const ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
     if (f.action == FaultAction::kBabble && f.start_ns <= now && now < f.end_ns &&
         participant_count() > 0) {
       babble = {f.frame, 0, now, false};
@@ -156,26 +158,19 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   } else {
     best_client->tx_queue.pop_front();
   }
-  // Faults that act on this frame.
+  // Faults that act on this frame, in the order they were added. Each matching rule with a
+  // probability draws from its own PRNG here, once per frame, so runs stay reproducible.
   bool drop = false;
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    FaultRule& f = faults_[i];
-    if (f.action != FaultAction::kDrop && f.action != FaultAction::kDelay &&
-        f.action != FaultAction::kCorrupt)
-      continue;
-    if (now < f.start_ns || now >= f.end_ns) continue;
-    if ((chosen.frame.id & f.filter_mask) != (f.filter_id & f.filter_mask)) continue;
-    if (f.max_count != 0 && fault_counts_[i] >= f.max_count) continue;
+  for (ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
+    if (!active.affects(chosen.frame, now, chosen.delayed)) continue;
     if (f.action == FaultAction::kDelay) {
-      if (chosen.delayed) continue;
-      ++fault_counts_[i];
       chosen.delayed = true;
       chosen.ready_ns = now + f.value;
       held_.push_back(chosen);
       try_start_transmission(now);  // the bus is free for somebody else
       return;
     }
-    ++fault_counts_[i];
     if (f.action == FaultAction::kDrop) drop = true;
     if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
       chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
@@ -264,8 +259,8 @@ std::int64_t BusDaemon::next_event_ns() const {
   if (in_flight_) t = std::min(t, in_flight_->end_ns);
   for (const Pending& p : held_) t = std::min(t, p.ready_ns);
   const std::int64_t now = now_ns();
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultRule& f = faults_[i];
+  for (const ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
     if (f.start_ns > now &&
         (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
          f.action == FaultAction::kBusOff)) {
@@ -288,10 +283,10 @@ std::int64_t BusDaemon::earliest_ready_ns() const {
     if (!c->tx_queue.empty()) t = std::min(t, c->tx_queue.front().ready_ns);
   }
   for (const Pending& p : held_) t = std::min(t, p.ready_ns);
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultRule& f = faults_[i];
+  for (const ActiveFault& active : faults_) {
+    const FaultRule& f = active.rule;
     if ((f.action == FaultAction::kBabble && f.end_ns > bus_free_ns_) ||
-        (f.action == FaultAction::kErrorFrame && !error_frame_done_[i]))
+        (f.action == FaultAction::kErrorFrame && !active.error_frame_done))
       t = std::min(t, f.start_ns);
   }
   return t;

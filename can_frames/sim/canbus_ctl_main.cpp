@@ -2,18 +2,60 @@
 //   start N                 start virtual time once N participants have joined
 //   stats [--json]          per-identifier and per-client statistics, bus load
 //   fault ACTION [options]  inject a fault at run time: drop, delay, corrupt (frames matching
-//                           --id/--mask), error-frame, bus-off, babble
+//                           --id/--mask, optionally each with --probability P, reproducibly
+//                           from --seed N), error-frame, bus-off, babble
 //   clear-faults | shutdown
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include "can_frames/sim/sim_bus.hpp"
 
 namespace {
 std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(ms * 1e6); }
+
+// --probability: a fraction 0..1, to whole parts per million.
+std::uint32_t parse_probability_ppm(const std::string& text) {
+  double p = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, p);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(p)) {
+    throw std::invalid_argument(fmt::format(
+        "--probability '{}': expected a fraction from 0 to 1, e.g. 0.01 for 1 %", text));
+  }
+  if (p < 0 || p > 1) {
+    throw std::invalid_argument(fmt::format(
+        "--probability {}: out of range, expected a fraction from 0 to 1 (0.01 is 1 %)", text));
+  }
+  const auto ppm = static_cast<std::uint32_t>(std::llround(p * 1e6));
+  if (ppm == 0 && p > 0) {
+    throw std::invalid_argument(fmt::format(
+        "--probability {}: below the resolution of 1 ppm (0.000001); use 0 for no frame", text));
+  }
+  return ppm;
+}
+
+// --seed: an unsigned 64-bit integer, decimal or 0x-prefixed hex.
+std::uint64_t parse_seed(const std::string& text) {
+  const bool hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+  const char* begin = text.data() + (hex ? 2 : 0);
+  const char* end = text.data() + text.size();
+  std::uint64_t seed = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, seed, hex ? 16 : 10);
+  if (text.empty() || ptr != end || ec != std::errc()) {
+    throw std::invalid_argument(fmt::format(
+        "--seed '{}': expected an unsigned 64-bit integer (0..18446744073709551615, or 0x hex)",
+        text));
+  }
+  return seed;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,7 +79,7 @@ int main(int argc, char** argv) {
   double start_ms = 0, end_ms = -1, value = 0;
   int byte = 0;
   std::uint32_t count = 0;
-  std::string data_hex;
+  std::string data_hex, probability_text, seed_text;
   auto* fault = app.add_subcommand("fault", "inject a fault");
   fault->add_option("ACTION", action, "drop, delay, corrupt, error-frame, bus-off, babble")
       ->required()
@@ -51,6 +93,13 @@ int main(int argc, char** argv) {
   fault->add_option("--byte", byte, "data byte to corrupt (0..7)");
   fault->add_option("--count", count, "affect at most this many frames (0: all)");
   fault->add_option("--data", data_hex, "babble: data bytes in hex, e.g. AABB");
+  auto* probability_opt = fault->add_option(
+      "--probability", probability_text,
+      "drop, delay, corrupt: fraction of the matching frames affected, 0..1 (default 1)");
+  probability_opt->type_name("FRACTION");
+  auto* seed_opt = fault->add_option(
+      "--seed", seed_text, "seed of the rule's random stream (default 0): same seed, same frames");
+  seed_opt->type_name("UINT64");
 
   auto* clear = app.add_subcommand("clear-faults", "remove every fault rule");
   auto* shutdown = app.add_subcommand("shutdown", "end the daemon");
@@ -63,17 +112,29 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    SimBusControl control(socket);
-    if (*start) control.start(expected);
-    if (*clear) control.clear_faults();
-    if (*shutdown) control.shutdown();
+    // The rule first: a bad option is reported before (and without) connecting.
+    FaultRule r{};
     if (*fault) {
-      FaultRule r{};
       r.filter_id = id;
       r.filter_mask = mask;
       r.start_ns = ms_to_ns(start_ms);
       r.end_ns = end_ms < 0 ? INT64_MAX : ms_to_ns(end_ms);
       r.max_count = count;
+      const bool on_frames = action == "drop" || action == "delay" || action == "corrupt";
+      if (probability_opt->count() > 0) {
+        if (!on_frames) {
+          throw std::invalid_argument(
+              fmt::format("--probability: applies to drop, delay and corrupt, not to {}", action));
+        }
+        r.probability_ppm = parse_probability_ppm(probability_text);
+      }
+      if (seed_opt->count() > 0) {
+        if (!on_frames) {
+          throw std::invalid_argument(
+              fmt::format("--seed: applies to drop, delay and corrupt, not to {}", action));
+        }
+        r.seed = parse_seed(seed_text);
+      }
       if (byte < 0 || byte > 7) throw std::invalid_argument("--byte: expected 0..7");
       r.byte_index = static_cast<std::uint8_t>(byte);
       if (action == "drop") r.action = FaultAction::kDrop;
@@ -100,8 +161,12 @@ int main(int argc, char** argv) {
         }
         if (!is_valid(r.frame)) throw std::invalid_argument("--id: not a valid 11-bit identifier");
       }
-      control.add_fault(r);
     }
+    SimBusControl control(socket);
+    if (*start) control.start(expected);
+    if (*clear) control.clear_faults();
+    if (*shutdown) control.shutdown();
+    if (*fault) control.add_fault(r);
     if (*stats) {
       const SimBusStatistics s = control.statistics();
       if (as_json) {

@@ -384,6 +384,8 @@ void SimBusControl::start(int expected_participants) {
 }
 
 void SimBusControl::add_fault(const FaultRule& rule) {
+  if (const std::string why = fault_rule_error(rule); !why.empty())
+    throw BusError(fmt::format("sim:{}: {}", path_, why));
   WireMessage m;
   m.type = MsgType::kFaultAdd;
   m.fault = rule;

@@ -130,6 +130,8 @@ class SimBusControl {
 
   /// Virtual time starts once `expected_participants` participants have joined.
   void start(int expected_participants);
+  /// Adds a fault rule. Throws BusError, without sending it, for a rule the daemon would refuse
+  /// (fault_rule_error: a probability above 1e6 ppm, or one on error-frame/bus-off/babble).
   void add_fault(const FaultRule& rule);
   void clear_faults();
   SimBusStatistics statistics();  ///< throws BusError if the daemon went away

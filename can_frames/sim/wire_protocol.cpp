@@ -7,7 +7,41 @@
 #include <cerrno>
 #include <cstring>
 
+#include <fmt/format.h>
+
 namespace zenith::can::sim {
+
+const char* fault_action_name(FaultAction a) noexcept {
+  switch (a) {
+    case FaultAction::kDrop:
+      return "drop";
+    case FaultAction::kDelay:
+      return "delay";
+    case FaultAction::kCorrupt:
+      return "corrupt";
+    case FaultAction::kErrorFrame:
+      return "error-frame";
+    case FaultAction::kBusOff:
+      return "bus-off";
+    case FaultAction::kBabble:
+      return "babble";
+  }
+  return "unknown";
+}
+
+std::string fault_rule_error(const FaultRule& rule) {
+  if (rule.probability_ppm > kProbabilityPpmAll) {
+    return fmt::format(
+        "fault rule: probability {} ppm is above {} ppm (1e6 ppm: every matching frame)",
+        rule.probability_ppm, kProbabilityPpmAll);
+  }
+  if (!acts_on_frames(rule.action) && rule.probability_ppm != kProbabilityPpmAll) {
+    return fmt::format(
+        "fault rule: a probability ({} ppm) applies to drop, delay and corrupt only, not to {}",
+        rule.probability_ppm, fault_action_name(rule.action));
+  }
+  return {};
+}
 
 std::size_t wire_size(const WireMessage& m) noexcept {
   switch (m.type) {
@@ -87,8 +121,7 @@ int receive_messages(int fd, WireMessage* messages, std::size_t capacity, bool n
         received = static_cast<std::size_t>(i);
         return received == 0 ? ECONNRESET : 0;
       }
-      if (hdrs[i].msg_len < offsetof(WireMessage, filters) || messages[i].n > kMaxFilters)
-        return EPROTO;
+      if (!is_well_formed(messages[i], hdrs[i].msg_len)) return EPROTO;
     }
     received = static_cast<std::size_t>(r);
     return 0;
@@ -162,8 +195,7 @@ int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept {
       if (errno == EINTR) continue;
       return errno;
     }
-    if (static_cast<std::size_t>(r) < offsetof(WireMessage, filters)) return EPROTO;
-    if (m.n > kMaxFilters) return EPROTO;
+    if (!is_well_formed(m, static_cast<std::size_t>(r))) return EPROTO;
     return 0;
   }
 }

@@ -12,13 +12,15 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/bus/can_frame.hpp"
 
 namespace zenith::can::sim {
 
-inline constexpr std::uint32_t kProtocolVersion = 2;
+/// 3: FaultRule gained probability_ppm and seed.
+inline constexpr std::uint32_t kProtocolVersion = 3;
 
 enum class MsgType : std::uint8_t {
   // client → daemon
@@ -60,6 +62,15 @@ enum class FaultAction : std::uint8_t {
   kBabble,      ///< a babbling node sends `frame` back to back in [start_ns, end_ns)
 };
 
+/// True for the actions that act on matching frames (drop, delay, corrupt); the others act at
+/// a time (error-frame, bus-off, babble) and have no filter, count or probability.
+constexpr bool acts_on_frames(FaultAction a) noexcept {
+  return a == FaultAction::kDrop || a == FaultAction::kDelay || a == FaultAction::kCorrupt;
+}
+
+/// FaultRule::probability_ppm of a rule that affects every matching frame (and the maximum).
+inline constexpr std::uint32_t kProbabilityPpmAll = 1'000'000;
+
 struct FaultRule {
   FaultAction action = FaultAction::kDrop;
   std::uint8_t byte_index = 0;
@@ -69,8 +80,19 @@ struct FaultRule {
   std::int64_t end_ns = INT64_MAX;
   std::int64_t value = 0;       ///< delay ns, or XOR mask
   std::uint32_t max_count = 0;  ///< frames affected at most (0: unlimited)
-  CanFrame frame;               ///< kBabble: the frame the babbling node sends
+  /// Drop, delay, corrupt: parts per million of the matching frames affected, decided per frame
+  /// by the rule's own PRNG (fault_rules.hpp); kProbabilityPpmAll (the default): every one.
+  std::uint32_t probability_ppm = kProbabilityPpmAll;
+  std::uint64_t seed = 0;  ///< seeds that PRNG: the same frames and seed, the same decisions
+  CanFrame frame;          ///< kBabble: the frame the babbling node sends
 };
+
+/// "drop", "delay", ... as zenith-canbus-ctl spells them; "unknown" for other values.
+const char* fault_action_name(FaultAction a) noexcept;
+
+/// Why the daemon would refuse `rule` (a probability above 1e6 ppm, or a probability on an
+/// action that does not act on frames), or empty when it is acceptable.
+std::string fault_rule_error(const FaultRule& rule);
 
 /// One statistics record: per identifier (kind 0), per client (kind 1), or the bus (kind 2).
 struct StatsRecord {
