@@ -9,5 +9,5 @@ plant:
   sensors: {zero_offset_draw: {max_fraction: 0}}
 controller: {mode: joint}
 criteria:
-  # The comparison with patent-claim-workspace (at least 5x better) needs comparison criteria.
+  # patent-claim-workspace compares itself with this run (at least 5x better).
   - {metric: pointing_error_rms_deg, max: 0.2, window: {from_s: 20, to_s: 60}}

@@ -10,3 +10,7 @@ plant:
 controller: {mode: workspace}
 criteria:
   - {metric: pointing_error_rms_deg, max: 0.015, window: {from_s: 20, to_s: 60}}
+  # The claim: closing the loop in the workspace is at least 5x better than joint mode on the
+  # same pass (the bench runs patent-claim-joint too when it is not in the campaign).
+  - {metric: pointing_error_rms_deg, against: patent-claim-joint, max_ratio: 0.2,
+     window: {from_s: 20, to_s: 60}}

@@ -1,18 +1,19 @@
-# zenith-bench, the command. Today it validates and lists the catalogue; the runner follows.
+# zenith-bench, the command: validate, list and run test cases.
 add_library(zenith_bench_app process_configs.cpp)
 target_include_directories(zenith_bench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases
   PRIVATE zenith_plant_app zenith_acu_config zenith_yaml_reader fmt::fmt zenith_warnings)
 
-add_executable(zenith-bench zenith_bench_main.cpp)
-target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run CLI11::CLI11 fmt::fmt
-                                           zenith_warnings)
+add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp)
+target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_yaml_reader
+                                           CLI11::CLI11 fmt::fmt zenith_warnings)
 target_compile_definitions(zenith-bench PRIVATE
   ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
   ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
   ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>"
-  ZENITH_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/test_cases")
+  ZENITH_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/test_cases"
+  ZENITH_REPORT_TOOL="${PROJECT_SOURCE_DIR}/tools/report/zenith-report")
 add_dependencies(zenith-bench zenith-acu zenith-plant zenith-canbus)
 
 # The whole catalogue must stay valid (schema, plant and controller sections).
@@ -27,15 +28,23 @@ zenith_add_test(zenith_bench_app_test
   LIBS zenith_bench_app zenith_yaml_reader
   LABELS unit)
 
-# Every virtual-time case of the catalogue is a CTest test, labelled "bench" and with its tags.
+zenith_add_test(zenith_bench_process_test
+  SOURCES test/bench_process_test.cpp
+  LIBS zenith_bench_cases
+  LABELS integration)
+if(ZENITH_BUILD_TESTS)
+  target_compile_definitions(zenith_bench_process_test
+    PRIVATE ZENITH_BENCH_PATH="$<TARGET_FILE:zenith-bench>")
+  add_dependencies(zenith_bench_process_test zenith-bench)
+endif()
+
+# Every case of the catalogue is a CTest test, labelled "bench" and with its tags. Real-time
+# cases have only gross bounds (issue 7); their figures go to docs/PERFORMANCE.md.
 if(ZENITH_BUILD_TESTS)
   file(GLOB catalogue CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test_cases/*.yaml)
   foreach(case_file ${catalogue})
     get_filename_component(case_name ${case_file} NAME_WE)
     file(READ ${case_file} case_text)
-    if(case_text MATCHES "\ntime: realtime")
-      continue()  # the real-time runner comes with issue 7
-    endif()
     set(labels bench)
     if(case_text MATCHES "\ntags: \\[([^]]*)\\]")
       string(REPLACE "," ";" tags "${CMAKE_MATCH_1}")
@@ -45,7 +54,11 @@ if(ZENITH_BUILD_TESTS)
       endforeach()
     endif()
     add_test(NAME case.${case_name}
-             COMMAND zenith-bench run ${case_file} --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
+             COMMAND zenith-bench run ${case_file} --no-report
+                     --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
     set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
+    if(case_text MATCHES "\ntime: realtime")
+      set_tests_properties(case.${case_name} PROPERTIES RUN_SERIAL ON)  # its timing, unshared
+    endif()
   endforeach()
 endif()

@@ -27,11 +27,12 @@ std::string plant_config_yaml(const TestCase& c) {
     root["physics"]["seed"] = root["seed"];
     root.remove("seed");
   }
-  if (!c.faults.empty()) {
-    YAML::Node faults(YAML::NodeType::Sequence);
-    for (const Fault& f : c.faults) faults.push_back(YAML::Clone(f.node.node));
-    root["faults"] = faults;
+  // The bench applies bus and controller faults itself.
+  YAML::Node faults(YAML::NodeType::Sequence);
+  for (const Fault& f : c.faults) {
+    if (f.site == FaultSite::kPlant) faults.push_back(YAML::Clone(f.node.node));
   }
+  if (faults.size() > 0) root["faults"] = faults;
   return emit(root);
 }
 

@@ -1,7 +1,9 @@
 // zenith-bench: validates controller releases against the test-case catalogue (issue 6).
 //
-//   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH] [--out DIR] [--jobs N]
-//                                           virtual-time cases (real time: issue 7)
+//   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH]
+//                    [--bus auto|sim|socketcan:IFACE] [--time virtual|realtime] [--out DIR]
+//                    [--jobs N] [--seed N] [--no-report]
+//                                           the catalogue (test_cases/) without a case
 //   zenith-bench validate CASE_OR_DIR ...   every case read and checked, the plant's and the
 //                                           controller's sections by their own parsers
 //   zenith-bench list CASE_OR_DIR ...       one line per case
@@ -11,22 +13,25 @@
 #include <fmt/format.h>
 
 #include <fmt/chrono.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "bench/app/campaign.hpp"
 #include "bench/app/process_configs.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/case_run.hpp"
+#include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
 #include "bench/run/summary_json.hpp"
+
+extern char** environ;
 
 namespace {
 
@@ -40,6 +45,33 @@ std::string join(const std::vector<std::string>& items) {
   std::string s;
   for (const auto& i : items) s += (s.empty() ? "" : ",") + i;
   return s;
+}
+
+// The first SIGINT/SIGTERM stops the campaign cleanly (summary written, processes ended); a
+// second one ends the bench at once (the children get SIGTERM from their parent-death signal).
+void on_signal(int) {
+  if (bench::interrupted()) _exit(130);
+  bench::request_interrupt();
+}
+
+// The HTML report with plots (tools/report), when python3 with matplotlib is there.
+void make_report(const std::string& out_dir) {
+  std::string script = ZENITH_REPORT_TOOL;
+  std::string dir = out_dir;
+  std::vector<char*> argv{script.data(), dir.data(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, script.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    std::fprintf(stderr, "zenith-bench: cannot run %s: no HTML report\n", script.c_str());
+    return;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    std::fprintf(stderr, "zenith-bench: report %s/report.html\n", out_dir.c_str());
+  } else {
+    std::fprintf(stderr, "zenith-bench: the HTML report failed (see above); results are in %s\n",
+                 out_dir.c_str());
+  }
 }
 
 }  // namespace
@@ -63,9 +95,22 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--plant", options.plant_path, "the plant emulator")->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "results folder (default: a new one under out/)");
-  int jobs = 1;
-  run->add_option("--jobs", jobs, "cases run in parallel (each with its own bus and DDS domain)")
+  bench::CampaignOptions campaign;
+  run->add_option("--jobs", campaign.jobs,
+                  "cases run in parallel (each with its own bus and DDS domain)")
       ->check(CLI::Range(1, 64));
+  run->add_option("--bus", campaign.bus,
+                  "auto (vcan0 where the kernel has CAN, else the built-in bus), sim, or "
+                  "socketcan:IFACE")
+      ->default_val("auto");
+  std::string time_option;
+  run->add_option("--time", time_option, "run every case in this time mode (default: the case's)")
+      ->check(CLI::IsMember({"virtual", "realtime"}));
+  std::int64_t seed = -1;
+  run->add_option("--seed", seed, "the plant's seed for every case (default: each case's)")
+      ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  bool no_report = false;
+  run->add_flag("--no-report", no_report, "no HTML report (tools/report)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -111,37 +156,39 @@ int main(int argc, char** argv) {
   if (!run->parsed()) return invalid == 0 ? 0 : 2;
   if (invalid > 0) return 2;
 
+  if (seed >= 0) {
+    for (auto& c : cases) {
+      if (!c.plant.node.IsMap()) c.plant.node = YAML::Node(YAML::NodeType::Map);
+      c.plant.node = YAML::Clone(c.plant.node);
+      c.plant.node["seed"] = seed;
+      c.plant_seed = seed;
+    }
+  }
+  if (!time_option.empty()) {
+    campaign.run.time =
+        time_option == "virtual" ? bench::TimeMode::kVirtual : bench::TimeMode::kRealtime;
+  }
+  try {
+    bench::add_compared_cases(cases);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-bench: %s\n", e.what());
+    return 2;
+  }
+
   // Every case has its own folder, bus and DDS domain.
   if (out_dir.empty()) {
     const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     out_dir = fmt::format("out/run-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
   }
-  std::vector<bench::CaseOutcome> outcomes(cases.size());
-  std::mutex console;
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
-      const bench::TestCase& c = cases[i];
-      bench::RunOptions o = options;
-      o.out_dir = std::filesystem::path(out_dir) / c.name;
-      {
-        const std::lock_guard<std::mutex> lock(console);
-        std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s (%.0f s %s) ...\n", i + 1, cases.size(),
-                     c.name.c_str(), c.duration_s, time_name(c.time));
-      }
-      outcomes[i] = bench::run_case(c, o);
-      const auto& r = outcomes[i];
-      const std::lock_guard<std::mutex> lock(console);
-      std::fprintf(stderr, "zenith-bench: [%zu/%zu] %s: %s in %.1f s%s%s\n", i + 1, cases.size(),
-                   c.name.c_str(), bench::to_string(r.verdict), r.wall_s,
-                   r.error.empty() ? "" : ": ", r.error.c_str());
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cases.size())); ++j) {
-    pool.emplace_back(worker);
-  }
-  for (auto& t : pool) t.join();
+  campaign.out_dir = out_dir;
+  campaign.run.controller_path = options.controller_path;
+  campaign.run.plant_path = options.plant_path;
+  campaign.run.canbus_path = options.canbus_path;
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  const std::vector<bench::CaseOutcome> outcomes = bench::run_campaign(cases, campaign);
   int failed = 0, errors = 0;
   for (const auto& r : outcomes) {
     failed += r.verdict == bench::Verdict::kFail ? 1 : 0;
@@ -150,25 +197,14 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out_dir);
   bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
   bench::write_junit_xml(std::filesystem::path(out_dir) / "junit.xml", outcomes);
-  std::printf("%-28s %-7s %12s %12s %12s  %s\n", "case", "verdict", "rms_deg", "max_deg",
-              "fault_ms", "failed criteria");
-  for (const auto& r : outcomes) {
-    std::string failing;
-    for (const auto& cr : r.criteria) {
-      if (!cr.passed)
-        failing += fmt::format("{}{}={:.4g} ({} {})", failing.empty() ? "" : ", ", cr.metric,
-                               cr.value, cr.bound, cr.limit);
-    }
-    const auto get = [&](const char* k) {
-      const auto it = r.metrics.find(k);
-      return it == r.metrics.end() ? std::nan("") : it->second;
-    };
-    std::printf("%-28s %-7s %12.5f %12.5f %12.1f  %s\n", r.name.c_str(),
-                bench::to_string(r.verdict), get("pointing_error_rms_deg"),
-                get("pointing_error_max_deg"), get("fault_detect_ms"), failing.c_str());
-  }
+  bench::print_table(outcomes);
+  if (!no_report && !bench::interrupted()) make_report(out_dir);
   std::printf("zenith-bench: %zu case(s): %zu passed, %d failed, %d errors; %s/summary.json\n",
               outcomes.size(), outcomes.size() - static_cast<std::size_t>(failed + errors), failed,
               errors, out_dir.c_str());
+  if (bench::interrupted()) {
+    std::fprintf(stderr, "zenith-bench: interrupted\n");
+    return 2;
+  }
   return errors > 0 ? 2 : (failed > 0 ? 1 : 0);
 }

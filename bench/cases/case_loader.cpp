@@ -251,12 +251,7 @@ std::optional<Window> parse_window(const YamlReader& r, const Entry& w, double d
   return win;
 }
 
-Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s) {
-  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "window"});
-  if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
-  Criterion c;
-  c.line = item.loc.line;
-  const Entry& m = f.require("metric");
+std::string metric_name(const YamlReader& r, const Entry& m) {
   std::string names;
   bool known = false;
   for (const auto n : kMetricNames) {
@@ -264,7 +259,15 @@ Criterion parse_criterion(const YamlReader& r, const Entry& item, double duratio
     known = known || (m.value.IsScalar() && m.value.Scalar() == n);
   }
   if (!known) r.expected(m.value, m.loc, fmt::format("a metric (one of {})", names));
-  c.metric = m.value.Scalar();
+  return m.value.Scalar();
+}
+
+Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s) {
+  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "window"});
+  if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
+  Criterion c;
+  c.line = item.loc.line;
+  c.metric = metric_name(r, f.require("metric"));
   const Entry* max = f.find("max");
   const Entry* min = f.find("min");
   if ((max != nullptr) == (min != nullptr)) r.fail(item.loc, "give exactly one of max and min");
@@ -273,6 +276,68 @@ Criterion parse_criterion(const YamlReader& r, const Entry& item, double duratio
   c.value = r.number(b.value, b.loc);
   if (const Entry* w = f.find("window")) c.window = parse_window(r, *w, duration_s);
   return c;
+}
+
+Comparison parse_comparison(const YamlReader& r, const Entry& item, double duration_s,
+                            const std::string& own_name) {
+  const Fields f(r, item.value, item.loc,
+                 {"metric", "against", "max_ratio", "min_ratio", "window"});
+  Comparison c;
+  c.line = item.loc.line;
+  c.metric = metric_name(r, f.require("metric"));
+  c.against = identifier(r, f.require("against"), "-", "a case name of [a-z0-9-]+");
+  if (c.against == own_name) r.fail(f.require("against").loc, "a case cannot compare with itself");
+  const Entry* max = f.find("max_ratio");
+  const Entry* min = f.find("min_ratio");
+  if ((max != nullptr) == (min != nullptr)) {
+    r.fail(item.loc, "a criterion with `against` needs exactly one of max_ratio and min_ratio");
+  }
+  c.bound = max != nullptr ? Criterion::Bound::kMax : Criterion::Bound::kMin;
+  c.ratio = positive(r, max != nullptr ? *max : *min);
+  if (const Entry* w = f.find("window")) c.window = parse_window(r, *w, duration_s);
+  return c;
+}
+
+// The bench's own faults: on the bus (zenith-canbus fault rules) and on the controller process.
+void parse_bench_fault(const YamlReader& r, const Entry& item, Fault& fault) {
+  if (fault.site == FaultSite::kController) {
+    const Fields f(r, item.value, item.loc, {"at_s", "target", "kind", "restart_after_s"});
+    if (fault.kind != "crash") {
+      r.expected(f.require("kind").value, f.require("kind").loc, "a controller fault kind (crash)");
+    }
+    if (const Entry* e = f.find("restart_after_s")) fault.restart_after_s = positive(r, *e);
+    return;
+  }
+  const Fields f(
+      r, item.value, item.loc,
+      {"at_s", "duration_s", "target", "kind", "probability", "id", "mask", "seed", "delay_ms"});
+  const Entry& kind = f.require("kind");
+  if (fault.kind != "frame_loss" && fault.kind != "frame_delay") {
+    r.expected(kind.value, kind.loc, "a bus fault kind (frame_loss, frame_delay)");
+  }
+  if (const Entry* e = f.find("duration_s")) fault.duration_s = positive(r, *e);
+  if (const Entry* e = f.find("probability")) {
+    fault.probability = r.number_in(e->value, e->loc, 0.0, 1.0);
+    if (fault.probability <= 0.0) r.expected(e->value, e->loc, "a probability in (0, 1]");
+  }
+  if (const Entry* e = f.find("id")) {
+    fault.filter_id = static_cast<std::uint32_t>(r.integer(e->value, e->loc, 0, 0x7FF));
+    fault.filter_mask = 0x7FF;
+  }
+  if (const Entry* e = f.find("mask")) {
+    if (f.find("id") == nullptr) r.fail(e->loc, "a mask needs an id");
+    fault.filter_mask = static_cast<std::uint32_t>(r.integer(e->value, e->loc, 0, 0x7FF));
+  }
+  if (const Entry* e = f.find("seed")) {
+    fault.seed = static_cast<std::uint64_t>(r.integer(e->value, e->loc, 0, INT64_MAX));
+  }
+  const Entry* delay = f.find("delay_ms");
+  if (fault.kind == "frame_delay") {
+    fault.delay_ms =
+        r.number_in(f.require("delay_ms").value, f.require("delay_ms").loc, 0.001, 1000.0);
+  } else if (delay != nullptr) {
+    r.fail(delay->loc, "only for kind frame_delay");
+  }
 }
 
 Fault parse_fault(const YamlReader& r, const Entry& item) {
@@ -291,6 +356,13 @@ Fault parse_fault(const YamlReader& r, const Entry& item) {
   fault.target = r.string(target.value, target.loc);
   const Entry kind = field("kind");
   fault.kind = r.string(kind.value, kind.loc);
+  if (fault.target == "bus") fault.site = FaultSite::kBus;
+  if (fault.target == "controller") fault.site = FaultSite::kController;
+  if (fault.site != FaultSite::kPlant) {
+    parse_bench_fault(r, item, fault);
+  } else if (const YAML::Node d = item.value["duration_s"]; d && d.IsScalar()) {
+    fault.duration_s = d.as<double>(0.0);  // validated by the plant
+  }
   return fault;
 }
 
@@ -375,7 +447,11 @@ TestCase load_case(const std::filesystem::path& path) {
   }
   if (const Entry* e = f.find("criteria")) {
     for (const Entry& item : r.list(e->value, e->loc)) {
-      tc.criteria.push_back(parse_criterion(r, item, tc.duration_s));
+      if (item.value.IsMap() && item.value["against"]) {
+        tc.comparisons.push_back(parse_comparison(r, item, tc.duration_s, tc.name));
+      } else {
+        tc.criteria.push_back(parse_criterion(r, item, tc.duration_s));
+      }
     }
   }
   return tc;

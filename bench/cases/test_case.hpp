@@ -105,18 +105,35 @@ struct OpaqueNode {
   int line = 0;
 };
 
+/// Where a fault acts. Plant faults go to zenith-plant's timeline (plant/faults/fault_file.hpp);
+/// the bench itself applies the others: bus faults as zenith-canbus fault rules, controller
+/// faults by killing (and restarting) the controller process.
+enum class FaultSite { kPlant, kBus, kController };
+
 struct Fault {
   double at_s = 0.0;
-  std::string target;
+  std::optional<double> duration_s;  ///< absent: to the end of the case
+  std::string target;  ///< "bus", "controller", or a plant target (encoder_2, drive_1, ...)
   std::string kind;
-  OpaqueNode node;  ///< the whole entry, validated by the plant
+  OpaqueNode node;  ///< the whole entry; a plant fault's is validated by the plant
+  FaultSite site = FaultSite::kPlant;
+  // Bus faults (kind frame_loss or frame_delay), on frames whose id & mask == id & mask.
+  double probability = 1.0;  ///< of each matching frame being affected
+  std::uint32_t filter_id = 0;
+  std::uint32_t filter_mask = 0;  ///< 0: every frame
+  std::uint64_t seed = 1;         ///< the bus's draw: the same seed loses the same frames
+  double delay_ms = 0.0;          ///< frame_delay
+  // Controller faults (kind crash: SIGKILL).
+  std::optional<double> restart_after_s;  ///< started again this long after; absent: not
 };
 
-inline constexpr std::array<std::string_view, 11> kMetricNames = {
+inline constexpr std::array<std::string_view, 17> kMetricNames = {
     "pointing_error_rms_deg",   "pointing_error_p95_deg", "pointing_error_max_deg",
     "estimation_error_rms_deg", "settle_time_s",          "sync_jitter_p99_us",
     "sync_jitter_max_us",       "deadline_misses",        "telemetry_lost",
-    "fault_detect_ms",          "safe_state_ms"};
+    "fault_detect_ms",          "safe_state_ms",          "target_latency_p99_us",
+    "target_latency_max_us",    "targets_missed",         "targets_outside_limits",
+    "track_error_rms_deg",      "track_error_max_deg"};
 
 struct Window {
   double from_s = 0.0;
@@ -129,6 +146,18 @@ struct Criterion {
   Bound bound = Bound::kMax;
   double value = 0.0;
   std::optional<Window> window;  ///< seconds from case start; the whole case when absent
+  int line = 0;
+};
+
+/// A comparison criterion: this case's metric divided by the same metric of another case run in
+/// the same campaign (e.g. workspace mode against joint mode), bounded. The window, when given,
+/// applies to both.
+struct Comparison {
+  std::string metric;
+  std::string against;  ///< the other case's name
+  Criterion::Bound bound = Criterion::Bound::kMax;
+  double ratio = 0.0;  ///< max_ratio or min_ratio
+  std::optional<Window> window;
   int line = 0;
 };
 
@@ -149,6 +178,7 @@ struct TestCase {
   ControllerMode controller_mode = ControllerMode::kWorkspace;
   OpaqueNode controller_config;  ///< zenith-acu configuration (docs/acu-config.md)
   std::vector<Criterion> criteria;
+  std::vector<Comparison> comparisons;
 };
 
 }  // namespace zenith::bench

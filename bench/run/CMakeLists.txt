@@ -1,7 +1,14 @@
 # Running a case: processes, the clock, DDS, metrics and the verdict.
-add_library(zenith_bench_run case_run.cpp summary_json.cpp junit_xml.cpp)
+add_library(zenith_bench_run
+  case_run.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
+  child_process.cpp comparisons.cpp bus_choice.cpp summary_json.cpp junit_xml.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_run
-  PUBLIC zenith_bench_cases
-  PRIVATE zenith_bench_app zenith_acu zenith_plant_truth zenith_can_sim zenith_can_log zenith_dds fmt::fmt
-          zenith_warnings)
+  PUBLIC zenith_bench_cases zenith_acu zenith_plant_truth zenith_can_sim zenith_dds
+  PRIVATE zenith_bench_app zenith_plant_app zenith_can_log fmt::fmt zenith_warnings)
+
+zenith_add_test(zenith_bench_run_test
+  SOURCES test/case_metrics_test.cpp test/case_commands_test.cpp test/comparisons_test.cpp
+          test/bus_choice_test.cpp
+  LIBS zenith_bench_run
+  LABELS unit)

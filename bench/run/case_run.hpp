@@ -1,12 +1,12 @@
-// Running one test case in virtual time: a private bus (zenith-canbus), zenith-plant and the
-// controller under test as child processes (argument vectors, never a shell; they get SIGTERM if
-// the bench dies), the bench as the third bus participant holding the clock while it commands
-// the controller over DDS, then the metrics and the verdict (issue 6 §2, §4).
+// Running one test case: its processes (case_session.hpp), the trajectory as commands, the
+// case's bus and controller faults, then the evidence (case_artifacts.hpp), the metrics
+// (case_metrics.hpp) and the verdict against the case's criteria (issue 6 §2, §4).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +19,11 @@ struct RunOptions {
   std::string plant_path;
   std::string canbus_path;
   std::filesystem::path out_dir;  ///< the case's private run directory (created)
-  int dds_domain = 0;  ///< 0: lease a free one (tools/dds/domain_lease.hpp)
+  int dds_domain = 0;             ///< 0: lease a free one (tools/dds/domain_lease.hpp)
+  std::optional<TimeMode> time;   ///< overrides the case's time mode
+  std::string bus = "sim";        ///< "sim" (a private built-in bus) or "socketcan:IFACE"
+  /// Windows other cases' comparisons need this case's metrics over (CaseOutcome::windows).
+  std::vector<Window> extra_windows;
 };
 
 struct CriterionResult {
@@ -29,6 +33,11 @@ struct CriterionResult {
   double value = 0;
   bool passed = false;
   bool available = true;  ///< false: the metric could not be computed in this case
+  // A comparison criterion: value = this case's metric / the other case's (bound "max_ratio"
+  // or "min_ratio", limit the ratio).
+  std::string against;
+  double own_value = 0;
+  double other_value = 0;
 };
 
 enum class Verdict { kPass, kFail, kError };
@@ -41,9 +50,14 @@ struct CaseOutcome {
   std::vector<CriterionResult> criteria;
   std::string error;  ///< why the case could not run (verdict error)
   double wall_s = 0;
+  std::string time;  ///< "virtual" or "realtime"
+  std::string bus;   ///< "sim" or "socketcan:IFACE"
+  /// The metrics over each of RunOptions::extra_windows.
+  std::vector<std::pair<Window, std::map<std::string, double>>> windows;
+  std::vector<std::string> notes;  ///< what happened that the metrics do not say
 };
 
-/// Runs a virtual-time case. Never throws: set-up failures give verdict error with the reason.
+/// Runs a case. Never throws: set-up failures give verdict error with the reason.
 CaseOutcome run_case(const TestCase& test_case, const RunOptions& options);
 
 }  // namespace zenith::bench

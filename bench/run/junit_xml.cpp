@@ -55,7 +55,10 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
     }
     for (const auto& r : c.criteria) {
       if (r.passed) continue;
-      out << fmt::format("    <failure message=\"{} = {} ({} {})\"/>\n", escaped(r.metric), r.value,
+      const std::string what = r.against.empty()
+                                   ? r.metric
+                                   : fmt::format("{} / {} of {}", r.metric, r.metric, r.against);
+      out << fmt::format("    <failure message=\"{} = {} ({} {})\"/>\n", escaped(what), r.value,
                          r.bound, r.limit);
     }
     out << "  </testcase>\n";

@@ -34,9 +34,14 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseOutcome& c = cases[i];
     out << (i ? ",\n  " : "\n  ") << "{\"name\": " << quoted(c.name)
-        << ", \"verdict\": " << quoted(to_string(c.verdict))
-        << ", \"wall_s\": " << number(c.wall_s);
+        << ", \"verdict\": " << quoted(to_string(c.verdict)) << ", \"wall_s\": " << number(c.wall_s)
+        << ", \"time\": " << quoted(c.time) << ", \"bus\": " << quoted(c.bus);
     if (!c.error.empty()) out << ", \"error\": " << quoted(c.error);
+    if (!c.notes.empty()) {
+      out << ", \"notes\": [";
+      for (std::size_t j = 0; j < c.notes.size(); ++j) out << (j ? ", " : "") << quoted(c.notes[j]);
+      out << "]";
+    }
     out << ", \"metrics\": {";
     bool first = true;
     for (const auto& [k, v] : c.metrics) {
@@ -46,9 +51,14 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
     out << "}, \"criteria\": [";
     for (std::size_t j = 0; j < c.criteria.size(); ++j) {
       const CriterionResult& r = c.criteria[j];
-      out << (j ? ", " : "") << "{\"metric\": " << quoted(r.metric) << ", " << quoted(r.bound)
-          << ": " << number(r.limit) << ", \"value\": " << number(r.value)
-          << ", \"passed\": " << (r.passed ? "true" : "false") << "}";
+      out << (j ? ", " : "") << "{\"metric\": " << quoted(r.metric);
+      if (!r.against.empty()) {
+        out << ", \"against\": " << quoted(r.against) << ", \"own_value\": " << number(r.own_value)
+            << ", \"other_value\": " << number(r.other_value);
+      }
+      out << ", " << quoted(r.bound) << ": " << number(r.limit)
+          << ", \"value\": " << number(r.value) << ", \"passed\": " << (r.passed ? "true" : "false")
+          << "}";
     }
     out << "]}";
   }

@@ -360,5 +360,77 @@ TEST(FindCases, DirectoriesAreSortedAndMissingPathsNamed) {
   }
 }
 
+TEST(CaseLoader, BusAndControllerFaultsAreTheBenchsOwn) {
+  const auto dir = test_dir();
+  const auto path = write_file(dir / "case.yaml", std::string(kHeader) + R"(trajectory: {kind: hold}
+faults:
+  - {at_s: 1, target: encoder_2, kind: dropout, duration_s: 0.5}
+  - {at_s: 2, duration_s: 3, target: bus, kind: frame_loss, probability: 0.01, id: 0x181, seed: 9}
+  - {at_s: 3, target: bus, kind: frame_delay, delay_ms: 2.5, id: 0x180, mask: 0x7F0}
+  - {at_s: 4, target: controller, kind: crash, restart_after_s: 0.5}
+)");
+  const TestCase tc = load_case(path);
+  ASSERT_EQ(tc.faults.size(), 4u);
+  EXPECT_EQ(tc.faults[0].site, FaultSite::kPlant);
+  EXPECT_EQ(tc.faults[0].duration_s, 0.5);
+  const Fault& loss = tc.faults[1];
+  EXPECT_EQ(loss.site, FaultSite::kBus);
+  EXPECT_DOUBLE_EQ(loss.probability, 0.01);
+  EXPECT_EQ(loss.filter_id, 0x181u);
+  EXPECT_EQ(loss.filter_mask, 0x7FFu);
+  EXPECT_EQ(loss.seed, 9u);
+  EXPECT_EQ(loss.duration_s, 3.0);
+  EXPECT_EQ(tc.faults[2].filter_mask, 0x7F0u);
+  EXPECT_DOUBLE_EQ(tc.faults[2].delay_ms, 2.5);
+  EXPECT_EQ(tc.faults[3].site, FaultSite::kController);
+  EXPECT_EQ(tc.faults[3].restart_after_s, 0.5);
+}
+
+TEST(CaseLoader, BadBenchFaultsNameTheirLineAndField) {
+  const auto dir = test_dir();
+  const auto error = [&](const std::string& fault) {
+    return load_error(write_file(
+        dir / "case.yaml",
+        std::string(kHeader) + "trajectory: {kind: hold}\nfaults:\n  - " + fault + "\n"));
+  };
+  EXPECT_THAT(error("{at_s: 1, target: bus, kind: frame_loss, probability: 1.5}"),
+              HasSubstr("case.yaml:6: faults[0].probability"));
+  EXPECT_THAT(error("{at_s: 1, target: bus, kind: babble}"), HasSubstr("frame_loss, frame_delay"));
+  EXPECT_THAT(error("{at_s: 1, target: bus, kind: frame_loss, delay_ms: 3}"),
+              HasSubstr("only for kind frame_delay"));
+  EXPECT_THAT(error("{at_s: 1, target: bus, kind: frame_loss, id: 0x800}"), HasSubstr("id"));
+  EXPECT_THAT(error("{at_s: 1, target: controller, kind: hang}"), HasSubstr("crash"));
+  EXPECT_THAT(error("{at_s: 1, target: controller, kind: crash, extra: 1}"), HasSubstr("extra"));
+}
+
+TEST(CaseLoader, ComparisonCriteriaNameTheOtherCase) {
+  const auto dir = test_dir();
+  const auto path = write_file(dir / "case.yaml", std::string(kHeader) + R"(trajectory: {kind: hold}
+criteria:
+  - {metric: pointing_error_rms_deg, max: 0.1}
+  - {metric: pointing_error_rms_deg, against: joint-run, max_ratio: 0.2, window: {from_s: 5}}
+)");
+  const TestCase tc = load_case(path);
+  ASSERT_EQ(tc.criteria.size(), 1u);
+  ASSERT_EQ(tc.comparisons.size(), 1u);
+  EXPECT_EQ(tc.comparisons[0].against, "joint-run");
+  EXPECT_EQ(tc.comparisons[0].bound, Criterion::Bound::kMax);
+  EXPECT_DOUBLE_EQ(tc.comparisons[0].ratio, 0.2);
+  EXPECT_DOUBLE_EQ(tc.comparisons[0].window->from_s, 5.0);
+  const auto bad = [&](const std::string& criterion) {
+    return load_error(write_file(
+        dir / "bad.yaml",
+        std::string(kHeader) + "trajectory: {kind: hold}\ncriteria:\n  - " + criterion + "\n"));
+  };
+  EXPECT_THAT(bad("{metric: pointing_error_rms_deg, against: other, max: 0.2}"),
+              HasSubstr("bad.yaml:6: criteria[0].max: unknown key"));
+  EXPECT_THAT(bad("{metric: pointing_error_rms_deg, against: other}"),
+              HasSubstr("exactly one of max_ratio and min_ratio"));
+  EXPECT_THAT(bad("{metric: pointing_error_rms_deg, against: a-case, max_ratio: 0.2}"),
+              HasSubstr("cannot compare with itself"));
+  EXPECT_THAT(bad("{metric: pointing_error_rms_deg, against: other, max_ratio: -1}"),
+              HasSubstr("max_ratio"));
+}
+
 }  // namespace
 }  // namespace zenith::bench

@@ -1,0 +1,127 @@
+#include "bench/app/campaign.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "bench/app/process_configs.hpp"
+#include "bench/cases/case_loader.hpp"
+#include "bench/run/bus_choice.hpp"
+#include "bench/run/comparisons.hpp"
+#include "tools/config/yaml_reader.hpp"
+
+namespace zenith::bench {
+namespace {
+
+const char* time_name(TimeMode m) { return m == TimeMode::kVirtual ? "virtual" : "realtime"; }
+
+}  // namespace
+
+void add_compared_cases(std::vector<TestCase>& cases) {
+  for (;;) {
+    const std::vector<std::string> missing = missing_references(cases);
+    if (missing.empty()) return;
+    for (const std::string& name : missing) {
+      const TestCase* referrer = nullptr;
+      for (const TestCase& c : cases) {
+        for (const Comparison& cmp : c.comparisons) {
+          if (cmp.against == name && referrer == nullptr) referrer = &c;
+        }
+      }
+      bool found = false;
+      for (const auto& file : find_cases({referrer->source.parent_path().string()})) {
+        TestCase other = load_case(file);
+        if (other.name != name) continue;
+        check_process_configs(other);
+        fmt::print(stderr, "zenith-bench: {} compares against {}: running {} too\n", referrer->name,
+                   name, file.string());
+        cases.push_back(std::move(other));
+        found = true;
+        break;
+      }
+      if (!found) {
+        int line = 0;
+        for (const Comparison& cmp : referrer->comparisons) {
+          if (cmp.against == name) line = cmp.line;
+        }
+        throw config::ConfigError(fmt::format("{}:{}: criteria.against: no case named {} in {}",
+                                              referrer->source.string(), line, name,
+                                              referrer->source.parent_path().string()));
+      }
+    }
+  }
+}
+
+std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
+                                      const CampaignOptions& options) {
+  std::vector<CaseOutcome> outcomes(cases.size());
+  const auto windows = comparison_windows(cases);
+  std::mutex console;
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < cases.size(); i = next++) {
+      const TestCase& c = cases[i];
+      RunOptions o = options.run;
+      o.out_dir = options.out_dir / c.name;
+      o.extra_windows = windows[i];
+      const TimeMode time = o.time.value_or(c.time);
+      std::string bus_reason;
+      try {
+        const BusChoice choice = choose_bus(options.bus, time);
+        o.bus = choice.bus;
+        bus_reason = choice.reason;
+      } catch (const std::exception& e) {
+        outcomes[i].name = c.name;
+        outcomes[i].error = e.what();
+        continue;
+      }
+      {
+        const std::lock_guard<std::mutex> lock(console);
+        fmt::print(stderr, "zenith-bench: [{}/{}] {} ({:.0f} s {}, bus {}: {}) ...\n", i + 1,
+                   cases.size(), c.name, c.duration_s, time_name(time), o.bus, bus_reason);
+      }
+      outcomes[i] = run_case(c, o);
+      const auto& r = outcomes[i];
+      const std::lock_guard<std::mutex> lock(console);
+      fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}\n", i + 1, cases.size(),
+                 c.name, to_string(r.verdict), r.wall_s, r.error.empty() ? "" : ": ", r.error);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(options.jobs, static_cast<int>(cases.size())); ++j) {
+    pool.emplace_back(worker);
+  }
+  for (auto& t : pool) t.join();
+  apply_comparisons(cases, outcomes);
+  return outcomes;
+}
+
+void print_table(const std::vector<CaseOutcome>& outcomes) {
+  std::printf("%-28s %-7s %-8s %11s %11s %10s %9s  %s\n", "case", "verdict", "time", "rms_deg",
+              "max_deg", "jitter_us", "fault_ms", "failed criteria");
+  for (const auto& r : outcomes) {
+    std::string failing;
+    for (const auto& cr : r.criteria) {
+      if (cr.passed) continue;
+      const std::string what =
+          cr.against.empty() ? cr.metric : fmt::format("{} vs {}", cr.metric, cr.against);
+      failing += fmt::format("{}{}={:.4g} ({} {})", failing.empty() ? "" : ", ", what, cr.value,
+                             cr.bound, cr.limit);
+    }
+    const auto get = [&](const char* k) {
+      const auto it = r.metrics.find(k);
+      return it == r.metrics.end() ? std::nan("") : it->second;
+    };
+    std::printf("%-28s %-7s %-8s %11.5f %11.5f %10.1f %9.1f  %s\n", r.name.c_str(),
+                to_string(r.verdict), r.time.c_str(), get("pointing_error_rms_deg"),
+                get("pointing_error_max_deg"), get("sync_jitter_p99_us"), get("fault_detect_ms"),
+                failing.c_str());
+  }
+}
+
+}  // namespace zenith::bench

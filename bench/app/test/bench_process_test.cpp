@@ -1,0 +1,128 @@
+// zenith-bench as a process: no child outlives it, whether it is interrupted (Ctrl-C: the
+// summary is still written, exit 2) or killed (the children's parent-death signal).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench/cases/test/case_files.hpp"
+
+extern char** environ;
+
+namespace {
+
+using namespace std::chrono_literals;
+using zenith::bench::test::test_dir;
+using zenith::bench::test::write_file;
+
+// A case that runs long enough to be caught running.
+constexpr const char* kLongCase = R"(name: long-hold
+description: "Holds for ten virtual minutes"
+duration_s: 600
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+plant: {profile: ideal}
+)";
+
+pid_t spawn_bench(const std::filesystem::path& dir) {
+  std::vector<std::string> args{
+      ZENITH_BENCH_PATH,      "run",        (dir / "long.yaml").string(), "--out",
+      (dir / "out").string(), "--no-report"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  return pid;
+}
+
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+bool alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return false;
+  const auto close = line.rfind(')');
+  return close != std::string::npos && line[close + 2] != 'Z';
+}
+
+// The bench with its bus daemon, plant and controller running.
+std::vector<pid_t> wait_for_children(pid_t bench) {
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto kids = children_of(bench);
+    if (kids.size() >= 3) return kids;
+    std::this_thread::sleep_for(50ms);
+  }
+  return children_of(bench);
+}
+
+bool all_gone(const std::vector<pid_t>& pids, std::chrono::seconds within) {
+  const auto deadline = std::chrono::steady_clock::now() + within;
+  while (std::chrono::steady_clock::now() < deadline) {
+    bool any = false;
+    for (const pid_t p : pids) any = any || alive(p);
+    if (!any) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+TEST(BenchProcess, InterruptedItStopsItsChildrenAndStillWritesTheSummary) {
+  const auto dir = test_dir();
+  write_file(dir / "long.yaml", kLongCase);
+  const pid_t bench = spawn_bench(dir);
+  const auto kids = wait_for_children(bench);
+  ASSERT_GE(kids.size(), 3u) << "bus daemon, plant and controller";
+  std::this_thread::sleep_for(500ms);  // commanding has begun
+  kill(bench, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(bench, &status, 0), bench);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_TRUE(all_gone(kids, 20s));
+  std::ifstream summary(dir / "out" / "summary.json");
+  std::stringstream text;
+  text << summary.rdbuf();
+  EXPECT_NE(text.str().find("\"verdict\": \"error\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("interrupted"), std::string::npos) << text.str();
+}
+
+TEST(BenchProcess, KilledItLeavesNoChildBehind) {
+  const auto dir = test_dir();
+  write_file(dir / "long.yaml", kLongCase);
+  const pid_t bench = spawn_bench(dir);
+  const auto kids = wait_for_children(bench);
+  ASSERT_GE(kids.size(), 3u);
+  kill(bench, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(bench, &status, 0), bench);
+  EXPECT_TRUE(all_gone(kids, 20s));
+}
+
+}  // namespace

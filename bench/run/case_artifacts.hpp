@@ -1,0 +1,14 @@
+// The evidence of a case in its run folder: the bus traffic (bus.log, candump -L), the
+// controller's telemetry (telemetry.csv) and the plant's truth (truth.csv), all in case time.
+// tools/report reads them by column name.
+#pragma once
+
+#include <filesystem>
+
+#include "bench/run/case_metrics.hpp"
+
+namespace zenith::bench {
+
+void write_artifacts(const std::filesystem::path& dir, const Collected& data);
+
+}  // namespace zenith::bench

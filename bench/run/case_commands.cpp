@@ -1,0 +1,61 @@
+#include "bench/run/case_commands.hpp"
+
+#include <cmath>
+
+#include "bench/cases/trajectory_table.hpp"
+
+namespace zenith::bench {
+namespace {
+
+std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+}  // namespace
+
+std::vector<Command> commands_for(const TestCase& c) {
+  std::vector<Command> out;
+  const std::int64_t start = to_ns(c.start_s);
+  if (const auto* h = std::get_if<HoldTrajectory>(&c.trajectory)) {
+    if (h->at) out.push_back({zenith_acu_kCommandPointTo, start, h->at->az_deg, h->at->el_deg, {}});
+  } else if (const auto* s = std::get_if<StepTrajectory>(&c.trajectory)) {
+    out.push_back({zenith_acu_kCommandPointTo, start, s->from.az_deg, s->from.el_deg, {}});
+    out.push_back(
+        {zenith_acu_kCommandPointTo, start + to_ns(s->at_s), s->to.az_deg, s->to.el_deg, {}});
+  } else if (const auto* p = std::get_if<PointsTrajectory>(&c.trajectory)) {
+    double t = c.start_s;
+    for (const auto& d : p->points) {
+      out.push_back({zenith_acu_kCommandPointTo, to_ns(t), d.at.az_deg, d.at.el_deg, {}});
+      t += d.dwell_s;
+    }
+  } else {
+    Command track{zenith_acu_kCommandProgramTrack, start, 0, 0, {}};
+    for (const TablePoint& row : expand_trajectory(c, 0.5)) {
+      if (row.el_deg < kMinTableElevationDeg) continue;
+      track.points.push_back({to_ns(row.t_s), row.az_deg, row.el_deg});
+    }
+    if (track.points.size() >= 2) out.push_back(std::move(track));
+  }
+  return out;
+}
+
+std::vector<Command> commands_after_restart(const std::vector<Command>& commands,
+                                            std::int64_t now_ns, std::int64_t resume_ns) {
+  std::vector<Command> out;
+  const Command* in_effect = nullptr;
+  for (const Command& c : commands) {
+    if (c.at_ns <= now_ns) {
+      in_effect = &c;
+    } else {
+      out.push_back(c);
+    }
+  }
+  // A program track joins its table where the clock is (an acquisition slew first), so the
+  // same table serves again.
+  if (in_effect != nullptr) {
+    Command again = *in_effect;
+    again.at_ns = resume_ns;
+    out.insert(out.begin(), std::move(again));
+  }
+  return out;
+}
+
+}  // namespace zenith::bench

@@ -1,0 +1,32 @@
+// What a case's trajectory becomes on the controller's command topic (controller/acu/acu.idl):
+// point-to commands for fixed directions, steps and dwell points; one program track (0.5 s
+// table) for everything that moves. Times are case time (ns from case start).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "acu.h"
+#include "bench/cases/test_case.hpp"
+
+namespace zenith::bench {
+
+struct Command {
+  std::uint8_t kind = 0;  ///< zenith_acu_kCommand*
+  std::int64_t at_ns = 0;
+  double az_deg = 0, el_deg = 0;
+  std::vector<zenith_acu_TrackPoint> points;  ///< program track, t_ns in case time
+};
+
+/// Lowest elevation a table point may ask for: the controller refuses tables that leave the
+/// workspace (about 10°); the bench trims a pass to the part above this.
+inline constexpr double kMinTableElevationDeg = 15.0;
+
+std::vector<Command> commands_for(const TestCase& test_case);
+
+/// After a controller restart at `now_ns`: the command in effect then (sent again, to apply at
+/// `resume_ns`), followed by those still to come.
+std::vector<Command> commands_after_restart(const std::vector<Command>& commands,
+                                            std::int64_t now_ns, std::int64_t resume_ns);
+
+}  // namespace zenith::bench

@@ -1,0 +1,323 @@
+#include "bench/run/case_session.hpp"
+
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "bench/run/interrupt.hpp"
+#include "can_frames/bus/real_time_clock.hpp"
+#include "controller/acu/acu_dds.hpp"
+#include "plant/truth/truth_publisher.hpp"
+
+namespace zenith::bench {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kS = 1'000'000'000;
+using std::chrono::steady_clock;
+
+std::string describe_exit(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return fmt::format("signal {}", WTERMSIG(status));
+  return "unknown status";
+}
+
+bool operational(std::uint8_t state) {
+  return state == zenith_acu_kStateHolding || state == zenith_acu_kStateTracking ||
+         state == zenith_acu_kStateStandby;
+}
+
+}  // namespace
+
+CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
+    : case_(c),
+      options_(o),
+      virtual_(o.time == TimeMode::kVirtual),
+      participant_(o.dds_domain),
+      command_writer_(dds::make_writer(participant_, zenith_acu_AcuCommand_desc,
+                                       ctl::kAcuCommandTopic, dds::reliable_stream_qos().get())),
+      telemetry_(participant_, zenith_acu_AcuTelemetry_desc, ctl::kAcuTelemetryTopic,
+                 dds::reliable_stream_qos().get()),
+      acks_(participant_, zenith_acu_AcuCommandAck_desc, ctl::kAcuAckTopic,
+            dds::reliable_stream_qos().get()),
+      truth_(participant_, zenith_plant_PlantTruth_desc, plant::kTruthTopic,
+             dds::reliable_stream_qos().get()),
+      status_(participant_, zenith_acu_AcuStatus_desc, ctl::kAcuStatusTopic,
+              dds::latest_state_qos().get()),
+      events_(participant_, zenith_plant_PlantEvent_desc, plant::kEventTopic,
+              dds::reliable_stream_qos().get()) {
+  if (o.bus == "sim") {
+    daemon_ = std::make_unique<can::sim::DaemonProcess>(o.canbus_path, virtual_);
+    control_ = std::make_unique<can::sim::SimBusControl>(daemon_->socket_path());
+    bus_uri_ = daemon_->uri();
+  } else {
+    if (virtual_) throw std::runtime_error("virtual time needs the built-in bus (--bus sim)");
+    bus_uri_ = o.bus;
+  }
+  can::BusOptions bo;
+  bo.client_name = "test";
+  keeper_ = can::open_bus(bus_uri_, bo);
+  t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
+  if (!virtual_) capture_ = std::thread([this] { capture_loop(); });
+  plant_ = std::make_unique<ChildProcess>(
+      o.plant_path,
+      std::vector<std::string>{"--bus", bus_uri_, "--config", (o.dir / "plant.yaml").string(),
+                               "--dds-domain", std::to_string(o.dds_domain),
+                               "--wait-for-truth-readers", "1"},
+      o.dir / "plant.stderr");
+  // Real time: the controller configures the nodes as soon as it starts, so the plant must be
+  // up. Virtual time: nothing moves before the daemon has all three participants.
+  if (!virtual_) wait_for_plant();
+  start_controller();
+}
+
+CaseSession::~CaseSession() {
+  if (acu_ && !acu_->exited()) {
+    acu_->signal(SIGTERM);
+    if (virtual_) {
+      // The controller shuts down in virtual time: keep the clock running until it is gone.
+      try {
+        for (int i = 0; i < 1000 && !acu_->exited(); ++i) run_until(now() + 10 * kMs);
+      } catch (const std::exception&) {  // interrupted or the bus ended: stop it below
+      }
+    }
+    acu_->stop();
+  }
+  stop_capture_ = true;
+  if (capture_.joinable()) capture_.join();
+  keeper_.reset();
+  plant_.reset();
+}
+
+std::int64_t CaseSession::bus_now() { return keeper_->clock().now_ns(); }
+std::int64_t CaseSession::now() { return bus_now() - t0_ns_; }
+
+void CaseSession::throw_if_exited(const char* what) {
+  if (plant_ && plant_->exited()) {
+    throw std::runtime_error(fmt::format("zenith-plant exited {} ({}; see plant.stderr)", what,
+                                         describe_exit(plant_->wait_status())));
+  }
+  if (acu_ && acu_->exited()) {
+    throw std::runtime_error(fmt::format("the controller exited {} ({}; see controller.stderr)",
+                                         what, describe_exit(acu_->wait_status())));
+  }
+}
+
+void CaseSession::capture_loop() {
+  can::TimedFrame f;
+  std::vector<can::TimedFrame> batch;
+  while (!stop_capture_.load()) {
+    const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
+    if (st == can::BusStatus::kOk) {
+      if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
+      f.t_ns -= t0_ns_;
+      const std::lock_guard<std::mutex> lock(frames_mutex_);
+      data_.frames.push_back(f);
+    } else if (st != can::BusStatus::kTimeout) {
+      return;  // the bus ended: run_until notices the processes going
+    }
+  }
+}
+
+void CaseSession::wait_for_plant() {
+  const auto deadline = steady_clock::now() + std::chrono::seconds(30);
+  while (heartbeats_.load() == 0) {
+    throw_if_exited("at start");
+    if (interrupted()) throw Interrupted();
+    if (steady_clock::now() > deadline) {
+      throw std::runtime_error("the plant sent no boot-up or heartbeat within 30 s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+void CaseSession::start_controller() {
+  std::vector<std::string> args{
+      "--bus",
+      bus_uri_,
+      "--dds-domain",
+      std::to_string(options_.dds_domain),
+      "--wait-for-readers",
+      "1",
+      "--no-lock-memory",
+      "--mode",
+      case_.controller_mode == ControllerMode::kJoint ? "joint" : "workspace"};
+  if (options_.acu_config) {
+    args.push_back("--config");
+    args.push_back((options_.dir / "acu.yaml").string());
+  }
+  acu_ = std::make_unique<ChildProcess>(options_.controller_path, args,
+                                        options_.dir / "controller.stderr", acu_starts_ > 0);
+  if (virtual_ && acu_starts_ == 0) control_->start(3);
+  ++acu_starts_;
+  wait_for_controller();
+}
+
+void CaseSession::wait_for_controller() {
+  const auto deadline = steady_clock::now() + std::chrono::seconds(30);
+  if (virtual_) {
+    // Joined: the daemon lists it (the clock is held by us meanwhile).
+    for (;;) {
+      int n = 0;
+      for (const auto& cl : control_->statistics().clients) {
+        n += (cl.name == "plant" || cl.name == "acu" || cl.name == "test") ? 1 : 0;
+      }
+      if (n == 3) return;
+      throw_if_exited("at start");
+      if (interrupted()) throw Interrupted();
+      if (steady_clock::now() > deadline) {
+        throw std::runtime_error("the plant and the controller did not join the bus within 30 s");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  // Real time: up once its telemetry says it is ready for commands.
+  const std::size_t before = telemetry_raw_.size();
+  for (;;) {
+    telemetry_.take(telemetry_raw_, 1'000'000);
+    for (std::size_t i = before; i < telemetry_raw_.size(); ++i) {
+      if (operational(telemetry_raw_[i].state)) return;
+    }
+    throw_if_exited("at start");
+    if (interrupted()) throw Interrupted();
+    if (steady_clock::now() > deadline) {
+      throw std::runtime_error("the controller was not ready for commands within 30 s");
+    }
+    telemetry_.wait(std::chrono::milliseconds(20));
+  }
+}
+
+void CaseSession::run_until(std::int64_t t) {
+  if (virtual_) {
+    can::TimedFrame f;
+    for (;;) {
+      if (interrupted()) throw Interrupted();
+      const auto st = keeper_->receive(f, t);
+      if (st == can::BusStatus::kOk) {
+        data_.frames.push_back(f);
+        continue;
+      }
+      if (st == can::BusStatus::kTimeout) return;
+      throw std::runtime_error("the bus ended");
+    }
+  }
+  can::RealTimeClock clock;
+  for (;;) {
+    if (interrupted()) throw Interrupted();
+    if (plant_->exited()) throw_if_exited("while the case ran");
+    const std::int64_t remaining = t - now();
+    if (remaining <= 0) return;
+    clock.sleep_until(bus_now() + std::min<std::int64_t>(remaining, 100 * kMs));
+    // Keep the DDS queues short while time runs.
+    telemetry_.take(telemetry_raw_, 1'000'000);
+    truth_.take(truth_raw_, 1'000'000);
+  }
+}
+
+void CaseSession::send(const Command& c) {
+  if (!dds::wait_for_matches(command_writer_.get(), 1, std::chrono::seconds(10))) {
+    throw std::runtime_error("the controller reads no commands");
+  }
+  zenith_acu_AcuCommand s{};
+  s.seq = ++seq_;
+  s.kind = c.kind;
+  s.at_ns = c.at_ns + t0_ns_;
+  s.az_deg = c.az_deg;
+  s.el_deg = c.el_deg;
+  s.mode = 1;
+  std::vector<zenith_acu_TrackPoint> points = c.points;
+  for (auto& p : points) p.t_ns += t0_ns_;
+  s.points._buffer = points.data();
+  s.points._length = static_cast<std::uint32_t>(points.size());
+  s.points._maximum = s.points._length;
+  s.points._release = false;
+  dds_write(command_writer_.get(), &s);
+  const auto deadline = steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    acks_.take(ack_log_);
+    for (const auto& a : ack_log_) {
+      if (a.command_seq != s.seq) continue;
+      if (a.result == zenith_acu_kAckRejected) {
+        throw std::runtime_error(fmt::format("the controller rejected command {} at {:.3f} s: {}",
+                                             s.seq, static_cast<double>(c.at_ns) * 1e-9, a.reason));
+      }
+      data_.commands.push_back(c);
+      return;
+    }
+    if (interrupted()) throw Interrupted();
+    if (steady_clock::now() > deadline) {
+      throw std::runtime_error(fmt::format("no acknowledgement of command {} within 10 s", s.seq));
+    }
+    acks_.wait(std::chrono::milliseconds(20));
+  }
+}
+
+void CaseSession::add_bus_faults(const std::vector<Fault>& faults) {
+  for (const Fault& f : faults) {
+    if (f.site != FaultSite::kBus) continue;
+    if (!control_) {
+      throw std::runtime_error(
+          fmt::format("{}: bus faults need the built-in bus (--bus sim)", case_.source.string()));
+    }
+    can::sim::FaultRule rule;
+    rule.action =
+        f.kind == "frame_delay" ? can::sim::FaultAction::kDelay : can::sim::FaultAction::kDrop;
+    rule.filter_id = f.filter_id;
+    rule.filter_mask = f.filter_mask;
+    rule.start_ns = t0_ns_ + static_cast<std::int64_t>(f.at_s * 1e9);
+    if (f.duration_s) rule.end_ns = rule.start_ns + static_cast<std::int64_t>(*f.duration_s * 1e9);
+    rule.value = static_cast<std::int64_t>(f.delay_ms * 1e6);
+    rule.probability_ppm = static_cast<std::uint32_t>(f.probability * 1e6 + 0.5);
+    rule.seed = f.seed;
+    control_->add_fault(rule);
+  }
+}
+
+void CaseSession::crash_controller() {
+  acu_->signal(SIGKILL);
+  const auto deadline = steady_clock::now() + std::chrono::seconds(10);
+  while (!acu_->exited()) {
+    if (steady_clock::now() > deadline) throw std::runtime_error("SIGKILL did not end it");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!virtual_) return;
+  // The daemon drops it at once: wait until it has, so that the restart joins afresh.
+  for (;;) {
+    int n = 0;
+    for (const auto& cl : control_->statistics().clients) n += cl.name == "acu" ? 1 : 0;
+    if (n == 0) return;
+    if (steady_clock::now() > deadline) throw std::runtime_error("the bus still lists it");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+Collected& CaseSession::finish() {
+  const auto deadline = steady_clock::now() + std::chrono::seconds(10);
+  const std::int64_t end = bus_now();
+  const bool acu_alive = acu_ && !acu_->exited();
+  for (;;) {
+    telemetry_.take(telemetry_raw_, 1'000'000);
+    truth_.take(truth_raw_, 1'000'000);
+    const bool t_ok =
+        !acu_alive || (!telemetry_raw_.empty() && telemetry_raw_.back().t_ns + 20 * kMs >= end);
+    // The controller still produces SYNC, so the plant has published up to the last cycle.
+    const bool p_ok = !truth_raw_.empty() && truth_raw_.back().t_ns + 20 * kMs >= end;
+    if ((t_ok && p_ok) || steady_clock::now() > deadline) break;
+    telemetry_.wait(std::chrono::milliseconds(20));
+  }
+  data_.telemetry = telemetry_raw_;
+  data_.truth = truth_raw_;
+  for (auto& t : data_.telemetry) t.t_ns -= t0_ns_;
+  for (auto& t : data_.truth) t.t_ns -= t0_ns_;
+  if (!virtual_) {
+    stop_capture_ = true;
+    if (capture_.joinable()) capture_.join();
+  }
+  return data_;
+}
+
+}  // namespace zenith::bench

@@ -1,0 +1,105 @@
+// One case's processes and instruments: the bus (a private zenith-canbus, or a SocketCAN
+// interface), zenith-plant and the controller under test as children, the bench's DDS readers
+// and its command writer, and a bus participant of its own that records every frame.
+//
+// Virtual time: the bench is a participant of the built-in bus and holds the clock while it
+// commands, so a run is the same however slow the machine. Real time: frames are recorded by a
+// thread, and case time is the bus clock (CLOCK_MONOTONIC) less the instant the session began.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "acu.h"
+#include "bench/cases/test_case.hpp"
+#include "bench/run/case_commands.hpp"
+#include "bench/run/case_metrics.hpp"
+#include "bench/run/child_process.hpp"
+#include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/daemon_process.hpp"
+#include "can_frames/sim/sim_bus.hpp"
+#include "plant_truth.h"
+#include "tools/dds/entity.hpp"
+#include "tools/dds/participant.hpp"
+
+namespace zenith::bench {
+
+struct SessionOptions {
+  TimeMode time = TimeMode::kVirtual;
+  std::string bus;  ///< "sim" (a private zenith-canbus) or "socketcan:IFACE"
+  std::string controller_path, plant_path, canbus_path;
+  std::filesystem::path dir;  ///< the case's run folder, holding plant.yaml (and acu.yaml)
+  int dds_domain = 0;
+  bool acu_config = false;  ///< dir/acu.yaml exists
+};
+
+class CaseSession {
+ public:
+  /// Starts everything; the controller has joined when it returns. Throws std::runtime_error
+  /// with the reason (and the stderr file to read) when something does not come up.
+  CaseSession(const TestCase& test_case, const SessionOptions& options);
+  ~CaseSession();
+  CaseSession(const CaseSession&) = delete;
+  CaseSession& operator=(const CaseSession&) = delete;
+
+  /// Case time, ns.
+  std::int64_t now();
+  /// Lets case time run to t_ns (recording frames). Throws when interrupted or the bus ends.
+  void run_until(std::int64_t t_ns);
+  /// Sends a command (at_ns in case time) and waits for its acknowledgement (the clock is held
+  /// meanwhile in virtual time). Throws when it is rejected or not acknowledged.
+  void send(const Command& command);
+  /// Bus fault rules of the case's bus faults (the built-in bus only).
+  void add_bus_faults(const std::vector<Fault>& faults);
+  /// SIGKILL to the controller; returns once the bus has seen it go.
+  void crash_controller();
+  /// Starts the controller (again) and waits until it has joined the bus.
+  void start_controller();
+  /// Collects the DDS data up to now, in case time. The session stays usable.
+  Collected& finish();
+
+ private:
+  void wait_for_plant();
+  void wait_for_controller();
+  void capture_loop();
+  void throw_if_exited(const char* what);
+  std::int64_t bus_now();
+
+  const TestCase& case_;
+  SessionOptions options_;
+  bool virtual_;
+  dds::Participant participant_;
+  std::unique_ptr<can::sim::DaemonProcess> daemon_;
+  std::unique_ptr<can::sim::SimBusControl> control_;
+  std::string bus_uri_;
+  dds::Entity command_writer_;
+  dds::Reader<zenith_acu_AcuTelemetry> telemetry_;
+  dds::Reader<zenith_acu_AcuCommandAck> acks_;
+  dds::Reader<zenith_plant_PlantTruth> truth_;
+  // The controller and the plant wait for readers of all their topics before they join.
+  dds::Reader<zenith_acu_AcuStatus> status_;
+  dds::Reader<zenith_plant_PlantEvent> events_;
+  std::unique_ptr<can::Bus> keeper_;
+  std::unique_ptr<ChildProcess> plant_, acu_;
+  std::int64_t t0_ns_ = 0;  ///< bus time of case time 0
+  int acu_starts_ = 0;
+  // Real time: the recording thread and what it saw.
+  std::thread capture_;
+  std::atomic<bool> stop_capture_{false};
+  std::atomic<int> heartbeats_{0};
+  std::mutex frames_mutex_;
+  std::vector<zenith_acu_AcuCommandAck> ack_log_;
+  std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;
+  std::vector<zenith_plant_PlantTruth> truth_raw_;
+  Collected data_;
+  std::uint64_t seq_ = 0;
+};
+
+}  // namespace zenith::bench

@@ -1,0 +1,38 @@
+// A child process of the bench: started from an argument vector (never a shell) with only stdio
+// inherited and its stderr in a log file; it gets SIGTERM when the bench dies (parent-death
+// signal), and SIGTERM, then SIGKILL after a grace period, when the object goes.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace zenith::bench {
+
+class ChildProcess {
+ public:
+  /// Throws std::runtime_error when fork fails; an exec failure shows as exit status 127.
+  ChildProcess(const std::string& path, const std::vector<std::string>& args,
+               const std::filesystem::path& stderr_log, bool append_log = false);
+  ~ChildProcess() { stop(); }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  /// True once the process has exited (reaped).
+  bool exited();
+  /// The wait status once exited(), else -1.
+  int wait_status() const { return status_; }
+  void signal(int sig) const;
+  /// SIGTERM, then SIGKILL when it has not exited after `grace`.
+  void stop(std::chrono::milliseconds grace = std::chrono::seconds(5));
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = -1;
+};
+
+}  // namespace zenith::bench
