@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <system_error>
@@ -263,19 +264,102 @@ std::string metric_name(const YamlReader& r, const Entry& m) {
 }
 
 Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s) {
-  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "window"});
+  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "max_ratio_to_os", "window"});
   if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
   Criterion c;
   c.line = item.loc.line;
   c.metric = metric_name(r, f.require("metric"));
   const Entry* max = f.find("max");
   const Entry* min = f.find("min");
-  if ((max != nullptr) == (min != nullptr)) r.fail(item.loc, "give exactly one of max and min");
-  c.bound = max != nullptr ? Criterion::Bound::kMax : Criterion::Bound::kMin;
-  const Entry& b = max != nullptr ? *max : *min;
-  c.value = r.number(b.value, b.loc);
+  const Entry* ratio = f.find("max_ratio_to_os");
+  if (max != nullptr && min != nullptr) r.fail(item.loc, "give one of max and min, not both");
+  if (max == nullptr && min == nullptr && ratio == nullptr) {
+    r.fail(item.loc, "give max, min or max_ratio_to_os");
+  }
+  c.bound = max != nullptr ? Criterion::Bound::kMax
+                           : (min != nullptr ? Criterion::Bound::kMin : Criterion::Bound::kNone);
+  if (max != nullptr || min != nullptr) {
+    const Entry& b = max != nullptr ? *max : *min;
+    c.value = r.number(b.value, b.loc);
+  }
+  if (ratio != nullptr) {
+    if (os_counterpart(c.metric).empty()) {
+      r.fail(ratio->loc, fmt::format("{} has no OS-floor counterpart (timing metrics ending in "
+                                     "_p50_us, _p99_us, _p999_us or _max_us have)",
+                                     c.metric));
+    }
+    c.max_ratio_to_os = positive(r, *ratio);
+  }
   if (const Entry* w = f.find("window")) c.window = parse_window(r, *w, duration_s);
   return c;
+}
+
+std::vector<int> cpu_list(const YamlReader& r, const Entry& e) {
+  std::vector<int> cpus;
+  for (const Entry& item : r.list(e.value, e.loc)) {
+    cpus.push_back(static_cast<int>(r.integer(item.value, item.loc, 0, 1023)));
+  }
+  if (cpus.empty()) r.expected(e.value, e.loc, "a list of CPU numbers");
+  return cpus;
+}
+
+Load parse_load(const YamlReader& r, const Entry& e) {
+  const Fields f(r, e.value, e.loc,
+                 {"cpus", "cpu_workers", "cpu_load_percent", "memory_workers", "memory_bytes",
+                  "cache_workers", "bus_load", "bus_flood_id", "dds_rate_hz", "dds_bytes"});
+  Load l;
+  const auto count = [&](const char* key, int& out) {
+    if (const Entry* x = f.find(key)) out = static_cast<int>(r.integer(x->value, x->loc, 0, 64));
+  };
+  if (const Entry* x = f.find("cpus")) l.cpus = cpu_list(r, *x);
+  count("cpu_workers", l.cpu_workers);
+  count("memory_workers", l.memory_workers);
+  count("cache_workers", l.cache_workers);
+  if (const Entry* x = f.find("cpu_load_percent")) {
+    l.cpu_load_percent = static_cast<int>(r.integer(x->value, x->loc, 1, 100));
+  }
+  if (const Entry* x = f.find("memory_bytes")) {
+    // stress-ng's size syntax: a number with an optional K, M or G.
+    const std::string v = x->value.IsScalar() ? x->value.Scalar() : "";
+    const bool ok = !v.empty() && std::isdigit(static_cast<unsigned char>(v[0])) &&
+                    v.find_first_not_of("0123456789", 0) >= v.size() - 1 &&
+                    (std::isdigit(static_cast<unsigned char>(v.back())) ||
+                     std::string("KMGkmg").find(v.back()) != std::string::npos);
+    if (!ok) r.expected(x->value, x->loc, "a size like 256M (K, M or G)");
+    l.memory_bytes = v;
+  }
+  if (const Entry* x = f.find("bus_load")) l.bus_load = r.number_in(x->value, x->loc, 0.0, 0.95);
+  if (const Entry* x = f.find("bus_flood_id")) {
+    l.bus_flood_id = static_cast<std::uint32_t>(r.integer(x->value, x->loc, 0, 0x7FF));
+  }
+  if (const Entry* x = f.find("dds_rate_hz")) {
+    l.dds_rate_hz = r.number_in(x->value, x->loc, 0.0, 100000.0);
+  }
+  if (const Entry* x = f.find("dds_bytes")) {
+    l.dds_bytes = static_cast<int>(r.integer(x->value, x->loc, 16, 1 << 20));
+  }
+  return l;
+}
+
+Placement parse_placement(const YamlReader& r, const Entry& e) {
+  const Fields f(r, e.value, e.loc, {"controller", "plant", "bus", "lock_memory"});
+  Placement p;
+  const auto process = [&](const char* key, std::optional<ProcessPlacement>& out) {
+    const Entry* x = f.find(key);
+    if (x == nullptr) return;
+    const Fields pf(r, x->value, x->loc, {"cpus", "priority"});
+    ProcessPlacement pp;
+    if (const Entry* c = pf.find("cpus")) pp.cpus = cpu_list(r, *c);
+    if (const Entry* pr = pf.find("priority")) {
+      pp.priority = static_cast<int>(r.integer(pr->value, pr->loc, 0, 99));
+    }
+    out = pp;
+  };
+  process("controller", p.controller);
+  process("plant", p.plant);
+  process("bus", p.bus);
+  if (const Entry* x = f.find("lock_memory")) p.lock_memory = r.boolean(x->value, x->loc);
+  return p;
 }
 
 Comparison parse_comparison(const YamlReader& r, const Entry& item, double duration_s,
@@ -368,6 +452,23 @@ Fault parse_fault(const YamlReader& r, const Entry& item) {
 
 }  // namespace
 
+std::string_view os_counterpart(std::string_view metric) noexcept {
+  if (metric.rfind("os_", 0) == 0 || metric.size() < 3 ||
+      metric.substr(metric.size() - 3) != "_us") {
+    return {};
+  }
+  for (const std::string_view stat : {"p50", "p99", "p999", "max"}) {
+    const std::string suffix = "_" + std::string(stat) + "_us";
+    if (metric.size() > suffix.size() && metric.substr(metric.size() - suffix.size()) == suffix) {
+      if (stat == "p50") return "os_latency_p50_us";
+      if (stat == "p99") return "os_latency_p99_us";
+      if (stat == "p999") return "os_latency_p999_us";
+      return "os_latency_max_us";
+    }
+  }
+  return {};
+}
+
 std::string_view trajectory_kind(const Trajectory& trajectory) noexcept {
   static constexpr std::array<std::string_view, 7> kKinds = {
       "hold", "points", "step", "sinusoid", "scan", "pass", "ephemeris"};
@@ -381,7 +482,7 @@ TestCase load_case(const std::filesystem::path& path) {
   if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
   const Fields f(r, root, {1, ""},
                  {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
-                  "plant", "faults", "controller", "criteria"});
+                  "plant", "faults", "controller", "criteria", "load", "placement", "os_floor"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -443,6 +544,15 @@ TestCase load_case(const std::filesystem::path& path) {
     if (const Entry* c = cf.find("config")) {
       if (!c->value.IsNull() && !c->value.IsMap()) r.expected(c->value, c->loc, "a mapping");
       tc.controller_config = {c->value, c->loc.line};
+    }
+  }
+  if (const Entry* e = f.find("load")) tc.load = parse_load(r, *e);
+  if (const Entry* e = f.find("placement")) tc.placement = parse_placement(r, *e);
+  if (const Entry* e = f.find("os_floor")) tc.os_floor = r.boolean(e->value, e->loc);
+  if (tc.time == TimeMode::kVirtual) {
+    // Load, placement and the OS floor are about real time; in virtual time they mean nothing.
+    for (const char* key : {"load", "placement"}) {
+      if (const Entry* e = f.find(key)) r.fail(e->loc, "only for real-time cases (time: realtime)");
     }
   }
   if (const Entry* e = f.find("criteria")) {

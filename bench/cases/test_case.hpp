@@ -127,13 +127,25 @@ struct Fault {
   std::optional<double> restart_after_s;  ///< started again this long after; absent: not
 };
 
-inline constexpr std::array<std::string_view, 17> kMetricNames = {
-    "pointing_error_rms_deg",   "pointing_error_p95_deg", "pointing_error_max_deg",
-    "estimation_error_rms_deg", "settle_time_s",          "sync_jitter_p99_us",
-    "sync_jitter_max_us",       "deadline_misses",        "telemetry_lost",
-    "fault_detect_ms",          "safe_state_ms",          "target_latency_p99_us",
-    "target_latency_max_us",    "targets_missed",         "targets_outside_limits",
-    "track_error_rms_deg",      "track_error_max_deg"};
+inline constexpr auto kMetricNames = std::to_array<std::string_view>(
+    {// pointing
+     "pointing_error_rms_deg", "pointing_error_p95_deg", "pointing_error_max_deg",
+     "estimation_error_rms_deg", "track_error_rms_deg", "track_error_max_deg", "settle_time_s",
+     // timing, from the bus
+     "sync_period_mean_us", "sync_jitter_p50_us", "sync_jitter_p99_us", "sync_jitter_p999_us",
+     "sync_jitter_max_us", "target_latency_p99_us", "target_latency_max_us", "targets_missed",
+     "encoder_age_p99_us", "encoder_age_max_us", "bus_load",
+     // timing, from the controller's telemetry
+     "wake_latency_p99_us", "wake_latency_max_us", "compute_p99_us", "compute_max_us",
+     "deadline_misses", "telemetry_lost",
+     // the operating system's floor (cyclictest, real-time cases)
+     "os_latency_p50_us", "os_latency_p99_us", "os_latency_p999_us", "os_latency_max_us",
+     // faults and limits
+     "fault_detect_ms", "safe_state_ms", "targets_outside_limits"});
+
+/// The OS-floor metric a timing metric is compared with by `max_ratio_to_os`: the same
+/// statistic (p50, p99, p999, max) of the operating system's latency; empty when none.
+std::string_view os_counterpart(std::string_view metric) noexcept;
 
 struct Window {
   double from_s = 0.0;
@@ -141,10 +153,12 @@ struct Window {
 };
 
 struct Criterion {
-  enum class Bound { kMax, kMin };
+  enum class Bound { kMax, kMin, kNone };
   std::string metric;
-  Bound bound = Bound::kMax;
+  Bound bound = Bound::kMax;  ///< kNone: only a ratio to the OS floor
   double value = 0.0;
+  /// The metric divided by its OS-floor counterpart (os_counterpart) must not exceed this.
+  std::optional<double> max_ratio_to_os;
   std::optional<Window> window;  ///< seconds from case start; the whole case when absent
   int line = 0;
 };
@@ -159,6 +173,36 @@ struct Comparison {
   double ratio = 0.0;  ///< max_ratio or min_ratio
   std::optional<Window> window;
   int line = 0;
+};
+
+/// Deliberate load during a case (issue 7 §1): stress-ng workers, a flooding bus node, DDS
+/// traffic. Zero counts and rates: none.
+struct Load {
+  std::vector<int> cpus;  ///< where the stress-ng workers run; empty: anywhere
+  int cpu_workers = 0;    ///< stress-ng --cpu
+  int cpu_load_percent = 100;
+  int memory_workers = 0;  ///< stress-ng --vm, memory_bytes each
+  std::string memory_bytes = "256M";
+  int cache_workers = 0;               ///< stress-ng --cache
+  double bus_load = 0.0;               ///< total bus load kept up by a flooding node, 0..0.95
+  std::uint32_t bus_flood_id = 0x7F0;  ///< its identifier: low priority (high id)
+  double dds_rate_hz = 0.0;            ///< ddsperf samples per second on the case's DDS domain
+  int dds_bytes = 4096;
+  bool any() const {
+    return cpu_workers > 0 || memory_workers > 0 || cache_workers > 0 || bus_load > 0 ||
+           dds_rate_hz > 0;
+  }
+};
+
+/// Where and how a process runs: CPU affinity and SCHED_FIFO priority (0: normal policy).
+struct ProcessPlacement {
+  std::vector<int> cpus;
+  int priority = 0;
+};
+
+struct Placement {
+  std::optional<ProcessPlacement> controller, plant, bus;
+  bool lock_memory = true;  ///< the controller's mlockall (real time)
 };
 
 struct TestCase {
@@ -179,6 +223,9 @@ struct TestCase {
   OpaqueNode controller_config;  ///< zenith-acu configuration (docs/acu-config.md)
   std::vector<Criterion> criteria;
   std::vector<Comparison> comparisons;
+  Load load;
+  Placement placement;
+  bool os_floor = true;  ///< real time: measure the OS's latency floor alongside (cyclictest)
 };
 
 }  // namespace zenith::bench

@@ -1,14 +1,16 @@
 # Running a case: processes, the clock, DDS, metrics and the verdict.
 add_library(zenith_bench_run
   case_run.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
-  child_process.cpp comparisons.cpp bus_choice.cpp summary_json.cpp junit_xml.cpp)
+  child_process.cpp comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp bus_flood.cpp
+  os_floor.cpp summary_json.cpp junit_xml.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_run
   PUBLIC zenith_bench_cases zenith_acu zenith_plant_truth zenith_can_sim zenith_dds
-  PRIVATE zenith_bench_app zenith_plant_app zenith_can_log fmt::fmt zenith_warnings)
+  PRIVATE zenith_bench_app zenith_plant_app zenith_can_log nlohmann_json::nlohmann_json fmt::fmt
+          zenith_warnings)
 
 zenith_add_test(zenith_bench_run_test
   SOURCES test/case_metrics_test.cpp test/case_commands_test.cpp test/comparisons_test.cpp
-          test/bus_choice_test.cpp
-  LIBS zenith_bench_run
+          test/bus_choice_test.cpp test/os_floor_test.cpp test/load_placement_test.cpp
+  LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)

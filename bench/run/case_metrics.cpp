@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "can_frames/sim/frame_timing.hpp"
+
 namespace zenith::bench {
 namespace {
 
@@ -14,6 +16,7 @@ constexpr std::int64_t kSyncPeriodNs = 10 * kMs;
 constexpr std::uint32_t kSyncId = 0x080;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSettledDeg = 0.02;
+constexpr std::int64_t kBitrateBps = 1'000'000;  // the built-in bus's and the antenna's
 
 Eigen::Vector3d vec(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -79,6 +82,21 @@ void telemetry_counts(const Collected& d, std::map<std::string, double>& m) {
   m["deadline_misses"] = misses;
 }
 
+// From the controller's telemetry: how late it woke and how long it computed, per cycle.
+void controller_timing(const Collected& d, std::int64_t from, std::int64_t to,
+                       std::map<std::string, double>& m) {
+  std::vector<double> wake_us, compute_us;
+  for (const auto& t : d.telemetry) {
+    if (t.t_ns < from || t.t_ns >= to || t.t_ns < 1 * kS) continue;
+    wake_us.push_back(static_cast<double>(t.wake_latency_ns) * 1e-3);
+    compute_us.push_back(static_cast<double>(t.compute_ns) * 1e-3);
+  }
+  m["wake_latency_p99_us"] = quantile(wake_us, 0.99);
+  m["wake_latency_max_us"] = max_of(wake_us);
+  m["compute_p99_us"] = quantile(compute_us, 0.99);
+  m["compute_max_us"] = max_of(compute_us);
+}
+
 // From bus timestamps: the SYNC period and each drive's target after each SYNC.
 void bus_timing(const Collected& d, const PlantFacts& plant, std::int64_t from, std::int64_t to,
                 std::map<std::string, double>& m) {
@@ -99,14 +117,30 @@ void bus_timing(const Collected& d, const PlantFacts& plant, std::int64_t from, 
     if (previous_sync < 0 || !targets_started || !pointing_at(previous_sync)) return;
     for (const bool s : seen) missed += s ? 0 : 1;
   };
+  std::vector<double> periods_us, age_us;
+  std::array<std::int64_t, 3> last_encoder{-1, -1, -1};
+  std::int64_t bits = 0, first_frame = -1, last_frame = -1;
   for (const auto& f : d.frames) {
     if (f.t_ns < from || f.t_ns >= to) continue;
+    bits += can::sim::frame_bits(f.frame);
+    if (first_frame < 0) first_frame = f.t_ns;
+    last_frame = f.t_ns;
+    for (int leg = 0; leg < 3; ++leg) {
+      if (f.frame.id == 0x180u + plant.nodes.encoder_nodes[leg]) last_encoder[leg] = f.t_ns;
+    }
     if (f.frame.id == kSyncId) {
       close_cycle();
       // The first second is start-up: the controller configures the nodes.
       if (previous_sync >= 0 && f.t_ns > 1 * kS) {
         jitter_us.push_back(std::abs(static_cast<double>(f.t_ns - previous_sync - kSyncPeriodNs)) *
                             1e-3);
+        periods_us.push_back(static_cast<double>(f.t_ns - previous_sync) * 1e-3);
+      }
+      // The newest sample of each encoder the controller can use at this SYNC; the oldest of
+      // the three counts.
+      if (f.t_ns > 1 * kS && *std::min_element(last_encoder.begin(), last_encoder.end()) >= 0) {
+        const std::int64_t oldest = *std::min_element(last_encoder.begin(), last_encoder.end());
+        age_us.push_back(static_cast<double>(f.t_ns - oldest) * 1e-3);
       }
       previous_sync = f.t_ns;
       seen = {};
@@ -119,8 +153,22 @@ void bus_timing(const Collected& d, const PlantFacts& plant, std::int64_t from, 
       seen[leg] = true;
     }
   }
+  m["sync_jitter_p50_us"] = quantile(jitter_us, 0.50);
   m["sync_jitter_p99_us"] = quantile(jitter_us, 0.99);
+  m["sync_jitter_p999_us"] = quantile(jitter_us, 0.999);
   m["sync_jitter_max_us"] = max_of(jitter_us);
+  if (!periods_us.empty()) {
+    double sum = 0;
+    for (const double p : periods_us) sum += p;
+    m["sync_period_mean_us"] = sum / static_cast<double>(periods_us.size());
+  }
+  m["encoder_age_p99_us"] = quantile(age_us, 0.99);
+  m["encoder_age_max_us"] = max_of(age_us);
+  if (last_frame > first_frame) {
+    m["bus_load"] =
+        static_cast<double>(bits) /
+        (static_cast<double>(kBitrateBps) * static_cast<double>(last_frame - first_frame) * 1e-9);
+  }
   m["target_latency_p99_us"] = quantile(latency_us, 0.99);
   m["target_latency_max_us"] = max_of(latency_us);
   m["targets_missed"] = targets_started ? missed : kNaN;
@@ -213,6 +261,7 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     if (any) m["settle_time_s"] = static_cast<double>(last_above - last) * 1e-9;
   }
   telemetry_counts(d, m);
+  controller_timing(d, from, to, m);
   bus_timing(d, plant, from, to, m);
   // Faults: from the first fault's start to the controller's detection and to a safe state.
   if (!d.fault_ns.empty()) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 
 #include "bench/app/process_configs.hpp"
 #include "bench/run/case_artifacts.hpp"
@@ -98,17 +99,74 @@ void play(const TestCase& c, CaseSession& s, bool virtual_time, std::vector<std:
   s.run_until(end);
 }
 
-CriterionResult check(const Criterion& cr, const std::map<std::string, double>& m) {
-  CriterionResult r;
-  r.metric = cr.metric;
-  r.bound = cr.bound == Criterion::Bound::kMax ? "max" : "min";
-  r.limit = cr.value;
-  const auto it = m.find(cr.metric);
-  r.value = it == m.end() ? kNaN : it->second;
-  r.available = std::isfinite(r.value);
-  r.passed = r.available &&
-             (cr.bound == Criterion::Bound::kMax ? r.value <= cr.value : r.value >= cr.value);
-  return r;
+/// The operating system's floor in the same run: cyclictest at the controller's interval,
+/// priority and CPUs for the rest of the case (issue 7 §2). A failure to start is a note.
+std::unique_ptr<OsFloorRun> start_os_floor(const TestCase& c, CaseSession& s, const RunOptions& o,
+                                           std::vector<std::string>& notes) {
+  OsFloorOptions f;
+  f.interval_us = static_cast<int>(kCycleNs / 1000);
+  if (c.placement.controller) {
+    f.priority = c.placement.controller->priority;
+    f.cpus = c.placement.controller->cpus;
+  }
+  f.duration_s = std::max(1.0, c.duration_s - static_cast<double>(s.now()) * 1e-9);
+  f.json_path = o.out_dir / "os_floor.json";
+  f.stderr_log = o.out_dir / "cyclictest.log";
+  try {
+    auto run = std::make_unique<OsFloorRun>(f);
+    std::string line = "os floor: cyclictest";
+    for (const auto& a : cyclictest_args(f)) line += " " + a;
+    notes.push_back(line);
+    return run;
+  } catch (const std::exception& e) {
+    notes.push_back(fmt::format("os floor not measured: {}", e.what()));
+    return nullptr;
+  }
+}
+
+void finish_os_floor(OsFloorRun& floor, CaseOutcome& out) {
+  if (!floor.wait(std::chrono::seconds(5))) floor.stop();  // SIGINT: it writes what it has
+  try {
+    out.os_floor = floor.result();
+  } catch (const std::exception& e) {
+    out.notes.push_back(fmt::format("os floor not measured: {}", e.what()));
+  }
+}
+
+double value_of(const std::map<std::string, double>& m, std::string_view name) {
+  const auto it = m.find(std::string(name));
+  return it == m.end() ? kNaN : it->second;
+}
+
+/// A criterion's results: its bound, and its ratio to the OS floor when it has one. The OS
+/// floor is measured over the whole case (`whole`), whatever the criterion's window.
+void check(const Criterion& cr, const std::map<std::string, double>& m,
+           const std::map<std::string, double>& whole, std::vector<CriterionResult>& out) {
+  const double value = value_of(m, cr.metric);
+  if (cr.bound != Criterion::Bound::kNone) {
+    CriterionResult r;
+    r.metric = cr.metric;
+    r.bound = cr.bound == Criterion::Bound::kMax ? "max" : "min";
+    r.limit = cr.value;
+    r.value = value;
+    r.available = std::isfinite(r.value);
+    r.passed = r.available &&
+               (cr.bound == Criterion::Bound::kMax ? r.value <= cr.value : r.value >= cr.value);
+    out.push_back(r);
+  }
+  if (cr.max_ratio_to_os) {
+    CriterionResult r;
+    r.metric = cr.metric;
+    r.against = "os";
+    r.bound = "max_ratio_to_os";
+    r.limit = *cr.max_ratio_to_os;
+    r.own_value = value;
+    r.other_value = value_of(whole, os_counterpart(cr.metric));
+    r.value = r.own_value / r.other_value;
+    r.available = std::isfinite(r.value);
+    r.passed = r.available && r.value <= r.limit;
+    out.push_back(r);
+  }
 }
 
 }  // namespace
@@ -158,25 +216,35 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
 
     CaseSession s(c, so);
     s.add_bus_faults(c.faults);
+    std::unique_ptr<OsFloorRun> floor;
+    if (time == TimeMode::kRealtime && c.os_floor) floor = start_os_floor(c, s, o, out.notes);
     play(c, s, time == TimeMode::kVirtual, out.notes);
     Collected& d = s.finish();
+    if (floor) finish_os_floor(*floor, out);
     for (const Fault& f : c.faults) {
       if (f.site != FaultSite::kController) d.fault_ns.push_back(to_ns(f.at_s));
     }
     write_artifacts(o.out_dir, d);
     const std::int64_t end = to_ns(c.duration_s);
     out.metrics = metrics_of(d, facts, 0, end);
+    if (out.os_floor) {
+      out.metrics["os_latency_p50_us"] = out.os_floor->p50_us;
+      out.metrics["os_latency_p99_us"] = out.os_floor->p99_us;
+      out.metrics["os_latency_p999_us"] = out.os_floor->p999_us;
+      out.metrics["os_latency_max_us"] = out.os_floor->max_us;
+    }
     for (const Window& w : o.extra_windows) {
       out.windows.push_back({w, metrics_of(d, facts, to_ns(w.from_s), to_ns(w.to_s))});
     }
-    bool all = true;
+    out.notes.insert(out.notes.begin(), s.notes().begin(), s.notes().end());
     for (const Criterion& cr : c.criteria) {
       const auto m = cr.window
                          ? metrics_of(d, facts, to_ns(cr.window->from_s), to_ns(cr.window->to_s))
                          : out.metrics;
-      out.criteria.push_back(check(cr, m));
-      all = all && out.criteria.back().passed;
+      check(cr, m, out.metrics, out.criteria);
     }
+    const bool all = std::all_of(out.criteria.begin(), out.criteria.end(),
+                                 [](const CriterionResult& r) { return r.passed; });
     out.verdict = all ? Verdict::kPass : Verdict::kFail;
   } catch (const std::exception& e) {
     out.verdict = Verdict::kError;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/cases/test_case.hpp"
+#include "bench/run/os_floor.hpp"
 
 namespace zenith::bench {
 
@@ -54,7 +55,8 @@ struct CaseOutcome {
   std::string bus;   ///< "sim" or "socketcan:IFACE"
   /// The metrics over each of RunOptions::extra_windows.
   std::vector<std::pair<Window, std::map<std::string, double>>> windows;
-  std::vector<std::string> notes;  ///< what happened that the metrics do not say
+  std::vector<std::string> notes;   ///< what happened that the metrics do not say
+  std::optional<OsFloor> os_floor;  ///< real time: cyclictest beside the controller
 };
 
 /// Runs a case. Never throws: set-up failures give verdict error with the reason.

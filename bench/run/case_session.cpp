@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "bench/run/interrupt.hpp"
+#include "bench/run/placement.hpp"
 #include "can_frames/bus/real_time_clock.hpp"
+#include "can_frames/sim/frame_timing.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "plant/truth/truth_publisher.hpp"
 
@@ -26,9 +28,10 @@ std::string describe_exit(int status) {
   return "unknown status";
 }
 
+// Ready for commands: pointing, which the controller does by itself once its drives are
+// enabled (in standby they may still be disabled, and point-to is refused there).
 bool operational(std::uint8_t state) {
-  return state == zenith_acu_kStateHolding || state == zenith_acu_kStateTracking ||
-         state == zenith_acu_kStateStandby;
+  return state == zenith_acu_kStateHolding || state == zenith_acu_kStateTracking;
 }
 
 }  // namespace
@@ -58,11 +61,18 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     if (virtual_) throw std::runtime_error("virtual time needs the built-in bus (--bus sim)");
     bus_uri_ = o.bus;
   }
+  if (!virtual_ && daemon_) place("bus", daemon_->pid(), c.placement.bus);
   can::BusOptions bo;
   bo.client_name = "test";
   keeper_ = can::open_bus(bus_uri_, bo);
   t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
-  if (!virtual_) capture_ = std::thread([this] { capture_loop(); });
+  if (!virtual_) {
+    capture_ = std::thread([this] { capture_loop(); });
+    if (c.load.any()) {
+      load_ = std::make_unique<LoadProcesses>(c.load, c.duration_s, o.dds_domain, o.dir);
+      notes_.insert(notes_.end(), load_->started().begin(), load_->started().end());
+    }
+  }
   plant_ = std::make_unique<ChildProcess>(
       o.plant_path,
       std::vector<std::string>{"--bus", bus_uri_, "--config", (o.dir / "plant.yaml").string(),
@@ -71,11 +81,31 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       o.dir / "plant.stderr");
   // Real time: the controller configures the nodes as soon as it starts, so the plant must be
   // up. Virtual time: nothing moves before the daemon has all three participants.
-  if (!virtual_) wait_for_plant();
+  if (!virtual_) {
+    wait_for_plant();
+    place("plant", plant_->pid(), c.placement.plant);
+  }
   start_controller();
+  if (!virtual_ && c.load.bus_load > 0) {
+    flood_ = std::make_unique<BusFlood>(bus_uri_, c.load.bus_load, c.load.bus_flood_id, 1'000'000,
+                                        bus_bits_);
+    notes_.push_back(fmt::format("load: a flooding node keeps the bus at {:.0f} % with id 0x{:03X}",
+                                 c.load.bus_load * 100, c.load.bus_flood_id));
+  }
+}
+
+void CaseSession::place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& p) {
+  if (!p) return;
+  const std::string refused = place_process(pid, *p);
+  notes_.push_back(fmt::format("placement: {} asked CPUs {} priority {}: {}{}", who,
+                               p->cpus.empty() ? "any" : cpu_list_text(p->cpus), p->priority,
+                               refused.empty() ? "" : refused + "; running with ",
+                               describe_threads(pid)));
 }
 
 CaseSession::~CaseSession() {
+  flood_.reset();
+  load_.reset();
   if (acu_ && !acu_->exited()) {
     acu_->signal(SIGTERM);
     if (virtual_) {
@@ -114,6 +144,7 @@ void CaseSession::capture_loop() {
     const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
     if (st == can::BusStatus::kOk) {
       if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
+      bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
       f.t_ns -= t0_ns_;
       const std::lock_guard<std::mutex> lock(frames_mutex_);
       data_.frames.push_back(f);
@@ -143,9 +174,19 @@ void CaseSession::start_controller() {
       std::to_string(options_.dds_domain),
       "--wait-for-readers",
       "1",
-      "--no-lock-memory",
       "--mode",
       case_.controller_mode == ControllerMode::kJoint ? "joint" : "workspace"};
+  // Real time: the case's placement, which the controller applies to its loop itself.
+  const Placement& pl = case_.placement;
+  if (virtual_ || !pl.lock_memory) args.push_back("--no-lock-memory");
+  if (!virtual_ && pl.controller) {
+    args.push_back("--rt-priority");
+    args.push_back(std::to_string(pl.controller->priority));
+    if (!pl.controller->cpus.empty()) {
+      args.push_back("--cpus");
+      args.push_back(cpu_list_text(pl.controller->cpus));
+    }
+  }
   if (options_.acu_config) {
     args.push_back("--config");
     args.push_back((options_.dir / "acu.yaml").string());
@@ -155,6 +196,12 @@ void CaseSession::start_controller() {
   if (virtual_ && acu_starts_ == 0) control_->start(3);
   ++acu_starts_;
   wait_for_controller();
+  if (!virtual_ && pl.controller) {
+    notes_.push_back(
+        fmt::format("placement: controller asked CPUs {} priority {} for its loop: {}",
+                    pl.controller->cpus.empty() ? "any" : cpu_list_text(pl.controller->cpus),
+                    pl.controller->priority, describe_threads(acu_->pid())));
+  }
 }
 
 void CaseSession::wait_for_controller() {
@@ -314,6 +361,17 @@ Collected& CaseSession::finish() {
   for (auto& t : data_.telemetry) t.t_ns -= t0_ns_;
   for (auto& t : data_.truth) t.t_ns -= t0_ns_;
   if (!virtual_) {
+    if (load_) {
+      if (const std::string early = load_->check(); !early.empty()) notes_.push_back(early);
+    }
+    if (flood_) {
+      notes_.push_back(
+          fmt::format("load: the flooding node sent {} frames ({} refused by a full "
+                      "queue)",
+                      flood_->sent(), flood_->refused()));
+    }
+    flood_.reset();
+    load_.reset();
     stop_capture_ = true;
     if (capture_.joinable()) capture_.join();
   }

@@ -19,9 +19,11 @@
 
 #include "acu.h"
 #include "bench/cases/test_case.hpp"
+#include "bench/run/bus_flood.hpp"
 #include "bench/run/case_commands.hpp"
 #include "bench/run/case_metrics.hpp"
 #include "bench/run/child_process.hpp"
+#include "bench/run/load_processes.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -62,14 +64,20 @@ class CaseSession {
   void crash_controller();
   /// Starts the controller (again) and waits until it has joined the bus.
   void start_controller();
-  /// Collects the DDS data up to now, in case time. The session stays usable.
+  /// Collects the DDS data up to now, in case time, and ends the load. The session stays
+  /// usable.
   Collected& finish();
+  /// What happened that the metrics do not show: placement applied or refused, load started.
+  const std::vector<std::string>& notes() const { return notes_; }
+  /// The controller's process id while it runs (for the OS floor's placement), else -1.
+  pid_t controller_pid() const { return acu_ ? acu_->pid() : -1; }
 
  private:
   void wait_for_plant();
   void wait_for_controller();
   void capture_loop();
   void throw_if_exited(const char* what);
+  void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
 
   const TestCase& case_;
@@ -94,6 +102,10 @@ class CaseSession {
   std::thread capture_;
   std::atomic<bool> stop_capture_{false};
   std::atomic<int> heartbeats_{0};
+  std::atomic<std::int64_t> bus_bits_{0};
+  std::unique_ptr<LoadProcesses> load_;
+  std::unique_ptr<BusFlood> flood_;
+  std::vector<std::string> notes_;
   std::mutex frames_mutex_;
   std::vector<zenith_acu_AcuCommandAck> ack_log_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;

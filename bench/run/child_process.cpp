@@ -9,15 +9,23 @@
 #include <stdexcept>
 #include <thread>
 
+extern char** environ;
+
 namespace zenith::bench {
 
 ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args,
-                           const std::filesystem::path& stderr_log, bool append_log) {
+                           const std::filesystem::path& stderr_log, bool append_log,
+                           const std::vector<std::string>& env) {
   std::vector<std::string> all{path};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_copy = env;
+  std::vector<char*> envp;
+  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  for (auto& e : env_copy) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t parent = getpid();
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
@@ -33,7 +41,8 @@ ChildProcess::ChildProcess(const std::string& path, const std::vector<std::strin
     // Only stdio goes along: the bench's DDS sockets, inherited, would be shared with the
     // child and swallow discovery traffic meant for the bench.
     close_range(3, ~0U, 0);
-    execv(argv[0], argv.data());
+    // A name without a slash is looked up in PATH (stress-ng, ddsperf).
+    execvpe(argv[0], argv.data(), envp.data());
     _exit(127);
   }
 }

@@ -15,8 +15,10 @@ namespace zenith::bench {
 class ChildProcess {
  public:
   /// Throws std::runtime_error when fork fails; an exec failure shows as exit status 127.
+  /// `env`: NAME=VALUE entries added to the bench's environment.
   ChildProcess(const std::string& path, const std::vector<std::string>& args,
-               const std::filesystem::path& stderr_log, bool append_log = false);
+               const std::filesystem::path& stderr_log, bool append_log = false,
+               const std::vector<std::string>& env = {});
   ~ChildProcess() { stop(); }
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

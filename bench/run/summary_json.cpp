@@ -42,6 +42,13 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
       for (std::size_t j = 0; j < c.notes.size(); ++j) out << (j ? ", " : "") << quoted(c.notes[j]);
       out << "]";
     }
+    if (c.os_floor) {
+      const OsFloor& f = *c.os_floor;
+      out << ", \"os_floor\": {\"samples\": " << f.samples << ", \"min_us\": " << number(f.min_us)
+          << ", \"p50_us\": " << number(f.p50_us) << ", \"p99_us\": " << number(f.p99_us)
+          << ", \"p999_us\": " << number(f.p999_us) << ", \"max_us\": " << number(f.max_us)
+          << ", \"mean_us\": " << number(f.mean_us) << ", \"overflows\": " << f.overflows << "}";
+    }
     out << ", \"metrics\": {";
     bool first = true;
     for (const auto& [k, v] : c.metrics) {

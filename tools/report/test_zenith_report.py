@@ -3,8 +3,11 @@
 
 The folder holds two cases: "slew" with every file and a fault interval, and "crashed" with
 verdict error and no folder at all. The tool runs as a subprocess, as a user would run it.
+The timing figures are built with known values: encoder-sample ages, wake-up latencies and an
+OS floor (os_floor.json) whose quantiles and ratios can be worked out by hand.
 """
 import base64
+import html
 import json
 import math
 import pathlib
@@ -19,7 +22,7 @@ CYCLES = 300  # 3 s at 10 ms
 
 TELEMETRY_HEADER = ("seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,"
                     "est_x,est_y,est_z,est_valid,error_norm_deg,faults,reaction,compute_ns,"
-                    "input_wait_ns")
+                    "input_wait_ns,wake_latency_ns")
 TRUTH_HEADER = "seq,t_s,x,y,z,az_deg,el_deg,active_faults"
 
 
@@ -37,8 +40,15 @@ def pose(k):
     return t, 30.0, el, 4 if faulted else state, faulted
 
 
-def telemetry_lines():
-    yield TELEMETRY_HEADER
+def wake_latency_ns(k):
+    """20..29 µs, ten of each per 100 cycles, cycle 150 a 2 ms outlier instead of 20 µs: by
+    nearest rank median 25 (the 150th of 300), p99 29, p99.9 and max 2000 µs."""
+    return 2_000_000 if k == 150 else 20_000 + 1000 * (k % 10)
+
+
+def telemetry_lines(wake=True):
+    header = TELEMETRY_HEADER if wake else TELEMETRY_HEADER.rsplit(",", 1)[0]
+    yield header
     for k in range(1, CYCLES + 1):
         t, az, el, state, faulted = pose(k)
         cmd = unit(az, el)
@@ -47,7 +57,8 @@ def telemetry_lines():
             [str(k - 1), f"{t:.3f}", str(state), "1", f"{360 - az:.6f}", f"{el:.6f}"]
             + [f"{v:.9f}" for v in cmd + est]
             + ["1", "0.01", "16" if faulted else "0", "3" if faulted else "0",
-               str(40000 + 100 * (k % 7)), str(700000 + 1000 * (k % 5))])
+               str(40000 + 100 * (k % 7)), str(700000 + 1000 * (k % 5))]
+            + ([str(wake_latency_ns(k))] if wake else []))
 
 
 def truth_lines(offset_s=0.0):
@@ -60,26 +71,55 @@ def truth_lines(offset_s=0.0):
                        + [f"{az:.6f}", f"{true_el:.6f}", "64" if injected else "0"])
 
 
+ENCODER_OFFSETS_US = {"191": 400, "192": 500, "193": 600}  # after their SYNC
+ENCODER_193_LOST = (100, 200)  # cycles whose 193 frame is missing
+
+
+def sync_us(k):
+    return k * 10_000 + (k % 3)  # a little jitter: periods of 10 001, 10 001, 9 998 µs
+
+
 def bus_lines():
+    """Each cycle: SYNC, a drive status, the three encoder positions, the three drive targets.
+
+    Encoder-sample age at SYNC k+1 (the oldest of the three): 191's frame of cycle k, so
+    sync(k+1) − sync(k) − 400 µs = 9601 or 9598 µs; after a lost 193 frame (cycles 100, 200),
+    193's of cycle k−1: sync(101) − sync(99) − 600 = 19 402 µs and sync(201) − sync(199) − 600
+    = 19 399 µs. SYNC 1 precedes every encoder frame: CYCLES − 1 ages.
+    """
     for k in range(1, CYCLES + 1):
-        sync = k * 10_000 + (k % 3)  # µs, a little jitter
-        frames = [(sync, "080", f"{k % 240 + 1:02X}"), (sync + 300, "181", "371200000000"),
-                  (sync + 1000, "201", "0F0000000100"), (sync + 1100, "202", "0F0000000100"),
-                  (sync + 1200, "203", "0F0000000100")]
+        sync = sync_us(k)
+        frames = [(sync, "080", f"{k % 240 + 1:02X}"), (sync + 300, "181", "371200000000")]
+        frames += [(sync + offset, can_id, "B2170000")
+                   for can_id, offset in ENCODER_OFFSETS_US.items()
+                   if not (can_id == "193" and k in ENCODER_193_LOST)]
+        frames += [(sync + 1000, "201", "0F0000000100"), (sync + 1100, "202", "0F0000000100"),
+                   (sync + 1200, "203", "0F0000000100")]
         for us, can_id, data in frames:
             yield f"({us // 1_000_000:010d}.{us % 1_000_000:06d}) zenith0 {can_id}#{data}"
 
 
+# cyclictest 2.40 --json: 1000 cycles, 980 at 50 µs, 15 at 100 µs, 5 at 400 µs: by nearest rank
+# p50 50, p99 100 (the 990th), p99.9 400, max 400.
+OS_FLOOR = {
+    "file_version": 1, "cmdline:": "cyclictest -q -m -p 80 --policy=fifo -i 10000 -t 1 -D 10 "
+    "-h 100000 --json=os_floor.json", "rt_test_version:": "2.40", "num_threads": 1,
+    "thread": {"0": {"histogram": {"50": 980, "100": 15, "400": 5}, "cycles": 1000, "min": 50,
+                     "max": 400, "avg": 52.7, "cpu": 1, "node": 0}},
+}
+
 SUMMARY = {
     "cases": [
-        {"name": "slew", "verdict": "fail", "wall_s": 3.2, "time": "virtual", "os_floor": 12.5,
+        {"name": "slew", "verdict": "fail", "wall_s": 3.2, "time": "virtual", "bus": "sim",
+         "cpu_temp_c": 41.5, "notes": ["controller killed (SIGKILL) at 1.000 s", "<b>raw</b>"],
          "metrics": {"pointing_error_max_deg": 0.01, "settle_time_s": None,
                      "sync_jitter_p99_us": 2.0},
          "criteria": [{"metric": "pointing_error_max_deg", "max": 0.005, "value": 0.01,
                        "passed": False},
                       {"metric": "sync_jitter_p99_us", "max": 50, "value": 2.0,
                        "passed": True}]},
-        {"name": "crashed", "verdict": "error", "wall_s": 0.1,
+        {"name": "crashed", "verdict": "error", "wall_s": 0.1, "time": "realtime",
+         "bus": "socketcan:vcan0", "os_floor": None,
          "error": "zenith-plant exited with status 1", "metrics": {}, "criteria": []},
     ]
 }
@@ -89,25 +129,27 @@ def write_lines(path, lines):
     path.write_text("\n".join(lines) + "\n")
 
 
-class ZenithReportTest(unittest.TestCase):
-    def setUp(self):
-        self._tmp = tempfile.TemporaryDirectory(prefix="zenith-report-test-")
-        self.results = pathlib.Path(self._tmp.name) / "run"
-        case = self.results / "slew"
-        case.mkdir(parents=True)
-        (self.results / "summary.json").write_text(json.dumps(SUMMARY))
-        write_lines(case / "telemetry.csv", telemetry_lines())
-        write_lines(case / "truth.csv", truth_lines())
-        write_lines(case / "bus.log", bus_lines())
-        (case / "plant.yaml").write_text("profile: typical\n")
-        (case / "controller.stderr").write_text("zenith-acu: shut down\n")
+def make_results(root):
+    """The synthetic results folder under `root`: summary.json and the "slew" case's files."""
+    results = pathlib.Path(root) / "run"
+    case = results / "slew"
+    case.mkdir(parents=True)
+    (results / "summary.json").write_text(json.dumps(SUMMARY))
+    write_lines(case / "telemetry.csv", telemetry_lines())
+    write_lines(case / "truth.csv", truth_lines())
+    write_lines(case / "bus.log", bus_lines())
+    (case / "plant.yaml").write_text("profile: typical\n")
+    (case / "controller.stderr").write_text("zenith-acu: shut down\n")
+    return results
 
-    def tearDown(self):
-        self._tmp.cleanup()
 
-    def run_tool(self, *args):
-        return subprocess.run([str(TOOL), *map(str, args)], capture_output=True, text=True,
-                              timeout=120)
+def run_tool(*args):
+    return subprocess.run([str(TOOL), *map(str, args)], capture_output=True, text=True,
+                          timeout=120)
+
+
+class PageChecks(unittest.TestCase):
+    results = None
 
     def page(self, *parts):
         return self.results.joinpath(*parts, "report.html").read_text(encoding="utf-8")
@@ -119,15 +161,33 @@ class ZenithReportTest(unittest.TestCase):
     def assertHasNot(self, page, text):
         self.assertFalse(text in page, f"{text!r} in the page")
 
-    def inject(self, name, after_line, text):
-        path = self.results / "slew" / name
-        lines = path.read_text().splitlines()
-        lines.insert(after_line, text)
-        write_lines(path, lines)
+    def rows(self, page, css_class):
+        """The cells (text) of the table rows of `css_class`, first cell as the key."""
+        out = {}
+        for row in re.findall(rf'<tr class="{css_class}">(.*?)</tr>', page):
+            cells = [html.unescape(re.sub(r"<[^>]+>", "", c))
+                     for c in re.findall(r"<td[^>]*>(.*?)</td>", row)]
+            out[cells[0]] = cells[1:]
+        return out
+
+
+class UnchangedFolderTest(PageChecks):
+    """Checks of one run on the folder as built: the tool runs once for all of them (speed)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls._tmp = tempfile.TemporaryDirectory(prefix="zenith-report-test-")
+        cls.results = make_results(cls._tmp.name)
+        cls.tool_run = run_tool(cls.results)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._tmp.cleanup()
+
+    def setUp(self):
+        self.assertEqual(self.tool_run.returncode, 0, self.tool_run.stderr)
 
     def test_campaign_and_case_pages(self):
-        run = self.run_tool(self.results)
-        self.assertEqual(run.returncode, 0, run.stderr)
         campaign = self.page()
         self.assertHas(campaign, 'href="slew/report.html"')
         self.assertHas(campaign, 'href="crashed/report.html"')
@@ -143,15 +203,44 @@ class ZenithReportTest(unittest.TestCase):
             self.assertTrue(base64.b64decode(data).startswith(b"\x89PNG\r\n\x1a\n"))
         self.assertEqual(len(re.findall(r'<tr class="criterion', slew)), 2)
         self.assertEqual(len(re.findall(r'<tr class="criterion failed"', slew)), 1)
-        self.assertHas(slew, "os_floor (case field)")
+        self.assertHas(slew, "cpu_temp_c (case field)")
         self.assertHas(slew, "active_faults ≠ 0: 1.98–")
         self.assertHas(slew, "faults ≠ 0: 2.00–")
         self.assertHas(slew, f"{CYCLES} of {CYCLES} telemetry samples matched (exact)")
         self.assertHasNot(slew, "malformed line")
 
+    def test_campaign_time_and_bus_and_case_notes(self):
+        campaign = self.page()
+        self.assertHas(campaign, "<th>time</th><th>bus</th>")
+        self.assertHas(campaign, "<td>virtual</td><td>sim</td>")
+        self.assertHas(campaign, "<td>realtime</td><td>socketcan:vcan0</td>")
+        slew = self.page("slew")
+        self.assertHas(slew, '<ul class="notes"><li>controller killed (SIGKILL) at 1.000 s</li>'
+                             "<li>&lt;b&gt;raw&lt;/b&gt;</li></ul>")
+        self.assertHasNot(self.page("crashed"), 'class="notes"')
+
+    def test_timing_figures_with_encoder_age_and_wake_latency(self):
+        slew = self.page("slew")
+        timing = self.rows(slew, "timing-row")
+        # n, min, median, p99, p99.9, max (see bus_lines)
+        self.assertEqual(timing["Encoder-sample age at SYNC (oldest of 3)"][1:],
+                         [str(CYCLES - 1), "9598", "9601", "9601", "19402", "19402"])
+        self.assertHas(slew, "encoder-sample age: 299 SYNCs; 1 SYNC before every encoder had "
+                             "sent left out")
+        self.assertEqual(timing["Controller wake-up latency"][1:],
+                         [str(CYCLES), "20", "25", "29", "2000", "2000"])
+        self.assertHas(slew, "Panels: SYNC period − 10 ms; Drive target after SYNC; Controller "
+                             "compute time; Input wait (SYNC to last drive TPDO); Controller "
+                             "wake-up latency (wake-up − deadline); Encoder-sample age at SYNC")
+        self.assertHasNot(slew, "no wake-up latency panel")
+        # No OS floor anywhere: no such section; os_floor.json is optional, not "missing".
+        self.assertHasNot(slew, "<h2>OS floor</h2>")
+        self.assertHas(slew, "<code>os_floor.json</code>: not present (optional)")
+        crashed = self.page("crashed")
+        self.assertHas(crashed, "<code>os_floor</code> is null (not measured)")
+        self.assertHasNot(crashed, "Controller vs OS floor")
+
     def test_error_case_without_files_says_what_is_missing(self):
-        run = self.run_tool(self.results)
-        self.assertEqual(run.returncode, 0, run.stderr)
         crashed = self.page("crashed")
         self.assertEqual(crashed.count(IMG), 0)
         self.assertHas(crashed, "verdict-error")
@@ -159,6 +248,73 @@ class ZenithReportTest(unittest.TestCase):
         for name in ("telemetry.csv", "truth.csv", "bus.log", "controller.stderr"):
             self.assertHas(crashed, f'<code>{name}</code>: <span class="missing">')
         self.assertEqual(crashed.count("not drawn"), 3)
+
+
+class ZenithReportTest(PageChecks):
+    """Checks that change the folder first: a fresh one each."""
+
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="zenith-report-test-")
+        self.results = make_results(self._tmp.name)
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def run_tool(self, *args):
+        return run_tool(*args)
+
+    def inject(self, name, after_line, text):
+        path = self.results / "slew" / name
+        lines = path.read_text().splitlines()
+        lines.insert(after_line, text)
+        write_lines(path, lines)
+
+    def test_wake_latency_panel_left_out_of_an_older_folder(self):
+        write_lines(self.results / "slew" / "telemetry.csv", telemetry_lines(wake=False))
+        run = self.run_tool(self.results)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        slew = self.page("slew")
+        self.assertEqual(slew.count(IMG), 3)
+        self.assertHas(slew, "no wake-up latency panel: telemetry.csv has no column "
+                             "wake_latency_ns")
+        self.assertHas(slew, "Input wait (SYNC to last drive TPDO); Encoder-sample age at SYNC")
+        self.assertNotIn("Controller wake-up latency", self.rows(slew, "timing-row"))
+        self.assertHasNot(slew, "malformed line")
+
+    def test_os_floor_histogram_and_comparison_table(self):
+        (self.results / "slew" / "os_floor.json").write_text(json.dumps(OS_FLOOR, indent=2))
+        summary = json.loads(json.dumps(SUMMARY))
+        summary["cases"][0]["os_floor"] = {"p50_us": 50, "p99_us": 100, "p999_us": 400,
+                                           "max_us": 400, "samples": 1000, "cpu": 1}
+        summary["cases"][0]["metrics"]["os_latency_p99_us"] = 100
+        (self.results / "summary.json").write_text(json.dumps(summary))
+        run = self.run_tool(self.results)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        slew = self.page("slew")
+        self.assertEqual(slew.count(IMG), 3)
+        self.assertHas(slew, "<h2>OS floor</h2>")
+        self.assertHas(slew, "<td>os_latency_p99_us</td>")  # a metric the report does not know
+        self.assertHas(slew, "<code>os_floor.json</code>: 1000 cycles")
+        self.assertHas(slew, "Other os_floor fields: cpu = 1")
+        self.assertHas(slew, "cyclictest -q -m -p 80")
+        self.assertHas(slew, "wake-up latency (wake-up − deadline); OS floor: cyclictest")
+        floor_rows = self.rows(slew, "os-floor-row")
+        self.assertEqual(floor_rows["os_floor.json (cyclictest, computed here)"],
+                         ["1000", "50", "100", "400", "400"])
+        self.assertEqual(floor_rows["summary.json os_floor"], ["1000", "50", "100", "400", "400"])
+        self.assertEqual(self.rows(slew, "timing-row")["OS floor: cyclictest wake-up latency"][1:],
+                         ["1000", "50", "50", "100", "400", "400"])
+        # controller (µs), from, OS floor, ratio = controller / OS floor
+        table = self.rows(slew, "floor-row")
+        self.assertEqual(table["SYNC jitter p99"],
+                         ["2", "summary.json sync_jitter_p99_us", "p99 100", "0.02"])
+        self.assertEqual(table["SYNC jitter max"], ["2", "bus.log 080", "max 400", "0.005"])
+        self.assertEqual(table["wake-up latency p99"],
+                         ["29", "telemetry.csv wake_latency_ns", "p99 100", "0.29"])
+        self.assertEqual(table["wake-up latency max"],
+                         ["2000", "telemetry.csv wake_latency_ns", "max 400", "5"])
+        self.assertEqual(table["compute p99"],
+                         ["40.6", "telemetry.csv compute_ns", "p99 100", "0.406"])
 
     def test_malformed_lines_are_skipped_and_counted(self):
         self.inject("telemetry.csv", 50, "49,0.500,3,1,garbage")
@@ -168,7 +324,7 @@ class ZenithReportTest(unittest.TestCase):
         self.assertEqual(run.returncode, 0, run.stderr)
         slew = self.page("slew")
         self.assertEqual(slew.count("1 malformed line skipped"), 3)
-        self.assertHas(slew, "line 51: 5 fields, the header has 18")
+        self.assertHas(slew, "line 51: 5 fields, the header has 19")
         self.assertHas(slew, "line 11: x is &#x27;not-a-number&#x27;, not a number")
         self.assertIn("telemetry.csv:51:", run.stderr)
         self.assertIn("bus.log:8:", run.stderr)

@@ -319,7 +319,7 @@ TEST(CaseLoaderErrors, BadCriterion) {
                         "pointing_error_rms_deg, "));
   EXPECT_THAT(load_error(write_file(dir / "both.yaml",
                                     base + "  - {metric: settle_time_s, max: 1, min: 0}\n")),
-              HasSubstr("both.yaml:6: criteria[0]: give exactly one of max and min"));
+              HasSubstr("both.yaml:6: criteria[0]: give one of max and min, not both"));
   EXPECT_THAT(load_error(write_file(dir / "window.yaml",
                                     base + "  - {metric: settle_time_s, max: 1, window: "
                                            "{from_s: 5, to_s: 30}}\n")),
@@ -430,6 +430,71 @@ criteria:
               HasSubstr("cannot compare with itself"));
   EXPECT_THAT(bad("{metric: pointing_error_rms_deg, against: other, max_ratio: -1}"),
               HasSubstr("max_ratio"));
+}
+
+TEST(CaseLoader, LoadPlacementAndOsRatiosForRealTimeCases) {
+  const auto dir = test_dir();
+  const auto path = write_file(dir / "case.yaml", std::string(kHeader) + R"(time: realtime
+trajectory: {kind: hold}
+load: {cpus: [0, 1], cpu_workers: 2, cpu_load_percent: 80, memory_workers: 1, memory_bytes: 64M,
+       cache_workers: 1, bus_load: 0.7, bus_flood_id: 0x7F5, dds_rate_hz: 500, dds_bytes: 1024}
+placement:
+  controller: {cpus: [1], priority: 80}
+  plant: {cpus: [0]}
+  lock_memory: false
+os_floor: false
+criteria:
+  - {metric: wake_latency_p99_us, max_ratio_to_os: 1.5}
+  - {metric: sync_jitter_max_us, max: 9000, max_ratio_to_os: 3}
+)");
+  const TestCase tc = load_case(path);
+  EXPECT_EQ(tc.load.cpus, (std::vector<int>{0, 1}));
+  EXPECT_EQ(tc.load.cpu_workers, 2);
+  EXPECT_EQ(tc.load.cpu_load_percent, 80);
+  EXPECT_EQ(tc.load.memory_bytes, "64M");
+  EXPECT_DOUBLE_EQ(tc.load.bus_load, 0.7);
+  EXPECT_EQ(tc.load.bus_flood_id, 0x7F5u);
+  EXPECT_DOUBLE_EQ(tc.load.dds_rate_hz, 500);
+  ASSERT_TRUE(tc.placement.controller);
+  EXPECT_EQ(tc.placement.controller->priority, 80);
+  EXPECT_EQ(tc.placement.plant->cpus, std::vector<int>{0});
+  EXPECT_EQ(tc.placement.plant->priority, 0);
+  EXPECT_FALSE(tc.placement.bus);
+  EXPECT_FALSE(tc.placement.lock_memory);
+  EXPECT_FALSE(tc.os_floor);
+  ASSERT_EQ(tc.criteria.size(), 2u);
+  EXPECT_EQ(tc.criteria[0].bound, Criterion::Bound::kNone);
+  EXPECT_EQ(tc.criteria[0].max_ratio_to_os, 1.5);
+  EXPECT_EQ(tc.criteria[1].bound, Criterion::Bound::kMax);
+  EXPECT_EQ(tc.criteria[1].max_ratio_to_os, 3.0);
+  EXPECT_EQ(os_counterpart("wake_latency_p99_us"), "os_latency_p99_us");
+  EXPECT_EQ(os_counterpart("sync_jitter_p999_us"), "os_latency_p999_us");
+  EXPECT_EQ(os_counterpart("compute_max_us"), "os_latency_max_us");
+  EXPECT_EQ(os_counterpart("pointing_error_max_deg"), "");
+  EXPECT_EQ(os_counterpart("os_latency_p99_us"), "");
+}
+
+TEST(CaseLoader, LoadAndPlacementErrors) {
+  const auto dir = test_dir();
+  const auto error = [&](const std::string& body) {
+    return load_error(write_file(dir / "case.yaml", std::string(kHeader) + body));
+  };
+  EXPECT_THAT(error("trajectory: {kind: hold}\nload: {cpu_workers: 1}\n"),
+              HasSubstr("only for real-time cases"));
+  EXPECT_THAT(error("time: realtime\ntrajectory: {kind: hold}\nload: {bus_load: 0.99}\n"),
+              HasSubstr("load.bus_load"));
+  EXPECT_THAT(error("time: realtime\ntrajectory: {kind: hold}\nload: {memory_bytes: lots}\n"),
+              HasSubstr("a size like 256M"));
+  EXPECT_THAT(
+      error("time: realtime\ntrajectory: {kind: hold}\nplacement: {controller: {priority: 120}}\n"),
+      HasSubstr("placement.controller.priority"));
+  EXPECT_THAT(error("time: realtime\ntrajectory: {kind: hold}\nplacement: {robot: {}}\n"),
+              HasSubstr("unknown key"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\ncriteria:\n  - {metric: pointing_error_max_deg, "
+                    "max_ratio_to_os: 2}\n"),
+              HasSubstr("no OS-floor counterpart"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\ncriteria:\n  - {metric: telemetry_lost}\n"),
+              HasSubstr("give max, min or max_ratio_to_os"));
 }
 
 }  // namespace

@@ -11,7 +11,10 @@ STATE_HOLDING = 3
 MATCH_TOLERANCE_US = 10_000  # real-time runs: nearest truth sample within one cycle
 SYNC_ID = "080"
 TARGET_IDS = ("201", "202", "203")  # RPDO1 (drive target) of drive nodes 1..3, docs/can-frames.md
+# TPDO1 (position) of the encoders: 0x180 + node id, default nodes 0x11..0x13 (docs/can-frames.md)
+ENCODER_IDS = ("191", "192", "193")
 SYNC_PERIOD_US = 10_000
+STARTUP_US = 1_000_000  # the bench's SYNC jitter leaves out the first second (configuration)
 ZENITH_MASK_DEG = 1.0  # azimuth is undefined at zenith and noise-dominated near it: not drawn
 
 
@@ -138,3 +141,73 @@ def runs(t_s, mask):
     edges = np.diff(np.concatenate(([0], mask.astype(np.int8), [0])))
     starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
     return [(t_s[a], t_s[b] + step) for a, b in zip(starts, ends)]
+
+
+def encoder_age_us(sync_us, encoder_us):
+    """Age of the encoder samples at each SYNC: the oldest of the encoders' latest frames.
+
+    For each SYNC and each encoder (`encoder_us`: one array of frame times per encoder), the
+    time since that encoder's last position frame at or before the SYNC; the largest of them
+    per SYNC. A SYNC before every encoder has sent once has no age; returns (ages, how many
+    SYNCs that left out).
+    """
+    sync = np.sort(sync_us)
+    if len(sync) == 0 or not encoder_us:
+        return np.array([], dtype=np.int64), len(sync)
+    oldest = np.full(len(sync), np.iinfo(np.int64).min, dtype=np.int64)
+    known = np.ones(len(sync), dtype=bool)
+    for frames in encoder_us:
+        frames = np.sort(frames)
+        k = np.searchsorted(frames, sync, side="right") - 1
+        known &= k >= 0
+        age = sync - frames[np.maximum(k, 0)] if len(frames) else np.zeros(len(sync), np.int64)
+        oldest = np.maximum(oldest, age)
+    return oldest[known], int((~known).sum())
+
+
+def sync_jitter_us(sync_us):
+    """|SYNC period − 10 ms| after the first second, as the bench's sync_jitter_* metrics."""
+    sync = np.sort(sync_us)
+    if len(sync) < 2:
+        return np.array([], dtype=np.int64)
+    later = sync[1:] > STARTUP_US
+    return np.abs(np.diff(sync) - SYNC_PERIOD_US)[later]
+
+
+def quantile(values, q, weights=None):
+    """The bench's quantile (nearest rank: the ceil(q·n)-th smallest), optionally of a
+    histogram (`values` the buckets, `weights` their counts); None when empty."""
+    values = np.asarray(values, dtype=float)
+    weights = np.ones(len(values), dtype=np.int64) if weights is None else np.asarray(weights)
+    keep = weights > 0
+    values, weights = values[keep], weights[keep]
+    if len(values) == 0:
+        return None
+    order = np.argsort(values, kind="stable")
+    values, cumulative = values[order], np.cumsum(weights[order])
+    rank = max(1, int(np.ceil(q * float(cumulative[-1]))))
+    return float(values[min(np.searchsorted(cumulative, rank), len(values) - 1)])
+
+
+@dataclass
+class Stats:
+    """n, min, median, p99, p99.9 and max of a sample or a histogram (None when empty)."""
+
+    n: int
+    min: object = None
+    median: object = None
+    p99: object = None
+    p999: object = None
+    max: object = None
+
+
+def stats(values, weights=None):
+    values = np.asarray(values, dtype=float)
+    counts = np.ones(len(values), dtype=np.int64) if weights is None else np.asarray(weights)
+    n = int(counts.sum()) if len(values) else 0
+    if n == 0:
+        return Stats(0)
+    present = values[counts > 0]
+    return Stats(n, float(present.min()), quantile(values, 0.5, counts),
+                 quantile(values, 0.99, counts), quantile(values, 0.999, counts),
+                 float(present.max()))

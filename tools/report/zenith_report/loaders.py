@@ -14,7 +14,7 @@ import numpy as np
 # corrupted 1 M-line log cannot flood either.
 MAX_NAMED = 10
 
-KNOWN_CASE_KEYS = {"name", "verdict", "wall_s", "error", "metrics", "criteria"}
+KNOWN_CASE_KEYS = {"name", "verdict", "wall_s", "error", "metrics", "criteria", "notes"}
 
 
 class InputError(Exception):
@@ -28,6 +28,7 @@ class Source:
     path: pathlib.Path
     status: str = "ok"  # "ok", "missing" or "unusable"
     detail: str = ""
+    optional: bool = False  # missing is normal (os_floor.json): not shown as a problem
     rows: int = 0
     malformed: int = 0
     named: list = field(default_factory=list)  # (line number, reason) of the first few
@@ -37,10 +38,14 @@ class Source:
         return self.status == "ok"
 
     def skip(self, line, reason):
+        """A malformed line (`line` its number) or JSON entry (`line` says where) left out."""
         self.malformed += 1
         if len(self.named) < MAX_NAMED:
             self.named.append((line, reason))
-            warn(f"{self.path}:{line}: {reason} (line skipped)")
+            if isinstance(line, int):
+                warn(f"{self.path}:{line}: {reason} (line skipped)")
+            else:
+                warn(f"{self.path}: {line}: {reason} (skipped)")
 
     def fail(self, status, detail):
         self.status, self.detail = status, detail
@@ -77,6 +82,9 @@ class Case:
     criteria: list = field(default_factory=list)
     extra_numbers: dict = field(default_factory=dict)  # unknown keys with numeric values
     extra_text: dict = field(default_factory=dict)  # unknown keys with strings ("time", "bus")
+    notes: list = field(default_factory=list)  # "notes": what happened that metrics do not say
+    os_floor: object = None  # the "os_floor" object (dict), or None when absent or null
+    has_os_floor_key: bool = False  # "os_floor" present, even as null
 
 
 def warn(message):
@@ -118,6 +126,13 @@ def read_summary(results_dir):
 def _case_of(entry, index):
     metrics = entry.get("metrics")
     criteria = entry.get("criteria")
+    notes = entry.get("notes")
+    if isinstance(notes, str):
+        notes = [notes]
+    floor = entry.get("os_floor")
+    # An "os_floor" object is shown as such; any other non-null value (a bare number) stays an
+    # unknown case field, shown with the metrics.
+    known = KNOWN_CASE_KEYS | ({"os_floor"} if floor is None or isinstance(floor, dict) else set())
     return Case(
         name=str(entry.get("name") or f"case-{index + 1}"),
         verdict=str(entry.get("verdict", "unknown")),
@@ -125,10 +140,11 @@ def _case_of(entry, index):
         error=str(entry.get("error") or ""),
         metrics=dict(metrics) if isinstance(metrics, dict) else {},
         criteria=[c for c in criteria if isinstance(c, dict)] if isinstance(criteria, list) else [],
-        extra_numbers={k: v for k, v in entry.items()
-                       if k not in KNOWN_CASE_KEYS and is_number(v)},
-        extra_text={k: v for k, v in entry.items()
-                    if k not in KNOWN_CASE_KEYS and isinstance(v, str)},
+        extra_numbers={k: v for k, v in entry.items() if k not in known and is_number(v)},
+        extra_text={k: v for k, v in entry.items() if k not in known and isinstance(v, str)},
+        notes=[str(n) for n in notes] if isinstance(notes, list) else [],
+        os_floor=dict(floor) if isinstance(floor, dict) else None,
+        has_os_floor_key="os_floor" in entry,
     )
 
 
@@ -232,6 +248,94 @@ def _stamp_us(text):
     if not seconds.isdigit() or not fraction.isdigit():
         return None
     return int(seconds) * 1_000_000 + int(fraction.ljust(6, "0")[:6])
+
+
+@dataclass
+class OsFloor:
+    """A cyclictest --json run: its latency histogram (µs bucket → count) summed over threads."""
+
+    source: Source
+    latency_us: np.ndarray = None  # bucket values with a non-zero count, ascending
+    counts: np.ndarray = None
+    cycles: int = 0
+    min_us: object = None
+    max_us: object = None
+    avg_us: object = None
+    overflows: int = 0  # cycles beyond the histogram's range (-h), counted at max_us
+    threads: int = 0
+    cmdline: str = ""
+
+    @property
+    def has_histogram(self):
+        return self.counts is not None and self.counts.sum() > 0
+
+    def weighted(self):
+        """(latencies, counts) for statistics: the histogram plus its overflows at max_us."""
+        if not self.overflows or not is_number(self.max_us):
+            return self.latency_us, self.counts
+        return (np.append(self.latency_us, float(self.max_us)),
+                np.append(self.counts, self.overflows))
+
+
+def read_os_floor(path):
+    """os_floor.json, the `cyclictest --json` output of the case's machine (optional file).
+
+    cyclictest 2.40 writes {"thread": {"0": {"histogram": {"31": 3, ...}, "cycles", "min",
+    "max", "avg", ...}}, "cmdline:": ...}: histogram keys are latencies in µs with a non-zero
+    count; a run without -h has no histogram. Several threads are merged.
+    """
+    floor = OsFloor(Source(pathlib.Path(path), optional=True))
+    source = floor.source
+    try:
+        doc = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        source.fail("missing", "missing")
+        return floor
+    except (OSError, UnicodeDecodeError) as e:
+        source.fail("unusable", f"unreadable: {e}")
+        return floor
+    except json.JSONDecodeError as e:
+        source.fail("unusable", f"line {e.lineno}: invalid JSON: {e.msg}")
+        return floor
+    threads = doc.get("thread") if isinstance(doc, dict) else None
+    if not isinstance(threads, dict) or not threads:
+        source.fail("unusable", 'no "thread" object (not cyclictest --json output?)')
+        return floor
+    buckets = {}
+    mins, maxs, avgs = [], [], []
+    for name, t in sorted(threads.items()):
+        if not isinstance(t, dict):
+            source.skip(f"thread {name}", "not an object")
+            continue
+        floor.threads += 1
+        cycles = t.get("cycles")
+        floor.cycles += int(cycles) if is_number(cycles) else 0
+        hist = t.get("histogram")
+        if isinstance(hist, dict):
+            for key, count in hist.items():
+                try:
+                    value, n = int(key), int(count)
+                except (TypeError, ValueError):
+                    source.skip(f"thread {name}", f"histogram entry {key!r}: {count!r}")
+                    continue
+                buckets[value] = buckets.get(value, 0) + n
+        for out, key in ((mins, "min"), (maxs, "max"), (avgs, "avg")):
+            if is_number(t.get(key)):
+                out.append(t[key])
+    if floor.threads == 0:
+        source.fail("unusable", "no usable thread entry")
+        return floor
+    floor.min_us = min(mins) if mins else None
+    floor.max_us = max(maxs) if maxs else None
+    floor.avg_us = sum(avgs) / len(avgs) if avgs else None
+    floor.cmdline = str(doc.get("cmdline:") or doc.get("cmdline") or "")
+    if buckets:
+        order = sorted(buckets)
+        floor.latency_us = np.array(order, dtype=float)
+        floor.counts = np.array([buckets[v] for v in order], dtype=np.int64)
+        floor.overflows = max(0, floor.cycles - int(floor.counts.sum()))
+    source.rows = floor.cycles
+    return floor
 
 
 def read_text(path, max_lines=200):

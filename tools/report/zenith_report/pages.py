@@ -4,6 +4,7 @@ import html
 import math
 import urllib.parse
 
+from . import case_report
 from .loaders import is_number
 
 # Shown on the campaign page when at least one case has them, in this order.
@@ -75,18 +76,22 @@ def cell(v, raw=False):
 
 
 def bound_of(criterion):
-    """('≤', limit) for a max criterion, ('≥', limit) for a min one, else (None, None)."""
-    if "max" in criterion:
-        return "≤", criterion["max"]
-    if "min" in criterion:
-        return "≥", criterion["min"]
+    """('≤', limit) for a max criterion, ('≥', limit) for a min one, else (None, None). Ratio
+    criteria (max_ratio, min_ratio against another case, max_ratio_to_os) bound the ratio."""
+    for key, sign in (("max", "≤"), ("min", "≥"), ("max_ratio", "ratio ≤"),
+                      ("min_ratio", "ratio ≥"), ("max_ratio_to_os", "ratio to OS ≤")):
+        if key in criterion:
+            return sign, criterion[key]
     return None, None
 
 
 def describe_failure(criterion):
     sign, limit = bound_of(criterion)
     bound = f" (needs {sign} {fmt(limit)})" if sign else ""
-    return f"{criterion.get('metric', '?')} = {fmt(criterion.get('value'))}{bound}"
+    metric = criterion.get('metric', '?')
+    if criterion.get("against") and criterion["against"] != "os":
+        metric = f"{metric} / {criterion['against']}'s"
+    return f"{metric} = {fmt(criterion.get('value'))}{bound}"
 
 
 # ---- case page ----------------------------------------------------------------------------
@@ -94,12 +99,15 @@ def describe_failure(criterion):
 def case_page(case, data):
     parts = ['<p><a href="../report.html">← campaign</a></p>',
              f"<h1>{esc(case.name)} {verdict_badge(case.verdict)}</h1>",
-             _case_header(case),
+             _case_header(case), _notes(case),
              "<h2>Criteria</h2>", _criteria_table(case),
              "<h2>Metrics</h2>", _metrics_table(case),
+             _os_floor(case, data),
+             _timing_table(data),
              "<h2>Input files</h2>", _sources(data),
              "<h2>Plots</h2>", _plots(data),
              "<h2>Configuration and logs</h2>", _texts(data)]
+    parts = [p for p in parts if p]
     return page(f"{case.name}: {case.verdict}", "\n".join(parts))
 
 
@@ -111,6 +119,81 @@ def _case_header(case):
     return "<ul>" + "".join(items) + "</ul>"
 
 
+def _notes(case):
+    if not case.notes:
+        return ""
+    return ('<h2>Notes</h2>\n<ul class="notes">' +
+            "".join(f"<li>{esc(n)}</li>" for n in case.notes) + "</ul>")
+
+
+# The summary's "os_floor" object, these keys first (the bench's), then any other.
+FLOOR_KEYS = ("samples", "p50_us", "p99_us", "p999_us", "max_us")
+
+
+def _os_floor(case, data):
+    """The OS floor figures (summary.json and/or os_floor.json) and the comparison table."""
+    floor = data.os_floor
+    has_file = floor is not None and floor.source.ok
+    if not (case.has_os_floor_key or has_file):
+        return ""
+    out = ["<h2>OS floor</h2>"]
+    rows = []
+    if case.os_floor is not None:
+        rows.append([cell("summary.json os_floor")] +
+                    [cell(case.os_floor.get(k)) for k in FLOOR_KEYS])
+    elif case.has_os_floor_key:
+        out.append("<p>summary.json: <code>os_floor</code> is null (not measured).</p>")
+    if has_file:
+        st = data.timing.get("os_floor", (None, None, None))[2]
+        rows.append([cell("os_floor.json (cyclictest, computed here)"), cell(floor.cycles)] +
+                    ([cell(v) for v in (st.median, st.p99, st.p999)] if st else
+                     [cell(None)] * 3) + [cell(floor.max_us)])
+    if rows:
+        out.append(table(("from", "samples", "p50 (µs)", "p99 (µs)", "p99.9 (µs)", "max (µs)"),
+                         rows, ["os-floor-row"] * len(rows)))
+    other = {k: v for k, v in (case.os_floor or {}).items() if k not in FLOOR_KEYS}
+    if other:
+        out.append("<p>Other os_floor fields: " +
+                   ", ".join(f"{esc(k)} = {esc(fmt(v))}" for k, v in sorted(other.items())) +
+                   "</p>")
+    if has_file:
+        details = [f"{floor.threads} thread{'' if floor.threads == 1 else 's'}",
+                   f"avg {fmt(floor.avg_us)} µs", f"min {fmt(floor.min_us)} µs"]
+        if floor.overflows:
+            details.append(f"{floor.overflows} cycles beyond the histogram's range, counted at "
+                           "the max in the figures above (not drawn)")
+        out.append(f"<p>os_floor.json: {esc(', '.join(details))}"
+                   + (f"; <code>{esc(floor.cmdline)}</code>" if floor.cmdline else "") + "</p>")
+    comparison = case_report.floor_comparison(case, data)
+    if comparison:
+        _, _, source = case_report.floor_figures(case, data)
+        out.append(f"<h3>Controller vs OS floor</h3><p>OS floor from {esc(source)}; ratio = "
+                   "controller / OS floor.</p>")
+        out.append(table(("figure", "controller (µs)", "from", "OS floor (µs)", "ratio"),
+                         [[cell(r.figure), cell(r.value), cell(r.source),
+                           cell(f"{r.floor_figure} {fmt(r.floor_value)}"
+                                if r.floor_value is not None else None, raw=False),
+                           cell(r.ratio)] for r in comparison],
+                         ["floor-row"] * len(comparison)))
+    return "\n".join(out)
+
+
+def _timing_table(data):
+    if not data.timing:
+        return ""
+    rows = []
+    for label, source, st in data.timing.values():
+        if st.n == 0:
+            rows.append([cell(label), cell(source), cell(0)] + [cell(None)] * 5)
+        else:
+            rows.append([cell(label), cell(source), cell(st.n)] +
+                        [cell(v) for v in (st.min, st.median, st.p99, st.p999, st.max)])
+    return ("<h2>Timing figures</h2>\n<p>All in µs; quantiles by nearest rank, as the bench's "
+            "metrics.</p>\n" +
+            table(("series", "from", "n", "min", "median", "p99", "p99.9", "max"), rows,
+                  ["timing-row"] * len(rows)))
+
+
 def _criteria_table(case):
     if not case.criteria:
         return "<p>No criteria.</p>"
@@ -118,7 +201,12 @@ def _criteria_table(case):
     for c in case.criteria:
         sign, limit = bound_of(c)
         passed = c.get("passed")
-        rows.append([cell(c.get("metric", "?")),
+        metric = c.get("metric", "?")
+        if c.get("against"):
+            other = "the OS floor" if c["against"] == "os" else c["against"]
+            metric = (f"{metric} / {other} ({fmt(c.get('own_value'))} / "
+                      f"{fmt(c.get('other_value'))})")
+        rows.append([cell(metric),
                      cell(f"{sign} {fmt(limit)}" if sign else "?"),
                      cell(c.get("value")),
                      cell("✔ pass" if passed else "✘ fail")])
@@ -148,17 +236,22 @@ def _sources(data):
 
 def _source_line(s):
     name = f"<code>{esc(s.path.name)}</code>"
+    if s.status == "missing" and s.optional:
+        return f"{name}: not present (optional)"
     if s.status == "missing":
         return f'{name}: <span class="missing">missing</span>'
     if not s.ok:
         return f'{name}: <span class="missing">{esc(s.detail)}</span>'
-    unit = "frames" if s.path.name == "bus.log" else "rows"
+    unit = {"bus.log": "frames", "os_floor.json": "cycles"}.get(s.path.name, "rows")
     line = f"{name}: {s.rows} {unit}"
     if s.malformed:
-        plural = "s" if s.malformed != 1 else ""
-        named = "; ".join(f"line {n}: {esc(r)}" for n, r in s.named)
+        one = s.malformed == 1
+        what = ("entry" if one else "entries") if s.path.suffix == ".json" else \
+            ("line" if one else "lines")
+        named = "; ".join(f"{'line ' if isinstance(n, int) else ''}{esc(n)}: {esc(r)}"
+                          for n, r in s.named)
         more = f"; {s.malformed - len(s.named)} more" if s.malformed > len(s.named) else ""
-        line += (f', <span class="malformed">{s.malformed} malformed line{plural} skipped'
+        line += (f', <span class="malformed">{s.malformed} malformed {what} skipped'
                  f"</span> ({named}{more})")
     return line
 
@@ -203,7 +296,8 @@ def campaign_page(results_dir, cases, extras, linked):
     body = ["<h1>Zenith bench campaign</h1>",
             f"<p>Results: <code>{esc(results_dir)}</code>: {len(cases)} case"
             f"{'' if len(cases) == 1 else 's'} ({tally or 'none'}).</p>",
-            table(["case", "verdict", "wall (s)"] + metrics + ["failed criteria / error"],
+            table(["case", "verdict", "time", "bus", "wall (s)"] + metrics +
+                  ["failed criteria / error"],
                   rows, classes)]
     if extras:
         body += ["<h2>Campaign fields</h2>",
@@ -219,5 +313,6 @@ def _campaign_row(case, metrics, linked):
     if case.error:
         failed.append(f"error: {case.error}")
     return [cell(name, raw=True), cell(verdict_badge(case.verdict), raw=True),
+            cell(case.extra_text.get("time", "—")), cell(case.extra_text.get("bus", "—")),
             cell(case.wall_s)] + [cell(case.metrics.get(m)) for m in metrics] + \
         [cell("<br>".join(esc(f) for f in failed) or "—", raw=True)]

@@ -1,11 +1,14 @@
 """The case plots, each rendered to PNG bytes (Agg, no display)."""
 import io
+from dataclasses import dataclass
 
 import matplotlib
 
 matplotlib.use("Agg")
 from matplotlib.figure import Figure  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
+
+from . import analysis  # noqa: E402
 
 DPI = 100
 LOG_FLOOR_DEG = 1e-6  # errors below this (or exactly 0) are drawn at it on the log axis
@@ -102,34 +105,87 @@ def tracks_figure(cmd, true, faults):
     return png(fig)
 
 
-def _histogram(ax, title, xlabel, series, missing):
-    """Histogram of one or more labelled samples; `missing` explains an empty panel."""
-    series = [(label, np.asarray(v, dtype=float)) for label, v in series if len(v)]
+@dataclass
+class Panel:
+    """One timing histogram: labelled series (values, and counts when already a histogram)."""
+
+    title: str
+    xlabel: str
+    series: list  # (label, values) or (label, values, counts)
+    missing: str = ""  # shown in the panel when no series has data
+    share: str = ""  # panels with the same non-empty key get the same bins (compare them)
+    extra: str = ""  # appended to the statistics line
+
+    @property
+    def has_data(self):
+        return any(len(s[1]) for s in self.series)
+
+
+def _series(panel):
+    out = []
+    for item in panel.series:
+        label, values = item[0], np.asarray(item[1], dtype=float)
+        counts = np.asarray(item[2]) if len(item) > 2 and item[2] is not None else None
+        if len(values):
+            out.append((label, values, counts))
+    return out
+
+
+def _edges(panels):
+    """60 common bin edges over the data of `panels` (one panel, or a `share` group)."""
+    values = np.concatenate([v for p in panels for _, v, _ in _series(p)])
+    low, high = values.min(), values.max()
+    if high - low < 1.0:  # constant (virtual time): a readable 1 µs-wide range
+        low, high = low - 0.5, high + 0.5
+    return np.linspace(low, high, 61)
+
+
+def _histogram(ax, panel, edges):
+    series = _series(panel)
     if not series:
-        ax.set_title(title, fontsize="medium")
-        no_data(ax, missing)
+        ax.set_title(panel.title, fontsize="medium")
+        no_data(ax, panel.missing)
         return
-    values = np.concatenate([v for _, v in series])
-    bins = np.histogram_bin_edges(values, bins=60)
-    for label, v in series:
-        ax.hist(v, bins=bins, histtype="step" if len(series) > 1 else "stepfilled",
-                alpha=0.9 if len(series) > 1 else 0.7, linewidth=1.2, label=label)
+    many = len(series) > 1
+    for label, v, counts in series:
+        ax.hist(v, bins=edges, weights=counts, histtype="step" if many else "stepfilled",
+                alpha=0.9 if many else 0.7, linewidth=1.2, label=label)
+    values = np.concatenate([v for _, v, _ in series])
+    counts = np.concatenate([np.ones(len(v), dtype=np.int64) if c is None else c
+                             for _, v, c in series])
+    st = analysis.stats(values, counts)
+    if not many:  # the caption says what the dashed line is: no legend to hide a bar
+        ax.axvline(st.p99, color="black", linestyle="--", linewidth=0.8)
     ax.set_yscale("log")  # the rare slow cycles are the point of these plots
-    ax.set_xlabel(xlabel)
+    ax.set_ylim(bottom=0.5)  # a bucket of a few counts still shows as a bar
+    margin = 0.015 * (edges[-1] - edges[0])  # so that a bar at either end stays visible
+    ax.set_xlim(edges[0] - margin, edges[-1] + margin)
+    ax.set_xlabel(panel.xlabel)
     ax.set_ylabel("count (log)")
     ax.grid(True, alpha=0.3)
     # Statistics in the title, where they cannot hide a bar.
-    ax.set_title(f"{title}\nn={len(values)}, min {values.min():.1f}, median "
-                 f"{np.median(values):.1f}, p99 {np.quantile(values, 0.99):.1f}, "
-                 f"max {values.max():.1f}", fontsize="medium")
-    if len(series) > 1:
-        ax.legend(loc="center right", fontsize="small")
+    ax.set_title(f"{panel.title}\nn={st.n}, min {st.min:.1f}, median {st.median:.1f}, "
+                 f"p99 {st.p99:.1f}, max {st.max:.1f}{panel.extra}", fontsize="medium")
+    if many:
+        ax.legend(loc="best", fontsize="small")
 
 
 def timing_figure(panels):
-    """2×2 timing histograms; `panels` is a list of four (title, xlabel, series, missing)."""
-    fig = Figure(figsize=(11, 7.5), layout="constrained")
-    fig.suptitle("Timing")
-    for ax, panel in zip(fig.subplots(2, 2).flat, panels):
-        _histogram(ax, *panel)
+    """The timing histograms, two per row; an odd last one spans the row."""
+    rows = (len(panels) + 1) // 2
+    fig = Figure(figsize=(11, 0.4 + 3.1 * rows), layout="constrained")
+    fig.suptitle("Timing (all in µs)")
+    grid = fig.add_gridspec(rows, 2)
+    groups = {}
+    for p in panels:
+        if p.share and p.has_data:
+            groups.setdefault(p.share, []).append(p)
+    for i, panel in enumerate(panels):
+        row, col = divmod(i, 2)
+        last_alone = i == len(panels) - 1 and col == 0
+        ax = fig.add_subplot(grid[row, :] if last_alone else grid[row, col])
+        edges = None
+        if panel.has_data:
+            edges = _edges(groups.get(panel.share) or [panel])
+        _histogram(ax, panel, edges)
     return png(fig)
