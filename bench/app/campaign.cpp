@@ -88,8 +88,15 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
       outcomes[i] = run_case(c, o);
       const auto& r = outcomes[i];
       const std::lock_guard<std::mutex> lock(console);
-      fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}\n", i + 1, cases.size(),
-                 c.name, to_string(r.verdict), r.wall_s, r.error.empty() ? "" : ": ", r.error);
+      const std::string speed = r.run_wall_s > 0
+                                    ? fmt::format(
+                                          " ({:.0f} s of case time at {:.0f}x after {:.1f} s of "
+                                          "start-up)",
+                                          c.duration_s, c.duration_s / r.run_wall_s, r.start_wall_s)
+                                    : "";
+      fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}{}\n", i + 1, cases.size(),
+                 c.name, to_string(r.verdict), r.wall_s, speed, r.error.empty() ? "" : ": ",
+                 r.error);
     }
   };
   std::vector<std::thread> pool;

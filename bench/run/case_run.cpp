@@ -215,10 +215,14 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     if (so.acu_config) std::ofstream(o.out_dir / "acu.yaml") << acu_yaml;
 
     CaseSession s(c, so);
+    const auto started = std::chrono::steady_clock::now();
+    out.start_wall_s = std::chrono::duration<double>(started - t0).count();
     s.add_bus_faults(c.faults);
     std::unique_ptr<OsFloorRun> floor;
     if (time == TimeMode::kRealtime && c.os_floor) floor = start_os_floor(c, s, o, out.notes);
     play(c, s, time == TimeMode::kVirtual, out.notes);
+    out.run_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     Collected& d = s.finish();
     if (floor) finish_os_floor(*floor, out);
     for (const Fault& f : c.faults) {

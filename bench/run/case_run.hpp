@@ -51,8 +51,10 @@ struct CaseOutcome {
   std::vector<CriterionResult> criteria;
   std::string error;  ///< why the case could not run (verdict error)
   double wall_s = 0;
-  std::string time;  ///< "virtual" or "realtime"
-  std::string bus;   ///< "sim" or "socketcan:IFACE"
+  double start_wall_s = 0;  ///< of wall_s: until the processes were up and joined
+  double run_wall_s = 0;    ///< of wall_s: the case's duration, commanded and recorded
+  std::string time;         ///< "virtual" or "realtime"
+  std::string bus;          ///< "sim" or "socketcan:IFACE"
   /// The metrics over each of RunOptions::extra_windows.
   std::vector<std::pair<Window, std::map<std::string, double>>> windows;
   std::vector<std::string> notes;   ///< what happened that the metrics do not say

@@ -20,6 +20,9 @@ namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
+// Virtual time: the recorder reads its queue at least this often (its queue holds 8192 frames;
+// the bus carries about 130 frames per 100 ms).
+constexpr std::int64_t kRecordChunkNs = 100 * kMs;
 using std::chrono::steady_clock;
 
 std::string describe_exit(int status) {
@@ -65,6 +68,13 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   can::BusOptions bo;
   bo.client_name = "test";
   keeper_ = can::open_bus(bus_uri_, bo);
+  if (virtual_) {
+    // The recorder need not wake for frames: they queue with their timestamps and are read when
+    // its deadline (at most kRecordChunkNs away) passes. A wake-up per frame would cost the
+    // daemon a round trip for each of them and slow the whole run down several times.
+    const can::CanFilter never{0x800, 0x1FFFFFFF};  // no 11-bit identifier matches
+    static_cast<can::sim::SimBus&>(*keeper_).set_wake_filters({&never, 1});
+  }
   t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
   if (!virtual_) {
     capture_ = std::thread([this] { capture_loop(); });
@@ -243,14 +253,19 @@ void CaseSession::run_until(std::int64_t t) {
     can::TimedFrame f;
     for (;;) {
       if (interrupted()) throw Interrupted();
-      const auto st = keeper_->receive(f, t);
+      const std::int64_t deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
+      const auto st = keeper_->receive(f, deadline);
       if (st == can::BusStatus::kOk) {
         data_.frames.push_back(f);
         continue;
       }
-      if (st == can::BusStatus::kTimeout) return;
-      throw std::runtime_error("the bus ended");
+      if (st != can::BusStatus::kTimeout) throw std::runtime_error("the bus ended");
+      if (deadline >= t) break;
     }
+    if (const auto lost = keeper_->stats().rx_overruns; lost > 0) {
+      throw std::runtime_error(fmt::format("the recorder lost {} frames (queue full)", lost));
+    }
+    return;
   }
   can::RealTimeClock clock;
   for (;;) {
