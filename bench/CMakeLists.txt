@@ -7,3 +7,4 @@ zenith_add_test(zenith_kinematics_crosscheck_test
 add_subdirectory(cases)
 add_subdirectory(app)
 add_subdirectory(run)
+add_subdirectory(replay)

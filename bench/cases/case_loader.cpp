@@ -453,18 +453,14 @@ Fault parse_fault(const YamlReader& r, const Entry& item) {
 }  // namespace
 
 std::string_view os_counterpart(std::string_view metric) noexcept {
-  if (metric.rfind("os_", 0) == 0 || metric.size() < 3 ||
-      metric.substr(metric.size() - 3) != "_us") {
-    return {};
-  }
-  for (const std::string_view stat : {"p50", "p99", "p999", "max"}) {
-    const std::string suffix = "_" + std::string(stat) + "_us";
-    if (metric.size() > suffix.size() && metric.substr(metric.size() - suffix.size()) == suffix) {
-      if (stat == "p50") return "os_latency_p50_us";
-      if (stat == "p99") return "os_latency_p99_us";
-      if (stat == "p999") return "os_latency_p999_us";
-      return "os_latency_max_us";
-    }
+  static constexpr std::pair<std::string_view, std::string_view> kCounterparts[] = {
+      {"_p50_us", "os_latency_p50_us"},
+      {"_p99_us", "os_latency_p99_us"},
+      {"_p999_us", "os_latency_p999_us"},
+      {"_max_us", "os_latency_max_us"}};
+  if (metric.starts_with("os_")) return {};
+  for (const auto& [suffix, os] : kCounterparts) {
+    if (metric.size() > suffix.size() && metric.ends_with(suffix)) return os;
   }
   return {};
 }

@@ -40,20 +40,19 @@ std::vector<Command> commands_for(const TestCase& c) {
 std::vector<Command> commands_after_restart(const std::vector<Command>& commands,
                                             std::int64_t now_ns, std::int64_t resume_ns) {
   std::vector<Command> out;
-  const Command* in_effect = nullptr;
-  for (const Command& c : commands) {
-    if (c.at_ns <= now_ns) {
-      in_effect = &c;
+  std::size_t in_effect = commands.size();
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    if (commands[i].at_ns <= now_ns) {
+      in_effect = i;
     } else {
-      out.push_back(c);
+      out.push_back(commands[i]);
     }
   }
   // A program track joins its table where the clock is (an acquisition slew first), so the
   // same table serves again.
-  if (in_effect != nullptr) {
-    Command again = *in_effect;
-    again.at_ns = resume_ns;
-    out.insert(out.begin(), std::move(again));
+  if (in_effect < commands.size()) {
+    out.insert(out.begin(), commands[in_effect]);
+    out.front().at_ns = resume_ns;
   }
   return out;
 }

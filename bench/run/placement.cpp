@@ -25,7 +25,10 @@ std::vector<pid_t> threads_of(pid_t pid) {
 
 std::string cpu_list_text(const std::vector<int>& cpus) {
   std::string s;
-  for (const int c : cpus) s += (s.empty() ? "" : ",") + std::to_string(c);
+  for (const int c : cpus) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(c);
+  }
   return s;
 }
 
