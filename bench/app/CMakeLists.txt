@@ -5,8 +5,9 @@ target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases
   PRIVATE zenith_plant_app zenith_acu_config zenith_yaml_reader fmt::fmt zenith_warnings)
 
-add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp)
-target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_yaml_reader
+add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp replay_command.cpp)
+target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_bench_replay_run
+                                           zenith_can_log zenith_yaml_reader
                                            CLI11::CLI11 fmt::fmt zenith_warnings)
 target_compile_definitions(zenith-bench PRIVATE
   ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
@@ -29,7 +30,7 @@ zenith_add_test(zenith_bench_app_test
   LABELS unit)
 
 zenith_add_test(zenith_bench_process_test
-  SOURCES test/bench_process_test.cpp
+  SOURCES test/bench_process_test.cpp test/bench_replay_test.cpp
   LIBS zenith_bench_cases
   LABELS integration)
 if(ZENITH_BUILD_TESTS)

@@ -7,6 +7,8 @@
 //   zenith-bench validate CASE_OR_DIR ...   every case read and checked, the plant's and the
 //                                           controller's sections by their own parsers
 //   zenith-bench list CASE_OR_DIR ...       one line per case
+//   zenith-bench replay LOG [--controller PATH] [--case CASE] [--tolerance SIGNAL=VALUE ...]
+//                                           a recorded log into a controller, compared
 //
 // Exit status: 0 when every case passed (or is valid), 1 when a case failed, 2 for invalid
 // input or set-up errors (each error printed with file, line and field).
@@ -25,6 +27,7 @@
 
 #include "bench/app/campaign.hpp"
 #include "bench/app/process_configs.hpp"
+#include "bench/app/replay_command.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/case_run.hpp"
 #include "bench/run/interrupt.hpp"
@@ -111,6 +114,29 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   bool no_report = false;
   run->add_flag("--no-report", no_report, "no HTML report (tools/report)");
+  auto* replay = app.add_subcommand("replay", "replay a recorded CAN log into a controller");
+  bench::ReplayCommandOptions replay_options;
+  replay_options.controller_path = ZENITH_ACU_PATH;
+  replay_options.canbus_path = ZENITH_CANBUS_PATH;
+  replay->add_option("LOG", replay_options.log, "candump -L log (can-utils, Zenith, python-can)")
+      ->required();
+  replay->add_option("--controller", replay_options.controller_path, "the controller binary")
+      ->check(CLI::ExistingFile);
+  replay->add_option("--out", replay_options.out_dir, "results folder (default: under out/)");
+  replay->add_option("--case", replay_options.case_file,
+                     "the case whose commands the controller gets (default: the one that made "
+                     "the log, named in case_file beside it)");
+  replay->add_option("--config", replay_options.controller_config, "the controller's config");
+  replay->add_option("--mode", replay_options.mode, "the controller's initial mode")
+      ->check(CLI::IsMember({"joint", "workspace"}));
+  std::string sdo_mode = "timed";
+  replay
+      ->add_option("--sdo", sdo_mode,
+                   "SDO responses at their recorded times (timed), or as answers to the "
+                   "controller's requests (answer: a field log whose timing differs)")
+      ->check(CLI::IsMember({"timed", "answer"}));
+  replay->add_option("--tolerance", replay_options.tolerances,
+                     "per signal, e.g. target_pu=5, sync_ns=100000, controlword_mask=0x027F");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -120,6 +146,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (replay->parsed()) {
+    replay_options.answer_sdo = sdo_mode == "answer";
+    return bench::replay_command(replay_options);
+  }
   if (run->parsed() && paths.empty()) paths.push_back(ZENITH_CATALOGUE_DIR);
   std::vector<std::filesystem::path> files;
   try {

@@ -18,3 +18,10 @@ if(TARGET zenith_bench_replay_test)
     ZENITH_REPLAY_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     ZENITH_SYSTEM_PYTHON="/usr/bin/python3")
 endif()
+
+# The replay's processes: the bus, the controller under test, the bench as the plant's stand-in.
+add_library(zenith_bench_replay_run replay_session.cpp)
+target_include_directories(zenith_bench_replay_run PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_bench_replay_run
+  PUBLIC zenith_bench_replay zenith_bench_run
+  PRIVATE zenith_acu zenith_can_sim zenith_dds fmt::fmt zenith_warnings)

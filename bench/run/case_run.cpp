@@ -210,6 +210,8 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     so.dds_domain = o.dds_domain != 0 ? o.dds_domain : lease.id();
     std::filesystem::create_directories(o.out_dir);
     std::ofstream(o.out_dir / "plant.yaml") << plant_config_yaml(c);
+    // zenith-bench replay finds the case that made bus.log by this.
+    std::ofstream(o.out_dir / "case_file") << std::filesystem::absolute(c.source).string() << "\n";
     const std::string acu_yaml = controller_config_yaml(c);
     so.acu_config = !acu_yaml.empty();
     if (so.acu_config) std::ofstream(o.out_dir / "acu.yaml") << acu_yaml;

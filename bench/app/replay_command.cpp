@@ -1,0 +1,123 @@
+#include "bench/app/replay_command.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "bench/app/process_configs.hpp"
+#include "bench/cases/case_loader.hpp"
+#include "bench/replay/compare.hpp"
+#include "bench/replay/cycles.hpp"
+#include "bench/replay/replay_session.hpp"
+#include "bench/run/case_commands.hpp"
+#include "can_frames/log/log_writer.hpp"
+
+namespace zenith::bench {
+
+int replay_command(const ReplayCommandOptions& o) {
+  replay::RecordedLog log;
+  // A candump log stamps frames to the microsecond: replayed frames end up to 0.5 µs off their
+  // original times, and a controller that extrapolates its samples to the SYNC may round a
+  // target 1 pu the other way now and then. That much is the log's resolution, not a change.
+  replay::Tolerances tolerances;
+  tolerances.target_pu = 1;
+  std::optional<TestCase> test_case;
+  try {
+    log = replay::load_log(o.log);
+    for (const auto& t : o.tolerances) tolerances = replay::parse_tolerance(t, tolerances);
+    // The case that made the log: given, or named by the bench's run folder beside the log.
+    std::optional<std::string> case_file = o.case_file;
+    const auto beside = std::filesystem::path(o.log).parent_path() / "case_file";
+    if (!case_file && std::filesystem::exists(beside)) {
+      std::ifstream in(beside);
+      std::string line;
+      std::getline(in, line);
+      if (!line.empty()) case_file = line;
+    }
+    if (case_file) {
+      test_case = load_case(*case_file);
+      check_process_configs(*test_case);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
+    return 2;
+  }
+  std::fprintf(stderr,
+               "zenith-bench replay: %s: %zu frames (%zu plant, %zu controller, %zu unknown), %zu "
+               "malformed lines\n",
+               o.log.c_str(), log.frames.size(), log.plant_frames, log.controller_frames,
+               log.unknown_frames, log.malformed_lines);
+  for (const auto& e : log.errors) {
+    std::fprintf(stderr, "zenith-bench replay: %s:%zu: %s\n", o.log.c_str(), e.line_number,
+                 e.message.c_str());
+  }
+  for (const auto& [id, n] : log.unknown_ids) {
+    std::fprintf(stderr,
+                 "zenith-bench replay: unknown identifier 0x%03X: %zu frames kept, not replayed\n",
+                 id, n);
+  }
+  std::string out_dir = o.out_dir;
+  if (out_dir.empty()) {
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    out_dir = fmt::format("out/replay-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
+  }
+  replay::ReplayOptions ro;
+  ro.controller_path = o.controller_path;
+  ro.canbus_path = o.canbus_path;
+  ro.out_dir = out_dir;
+  if (test_case) {
+    ro.commands = commands_for(*test_case);
+    ro.mode = test_case->controller_mode == ControllerMode::kJoint ? "joint" : "workspace";
+    const std::string acu_yaml = controller_config_yaml(*test_case);
+    if (!acu_yaml.empty()) {
+      std::filesystem::create_directories(out_dir);
+      std::ofstream(std::filesystem::path(out_dir) / "acu.yaml") << acu_yaml;
+      ro.controller_config = std::filesystem::path(out_dir) / "acu.yaml";
+    }
+    std::fprintf(stderr, "zenith-bench replay: commands of %s (%zu)\n", test_case->source.c_str(),
+                 ro.commands.size());
+  } else {
+    std::fprintf(stderr,
+                 "zenith-bench replay: no case given (--case) or beside the log: the controller "
+                 "gets no commands\n");
+  }
+  if (o.controller_config) ro.controller_config = *o.controller_config;
+  ro.answer_sdo = o.answer_sdo;
+  if (o.mode) ro.mode = *o.mode;
+
+  replay::ReplayRun run;
+  try {
+    run = replay::run_replay(log, ro);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
+    return 2;
+  }
+  {
+    can::LogWriter out(std::filesystem::path(out_dir) / "replay.log");
+    for (const auto& f : run.controller_frames) out.write(f.t_ns, "zenith0", f.frame);
+  }
+  const auto recorded = replay::controller_cycles(log.frames, can::kDefaultNodeMap);
+  const auto replayed = replay::controller_cycles(run.controller_frames, can::kDefaultNodeMap);
+  const replay::Comparison cmp = replay::compare(recorded.cycles, replayed.cycles, tolerances);
+  {
+    std::ofstream summary(std::filesystem::path(out_dir) / "summary.json");
+    summary << fmt::format(
+        "{{\"replay\": {{\"log\": \"{}\", \"frames\": {}, \"plant_frames_sent\": {}, "
+        "\"sdo_answered\": {}, \"sdo_unanswered\": {}, \"malformed_lines\": {}, "
+        "\"comparison\": {}}}}}\n",
+        o.log, log.frames.size(), run.plant_frames_sent, run.sdo_answered, run.sdo_unanswered,
+        log.malformed_lines, replay::to_json(cmp));
+  }
+  std::printf("zenith-bench replay: %s\n", replay::describe(cmp).c_str());
+  std::printf(
+      "zenith-bench replay: %zu plant frames sent, %zu SDO requests answered (%zu "
+      "unanswered); %s/summary.json, %s/replay.log\n",
+      run.plant_frames_sent, run.sdo_answered, run.sdo_unanswered, out_dir.c_str(),
+      out_dir.c_str());
+  return cmp.agree ? 0 : 1;
+}
+
+}  // namespace zenith::bench

@@ -1,0 +1,97 @@
+// zenith-bench replay end to end (issue 8 §4): a bench run's log replayed into the same
+// controller agrees; with one gain changed it diverges and the first divergent cycle is named.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/cases/test/case_files.hpp"
+
+extern char** environ;
+
+namespace {
+
+using zenith::bench::test::test_dir;
+using zenith::bench::test::write_file;
+
+constexpr const char* kCase = R"(name: replay-step
+description: "A short step for the replay round trip"
+duration_s: 6
+trajectory: {kind: step, from: {az_deg: 0, el_deg: 80}, to: {az_deg: 40, el_deg: 70}, at_s: 1}
+plant: {profile: typical, seed: 3}
+)";
+
+struct Result {
+  int status = -1;
+  std::string out;
+};
+
+Result bench(const std::vector<std::string>& args, const std::filesystem::path& out_file) {
+  std::vector<std::string> all{ZENITH_BENCH_PATH};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  Result r;
+  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0) {
+    int st = 0;
+    waitpid(pid, &st, 0);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  }
+  posix_spawn_file_actions_destroy(&fa);
+  std::ifstream in(out_file);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.out = s.str();
+  return r;
+}
+
+TEST(BenchReplay, ARunsLogReplaysIntoTheSameControllerWithoutDifference) {
+  const auto dir = test_dir();
+  write_file(dir / "replay-step.yaml", kCase);
+  const Result run = bench(
+      {"run", (dir / "replay-step.yaml").string(), "--out", (dir / "run").string(), "--no-report"},
+      dir / "run.txt");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto log = dir / "run" / "replay-step" / "bus.log";
+  const Result same =
+      bench({"replay", log.string(), "--out", (dir / "same").string()}, dir / "same.txt");
+  EXPECT_EQ(same.status, 0) << same.out;
+  EXPECT_NE(same.out.find("outputs agree over"), std::string::npos) << same.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "same" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "same" / "replay.log"));
+
+  // One integrator gain changed: the targets depart from the recorded ones.
+  write_file(dir / "gain.yaml", "control:\n  gains: {ki_1_s: 12}\n");
+  const Result gain = bench({"replay", log.string(), "--config", (dir / "gain.yaml").string(),
+                             "--out", (dir / "gain").string()},
+                            dir / "gain.txt");
+  EXPECT_EQ(gain.status, 1) << gain.out;
+  EXPECT_NE(gain.out.find("first divergence at cycle"), std::string::npos) << gain.out;
+  EXPECT_NE(gain.out.find("target_pu"), std::string::npos) << gain.out;
+}
+
+TEST(BenchReplay, AnUnreadableLogIsExitStatusTwo) {
+  const auto dir = test_dir();
+  const Result missing =
+      bench({"replay", (dir / "no-such.log").string(), "--out", (dir / "x").string()},
+            dir / "missing.txt");
+  EXPECT_EQ(missing.status, 2);
+  write_file(dir / "garbage.log", "this is not\na candump log\n");
+  const Result garbage =
+      bench({"replay", (dir / "garbage.log").string(), "--out", (dir / "y").string()},
+            dir / "garbage.txt");
+  EXPECT_EQ(garbage.status, 2);
+}
+
+}  // namespace

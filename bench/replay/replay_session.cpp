@@ -1,0 +1,225 @@
+#include "bench/replay/replay_session.hpp"
+
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "acu.h"
+#include "bench/run/child_process.hpp"
+#include "can_frames/sim/daemon_process.hpp"
+#include "can_frames/sim/frame_timing.hpp"
+#include "can_frames/sim/sim_bus.hpp"
+#include "controller/acu/acu_dds.hpp"
+#include "tools/dds/domain_lease.hpp"
+#include "tools/dds/entity.hpp"
+#include "tools/dds/participant.hpp"
+
+namespace zenith::bench::replay {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kBitrateBps = 1'000'000;
+using std::chrono::steady_clock;
+
+bool is_sdo_request(const can::CanFrame& f) { return (f.id & 0x780) == 0x600 && f.len == 8; }
+bool is_sdo_response(const can::CanFrame& f) { return (f.id & 0x780) == 0x580 && f.len == 8; }
+
+// An SDO exchange is known by its node and the request's command, index and subindex.
+std::uint64_t sdo_key(std::uint32_t node, const can::CanFrame& request) {
+  return (static_cast<std::uint64_t>(node) << 32) |
+         (static_cast<std::uint64_t>(request.data[0]) << 24) |
+         (static_cast<std::uint64_t>(request.data[1]) << 16) |
+         (static_cast<std::uint64_t>(request.data[2]) << 8) | request.data[3];
+}
+
+// The recorded answers, in the order the nodes gave them.
+std::map<std::uint64_t, std::deque<can::CanFrame>> recorded_answers(const RecordedLog& log) {
+  std::map<std::uint64_t, std::deque<can::CanFrame>> out;
+  std::map<std::uint32_t, can::CanFrame> pending;  // node -> its open request
+  for (const LoggedFrame& f : log.frames) {
+    if (is_sdo_request(f.frame)) pending[f.frame.id & 0x7F] = f.frame;
+    if (is_sdo_response(f.frame)) {
+      const std::uint32_t node = f.frame.id & 0x7F;
+      // A node answers the latest request (a retried request is the same request).
+      if (const auto it = pending.find(node); it != pending.end()) {
+        out[sdo_key(node, it->second)].push_back(f.frame);
+      }
+    }
+  }
+  return out;
+}
+
+struct Timed {
+  std::int64_t send_ns;
+  can::CanFrame frame;
+};
+
+}  // namespace
+
+std::int64_t log_time_offset_ns(const RecordedLog& log) {
+  return log.start_ns >= 0 && log.start_ns < 60 * kS ? log.start_ns : 10 * kMs;
+}
+
+ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
+  ReplayRun run;
+  run.offset_ns = log_time_offset_ns(log);
+  // The plant's frames, each sent one transmission time early so that it ends on the bus when
+  // the recorded one did (a log stamps the end of a frame).
+  std::vector<Timed> timed;
+  for (const LoggedFrame& f : log.frames) {
+    if (f.side != Side::kPlant || (o.answer_sdo && is_sdo_response(f.frame))) continue;
+    const std::int64_t end = run.offset_ns + f.t_ns;
+    timed.push_back(
+        {end - can::sim::bits_to_ns(can::sim::frame_bits(f.frame), kBitrateBps), f.frame});
+  }
+  // Case time (the commands') is the bus time of a bench log, and the log's time of a field log.
+  const std::int64_t case_offset = run.offset_ns == log.start_ns ? 0 : run.offset_ns;
+  auto answers = recorded_answers(log);
+  const std::int64_t end_ns =
+      run.offset_ns + (log.frames.empty() ? 0 : log.frames.back().t_ns) + 5 * kMs;
+
+  const dds::DomainLease lease;
+  dds::Participant participant(lease.id());
+  dds::Entity writer = dds::make_writer(participant, zenith_acu_AcuCommand_desc,
+                                        ctl::kAcuCommandTopic, dds::reliable_stream_qos().get());
+  // The controller joins once readers of all its topics have matched.
+  dds::Reader<zenith_acu_AcuTelemetry> telemetry(participant, zenith_acu_AcuTelemetry_desc,
+                                                 ctl::kAcuTelemetryTopic,
+                                                 dds::reliable_stream_qos().get());
+  dds::Reader<zenith_acu_AcuCommandAck> acks(participant, zenith_acu_AcuCommandAck_desc,
+                                             ctl::kAcuAckTopic, dds::reliable_stream_qos().get());
+  dds::Reader<zenith_acu_AcuStatus> status(participant, zenith_acu_AcuStatus_desc,
+                                           ctl::kAcuStatusTopic, dds::latest_state_qos().get());
+  can::sim::DaemonProcess daemon(o.canbus_path, true);
+  can::sim::SimBusControl control(daemon.socket_path());
+  can::BusOptions bo;
+  bo.client_name = "replay";
+  bo.receive_own_frames = true;  // replay.log holds the whole bus, as bus.log does
+  can::sim::SimBus bus(daemon.socket_path(), bo);
+  // Wake for the controller's SDO requests only; everything else queues with its time.
+  const can::CanFilter sdo{0x600, 0x780};
+  const can::CanFilter never{0x800, 0x1FFFFFFF};
+  bus.set_wake_filters({o.answer_sdo ? &sdo : &never, 1});
+  std::filesystem::create_directories(o.out_dir);
+  std::vector<std::string> args{"--bus",
+                                daemon.uri(),
+                                "--dds-domain",
+                                std::to_string(lease.id()),
+                                "--wait-for-readers",
+                                "1",
+                                "--no-lock-memory",
+                                "--mode",
+                                o.mode};
+  if (o.controller_config) {
+    args.push_back("--config");
+    args.push_back(o.controller_config->string());
+  }
+  auto acu =
+      std::make_unique<ChildProcess>(o.controller_path, args, o.out_dir / "controller.stderr");
+  control.start(2);
+  const auto deadline = steady_clock::now() + std::chrono::seconds(30);
+  for (;;) {
+    int n = 0;
+    for (const auto& c : control.statistics().clients) n += c.name == "acu" ? 1 : 0;
+    if (n == 1) break;
+    if (acu->exited())
+      throw std::runtime_error("the controller exited at start (see controller.stderr)");
+    if (steady_clock::now() > deadline)
+      throw std::runtime_error("the controller did not join within 30 s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+
+  const auto receive_until = [&](std::int64_t t) {
+    can::TimedFrame f;
+    for (;;) {
+      const auto st = bus.receive(f, t);
+      if (st == can::BusStatus::kTimeout) return;
+      if (st != can::BusStatus::kOk) throw std::runtime_error("the bus ended");
+      run.controller_frames.push_back({f.t_ns, f.frame, "zenith0", classify(f.frame), 0});
+      if (!o.answer_sdo || !is_sdo_request(f.frame)) continue;
+      auto it = answers.find(sdo_key(f.frame.id & 0x7F, f.frame));
+      if (it == answers.end() || it->second.empty()) {
+        ++run.sdo_unanswered;
+        continue;
+      }
+      bus.send(it->second.front());
+      it->second.pop_front();
+      ++run.sdo_answered;
+    }
+  };
+  std::uint64_t seq = 0;
+  std::vector<zenith_acu_AcuCommandAck> ack_log;
+  const auto send_command = [&](const Command& c) {
+    zenith_acu_AcuCommand s{};
+    s.seq = ++seq;
+    s.kind = c.kind;
+    s.at_ns = c.at_ns + case_offset;
+    s.az_deg = c.az_deg;
+    s.el_deg = c.el_deg;
+    s.mode = 1;
+    std::vector<zenith_acu_TrackPoint> points = c.points;
+    for (auto& p : points) p.t_ns += case_offset;
+    s.points._buffer = points.data();
+    s.points._length = static_cast<std::uint32_t>(points.size());
+    s.points._maximum = s.points._length;
+    s.points._release = false;
+    dds_write(writer.get(), &s);
+    const auto until = steady_clock::now() + std::chrono::seconds(10);
+    for (;;) {
+      acks.take(ack_log);
+      for (const auto& a : ack_log) {
+        if (a.command_seq != s.seq) continue;
+        if (a.result == zenith_acu_kAckRejected) {
+          throw std::runtime_error(
+              fmt::format("the controller rejected command {}: {}", s.seq, a.reason));
+        }
+        return;
+      }
+      if (steady_clock::now() > until) throw std::runtime_error("no acknowledgement within 10 s");
+      acks.wait(std::chrono::milliseconds(20));
+    }
+  };
+
+  // The same schedule as zenith-bench run: commands at mid-cycle 95 ms before they apply.
+  std::vector<std::pair<std::int64_t, const Command*>> command_times;
+  for (const Command& c : o.commands) {
+    std::int64_t t = std::max<std::int64_t>(0, c.at_ns + case_offset - 95 * kMs);
+    t = t - t % (10 * kMs) + 5 * kMs;
+    command_times.push_back({t, &c});
+  }
+  std::size_t next_frame = 0, next_command = 0;
+  for (;;) {
+    const std::int64_t tf = next_frame < timed.size() ? timed[next_frame].send_ns : INT64_MAX;
+    const std::int64_t tc =
+        next_command < command_times.size() ? command_times[next_command].first : INT64_MAX;
+    const std::int64_t t = std::min({tf, tc, end_ns});
+    receive_until(t);
+    if (t == end_ns && tf >= end_ns && tc >= end_ns) break;
+    if (tc <= tf) {
+      if (!dds::wait_for_matches(writer.get(), 1, std::chrono::seconds(10))) {
+        throw std::runtime_error("the controller reads no commands");
+      }
+      send_command(*command_times[next_command++].second);
+    } else {
+      bus.send(timed[next_frame++].frame);
+      ++run.plant_frames_sent;
+    }
+  }
+  // The controller shuts down in virtual time.
+  acu->signal(SIGTERM);
+  for (int i = 0; i < 500 && !acu->exited(); ++i) {
+    can::TimedFrame f;
+    while (bus.receive(f, bus.clock().now_ns() + 10 * kMs) == can::BusStatus::kOk) {
+    }
+  }
+  acu->stop();
+  return run;
+}
+
+}  // namespace zenith::bench::replay
