@@ -9,6 +9,7 @@
 //   zenith-bench list CASE_OR_DIR ...       one line per case
 //   zenith-bench replay LOG [--controller PATH] [--case CASE] [--tolerance SIGNAL=VALUE ...]
 //                                           a recorded log into a controller, compared
+//   zenith-bench import LOG --out CASE.yaml  a recorded log becomes a test case
 //
 // Exit status: 0 when every case passed (or is valid), 1 when a case failed, 2 for invalid
 // input or set-up errors (each error printed with file, line and field).
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "bench/app/campaign.hpp"
+#include "bench/app/import_command.hpp"
 #include "bench/app/process_configs.hpp"
 #include "bench/app/replay_command.hpp"
 #include "bench/cases/case_loader.hpp"
@@ -137,6 +139,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"timed", "answer"}));
   replay->add_option("--tolerance", replay_options.tolerances,
                      "per signal, e.g. target_pu=5, sync_ns=100000, controlword_mask=0x027F");
+  auto* import = app.add_subcommand("import", "turn a recorded CAN log into a test case");
+  std::string import_log, import_out;
+  import->add_option("LOG", import_log, "candump -L log")->required();
+  import->add_option("--out", import_out, "the case file to write (its ephemeris beside it)")
+      ->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -146,6 +153,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (import->parsed()) return bench::import_command(import_log, import_out);
   if (replay->parsed()) {
     replay_options.answer_sdo = sdo_mode == "answer";
     return bench::replay_command(replay_options);

@@ -20,8 +20,14 @@ if(TARGET zenith_bench_replay_test)
 endif()
 
 # The replay's processes: the bus, the controller under test, the bench as the plant's stand-in.
-add_library(zenith_bench_replay_run replay_session.cpp)
+add_library(zenith_bench_replay_run replay_session.cpp log_import.cpp)
 target_include_directories(zenith_bench_replay_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_replay_run
   PUBLIC zenith_bench_replay zenith_bench_run
-  PRIVATE zenith_acu zenith_can_sim zenith_dds fmt::fmt zenith_warnings)
+  PRIVATE zenith_acu zenith_can_sim zenith_dds zenith_controller_control zenith_controller_kinematics
+          fmt::fmt zenith_warnings)
+
+zenith_add_test(zenith_bench_replay_run_test
+  SOURCES test/log_import_test.cpp
+  LIBS zenith_bench_replay_run zenith_bench_cases zenith_can_frames zenith_can_log
+  LABELS unit)

@@ -1,5 +1,6 @@
 #include "bench/run/case_commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "bench/cases/trajectory_table.hpp"
@@ -31,6 +32,11 @@ std::vector<Command> commands_for(const TestCase& c) {
     for (const TablePoint& row : expand_trajectory(c, 0.5)) {
       if (row.el_deg < kMinTableElevationDeg) continue;
       track.points.push_back({to_ns(row.t_s), row.az_deg, row.el_deg});
+    }
+    // An ephemeris's times are from case start (its start_s is 0): the track applies from its
+    // first row, when the controller is up.
+    if (std::holds_alternative<EphemerisTrajectory>(c.trajectory) && !track.points.empty()) {
+      track.at_ns = std::max(track.at_ns, track.points.front().t_ns);
     }
     if (track.points.size() >= 2) out.push_back(std::move(track));
   }

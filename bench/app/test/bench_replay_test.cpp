@@ -94,4 +94,39 @@ TEST(BenchReplay, AnUnreadableLogIsExitStatusTwo) {
   EXPECT_EQ(garbage.status, 2);
 }
 
+TEST(BenchReplay, AnImportedCaseReproducesAnEncoderDropoutAndTheReaction) {
+  const auto dir = test_dir();
+  write_file(dir / "dropout.yaml", R"(name: dropout
+description: "Encoder 2 falls silent while holding"
+duration_s: 8
+trajectory: {kind: hold, az_deg: 90, el_deg: 80}
+plant: {profile: typical, seed: 5}
+faults:
+  - {at_s: 5.005, target: encoder_2, kind: dropout}
+)");
+  const Result run = bench(
+      {"run", (dir / "dropout.yaml").string(), "--out", (dir / "run").string(), "--no-report"},
+      dir / "run.txt");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const Result imported = bench({"import", (dir / "run" / "dropout" / "bus.log").string(), "--out",
+                                 (dir / "imported.yaml").string()},
+                                dir / "import.txt");
+  ASSERT_EQ(imported.status, 0) << imported.out;
+  std::ifstream in(dir / "imported.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("target: encoder_2, kind: dropout"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("kind: ephemeris"), std::string::npos) << text.str();
+  // The imported case runs like any other: the controller sees the dropout and holds safely.
+  const Result again = bench(
+      {"run", (dir / "imported.yaml").string(), "--out", (dir / "again").string(), "--no-report"},
+      dir / "again.txt");
+  EXPECT_EQ(again.status, 0) << again.out;
+  std::ifstream summary(dir / "again" / "summary.json");
+  std::stringstream s;
+  s << summary.rdbuf();
+  EXPECT_NE(s.str().find("\"fault_detect_ms\": "), std::string::npos) << s.str();
+  EXPECT_EQ(s.str().find("\"fault_detect_ms\": null"), std::string::npos) << s.str();
+}
+
 }  // namespace

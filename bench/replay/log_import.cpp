@@ -1,0 +1,200 @@
+#include "bench/replay/log_import.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "can_frames/frames/emcy.hpp"
+#include "can_frames/frames/pdo.hpp"
+#include "can_frames/frames/scaling.hpp"
+#include "controller/control/site_frame.hpp"
+#include "controller/kinematics/estimator.hpp"
+
+namespace zenith::bench::replay {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr double kTableStepS = 0.5;
+// The controller needs about a second to configure the nodes before it takes a track.
+constexpr double kFirstRowS = 1.0;
+// A stream is silent when its gap exceeds this many of its usual periods.
+constexpr double kGapPeriods = 3.0;
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+std::int64_t median_period(const std::vector<std::int64_t>& times) {
+  if (times.size() < 3) return 0;
+  std::vector<std::int64_t> d;
+  for (std::size_t i = 1; i < times.size(); ++i) d.push_back(times[i] - times[i - 1]);
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+// Gaps longer than kGapPeriods periods in a periodic stream, and its end before the log's.
+void gaps(const std::vector<std::int64_t>& times, std::int64_t log_end, const std::string& target,
+          const std::string& kind, const std::string& what, std::vector<ImportedFault>& out) {
+  const std::int64_t period = median_period(times);
+  if (period <= 0) return;
+  const auto threshold = static_cast<std::int64_t>(kGapPeriods * static_cast<double>(period));
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    const std::int64_t gap = times[i] - times[i - 1];
+    if (gap <= threshold) continue;
+    out.push_back({seconds(times[i - 1] + period), seconds(times[i] - times[i - 1] - period),
+                   target, kind, 0,
+                   fmt::format("{} silent from {:.3f} s to {:.3f} s (usual period {:.1f} ms)", what,
+                               seconds(times[i - 1]), seconds(times[i]), seconds(period) * 1e3)});
+  }
+  if (log_end - times.back() > threshold) {
+    out.push_back({seconds(times.back() + period), std::nullopt, target, kind, 0,
+                   fmt::format("{} silent from {:.3f} s to the end ({:.3f} s)", what,
+                               seconds(times.back()), seconds(log_end))});
+  }
+}
+
+}  // namespace
+
+ImportedCase import_log(const RecordedLog& log, const std::string& name) {
+  ImportedCase c;
+  c.name = name;
+  const can::NodeMap nodes = can::kDefaultNodeMap;
+  const std::int64_t log_end = log.frames.empty() ? 0 : log.frames.back().t_ns;
+  c.duration_s = std::ceil(seconds(log_end));
+  // Each encoder's samples, decoded with the default scaling.
+  std::array<std::vector<std::pair<std::int64_t, double>>, 3> beta;
+  std::array<std::vector<std::int64_t>, 3> encoder_times;
+  std::map<std::uint8_t, std::vector<std::int64_t>> heartbeats;
+  std::vector<std::int64_t> syncs;
+  const can::EncoderScaling scaling;
+  for (const LoggedFrame& f : log.frames) {
+    const std::uint32_t id = f.frame.id;
+    for (int leg = 0; leg < 3; ++leg) {
+      if (id != 0x180u + nodes.encoder_nodes[leg]) continue;
+      can::EncoderPosition p;
+      if (!can::decode(f.frame, p).ok()) continue;
+      beta[leg].push_back({f.t_ns, can::encoder_counts_to_rad(scaling, p.position_counts)});
+      encoder_times[leg].push_back(f.t_ns);
+    }
+    if (id == 0x080 && f.side == Side::kController) syncs.push_back(f.t_ns);
+    if ((id & 0x780) == 0x700 && f.side == Side::kPlant) {
+      heartbeats[static_cast<std::uint8_t>(id & 0x7F)].push_back(f.t_ns);
+    }
+    if ((id & 0x780) == 0x080 && id != 0x080) {
+      can::Emergency e;
+      if (!can::decode(f.frame, e).ok() || e.error_code == 0) continue;
+      const can::NodeInfo who = can::find_node(nodes, static_cast<std::uint8_t>(id & 0x7F));
+      if (who.role == can::NodeRole::kDrive) {
+        c.faults.push_back({seconds(f.t_ns), std::nullopt, fmt::format("drive_{}", who.leg),
+                            "drive_fault", e.error_code,
+                            fmt::format("EMCY 0x{:04X} from drive {} at {:.3f} s (line {})",
+                                        e.error_code, who.leg, seconds(f.t_ns), f.line_number)});
+      } else {
+        c.notes.push_back(
+            fmt::format("EMCY 0x{:04X} from node 0x{:02X} at {:.3f} s: no plant "
+                        "fault reproduces it",
+                        e.error_code, id & 0x7F, seconds(f.t_ns)));
+      }
+    }
+  }
+  // The pointing the encoders show, every 0.5 s where all three are fresh.
+  std::array<std::size_t, 3> at{};
+  for (double t = kFirstRowS; t <= seconds(log_end); t += kTableStepS) {
+    const auto t_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
+    ctl::JointAngles b{};
+    bool fresh = true;
+    for (int leg = 0; leg < 3; ++leg) {
+      auto& s = beta[leg];
+      while (at[leg] + 1 < s.size() && s[at[leg] + 1].first <= t_ns) ++at[leg];
+      fresh = fresh && !s.empty() && s[at[leg]].first <= t_ns && t_ns - s[at[leg]].first < 50 * kMs;
+      if (!s.empty()) b[leg] = s[at[leg]].second;
+    }
+    ctl::PointingEstimate est;
+    if (!fresh ||
+        ctl::estimate_pointing(ctl::kDefaultMountGeometry, b, est) != ctl::KinStatus::kOk) {
+      continue;
+    }
+    const ctl::SitePointing p = ctl::site_pointing_from_mount({}, est.boresight);
+    c.ephemeris.push_back({t, p.az_rad * kRadToDeg, p.el_rad * kRadToDeg});
+  }
+  for (int leg = 0; leg < 3; ++leg) {
+    if (encoder_times[leg].empty()) continue;
+    gaps(encoder_times[leg], log_end, fmt::format("encoder_{}", leg + 1), "dropout",
+         fmt::format("encoder {} position frames", leg + 1), c.faults);
+  }
+  for (const auto& [node, times] : heartbeats) {
+    const can::NodeInfo who = can::find_node(nodes, node);
+    if (who.role == can::NodeRole::kUnknown) continue;
+    const std::string target =
+        fmt::format("{}_{}", who.role == can::NodeRole::kDrive ? "drive" : "encoder", who.leg);
+    gaps(times, log_end, target, "heartbeat_stop", fmt::format("{} heartbeats", target), c.faults);
+  }
+  if (!syncs.empty()) {
+    std::vector<ImportedFault> sync_gaps;
+    gaps(syncs, log_end, "bus", "frame_loss", "SYNC", sync_gaps);
+    for (auto& g : sync_gaps) c.faults.push_back(g);
+  }
+  std::sort(c.faults.begin(), c.faults.end(),
+            [](const ImportedFault& a, const ImportedFault& b) { return a.at_s < b.at_s; });
+  if (c.ephemeris.size() < 2) {
+    c.notes.push_back("fewer than two pointings from the encoders: the case holds instead");
+  }
+  return c;
+}
+
+std::string ephemeris_csv(const ImportedCase& c) {
+  std::string s = "t_s,az_deg,el_deg\n";
+  for (const auto& p : c.ephemeris)
+    s += fmt::format("{:.3f},{:.6f},{:.6f}\n", p.t_s, p.az_deg, p.el_deg);
+  return s;
+}
+
+std::string case_yaml(const ImportedCase& c, const std::string& log_name,
+                      const std::string& csv_name) {
+  std::string y;
+  y += fmt::format("# Imported by zenith-bench import from {}. Edit the criteria to taste.\n",
+                   log_name);
+  for (const auto& n : c.notes) y += "# note: " + n + "\n";
+  y += fmt::format("name: {}\n", c.name);
+  y += fmt::format("description: \"Reproduces {} ({} fault(s) found)\"\n", log_name,
+                   c.faults.size());
+  y += "tags: [imported]\n";
+  y += fmt::format("duration_s: {}\n", c.duration_s);
+  if (c.ephemeris.size() >= 2) {
+    y += "# The pointing the log's upper encoders show (the patent's estimate), every 0.5 s.\n";
+    y += fmt::format("trajectory: {{kind: ephemeris, file: {}}}\n", csv_name);
+  } else {
+    y += "trajectory: {kind: hold}\n";
+  }
+  y += "plant: {profile: typical}\n";
+  double first_fault = c.duration_s;
+  if (!c.faults.empty()) {
+    y += "faults:\n";
+    for (const auto& f : c.faults) {
+      y += fmt::format("  # {}\n", f.evidence);
+      y += fmt::format("  - {{at_s: {:.3f}, ", f.at_s);
+      if (f.duration_s) y += fmt::format("duration_s: {:.3f}, ", *f.duration_s);
+      y += fmt::format("target: {}, kind: {}", f.target, f.kind);
+      if (f.kind == "drive_fault") y += fmt::format(", emcy_code: 0x{:04X}", f.code);
+      if (f.kind == "frame_loss") y += ", id: 0x080";
+      y += "}\n";
+      first_fault = std::min(first_fault, f.at_s);
+    }
+  }
+  y += "criteria:\n";
+  y += "  - {metric: telemetry_lost, max: 0}\n";
+  if (first_fault > 3.0) {
+    y += fmt::format(
+        "  - {{metric: pointing_error_max_deg, max: 0.2, window: {{from_s: 2, to_s: "
+        "{:.3f}}}}}\n",
+        first_fault);
+  }
+  if (!c.faults.empty()) {
+    y += "  - {metric: fault_detect_ms, max: 50}\n";
+    y += "  - {metric: safe_state_ms, max: 50}\n";
+  }
+  return y;
+}
+
+}  // namespace zenith::bench::replay
