@@ -6,7 +6,7 @@ target_link_libraries(zenith_bench_app
   PRIVATE zenith_plant_app zenith_acu_config zenith_yaml_reader fmt::fmt zenith_warnings)
 
 add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp replay_command.cpp
-                            import_command.cpp)
+                            import_command.cpp report_tool.cpp)
 target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_bench_replay_run
                                            zenith_can_log zenith_yaml_reader
                                            CLI11::CLI11 fmt::fmt zenith_warnings)

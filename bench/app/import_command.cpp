@@ -23,10 +23,12 @@ std::string case_name(const std::filesystem::path& out) {
 
 }  // namespace
 
-int import_command(const std::string& log_path, const std::string& out_case) {
+int import_command(const std::string& log_path, const std::string& out_case,
+                   const std::string& interface) {
   replay::RecordedLog log;
   try {
     log = replay::load_log(log_path);
+    if (!interface.empty()) replay::keep_interface(log, interface);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "zenith-bench import: %s\n", e.what());
     return 2;

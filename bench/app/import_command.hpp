@@ -7,6 +7,8 @@ namespace zenith::bench {
 
 /// Writes CASE.yaml and its ephemeris CASE.csv beside it. Exit status 0, or 2 for an
 /// unreadable log or an unwritable output (message on stderr).
-int import_command(const std::string& log, const std::string& out_case);
+/// `interface`: only the frames of that interface of the log (empty: all).
+int import_command(const std::string& log, const std::string& out_case,
+                   const std::string& interface = {});
 
 }  // namespace zenith::bench

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 #include "bench/app/process_configs.hpp"
+#include "bench/app/report_tool.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/replay/compare.hpp"
 #include "bench/replay/cycles.hpp"
@@ -26,7 +28,14 @@ int replay_command(const ReplayCommandOptions& o) {
   tolerances.target_pu = 1;
   std::optional<TestCase> test_case;
   try {
-    log = replay::load_log(o.log);
+    can::InterfaceMap map;
+    for (const auto& spec : o.interface_maps) {
+      std::string why;
+      if (!map.add_spec(spec, &why))
+        throw std::invalid_argument("--map-interface " + spec + ": " + why);
+    }
+    log = replay::load_log(o.log, map);
+    if (!o.interface.empty()) replay::keep_interface(log, o.interface);
     for (const auto& t : o.tolerances) tolerances = replay::parse_tolerance(t, tolerances);
     // The case that made the log: given, or named by the bench's run folder beside the log.
     std::optional<std::string> case_file = o.case_file;
@@ -117,6 +126,7 @@ int replay_command(const ReplayCommandOptions& o) {
       "unanswered); %s/summary.json, %s/replay.log\n",
       run.plant_frames_sent, run.sdo_answered, run.sdo_unanswered, out_dir.c_str(),
       out_dir.c_str());
+  if (!o.no_report) make_report(out_dir);
   return cmp.agree ? 0 : 1;
 }
 

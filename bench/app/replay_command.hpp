@@ -17,6 +17,9 @@ struct ReplayCommandOptions {
   std::optional<std::string> mode;
   std::vector<std::string> tolerances;  ///< "target_pu=5", ...
   bool answer_sdo = false;              ///< --sdo answer
+  std::string interface;  ///< only this interface's frames (after the maps); empty: all
+  std::vector<std::string> interface_maps;  ///< "OLD=NEW", "*=NEW"
+  bool no_report = false;
 };
 
 /// Exit status: 0 the outputs agree within the tolerances, 1 they diverge, 2 unreadable input

@@ -17,8 +17,6 @@
 
 #include <fmt/chrono.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -30,13 +28,12 @@
 #include "bench/app/import_command.hpp"
 #include "bench/app/process_configs.hpp"
 #include "bench/app/replay_command.hpp"
+#include "bench/app/report_tool.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/case_run.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
 #include "bench/run/summary_json.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -57,26 +54,6 @@ std::string join(const std::vector<std::string>& items) {
 void on_signal(int) {
   if (bench::interrupted()) _exit(130);
   bench::request_interrupt();
-}
-
-// The HTML report with plots (tools/report), when python3 with matplotlib is there.
-void make_report(const std::string& out_dir) {
-  std::string script = ZENITH_REPORT_TOOL;
-  std::string dir = out_dir;
-  std::vector<char*> argv{script.data(), dir.data(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, script.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "zenith-bench: cannot run %s: no HTML report\n", script.c_str());
-    return;
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-    std::fprintf(stderr, "zenith-bench: report %s/report.html\n", out_dir.c_str());
-  } else {
-    std::fprintf(stderr, "zenith-bench: the HTML report failed (see above); results are in %s\n",
-                 out_dir.c_str());
-  }
 }
 
 }  // namespace
@@ -137,6 +114,11 @@ int main(int argc, char** argv) {
                    "SDO responses at their recorded times (timed), or as answers to the "
                    "controller's requests (answer: a field log whose timing differs)")
       ->check(CLI::IsMember({"timed", "answer"}));
+  replay->add_option("--interface", replay_options.interface,
+                     "replay only the frames of this interface of the log (after --map-interface)");
+  replay->add_option("--map-interface", replay_options.interface_maps,
+                     "rename the log's interfaces: OLD=NEW or *=NEW");
+  replay->add_flag("--no-report", replay_options.no_report, "no HTML report (tools/report)");
   replay->add_option("--tolerance", replay_options.tolerances,
                      "per signal, e.g. target_pu=5, sync_ns=100000, controlword_mask=0x027F");
   auto* import = app.add_subcommand("import", "turn a recorded CAN log into a test case");
@@ -144,6 +126,8 @@ int main(int argc, char** argv) {
   import->add_option("LOG", import_log, "candump -L log")->required();
   import->add_option("--out", import_out, "the case file to write (its ephemeris beside it)")
       ->required();
+  std::string import_interface;
+  import->add_option("--interface", import_interface, "only the frames of this interface");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -153,7 +137,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (import->parsed()) return bench::import_command(import_log, import_out);
+  if (import->parsed()) return bench::import_command(import_log, import_out, import_interface);
   if (replay->parsed()) {
     replay_options.answer_sdo = sdo_mode == "answer";
     return bench::replay_command(replay_options);
@@ -236,7 +220,7 @@ int main(int argc, char** argv) {
   bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
   bench::write_junit_xml(std::filesystem::path(out_dir) / "junit.xml", outcomes);
   bench::print_table(outcomes);
-  if (!no_report && !bench::interrupted()) make_report(out_dir);
+  if (!no_report && !bench::interrupted()) bench::make_report(out_dir);
   std::printf("zenith-bench: %zu case(s): %zu passed, %d failed, %d errors; %s/summary.json\n",
               outcomes.size(), outcomes.size() - static_cast<std::size_t>(failed + errors), failed,
               errors, out_dir.c_str());

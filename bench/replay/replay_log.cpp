@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -113,6 +114,28 @@ RecordedLog load_log(const std::filesystem::path& path, const can::InterfaceMap&
     throw std::runtime_error(fmt::format("log {} holds no CAN frame ({})", path.string(), why));
   }
   return make_recorded_log(contents, roles);
+}
+
+void keep_interface(RecordedLog& log, const std::string& iface) {
+  std::vector<LoggedFrame> kept;
+  std::set<std::string> seen;
+  for (auto& f : log.frames) {
+    seen.insert(f.iface);
+    if (f.iface == iface) kept.push_back(std::move(f));
+  }
+  if (kept.empty()) {
+    std::string names;
+    for (const auto& n : seen) names += (names.empty() ? "" : ", ") + n;
+    throw std::runtime_error("the log has no frame on interface " + iface + " (it has " + names +
+                             ")");
+  }
+  log.frames = std::move(kept);
+  log.plant_frames = log.controller_frames = log.unknown_frames = 0;
+  for (const auto& f : log.frames) {
+    (f.side == Side::kPlant        ? log.plant_frames
+     : f.side == Side::kController ? log.controller_frames
+                                   : log.unknown_frames)++;
+  }
 }
 
 }  // namespace zenith::bench::replay

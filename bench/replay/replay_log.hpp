@@ -70,6 +70,10 @@ RecordedLog load_log(const std::filesystem::path& path, const can::InterfaceMap&
                      const BusRoles& roles = {});
 
 /// The same from log records already read (timestamps in the log's clock); no error when empty.
+/// Keeps only the frames of interface `iface` (after remapping), recounting the sides. Throws
+/// std::runtime_error naming the interfaces the log has when none is `iface`.
+void keep_interface(RecordedLog& log, const std::string& iface);
+
 RecordedLog make_recorded_log(const can::LogContents& contents, const BusRoles& roles = {});
 
 }  // namespace zenith::bench::replay

@@ -94,5 +94,23 @@ TEST(LogImport, ACleanLogHasNoFaultsAndAnEncoderSilentToTheEndIsADropout) {
   EXPECT_THAT(case_yaml(c, "cut.log", "cut.csv"), HasSubstr("target: encoder_3, kind: dropout}"));
 }
 
+TEST(LogImport, OneInterfaceOfATwoBusLogIsKept) {
+  LogText log;
+  for (std::int64_t k = 0; k < 20; ++k) add_cycle(log, k);
+  log.frame(kLogStartNs + 1'000'000, can::encode(can::Sync{}), "can1");
+  const auto dir = test_dir();
+  RecordedLog rec = load_log(log.write(dir / "two.log"));
+  const std::size_t all = rec.frames.size();
+  keep_interface(rec, "zenith0");
+  EXPECT_EQ(rec.frames.size(), all - 1);
+  EXPECT_EQ(rec.plant_frames + rec.controller_frames + rec.unknown_frames, rec.frames.size());
+  try {
+    keep_interface(rec, "can7");
+    FAIL() << "no such interface";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("it has zenith0"));
+  }
+}
+
 }  // namespace
 }  // namespace zenith::bench::replay
