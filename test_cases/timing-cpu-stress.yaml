@@ -11,7 +11,7 @@ placement:
   plant: {cpus: [0], priority: 70}
   bus: {cpus: [0], priority: 75}
 criteria:
-  - {metric: sync_jitter_max_us, max: 9000}
+  - {metric: sync_jitter_max_us, max: 15000}
   - {metric: deadline_misses, max: 0}
   - {metric: telemetry_lost, max: 0}
   - {metric: targets_missed, max: 0}

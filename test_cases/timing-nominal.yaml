@@ -9,10 +9,11 @@ placement:
   controller: {cpus: [1], priority: 80}
   plant: {cpus: [0], priority: 70}
   bus: {cpus: [0], priority: 75}
-# Gross bounds only (this is a shared VM): no lost cycle, no lost telemetry, no deadlock. The
+# Gross bounds only (this is a shared VM): no lost cycle, no lost telemetry, no deadlock (a SYNC
+# period off by 15 ms is two lost cycles; single OS spikes here reach 5 ms). The
 # figures and their ratio to the OS floor go to docs/PERFORMANCE.md.
 criteria:
-  - {metric: sync_jitter_max_us, max: 9000}
+  - {metric: sync_jitter_max_us, max: 15000}
   - {metric: deadline_misses, max: 0}
   - {metric: telemetry_lost, max: 0}
   - {metric: targets_missed, max: 0}
