@@ -1,9 +1,13 @@
-"""Command line: zenith-report RESULTS_DIR [--case NAME ...]."""
+"""Command line: zenith-report RESULTS_DIR [--case NAME ...].
+
+RESULTS_DIR is a `zenith-bench run` results folder (a campaign page and one page per case) or a
+`zenith-bench replay --out` folder (summary.json with a "replay" object: one replay page).
+"""
 import argparse
 import pathlib
 import sys
 
-from . import case_report, loaders, pages
+from . import case_report, loaders, pages, replay
 
 EXIT_OK, EXIT_INTERNAL, EXIT_INPUT = 0, 1, 2
 
@@ -12,7 +16,8 @@ def parse_args(argv):
     parser = argparse.ArgumentParser(
         prog="zenith-report",
         description="Writes the offline HTML report of a zenith-bench results folder: "
-                    "RESULTS_DIR/report.html and RESULTS_DIR/<case>/report.html.")
+                    "RESULTS_DIR/report.html and RESULTS_DIR/<case>/report.html; of a "
+                    "zenith-bench replay folder: RESULTS_DIR/report.html, the replay page.")
     parser.add_argument("results_dir", metavar="RESULTS_DIR", type=pathlib.Path)
     parser.add_argument("--case", metavar="NAME", nargs="+", action="extend", default=[],
                         help="only (re)write these cases' pages; the campaign page lists all")
@@ -44,10 +49,32 @@ def write_case(results_dir, case, time_mode):
     return data.internal_errors
 
 
+def write_replay(results_dir, replay_summary):
+    data = replay.build(results_dir, replay_summary)
+    path = results_dir / "report.html"
+    try:
+        write(path, pages.replay_page(data))
+    except OSError as e:
+        loaders.warn(f"{path}: cannot write: {e}")
+        return EXIT_INTERNAL
+    print(f"zenith-report: wrote {path} (replay: {pages.replay_verdict(data.comparison)})")
+    if data.internal_errors:
+        loaders.warn(f"{data.internal_errors} plot problem(s), see above")
+        return EXIT_INTERNAL
+    return EXIT_OK
+
+
 def main(argv=None):
     args = parse_args(argv)
     try:
-        cases, extras = loaders.read_summary(args.results_dir)
+        doc = loaders.read_summary_doc(args.results_dir)
+        replay_summary = loaders.replay_of(doc)
+        if replay_summary is not None:
+            if args.case:
+                raise loaders.InputError(f"{args.results_dir / 'summary.json'}: a replay "
+                                         "folder has no cases (--case)")
+            return write_replay(args.results_dir, replay_summary)
+        cases, extras = loaders.read_summary(args.results_dir, doc)
     except loaders.InputError as e:
         loaders.warn(str(e))
         return EXIT_INPUT

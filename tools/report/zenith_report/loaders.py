@@ -1,10 +1,12 @@
-"""Reads a zenith-bench results folder: summary.json, the per-case CSVs and bus.log.
+"""Reads a zenith-bench results folder: summary.json, the per-case CSVs and bus.log; for a
+replay folder, the candump logs.
 
 Only summary.json is required. Every other file may be missing or partly broken: the loaders
 record what became of it in a Source (shown on the page) instead of raising.
 """
 import json
 import pathlib
+import re
 import sys
 from dataclasses import dataclass, field
 
@@ -95,8 +97,8 @@ def is_number(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def read_summary(results_dir):
-    """The cases of RESULTS_DIR/summary.json; raises InputError naming the file."""
+def read_summary_doc(results_dir):
+    """RESULTS_DIR/summary.json parsed, whatever it holds; raises InputError naming the file."""
     results_dir = pathlib.Path(results_dir)
     if not results_dir.is_dir():
         raise InputError(f"{results_dir}: no such results directory")
@@ -108,11 +110,27 @@ def read_summary(results_dir):
     except (OSError, UnicodeDecodeError) as e:
         raise InputError(f"{path}: unreadable: {e}")
     try:
-        doc = json.loads(text)
+        return json.loads(text)
     except json.JSONDecodeError as e:
         raise InputError(f"{path}:{e.lineno}: invalid JSON: {e.msg}")
+
+
+def replay_of(doc):
+    """The "replay" object of a `zenith-bench replay` summary, or None for a campaign's."""
+    if isinstance(doc, dict) and isinstance(doc.get("replay"), dict):
+        return doc["replay"]
+    return None
+
+
+def read_summary(results_dir, doc=None):
+    """The cases of RESULTS_DIR/summary.json (`doc`: already parsed); raises InputError."""
+    path = pathlib.Path(results_dir) / "summary.json"
+    if doc is None:
+        doc = read_summary_doc(results_dir)
     if not isinstance(doc, dict) or not isinstance(doc.get("cases"), list):
-        raise InputError(f'{path}: no "cases" list at the top level')
+        if isinstance(doc, dict) and "replay" in doc:
+            raise InputError(f'{path}: "replay" is not an object (nor is there a "cases" list)')
+        raise InputError(f'{path}: no "cases" list (nor a "replay" object) at the top level')
     cases = []
     for i, entry in enumerate(doc["cases"]):
         if not isinstance(entry, dict):
@@ -348,3 +366,144 @@ def read_text(path, max_lines=200):
     cut = len(lines) - max_lines
     text = "".join(lines[-max_lines:])
     return f"[... {cut} earlier lines not shown]\n{text}" if cut > 0 else text
+
+
+# ---- candump -L logs for a replay: every line checked, the wanted frames decoded -----------
+#
+# As the bench's reader (can_frames/log/log_line.cpp): "(seconds.fraction) interface frame
+# [R|T]", the frame "III#DATA" (3 hex digits, 0..7FF) or "IIIIIIII#DATA" (8, extended or error),
+# DATA up to 8 hex byte pairs (each optionally after a '.') or "R[len]" (a remote request), an
+# optional raw DLC "_X"; blank lines and lines whose first field starts with '#' are skipped.
+# The whole file is matched with regular expressions (C speed; each line is matched from the
+# newline before it, a literal the engine finds fast), the wanted frames decoded with numpy: a
+# 1 M-frame log takes about a second and a half.
+
+# Possessive quantifiers (Python 3.11): a field never gives characters back, which saves the
+# engine its backtracking on the many lines that fail a wanted-id pattern.
+_TS = rb"\((-?)(\d++)\.(\d{1,9})\)"
+_ANY_ID = rb"(?:[0-7][0-9A-Fa-f]{2}|[0-3][0-9A-Fa-f]{7})"
+# The raw DLC "_X" only after 8 bytes (or "R8"); captured with the data, dropped when decoding.
+_DATA = (rb"([Rr](?:[0-7]|8(?:_[9A-Fa-f])?)?|(?:\.?[0-9A-Fa-f]{2}){8}+\.?(?:_[9A-Fa-f])?"
+         rb"|(?:\.?[0-9A-Fa-f]{2}){0,7}+\.?)")
+_TAIL = rb"(?:[ \t]++[RrTt])?[ \t\r]*+(?![^\n])"  # then the line's end
+_HEAD = rb"\n[ \t]*+" + _TS + rb"[ \t]++\S++[ \t]++"
+_VALID = re.compile(_HEAD + _ANY_ID + b"#" + _DATA + _TAIL)
+_SKIPPED = re.compile(rb"\n[ \t\r]*+(?:#[^\n]*+)?(?![^\n])")
+_HEX = np.zeros(256, dtype=np.uint8)  # ASCII hex digit → value (NUL padding → 0)
+for _i, _c in enumerate(b"0123456789abcdef"):
+    _HEX[_c] = _HEX[bytes([_c]).upper()[0]] = _i
+
+
+@dataclass
+class CanFrames:
+    """The wanted frames of a candump -L log, in file order (the bus's)."""
+
+    source: Source
+    start_ns: int = 0  # the log's first frame: the bench counts log time from it
+    t_ns: np.ndarray = None  # int64
+    can_id: np.ndarray = None  # int64 (standard identifiers only)
+    rtr: np.ndarray = None  # bool: a remote request
+    length: np.ndarray = None  # data bytes (0 for a remote request)
+    data: np.ndarray = None  # (n, 8) uint8, zero-padded
+
+
+def _id_pattern(can_id):
+    return b"".join(b"[" + bytes([c]) + bytes([c]).upper() + b"]" if chr(c).isalpha()
+                    else bytes([c]) for c in can_id.lower().encode("ascii"))
+
+
+def read_can_frames(path, ids):
+    """The frames of `ids` (3-digit hex strings, standard frames) of a candump -L log.
+
+    Malformed lines are counted (the first MAX_NAMED named with their number); `source.rows`
+    is the number of good frames.
+    """
+    source = Source(pathlib.Path(path))
+    frames = CanFrames(source)
+    try:
+        data = pathlib.Path(path).read_bytes()
+    except FileNotFoundError:
+        source.fail("missing", "missing")
+        data = None
+    except IsADirectoryError:
+        source.fail("unusable", "is a directory")
+        data = None
+    except OSError as e:
+        source.fail("unusable", f"unreadable: {e}")
+        data = None
+    if data is None:
+        return _decode(frames, [])
+    # Every line, the first too, after a newline; a final newline leaves an empty "line" that
+    # _SKIPPED counts: not a line.
+    body = b"\n" + data
+    final = 1 if data.endswith(b"\n") else 0
+    lines = body.count(b"\n") - final
+    skipped = sum(1 for _ in _SKIPPED.finditer(body)) - final
+    good = _VALID.subn(b"", body)[1]
+    source.rows = good
+    if lines - skipped - good:
+        _name_malformed(body, source)
+        source.malformed = lines - skipped - good
+    first = _VALID.search(body)
+    if first:
+        frames.start_ns = int(_stamp_ns([first.group(1)], [first.group(2)],
+                                        [first.group(3)])[0])
+    wanted = re.compile(_HEAD + b"(" + b"|".join(_id_pattern(i) for i in ids) + b")#" + _DATA +
+                        _TAIL)
+    return _decode(frames, wanted.findall(body))
+
+
+def _decode(frames, found):
+    """Fills `frames` from the regex groups (sign, seconds, fraction, id, data) of each frame."""
+    n = len(found)
+    sign, seconds, fraction, ids, payload = (list(c) for c in zip(*found)) if n else ([],) * 5
+    frames.t_ns = _stamp_ns(sign, seconds, fraction)
+    frames.can_id = np.zeros(n, dtype=np.int64)
+    spelled = np.array(ids, dtype="S3")
+    for text in set(ids):  # a few spellings ("080", "201", ...): one comparison each
+        frames.can_id[spelled == text] = int(text, 16)
+    if any(b"." in p or b"_" in p for p in payload):  # byte separators, raw DLC (rare)
+        payload = [p.partition(b"_")[0].replace(b".", b"") for p in payload]
+    chars = np.frombuffer(np.array(payload, dtype="S16").tobytes(), dtype=np.uint8) \
+        .reshape(n, 16)
+    frames.rtr = (chars[:, 0] == ord("R")) | (chars[:, 0] == ord("r"))
+    frames.length = np.where(frames.rtr, 0, (chars != 0).sum(axis=1) // 2).astype(np.int64)
+    nibbles = np.where(frames.rtr[:, None], 0, _HEX[chars])
+    frames.data = ((nibbles[:, 0::2] << 4) | nibbles[:, 1::2]).astype(np.uint8)
+    return frames
+
+
+def _stamp_ns(sign, seconds, fraction):
+    """Times in integer ns from the timestamp's parts (bytes): exact whatever the log's span."""
+    if not len(seconds):
+        return np.array([], dtype=np.int64)
+    digits = np.frombuffer(np.array(fraction, dtype="S9").tobytes(), dtype=np.uint8) \
+        .reshape(len(fraction), 9).astype(np.int64)
+    fraction_ns = (np.where(digits > 0, digits - ord("0"), 0) *
+                   10 ** np.arange(8, -1, -1, dtype=np.int64)).sum(axis=1)
+    ns = np.array(seconds).astype(np.int64) * 1_000_000_000 + fraction_ns
+    return np.where(np.array(sign) == b"-", -ns, ns)
+
+
+def _name_malformed(body, source):
+    """Names the first malformed lines (only called when there are some)."""
+    for number, line in enumerate(body[1:].split(b"\n"), start=1):
+        if len(source.named) >= MAX_NAMED:
+            return
+        if _SKIPPED.fullmatch(b"\n" + line) or _VALID.fullmatch(b"\n" + line):
+            continue
+        source.skip(number, _candump_reason(line.decode("ascii", "replace")))
+
+
+def _candump_reason(line):
+    fields = line.split()
+    if len(fields) < 3:
+        return f"expected '(timestamp) interface frame', found {len(fields)} field" + \
+            ("" if len(fields) == 1 else "s")
+    if len(fields) > 4:
+        return f"unexpected {fields[4]!r} after the frame and direction"
+    if not re.fullmatch(_TS.decode(), fields[0]):
+        return f"timestamp {fields[0]!r} is not of the form (seconds.fraction)"
+    if len(fields) == 4 and fields[3] not in ("R", "r", "T", "t"):
+        return f"unexpected {fields[3]!r} after the frame (a direction is R or T)"
+    return f"frame {fields[2]!r} is not a classic CAN frame id#data"

@@ -189,3 +189,114 @@ def timing_figure(panels):
             edges = _edges(groups.get(panel.share) or [panel])
         _histogram(ax, panel, edges)
     return png(fig)
+
+
+# ---- replay pages -----------------------------------------------------------------------------
+
+REPLAY_STYLE = {
+    "recorded": dict(color="tab:blue", linewidth=2.6, alpha=0.45, label="recorded (log)"),
+    "replayed": dict(color="tab:orange", linewidth=1.0, linestyle="--", label="replayed"),
+}
+
+
+def _divergence_line(ax, x, text):
+    ax.axvline(x, color="tab:red", linestyle=":", linewidth=1.4, label=text)
+
+
+def _difference_panel(ax, x, signal, scale, unit):
+    """replayed − recorded (scaled), the tolerance band, cycles over it and one-sided ones."""
+    diff = signal.diff / scale
+    tol = signal.tolerance / scale
+    ax.axhspan(-tol, tol, color="tab:green", alpha=0.15, linewidth=0,
+               label=f"tolerance ±{tol:g} {unit}")
+    ax.axhline(0, color="0.5", linewidth=0.6)
+    ax.plot(x, diff, color="black", linewidth=0.9, drawstyle="steps-mid",
+            label="replayed − recorded")
+    over = signal.over & np.isfinite(diff)
+    if over.any():
+        ax.plot(x[over], diff[over], "o", color="tab:red", markersize=2,
+                label=f"over tolerance ({int(signal.over.sum())} cycles)")
+    if signal.missing.any():
+        ax.plot(x[signal.missing], np.zeros(int(signal.missing.sum())), "x", color="0.4",
+                markersize=4, label=f"on one side only ({int(signal.missing.sum())})")
+    finite = diff[np.isfinite(diff)]
+    largest = float(np.abs(finite).max()) if len(finite) else 0.0
+    if largest <= tol:  # all within: the band, with room around it
+        half = max(1.5 * tol, 1.0)
+        ax.set_ylim(-half, half)
+    else:
+        low, high = min(float(finite.min()), -tol), max(float(finite.max()), tol)
+        margin = 0.1 * (high - low)
+        ax.set_ylim(low - margin, high + margin)
+    ax.ticklabel_format(axis="y", useOffset=False, style="plain")
+    ax.grid(True, alpha=0.3)
+    return largest
+
+
+def _legend_below(ax, skip=None):
+    """The legend under the x-axis label, in one row: over the data it would hide a cycle."""
+    handles, labels = ax.get_legend_handles_labels()
+    kept = [(h, t) for h, t in zip(handles, labels) if not (skip and t.startswith(skip))]
+    ax.legend(*zip(*kept), loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=len(kept),
+              fontsize="small", frameon=False)
+
+
+def replay_drive_figure(drive, can_id, recorded, replayed, diff_t_s, signal, marker):
+    """One drive: recorded and replayed targets (top), replayed − recorded (bottom).
+
+    `recorded`, `replayed`: (seconds after that side's SYNC 0, target per cycle, NaN gaps);
+    `diff_t_s` the recorded times of the compared cycles; `signal` a replay.Signal; `marker`
+    (t_s, cycle, signal name) of the first divergence, or None.
+    """
+    fig = Figure(figsize=(10, 6), layout="constrained")
+    top, bottom = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": (1.6, 1)})
+    for key, (t_s, target) in (("recorded", recorded), ("replayed", replayed)):
+        if np.isfinite(target).any():
+            top.plot(t_s, target, **REPLAY_STYLE[key])
+    top.ticklabel_format(axis="y", useOffset=False, style="plain")
+    top.set_ylabel("target position (pu)")
+    top.grid(True, alpha=0.3)
+    largest = _difference_panel(bottom, diff_t_s, signal, 1.0, "pu")
+    if len(signal.diff) == 0:
+        bottom.text(0.5, 0.5, "no cycle on both sides: nothing to compare", ha="center",
+                    va="center", transform=bottom.transAxes, color="0.4")
+    bottom.set_ylabel("replayed − recorded (pu)")
+    bottom.set_xlabel("time after SYNC 0 (s): cycle k's SYNC, each side its own")
+    if marker and marker[0] is not None:
+        t_s, cycle, name = marker
+        for ax in (top, bottom):
+            _divergence_line(ax, t_s, f"first divergence: cycle {cycle} ({name})")
+        if name == signal.name and 0 <= cycle < len(signal.diff):
+            for ax, values in ((top, (signal.recorded[cycle], signal.replayed[cycle])),
+                               (bottom, (signal.diff[cycle],))):
+                ax.plot([t_s] * len(values), values, "D", color="tab:red", markersize=6,
+                        markerfacecolor="none", markeredgewidth=1.5)
+    over = int(signal.over.sum())
+    top.set_title(f"Drive {drive} (RPDO1 {can_id}): target position, recorded vs replayed\n"
+                  f"largest |difference| {largest:g} pu, {over} cycle{'' if over == 1 else 's'} "
+                  f"over the tolerance of {signal.tolerance:g} pu")
+    top.legend(loc="best", fontsize="small")
+    _legend_below(bottom, skip="first divergence")
+    return png(fig)
+
+
+def replay_sync_figure(signal, marker):
+    """SYNC k − SYNC 0, replayed minus recorded (µs), against the cycle."""
+    fig = Figure(figsize=(10, 3.8), layout="constrained")
+    ax = fig.add_subplot()
+    cycles = np.arange(len(signal.diff))
+    largest = _difference_panel(ax, cycles, signal, 1e3, "µs")
+    if marker:
+        cycle, name = marker[1], marker[2]
+        _divergence_line(ax, cycle, f"first divergence: cycle {cycle} ({name})")
+        if name == signal.name and 0 <= cycle < len(signal.diff):
+            ax.plot([cycle], [signal.diff[cycle] / 1e3], "D", color="tab:red", markersize=6,
+                    markerfacecolor="none", markeredgewidth=1.5)
+    over = int(signal.over.sum())
+    ax.set_title("SYNC timing: (replayed SYNC k − SYNC 0) − (recorded SYNC k − SYNC 0)\n"
+                 f"largest |difference| {largest:.1f} µs, {over} cycle{'' if over == 1 else 's'}"
+                 f" over the tolerance of {signal.tolerance / 1e3:g} µs")
+    ax.set_xlabel("cycle k (from each side's first SYNC)")
+    ax.set_ylabel("difference (µs)")
+    _legend_below(ax)
+    return png(fig)
