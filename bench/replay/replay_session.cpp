@@ -11,6 +11,7 @@
 
 #include "acu.h"
 #include "bench/run/child_process.hpp"
+#include "bench/run/command_sender.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -86,14 +87,11 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
 
   const dds::DomainLease lease;
   dds::Participant participant(lease.id());
-  dds::Entity writer = dds::make_writer(participant, zenith_acu_AcuCommand_desc,
-                                        ctl::kAcuCommandTopic, dds::reliable_stream_qos().get());
+  CommandSender commands(participant);
   // The controller joins once readers of all its topics have matched.
   dds::Reader<zenith_acu_AcuTelemetry> telemetry(participant, zenith_acu_AcuTelemetry_desc,
                                                  ctl::kAcuTelemetryTopic,
                                                  dds::reliable_stream_qos().get());
-  dds::Reader<zenith_acu_AcuCommandAck> acks(participant, zenith_acu_AcuCommandAck_desc,
-                                             ctl::kAcuAckTopic, dds::reliable_stream_qos().get());
   dds::Reader<zenith_acu_AcuStatus> status(participant, zenith_acu_AcuStatus_desc,
                                            ctl::kAcuStatusTopic, dds::latest_state_qos().get());
   can::sim::DaemonProcess daemon(o.canbus_path, true);
@@ -153,39 +151,6 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
       ++run.sdo_answered;
     }
   };
-  std::uint64_t seq = 0;
-  std::vector<zenith_acu_AcuCommandAck> ack_log;
-  const auto send_command = [&](const Command& c) {
-    zenith_acu_AcuCommand s{};
-    s.seq = ++seq;
-    s.kind = c.kind;
-    s.at_ns = c.at_ns + case_offset;
-    s.az_deg = c.az_deg;
-    s.el_deg = c.el_deg;
-    s.mode = 1;
-    std::vector<zenith_acu_TrackPoint> points = c.points;
-    for (auto& p : points) p.t_ns += case_offset;
-    s.points._buffer = points.data();
-    s.points._length = static_cast<std::uint32_t>(points.size());
-    s.points._maximum = s.points._length;
-    s.points._release = false;
-    dds_write(writer.get(), &s);
-    const auto until = steady_clock::now() + std::chrono::seconds(10);
-    for (;;) {
-      acks.take(ack_log);
-      for (const auto& a : ack_log) {
-        if (a.command_seq != s.seq) continue;
-        if (a.result == zenith_acu_kAckRejected) {
-          throw std::runtime_error(
-              fmt::format("the controller rejected command {}: {}", s.seq, a.reason));
-        }
-        return;
-      }
-      if (steady_clock::now() > until) throw std::runtime_error("no acknowledgement within 10 s");
-      acks.wait(std::chrono::milliseconds(20));
-    }
-  };
-
   // The same schedule as zenith-bench run: commands at mid-cycle 95 ms before they apply.
   std::vector<std::pair<std::int64_t, const Command*>> command_times;
   for (const Command& c : o.commands) {
@@ -202,10 +167,7 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
     receive_until(t);
     if (t == end_ns && tf >= end_ns && tc >= end_ns) break;
     if (tc <= tf) {
-      if (!dds::wait_for_matches(writer.get(), 1, std::chrono::seconds(10))) {
-        throw std::runtime_error("the controller reads no commands");
-      }
-      send_command(*command_times[next_command++].second);
+      commands.send(*command_times[next_command++].second, case_offset);
     } else {
       bus.send(timed[next_frame++].frame);
       ++run.plant_frames_sent;

@@ -44,12 +44,9 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       options_(o),
       virtual_(o.time == TimeMode::kVirtual),
       participant_(o.dds_domain),
-      command_writer_(dds::make_writer(participant_, zenith_acu_AcuCommand_desc,
-                                       ctl::kAcuCommandTopic, dds::reliable_stream_qos().get())),
+      commands_(participant_),
       telemetry_(participant_, zenith_acu_AcuTelemetry_desc, ctl::kAcuTelemetryTopic,
                  dds::reliable_stream_qos().get()),
-      acks_(participant_, zenith_acu_AcuCommandAck_desc, ctl::kAcuAckTopic,
-            dds::reliable_stream_qos().get()),
       truth_(participant_, zenith_plant_PlantTruth_desc, plant::kTruthTopic,
              dds::reliable_stream_qos().get()),
       status_(participant_, zenith_acu_AcuStatus_desc, ctl::kAcuStatusTopic,
@@ -281,41 +278,8 @@ void CaseSession::run_until(std::int64_t t) {
 }
 
 void CaseSession::send(const Command& c) {
-  if (!dds::wait_for_matches(command_writer_.get(), 1, std::chrono::seconds(10))) {
-    throw std::runtime_error("the controller reads no commands");
-  }
-  zenith_acu_AcuCommand s{};
-  s.seq = ++seq_;
-  s.kind = c.kind;
-  s.at_ns = c.at_ns + t0_ns_;
-  s.az_deg = c.az_deg;
-  s.el_deg = c.el_deg;
-  s.mode = 1;
-  std::vector<zenith_acu_TrackPoint> points = c.points;
-  for (auto& p : points) p.t_ns += t0_ns_;
-  s.points._buffer = points.data();
-  s.points._length = static_cast<std::uint32_t>(points.size());
-  s.points._maximum = s.points._length;
-  s.points._release = false;
-  dds_write(command_writer_.get(), &s);
-  const auto deadline = steady_clock::now() + std::chrono::seconds(10);
-  for (;;) {
-    acks_.take(ack_log_);
-    for (const auto& a : ack_log_) {
-      if (a.command_seq != s.seq) continue;
-      if (a.result == zenith_acu_kAckRejected) {
-        throw std::runtime_error(fmt::format("the controller rejected command {} at {:.3f} s: {}",
-                                             s.seq, static_cast<double>(c.at_ns) * 1e-9, a.reason));
-      }
-      data_.commands.push_back(c);
-      return;
-    }
-    if (interrupted()) throw Interrupted();
-    if (steady_clock::now() > deadline) {
-      throw std::runtime_error(fmt::format("no acknowledgement of command {} within 10 s", s.seq));
-    }
-    acks_.wait(std::chrono::milliseconds(20));
-  }
+  commands_.send(c, t0_ns_);
+  data_.commands.push_back(c);
 }
 
 void CaseSession::add_bus_faults(const std::vector<Fault>& faults) {

@@ -23,6 +23,7 @@
 #include "bench/run/case_commands.hpp"
 #include "bench/run/case_metrics.hpp"
 #include "bench/run/child_process.hpp"
+#include "bench/run/command_sender.hpp"
 #include "bench/run/load_processes.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
@@ -87,9 +88,8 @@ class CaseSession {
   std::unique_ptr<can::sim::DaemonProcess> daemon_;
   std::unique_ptr<can::sim::SimBusControl> control_;
   std::string bus_uri_;
-  dds::Entity command_writer_;
+  CommandSender commands_;
   dds::Reader<zenith_acu_AcuTelemetry> telemetry_;
-  dds::Reader<zenith_acu_AcuCommandAck> acks_;
   dds::Reader<zenith_plant_PlantTruth> truth_;
   // The controller and the plant wait for readers of all their topics before they join.
   dds::Reader<zenith_acu_AcuStatus> status_;
@@ -107,11 +107,9 @@ class CaseSession {
   std::unique_ptr<BusFlood> flood_;
   std::vector<std::string> notes_;
   std::mutex frames_mutex_;
-  std::vector<zenith_acu_AcuCommandAck> ack_log_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;
   std::vector<zenith_plant_PlantTruth> truth_raw_;
   Collected data_;
-  std::uint64_t seq_ = 0;
 };
 
 }  // namespace zenith::bench

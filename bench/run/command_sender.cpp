@@ -1,0 +1,57 @@
+#include "bench/run/command_sender.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "bench/run/interrupt.hpp"
+#include "controller/acu/acu_dds.hpp"
+#include "tools/dds/qos.hpp"
+
+namespace zenith::bench {
+
+CommandSender::CommandSender(dds::Participant& participant)
+    : writer_(dds::make_writer(participant, zenith_acu_AcuCommand_desc, ctl::kAcuCommandTopic,
+                               dds::reliable_stream_qos().get())),
+      acks_(participant, zenith_acu_AcuCommandAck_desc, ctl::kAcuAckTopic,
+            dds::reliable_stream_qos().get()) {}
+
+void CommandSender::send(const Command& c, std::int64_t offset_ns) {
+  if (!dds::wait_for_matches(writer_.get(), 1, std::chrono::seconds(10))) {
+    throw std::runtime_error("the controller reads no commands");
+  }
+  zenith_acu_AcuCommand s{};
+  s.seq = ++seq_;
+  s.kind = c.kind;
+  s.at_ns = c.at_ns + offset_ns;
+  s.az_deg = c.az_deg;
+  s.el_deg = c.el_deg;
+  s.mode = 1;
+  std::vector<zenith_acu_TrackPoint> points = c.points;
+  for (auto& p : points) p.t_ns += offset_ns;
+  s.points._buffer = points.data();
+  s.points._length = static_cast<std::uint32_t>(points.size());
+  s.points._maximum = s.points._length;
+  s.points._release = false;
+  dds_write(writer_.get(), &s);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    acks_.take(log_);
+    for (const auto& a : log_) {
+      if (a.command_seq != s.seq) continue;
+      if (a.result == zenith_acu_kAckRejected) {
+        throw std::runtime_error(fmt::format("the controller rejected command {} at {:.3f} s: {}",
+                                             s.seq, static_cast<double>(c.at_ns) * 1e-9, a.reason));
+      }
+      return;
+    }
+    if (interrupted()) throw Interrupted();
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw std::runtime_error(fmt::format("no acknowledgement of command {} within 10 s", s.seq));
+    }
+    acks_.wait(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace zenith::bench
