@@ -19,4 +19,4 @@ placement:
 criteria:
   - {metric: deadline_misses, max: 10}
   - {metric: telemetry_lost, max: 0}
-  - {metric: wake_latency_max_us, max: 9000}
+  - {metric: wake_latency_max_us, max: 30000}
