@@ -70,8 +70,6 @@ class CaseSession {
   Collected& finish();
   /// What happened that the metrics do not show: placement applied or refused, load started.
   const std::vector<std::string>& notes() const { return notes_; }
-  /// The controller's process id while it runs (for the OS floor's placement), else -1.
-  pid_t controller_pid() const { return acu_ ? acu_->pid() : -1; }
 
  private:
   void wait_for_plant();
