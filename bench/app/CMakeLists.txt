@@ -40,6 +40,15 @@ if(ZENITH_BUILD_TESTS)
   add_dependencies(zenith_bench_process_test zenith-bench)
 endif()
 
+# One case end to end on a kernel's vcan in real time: skipped (77) without one; the VM stage of
+# tools/test runs it inside tools/vcan-vm.
+if(ZENITH_BUILD_TESTS)
+  add_test(NAME bench_vcan
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/bench_vcan_test.sh $<TARGET_FILE:zenith-bench>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test/vcan/emulated-step-response.yaml)
+  set_tests_properties(bench_vcan PROPERTIES LABELS vcan TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+endif()
+
 # Every case of the catalogue is a CTest test, labelled "bench" and with its tags. Real-time
 # cases have only gross bounds (issue 7); their figures go to docs/PERFORMANCE.md.
 if(ZENITH_BUILD_TESTS)

@@ -9,3 +9,11 @@ if(ZENITH_BUILD_TESTS)
   add_test(NAME can_tools COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/tools_test.sh ${PROJECT_BINARY_DIR}/can_frames)
   set_tests_properties(can_tools PROPERTIES LABELS cli TIMEOUT 120)
 endif()
+
+# can-utils against Zenith's tools on a kernel's vcan: skipped (77) without one; the VM stage of
+# tools/test runs it inside tools/vcan-vm.
+if(ZENITH_BUILD_TESTS)
+  add_test(NAME can_utils_vcan
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/can_utils_vcan_test.sh ${PROJECT_BINARY_DIR}/can_frames)
+  set_tests_properties(can_utils_vcan PROPERTIES LABELS vcan TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,26 @@
+name: emulated-step-response
+description: "test_cases/step-response in real time on socketcan:vcan0 inside tools/vcan-vm: function, not timing"
+tags: [vcan, realtime]
+time: realtime
+duration_s: 15
+trajectory:
+  kind: step
+  from: {az_deg: 0, el_deg: 60}
+  to: {az_deg: 0, el_deg: 70}
+  at_s: 2
+plant:
+  profile: typical
+  physics: {geometry_draw: {max_fraction: 0}}
+  sensors: {zero_offset_draw: {max_fraction: 0}}
+controller:
+  config:
+    # Software emulation of the sanitizer build stalls a process for up to 150 ms at times:
+    # supervision that tolerates such gaps, so that the case checks what the bus carries and how
+    # the loop closes over it, not the emulator's speed.
+    supervision: {encoder_missing_hold_cycles: 30, encoder_missing_quick_stop_cycles: 60,
+                  beta_alpha_debounce_cycles: 30, following_error_debounce_cycles: 30}
+    control: {max_beta_age_ms: 300}
+criteria:
+  - {metric: settle_time_s, max: 6}
+  - {metric: pointing_error_max_deg, max: 0.02, window: {from_s: 12, to_s: 15}}
+  - {metric: telemetry_lost, max: 0}
