@@ -24,3 +24,9 @@ if(ZENITH_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/plant/config/geometry_example.yaml)
   set_tests_properties(zenith_kin_cli PROPERTIES LABELS cli)
 endif()
+
+# tools/vcan-vm: boots the VM twice (about 15 s); skipped (77) where it cannot run.
+if(ZENITH_BUILD_TESTS)
+  add_test(NAME vcan_vm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vm/test/vcan_vm_test.sh)
+  set_tests_properties(vcan_vm PROPERTIES LABELS tools TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

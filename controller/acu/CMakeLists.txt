@@ -34,7 +34,7 @@ endif()
 
 if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_core_test
-    SOURCES test/acu_core_test.cpp
+    SOURCES test/acu_core_test.cpp test/command_decode_test.cpp
     LIBS zenith_acu zenith_plant_canopen zenith_plant_physics zenith_plant_app zenith_allocation_counter
     LABELS unit)
 endif()

@@ -2,8 +2,10 @@
 
 namespace zenith::ctl {
 
-void LoopSnapshot::store(AcuPhase p, std::int64_t t_ns, const Vec3& b) noexcept {
+void LoopSnapshot::store(AcuPhase p, std::int64_t t_ns, const Vec3& b,
+                         std::uint32_t fault_mask) noexcept {
   for (int i = 0; i < 3; ++i) boresight[i].store(b[i], std::memory_order_relaxed);
+  faults.store(fault_mask, std::memory_order_relaxed);
   sync_ns.store(t_ns, std::memory_order_relaxed);
   phase.store(static_cast<std::uint8_t>(p), std::memory_order_release);
 }
@@ -13,6 +15,7 @@ CommandContext LoopSnapshot::load(const ControlConfig& control) const noexcept {
   c.control = &control;
   c.phase = static_cast<AcuPhase>(phase.load(std::memory_order_acquire));
   c.now_ns = sync_ns.load(std::memory_order_relaxed);
+  c.faults = faults.load(std::memory_order_relaxed);
   Vec3 b(boresight[0].load(std::memory_order_relaxed), boresight[1].load(std::memory_order_relaxed),
          boresight[2].load(std::memory_order_relaxed));
   c.current_boresight = b.norm() > 0.5 ? Vec3(b.normalized()) : Vec3(Vec3::UnitZ());

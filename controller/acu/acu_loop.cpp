@@ -106,7 +106,8 @@ void AcuLoop::apply_due_commands() noexcept {
 
 void AcuLoop::publish(const CycleFigures& figures) noexcept {
   if (snapshot_ != nullptr) {
-    snapshot_->store(core_.phase(), core_.sync_ns(), core_.outputs().commanded.boresight);
+    snapshot_->store(core_.phase(), core_.sync_ns(), core_.outputs().commanded.boresight,
+                     core_.faults());
   }
   if (dds_ == nullptr) return;
   counters_.tx_frames = out_.sent();

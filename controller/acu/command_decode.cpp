@@ -97,7 +97,15 @@ DecodedCommand decode_command(const zenith_acu_AcuCommand& s, const CommandConte
   d.command.action = LoopAction::kLaw;
   d.command.prepared = ControlLaw::prepare(*ctx.control, law_command, validation_state(ctx.phase),
                                            std::max(ctx.now_ns, s.at_ns), ctx.current_boresight);
-  if (!d.command.prepared.result.accepted) return reject(d.command.prepared.result.reason);
+  if (!d.command.prepared.result.accepted) {
+    // "not accepted in state fault" alone leaves the operator guessing: say which fault.
+    if (ctx.phase == AcuPhase::kFault && ctx.faults != 0) {
+      char names[160];
+      fault_mask_text(ctx.faults, names, sizeof names);
+      return reject(fmt::format("{} (latched: {})", d.command.prepared.result.reason, names));
+    }
+    return reject(d.command.prepared.result.reason);
+  }
   d.ok = true;
   return d;
 }

@@ -24,6 +24,7 @@ struct CommandContext {
   AcuPhase phase = AcuPhase::kInit;
   std::int64_t now_ns = 0;                 ///< the loop's last SYNC
   Vec3 current_boresight = Vec3::UnitZ();  ///< commanded now, mount frame
+  std::uint32_t faults = 0;                ///< latched (AcuStatus.faults), named when in fault
 };
 
 DecodedCommand decode_command(const zenith_acu_AcuCommand& sample, const CommandContext& context);

@@ -15,12 +15,18 @@ plant:
 controller:
   config:
     # Software emulation of the sanitizer build stalls a process for up to 150 ms at times:
-    # supervision that tolerates such gaps, so that the case checks what the bus carries and how
-    # the loop closes over it, not the emulator's speed.
+    # timeouts and supervision that tolerate such gaps (the drives' RPDO timeout and following
+    # error timeout, the heartbeat consumers, missing PDOs), so that the case checks what the bus
+    # carries and how the loop closes over it, not the emulator's speed.
+    canopen:
+      startup: {rpdo_timeout_ms: 1000, following_error_timeout_ms: 1000, heartbeat_timeout_factor: 10}
+      cycle: {pdo_missing_limit_cycles: 30}
     supervision: {encoder_missing_hold_cycles: 30, encoder_missing_quick_stop_cycles: 60,
                   beta_alpha_debounce_cycles: 30, following_error_debounce_cycles: 30}
     control: {max_beta_age_ms: 300}
 criteria:
-  - {metric: settle_time_s, max: 6}
+  # 4.3-5.5 s in the VM against 2.5 s on a real machine (the emulated loop runs late): the bound
+  # catches a slew that never settles.
+  - {metric: settle_time_s, max: 10}
   - {metric: pointing_error_max_deg, max: 0.02, window: {from_s: 12, to_s: 15}}
   - {metric: telemetry_lost, max: 0}
