@@ -5,13 +5,15 @@
 # options are refused (125). Skips (77) where the VM cannot run (tools/vcan-vm --check).
 # Usage: vcan_vm_test.sh
 set -uo pipefail
-vm=$(cd "$(dirname "$0")/../.." && pwd)/tools/vcan-vm
+vm=$(cd "$(dirname "$0")/../../.." && pwd)/tools/vcan-vm
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-if ! why=$("$vm" --check); then
-  echo "SKIP: $why"
-  exit 77
-fi
+why=$("$vm" --check)
+case $? in
+  0) ;;
+  1) echo "SKIP: $why"; exit 77 ;;
+  *) echo "FAIL: $vm --check: $why"; exit 1 ;;
+esac
 
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
@@ -36,11 +38,11 @@ grep -qx "cwd $PWD" "$d/stdout.txt" || fail "the command ran in $(grep cwd "$d/s
 [ ! -e "$probe" ] || fail "the guest wrote $probe on the host's root"
 
 start_s=$(date +%s)
-"$vm" --timeout 20 sleep 600 >/dev/null 2>"$d/timeout.txt"
+"$vm" --timeout 10 sleep 600 >/dev/null 2>"$d/timeout.txt"
 status=$?
 [ "$status" -eq 124 ] || fail "timeout: exit $status, expected 124"
 [ $(($(date +%s) - start_s)) -lt 120 ] || fail "the timeout did not stop the VM promptly"
-grep -q "timed out after 20 s" "$d/timeout.txt" || fail "timeout message: $(cat "$d/timeout.txt")"
+grep -q "timed out after 10 s" "$d/timeout.txt" || fail "timeout message: $(cat "$d/timeout.txt")"
 
 "$vm" --cpus zero true 2>"$d/bad.txt"
 status=$?
