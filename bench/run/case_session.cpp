@@ -23,6 +23,9 @@ constexpr std::int64_t kS = 1'000'000'000;
 // Virtual time: the recorder reads its queue at least this often (its queue holds 8192 frames;
 // the bus carries about 130 frames per 100 ms).
 constexpr std::int64_t kRecordChunkNs = 100 * kMs;
+// Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
+// and the controller (their --dds-batch): 100 ms of case time, a few milliseconds of wall time.
+constexpr int kVirtualDdsBatch = 10;
 using std::chrono::steady_clock;
 
 std::string describe_exit(int status) {
@@ -80,12 +83,19 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       notes_.insert(notes_.end(), load_->started().begin(), load_->started().end());
     }
   }
-  plant_ = std::make_unique<ChildProcess>(
-      o.plant_path,
-      std::vector<std::string>{"--bus", bus_uri_, "--config", (o.dir / "plant.yaml").string(),
-                               "--dds-domain", std::to_string(o.dds_domain),
-                               "--wait-for-truth-readers", "1"},
-      o.dir / "plant.stderr");
+  std::vector<std::string> plant_args{"--bus",
+                                      bus_uri_,
+                                      "--config",
+                                      (o.dir / "plant.yaml").string(),
+                                      "--dds-domain",
+                                      std::to_string(o.dds_domain),
+                                      "--wait-for-truth-readers",
+                                      "1"};
+  if (virtual_) {
+    plant_args.push_back("--dds-batch");
+    plant_args.push_back(std::to_string(kVirtualDdsBatch));
+  }
+  plant_ = std::make_unique<ChildProcess>(o.plant_path, plant_args, o.dir / "plant.stderr");
   // Real time: the controller configures the nodes as soon as it starts, so the plant must be
   // up. Virtual time: nothing moves before the daemon has all three participants.
   if (!virtual_) {
@@ -186,6 +196,10 @@ void CaseSession::start_controller() {
   // Real time: the case's placement, which the controller applies to its loop itself.
   const Placement& pl = case_.placement;
   if (virtual_ || !pl.lock_memory) args.push_back("--no-lock-memory");
+  if (virtual_) {
+    args.push_back("--dds-batch");
+    args.push_back(std::to_string(kVirtualDdsBatch));
+  }
   if (!virtual_ && pl.controller) {
     args.push_back("--rt-priority");
     args.push_back(std::to_string(pl.controller->priority));

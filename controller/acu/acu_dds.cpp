@@ -23,7 +23,8 @@ CommandContext LoopSnapshot::load(const ControlConfig& control) const noexcept {
 }
 
 AcuDds::AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRing& commands,
-               const LoopSnapshot& snapshot, std::size_t telemetry_ring_samples)
+               const LoopSnapshot& snapshot, std::size_t telemetry_ring_samples,
+               std::size_t telemetry_batch)
     : control_(control),
       commands_(commands),
       snapshot_(snapshot),
@@ -37,8 +38,9 @@ AcuDds::AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRi
                                    dds::reliable_stream_qos().get())),
       command_reader_(dds::make_reader(participant_, zenith_acu_AcuCommand_desc, kAcuCommandTopic,
                                        dds::reliable_stream_qos().get())),
-      telemetry_(std::make_unique<dds::AsyncWriter<AcuTelemetrySample>>(telemetry_writer_.get(),
-                                                                        telemetry_ring_samples)),
+      telemetry_(std::make_unique<dds::AsyncWriter<AcuTelemetrySample>>(
+          telemetry_writer_.get(), telemetry_ring_samples, dds::DrainMode::kThread,
+          telemetry_batch)),
       status_(std::make_unique<dds::AsyncWriter<AcuStatusSample>>(status_writer_.get(), 256)),
       acks_(std::make_unique<dds::AsyncWriter<AcuAckSample>>(ack_writer_.get(), 256)) {
   thread_ = std::thread([this] { command_thread(); });

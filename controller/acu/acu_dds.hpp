@@ -61,7 +61,8 @@ class AcuDds {
  public:
   /// Throws dds::DdsError. Starts the command thread, which pushes into `commands`.
   AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRing& commands,
-         const LoopSnapshot& snapshot, std::size_t telemetry_ring_samples);
+         const LoopSnapshot& snapshot, std::size_t telemetry_ring_samples,
+         std::size_t telemetry_batch = 1);
   ~AcuDds();
   AcuDds(const AcuDds&) = delete;
   AcuDds& operator=(const AcuDds&) = delete;

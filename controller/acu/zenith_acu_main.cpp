@@ -96,11 +96,16 @@ int main(int argc, char** argv) {
   std::optional<int> rt_priority;
   std::optional<std::vector<int>> cpus;
   double duration_s = 0.0;
+  std::size_t dds_batch = 1;
   app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
   app.add_option("--config", config_path, "ACU configuration (YAML, docs/acu-config.md)");
   app.add_option("--dds-domain", dds_domain, "DDS domain of commands and telemetry (0..232)")
       ->check(CLI::Range(0, 232));
   app.add_flag("--no-dds", no_dds, "no commands, no telemetry (holds where it starts)");
+  app.add_option("--dds-batch", dds_batch,
+                 "telemetry samples handed to DDS together (default 1: each at once; the bench "
+                 "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--wait-for-readers", wait_readers,
                  "before starting, wait up to 20 s for this many telemetry readers")
       ->check(CLI::NonNegativeNumber);
@@ -160,7 +165,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<ctl::AcuDds> dds;
     if (domain) {
       dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
-                                          config.loop.telemetry_ring_samples);
+                                          config.loop.telemetry_ring_samples, dds_batch);
       if (wait_readers > 0 && !dds->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
         std::fprintf(stderr, "zenith-acu: %d telemetry reader(s) did not appear within 20 s\n",
                      wait_readers);

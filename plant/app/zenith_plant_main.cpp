@@ -64,12 +64,17 @@ int main(int argc, char** argv) {
   bool no_dds = false, check_only = false, quiet = false;
   double duration_s = 0.0;
   int wait_readers = 0;
+  std::size_t dds_batch = 1;
   app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
   app.add_option("--config", config_path, "plant configuration (YAML); default: typical profile");
   app.add_option("--seed", seed, "seed of every random draw (overrides physics.seed)");
   app.add_option("--dds-domain", dds_domain, "DDS domain of the ground truth (0..232)")
       ->check(CLI::Range(0, 232));
   app.add_flag("--no-dds", no_dds, "publish no ground truth");
+  app.add_option("--dds-batch", dds_batch,
+                 "truth samples handed to DDS together (default 1: each at once; the bench "
+                 "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--duration-s", duration_s, "stop after this long on the bus clock")
       ->check(CLI::PositiveNumber);
   app.add_option("--wait-for-truth-readers", wait_readers,
@@ -113,7 +118,7 @@ int main(int argc, char** argv) {
       control = std::make_unique<can::sim::SimBusControl>(uri.substr(4));
     }
     std::unique_ptr<plant::TruthPublisher> truth;
-    if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain);
+    if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain, 8192, dds_batch);
     if (truth && wait_readers > 0 &&
         !truth->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
       std::fprintf(stderr, "zenith-plant: %d truth reader(s) did not appear within 20 s\n",

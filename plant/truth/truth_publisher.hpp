@@ -32,7 +32,8 @@ struct TruthPublisherStats {
 class TruthPublisher {
  public:
   /// Throws dds::DdsError. `ring_samples`: truth samples that may queue before publish() refuses.
-  TruthPublisher(dds_domainid_t domain, std::size_t ring_samples = 8192);
+  /// `batch`: truth samples per wake-up of the writer thread (dds::AsyncWriter's wake_batch).
+  TruthPublisher(dds_domainid_t domain, std::size_t ring_samples = 8192, std::size_t batch = 1);
   ~TruthPublisher();
 
   /// Sets truth.seq and truth.events_published, then queues it.

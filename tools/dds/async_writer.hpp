@@ -6,11 +6,16 @@
 #pragma once
 
 #include <dds/dds.h>
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <ctime>
 #include <thread>
 #include <vector>
 
@@ -21,6 +26,7 @@ struct AsyncWriterStats {
   std::uint64_t written = 0;       ///< handed to DDS successfully
   std::uint64_t dropped_full = 0;  ///< refused: the ring was full
   std::uint64_t write_errors = 0;  ///< dds_write failed (timeout or error)
+  std::uint64_t drains = 0;        ///< rounds that took samples from the ring
 };
 
 enum class DrainMode : std::uint8_t {
@@ -32,9 +38,18 @@ template <class T>
 class AsyncWriter {
  public:
   /// `writer` is a DDS data writer of T; the ring holds `capacity` samples (rounded up to a
-  /// power of two).
-  AsyncWriter(dds_entity_t writer, std::size_t capacity, DrainMode mode = DrainMode::kThread)
-      : writer_(writer), slots_(round_up_pow2(capacity)), mask_(slots_.size() - 1) {
+  /// power of two). With `wake_batch` > 1 the thread is woken only once that many samples
+  /// wait, or 5 ms of wall time after it last looked (flush() and the destructor take the rest
+  /// at once): one wake-up and one drain per batch instead of per sample, for runs in virtual
+  /// time, where a cycle takes microseconds and a thread wake-up costs as much as the cycle.
+  AsyncWriter(dds_entity_t writer, std::size_t capacity, DrainMode mode = DrainMode::kThread,
+              std::size_t wake_batch = 1)
+      : writer_(writer),
+        slots_(round_up_pow2(capacity)),
+        mask_(slots_.size() - 1),
+        // At most half the ring, so that the thread is at work well before the ring fills.
+        wake_batch_(
+            std::clamp<std::size_t>(wake_batch, 1, std::max<std::size_t>(1, slots_.size() / 2))) {
     if (mode == DrainMode::kThread) thread_ = std::thread([this] { run(); });
   }
 
@@ -57,7 +72,10 @@ class AsyncWriter {
     slots_[tail & mask_] = sample;
     tail_.store(tail + 1, std::memory_order_seq_cst);
     published_.fetch_add(1, std::memory_order_relaxed);
-    if (sleeping_.load(std::memory_order_seq_cst)) wake();
+    if (sleeping_.load(std::memory_order_seq_cst) &&
+        tail + 1 - head_.load(std::memory_order_relaxed) >= wake_batch_) {
+      wake();
+    }
     return true;
   }
 
@@ -74,7 +92,7 @@ class AsyncWriter {
         write_errors_.fetch_add(1, std::memory_order_relaxed);
       }
       head_.store(head + 1, std::memory_order_release);
-      ++n;
+      if (n++ == 0) drains_.fetch_add(1, std::memory_order_relaxed);
     }
   }
 
@@ -82,6 +100,7 @@ class AsyncWriter {
   /// True when both happened.
   bool flush(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
+    if (thread_.joinable()) wake();  // a batch may be short of wake_batch
     while (head_.load(std::memory_order_acquire) != tail_.load(std::memory_order_acquire)) {
       if (!thread_.joinable()) drain();
       if (std::chrono::steady_clock::now() >= deadline) return false;
@@ -96,10 +115,11 @@ class AsyncWriter {
   AsyncWriterStats stats() const noexcept {
     return {published_.load(std::memory_order_relaxed), written_.load(std::memory_order_relaxed),
             dropped_full_.load(std::memory_order_relaxed),
-            write_errors_.load(std::memory_order_relaxed)};
+            write_errors_.load(std::memory_order_relaxed), drains_.load(std::memory_order_relaxed)};
   }
 
   std::size_t capacity() const noexcept { return slots_.size(); }
+  std::size_t wake_batch() const noexcept { return wake_batch_; }
 
  private:
   static std::size_t round_up_pow2(std::size_t n) {
@@ -111,7 +131,16 @@ class AsyncWriter {
   void wake() noexcept {
     sleeping_.store(false, std::memory_order_seq_cst);
     signal_.fetch_add(1, std::memory_order_seq_cst);
-    signal_.notify_one();
+    ::syscall(SYS_futex, &signal_, FUTEX_WAKE_PRIVATE, 1, nullptr, nullptr, 0);
+  }
+
+  // Sleeps until wake() or, when batching, kBatchWaitMs of wall time: a run that stalls (or
+  // ends) must not keep its last samples back, and publish() does not wake the thread for
+  // them. (Waking it for the first sample of a batch would double the wake-ups.)
+  void sleep(std::uint32_t seen) noexcept {
+    timespec timeout{0, kBatchWaitMs * 1'000'000L};
+    ::syscall(SYS_futex, &signal_, FUTEX_WAIT_PRIVATE, seen, wake_batch_ > 1 ? &timeout : nullptr,
+              nullptr, 0);
   }
 
   void run() noexcept {
@@ -119,26 +148,34 @@ class AsyncWriter {
       drain();
       const std::uint32_t seen = signal_.load(std::memory_order_seq_cst);
       sleeping_.store(true, std::memory_order_seq_cst);
-      // Dekker-style re-check: either publish() sees sleeping_ and wakes us, or we see its tail.
-      if (head_.load(std::memory_order_relaxed) != tail_.load(std::memory_order_seq_cst)) {
+      // Dekker-style re-check: either publish() sees sleeping_ and wakes us, or we see its tail
+      // (a batch's worth of it; less stays for the next wake-up, flush() or the destructor).
+      const std::uint64_t waiting =
+          tail_.load(std::memory_order_seq_cst) - head_.load(std::memory_order_relaxed);
+      if (waiting >= wake_batch_ || (waiting > 0 && stop_.load(std::memory_order_seq_cst))) {
         sleeping_.store(false, std::memory_order_relaxed);
         continue;
       }
       if (stop_.load(std::memory_order_seq_cst)) break;
-      signal_.wait(seen, std::memory_order_seq_cst);
+      sleep(seen);
     }
     drain();
   }
 
+  static constexpr long kBatchWaitMs = 5;
+  static_assert(sizeof(std::atomic<std::uint32_t>) == 4, "a futex word");
+
   dds_entity_t writer_;
   std::vector<T> slots_;
   std::size_t mask_;
+  std::size_t wake_batch_;
   alignas(64) std::atomic<std::uint64_t> head_{0};
   alignas(64) std::atomic<std::uint64_t> tail_{0};
   alignas(64) std::atomic<bool> sleeping_{false};
   std::atomic<std::uint32_t> signal_{0};
   std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> published_{0}, written_{0}, dropped_full_{0}, write_errors_{0};
+  std::atomic<std::uint64_t> published_{0}, written_{0}, dropped_full_{0}, write_errors_{0},
+      drains_{0};
   std::thread thread_;
 };
 

@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dds_test_types.h"
@@ -113,6 +115,40 @@ TEST(DdsAsyncWriter, AFullRingRefusesAndCountsInsteadOfBlocking) {
   EXPECT_EQ(async.stats().written, 8u);
   EXPECT_TRUE(async.publish(make_ping(99)));  // room again after the drain
   EXPECT_EQ(async.stats().published, 9u);
+}
+
+TEST(DdsAsyncWriter, ABatchIsWrittenInOneRoundAndAShortOneStillGoesOut) {
+  zd::Participant pub(test_domain());
+  const auto qos = zd::reliable_stream_qos();
+  zd::Entity writer = zd::make_writer(pub, zenith_ddstest_Ping_desc, "batch", qos.get());
+  zd::AsyncWriter<Ping> async(writer.get(), 256, zd::DrainMode::kThread, 10);
+  ASSERT_EQ(async.wake_batch(), 10u);
+  const auto written_soon = [&](std::uint64_t n) {
+    for (int i = 0; i < 1000 && async.stats().written < n; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return async.stats().written;
+  };
+  // A hundred samples at once: one round per batch of ten, not one per sample (a round may
+  // also end on the 5 ms timer on a slow machine, hence the margin).
+  for (unsigned i = 0; i < 100; ++i) ASSERT_TRUE(async.publish(make_ping(i)));
+  EXPECT_EQ(written_soon(100), 100u);
+  EXPECT_LE(async.stats().drains, 50u) << "the thread woke for single samples";
+  // Three samples, short of a batch, go out on the timer: a stalled run keeps nothing back.
+  for (unsigned i = 100; i < 103; ++i) ASSERT_TRUE(async.publish(make_ping(i)));
+  EXPECT_EQ(written_soon(103), 103u);
+  ASSERT_TRUE(async.publish(make_ping(103)));
+  EXPECT_TRUE(async.flush(std::chrono::seconds(5)));
+  EXPECT_EQ(async.stats().written, 104u);
+  EXPECT_EQ(async.stats().dropped_full, 0u);
+}
+
+TEST(DdsAsyncWriter, ABatchLargerThanTheRingIsCutToIt) {
+  zd::Participant pub(test_domain());
+  const auto qos = zd::reliable_stream_qos();
+  zd::Entity writer = zd::make_writer(pub, zenith_ddstest_Ping_desc, "cut", qos.get());
+  const zd::AsyncWriter<Ping> async(writer.get(), 8, zd::DrainMode::kThread, 100);
+  EXPECT_EQ(async.wake_batch(), 4u);  // half the ring: the thread works before it fills
 }
 
 TEST(DdsStream, SamplesCrossProcessesOnLoopback) {
