@@ -6,3 +6,4 @@ trajectory: {kind: pass, max_elevation_deg: 80, heading_deg: 60, culmination_s: 
 plant: {profile: misassembled, seed: 4}
 criteria:
   - {metric: pointing_error_rms_deg, max: 0.2, window: {from_s: 20, to_s: 60}}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

@@ -21,3 +21,4 @@ criteria:
   - {metric: track_error_max_deg, max: 0.01, window: {from_s: 40, to_s: 60}}
   - {metric: telemetry_lost, max: 0}
   - {metric: targets_outside_limits, max: 0}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

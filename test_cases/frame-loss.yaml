@@ -18,3 +18,4 @@ criteria:
   - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 20, to_s: 60}}
   - {metric: pointing_error_max_deg, max: 0.1, window: {from_s: 20, to_s: 60}}
   - {metric: telemetry_lost, max: 0}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

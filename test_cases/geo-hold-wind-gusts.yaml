@@ -9,3 +9,4 @@ faults:
   - {at_s: 40, duration_s: 3, target: mechanism, kind: wind_gust, speed_m_s: 18}
 criteria:
   - {metric: pointing_error_max_deg, max: 0.2, window: {from_s: 15}}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

@@ -16,3 +16,4 @@ criteria:
   # 0.0124 deg with the typical 5 m/s wind (docs/acu.md); 0.0030 deg without.
   - {metric: pointing_error_rms_deg, max: 0.015, window: {from_s: 20, to_s: 60}}
   - {metric: telemetry_lost, max: 0}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

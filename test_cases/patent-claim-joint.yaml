@@ -11,3 +11,4 @@ controller: {mode: joint}
 criteria:
   # patent-claim-workspace compares itself with this run (at least 5x better).
   - {metric: pointing_error_rms_deg, max: 0.2, window: {from_s: 20, to_s: 60}}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

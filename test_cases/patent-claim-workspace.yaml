@@ -14,3 +14,4 @@ criteria:
   # same pass (the bench runs patent-claim-joint too when it is not in the campaign).
   - {metric: pointing_error_rms_deg, against: patent-claim-joint, max_ratio: 0.2,
      window: {from_s: 20, to_s: 60}}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

@@ -21,3 +21,4 @@ plant:
   sensors: {zero_offset_draw: {max_fraction: 0}}
 criteria:
   - {metric: telemetry_lost, max: 0}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

@@ -14,3 +14,4 @@ plant:
 criteria:
   - {metric: settle_time_s, max: 6}
   - {metric: pointing_error_max_deg, max: 0.02, window: {from_s: 12, to_s: 15}}
+  - {metric: fault_latches, max: 0}   # the loop never gave up

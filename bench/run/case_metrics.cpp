@@ -279,6 +279,17 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
       }
     }
   }
+  // Times the controller went into its fault state: in a case without faults, a latch is the
+  // loop giving up (inputs missing, a drive dropping out), whatever the pointing says after.
+  double latches = 0;
+  bool in_fault = false;
+  for (const auto& t : d.telemetry) {
+    if (t.t_ns < from || t.t_ns >= to) continue;
+    const bool fault = t.state == zenith_acu_kStateFault;
+    if (fault && !in_fault) ++latches;
+    in_fault = fault;
+  }
+  if (!d.telemetry.empty()) m["fault_latches"] = latches;
   // Targets the plant's drives followed outside their joint range (its end stops).
   double outside = 0;
   bool any_truth = false;

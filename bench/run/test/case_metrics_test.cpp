@@ -133,6 +133,17 @@ TEST(CaseMetrics, FaultDetectionAndSafeStateFromTheFirstFault) {
   EXPECT_NEAR(m.at("safe_state_ms"), 40.0, 1e-9);
 }
 
+TEST(CaseMetrics, FaultLatchesCountEachEntryIntoTheFaultState) {
+  Collected d = run(100, 0.0);
+  EXPECT_EQ(metrics_of(d, facts(), 0, 1000 * kMs).at("fault_latches"), 0.0);
+  for (std::size_t i = 20; i < 30; ++i) d.telemetry[i].state = zenith_acu_kStateFault;
+  for (std::size_t i = 60; i < 62; ++i) d.telemetry[i].state = zenith_acu_kStateFault;
+  EXPECT_EQ(metrics_of(d, facts(), 0, 1000 * kMs).at("fault_latches"), 2.0);
+  // The window: a latch that began before it counts once if the window starts inside it.
+  EXPECT_EQ(metrics_of(d, facts(), 250 * kMs, 1000 * kMs).at("fault_latches"), 2.0);
+  EXPECT_EQ(metrics_of(d, facts(), 300 * kMs, 1000 * kMs).at("fault_latches"), 1.0);
+}
+
 TEST(CaseMetrics, TrackErrorIsTheCommandedDirectionAgainstWhatTheBenchAsked) {
   Collected d = run(100, 0.0);
   for (auto& t : d.telemetry) {
