@@ -202,7 +202,7 @@ struct ProcessPlacement {
 
 struct Placement {
   std::optional<ProcessPlacement> controller, plant, bus;
-  bool lock_memory = true;  ///< the controller's mlockall (real time)
+  bool lock_memory = true;  ///< mlockall in the controller, the plant and the bus (real time)
 };
 
 struct TestCase {

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <stdexcept>
 
 #include "bench/run/interrupt.hpp"
@@ -40,6 +42,19 @@ bool operational(std::uint8_t state) {
   return state == zenith_acu_kStateHolding || state == zenith_acu_kStateTracking;
 }
 
+// What the kernel says a process has locked (VmLck), as the case's notes put it.
+std::string locked_memory_text(pid_t pid) {
+  std::ifstream status(fmt::format("/proc/{}/status", pid));
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmLck:", 0) != 0) continue;
+    const long kib = std::strtol(line.c_str() + 6, nullptr, 10);
+    return kib > 0 ? fmt::format("locked (VmLck {} kB of mappings)", kib)
+                   : std::string("refused (VmLck 0 kB: no permission, or a sanitizer build)");
+  }
+  return "unknown (no /proc status)";
+}
+
 }  // namespace
 
 CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
@@ -57,7 +72,11 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       events_(participant_, zenith_plant_PlantEvent_desc, plant::kEventTopic,
               dds::reliable_stream_qos().get()) {
   if (o.bus == "sim") {
-    daemon_ = std::make_unique<can::sim::DaemonProcess>(o.canbus_path, virtual_);
+    // Real time: the bus daemon locks its memory as the controller does (placement.lock_memory):
+    // under memory pressure a page fault stalled it for 20 ms.
+    std::vector<std::string> daemon_args;
+    if (!virtual_ && c.placement.lock_memory) daemon_args.emplace_back("--lock-memory");
+    daemon_ = std::make_unique<can::sim::DaemonProcess>(o.canbus_path, virtual_, daemon_args);
     control_ = std::make_unique<can::sim::SimBusControl>(daemon_->socket_path());
     bus_uri_ = daemon_->uri();
   } else {
@@ -94,6 +113,8 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   if (virtual_) {
     plant_args.push_back("--dds-batch");
     plant_args.push_back(std::to_string(kVirtualDdsBatch));
+  } else if (c.placement.lock_memory) {
+    plant_args.push_back("--lock-memory");
   }
   plant_ = std::make_unique<ChildProcess>(o.plant_path, plant_args, o.dir / "plant.stderr");
   // Real time: the controller configures the nodes as soon as it starts, so the plant must be
@@ -101,6 +122,13 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   if (!virtual_) {
     wait_for_plant();
     place("plant", plant_->pid(), c.placement.plant);
+    if (c.placement.lock_memory) {
+      notes_.push_back(fmt::format("memory lock: plant {}", locked_memory_text(plant_->pid())));
+      if (daemon_) {
+        notes_.push_back(
+            fmt::format("memory lock: bus daemon {}", locked_memory_text(daemon_->pid())));
+      }
+    }
   }
   start_controller();
   if (!virtual_ && c.load.bus_load > 0) {

@@ -14,7 +14,7 @@ target_include_directories(zenith_can_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_can_sim PUBLIC zenith_can_clock fmt::fmt PRIVATE zenith_warnings)
 
 add_executable(zenith-canbus canbus_main.cpp)
-target_link_libraries(zenith-canbus PRIVATE zenith_can_sim CLI11::CLI11 zenith_warnings)
+target_link_libraries(zenith-canbus PRIVATE zenith_can_sim zenith_process CLI11::CLI11 zenith_warnings)
 
 zenith_add_test(zenith_can_sim_test
   SOURCES test/fault_probability_test.cpp test/frame_timing_test.cpp test/shm_transport_test.cpp

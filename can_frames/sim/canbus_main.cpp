@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "can_frames/sim/bus_daemon.hpp"
+#include "tools/process/memory_lock.hpp"
 
 namespace {
 zenith::can::sim::BusDaemon* g_daemon = nullptr;
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_flag("--virtual-time", options.virtual_time,
                "lockstep virtual time: the daemon is a discrete-event scheduler");
   app.add_flag("--verbose", options.verbose, "report clients joining and leaving on stderr");
+  bool lock_memory = false;
+  app.add_flag("--lock-memory", lock_memory,
+               "mlockall: no page faults under memory pressure (a refusal is a warning)");
   std::int64_t spin_us = options.spin_ns / 1000, lead_us = options.timer_lead_ns / 1000;
   app.add_option("--spin-us", spin_us,
                  "waits (the daemon's and its clients') spin this long before sleeping")
@@ -54,6 +58,17 @@ int main(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
     // Wake at the end of each transmission to the ns, not with the default 50 µs timer slack.
     ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    if (lock_memory) {
+      // After the daemon's shared memory exists, so that it is locked too (MCL_CURRENT).
+      const zenith::process::MemoryLock lock = zenith::process::lock_process_memory();
+      if (lock.locked) {
+        std::fprintf(stderr, "zenith-canbus: memory locked%s\n",
+                     lock.on_fault ? " (on fault)" : "");
+      } else {
+        std::fprintf(stderr, "zenith-canbus: warning: memory lock refused: %s\n",
+                     lock.refusal.c_str());
+      }
+    }
     std::fprintf(stderr, "zenith-canbus: listening on %s (%s, %lld bit/s)\n",
                  options.socket_path.c_str(), options.virtual_time ? "virtual time" : "real time",
                  static_cast<long long>(options.bitrate_bps));

@@ -14,9 +14,10 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <string_view>
+
+#include "tools/process/memory_lock.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -26,13 +27,7 @@ constexpr std::size_t kMiB = 1024 * kKiB;
 // Left untouched below the stack prefault for the frames of later calls (and the guard page).
 constexpr std::size_t kStackMarginBytes = 64 * kKiB;
 
-// "Operation not permitted (EPERM)"; strerrordesc_np is thread-safe, unlike strerror.
-std::string errno_text(int err) {
-  const char* desc = strerrordesc_np(err);
-  const char* name = strerrorname_np(err);
-  return fmt::format("{} ({})", desc ? desc : "unknown error",
-                     name ? name : fmt::format("errno {}", err));
-}
+using process::errno_text;
 
 std::string format_bytes(std::size_t bytes) {
   if (bytes >= kMiB && bytes % kMiB == 0) return fmt::format("{} MiB", bytes / kMiB);
@@ -70,16 +65,6 @@ std::vector<int> thread_cpus() {
   CPU_ZERO(&set);
   if (pthread_getaffinity_np(pthread_self(), sizeof set, &set) != 0) return {};
   return cpus_of(set);
-}
-
-// VmLck of /proc/self/status in KiB: what the kernel really locked.
-std::optional<long> locked_kib() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmLck:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  }
-  return std::nullopt;
 }
 
 // Bytes of the calling thread's stack below the current frame, if glibc can tell.
@@ -151,36 +136,13 @@ void apply_affinity(const std::vector<int>& cpus, RealtimeReport& report) {
 }
 
 void lock_memory(RealtimeReport& report) {
-  int rc = -1;
-#ifdef MCL_ONFAULT
-  rc = mlockall(MCL_CURRENT | MCL_FUTURE | MCL_ONFAULT);
-  const bool on_fault = rc == 0;
-  // Kernels before 4.4 do not know MCL_ONFAULT: lock and populate everything instead.
-  if (rc != 0 && errno == EINVAL) rc = mlockall(MCL_CURRENT | MCL_FUTURE);
-#else
-  rc = mlockall(MCL_CURRENT | MCL_FUTURE);
-  const bool on_fault = false;
-#endif
-  if (rc != 0) {
-    const int err = errno;
-    std::string reason = errno_text(err);
-    if (err == ENOMEM || err == EPERM) {
-      reason += fmt::format(
-          "; RLIMIT_MEMLOCK is {} and without CAP_IPC_LOCK the whole address space must fit in "
-          "it (raise ulimit -l / LimitMEMLOCK=, or grant CAP_IPC_LOCK)",
-          format_limit(RLIMIT_MEMLOCK, true));
-    }
-    report.warnings.push_back("memory lock refused: mlockall: " + reason);
-    return;
-  }
-  if (const std::optional<long> kib = locked_kib(); kib && *kib == 0) {
-    report.warnings.push_back(
-        "memory lock refused: mlockall returned success but VmLck is 0 kB, so the call was "
-        "intercepted (AddressSanitizer ignores mlockall)");
+  const process::MemoryLock lock = process::lock_process_memory();
+  if (!lock.locked) {
+    report.warnings.push_back("memory lock refused: " + lock.refusal);
     return;
   }
   report.memory_locked = true;
-  report.lock_on_fault = on_fault;
+  report.lock_on_fault = lock.on_fault;
 }
 
 void prefault(const RealtimeRequest& request, RealtimeReport& report) {

@@ -2,7 +2,7 @@
 // moving an emulated mechanism with realistic errors; ground truth over DDS.
 //
 //   zenith-plant --bus URI [--config FILE] [--seed N] [--dds-domain N | --no-dds]
-//                [--duration-s S] [--check-config] [--quiet]
+//                [--duration-s S] [--check-config] [--quiet] [--lock-memory]
 //
 // Exit status: 0 after a stop request, the bus closing or --duration-s; 1 when the bus failed;
 // 2 for bad arguments or configuration (the message names the file, line and field).
@@ -19,6 +19,7 @@
 #include "plant/app/plant_runner.hpp"
 #include "plant/app/plant_setup.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/process/memory_lock.hpp"
 #include "tools/process/stop_signal.hpp"
 
 namespace {
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
   std::string uri, config_path;
   std::optional<std::uint64_t> seed;
   int dds_domain = 0;
-  bool no_dds = false, check_only = false, quiet = false;
+  bool no_dds = false, check_only = false, quiet = false, lock_memory = false;
   double duration_s = 0.0;
   int wait_readers = 0;
   std::size_t dds_batch = 1;
@@ -82,6 +83,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
   app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
+  app.add_flag("--lock-memory", lock_memory,
+               "mlockall: no page faults under memory pressure (a refusal is a warning)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -105,6 +108,15 @@ int main(int argc, char** argv) {
   if (!quiet || check_only) print_setup(setup, uri, domain);
   if (check_only) return 0;
 
+  if (lock_memory) {
+    const process::MemoryLock lock = process::lock_process_memory();
+    if (!lock.locked) {
+      std::fprintf(stderr, "zenith-plant: warning: memory lock refused: %s\n",
+                   lock.refusal.c_str());
+    } else if (!quiet) {
+      std::fprintf(stderr, "zenith-plant: memory locked%s\n", lock.on_fault ? " (on fault)" : "");
+    }
+  }
   try {
     process::install_stop_handlers();
     can::BusOptions options;
