@@ -7,17 +7,13 @@
 #include <fstream>
 #include <string>
 
+#include "tools/testing/test_dir.hpp"
+
 namespace zenith::bench::test {
 
 /// A fresh folder named after the running test.
 inline std::filesystem::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    "zenith_bench_cases" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return zenith::testing::fresh_test_dir("zenith_bench_cases");
 }
 
 inline std::filesystem::path write_file(const std::filesystem::path& path,

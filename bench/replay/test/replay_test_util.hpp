@@ -15,6 +15,7 @@
 #include "can_frames/frames/pdo.hpp"
 #include "can_frames/frames/sync.hpp"
 #include "can_frames/log/log_line.hpp"
+#include "tools/testing/test_dir.hpp"
 
 namespace zenith::bench::replay::test {
 
@@ -23,13 +24,7 @@ inline constexpr std::int64_t kCycleNs = 10'000'000;
 
 /// A fresh folder named after the running test.
 inline std::filesystem::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    "zenith_bench_replay" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return zenith::testing::fresh_test_dir("zenith_bench_replay");
 }
 
 /// The text of a log, line by line.
