@@ -58,17 +58,8 @@ int main(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
     // Wake at the end of each transmission to the ns, not with the default 50 µs timer slack.
     ::prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
-    if (lock_memory) {
-      // After the daemon's shared memory exists, so that it is locked too (MCL_CURRENT).
-      const zenith::process::MemoryLock lock = zenith::process::lock_process_memory();
-      if (lock.locked) {
-        std::fprintf(stderr, "zenith-canbus: memory locked%s\n",
-                     lock.on_fault ? " (on fault)" : "");
-      } else {
-        std::fprintf(stderr, "zenith-canbus: warning: memory lock refused: %s\n",
-                     lock.refusal.c_str());
-      }
-    }
+    // After the daemon's shared memory exists, so that it is locked too (MCL_CURRENT).
+    if (lock_memory) (void)zenith::process::lock_process_memory_or_warn("zenith-canbus");
     std::fprintf(stderr, "zenith-canbus: listening on %s (%s, %lld bit/s)\n",
                  options.socket_path.c_str(), options.virtual_time ? "virtual time" : "real time",
                  static_cast<long long>(options.bitrate_bps));

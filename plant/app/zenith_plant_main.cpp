@@ -108,15 +108,7 @@ int main(int argc, char** argv) {
   if (!quiet || check_only) print_setup(setup, uri, domain);
   if (check_only) return 0;
 
-  if (lock_memory) {
-    const process::MemoryLock lock = process::lock_process_memory();
-    if (!lock.locked) {
-      std::fprintf(stderr, "zenith-plant: warning: memory lock refused: %s\n",
-                   lock.refusal.c_str());
-    } else if (!quiet) {
-      std::fprintf(stderr, "zenith-plant: memory locked%s\n", lock.on_fault ? " (on fault)" : "");
-    }
-  }
+  if (lock_memory) (void)process::lock_process_memory_or_warn("zenith-plant", quiet);
   try {
     process::install_stop_handlers();
     can::BusOptions options;

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -71,6 +72,16 @@ MemoryLock lock_process_memory() {
   result.locked = true;
   result.on_fault = on_fault;
   return result;
+}
+
+MemoryLock lock_process_memory_or_warn(const char* program, bool quiet) {
+  const MemoryLock lock = lock_process_memory();
+  if (!lock.locked) {
+    std::fprintf(stderr, "%s: warning: memory lock refused: %s\n", program, lock.refusal.c_str());
+  } else if (!quiet) {
+    std::fprintf(stderr, "%s: memory locked%s\n", program, lock.on_fault ? " (on fault)" : "");
+  }
+  return lock;
 }
 
 }  // namespace zenith::process

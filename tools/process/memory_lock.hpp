@@ -19,6 +19,10 @@ struct MemoryLock {
 /// (AddressSanitizer intercepts mlockall and does nothing).
 MemoryLock lock_process_memory();
 
+/// lock_process_memory() for a program's --lock-memory: a refusal is a warning on stderr
+/// ("PROGRAM: warning: memory lock refused: ..."), success a line unless `quiet`.
+MemoryLock lock_process_memory_or_warn(const char* program, bool quiet = false);
+
 /// "Operation not permitted (EPERM)": thread-safe, unlike strerror.
 std::string errno_text(int err);
 
