@@ -7,6 +7,7 @@ add_library(zenith_can_sim
   doorbell.cpp
   frame_timing.cpp
   shm_channel.cpp
+  shared_timeline.cpp
   shm_ring.cpp
   sim_bus.cpp
   wire_protocol.cpp)
@@ -18,7 +19,7 @@ target_link_libraries(zenith-canbus PRIVATE zenith_can_sim zenith_process CLI11:
 
 zenith_add_test(zenith_can_sim_test
   SOURCES test/fault_probability_test.cpp test/frame_timing_test.cpp test/shm_transport_test.cpp
-          test/sim_bus_test.cpp test/sim_bus_transport_test.cpp
+          test/shared_timeline_test.cpp test/sim_bus_test.cpp test/sim_bus_transport_test.cpp
   LIBS zenith_can_sim zenith_can_bus
   LABELS can)
 if(TARGET zenith_can_sim_test)

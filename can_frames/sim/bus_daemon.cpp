@@ -117,9 +117,20 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
   poll_interval_ns_ = kPollMinNs;
   // On one CPU a spinner only delays the one it waits for.
   if (usable_cpus() < 2) options_.spin_ns = 0;
+  if (options_.virtual_time) {
+    timeline_memory_ = SharedMemory::create("zenith-canbus-timeline", SharedTimeline::bytes());
+    timeline_ =
+        SharedTimeline::create(timeline_memory_.data(), options_.bitrate_bps, options_.spin_ns);
+  }
 }
 
 BusDaemon::~BusDaemon() {
+  if (timeline_.valid()) {
+    // Participants waiting in their slots learn at once that the bus is gone.
+    timeline_.header().closed.store(1, std::memory_order_seq_cst);
+    for (std::uint32_t i = 0; i < kMaxSlots; ++i)
+      ring(timeline_.slot(i).bell, &timeline_.header().waking);
+  }
   for (auto& [id, c] : clients_) {
     // Clients waiting on their bell learn at once that the bus is gone.
     if (c->has_channel()) {
@@ -142,7 +153,8 @@ void BusDaemon::request_stop() noexcept {
 std::int64_t BusDaemon::real_now_ns() const noexcept { return monotonic_now_ns(); }
 
 std::int64_t BusDaemon::now_ns() const noexcept {
-  return options_.virtual_time ? virtual_now_ns_ : real_now_ns();
+  return options_.virtual_time ? timeline_.header().now_ns.load(std::memory_order_acquire)
+                               : real_now_ns();
 }
 
 void BusDaemon::log(const std::string& text) const {
@@ -156,6 +168,11 @@ void BusDaemon::accept_client() {
     auto c = std::make_unique<Client>();
     c->fd = fd;
     c->id = next_client_id_++;
+    if (timeline_.valid()) {
+      const TimelineLock lock(timeline_, kDaemonLockTag);
+      ++timeline_.header().joining;
+      c->joining = true;
+    }
     clients_.emplace(c->id, std::move(c));
   }
 }
@@ -168,13 +185,8 @@ void BusDaemon::queue_to(Client& c, const WireMessage& m) {
     const std::size_t bytes = wire_size(m);
     const RingWriter::Push r = c.channel.out.push(&m, bytes);
     if (r == RingWriter::Push::kOk) {
-      // A blocked participant needs its bell only for its wake-up (it reads the frames before
-      // it then), or to make room: ringing it for every frame would wake it for nothing.
       c.unrung_bytes += ring_record_size(bytes);
-      const bool wakes = m.type == MsgType::kWake || (m.type == MsgType::kFrame && m.flags & 1);
-      if (!options_.virtual_time || !c.participant() || !c.blocked || wakes ||
-          c.unrung_bytes > kToClientRingBytes / 2)
-        c.notify = true;
+      c.notify = true;
       return;
     }
     if (r == RingWriter::Push::kCorrupt) {
@@ -223,17 +235,6 @@ void BusDaemon::flush(Client& c) {
 }
 
 void BusDaemon::notify_clients() {
-  if (woke_participant_) {
-    // Virtual time: somebody runs now, so the others will not be woken before it blocks again.
-    // Those spinning on its CPU would keep it from running: they are `crowded` and yield every
-    // round. (Those on another CPU spin on undisturbed: their next wake-up is a memory write.)
-    woke_participant_ = false;
-    for (auto& [id, c] : clients_) {
-      if (c->has_channel() && c->participant() && c->blocked &&
-          c->channel.header->spinning_cpu.load(std::memory_order_relaxed) == woken_cpu_)
-        c->channel.header->client_bell.crowded.store(1, std::memory_order_relaxed);
-    }
-  }
   for (auto& [id, c] : clients_) {
     if (!c->has_channel()) continue;
     if (!c->outbox.empty()) {
@@ -260,6 +261,20 @@ void BusDaemon::welcome(Client& c) {
   w.flags = started_ ? 1 : 0;
   int fds[2] = {bell_memory_.fd(), -1};
   std::size_t count = 1;
+  if (timeline_.valid()) {
+    // Virtual time: the timeline instead of a channel, for control connections too (they
+    // start time and add faults there, in step with the participants).
+    fds[1] = timeline_memory_.fd();
+    count = 2;
+    w.reserved = c.slot;  // kNoSlot for a control connection
+    w.arg |= static_cast<std::int64_t>(c.id) << 32;
+    if (const int e = send_message_with_fds(c.fd, w, fds, count); e != 0) {
+      c.to_drop = true;
+      c.drop_reason = "could not be welcomed";
+      any_to_drop_ = true;
+    }
+    return;
+  }
   if (!(c.flags & kHelloControl)) {
     try {
       c.channel_memory = SharedMemory::create("zenith-canbus-channel", channel_bytes());
@@ -294,6 +309,7 @@ void BusDaemon::drop_client(std::uint32_t id, const char* why) {
   auto it = clients_.find(id);
   if (it == clients_.end()) return;
   Client& c = *it->second;
+  if (timeline_.valid()) timeline_left(c);
   if (c.has_channel()) {
     // What it wrote before leaving or dying still counts: frames it sent still go out.
     c.to_drop = false;
@@ -346,47 +362,48 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       }
       c.name.assign(m.name, strnlen(m.name, sizeof(m.name)));
       c.flags = m.flags;
-      c.filters.assign(m.filters, m.filters + m.n);
+      c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
       c.hello_done = true;
+      if (timeline_.valid()) {
+        timeline_joined(c);
+        if (c.to_drop) return;
+      }
       welcome(c);
       log(fmt::format("client {} '{}' joined", c.id, c.name));
       break;
     }
     case MsgType::kSend: {
-      if (c.flags & (kHelloObserver | kHelloControl) || !is_valid(m.frame)) {
+      // (Virtual time: frames go into the client's slot, never through here.)
+      if (c.flags & (kHelloObserver | kHelloControl) || !is_valid(m.frame) ||
+          options_.virtual_time) {
         ++c.dropped;
         break;
       }
-      std::int64_t ready = virtual_now_ns_;
-      if (!options_.virtual_time) {
-        // The sender's own stamp, within reason: it cannot be in the future, and a frame
-        // stamped long ago (a stalled daemon) starts no earlier than a second back.
-        const std::int64_t now = real_now_ns();
-        ready = std::clamp(m.t_ns, now - 1'000'000'000, now);
-      }
+      // The sender's own stamp, within reason: it cannot be in the future, and a frame
+      // stamped long ago (a stalled daemon) starts no earlier than a second back.
+      const std::int64_t now = real_now_ns();
+      const std::int64_t ready = std::clamp(m.t_ns, now - 1'000'000'000, now);
       c.tx_queue.push_back({m.frame, c.id, ready, false});
       ++c.tx_frames;
       break;
     }
     case MsgType::kFilters:
-      c.filters.assign(m.filters, m.filters + m.n);
+      c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
       break;
     case MsgType::kWakeFilters:
-      c.wake_filters.assign(m.filters, m.filters + m.n);
-      break;
     case MsgType::kBlock:
-      c.blocked = true;
-      c.wake_ns = m.t_ns;
-      c.wake_on_frame = m.arg != 0;
-      break;
+      break;  // virtual time only, and then in the slot
     case MsgType::kBye:
       c.to_drop = true;
       c.drop_reason = "closed";
       any_to_drop_ = true;
       break;
     case MsgType::kStart:
-      start_requested_ = true;
-      expected_participants_ = m.arg;
+      if (timeline_.valid()) {
+        const TimelineLock lock(timeline_, kDaemonLockTag);
+        timeline_.request_start(m.arg);
+        timeline_.advance();
+      }
       break;
     case MsgType::kFaultAdd: {
       if (const std::string why = fault_rule_error(m.fault); !why.empty()) {
@@ -399,13 +416,32 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
         queue_to(c, err);
         break;
       }
+      if (timeline_.valid()) {
+        const TimelineLock lock(timeline_, kDaemonLockTag);
+        if (!timeline_.add_fault(m.fault)) {
+          WireMessage err;
+          err.type = MsgType::kError;
+          std::snprintf(err.name, sizeof(err.name), "more than %zu fault rules", kMaxFaultRules);
+          queue_to(c, err);
+        }
+        break;
+      }
       faults_.emplace_back(m.fault);
       break;
     }
     case MsgType::kFaultClear:
+      if (timeline_.valid()) {
+        const TimelineLock lock(timeline_, kDaemonLockTag);
+        timeline_.clear_faults();
+        break;
+      }
       faults_.clear();
       break;
     case MsgType::kStatsRequest:
+      if (timeline_.valid()) {
+        send_timeline_stats(c);
+        break;
+      }
       send_stats(c);
       break;
     case MsgType::kShutdown:
@@ -485,6 +521,96 @@ bool BusDaemon::poll_sockets() {
   return true;
 }
 
+void BusDaemon::timeline_joined(Client& c) {
+  const TimelineLock lock(timeline_, kDaemonLockTag);
+  if (c.joining) {
+    c.joining = false;
+    --timeline_.header().joining;
+  }
+  if (c.flags & kHelloControl) {
+    timeline_.advance();  // it held time while it was joining
+    return;
+  }
+  WireMessage hello;
+  hello.flags = c.flags;
+  std::snprintf(hello.name, sizeof(hello.name), "%s", c.name.c_str());
+  hello.n = static_cast<std::uint16_t>(c.filters.size());
+  std::copy(c.filters.begin(), c.filters.end(), hello.filters);
+  c.slot = timeline_.join(c.id, hello);
+  if (c.slot == kNoSlot) {
+    WireMessage err;
+    err.type = MsgType::kError;
+    std::snprintf(err.name, sizeof(err.name), "the bus is full (%u clients)", kMaxSlots);
+    send_message(c.fd, err, true);
+    c.to_drop = true;
+    c.drop_reason = "bus full";
+    any_to_drop_ = true;
+  }
+  timeline_.advance();
+}
+
+void BusDaemon::timeline_left(Client& c) {
+  // A client that died inside the scheduler leaves the lock taken: release it. What it was
+  // doing there is lost (the bus's state may be off by that step); say so.
+  if (force_release(timeline_, c.lock_tag())) {
+    std::fprintf(stderr,
+                 "zenith-canbus: client '%s' died while advancing virtual time; the bus goes on "
+                 "from where it left off\n",
+                 c.name.c_str());
+  }
+  const TimelineLock lock(timeline_, kDaemonLockTag);
+  if (c.joining) {
+    c.joining = false;
+    --timeline_.header().joining;
+  }
+  if (c.slot != kNoSlot) timeline_.leave(c.slot, c.id);
+  c.slot = kNoSlot;
+  timeline_.advance();
+}
+
+void BusDaemon::send_timeline_stats(Client& c) {
+  SimBusStatistics s;
+  {
+    const TimelineLock lock(timeline_, kDaemonLockTag);
+    s = timeline_.statistics();
+  }
+  for (const auto& id : s.ids) {
+    WireMessage m;
+    m.type = MsgType::kStats;
+    m.stats = {};
+    m.stats.kind = 0;
+    m.stats.id = id.id;
+    m.stats.frames = id.frames;
+    m.stats.bits = id.bits;
+    m.stats.dropped = id.dropped;
+    queue_to(c, m);
+  }
+  for (const auto& cl : s.clients) {
+    WireMessage m;
+    m.type = MsgType::kStats;
+    m.stats = {};
+    m.stats.kind = 1;
+    m.stats.frames = cl.sent;
+    m.stats.bits = cl.received;
+    m.stats.dropped = cl.dropped;
+    m.stats.overruns = cl.overruns;
+    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl.name.c_str());
+    queue_to(c, m);
+  }
+  WireMessage bus;
+  bus.type = MsgType::kStats;
+  bus.stats = {};
+  bus.stats.kind = 2;
+  bus.stats.busy_ns = s.busy_ns;
+  bus.stats.elapsed_ns = s.elapsed_ns;
+  bus.stats.dropped = s.dropped;
+  queue_to(c, bus);
+  WireMessage end;
+  end.type = MsgType::kStatsEnd;
+  end.t_ns = s.now_ns;
+  queue_to(c, end);
+}
+
 int BusDaemon::run() {
   Doorbell& bell = bell_page_->bell;
   std::int64_t last_activity_ns = real_now_ns();
@@ -502,7 +628,7 @@ int BusDaemon::run() {
              kv.second->channel.header->spinning_cpu.load(std::memory_order_relaxed) == cpu;
     });
     ringer_cpu_.store(shared ? cpu : -1, std::memory_order_relaxed);
-    bool active = service_channels();
+    bool active = !timeline_.valid() && service_channels();
     const std::int64_t now = real_now_ns();
     // (A plain load first: the exchange would take the clients' cache line every round.)
     const bool hinted = bell.hint.load(std::memory_order_relaxed) != 0 && bell.hint.exchange(0);
@@ -518,17 +644,24 @@ int BusDaemon::run() {
       // real one is gone within microseconds, so a count that outlives a poll is taken as
       // stale. (If that was wrong, the late settle drives it below zero: reset that too. It
       // only decides whether spinners yield.)
-      const std::int32_t waking = bell_page_->waking.load(std::memory_order_relaxed);
+      std::atomic<std::int32_t>& waking_count =
+          timeline_.valid() ? timeline_.header().waking : bell_page_->waking;
+      const std::int32_t waking = waking_count.load(std::memory_order_relaxed);
       if (waking < 0 || (waking != 0 && waking == waking_at_last_poll_))
-        bell_page_->waking.store(0, std::memory_order_relaxed);
+        waking_count.store(0, std::memory_order_relaxed);
       waking_at_last_poll_ = waking;
+      if (timeline_.valid()) {
+        // Observers are rung by the participants when much waits for them; the rest now.
+        timeline_.ring_observers();
+        if (!logged_start_ && timeline_.header().started != 0) {
+          logged_start_ = true;
+          log(fmt::format("virtual time started with {} participants",
+                          timeline_.participant_count()));
+        }
+      }
     }
     drop_marked_clients();
-    if (options_.virtual_time) {
-      advance_virtual_time();
-    } else {
-      advance_real_time(real_now_ns());
-    }
+    if (!options_.virtual_time) advance_real_time(real_now_ns());
     notify_clients();
     drop_marked_clients();
     if (active) {
@@ -538,7 +671,9 @@ int BusDaemon::run() {
     // Spin only while the bus is busy (a reply is likely within the spin); an idle daemon
     // sleeps at once.
     SpinPolicy policy;
-    policy.spin_ns = now - last_activity_ns < kPollMinNs ? options_.spin_ns : 0;
+    // (Virtual time: nothing comes through our bell but control hints.)
+    policy.spin_ns =
+        now - last_activity_ns < kPollMinNs && !timeline_.valid() ? options_.spin_ns : 0;
     policy.waking = &bell_page_->waking;
     policy.ringer_cpu = &ringer_cpu_;
     std::int64_t deadline = next_poll_ns_;

@@ -4,17 +4,18 @@
 // statistics, fault injection at run time, and lockstep virtual time.
 //
 // Virtual time is a conservative discrete-event scheduler: time stands still while any
-// participant runs; when all are blocked (in receive or sleep_until), the daemon advances to
-// the next event (a frame's end of transmission, a client's wake-up, a delayed frame, a fault)
-// and delivers it. Ties are broken by fixed rules (frame end before wake-ups; arbitration by
+// participant runs; when all are blocked (in receive or sleep_until), time advances to the next
+// event (a frame's end of transmission, a client's wake-up, a delayed frame, a fault) and
+// delivers it. Ties are broken by fixed rules (frame end before wake-ups; arbitration by
 // identifier, then client name), so the same inputs give the same frames and timestamps, bit for
-// bit, under any machine load.
+// bit, under any machine load. The scheduler runs in the participants themselves, over a
+// shared arena the daemon lays out (shared_timeline.hpp); the daemon joins and drops clients.
 //
-// Transport: a client connects over the Unix socket; participants and observers then talk
-// through shared-memory rings with futex doorbells (shm_channel.hpp). The daemon waits on its
-// one doorbell for all of them, and looks at the sockets (joins, hang-ups, control) when a
+// Real-time transport: a client connects over the Unix socket; participants and observers then
+// talk through shared-memory rings with futex doorbells (shm_channel.hpp). The daemon waits on
+// its one doorbell for all of them, and looks at the sockets (joins, hang-ups, control) when a
 // control client hints so and every few milliseconds. Connections are in bus_daemon.cpp, the
-// bus itself (arbitration, faults, time) in bus_timeline.cpp.
+// real-time bus (arbitration, faults, time) in bus_timeline.cpp.
 #pragma once
 
 #include <poll.h>
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "can_frames/sim/fault_rules.hpp"
+#include "can_frames/sim/shared_timeline.hpp"
 #include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
 
@@ -97,15 +99,16 @@ class BusDaemon {
   void send_stats(Client& c);
   void log(const std::string& text) const;
 
-  // The bus (bus_timeline.cpp).
-  bool all_participants_blocked() const;
+  // Virtual time: the shared timeline (bus_daemon.cpp).
+  void timeline_joined(Client& c);
+  void timeline_left(Client& c);
+  void send_timeline_stats(Client& c);
+
+  // The real-time bus (bus_timeline.cpp).
   std::size_t participant_count() const;
-  void advance_virtual_time();
   void advance_real_time(std::int64_t now);
   void try_start_transmission(std::int64_t now);
   void finish_transmission();
-  void wake_due_clients(std::int64_t now);
-  void woke(Client& c);
   std::int64_t next_event_ns() const;
   std::int64_t earliest_ready_ns() const;
   bool matches(const Client& c, const CanFrame& f) const;
@@ -124,19 +127,15 @@ class BusDaemon {
   std::int64_t poll_interval_ns_ = 0;
   std::int64_t next_poll_ns_ = 0;
   bool any_to_drop_ = false;
-  bool woke_participant_ = false;             ///< virtual time: since the last notify_clients()
-  std::int32_t woken_cpu_ = -1;               ///< where the participant woken last waited
   std::atomic<std::int32_t> ringer_cpu_{-1};  ///< our CPU if a client spins there, else -1
+  SharedMemory timeline_memory_;              ///< virtual time only
+  SharedTimeline timeline_;
+  bool logged_start_ = false;
   std::int32_t waking_at_last_poll_ = 0;
 
   bool started_ = false;
-  bool start_requested_ = false;
-  std::int64_t expected_participants_ = 0;
-  std::int64_t virtual_now_ns_ = 0;
   std::int64_t start_ns_ = 0;
   std::int64_t bus_free_ns_ = 0;  ///< real time: when the last transmission ended
-  std::uint64_t progress_ = 0;    ///< bumped by every start, end, loss and wake-up
-  bool stalled_ = false;
 
   std::vector<Pending> held_;  ///< delayed frames, waiting for their ready time
   std::optional<InFlight> in_flight_;

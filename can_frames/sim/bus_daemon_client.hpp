@@ -17,12 +17,12 @@ struct BusDaemon::Client {
   std::uint8_t flags = 0;
   bool hello_done = false;
   std::vector<CanFilter> filters;
-  std::vector<CanFilter> wake_filters;  // empty: every delivered frame wakes a blocked receive
-  bool blocked = false;                 // virtual time: waiting in receive or sleep_until
-  std::int64_t wake_ns = 0;
-  bool wake_on_frame = false;
-  // Participants and observers: the shared-memory channel (the socket then only carries
-  // liveness). Control connections have none and use the socket.
+  // Virtual time: its slot in the shared timeline (participants and observers), and whether it
+  // is counted among the joining (it holds time until its HELLO).
+  std::uint32_t slot = kNoSlot;
+  bool joining = false;
+  // Real time, participants and observers: the shared-memory channel (the socket then only
+  // carries liveness). Control connections have none and use the socket.
   SharedMemory channel_memory;
   ChannelEnd channel;
   bool notify = false;           // its bell is to be rung after this round
@@ -36,6 +36,7 @@ struct BusDaemon::Client {
 
   bool has_channel() const { return channel.header != nullptr; }
   bool participant() const { return hello_done && !(flags & (kHelloObserver | kHelloControl)); }
+  std::uint32_t lock_tag() const { return client_lock_tag(id); }
 };
 
 }  // namespace zenith::can::sim

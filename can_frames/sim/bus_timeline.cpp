@@ -1,5 +1,6 @@
-// The bus itself: arbitration, transmissions, faults, statistics, and how time advances (the
-// virtual-time scheduler, and real time driven by the clients' send stamps).
+// The real-time bus: arbitration, transmissions, faults, statistics, with time driven by the
+// clients' send stamps. (Virtual time has the same rules, over the shared arena:
+// shared_timeline.cpp.)
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -31,18 +32,6 @@ std::size_t BusDaemon::participant_count() const {
       clients_.begin(), clients_.end(), [](const auto& kv) { return kv.second->participant(); }));
 }
 
-bool BusDaemon::all_participants_blocked() const {
-  bool any = false;
-  for (const auto& [id, c] : clients_) {
-    if (!c->hello_done) return false;  // a joining client holds time until it says who it is
-    if (!c->participant()) continue;
-    any = true;
-    if (!c->blocked) return false;
-  }
-  // With nobody left to hold it, time runs only to send what departed clients had queued.
-  return any || in_flight_ || !held_.empty();
-}
-
 bool BusDaemon::matches(const Client& c, const CanFrame& f) const {
   if (f.flags & kFlagError) return (c.flags & kHelloReceiveErrors) != 0;
   if (c.filters.empty()) return true;
@@ -66,7 +55,6 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
       const int bits = frame_bits(ef);
       in_flight_ = InFlight{ef, 0, now + bits_to_ns(bits, options_.bitrate_bps), false};
       busy_ns_ += bits_to_ns(bits, options_.bitrate_bps);
-      ++progress_;
       return;
     }
   }
@@ -98,7 +86,6 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
         ++bus_dropped_;
       }
       c->tx_queue.clear();
-      ++progress_;
       continue;
     }
     if (better(c->tx_queue.front(), c.get())) {
@@ -119,7 +106,6 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
       ++bus_dropped_;
       if (auto owner = clients_.find(it->client); owner != clients_.end()) ++owner->second->dropped;
       it = held_.erase(it);
-      ++progress_;
     }
     return;
   }
@@ -179,8 +165,7 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   const int bits = frame_bits(chosen.frame);
   const std::int64_t duration = bits_to_ns(bits, options_.bitrate_bps);
   in_flight_ = InFlight{chosen.frame, chosen.client, now + duration, drop};
-  ++progress_;
-  if (!options_.virtual_time && !drop) announce_delivery(*in_flight_);
+  if (!drop) announce_delivery(*in_flight_);
   busy_ns_ += duration;
   IdStats& s = id_stats_[chosen.frame.id];
   ++s.frames;
@@ -208,57 +193,28 @@ void BusDaemon::announce_delivery(const InFlight& t) {
 void BusDaemon::finish_transmission() {
   const InFlight done = *in_flight_;
   in_flight_.reset();
-  ++progress_;
   if (done.drop) return;
   WireMessage m;
   m.type = MsgType::kFrame;
   m.frame = done.frame;
-  // In real time the frame reaches receivers now (at or just after its end of transmission).
-  m.t_ns = options_.virtual_time ? done.end_ns : std::max(done.end_ns, real_now_ns());
+  // The frame reaches receivers now (at or just after its end of transmission).
+  m.t_ns = std::max(done.end_ns, real_now_ns());
   for (auto& [id, c] : clients_) {
     if (!receives(*c, done.client, done.frame)) continue;
     ++c->rx_frames;
     m.arg = static_cast<std::int64_t>(c->overruns);
-    const bool wakes =
-        options_.virtual_time && c->blocked && c->wake_on_frame &&
-        (c->wake_filters.empty() ||
-         std::any_of(c->wake_filters.begin(), c->wake_filters.end(), [&](const CanFilter& w) {
-           return (done.frame.id & w.mask) == (w.id & w.mask);
-         }));
-    m.flags = wakes ? 1 : 0;
     queue_to(*c, m);
-    if (wakes) {
-      c->blocked = false;
-      woke(*c);
-    }
-  }
-}
-
-void BusDaemon::woke(Client& c) {
-  // It runs where it last waited, most likely: spinners there must make way (crowded).
-  woke_participant_ = true;
-  if (c.has_channel()) woken_cpu_ = c.channel.header->client_cpu.load(std::memory_order_relaxed);
-}
-
-void BusDaemon::wake_due_clients(std::int64_t now) {
-  for (auto& [id, c] : clients_) {
-    if (c->participant() && c->blocked && c->wake_ns <= now) {
-      c->blocked = false;
-      ++progress_;
-      WireMessage w;
-      w.type = MsgType::kWake;
-      w.t_ns = now;
-      queue_to(*c, w);
-      woke(*c);
-    }
   }
 }
 
 std::int64_t BusDaemon::next_event_ns() const {
   std::int64_t t = kNever;
-  if (in_flight_) t = std::min(t, in_flight_->end_ns);
-  for (const Pending& p : held_) t = std::min(t, p.ready_ns);
   const std::int64_t now = now_ns();
+  if (in_flight_) t = std::min(t, in_flight_->end_ns);
+  // A held frame already due waits for the wire, whose end is the event.
+  for (const Pending& p : held_) {
+    if (p.ready_ns > now || !in_flight_) t = std::min(t, p.ready_ns);
+  }
   for (const ActiveFault& active : faults_) {
     const FaultRule& f = active.rule;
     if (f.start_ns > now &&
@@ -268,11 +224,6 @@ std::int64_t BusDaemon::next_event_ns() const {
     }
     if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
       t = std::min(t, f.end_ns);
-  }
-  if (options_.virtual_time) {
-    for (const auto& [id, c] : clients_) {
-      if (c->participant() && c->blocked) t = std::min(t, c->wake_ns);
-    }
   }
   return t;
 }
@@ -290,36 +241,6 @@ std::int64_t BusDaemon::earliest_ready_ns() const {
       t = std::min(t, f.start_ns);
   }
   return t;
-}
-
-void BusDaemon::advance_virtual_time() {
-  if (!started_ && start_requested_ &&
-      participant_count() >=
-          static_cast<std::size_t>(std::max<std::int64_t>(expected_participants_, 0))) {
-    started_ = true;
-    log(fmt::format("virtual time started with {} participants", participant_count()));
-  }
-  if (!started_) return;
-  while (all_participants_blocked() && !stop_.load(std::memory_order_relaxed)) {
-    const std::uint64_t progress = progress_;
-    const std::int64_t before = virtual_now_ns_;
-    // Everyone has said what they do at this instant: arbitrate what was queued.
-    try_start_transmission(virtual_now_ns_);
-    const std::int64_t t = next_event_ns();
-    if (t == kNever) return;  // nothing will ever happen: wait for a client
-    virtual_now_ns_ = std::max(virtual_now_ns_, t);
-    if (in_flight_ && in_flight_->end_ns <= virtual_now_ns_) finish_transmission();
-    wake_due_clients(virtual_now_ns_);
-    if (virtual_now_ns_ == before && progress_ == progress) {
-      // An event that changes nothing would repeat forever: a bug. Say so once, and wait for
-      // a client instead of spinning.
-      if (!stalled_)
-        std::fprintf(stderr, "zenith-canbus: virtual time stalled at %lld ns\n",
-                     static_cast<long long>(virtual_now_ns_));
-      stalled_ = true;
-      return;
-    }
-  }
 }
 
 void BusDaemon::advance_real_time(std::int64_t now) {

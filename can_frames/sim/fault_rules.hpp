@@ -37,6 +37,7 @@ class FaultRng {
 /// A fault rule as the daemon holds it: the rule, how many frames it has affected, its random
 /// stream, and (error-frame) whether it has fired.
 struct ActiveFault {
+  ActiveFault() noexcept = default;
   explicit ActiveFault(const FaultRule& r) noexcept : rule(r), rng(r.seed) {}
 
   /// For a frame-acting rule: whether it acts on `frame`, arbitrated at bus time `now`. A frame

@@ -104,8 +104,17 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
                       uri_));
     }
     bell_memory_ = SharedMemory::map(std::exchange(fds[0], -1), sizeof(BellPage), uri_);
-    channel_memory_ = SharedMemory::map(std::exchange(fds[1], -1), channel_bytes(), uri_);
-    channel_ = open_channel_as_client(channel_memory_, uri_);
+    if ((welcome.arg & 1) != 0) {
+      timeline_memory_ =
+          SharedMemory::map(std::exchange(fds[1], -1), SharedTimeline::bytes(), uri_);
+      timeline_ = SharedTimeline::attach(timeline_memory_.data(), timeline_memory_.size(), uri_);
+      slot_ = welcome.reserved;
+      client_id_ = static_cast<std::uint32_t>(welcome.arg >> 32);
+      if (slot_ >= kMaxSlots) throw BusError(fmt::format("{}: the bus gave no slot", uri_));
+    } else {
+      channel_memory_ = SharedMemory::map(std::exchange(fds[1], -1), channel_bytes(), uri_);
+      channel_ = open_channel_as_client(channel_memory_, uri_);
+    }
     if (static_cast<BellPage*>(bell_memory_.data())->magic != kChannelMagic)
       throw BusError(fmt::format("{}: the bus's bell page has an unexpected layout", uri_));
   } catch (...) {
@@ -117,20 +126,28 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
   daemon_bell_ = &page->bell;
   waking_ = &page->waking;
   daemon_cpu_ = &page->daemon_cpu;
-  spin_ns_ = std::clamp<std::int64_t>(channel_.header->spin_ns, 0, 10'000'000);
+  spin_ns_ = std::clamp<std::int64_t>(
+      timeline_.valid() ? timeline_.header().spin_ns : channel_.header->spin_ns, 0, 10'000'000);
   // An observer keeps a real-time clock even on a virtual-time bus: it never blocks the
   // daemon, it just reads frames (with their virtual timestamps) as they come.
-  virtual_ = welcome.arg == 1 && !observer;
+  virtual_ = (welcome.arg & 1) != 0 && !observer;
   // An observer of virtual time holds nobody up: spinning, it would only take a CPU from
   // the participants.
-  if (welcome.arg == 1 && observer) spin_ns_ = 0;
+  if ((welcome.arg & 1) != 0 && observer) spin_ns_ = 0;
   virtual_now_ns_ = welcome.t_ns;
-  // Virtual time: what fits in the ring must not depend on how fast the daemon reads it.
-  if (virtual_) channel_.out.pin_reader_position();
+  if (timeline_.valid()) waking_ = &timeline_.header().waking;
   scratch_.type = MsgType::kSend;
 }
 
 SimBus::~SimBus() {
+  if (timeline_.valid()) {
+    // Frames sent just before leaving still go out; time goes on without us at once.
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    timeline_.leave(slot_, client_id_);
+    timeline_.advance();
+    ::close(fd_);
+    return;
+  }
   // Frames sent just before leaving are in the ring ahead of the BYE: they still go out.
   WireMessage bye;
   bye.type = MsgType::kBye;
@@ -194,8 +211,16 @@ bool SimBus::take(WireMessage& m) noexcept {
   return true;
 }
 
+bool SimBus::slot_lost() const noexcept {
+  const TimelineSlot& s = my_slot();
+  return timeline_.header().closed.load(std::memory_order_acquire) != 0 ||
+         s.state.load(std::memory_order_acquire) != SlotState::kActive || s.client_id != client_id_;
+}
+
 bool SimBus::daemon_gone() noexcept {
-  if (channel_.header->closed.load(std::memory_order_acquire) != 0) return true;
+  if (timeline_.valid() ? slot_lost()
+                        : channel_.header->closed.load(std::memory_order_acquire) != 0)
+    return true;
   // After the WELCOME the daemon writes to the socket only to close it (or to say why first).
   pollfd p{fd_, POLLIN, 0};
   return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP | POLLERR)) != 0;
@@ -214,9 +239,33 @@ void SimBus::wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexce
   if (check < deadline_ns && daemon_gone()) closed_ = true;
 }
 
+void SimBus::wait_in_slot(std::uint32_t key, std::int64_t deadline_ns) noexcept {
+  const std::int64_t check = monotonic_now_ns() + kLivenessCheckNs;
+  SpinPolicy policy;
+  policy.spin_ns = virtual_ ? spin_ns_ : 0;  // an observer holds nobody up
+  policy.waking = waking_;
+  if (wait(my_slot().bell, key, std::min(deadline_ns, check), policy)) return;
+  if (check < deadline_ns && daemon_gone()) closed_ = true;
+}
+
 BusStatus SimBus::send(const CanFrame& frame) noexcept {
   if (!is_valid(frame)) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
+  if (timeline_.valid()) {
+    if (!virtual_) return BusStatus::kInvalidFrame;  // an observer never sends
+    if (slot_lost()) {
+      closed_ = true;
+      return BusStatus::kClosed;
+    }
+    // It waits for the bus in our slot; nobody looks before we block.
+    if (!my_slot().tx.push({frame, virtual_now_ns_})) {
+      ++stats_.tx_dropped;
+      return BusStatus::kBufferFull;
+    }
+    ++my_slot().tx_frames;
+    ++stats_.tx_frames;
+    return BusStatus::kOk;
+  }
   scratch_.frame = frame;
   scratch_.t_ns = virtual_ ? 0 : monotonic_now_ns();  // the bus starts it from this stamp
   const BusStatus s = push(scratch_);
@@ -237,6 +286,49 @@ void SimBus::woken() noexcept {
 }
 
 BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
+  if (timeline_.valid()) {
+    TimelineSlot& s = my_slot();
+    {
+      const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+      if (slot_lost()) {
+        closed_ = true;
+        return BusStatus::kClosed;
+      }
+      s.wake_ns = t_ns;
+      s.wake_on_frame = frame_wakes ? 1 : 0;
+      s.blocked.store(1, std::memory_order_relaxed);
+      // The last to block moves time on, and may wake itself (then no hand-over at all).
+      timeline_.advance();
+    }
+    for (;;) {
+      const std::uint32_t key = doorbell_key(s.bell);
+      if (s.blocked.load(std::memory_order_acquire) == 0) break;
+      if (closed_ || slot_lost()) {
+        closed_ = true;
+        return BusStatus::kClosed;
+      }
+      wait_in_slot(key, kNever);
+    }
+    if (slot_lost()) {
+      closed_ = true;
+      return BusStatus::kClosed;
+    }
+    s.bell.crowded.store(0, std::memory_order_relaxed);
+    virtual_now_ns_ =
+        std::max(virtual_now_ns_, timeline_.header().now_ns.load(std::memory_order_acquire));
+    // Everything delivered while we slept, the frame that woke us (if one did) last.
+    bool by_frame = false;
+    RxEntry e;
+    while (s.rx.pop(e)) {
+      ++stats_.rx_frames;
+      if (e.frame.flags & kFlagError) ++stats_.error_frames;
+      stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, e.overruns);
+      queue_push({e.frame, e.t_ns});
+      by_frame = e.wakes != 0;
+    }
+    stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
+    return frame_wakes && by_frame ? BusStatus::kOk : BusStatus::kTimeout;
+  }
   WireMessage block;
   block.type = MsgType::kBlock;
   block.t_ns = t_ns;
@@ -274,9 +366,33 @@ BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
   }
 }
 
+BusStatus SimBus::observe(TimedFrame& out, std::int64_t deadline_ns) noexcept {
+  TimelineSlot& s = my_slot();
+  for (;;) {
+    const std::uint32_t key = doorbell_key(s.bell);
+    RxEntry e;
+    if (s.rx.pop(e)) {
+      ++stats_.rx_frames;
+      if (e.frame.flags & kFlagError) ++stats_.error_frames;
+      stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns,
+                                                   std::max<std::uint64_t>(e.overruns, s.overruns));
+      out = {e.frame, e.t_ns};
+      return BusStatus::kOk;
+    }
+    stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
+    if (closed_ || slot_lost()) {
+      closed_ = true;
+      return BusStatus::kClosed;
+    }
+    if (monotonic_now_ns() >= deadline_ns) return BusStatus::kTimeout;
+    wait_in_slot(key, deadline_ns);
+  }
+}
+
 BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   if (queue_pop(out)) return BusStatus::kOk;
   if (closed_) return BusStatus::kClosed;
+  if (timeline_.valid() && !virtual_) return observe(out, deadline_ns);
   if (virtual_) {
     if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
     const BusStatus s = block_until(deadline_ns, true);
@@ -305,6 +421,14 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
 BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
+  if (timeline_.valid()) {
+    // Frames delivered from the next arbitration on (we hold time: none before).
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    TimelineSlot& s = my_slot();
+    s.n_filters = static_cast<std::uint16_t>(filters.size());
+    std::copy(filters.begin(), filters.end(), s.filters);
+    return BusStatus::kOk;
+  }
   WireMessage m;
   m.type = MsgType::kFilters;
   m.n = static_cast<std::uint16_t>(filters.size());
@@ -318,11 +442,11 @@ BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters) noexcept 
   if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
   if (!virtual_) return BusStatus::kOk;
-  WireMessage m;
-  m.type = MsgType::kWakeFilters;
-  m.n = static_cast<std::uint16_t>(filters.size());
-  std::copy(filters.begin(), filters.end(), m.filters);
-  return push(m);
+  const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+  TimelineSlot& s = my_slot();
+  s.n_wake_filters = static_cast<std::uint16_t>(filters.size());
+  std::copy(filters.begin(), filters.end(), s.wake_filters);
+  return BusStatus::kOk;
 }
 
 std::int64_t SimBus::SimClock::now_ns() noexcept {
@@ -347,17 +471,26 @@ SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path
   hello.flags = kHelloControl;
   std::snprintf(hello.name, sizeof(hello.name), "control");
   WireMessage welcome;
-  int bell_fd = -1;
+  int fds[2] = {-1, -1};
   std::size_t nfds = 0;
-  fd_ = connect_to_daemon(socket_path, hello, welcome, &bell_fd, 1, nfds);
-  if (nfds == 1) {
-    try {
-      bell_memory_ = SharedMemory::map(bell_fd, sizeof(BellPage), "sim:" + socket_path);
-    } catch (...) {
-      ::close(fd_);
-      throw;
+  fd_ = connect_to_daemon(socket_path, hello, welcome, fds, 2, nfds);
+  try {
+    if (nfds >= 1)
+      bell_memory_ =
+          SharedMemory::map(std::exchange(fds[0], -1), sizeof(BellPage), "sim:" + socket_path);
+    if (nfds >= 2 && (welcome.arg & 1) != 0) {
+      timeline_memory_ = SharedMemory::map(std::exchange(fds[1], -1), SharedTimeline::bytes(),
+                                           "sim:" + socket_path);
+      timeline_ = SharedTimeline::attach(timeline_memory_.data(), timeline_memory_.size(),
+                                         "sim:" + socket_path);
+      client_id_ = static_cast<std::uint32_t>(welcome.arg >> 32);
     }
+  } catch (...) {
+    close_all(fds, 2);
+    ::close(fd_);
+    throw;
   }
+  close_all(fds, 2);
 }
 
 SimBusControl::~SimBusControl() {
@@ -377,6 +510,12 @@ void SimBusControl::send(const WireMessage& m) {
 }
 
 void SimBusControl::start(int expected_participants) {
+  if (timeline_.valid()) {
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    timeline_.request_start(expected_participants);
+    timeline_.advance();
+    return;
+  }
   WireMessage m;
   m.type = MsgType::kStart;
   m.arg = expected_participants;
@@ -386,6 +525,14 @@ void SimBusControl::start(int expected_participants) {
 void SimBusControl::add_fault(const FaultRule& rule) {
   if (const std::string why = fault_rule_error(rule); !why.empty())
     throw BusError(fmt::format("sim:{}: {}", path_, why));
+  if (timeline_.valid()) {
+    // In step with the participants: a rule added by one (the plant's fault timeline) acts
+    // from its next block on, whatever the daemon is doing.
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    if (!timeline_.add_fault(rule))
+      throw BusError(fmt::format("sim:{}: more than {} fault rules", path_, kMaxFaultRules));
+    return;
+  }
   WireMessage m;
   m.type = MsgType::kFaultAdd;
   m.fault = rule;
@@ -393,6 +540,11 @@ void SimBusControl::add_fault(const FaultRule& rule) {
 }
 
 void SimBusControl::clear_faults() {
+  if (timeline_.valid()) {
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    timeline_.clear_faults();
+    return;
+  }
   WireMessage m;
   m.type = MsgType::kFaultClear;
   send(m);
@@ -405,6 +557,14 @@ void SimBusControl::shutdown() {
 }
 
 SimBusStatistics SimBusControl::statistics() {
+  if (timeline_.valid()) {
+    pollfd p{fd_, POLLIN, 0};
+    if (timeline_.header().closed.load(std::memory_order_acquire) != 0 ||
+        (::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP | POLLERR)) != 0))
+      throw BusError(fmt::format("sim:{}: statistics: the bus has gone", path_));
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    return timeline_.statistics();
+  }
   WireMessage req;
   req.type = MsgType::kStatsRequest;
   send(req);

@@ -1,9 +1,10 @@
 // The built-in bus's client backend (`sim:PATH`): a Bus talking to zenith-canbus. It connects
-// over the daemon's Unix socket, which then only tells each side the other is alive; frames
-// and waits go through shared-memory rings with futex doorbells (shm_channel.hpp). In real
-// time its clock is CLOCK_MONOTONIC and it waits on its doorbell; in virtual time every wait
-// (receive, sleep_until) is a BLOCK message to the daemon, and the clock is the daemon's
-// virtual clock, so the caller's code is the same in both.
+// over the daemon's Unix socket, which then only tells each side the other is alive. In real
+// time frames go through shared-memory rings with futex doorbells (shm_channel.hpp), its clock
+// is CLOCK_MONOTONIC and it waits on its doorbell. In virtual time it has a slot in the bus's
+// shared timeline (shared_timeline.hpp): sends go into the slot's queue, and every wait
+// (receive, sleep_until) blocks there and, when it is the last to block, advances the bus's
+// virtual clock itself; so the caller's code is the same in both.
 //
 // One thread may send while another receives (they use different rings); two threads must
 // not send (or receive) on the same SimBus at once.
@@ -15,7 +16,9 @@
 #include <vector>
 
 #include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/bus_statistics.hpp"
 #include "can_frames/sim/doorbell.hpp"
+#include "can_frames/sim/shared_timeline.hpp"
 #include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
 
@@ -63,6 +66,11 @@ class SimBus final : public Bus {
   };
 
   BusStatus push(const WireMessage& m) noexcept;
+  // Virtual time: the slot, and whether we are still in it.
+  TimelineSlot& my_slot() const noexcept { return timeline_.slot(slot_); }
+  bool slot_lost() const noexcept;
+  BusStatus observe(TimedFrame& out, std::int64_t deadline_ns) noexcept;
+  void wait_in_slot(std::uint32_t key, std::int64_t deadline_ns) noexcept;
   // Takes the next message from the daemon, if any.
   bool take(WireMessage& m) noexcept;
   // Waits on our doorbell until it rings or the deadline; checks now and then that the daemon
@@ -90,33 +98,15 @@ class SimBus final : public Bus {
   std::atomic<std::int32_t>* waking_ = nullptr;
   const std::atomic<std::int32_t>* daemon_cpu_ = nullptr;
   ChannelEnd channel_;
+  SharedMemory timeline_memory_;
+  SharedTimeline timeline_;  ///< valid on a virtual-time bus (observers too)
+  std::uint32_t slot_ = kNoSlot, client_id_ = 0;
   std::int64_t spin_ns_ = 0;
   // Frames that arrived while we slept (virtual time): a fixed ring.
   static constexpr std::size_t kQueueCapacity = 8192;
   std::array<TimedFrame, kQueueCapacity> queue_{};
   std::size_t queue_head_ = 0, queue_size_ = 0;
   WireMessage scratch_;  // reused for sends: no per-frame zeroing of the whole message
-};
-
-/// Statistics of the built-in bus, from a control connection.
-struct SimBusStatistics {
-  struct PerId {
-    std::uint32_t id;
-    std::uint64_t frames, bits, dropped;
-  };
-  struct PerClient {
-    std::string name;
-    std::uint64_t sent, received, dropped, overruns;
-  };
-  std::vector<PerId> ids;
-  std::vector<PerClient> clients;
-  std::int64_t busy_ns = 0;
-  std::int64_t elapsed_ns = 0;
-  std::uint64_t dropped = 0;
-  std::int64_t now_ns = 0;
-  double load() const {
-    return elapsed_ns > 0 ? static_cast<double>(busy_ns) / static_cast<double>(elapsed_ns) : 0.0;
-  }
 };
 
 /// A control connection to zenith-canbus: start virtual time, inject faults, read statistics,
@@ -141,7 +131,10 @@ class SimBusControl {
   void send(const WireMessage& m);
   std::string path_;
   int fd_ = -1;
+  std::uint32_t client_id_ = 0;
   SharedMemory bell_memory_;  // to tell the daemon a message waits on the socket
+  SharedMemory timeline_memory_;
+  SharedTimeline timeline_;  ///< virtual time: start, faults and statistics act on it directly
 };
 
 /// Connects a SOCK_SEQPACKET socket to the daemon and exchanges HELLO/WELCOME; the WELCOME's

@@ -4,10 +4,9 @@
 // message through its channel's rings, and the socket only tells the daemon that it is alive.
 // Control connections keep to the socket.
 //
-// Virtual time rests on one rule: the daemon sends a participant messages only while that
-// participant is blocked (frames, then exactly one wake-up: a FRAME it was waiting for, or a
-// WAKE). So a woken client has read everything up to "now" and its next BLOCK cannot race a
-// delivery; and time never advances while any participant runs.
+// In virtual time the rings are not used: the WELCOME hands over the shared timeline
+// (shared_timeline.hpp), where the participants send, block and advance time themselves; SEND,
+// BLOCK and the rest stay for real time. Control messages still work on the socket.
 #pragma once
 
 #include <cstddef>
@@ -19,8 +18,8 @@
 
 namespace zenith::can::sim {
 
-/// 3: FaultRule gained probability_ppm and seed.
-inline constexpr std::uint32_t kProtocolVersion = 3;
+/// 3: FaultRule gained probability_ppm and seed. 4: virtual time in the shared timeline.
+inline constexpr std::uint32_t kProtocolVersion = 4;
 
 enum class MsgType : std::uint8_t {
   // client → daemon
@@ -36,8 +35,10 @@ enum class MsgType : std::uint8_t {
   kShutdown,      ///< control: end the daemon
   kBye,           ///< leaving: the frames before it still go out
   // daemon → client
-  kWelcome = 64,  ///< t_ns = now, arg = 1 in virtual time; flags: 1 when time has started;
-                  ///< carries the bell page's fd, then (not for control) the channel's fd
+  kWelcome = 64,  ///< t_ns = now; flags: 1 when time has started; carries the bell page's
+                  ///< fd, then in real time (not for control) the channel's fd. Virtual time:
+                  ///< arg bit 0 set, bits 32-63 the connection number; the second fd is the
+                  ///< shared timeline (shared_timeline.hpp) and `reserved` the client's slot
   kFrame,         ///< a delivered frame, t_ns = end of transmission; flags 1: the wake-up
   kWake,          ///< virtual time: the block ended at t_ns without a frame
   kStats,         ///< one statistics record (stats)

@@ -1,0 +1,528 @@
+// The virtual-time scheduler over the shared arena (shared_timeline.hpp). Its rules are the
+// daemon's: arbitration by identifier, then client name, then connection number; a frame's end
+// of transmission before wake-ups at the same instant; faults applied in the order they were
+// added, each drawing from its own PRNG once per frame.
+#include "can_frames/sim/shared_timeline.hpp"
+
+#include <sched.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <new>
+
+#include "can_frames/sim/frame_timing.hpp"
+
+namespace zenith::can::sim {
+namespace {
+
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+// An observer is rung when this much waits for it (and by the daemon every few ms): ringing it
+// per frame would cost a system call per frame.
+constexpr std::size_t kObserverRingFill = kSlotRxCapacity / 8;
+
+int arbitration_key(const CanFrame& f) noexcept {
+  // Lower wins. Standard and extended compare on the 11 base bits; at a tie the standard frame
+  // wins (its IDE bit is dominant); then the remaining 18 bits.
+  if (f.flags & kFlagExtended) {
+    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
+  }
+  return static_cast<int>((f.id & 0x7FF) << 19);
+}
+
+bool any_match(const CanFilter* filters, std::uint16_t n, std::uint32_t id) noexcept {
+  for (std::uint16_t i = 0; i < n; ++i) {
+    if ((id & filters[i].mask) == (filters[i].id & filters[i].mask)) return true;
+  }
+  return false;
+}
+
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+}  // namespace
+
+SharedTimeline SharedTimeline::create(void* zeroed_memory, std::int64_t bitrate_bps,
+                                      std::int64_t spin_ns) noexcept {
+  auto* arena = new (zeroed_memory) TimelineArena;
+  arena->header.bitrate_bps = bitrate_bps;
+  arena->header.spin_ns = spin_ns;
+  return SharedTimeline(arena);
+}
+
+SharedTimeline SharedTimeline::attach(void* memory, std::size_t size, const std::string& what) {
+  if (memory == nullptr || size < sizeof(TimelineArena)) {
+    throw BusError(
+        fmt::format("{}: the bus's timeline is {} bytes, expected {} (a zenith-canbus "
+                    "of another version?)",
+                    what, size, sizeof(TimelineArena)));
+  }
+  auto* arena = static_cast<TimelineArena*>(memory);
+  if (arena->header.magic != kTimelineMagic || arena->header.version != kTimelineVersion) {
+    throw BusError(
+        fmt::format("{}: the bus's timeline has an unexpected layout (a zenith-canbus "
+                    "of another version?)",
+                    what));
+  }
+  return SharedTimeline(arena);
+}
+
+std::uint32_t SharedTimeline::join(std::uint32_t client_id, const WireMessage& hello) noexcept {
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    TimelineSlot& s = slot(i);
+    if (s.state.load(std::memory_order_relaxed) != SlotState::kFree) continue;
+    s.client_id = client_id;
+    s.flags = hello.flags;
+    std::memset(s.name, 0, sizeof(s.name));
+    std::memcpy(s.name, hello.name, std::min(sizeof(s.name) - 1, sizeof(hello.name)));
+    s.n_filters = std::min<std::uint16_t>(hello.n, kMaxFilters);
+    std::copy(hello.filters, hello.filters + s.n_filters, s.filters);
+    s.n_wake_filters = 0;
+    s.blocked.store(0, std::memory_order_relaxed);
+    s.wake_ns = 0;
+    s.wake_on_frame = 0;
+    s.tx_frames = s.rx_frames = s.overruns = s.dropped = 0;
+    s.tx.reset();
+    s.rx.reset();
+    s.bell.crowded.store(0, std::memory_order_relaxed);
+    s.state.store(SlotState::kActive, std::memory_order_release);
+    return i;
+  }
+  return kNoSlot;
+}
+
+void SharedTimeline::leave(std::uint32_t index, std::uint32_t client_id) noexcept {
+  if (index >= kMaxSlots) return;
+  TimelineSlot& s = slot(index);
+  if (s.state.load(std::memory_order_relaxed) == SlotState::kFree || s.client_id != client_id)
+    return;
+  // Frames it queued are on their way, as with a CAN controller's transmit buffer.
+  TxEntry e;
+  while (s.tx.pop(e)) hold({e.frame, kNoSlot, s.client_id, e.ready_ns, 0});
+  if (header().in_flight && header().wire.slot == index) header().wire.slot = kNoSlot;
+  for (std::uint32_t i = 0; i < header().n_held; ++i) {
+    if (header().held[i].slot == index) header().held[i].slot = kNoSlot;
+  }
+  s.blocked.store(0, std::memory_order_relaxed);
+  s.state.store(SlotState::kFree, std::memory_order_release);
+  ++header().progress;
+  ring(s.bell, &header().waking);  // a client still waiting there learns it is out
+}
+
+void SharedTimeline::request_start(std::int64_t expected) noexcept {
+  header().start_requested = 1;
+  header().expected_participants = expected;
+}
+
+bool SharedTimeline::add_fault(const FaultRule& rule) noexcept {
+  if (header().n_faults >= kMaxFaultRules) return false;
+  header().faults[header().n_faults++] = ActiveFault(rule);
+  ++header().progress;
+  return true;
+}
+
+void SharedTimeline::clear_faults() noexcept {
+  header().n_faults = 0;
+  ++header().progress;
+}
+
+std::size_t SharedTimeline::participant_count() const noexcept {
+  std::size_t n = 0;
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) n += slot(i).participant() ? 1 : 0;
+  return n;
+}
+
+bool SharedTimeline::all_participants_blocked() const noexcept {
+  if (header().joining != 0) return false;  // a joining client holds time until it says who
+  bool any = false;
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    const TimelineSlot& s = slot(i);
+    if (!s.participant()) continue;
+    any = true;
+    if (s.blocked.load(std::memory_order_relaxed) == 0) return false;
+  }
+  // With nobody left to hold it, time runs only to send what departed clients had queued.
+  return any || header().in_flight != 0 || header().n_held != 0;
+}
+
+IdStatsEntry* SharedTimeline::id_stats(std::uint32_t id) noexcept {
+  if (id < 2048) {
+    IdStatsEntry& e = header().standard_ids[id];
+    e.id = id;
+    e.used = 1;
+    return &e;
+  }
+  std::uint32_t h = (id * 2654435761u) % kExtendedStatsCapacity;
+  for (std::size_t probe = 0; probe < kExtendedStatsCapacity; ++probe) {
+    IdStatsEntry& e = header().extended_ids[h];
+    if (e.used && e.id == id) return &e;
+    if (!e.used) {
+      e.used = 1;
+      e.id = id;
+      return &e;
+    }
+    h = (h + 1) % kExtendedStatsCapacity;
+  }
+  ++header().extended_stats_overflow;
+  return nullptr;
+}
+
+void SharedTimeline::hold(const HeldFrame& f) noexcept {
+  if (header().n_held >= kMaxHeldFrames) {
+    // Lost, and counted as the bus's own loss.
+    ++header().held_overflow;
+    ++header().bus_dropped;
+    if (IdStatsEntry* e = id_stats(f.frame.id)) ++e->dropped;
+    return;
+  }
+  header().held[header().n_held++] = f;
+}
+
+TimelineSlot* SharedTimeline::owner(const HeldFrame& f) const noexcept {
+  if (f.slot >= kMaxSlots) return nullptr;
+  TimelineSlot& s = slot(f.slot);
+  return s.state.load(std::memory_order_relaxed) == SlotState::kActive && s.client_id == f.client_id
+             ? &s
+             : nullptr;
+}
+
+void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
+  TimelineHeader& h = header();
+  if (h.in_flight || !h.started) return;
+  const std::int64_t bitrate = h.bitrate_bps;
+  // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
+  // error frame whose time has come.
+  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
+    ActiveFault& active = h.faults[k];
+    const FaultRule& f = active.rule;
+    if (f.action == FaultAction::kErrorFrame && !active.error_frame_done && f.start_ns <= now) {
+      active.error_frame_done = true;
+      CanFrame ef;
+      ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
+      ef.flags = kFlagError;
+      ef.len = 8;
+      const std::int64_t duration = bits_to_ns(frame_bits(ef), bitrate);
+      h.wire = {ef, kNoSlot, 0, now + duration, 0};
+      h.in_flight = 1;
+      h.busy_ns += duration;
+      ++h.progress;
+      return;
+    }
+  }
+  bool bus_off = false;
+  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
+    const FaultRule& f = h.faults[k].rule;
+    if (f.action == FaultAction::kBusOff && f.start_ns <= now && now < f.end_ns) bus_off = true;
+  }
+  // The best candidate so far: where it comes from and what it is.
+  enum class From : std::uint8_t { kNone, kSlot, kHeld, kBabble };
+  From from = From::kNone;
+  HeldFrame best{};
+  std::uint32_t best_index = 0;
+  const char* best_name = "";
+  auto better = [&](const HeldFrame& p, const char* name) {
+    if (from == From::kNone) return true;
+    const int a = arbitration_key(p.frame), b = arbitration_key(best.frame);
+    if (a != b) return a < b;
+    if (const int c = std::strcmp(name, best_name); c != 0) return c < 0;
+    return p.client_id < best.client_id;
+  };
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    TimelineSlot& s = slot(i);
+    if (s.state.load(std::memory_order_relaxed) != SlotState::kActive) continue;
+    TxEntry e;
+    if (!s.tx.peek(e) || e.ready_ns > now) continue;
+    if (bus_off) {
+      // The controllers are bus-off: what they send now is lost, and counted.
+      while (s.tx.pop(e)) {
+        if (IdStatsEntry* st = id_stats(e.frame.id)) ++st->dropped;
+        ++s.dropped;
+        ++h.bus_dropped;
+      }
+      ++h.progress;
+      continue;
+    }
+    const HeldFrame candidate{e.frame, i, s.client_id, e.ready_ns, 0};
+    if (better(candidate, s.name)) {
+      best = candidate;
+      best_name = s.name;
+      best_index = i;
+      from = From::kSlot;
+    }
+  }
+  if (bus_off) {
+    // Delayed frames coming due now are lost as well.
+    std::uint32_t kept = 0;
+    for (std::uint32_t k = 0; k < h.n_held; ++k) {
+      const HeldFrame& f = h.held[k];
+      if (f.ready_ns > now) {
+        h.held[kept++] = f;
+        continue;
+      }
+      if (IdStatsEntry* st = id_stats(f.frame.id)) ++st->dropped;
+      ++h.bus_dropped;
+      if (TimelineSlot* o = owner(f)) ++o->dropped;
+      ++h.progress;
+    }
+    h.n_held = kept;
+    return;
+  }
+  for (std::uint32_t k = 0; k < h.n_held; ++k) {
+    const HeldFrame& f = h.held[k];
+    if (f.ready_ns > now) continue;
+    const TimelineSlot* o = owner(f);
+    if (better(f, o ? o->name : "")) {
+      best = f;
+      best_name = o ? o->name : "";
+      best_index = k;
+      from = From::kHeld;
+    }
+  }
+  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
+    const FaultRule& f = h.faults[k].rule;
+    if (f.action == FaultAction::kBabble && f.start_ns <= now && now < f.end_ns &&
+        participant_count() > 0) {
+      const HeldFrame babble{f.frame, kNoSlot, 0, now, 0};
+      if (better(babble, "")) {
+        best = babble;
+        best_name = "";
+        from = From::kBabble;
+      }
+    }
+  }
+  if (from == From::kNone) return;
+
+  // The babbling node's frames are not anybody's; they occupy the bus.
+  if (from == From::kHeld) {
+    std::copy(h.held + best_index + 1, h.held + h.n_held, h.held + best_index);
+    --h.n_held;
+  } else if (from == From::kSlot) {
+    slot(best_index).tx.pop_front();
+  }
+  HeldFrame chosen = best;
+  // Faults that act on this frame, in the order they were added. Each matching rule with a
+  // probability draws from its own PRNG here, once per frame, so runs stay reproducible.
+  bool drop = false;
+  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
+    ActiveFault& active = h.faults[k];
+    const FaultRule& f = active.rule;
+    if (!active.affects(chosen.frame, now, chosen.delayed != 0)) continue;
+    if (f.action == FaultAction::kDelay) {
+      chosen.delayed = 1;
+      chosen.ready_ns = now + f.value;
+      hold(chosen);
+      try_start_transmission(now);  // the bus is free for somebody else
+      return;
+    }
+    if (f.action == FaultAction::kDrop) drop = true;
+    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
+      chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
+    }
+  }
+  const int bits = frame_bits(chosen.frame);
+  const std::int64_t duration = bits_to_ns(bits, bitrate);
+  h.wire = {chosen.frame, chosen.slot, chosen.client_id, now + duration, drop ? 1u : 0u};
+  h.in_flight = 1;
+  ++h.progress;
+  h.busy_ns += duration;
+  if (IdStatsEntry* st = id_stats(chosen.frame.id)) {
+    ++st->frames;
+    st->bits += static_cast<std::uint64_t>(bits);
+    if (drop) ++st->dropped;
+  }
+  if (drop) ++h.bus_dropped;
+}
+
+bool SharedTimeline::receives(const TimelineSlot& s, std::uint32_t sender,
+                              const CanFrame& f) const noexcept {
+  if (s.state.load(std::memory_order_relaxed) != SlotState::kActive || (s.flags & kHelloControl))
+    return false;
+  if (s.client_id == sender && !(s.flags & (kHelloReceiveOwn | kHelloObserver))) return false;
+  if (s.flags & kHelloObserver) return true;
+  if (f.flags & kFlagError) return (s.flags & kHelloReceiveErrors) != 0;
+  return s.n_filters == 0 || any_match(s.filters, s.n_filters, f.id);
+}
+
+void SharedTimeline::deliver(TimelineSlot& s, const CanFrame& f, std::int64_t t_ns,
+                             bool wakes) noexcept {
+  ++s.rx_frames;
+  const RxEntry e{f, t_ns, wakes ? 1u : 0u, static_cast<std::uint32_t>(s.overruns)};
+  if (!s.rx.push(e)) {
+    ++s.overruns;  // the receiver slept through more frames than its queue holds: counted
+    return;
+  }
+  if ((s.flags & kHelloObserver) && s.rx.size() >= kObserverRingFill)
+    ring(s.bell, &header().waking);
+}
+
+void SharedTimeline::wake(TimelineSlot& s) noexcept {
+  s.blocked.store(0, std::memory_order_release);
+  // It runs where it last waited, most likely: spinners there must make way.
+  ring(s.bell, &header().waking);
+}
+
+void SharedTimeline::finish_transmission() noexcept {
+  TimelineHeader& h = header();
+  const HeldFrame done = h.wire;
+  h.in_flight = 0;
+  ++h.progress;
+  if (done.delayed) return;  // dropped by a fault
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    TimelineSlot& s = slot(i);
+    if (!receives(s, done.client_id, done.frame)) continue;
+    const bool wakes =
+        s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_on_frame != 0 &&
+        (s.n_wake_filters == 0 || any_match(s.wake_filters, s.n_wake_filters, done.frame.id));
+    deliver(s, done.frame, done.ready_ns, wakes);
+    if (wakes) wake(s);
+  }
+}
+
+void SharedTimeline::wake_due(std::int64_t now) noexcept {
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    TimelineSlot& s = slot(i);
+    if (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_ns <= now) {
+      ++header().progress;
+      wake(s);
+    }
+  }
+}
+
+std::int64_t SharedTimeline::next_event_ns() const noexcept {
+  const TimelineHeader& h = header();
+  std::int64_t t = kNever;
+  const std::int64_t now = h.now_ns.load(std::memory_order_relaxed);
+  if (h.in_flight) t = std::min(t, h.wire.ready_ns);
+  // A held frame already due waits for the wire, whose end is the event (not a stall).
+  for (std::uint32_t k = 0; k < h.n_held; ++k) {
+    if (h.held[k].ready_ns > now || !h.in_flight) t = std::min(t, h.held[k].ready_ns);
+  }
+  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
+    const FaultRule& f = h.faults[k].rule;
+    if (f.start_ns > now &&
+        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
+         f.action == FaultAction::kBusOff)) {
+      t = std::min(t, f.start_ns);
+    }
+    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
+      t = std::min(t, f.end_ns);
+  }
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    const TimelineSlot& s = slot(i);
+    if (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0)
+      t = std::min(t, s.wake_ns);
+  }
+  return t;
+}
+
+bool SharedTimeline::advance() noexcept {
+  TimelineHeader& h = header();
+  bool started_now = false;
+  if (!h.started && h.start_requested &&
+      participant_count() >=
+          static_cast<std::size_t>(std::max<std::int64_t>(h.expected_participants, 0))) {
+    h.started = 1;
+    started_now = true;
+  }
+  if (!h.started) return false;
+  while (all_participants_blocked() && h.closed.load(std::memory_order_relaxed) == 0) {
+    const std::uint64_t progress = h.progress;
+    const std::int64_t before = h.now_ns.load(std::memory_order_relaxed);
+    // Everyone has said what they do at this instant: arbitrate what was queued.
+    try_start_transmission(before);
+    const std::int64_t t = next_event_ns();
+    if (t == kNever) {
+      ring_observers();  // nothing will happen until a client acts: let them read it all
+      return started_now;
+    }
+    const std::int64_t now = std::max(before, t);
+    h.now_ns.store(now, std::memory_order_release);
+    if (h.in_flight && h.wire.ready_ns <= now) finish_transmission();
+    wake_due(now);
+    if (now == before && h.progress == progress) {
+      // An event that changes nothing would repeat forever: a bug. Say so once, and wait for
+      // a client instead of spinning.
+      if (!h.stalled)
+        std::fprintf(stderr, "zenith-canbus: virtual time stalled at %lld ns\n",
+                     static_cast<long long>(now));
+      h.stalled = 1;
+      return started_now;
+    }
+  }
+  return started_now;
+}
+
+void SharedTimeline::ring_observers() noexcept {
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    TimelineSlot& s = slot(i);
+    if (s.state.load(std::memory_order_relaxed) == SlotState::kActive &&
+        (s.flags & kHelloObserver) && !s.rx.empty())
+      ring(s.bell, &header().waking);
+  }
+}
+
+SimBusStatistics SharedTimeline::statistics() const {
+  const TimelineHeader& h = header();
+  SimBusStatistics out;
+  for (const IdStatsEntry& e : h.standard_ids) {
+    if (e.used) out.ids.push_back({e.id, e.frames, e.bits, e.dropped});
+  }
+  std::vector<SimBusStatistics::PerId> extended;
+  for (const IdStatsEntry& e : h.extended_ids) {
+    if (e.used) extended.push_back({e.id, e.frames, e.bits, e.dropped});
+  }
+  std::sort(extended.begin(), extended.end(),
+            [](const auto& a, const auto& b) { return a.id < b.id; });
+  out.ids.insert(out.ids.end(), extended.begin(), extended.end());
+  std::vector<const TimelineSlot*> clients;
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    if (slot(i).state.load(std::memory_order_relaxed) == SlotState::kActive)
+      clients.push_back(&slot(i));
+  }
+  std::sort(clients.begin(), clients.end(), [](const TimelineSlot* a, const TimelineSlot* b) {
+    return a->client_id < b->client_id;
+  });
+  for (const TimelineSlot* s : clients) {
+    out.clients.push_back({std::string(s->name, strnlen(s->name, sizeof(s->name))), s->tx_frames,
+                           s->rx_frames, s->dropped, s->overruns});
+  }
+  out.busy_ns = h.busy_ns;
+  out.now_ns = h.now_ns.load(std::memory_order_relaxed);
+  out.elapsed_ns = out.now_ns;
+  out.dropped = h.bus_dropped;
+  return out;
+}
+
+TimelineLock::TimelineLock(const SharedTimeline& t, std::uint32_t tag) noexcept
+    : word_(t.header().lock) {
+  for (int i = 0;; ++i) {
+    std::uint32_t expected = 0;
+    if (word_.load(std::memory_order_relaxed) == 0 &&
+        word_.compare_exchange_weak(expected, tag, std::memory_order_acquire,
+                                    std::memory_order_relaxed))
+      return;
+    // Holds last microseconds; a holder that lost its CPU is waited for without burning ours.
+    if (i < 256) {
+      cpu_relax();
+    } else {
+      ::sched_yield();
+    }
+  }
+}
+
+TimelineLock::~TimelineLock() { word_.store(0, std::memory_order_release); }
+
+bool force_release(const SharedTimeline& t, std::uint32_t tag) noexcept {
+  std::uint32_t expected = tag;
+  return t.header().lock.compare_exchange_strong(expected, 0, std::memory_order_release,
+                                                 std::memory_order_relaxed);
+}
+
+}  // namespace zenith::can::sim
