@@ -12,7 +12,7 @@ placement:
   bus: {cpus: [0], priority: 75}
 criteria:
   - {metric: bus_load, min: 0.6}
-  - {metric: sync_jitter_max_us, max: 30000}
-  - {metric: deadline_misses, max: 5}
+  - {metric: sync_jitter_max_us, max: 250000}
+  - {metric: deadline_misses, max: 20}
   - {metric: telemetry_lost, max: 0}
   - {metric: target_latency_max_us, max: 9000}

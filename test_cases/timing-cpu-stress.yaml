@@ -11,8 +11,8 @@ placement:
   plant: {cpus: [0], priority: 70}
   bus: {cpus: [0], priority: 75}
 criteria:
-  - {metric: sync_jitter_max_us, max: 30000}
-  - {metric: deadline_misses, max: 5}
+  - {metric: sync_jitter_max_us, max: 250000}
+  - {metric: deadline_misses, max: 20}
   - {metric: telemetry_lost, max: 0}
   - {metric: targets_missed, max: 5}
   - {metric: wake_latency_p99_us, max_ratio_to_os: 50}

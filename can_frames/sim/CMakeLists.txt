@@ -36,3 +36,6 @@ add_dependencies(zenith-canbus-bench zenith-canbus)
 add_executable(zenith-canbus-ctl canbus_ctl_main.cpp)
 target_link_libraries(zenith-canbus-ctl PRIVATE zenith_can_sim CLI11::CLI11 nlohmann_json::nlohmann_json zenith_warnings)
 
+
+add_executable(zenith-handover-bench bench/handover_bench.cpp)
+target_link_libraries(zenith-handover-bench PRIVATE CLI11::CLI11 zenith_warnings)
