@@ -25,6 +25,9 @@ constexpr std::int64_t kS = 1'000'000'000;
 // Virtual time: the recorder reads its queue at least this often (its queue holds 8192 frames;
 // the bus carries about 130 frames per 100 ms).
 constexpr std::int64_t kRecordChunkNs = 100 * kMs;
+// What a run records per second, about: 13 frames per 10 ms cycle (more with bus load), and
+// telemetry and truth at 100 Hz.
+constexpr std::size_t kFramesPerSecondReserved = 1400, kSamplesPerSecondReserved = 105;
 // Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
 // and the controller (their --dds-batch): 100 ms of case time, a few milliseconds of wall time.
 constexpr int kVirtualDdsBatch = 10;
@@ -95,6 +98,13 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     static_cast<can::sim::SimBus&>(*keeper_).set_wake_filters({&never, 1});
   }
   t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
+  // Room for the whole run up front: a vector that doubles while the run goes copies all it
+  // holds and unmaps the old block, whose TLB shoot-down interrupts the plant and the
+  // controller on the other CPU (it cost a long virtual-time run a tenth of its speed).
+  const auto seconds = static_cast<std::size_t>(std::max(0.0, c.duration_s)) + 5;
+  data_.frames.reserve(seconds * kFramesPerSecondReserved);
+  telemetry_raw_.reserve(seconds * kSamplesPerSecondReserved);
+  truth_raw_.reserve(seconds * kSamplesPerSecondReserved);
   if (!virtual_) {
     capture_ = std::thread([this] { capture_loop(); });
     if (c.load.any()) {

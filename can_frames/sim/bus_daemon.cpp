@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <limits>
 #include <new>
+#include <optional>
 
 #include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/sim/bus_daemon_client.hpp"
@@ -169,7 +170,8 @@ void BusDaemon::accept_client() {
     c->fd = fd;
     c->id = next_client_id_++;
     if (timeline_.valid()) {
-      const TimelineLock lock(timeline_, kDaemonLockTag);
+      std::optional<TimelineLock> lock;
+      lock_timeline(lock);
       ++timeline_.header().joining;
       c->joining = true;
     }
@@ -400,7 +402,8 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       break;
     case MsgType::kStart:
       if (timeline_.valid()) {
-        const TimelineLock lock(timeline_, kDaemonLockTag);
+        std::optional<TimelineLock> lock;
+        lock_timeline(lock);
         timeline_.request_start(m.arg);
         timeline_.advance();
       }
@@ -417,7 +420,8 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
         break;
       }
       if (timeline_.valid()) {
-        const TimelineLock lock(timeline_, kDaemonLockTag);
+        std::optional<TimelineLock> lock;
+        lock_timeline(lock);
         if (!timeline_.add_fault(m.fault)) {
           WireMessage err;
           err.type = MsgType::kError;
@@ -431,7 +435,8 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
     }
     case MsgType::kFaultClear:
       if (timeline_.valid()) {
-        const TimelineLock lock(timeline_, kDaemonLockTag);
+        std::optional<TimelineLock> lock;
+        lock_timeline(lock);
         timeline_.clear_faults();
         break;
       }
@@ -521,8 +526,34 @@ bool BusDaemon::poll_sockets() {
   return true;
 }
 
+void BusDaemon::lock_timeline(std::optional<TimelineLock>& lock) {
+  for (;;) {
+    lock.emplace(timeline_, kDaemonLockTag, 2'000'000);
+    if (lock->locked()) return;
+    lock.reset();
+    // Held for milliseconds: by a client that died inside the scheduler? (Its hang-up may not
+    // have been read yet; the daemon must not wait for it behind the lock.)
+    const std::uint32_t tag = timeline_.header().lock.load(std::memory_order_acquire);
+    if (tag == 0 || tag == kDaemonLockTag || tag < client_lock_tag(0)) continue;
+    const auto it = clients_.find(tag - client_lock_tag(0));
+    bool gone = it == clients_.end();
+    if (!gone) {
+      pollfd p{it->second->fd, POLLIN, 0};
+      gone = ::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR)) != 0;
+    }
+    if (gone && force_release(timeline_, tag)) {
+      std::fprintf(stderr,
+                   "zenith-canbus: client '%s' died while advancing virtual time; the bus goes "
+                   "on from where it left off\n",
+                   it == clients_.end() ? "?" : it->second->name.c_str());
+      if (it != clients_.end()) it->second->lock_released = true;
+    }
+  }
+}
+
 void BusDaemon::timeline_joined(Client& c) {
-  const TimelineLock lock(timeline_, kDaemonLockTag);
+  std::optional<TimelineLock> lock;
+  lock_timeline(lock);
   if (c.joining) {
     c.joining = false;
     --timeline_.header().joining;
@@ -552,13 +583,14 @@ void BusDaemon::timeline_joined(Client& c) {
 void BusDaemon::timeline_left(Client& c) {
   // A client that died inside the scheduler leaves the lock taken: release it. What it was
   // doing there is lost (the bus's state may be off by that step); say so.
-  if (force_release(timeline_, c.lock_tag())) {
+  if (!c.lock_released && force_release(timeline_, c.lock_tag())) {
     std::fprintf(stderr,
                  "zenith-canbus: client '%s' died while advancing virtual time; the bus goes on "
                  "from where it left off\n",
                  c.name.c_str());
   }
-  const TimelineLock lock(timeline_, kDaemonLockTag);
+  std::optional<TimelineLock> lock;
+  lock_timeline(lock);
   if (c.joining) {
     c.joining = false;
     --timeline_.header().joining;
@@ -571,7 +603,8 @@ void BusDaemon::timeline_left(Client& c) {
 void BusDaemon::send_timeline_stats(Client& c) {
   SimBusStatistics s;
   {
-    const TimelineLock lock(timeline_, kDaemonLockTag);
+    std::optional<TimelineLock> lock;
+    lock_timeline(lock);
     s = timeline_.statistics();
   }
   for (const auto& id : s.ids) {

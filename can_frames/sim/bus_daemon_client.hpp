@@ -21,6 +21,7 @@ struct BusDaemon::Client {
   // is counted among the joining (it holds time until its HELLO).
   std::uint32_t slot = kNoSlot;
   bool joining = false;
+  bool lock_released = false;  // it died holding the timeline's lock, which we released
   // Real time, participants and observers: the shared-memory channel (the socket then only
   // carries liveness). Control connections have none and use the socket.
   SharedMemory channel_memory;

@@ -49,6 +49,9 @@ struct SpinPolicy {
   std::atomic<std::int32_t>* spinning_cpu = nullptr;
 };
 
+/// Waits of this process that found their bell rung only when their 20 ms guard expired.
+std::uint64_t late_wakeups() noexcept;
+
 /// The CPU this thread runs on (rseq: a memory read), -1 if unknown.
 std::int32_t current_cpu() noexcept;
 
@@ -63,7 +66,8 @@ void ring(Doorbell& bell, std::atomic<std::int32_t>* waking) noexcept;
 
 /// Waits until the bell rings after `key` was taken, or until `deadline_ns` on CLOCK_MONOTONIC
 /// (INT64_MAX: no deadline). True when it rang (or may have: a signal also returns true, so
-/// the caller re-checks its condition), false at the deadline.
+/// the caller re-checks its condition), false at the deadline. No single futex sleep lasts
+/// over 20 ms: a wake-up lost in the kernel costs at most that, and is counted (late_wakeups).
 bool wait(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
           const SpinPolicy& policy) noexcept;
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <new>
 
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 
 namespace zenith::can::sim {
@@ -91,8 +92,10 @@ std::uint32_t SharedTimeline::join(std::uint32_t client_id, const WireMessage& h
     s.tx_frames = s.rx_frames = s.overruns = s.dropped = 0;
     s.tx.reset();
     s.rx.reset();
+    s.tx_pending = 0;
     s.bell.crowded.store(0, std::memory_order_relaxed);
     s.state.store(SlotState::kActive, std::memory_order_release);
+    header().slots_used = std::max(header().slots_used, i + 1);
     return i;
   }
   return kNoSlot;
@@ -112,6 +115,9 @@ void SharedTimeline::leave(std::uint32_t index, std::uint32_t client_id) noexcep
   }
   s.blocked.store(0, std::memory_order_relaxed);
   s.state.store(SlotState::kFree, std::memory_order_release);
+  while (header().slots_used > 0 &&
+         slot(header().slots_used - 1).state.load(std::memory_order_relaxed) == SlotState::kFree)
+    --header().slots_used;
   ++header().progress;
   ring(s.bell, &header().waking);  // a client still waiting there learns it is out
 }
@@ -135,14 +141,14 @@ void SharedTimeline::clear_faults() noexcept {
 
 std::size_t SharedTimeline::participant_count() const noexcept {
   std::size_t n = 0;
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) n += slot(i).participant() ? 1 : 0;
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) n += slot(i).participant() ? 1 : 0;
   return n;
 }
 
 bool SharedTimeline::all_participants_blocked() const noexcept {
   if (header().joining != 0) return false;  // a joining client holds time until it says who
   bool any = false;
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     const TimelineSlot& s = slot(i);
     if (!s.participant()) continue;
     any = true;
@@ -234,11 +240,16 @@ void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
     if (const int c = std::strcmp(name, best_name); c != 0) return c < 0;
     return p.client_id < best.client_id;
   };
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     TimelineSlot& s = slot(i);
     if (s.state.load(std::memory_order_relaxed) != SlotState::kActive) continue;
+    if (s.tx_pending == 0) continue;
     TxEntry e;
-    if (!s.tx.peek(e) || e.ready_ns > now) continue;
+    if (!s.tx.peek(e)) {
+      s.tx_pending = 0;
+      continue;
+    }
+    if (e.ready_ns > now) continue;
     if (bus_off) {
       // The controllers are bus-off: what they send now is lost, and counted.
       while (s.tx.pop(e)) {
@@ -374,7 +385,7 @@ void SharedTimeline::finish_transmission() noexcept {
   h.in_flight = 0;
   ++h.progress;
   if (done.delayed) return;  // dropped by a fault
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     TimelineSlot& s = slot(i);
     if (!receives(s, done.client_id, done.frame)) continue;
     const bool wakes =
@@ -386,7 +397,7 @@ void SharedTimeline::finish_transmission() noexcept {
 }
 
 void SharedTimeline::wake_due(std::int64_t now) noexcept {
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     TimelineSlot& s = slot(i);
     if (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_ns <= now) {
       ++header().progress;
@@ -414,7 +425,7 @@ std::int64_t SharedTimeline::next_event_ns() const noexcept {
     if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
       t = std::min(t, f.end_ns);
   }
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     const TimelineSlot& s = slot(i);
     if (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0)
       t = std::min(t, s.wake_ns);
@@ -460,7 +471,7 @@ bool SharedTimeline::advance() noexcept {
 }
 
 void SharedTimeline::ring_observers() noexcept {
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     TimelineSlot& s = slot(i);
     if (s.state.load(std::memory_order_relaxed) == SlotState::kActive &&
         (s.flags & kHelloObserver) && !s.rx.empty())
@@ -482,7 +493,7 @@ SimBusStatistics SharedTimeline::statistics() const {
             [](const auto& a, const auto& b) { return a.id < b.id; });
   out.ids.insert(out.ids.end(), extended.begin(), extended.end());
   std::vector<const TimelineSlot*> clients;
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+  for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     if (slot(i).state.load(std::memory_order_relaxed) == SlotState::kActive)
       clients.push_back(&slot(i));
   }
@@ -502,22 +513,36 @@ SimBusStatistics SharedTimeline::statistics() const {
 
 TimelineLock::TimelineLock(const SharedTimeline& t, std::uint32_t tag) noexcept
     : word_(t.header().lock) {
+  locked_ = acquire(tag, kNever);
+}
+
+TimelineLock::TimelineLock(const SharedTimeline& t, std::uint32_t tag,
+                           std::int64_t patience_ns) noexcept
+    : word_(t.header().lock) {
+  locked_ = acquire(tag, patience_ns);
+}
+
+bool TimelineLock::acquire(std::uint32_t tag, std::int64_t patience_ns) noexcept {
+  const std::int64_t give_up = patience_ns == kNever ? kNever : monotonic_now_ns() + patience_ns;
   for (int i = 0;; ++i) {
     std::uint32_t expected = 0;
     if (word_.load(std::memory_order_relaxed) == 0 &&
         word_.compare_exchange_weak(expected, tag, std::memory_order_acquire,
                                     std::memory_order_relaxed))
-      return;
+      return true;
     // Holds last microseconds; a holder that lost its CPU is waited for without burning ours.
     if (i < 256) {
       cpu_relax();
-    } else {
-      ::sched_yield();
+      continue;
     }
+    ::sched_yield();
+    if (give_up != kNever && (i & 63) == 0 && monotonic_now_ns() >= give_up) return false;
   }
 }
 
-TimelineLock::~TimelineLock() { word_.store(0, std::memory_order_release); }
+TimelineLock::~TimelineLock() {
+  if (locked_) word_.store(0, std::memory_order_release);
+}
 
 bool force_release(const SharedTimeline& t, std::uint32_t tag) noexcept {
   std::uint32_t expected = tag;

@@ -67,19 +67,25 @@ struct RxEntry {
 
 enum class SlotState : std::uint32_t { kFree = 0, kActive };
 
-struct TimelineSlot {
+struct alignas(64) TimelineSlot {
+  // What the scheduler reads for every slot at every step, in one cache line: the slots are
+  // written from two CPUs by turns, and each line that moves costs a transfer.
   std::atomic<SlotState> state{SlotState::kFree};
   std::uint32_t client_id = 0;  ///< the daemon's connection number (arbitration's last tie-break)
   std::uint8_t flags = 0;       ///< HelloFlags
-  char name[32] = {};
   std::uint16_t n_filters = 0, n_wake_filters = 0;
-  CanFilter filters[kMaxFilters] = {};
-  CanFilter wake_filters[kMaxFilters] = {};  ///< none: every delivered frame wakes
   /// Virtual time: waiting in receive() or sleep_until() until wake_ns (or a matching frame).
   std::atomic<std::uint32_t> blocked{0};
-  std::int64_t wake_ns = 0;
   std::uint32_t wake_on_frame = 0;
+  std::int64_t wake_ns = 0;
+  /// Set by the owner when it sends, cleared by the scheduler when it finds the queue empty:
+  /// arbitration looks into the queues of the slots that have something only.
+  std::uint32_t tx_pending = 0;
+  // The rest.
+  alignas(64) char name[32] = {};
   std::uint64_t tx_frames = 0, rx_frames = 0, overruns = 0, dropped = 0;
+  CanFilter filters[kMaxFilters] = {};
+  CanFilter wake_filters[kMaxFilters] = {};  ///< none: every delivered frame wakes
   Doorbell bell;  ///< rung when it is woken (participant) or has frames to read (observer)
   PodRing<TxEntry, kSlotTxCapacity> tx;
   PodRing<RxEntry, kSlotRxCapacity> rx;
@@ -116,7 +122,8 @@ struct TimelineHeader {
   std::atomic<std::int32_t> waking{0};   ///< threads woken from FUTEX_WAIT not yet running
   std::uint32_t started = 0, start_requested = 0, stalled = 0;
   std::int64_t expected_participants = 0;
-  std::uint32_t joining = 0;  ///< connections that have not said who they are (they hold time)
+  std::uint32_t joining = 0;     ///< connections that have not said who they are (they hold time)
+  std::uint32_t slots_used = 0;  ///< slots at or above this index are free (scans stop here)
   std::uint64_t progress = 0;
   // The frame on the wire.
   std::uint32_t in_flight = 0;
@@ -197,12 +204,17 @@ class SharedTimeline {
 class TimelineLock {
  public:
   TimelineLock(const SharedTimeline& t, std::uint32_t tag) noexcept;
+  /// Tries for about `patience_ns` of wall time; `locked()` says whether it got the lock.
+  TimelineLock(const SharedTimeline& t, std::uint32_t tag, std::int64_t patience_ns) noexcept;
+  bool locked() const noexcept { return locked_; }
   ~TimelineLock();
   TimelineLock(const TimelineLock&) = delete;
   TimelineLock& operator=(const TimelineLock&) = delete;
 
  private:
+  bool acquire(std::uint32_t tag, std::int64_t patience_ns) noexcept;
   std::atomic<std::uint32_t>& word_;
+  bool locked_ = false;
 };
 
 /// The daemon: releases the lock if `tag` holds it (its client died). True if it did.

@@ -262,6 +262,7 @@ BusStatus SimBus::send(const CanFrame& frame) noexcept {
       ++stats_.tx_dropped;
       return BusStatus::kBufferFull;
     }
+    my_slot().tx_pending = 1;
     ++my_slot().tx_frames;
     ++stats_.tx_frames;
     return BusStatus::kOk;

@@ -112,6 +112,7 @@ TEST_F(TimelineDriven, AFrameTakesItsBitTimeAndWakesOnlyWhoWaitsForFrames) {
   // b sends at 0 and waits for a frame or 20 ms.
   const CanFrame f = frame(0x181, 8);
   ASSERT_TRUE(t_.slot(b_).tx.push({f, 0}));
+  t_.slot(b_).tx_pending = 1;
   block(b_, 20 * kMs, true);
   // a is woken at 5 ms (its deadline), with the frame, stamped at its end of transmission.
   EXPECT_EQ(now(), 5 * kMs);
@@ -137,6 +138,7 @@ TEST_F(TimelineDriven, ALeavingClientsQueuedFramesStillGoOut) {
   block(a_, 50 * kMs, true);
   ASSERT_TRUE(t_.slot(b_).tx.push({frame(0x200, 2), 0}));
   ASSERT_TRUE(t_.slot(b_).tx.push({frame(0x201, 2), 0}));
+  t_.slot(b_).tx_pending = 1;
   t_.leave(b_, 2);
   t_.advance();
   // a wakes for the first frame; the second is still to come.

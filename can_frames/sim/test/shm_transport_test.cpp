@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstring>
 #include <new>
 #include <random>
@@ -191,6 +192,12 @@ TEST(ShmDoorbell, NoLostWakeUpInAPingPongBetweenTwoProcesses) {
   EXPECT_TRUE(ok) << "the parent missed a wake-up at pong " << pp->pong.load();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child missed a wake-up";
   EXPECT_EQ(pp->waking.load(), 0) << "every counted wake-up was settled";
+  // A wake-up lost below the protocol costs 20 ms and is counted; this VM loses one now and
+  // then (doorbell.cpp). More than a handful means the protocol itself loses them.
+  EXPECT_LE(late_wakeups(), 3u) << "wake-ups that came only at the 20 ms guard";
+  if (late_wakeups() > 0)
+    std::printf("late wake-ups (parent side): %llu\n",
+                static_cast<unsigned long long>(late_wakeups()));
 }
 
 TEST(ShmDoorbell, ManyRingersOneSleeperLoseNothing) {
