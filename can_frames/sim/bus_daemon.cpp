@@ -607,41 +607,7 @@ void BusDaemon::send_timeline_stats(Client& c) {
     lock_timeline(lock);
     s = timeline_.statistics();
   }
-  for (const auto& id : s.ids) {
-    WireMessage m;
-    m.type = MsgType::kStats;
-    m.stats = {};
-    m.stats.kind = 0;
-    m.stats.id = id.id;
-    m.stats.frames = id.frames;
-    m.stats.bits = id.bits;
-    m.stats.dropped = id.dropped;
-    queue_to(c, m);
-  }
-  for (const auto& cl : s.clients) {
-    WireMessage m;
-    m.type = MsgType::kStats;
-    m.stats = {};
-    m.stats.kind = 1;
-    m.stats.frames = cl.sent;
-    m.stats.bits = cl.received;
-    m.stats.dropped = cl.dropped;
-    m.stats.overruns = cl.overruns;
-    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl.name.c_str());
-    queue_to(c, m);
-  }
-  WireMessage bus;
-  bus.type = MsgType::kStats;
-  bus.stats = {};
-  bus.stats.kind = 2;
-  bus.stats.busy_ns = s.busy_ns;
-  bus.stats.elapsed_ns = s.elapsed_ns;
-  bus.stats.dropped = s.dropped;
-  queue_to(c, bus);
-  WireMessage end;
-  end.type = MsgType::kStatsEnd;
-  end.t_ns = s.now_ns;
-  queue_to(c, end);
+  queue_statistics(c, s);
 }
 
 int BusDaemon::run() {

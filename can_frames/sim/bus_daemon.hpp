@@ -97,6 +97,7 @@ class BusDaemon {
   void notify_clients();
   void ring_client(Client& c) noexcept;
   void send_stats(Client& c);
+  void queue_statistics(Client& c, const SimBusStatistics& s);
   void log(const std::string& text) const;
 
   // Virtual time: the shared timeline (bus_daemon.cpp).

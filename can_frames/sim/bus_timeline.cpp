@@ -16,15 +16,6 @@ namespace {
 
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 
-int arbitration_key(const CanFrame& f) noexcept {
-  // Lower wins. Standard and extended compare on the 11 base bits; at a tie the standard frame
-  // wins (its IDE bit is dominant); then the remaining 18 bits.
-  if (f.flags & kFlagExtended) {
-    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
-  }
-  return static_cast<int>((f.id & 0x7FF) << 19);
-}
-
 }  // namespace
 
 std::size_t BusDaemon::participant_count() const {
@@ -44,19 +35,12 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   if (in_flight_ || !started_) return;
   // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
   // error frame whose time has come.
-  for (ActiveFault& active : faults_) {
-    const FaultRule& f = active.rule;
-    if (f.action == FaultAction::kErrorFrame && !active.error_frame_done && f.start_ns <= now) {
-      active.error_frame_done = true;
-      CanFrame ef;
-      ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
-      ef.flags = kFlagError;
-      ef.len = 8;
-      const int bits = frame_bits(ef);
-      in_flight_ = InFlight{ef, 0, now + bits_to_ns(bits, options_.bitrate_bps), false};
-      busy_ns_ += bits_to_ns(bits, options_.bitrate_bps);
-      return;
-    }
+  if (take_due_error_frame(faults_.begin(), faults_.end(), now)) {
+    const CanFrame ef = bus_error_frame();
+    const std::int64_t duration = bits_to_ns(frame_bits(ef), options_.bitrate_bps);
+    in_flight_ = InFlight{ef, 0, now + duration, false};
+    busy_ns_ += duration;
+    return;
   }
   bool bus_off = false;
   for (const ActiveFault& active : faults_) {
@@ -144,24 +128,16 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   } else {
     best_client->tx_queue.pop_front();
   }
-  // Faults that act on this frame, in the order they were added. Each matching rule with a
-  // probability draws from its own PRNG here, once per frame, so runs stay reproducible.
-  bool drop = false;
-  for (ActiveFault& active : faults_) {
-    const FaultRule& f = active.rule;
-    if (!active.affects(chosen.frame, now, chosen.delayed)) continue;
-    if (f.action == FaultAction::kDelay) {
-      chosen.delayed = true;
-      chosen.ready_ns = now + f.value;
-      held_.push_back(chosen);
-      try_start_transmission(now);  // the bus is free for somebody else
-      return;
-    }
-    if (f.action == FaultAction::kDrop) drop = true;
-    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
-      chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
-    }
+  const FrameFaults faults =
+      apply_frame_faults(faults_.begin(), faults_.end(), chosen.frame, now, chosen.delayed);
+  if (faults.delay_ns >= 0) {
+    chosen.delayed = true;
+    chosen.ready_ns = now + faults.delay_ns;
+    held_.push_back(chosen);
+    try_start_transmission(now);  // the bus is free for somebody else
+    return;
   }
+  const bool drop = faults.drop;
   const int bits = frame_bits(chosen.frame);
   const std::int64_t duration = bits_to_ns(bits, options_.bitrate_bps);
   in_flight_ = InFlight{chosen.frame, chosen.client, now + duration, drop};
@@ -215,17 +191,7 @@ std::int64_t BusDaemon::next_event_ns() const {
   for (const Pending& p : held_) {
     if (p.ready_ns > now || !in_flight_) t = std::min(t, p.ready_ns);
   }
-  for (const ActiveFault& active : faults_) {
-    const FaultRule& f = active.rule;
-    if (f.start_ns > now &&
-        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
-         f.action == FaultAction::kBusOff)) {
-      t = std::min(t, f.start_ns);
-    }
-    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
-      t = std::min(t, f.end_ns);
-  }
-  return t;
+  return std::min(t, next_fault_change_ns(faults_.begin(), faults_.end(), now));
 }
 
 std::int64_t BusDaemon::earliest_ready_ns() const {
@@ -261,42 +227,50 @@ void BusDaemon::advance_real_time(std::int64_t now) {
 }
 
 void BusDaemon::send_stats(Client& c) {
-  for (const auto& [id, s] : id_stats_) {
-    WireMessage m;
-    m.type = MsgType::kStats;
+  SimBusStatistics s;
+  for (const auto& [id, st] : id_stats_) s.ids.push_back({id, st.frames, st.bits, st.dropped});
+  for (const auto& [id, cl] : clients_) {
+    if (cl->hello_done)
+      s.clients.push_back({cl->name, cl->tx_frames, cl->rx_frames, cl->dropped, cl->overruns});
+  }
+  s.busy_ns = busy_ns_;
+  s.elapsed_ns = now_ns() - start_ns_;
+  s.dropped = bus_dropped_;
+  s.now_ns = now_ns();
+  queue_statistics(c, s);
+}
+
+void BusDaemon::queue_statistics(Client& c, const SimBusStatistics& s) {
+  WireMessage m;
+  m.type = MsgType::kStats;
+  for (const auto& id : s.ids) {
     m.stats = {};
     m.stats.kind = 0;
-    m.stats.id = id;
-    m.stats.frames = s.frames;
-    m.stats.bits = s.bits;
-    m.stats.dropped = s.dropped;
+    m.stats.id = id.id;
+    m.stats.frames = id.frames;
+    m.stats.bits = id.bits;
+    m.stats.dropped = id.dropped;
     queue_to(c, m);
   }
-  for (const auto& [id, cl] : clients_) {
-    if (!cl->hello_done) continue;
-    WireMessage m;
-    m.type = MsgType::kStats;
+  for (const auto& cl : s.clients) {
     m.stats = {};
     m.stats.kind = 1;
-    m.stats.id = id;
-    m.stats.frames = cl->tx_frames;
-    m.stats.bits = cl->rx_frames;
-    m.stats.dropped = cl->dropped;
-    m.stats.overruns = cl->overruns;
-    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl->name.c_str());
+    m.stats.frames = cl.sent;
+    m.stats.bits = cl.received;
+    m.stats.dropped = cl.dropped;
+    m.stats.overruns = cl.overruns;
+    std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl.name.c_str());
     queue_to(c, m);
   }
-  WireMessage bus;
-  bus.type = MsgType::kStats;
-  bus.stats = {};
-  bus.stats.kind = 2;
-  bus.stats.busy_ns = busy_ns_;
-  bus.stats.elapsed_ns = now_ns() - start_ns_;
-  bus.stats.dropped = bus_dropped_;
-  queue_to(c, bus);
+  m.stats = {};
+  m.stats.kind = 2;
+  m.stats.busy_ns = s.busy_ns;
+  m.stats.elapsed_ns = s.elapsed_ns;
+  m.stats.dropped = s.dropped;
+  queue_to(c, m);
   WireMessage end;
   end.type = MsgType::kStatsEnd;
-  end.t_ns = now_ns();
+  end.t_ns = s.now_ns;
   queue_to(c, end);
 }
 

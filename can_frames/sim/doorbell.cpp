@@ -52,14 +52,6 @@ int futex_wait_until(std::atomic<std::uint32_t>& word, std::uint32_t expected,
   return errno;
 }
 
-inline void cpu_relax() noexcept {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#elif defined(__aarch64__)
-  asm volatile("yield");
-#endif
-}
-
 enum class Spin : std::uint8_t { kRang, kEnded, kDescheduled };
 
 // Spins until the bell rings or the clock reaches end_ns. Reads the clock every 16 pauses

@@ -52,6 +52,15 @@ struct SpinPolicy {
 /// Waits of this process that found their bell rung only when their 20 ms guard expired.
 std::uint64_t late_wakeups() noexcept;
 
+/// A spin loop's pause (the sibling hyperthread, and the power, get the pipeline meanwhile).
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 /// The CPU this thread runs on (rseq: a memory read), -1 if unknown.
 std::int32_t current_cpu() noexcept;
 

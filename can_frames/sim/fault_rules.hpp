@@ -5,6 +5,7 @@
 // runs stay reproducible. Nothing here allocates or throws.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "can_frames/bus/can_frame.hpp"
@@ -61,5 +62,75 @@ struct ActiveFault {
   bool error_frame_done = false;
   FaultRng rng;
 };
+
+/// The frame an error-frame rule puts on the bus: CAN_ERR_BUSERROR, as candump shows it.
+inline CanFrame bus_error_frame() noexcept {
+  CanFrame ef;
+  ef.id = 0x080;
+  ef.flags = kFlagError;
+  ef.len = 8;
+  return ef;
+}
+
+/// True (once per rule) when an error-frame rule in [begin, end) is due at `now`.
+template <typename It>
+bool take_due_error_frame(It begin, It end, std::int64_t now) noexcept {
+  for (It it = begin; it != end; ++it) {
+    ActiveFault& active = *it;
+    if (active.rule.action == FaultAction::kErrorFrame && !active.error_frame_done &&
+        active.rule.start_ns <= now) {
+      active.error_frame_done = true;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The next instant after `now` at which a timed rule in [begin, end) changes the bus (a
+/// babbling node, an error frame or a bus-off starting; a bus-off ending), or INT64_MAX.
+template <typename It>
+std::int64_t next_fault_change_ns(It begin, It end, std::int64_t now) noexcept {
+  std::int64_t t = INT64_MAX;
+  for (It it = begin; it != end; ++it) {
+    const FaultRule& f = it->rule;
+    if (f.start_ns > now &&
+        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
+         f.action == FaultAction::kBusOff)) {
+      t = std::min(t, f.start_ns);
+    }
+    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
+      t = std::min(t, f.end_ns);
+  }
+  return t;
+}
+
+/// What the frame-acting rules do to a frame about to go on the wire at `now`.
+struct FrameFaults {
+  bool drop = false;           ///< it occupies the bus but reaches nobody
+  std::int64_t delay_ns = -1;  ///< >= 0: held back this long instead (not transmitted now)
+};
+
+/// Applies the rules in [begin, end) to `frame` in the order they were added: corrupts it in
+/// place, marks it dropped, or stops at the first delay. Each matching rule with a probability
+/// draws from its own PRNG here, once per frame, so runs stay reproducible.
+template <typename It>
+FrameFaults apply_frame_faults(It begin, It end, CanFrame& frame, std::int64_t now,
+                               bool already_delayed) noexcept {
+  FrameFaults out;
+  for (It it = begin; it != end; ++it) {
+    ActiveFault& active = *it;
+    const FaultRule& f = active.rule;
+    if (!active.affects(frame, now, already_delayed)) continue;
+    if (f.action == FaultAction::kDelay) {
+      out.delay_ns = f.value;
+      return out;
+    }
+    if (f.action == FaultAction::kDrop) out.drop = true;
+    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
+      frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
+    }
+  }
+  return out;
+}
 
 }  // namespace zenith::can::sim

@@ -21,4 +21,13 @@ int frame_bits(const CanFrame& frame) noexcept;
 /// Duration of `bits` at `bitrate_bps`, ns (rounded up).
 std::int64_t bits_to_ns(int bits, std::int64_t bitrate_bps) noexcept;
 
+/// Arbitration order: lower wins. Standard and extended compare on the 11 base bits; at a tie
+/// the standard frame wins (its IDE bit is dominant); then the remaining 18 bits.
+constexpr int arbitration_key(const CanFrame& f) noexcept {
+  if (f.flags & kFlagExtended) {
+    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
+  }
+  return static_cast<int>((f.id & 0x7FF) << 19);
+}
+
 }  // namespace zenith::can::sim

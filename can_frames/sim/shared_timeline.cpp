@@ -24,28 +24,11 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 // per frame would cost a system call per frame.
 constexpr std::size_t kObserverRingFill = kSlotRxCapacity / 8;
 
-int arbitration_key(const CanFrame& f) noexcept {
-  // Lower wins. Standard and extended compare on the 11 base bits; at a tie the standard frame
-  // wins (its IDE bit is dominant); then the remaining 18 bits.
-  if (f.flags & kFlagExtended) {
-    return static_cast<int>(((f.id >> 18) & 0x7FF) << 19 | 1u << 18 | (f.id & 0x3FFFF));
-  }
-  return static_cast<int>((f.id & 0x7FF) << 19);
-}
-
 bool any_match(const CanFilter* filters, std::uint16_t n, std::uint32_t id) noexcept {
   for (std::uint16_t i = 0; i < n; ++i) {
     if ((id & filters[i].mask) == (filters[i].id & filters[i].mask)) return true;
   }
   return false;
-}
-
-inline void cpu_relax() noexcept {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#elif defined(__aarch64__)
-  asm volatile("yield");
-#endif
 }
 
 }  // namespace
@@ -205,22 +188,14 @@ void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
   const std::int64_t bitrate = h.bitrate_bps;
   // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
   // error frame whose time has come.
-  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
-    ActiveFault& active = h.faults[k];
-    const FaultRule& f = active.rule;
-    if (f.action == FaultAction::kErrorFrame && !active.error_frame_done && f.start_ns <= now) {
-      active.error_frame_done = true;
-      CanFrame ef;
-      ef.id = 0x080;  // CAN_ERR_BUSERROR, as candump shows it
-      ef.flags = kFlagError;
-      ef.len = 8;
-      const std::int64_t duration = bits_to_ns(frame_bits(ef), bitrate);
-      h.wire = {ef, kNoSlot, 0, now + duration, 0};
-      h.in_flight = 1;
-      h.busy_ns += duration;
-      ++h.progress;
-      return;
-    }
+  if (take_due_error_frame(h.faults, h.faults + h.n_faults, now)) {
+    const CanFrame ef = bus_error_frame();
+    const std::int64_t duration = bits_to_ns(frame_bits(ef), bitrate);
+    h.wire = {ef, kNoSlot, 0, now + duration, 0};
+    h.in_flight = 1;
+    h.busy_ns += duration;
+    ++h.progress;
+    return;
   }
   bool bus_off = false;
   for (std::uint32_t k = 0; k < h.n_faults; ++k) {
@@ -318,25 +293,16 @@ void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
     slot(best_index).tx.pop_front();
   }
   HeldFrame chosen = best;
-  // Faults that act on this frame, in the order they were added. Each matching rule with a
-  // probability draws from its own PRNG here, once per frame, so runs stay reproducible.
-  bool drop = false;
-  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
-    ActiveFault& active = h.faults[k];
-    const FaultRule& f = active.rule;
-    if (!active.affects(chosen.frame, now, chosen.delayed != 0)) continue;
-    if (f.action == FaultAction::kDelay) {
-      chosen.delayed = 1;
-      chosen.ready_ns = now + f.value;
-      hold(chosen);
-      try_start_transmission(now);  // the bus is free for somebody else
-      return;
-    }
-    if (f.action == FaultAction::kDrop) drop = true;
-    if (f.action == FaultAction::kCorrupt && f.byte_index < 8) {
-      chosen.frame.data[f.byte_index] ^= static_cast<std::uint8_t>(f.value);
-    }
+  const FrameFaults faults =
+      apply_frame_faults(h.faults, h.faults + h.n_faults, chosen.frame, now, chosen.delayed != 0);
+  if (faults.delay_ns >= 0) {
+    chosen.delayed = 1;
+    chosen.ready_ns = now + faults.delay_ns;
+    hold(chosen);
+    try_start_transmission(now);  // the bus is free for somebody else
+    return;
   }
+  const bool drop = faults.drop;
   const int bits = frame_bits(chosen.frame);
   const std::int64_t duration = bits_to_ns(bits, bitrate);
   h.wire = {chosen.frame, chosen.slot, chosen.client_id, now + duration, drop ? 1u : 0u};
@@ -415,16 +381,7 @@ std::int64_t SharedTimeline::next_event_ns() const noexcept {
   for (std::uint32_t k = 0; k < h.n_held; ++k) {
     if (h.held[k].ready_ns > now || !h.in_flight) t = std::min(t, h.held[k].ready_ns);
   }
-  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
-    const FaultRule& f = h.faults[k].rule;
-    if (f.start_ns > now &&
-        (f.action == FaultAction::kBabble || f.action == FaultAction::kErrorFrame ||
-         f.action == FaultAction::kBusOff)) {
-      t = std::min(t, f.start_ns);
-    }
-    if (f.action == FaultAction::kBusOff && f.end_ns > now && f.start_ns <= now)
-      t = std::min(t, f.end_ns);
-  }
+  t = std::min(t, next_fault_change_ns(h.faults, h.faults + h.n_faults, now));
   for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     const TimelineSlot& s = slot(i);
     if (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0)
