@@ -26,14 +26,16 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--bitrate", options.bitrate_bps, "bit rate, bit/s")->capture_default_str();
   app.add_flag("--virtual-time", options.virtual_time,
-               "lockstep virtual time: the daemon is a discrete-event scheduler");
+               "lockstep virtual time: a discrete-event scheduler that the participants run "
+               "over a shared timeline the daemon lays out");
   app.add_flag("--verbose", options.verbose, "report clients joining and leaving on stderr");
   bool lock_memory = false;
   app.add_flag("--lock-memory", lock_memory,
                "mlockall: no page faults under memory pressure (a refusal is a warning)");
   std::int64_t spin_us = options.spin_ns / 1000, lead_us = options.timer_lead_ns / 1000;
   app.add_option("--spin-us", spin_us,
-                 "waits (the daemon's and its clients') spin this long before sleeping")
+                 "waits spin this long before sleeping (real time: the daemon's and its "
+                 "clients'; virtual time: the participants')")
       ->capture_default_str();
   app.add_option("--timer-lead-us", lead_us,
                  "real time: wake this early before an end of transmission and spin to it")
