@@ -100,7 +100,8 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
   // Room for the whole run up front: a vector that doubles while the run goes copies all it
   // holds and unmaps the old block, whose TLB shoot-down interrupts the plant and the
-  // controller on the other CPU (it cost a long virtual-time run a tenth of its speed).
+  // controller on the other CPU (a profile of a 200 s pass: page faults and shoot-downs,
+  // 5 % of the bench's samples).
   const auto seconds = static_cast<std::size_t>(std::max(0.0, c.duration_s)) + 5;
   data_.frames.reserve(seconds * kFramesPerSecondReserved);
   telemetry_raw_.reserve(seconds * kSamplesPerSecondReserved);

@@ -180,14 +180,11 @@ void BusDaemon::accept_client() {
 }
 
 void BusDaemon::queue_to(Client& c, const WireMessage& m) {
-  // In virtual time a participant's messages are never cut (determinism); an observer, or
-  // anyone in real time, that stops reading loses frames as a kernel socket would, counted.
-  const bool may_drop = (c.flags & kHelloObserver) || !options_.virtual_time;
+  // (Frames come here in real time only.) A client that stops reading loses frames as a
+  // kernel socket would, counted.
   if (c.has_channel() && c.outbox.empty()) {
-    const std::size_t bytes = wire_size(m);
-    const RingWriter::Push r = c.channel.out.push(&m, bytes);
+    const RingWriter::Push r = c.channel.out.push(&m, wire_size(m));
     if (r == RingWriter::Push::kOk) {
-      c.unrung_bytes += ring_record_size(bytes);
       c.notify = true;
       return;
     }
@@ -198,7 +195,7 @@ void BusDaemon::queue_to(Client& c, const WireMessage& m) {
       return;
     }
   }
-  if (may_drop && m.type == MsgType::kFrame && c.outbox.size() >= kObserverOutboxLimit) {
+  if (m.type == MsgType::kFrame && c.outbox.size() >= kObserverOutboxLimit) {
     ++c.overruns;
     return;
   }
@@ -245,7 +242,6 @@ void BusDaemon::notify_clients() {
     }
     if (c->notify) {
       c->notify = false;
-      c->unrung_bytes = 0;
       ring_client(*c);
     }
   }
@@ -367,7 +363,7 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
       c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
       c.hello_done = true;
       if (timeline_.valid()) {
-        timeline_joined(c);
+        timeline_joined(c, m);
         if (c.to_drop) return;
       }
       welcome(c);
@@ -532,7 +528,8 @@ void BusDaemon::lock_timeline(std::optional<TimelineLock>& lock) {
     if (lock->locked()) return;
     lock.reset();
     // Held for milliseconds: by a client that died inside the scheduler? (Its hang-up may not
-    // have been read yet; the daemon must not wait for it behind the lock.)
+    // have been read yet; the daemon must not wait for it behind the lock.) What it was doing
+    // there is lost, the bus's state may be off by that step: say so.
     const std::uint32_t tag = timeline_.header().lock.load(std::memory_order_acquire);
     if (tag == 0 || tag == kDaemonLockTag || tag < client_lock_tag(0)) continue;
     const auto it = clients_.find(tag - client_lock_tag(0));
@@ -546,12 +543,11 @@ void BusDaemon::lock_timeline(std::optional<TimelineLock>& lock) {
                    "zenith-canbus: client '%s' died while advancing virtual time; the bus goes "
                    "on from where it left off\n",
                    it == clients_.end() ? "?" : it->second->name.c_str());
-      if (it != clients_.end()) it->second->lock_released = true;
     }
   }
 }
 
-void BusDaemon::timeline_joined(Client& c) {
+void BusDaemon::timeline_joined(Client& c, const WireMessage& hello) {
   std::optional<TimelineLock> lock;
   lock_timeline(lock);
   if (c.joining) {
@@ -562,11 +558,6 @@ void BusDaemon::timeline_joined(Client& c) {
     timeline_.advance();  // it held time while it was joining
     return;
   }
-  WireMessage hello;
-  hello.flags = c.flags;
-  std::snprintf(hello.name, sizeof(hello.name), "%s", c.name.c_str());
-  hello.n = static_cast<std::uint16_t>(c.filters.size());
-  std::copy(c.filters.begin(), c.filters.end(), hello.filters);
   c.slot = timeline_.join(c.id, hello);
   if (c.slot == kNoSlot) {
     WireMessage err;
@@ -581,14 +572,7 @@ void BusDaemon::timeline_joined(Client& c) {
 }
 
 void BusDaemon::timeline_left(Client& c) {
-  // A client that died inside the scheduler leaves the lock taken: release it. What it was
-  // doing there is lost (the bus's state may be off by that step); say so.
-  if (!c.lock_released && force_release(timeline_, c.lock_tag())) {
-    std::fprintf(stderr,
-                 "zenith-canbus: client '%s' died while advancing virtual time; the bus goes on "
-                 "from where it left off\n",
-                 c.name.c_str());
-  }
+  // (A client that died inside the scheduler left the lock taken: lock_timeline releases it.)
   std::optional<TimelineLock> lock;
   lock_timeline(lock);
   if (c.joining) {

@@ -103,7 +103,7 @@ class BusDaemon {
   // Virtual time: the shared timeline (bus_daemon.cpp).
   /// Takes the arena's lock, releasing it from a client that died holding it.
   void lock_timeline(std::optional<TimelineLock>& lock);
-  void timeline_joined(Client& c);
+  void timeline_joined(Client& c, const WireMessage& hello);
   void timeline_left(Client& c);
   void send_timeline_stats(Client& c);
 

@@ -21,14 +21,12 @@ struct BusDaemon::Client {
   // is counted among the joining (it holds time until its HELLO).
   std::uint32_t slot = kNoSlot;
   bool joining = false;
-  bool lock_released = false;  // it died holding the timeline's lock, which we released
   // Real time, participants and observers: the shared-memory channel (the socket then only
   // carries liveness). Control connections have none and use the socket.
   SharedMemory channel_memory;
   ChannelEnd channel;
-  bool notify = false;           // its bell is to be rung after this round
-  std::size_t unrung_bytes = 0;  // pushed since we last rang it
-  bool to_drop = false;          // said BYE, or broke the protocol: dropped after this round
+  bool notify = false;   // its bell is to be rung after this round
+  bool to_drop = false;  // said BYE, or broke the protocol: dropped after this round
   const char* drop_reason = "";
   // What the ring (or the socket) could not take yet, in order.
   std::deque<WireMessage> outbox;
@@ -37,7 +35,6 @@ struct BusDaemon::Client {
 
   bool has_channel() const { return channel.header != nullptr; }
   bool participant() const { return hello_done && !(flags & (kHelloObserver | kHelloControl)); }
-  std::uint32_t lock_tag() const { return client_lock_tag(id); }
 };
 
 }  // namespace zenith::can::sim

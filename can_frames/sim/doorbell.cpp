@@ -65,11 +65,9 @@ Spin spin_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns,
       cpu_relax();
     }
     // Yield every round while a thread that has work may be queued behind us on this CPU:
-    // one just woken from its futex, the ringer itself, or (`crowded`, set by the ringer) the
-    // one it woke. A yield hands the CPU over in ~1.5 µs here; a sleep would cost the next
-    // wake-up ~15 µs.
-    if (bell.crowded.load(std::memory_order_relaxed) != 0 ||
-        (policy.waking && policy.waking->load(std::memory_order_relaxed) > 0) ||
+    // one just woken from its futex, or the ringer itself. A yield hands the CPU over in
+    // ~1.5 µs here; a sleep would cost the next wake-up ~15 µs.
+    if ((policy.waking && policy.waking->load(std::memory_order_relaxed) > 0) ||
         (policy.ringer_cpu && policy.ringer_cpu->load(std::memory_order_relaxed) == current_cpu()))
       ::sched_yield();
     const std::int64_t now = monotonic_now_ns();

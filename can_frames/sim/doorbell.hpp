@@ -12,9 +12,8 @@
 // bus, of threads woken from FUTEX_WAIT that have not run yet; spinners yield while it is
 // non-zero. This VM's kernel also packs threads onto few CPUs (sched_vcpu_pack), so waiter and
 // ringer often share one: each publishes the CPU it spins on, a waiter on its ringer's CPU
-// sleeps at once, and a ringer that spins where a waiter spins yields every round. A ringer that
-// knows it woke somebody else on a spinner's CPU marks the spinner `crowded` (yield every
-// round). A spinner that finds itself descheduled (a gap in its clock) stops spinning.
+// sleeps at once, and a ringer that spins where a waiter spins yields every round. A spinner
+// that finds itself descheduled (a gap in its clock) stops spinning.
 #pragma once
 
 #include <atomic>
@@ -27,7 +26,6 @@ struct alignas(64) Doorbell {
   std::atomic<std::uint32_t> seq{0};       ///< bumped by every ring (the futex word)
   std::atomic<std::uint32_t> sleeping{0};  ///< the waiter is (about to be) in FUTEX_WAIT
   std::atomic<std::uint32_t> hint{0};      ///< free for the owner's protocol (a flag)
-  std::atomic<std::uint32_t> crowded{0};  ///< set by a ringer: yield while spinning (waiter clears)
 };
 static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
 

@@ -76,7 +76,6 @@ std::uint32_t SharedTimeline::join(std::uint32_t client_id, const WireMessage& h
     s.tx.reset();
     s.rx.reset();
     s.tx_pending = 0;
-    s.bell.crowded.store(0, std::memory_order_relaxed);
     s.state.store(SlotState::kActive, std::memory_order_release);
     header().slots_used = std::max(header().slots_used, i + 1);
     return i;

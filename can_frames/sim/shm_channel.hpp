@@ -37,13 +37,10 @@ struct ChannelHeader {
   std::uint32_t to_daemon_bytes = 0;
   std::uint32_t to_client_bytes = 0;
   std::int64_t spin_ns = 0;  ///< the daemon's advice for the client's waits
-  /// Rung by the daemon; its `hint` is unused. Virtual time: when the daemon wakes one
-  /// participant it marks the blocked ones spinning on that one's CPU `crowded`, so that they
-  /// yield to it; the client clears the mark when it is woken.
+  /// Rung by the daemon; its `hint` is unused.
   Doorbell client_bell;
   /// Real time: the end of transmission of the next frame for this client (SpinPolicy).
   alignas(64) std::atomic<std::int64_t> next_delivery_ns{0};
-  std::atomic<std::int32_t> client_cpu{-1};          ///< where the client last started to wait
   std::atomic<std::int32_t> spinning_cpu{-1};        ///< where it spins now, -1 when it does not
   alignas(64) std::atomic<std::uint32_t> closed{0};  ///< the daemon dropped us or ended
   /// The daemon has messages the ring could not take: ring its bell after reading.

@@ -21,8 +21,6 @@ namespace {
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 // A dead daemon rings no bell: long waits look at its socket this often.
 constexpr std::int64_t kLivenessCheckNs = 100'000'000;
-// Virtual time: room always kept in the ring for the BLOCK (and a skip marker before it).
-constexpr std::size_t kBlockReserve = 2 * ring_record_size(offsetof(WireMessage, filters));
 
 void close_all(const int* fds, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -177,13 +175,12 @@ bool SimBus::queue_pop(TimedFrame& f) noexcept {
 void SimBus::note_frame(const WireMessage& m) noexcept {
   ++stats_.rx_frames;
   if (m.frame.flags & kFlagError) ++stats_.error_frames;
-  if (virtual_) virtual_now_ns_ = std::max(virtual_now_ns_, m.t_ns);
   stats_.rx_overruns =
       std::max<std::uint64_t>(stats_.rx_overruns, static_cast<std::uint64_t>(m.arg));
 }
 
 BusStatus SimBus::push(const WireMessage& m) noexcept {
-  switch (channel_.out.push(&m, wire_size(m), virtual_ ? kBlockReserve : 0)) {
+  switch (channel_.out.push(&m, wire_size(m))) {
     case RingWriter::Push::kOk:
       return BusStatus::kOk;
     case RingWriter::Push::kFull:
@@ -228,13 +225,12 @@ bool SimBus::daemon_gone() noexcept {
 
 void SimBus::wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexcept {
   const std::int64_t check = monotonic_now_ns() + kLivenessCheckNs;
-  channel_.header->client_cpu.store(current_cpu(), std::memory_order_relaxed);
   SpinPolicy policy;
   policy.spin_ns = spin_ns_;
   policy.waking = waking_;
   policy.ringer_cpu = daemon_cpu_;
   policy.spinning_cpu = &channel_.header->spinning_cpu;
-  if (!virtual_) policy.expected_ns = &channel_.header->next_delivery_ns;
+  policy.expected_ns = &channel_.header->next_delivery_ns;
   if (wait(channel_.header->client_bell, key, std::min(deadline_ns, check), policy)) return;
   if (check < deadline_ns && daemon_gone()) closed_ = true;
 }
@@ -268,103 +264,63 @@ BusStatus SimBus::send(const CanFrame& frame) noexcept {
     return BusStatus::kOk;
   }
   scratch_.frame = frame;
-  scratch_.t_ns = virtual_ ? 0 : monotonic_now_ns();  // the bus starts it from this stamp
+  scratch_.t_ns = monotonic_now_ns();  // the bus starts it from this stamp
   const BusStatus s = push(scratch_);
   if (s == BusStatus::kOk) {
     ++stats_.tx_frames;
-    // Virtual time: the daemon cannot act on it before our BLOCK anyway, which rings.
-    if (!virtual_) ring(*daemon_bell_, waking_);
+    ring(*daemon_bell_, waking_);
   } else if (s == BusStatus::kBufferFull) {
     ++stats_.tx_dropped;
   }
   return s;
 }
 
-void SimBus::woken() noexcept {
-  // Before our next BLOCK, so that the daemon's next `crowded` (after it) is not lost.
-  channel_.header->client_bell.crowded.store(0, std::memory_order_relaxed);
-  channel_.out.pin_reader_position();  // the daemon has read all we sent
-}
-
 BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
-  if (timeline_.valid()) {
-    TimelineSlot& s = my_slot();
-    {
-      const TimelineLock lock(timeline_, client_lock_tag(client_id_));
-      if (slot_lost()) {
-        closed_ = true;
-        return BusStatus::kClosed;
-      }
-      s.wake_ns = t_ns;
-      s.wake_on_frame = frame_wakes ? 1 : 0;
-      s.blocked.store(1, std::memory_order_relaxed);
-      // The last to block moves time on, and may wake itself (then no hand-over at all).
-      timeline_.advance();
-    }
-    for (;;) {
-      const std::uint32_t key = doorbell_key(s.bell);
-      if (s.blocked.load(std::memory_order_acquire) == 0) break;
-      if (closed_ || slot_lost()) {
-        closed_ = true;
-        return BusStatus::kClosed;
-      }
-      wait_in_slot(key, kNever);
-    }
+  if (!timeline_.valid()) return BusStatus::kClosed;  // virtual time comes with the timeline
+  TimelineSlot& s = my_slot();
+  {
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
     if (slot_lost()) {
       closed_ = true;
       return BusStatus::kClosed;
     }
-    s.bell.crowded.store(0, std::memory_order_relaxed);
-    virtual_now_ns_ =
-        std::max(virtual_now_ns_, timeline_.header().now_ns.load(std::memory_order_acquire));
-    // Everything delivered while we slept, the frame that woke us (if one did) last.
-    bool by_frame = false;
-    RxEntry e;
-    while (s.rx.pop(e)) {
-      ++stats_.rx_frames;
-      if (e.frame.flags & kFlagError) ++stats_.error_frames;
-      stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, e.overruns);
-      queue_push({e.frame, e.t_ns});
-      by_frame = e.wakes != 0;
-    }
-    stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
-    return frame_wakes && by_frame ? BusStatus::kOk : BusStatus::kTimeout;
+    s.wake_ns = t_ns;
+    s.wake_on_frame = frame_wakes ? 1 : 0;
+    s.blocked.store(1, std::memory_order_relaxed);
+    // The last to block moves time on, and may wake itself (then no hand-over at all).
+    timeline_.advance();
   }
-  WireMessage block;
-  block.type = MsgType::kBlock;
-  block.t_ns = t_ns;
-  block.arg = frame_wakes ? 1 : 0;
-  // The reserve kept by every other push guarantees the room.
-  if (channel_.out.push(&block, wire_size(block)) != RingWriter::Push::kOk) {
-    ++stats_.io_errors;
-    closed_ = true;
-    return BusStatus::kClosed;
-  }
-  ring(*daemon_bell_, waking_);
-  WireMessage m;
   for (;;) {
-    const std::uint32_t key = doorbell_key(channel_.header->client_bell);
-    while (take(m)) {
-      // The protocol puts the wake-up last: everything before it is a frame for the queue.
-      if (m.type == MsgType::kWake) {
-        virtual_now_ns_ = std::max(virtual_now_ns_, m.t_ns);
-        woken();
-        return BusStatus::kTimeout;
-      }
-      if (m.type != MsgType::kFrame) continue;
-      note_frame(m);
-      queue_push({m.frame, m.t_ns});
-      if (frame_wakes && (m.flags & 1)) {
-        woken();
-        return BusStatus::kOk;
-      }
-    }
-    if (closed_ || channel_.header->closed.load(std::memory_order_acquire) != 0) {
+    const std::uint32_t key = doorbell_key(s.bell);
+    if (s.blocked.load(std::memory_order_acquire) == 0) break;
+    if (closed_ || slot_lost()) {
       closed_ = true;
       return BusStatus::kClosed;
     }
-    wait_for_daemon(key, kNever);
+    wait_in_slot(key, kNever);
   }
+  if (slot_lost()) {
+    closed_ = true;
+    return BusStatus::kClosed;
+  }
+  virtual_now_ns_ =
+      std::max(virtual_now_ns_, timeline_.header().now_ns.load(std::memory_order_acquire));
+  // Everything delivered while we slept, the frame that woke us (if one did) last.
+  bool by_frame = false;
+  RxEntry e;
+  while (s.rx.pop(e)) {
+    note_entry(e);
+    queue_push({e.frame, e.t_ns});
+    by_frame = e.wakes != 0;
+  }
+  stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
+  return frame_wakes && by_frame ? BusStatus::kOk : BusStatus::kTimeout;
+}
+
+void SimBus::note_entry(const RxEntry& e) noexcept {
+  ++stats_.rx_frames;
+  if (e.frame.flags & kFlagError) ++stats_.error_frames;
+  stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, e.overruns);
 }
 
 BusStatus SimBus::observe(TimedFrame& out, std::int64_t deadline_ns) noexcept {
@@ -373,10 +329,8 @@ BusStatus SimBus::observe(TimedFrame& out, std::int64_t deadline_ns) noexcept {
     const std::uint32_t key = doorbell_key(s.bell);
     RxEntry e;
     if (s.rx.pop(e)) {
-      ++stats_.rx_frames;
-      if (e.frame.flags & kFlagError) ++stats_.error_frames;
-      stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns,
-                                                   std::max<std::uint64_t>(e.overruns, s.overruns));
+      note_entry(e);
+      stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
       out = {e.frame, e.t_ns};
       return BusStatus::kOk;
     }
@@ -435,7 +389,7 @@ BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   m.n = static_cast<std::uint16_t>(filters.size());
   std::copy(filters.begin(), filters.end(), m.filters);
   const BusStatus s = push(m);  // in the ring, in order with the sends
-  if (s == BusStatus::kOk && !virtual_) ring(*daemon_bell_, waking_);
+  if (s == BusStatus::kOk) ring(*daemon_bell_, waking_);
   return s;
 }
 

@@ -77,12 +77,12 @@ class SimBus final : public Bus {
   // still lives (its socket), since a dead daemon rings no bell.
   void wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexcept;
   bool daemon_gone() noexcept;
-  // Virtual time: publishes a BLOCK (after the sends already in the ring) and reads until the
-  // wake-up. Every frame, the waking one last, goes to the local queue. kOk when a frame woke
-  // us, kTimeout for a WAKE at t_ns.
+  // Virtual time: blocks in our slot (advancing the timeline if we are the last to block) until
+  // woken. Every frame delivered meanwhile, the waking one last, goes to the local queue. kOk
+  // when a frame woke us, kTimeout at t_ns.
   BusStatus block_until(std::int64_t t_ns, bool frame_wakes) noexcept;
-  void woken() noexcept;
   void note_frame(const WireMessage& m) noexcept;
+  void note_entry(const RxEntry& e) noexcept;  ///< the same for a frame from our slot
   bool queue_push(const TimedFrame& f) noexcept;
   bool queue_pop(TimedFrame& f) noexcept;
 
