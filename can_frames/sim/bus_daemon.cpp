@@ -290,9 +290,10 @@ void BusDaemon::welcome(Client& c) {
     fds[1] = c.channel_memory.fd();
     count = 2;
   }
-  const ChannelEnd end = c.channel_memory.data()
-                             ? init_channel_as_daemon(c.channel_memory, options_.spin_ns)
-                             : ChannelEnd{};
+  const ChannelEnd end =
+      c.channel_memory.data()
+          ? init_channel_as_daemon(c.channel_memory, options_.spin_ns, options_.timer_lead_ns)
+          : ChannelEnd{};
   if (const int e = send_message_with_fds(c.fd, w, fds, count); e != 0) {
     c.to_drop = true;
     c.drop_reason = "could not be welcomed";
@@ -651,12 +652,11 @@ int BusDaemon::run() {
       last_activity_ns = now;
       continue;  // look again before sleeping
     }
-    // Spin only while the bus is busy (a reply is likely within the spin); an idle daemon
-    // sleeps at once.
+    // The daemon sleeps at once: a frame reaches its receivers when the daemon starts it, and
+    // starts at its sender's stamp, so the daemon's own wake-up hides in the frame's time on
+    // the wire. Spinning for the next send only took a CPU from the client that had work (with
+    // a spin of 50 µs, the p99 latency was 20-30 µs worse; docs/PERFORMANCE.md).
     SpinPolicy policy;
-    // (Virtual time: nothing comes through our bell but control hints.)
-    policy.spin_ns =
-        now - last_activity_ns < kPollMinNs && !timeline_.valid() ? options_.spin_ns : 0;
     policy.waking = &bell_page_->waking;
     policy.ringer_cpu = &ringer_cpu_;
     std::int64_t deadline = next_poll_ns_;

@@ -41,8 +41,9 @@ struct DaemonOptions {
   std::int64_t bitrate_bps = 1'000'000;
   bool virtual_time = false;
   bool verbose = false;  ///< client joins and leaves on stderr
-  /// Waits spin this long before sleeping (the daemon's, and its advice to clients). Bounded:
-  /// on two cores with three processes, spinning takes the CPU from the one that has work.
+  /// The clients' waits spin this long before sleeping (the daemon's advice; the daemon itself
+  /// only spins to a precise deadline). Bounded: on two cores with three processes, spinning
+  /// takes the CPU from the one that has work.
   std::int64_t spin_ns = 50'000;
   /// Real time: wake this long before an end of transmission and spin to it (timer precision).
   std::int64_t timer_lead_ns = 40'000;
@@ -111,12 +112,11 @@ class BusDaemon {
   std::size_t participant_count() const;
   void advance_real_time(std::int64_t now);
   void try_start_transmission(std::int64_t now);
-  void finish_transmission();
   std::int64_t next_event_ns() const;
   std::int64_t earliest_ready_ns() const;
   bool matches(const Client& c, const CanFrame& f) const;
   bool receives(const Client& c, std::uint32_t sender, const CanFrame& f) const;
-  void announce_delivery(const InFlight& t);
+  void deliver(const InFlight& t);
 
   DaemonOptions options_;
   int listen_fd_ = -1;

@@ -39,6 +39,7 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
     const CanFrame ef = bus_error_frame();
     const std::int64_t duration = bits_to_ns(frame_bits(ef), options_.bitrate_bps);
     in_flight_ = InFlight{ef, 0, now + duration, false};
+    deliver(*in_flight_);
     busy_ns_ += duration;
     return;
   }
@@ -141,7 +142,7 @@ void BusDaemon::try_start_transmission(std::int64_t now) {
   const int bits = frame_bits(chosen.frame);
   const std::int64_t duration = bits_to_ns(bits, options_.bitrate_bps);
   in_flight_ = InFlight{chosen.frame, chosen.client, now + duration, drop};
-  if (!drop) announce_delivery(*in_flight_);
+  if (!drop) deliver(*in_flight_);
   busy_ns_ += duration;
   IdStats& s = id_stats_[chosen.frame.id];
   ++s.frames;
@@ -158,25 +159,16 @@ bool BusDaemon::receives(const Client& c, std::uint32_t sender, const CanFrame& 
   return (c.flags & kHelloObserver) || matches(c, f);
 }
 
-void BusDaemon::announce_delivery(const InFlight& t) {
-  // Receivers still spinning when it comes pick the frame up without a futex wake-up.
-  for (auto& [id, c] : clients_) {
-    if (c->has_channel() && receives(*c, t.client, t.frame))
-      c->channel.header->next_delivery_ns.store(t.end_ns, std::memory_order_relaxed);
-  }
-}
-
-void BusDaemon::finish_transmission() {
-  const InFlight done = *in_flight_;
-  in_flight_.reset();
-  if (done.drop) return;
+void BusDaemon::deliver(const InFlight& t) {
+  // The frame goes to its receivers as it starts, stamped with its end of transmission; each
+  // receiver hands it out at that time (SimBus::receive). The end itself needs nobody to wake:
+  // neither the daemon's timer nor a futex wake-up stands between the wire and the receiver.
   WireMessage m;
   m.type = MsgType::kFrame;
-  m.frame = done.frame;
-  // The frame reaches receivers now (at or just after its end of transmission).
-  m.t_ns = std::max(done.end_ns, real_now_ns());
+  m.frame = t.frame;
+  m.t_ns = t.end_ns;
   for (auto& [id, c] : clients_) {
-    if (!receives(*c, done.client, done.frame)) continue;
+    if (!receives(*c, t.client, t.frame)) continue;
     ++c->rx_frames;
     m.arg = static_cast<std::int64_t>(c->overruns);
     queue_to(*c, m);
@@ -186,7 +178,9 @@ void BusDaemon::finish_transmission() {
 std::int64_t BusDaemon::next_event_ns() const {
   std::int64_t t = kNever;
   const std::int64_t now = now_ns();
-  if (in_flight_) t = std::min(t, in_flight_->end_ns);
+  // The end of a transmission matters only to what waits for the wire: its frame reached the
+  // receivers when it started.
+  if (in_flight_ && earliest_ready_ns() <= in_flight_->end_ns) t = std::min(t, in_flight_->end_ns);
   // A held frame already due waits for the wire, whose end is the event.
   for (const Pending& p : held_) {
     if (p.ready_ns > now || !in_flight_) t = std::min(t, p.ready_ns);
@@ -214,7 +208,7 @@ void BusDaemon::advance_real_time(std::int64_t now) {
     if (in_flight_) {
       if (in_flight_->end_ns > now) return;
       bus_free_ns_ = in_flight_->end_ns;
-      finish_transmission();
+      in_flight_.reset();  // delivered when it started
     }
     // The bus has been free since bus_free_ns_. Clients stamp their sends, so the next frame
     // starts when it was sent (or when the bus freed), not when the daemon got round to it;

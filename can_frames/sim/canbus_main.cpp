@@ -34,11 +34,12 @@ int main(int argc, char** argv) {
                "mlockall: no page faults under memory pressure (a refusal is a warning)");
   std::int64_t spin_us = options.spin_ns / 1000, lead_us = options.timer_lead_ns / 1000;
   app.add_option("--spin-us", spin_us,
-                 "waits spin this long before sleeping (real time: the daemon's and its "
-                 "clients'; virtual time: the participants')")
+                 "the clients' waits spin this long before sleeping (virtual time: the "
+                 "participants')")
       ->capture_default_str();
   app.add_option("--timer-lead-us", lead_us,
-                 "real time: wake this early before an end of transmission and spin to it")
+                 "real time: the daemon and the receivers wake this early before an end of "
+                 "transmission and spin to it")
       ->capture_default_str();
   try {
     app.parse(argc, argv);

@@ -20,9 +20,6 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 // A gap this long between two looks at the clock means we were descheduled: somebody else
 // needs the CPU, so spinning on has stopped paying.
 constexpr std::int64_t kDescheduledNs = 30'000;
-// A ring expected this soon is worth spinning for (a frame's time on the wire at 1 Mbit/s is
-// at most 160 µs); the spin then lasts this margin past the expected time.
-constexpr std::int64_t kMaxExpectedSpinNs = 200'000, kExpectedMarginNs = 20'000;
 // No futex sleep lasts longer than this: the bell is looked at again after it. On the
 // development VM about one ping-pong in six of 20000 rounds lost a wake-up (a ring whose
 // FUTEX_WAKE never woke the sleeper, though the protocol below is sound on paper and the
@@ -126,16 +123,7 @@ bool wait_spinning(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
   if (policy.spin_ns > 0 && !shared) {
     const std::int64_t spin_end =
         deadline_ns - start < policy.spin_ns ? deadline_ns : start + policy.spin_ns;
-    Spin s = spin_until(bell, key, spin_end, policy);
-    if (s == Spin::kRang) return true;
-    if (s == Spin::kEnded && policy.expected_ns) {
-      const std::int64_t expected = policy.expected_ns->load(std::memory_order_relaxed);
-      const std::int64_t now = monotonic_now_ns();
-      if (expected > now && expected - now <= kMaxExpectedSpinNs) {
-        s = spin_until(bell, key, std::min(deadline_ns, expected + kExpectedMarginNs), policy);
-        if (s == Spin::kRang) return true;
-      }
-    }
+    if (spin_until(bell, key, spin_end, policy) == Spin::kRang) return true;
   }
   for (;;) {
     const std::int64_t now = monotonic_now_ns();

@@ -37,9 +37,6 @@ struct SpinPolicy {
   std::int64_t lead_ns = 0;
   /// The bus's count of woken threads waiting for a CPU (see above); may be null.
   std::atomic<std::int32_t>* waking = nullptr;
-  /// When the next ring is expected (CLOCK_MONOTONIC), published by the ringer; may be null.
-  /// A spin that would end shortly before it goes on to it instead of falling asleep.
-  const std::atomic<std::int64_t>* expected_ns = nullptr;
   /// The CPU of the thread that will ring (-1: none); may be null. A waiter on that CPU does
   /// not spin (the ringer could not run meanwhile), and yields if it finds the ringer there.
   const std::atomic<std::int32_t>* ringer_cpu = nullptr;

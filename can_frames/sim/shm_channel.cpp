@@ -107,11 +107,13 @@ void SharedMemory::close_fd() noexcept {
 
 std::size_t channel_bytes() noexcept { return kToClientOffset + kToClientRingBytes; }
 
-ChannelEnd init_channel_as_daemon(const SharedMemory& mem, std::int64_t spin_ns) noexcept {
+ChannelEnd init_channel_as_daemon(const SharedMemory& mem, std::int64_t spin_ns,
+                                  std::int64_t timer_lead_ns) noexcept {
   auto* h = new (mem.data()) ChannelHeader;
   h->to_daemon_bytes = kToDaemonRingBytes;
   h->to_client_bytes = kToClientRingBytes;
   h->spin_ns = spin_ns;
+  h->timer_lead_ns = timer_lead_ns;
   ChannelEnd end;
   end.header = h;
   end.out = RingWriter(&h->to_client, at(mem, kToClientOffset), kToClientRingBytes);

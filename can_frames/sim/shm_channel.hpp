@@ -37,11 +37,13 @@ struct ChannelHeader {
   std::uint32_t to_daemon_bytes = 0;
   std::uint32_t to_client_bytes = 0;
   std::int64_t spin_ns = 0;  ///< the daemon's advice for the client's waits
+  /// Real time: how long before a frame's end of transmission the client stops sleeping and
+  /// spins to it (the daemon's --timer-lead-us: a futex timeout fires late here).
+  std::int64_t timer_lead_ns = 0;
   /// Rung by the daemon; its `hint` is unused.
   Doorbell client_bell;
-  /// Real time: the end of transmission of the next frame for this client (SpinPolicy).
-  alignas(64) std::atomic<std::int64_t> next_delivery_ns{0};
-  std::atomic<std::int32_t> spinning_cpu{-1};        ///< where it spins now, -1 when it does not
+  alignas(64) std::atomic<std::int32_t> spinning_cpu{
+      -1};                                           ///< where it spins now, -1 when it does not
   alignas(64) std::atomic<std::uint32_t> closed{0};  ///< the daemon dropped us or ended
   /// The daemon has messages the ring could not take: ring its bell after reading.
   std::atomic<std::uint32_t> backlog{0};
@@ -86,7 +88,8 @@ struct ChannelEnd {
 std::size_t channel_bytes() noexcept;
 /// Lays out a fresh channel in `mem` (from SharedMemory::create) and returns the daemon's end.
 /// Ring sizes come from the constants, never from the (client-writable) header.
-ChannelEnd init_channel_as_daemon(const SharedMemory& mem, std::int64_t spin_ns) noexcept;
+ChannelEnd init_channel_as_daemon(const SharedMemory& mem, std::int64_t spin_ns,
+                                  std::int64_t timer_lead_ns) noexcept;
 /// The client's end of a channel the daemon laid out. Throws BusError when it looks wrong.
 ChannelEnd open_channel_as_client(const SharedMemory& mem, const std::string& what);
 

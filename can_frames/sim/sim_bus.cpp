@@ -3,6 +3,7 @@
 #include "can_frames/bus/real_time_clock.hpp"
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -126,6 +127,8 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
   daemon_cpu_ = &page->daemon_cpu;
   spin_ns_ = std::clamp<std::int64_t>(
       timeline_.valid() ? timeline_.header().spin_ns : channel_.header->spin_ns, 0, 10'000'000);
+  if (!timeline_.valid())
+    timer_lead_ns_ = std::clamp<std::int64_t>(channel_.header->timer_lead_ns, 0, 10'000'000);
   // An observer keeps a real-time clock even on a virtual-time bus: it never blocks the
   // daemon, it just reads frames (with their virtual timestamps) as they come.
   virtual_ = (welcome.arg & 1) != 0 && !observer;
@@ -230,9 +233,20 @@ void SimBus::wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexce
   policy.waking = waking_;
   policy.ringer_cpu = daemon_cpu_;
   policy.spinning_cpu = &channel_.header->spinning_cpu;
-  policy.expected_ns = &channel_.header->next_delivery_ns;
   if (wait(channel_.header->client_bell, key, std::min(deadline_ns, check), policy)) return;
   if (check < deadline_ns && daemon_gone()) closed_ = true;
+}
+
+void SimBus::wait_for_wire(std::uint32_t key, std::int64_t t_ns) noexcept {
+  // Sleep to shortly before the end, spin the rest: no other process needs to run for the
+  // frame to arrive, so its time on the wire hides our own wake-up.
+  // The kernel may fire our timer up to this thread's timer slack late (50 µs by default, 0
+  // under SCHED_FIFO): spin that much longer.
+  const int slack = ::prctl(PR_GET_TIMERSLACK, 0UL, 0UL, 0UL, 0UL);
+  SpinPolicy policy;
+  policy.waking = waking_;
+  policy.lead_ns = timer_lead_ns_ + std::max(slack, 0);
+  wait(channel_.header->client_bell, key, t_ns, policy);
 }
 
 void SimBus::wait_in_slot(std::uint32_t key, std::int64_t deadline_ns) noexcept {
@@ -358,11 +372,23 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   WireMessage m;
   for (;;) {
     const std::uint32_t key = doorbell_key(channel_.header->client_bell);
-    while (take(m)) {
+    while (!has_due_ && take(m)) {
       if (m.type != MsgType::kFrame) continue;
       note_frame(m);
-      out = {m.frame, m.t_ns};
-      return BusStatus::kOk;
+      due_ = {m.frame, m.t_ns};
+      has_due_ = true;
+    }
+    if (has_due_) {
+      // Ours once its end of transmission has passed, as on a real bus.
+      const std::int64_t now = monotonic_now_ns();
+      if (due_.t_ns <= now) {
+        out = due_;
+        has_due_ = false;
+        return BusStatus::kOk;
+      }
+      if (now >= deadline_ns) return BusStatus::kTimeout;
+      wait_for_wire(key, std::min(due_.t_ns, deadline_ns));
+      continue;
     }
     if (closed_ || channel_.header->closed.load(std::memory_order_acquire) != 0) {
       closed_ = true;

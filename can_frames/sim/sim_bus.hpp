@@ -76,6 +76,8 @@ class SimBus final : public Bus {
   // Waits on our doorbell until it rings or the deadline; checks now and then that the daemon
   // still lives (its socket), since a dead daemon rings no bell.
   void wait_for_daemon(std::uint32_t key, std::int64_t deadline_ns) noexcept;
+  // Real time: waits, precisely, until `t_ns` (a frame's end of transmission) or the bell.
+  void wait_for_wire(std::uint32_t key, std::int64_t t_ns) noexcept;
   bool daemon_gone() noexcept;
   // Virtual time: blocks in our slot (advancing the timeline if we are the last to block) until
   // woken. Every frame delivered meanwhile, the waking one last, goes to the local queue. kOk
@@ -107,6 +109,11 @@ class SimBus final : public Bus {
   std::array<TimedFrame, kQueueCapacity> queue_{};
   std::size_t queue_head_ = 0, queue_size_ = 0;
   WireMessage scratch_;  // reused for sends: no per-frame zeroing of the whole message
+  // Real time: the next frame for us, on the wire until its end of transmission (due_.t_ns);
+  // the daemon hands it over as it starts.
+  TimedFrame due_{};
+  bool has_due_ = false;
+  std::int64_t timer_lead_ns_ = 0;
 };
 
 /// A control connection to zenith-canbus: start virtual time, inject faults, read statistics,

@@ -19,7 +19,7 @@
 namespace zenith::can::sim {
 
 /// 3: FaultRule gained probability_ppm and seed. 4: virtual time in the shared timeline.
-inline constexpr std::uint32_t kProtocolVersion = 4;
+inline constexpr std::uint32_t kProtocolVersion = 5;
 
 enum class MsgType : std::uint8_t {
   // client → daemon

@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -194,6 +195,31 @@ void virtual_speed(const std::string& canbus, const std::vector<std::string>& da
       wall, sim_seconds / wall, wall * 1e6 / cycles, on_bus, 100 * stats.load(), frames);
 }
 
+// The other floor: what the machine takes from a thread that never sleeps. Spins for as long
+// as `n` frames of the latency run take on the wire, and sums, per window of one such frame's
+// wire time, the gaps over 2 µs between two clock reads (interrupts, the hypervisor, other
+// tasks). A frame's latency beyond the wire cannot be better than this at any percentile.
+void spinning_thread_losses(int n, std::int64_t window_ns) {
+  std::vector<std::int64_t> lost;
+  lost.reserve(static_cast<std::size_t>(n));
+  std::int64_t last = monotonic_now_ns(), window_end = last + window_ns, in_window = 0;
+  while (lost.size() < static_cast<std::size_t>(n)) {
+    const std::int64_t t = monotonic_now_ns();
+    if (t - last > 2'000) in_window += t - last;
+    last = t;
+    if (t >= window_end) {
+      lost.push_back(in_window);
+      in_window = 0;
+      window_end = t + window_ns;
+    }
+  }
+  fmt::print(
+      "machine floor: a spinning thread loses per {:.0f} us window: median {:.1f} us, p99 "
+      "{:.1f} us, max {:.1f} us\n",
+      static_cast<double>(window_ns) / 1e3, percentile(lost, 0.5) / 1e3,
+      percentile(lost, 0.99) / 1e3, percentile(lost, 1.0) / 1e3);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -215,7 +241,10 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
     auto wanted = [&](const char* part) { return only.empty() || only == part; };
-    if (wanted("floor")) process_round_trip(frames);
+    if (wanted("floor")) {
+      process_round_trip(frames);
+      spinning_thread_losses(frames, bits_to_ns(frame_bits(frame(0x185, 4, 0x5A)), 1'000'000));
+    }
     if (wanted("latency")) latency(canbus, daemon_args, frames);
     if (wanted("throughput")) throughput(canbus, daemon_args, frames);
     if (wanted("virtual")) {

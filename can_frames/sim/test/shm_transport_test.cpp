@@ -247,7 +247,7 @@ TEST(ShmDoorbell, WaitEndsAtItsDeadlineNotBefore) {
 // the doorbells of the real transport: order and content survive wrap-around under stress.
 TEST(ShmChannel, TwoProcessesStreamThroughAChannel) {
   SharedMemory mem = SharedMemory::create("channel-test", channel_bytes());
-  ChannelEnd daemon = init_channel_as_daemon(mem, 0);
+  ChannelEnd daemon = init_channel_as_daemon(mem, 0, 0);
   SharedMemory bells = SharedMemory::create("channel-test-bell", 4096);
   auto* page = new (bells.data()) BellPage;
   constexpr std::uint64_t kRecords = 100000;

@@ -178,6 +178,26 @@ TEST(SimBusTransport, RealTimeDeliveryIsAtTheEndOfTransmission) {
   }
 }
 
+// Real time: the daemon hands a frame over as it starts; the receiver keeps it until its end
+// of transmission. At 10 kbit/s an 8-byte frame is on the wire for over 10 ms: a receive that
+// ends before that times out, the next one gets the frame, stamped with its end.
+TEST(SimBusTransport, AFrameOnTheWireIsNotReceivedBeforeItsEnd) {
+  DaemonProcess daemon(ZENITH_CANBUS_PATH, false, {"--bitrate", "10000"});
+  SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
+  const CanFrame f8 = frame(0x281, 8, 0x55);
+  const std::int64_t wire = bits_to_ns(frame_bits(f8), 10'000);
+  ASSERT_GT(wire, 10 * kMs);
+  const std::int64_t t0 = monotonic_now_ns();
+  ASSERT_EQ(tx.send(f8), BusStatus::kOk);
+  TimedFrame got;
+  EXPECT_EQ(rx.receive(got, t0 + wire / 2), BusStatus::kTimeout);
+  ASSERT_EQ(rx.receive(got, t0 + 2000 * kMs), BusStatus::kOk);
+  EXPECT_EQ(got.frame, f8);
+  EXPECT_GE(got.t_ns, t0 + wire);
+  EXPECT_GE(rx.clock().now_ns(), got.t_ns);
+  EXPECT_EQ(rx.stats().rx_frames, 1u);
+}
+
 // A delayed frame that comes due during a bus-off is lost like any frame sent then; time
 // must go on (it used to stand still at the frame's ready time, the daemon spinning).
 TEST(SimBusTransport, ADelayedFrameDueDuringBusOffIsLostAndTimeGoesOn) {
