@@ -35,6 +35,7 @@ void CommandSender::send(const Command& c, std::int64_t offset_ns) {
   s.points._maximum = s.points._length;
   s.points._release = false;
   dds_write(writer_.get(), &s);
+  dds_write_flush(writer_.get());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   for (;;) {
     acks_.take(log_);

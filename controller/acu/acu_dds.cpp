@@ -90,6 +90,7 @@ void AcuDds::ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t 
   const AcuAckSample a = make_ack(command_seq, kind, result, t_ns, reason);
   // The command thread may block here (a slow reader); the loop's acks go through its ring.
   (void)dds_write(ack_writer_.get(), &a);
+  dds_write_flush(ack_writer_.get());
 }
 
 void AcuDds::handle(const AcuCommandSample& sample) {

@@ -24,6 +24,7 @@
 #include "controller/acu/acu_loop.hpp"
 #include "controller/config/acu_config.hpp"
 #include "controller/realtime/realtime_setup.hpp"
+#include "tools/dds/participant.hpp"
 #include "tools/process/stop_signal.hpp"
 
 namespace {
@@ -164,6 +165,8 @@ int main(int argc, char** argv) {
     ctl::LoopSnapshot snapshot;
     std::unique_ptr<ctl::AcuDds> dds;
     if (domain) {
+      // Batches cross in one DDS message each (the writers flush after each batch).
+      if (dds_batch > 1) dds::set_write_batching(true);
       dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
                                           config.loop.telemetry_ring_samples, dds_batch);
       if (wait_readers > 0 && !dds->wait_for_readers(wait_readers, std::chrono::seconds(20))) {

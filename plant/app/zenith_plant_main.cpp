@@ -19,6 +19,7 @@
 #include "plant/app/plant_runner.hpp"
 #include "plant/app/plant_setup.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/dds/participant.hpp"
 #include "tools/process/memory_lock.hpp"
 #include "tools/process/stop_signal.hpp"
 
@@ -122,6 +123,8 @@ int main(int argc, char** argv) {
       control = std::make_unique<can::sim::SimBusControl>(uri.substr(4));
     }
     std::unique_ptr<plant::TruthPublisher> truth;
+    // Batches cross in one DDS message each (the writers flush after each batch).
+    if (dds_batch > 1) dds::set_write_batching(true);
     if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain, 8192, dds_batch);
     if (truth && wait_readers > 0 &&
         !truth->wait_for_readers(wait_readers, std::chrono::seconds(20))) {

@@ -79,13 +79,17 @@ class AsyncWriter {
     return true;
   }
 
-  /// Writes everything queued; returns how many samples it took from the ring. kManual only, or
+  /// Writes everything queued, then flushes the writer (under set_write_batching the round
+  /// crosses in one message); returns how many samples it took from the ring. kManual only, or
   /// from the thread itself.
   std::size_t drain() noexcept {
     std::size_t n = 0;
     for (;;) {
       const std::uint64_t head = head_.load(std::memory_order_relaxed);
-      if (head == tail_.load(std::memory_order_acquire)) return n;
+      if (head == tail_.load(std::memory_order_acquire)) {
+        if (n > 0) dds_write_flush(writer_);
+        return n;
+      }
       if (dds_write(writer_, &slots_[head & mask_]) == DDS_RETCODE_OK) {
         written_.fetch_add(1, std::memory_order_relaxed);
       } else {

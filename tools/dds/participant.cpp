@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -24,6 +25,14 @@ std::string config_path() {
   }
   return ZENITH_DDS_DEFAULT_CONFIG;
 }
+
+namespace {
+
+std::atomic<bool> g_write_batching{false};
+
+}  // namespace
+
+void set_write_batching(bool on) noexcept { g_write_batching.store(on); }
 
 namespace {
 
@@ -52,7 +61,11 @@ void acquire_domain(dds_domainid_t id, const std::string& config_file) {
     throw DdsError(
         fmt::format("DDS domain {}: configuration file {} does not exist", id, config_file));
   }
-  const std::string uri = "file://" + config_file;
+  std::string uri = "file://" + config_file;
+  // Cyclone merges the configurations of a comma-separated list, later ones on top.
+  if (g_write_batching.load())
+    uri += R"(,<CycloneDDS><Domain Id="any"><Internal><WriteBatch>true</WriteBatch></Internal>)"
+           R"(</Domain></CycloneDDS>)";
   const dds_entity_t domain = dds_create_domain(id, uri.c_str());
   check(domain, fmt::format("DDS domain {} with configuration {}", id, config_file));
   reg.domains.emplace(id, std::make_pair(domain, 1));

@@ -19,6 +19,13 @@ inline constexpr dds_domainid_t kMaxDomainId = 232;
 /// tools/dds/cyclonedds-loopback.xml (its absolute path is compiled in).
 std::string config_path();
 
+/// Process-wide, before the process's first participant on a domain: Cyclone's WriteBatch
+/// (one RTPS message, one system call on each side, for what a writer wrote between two
+/// flushes). dds_write then keeps samples until dds_write_flush: AsyncWriter flushes after
+/// each drain, so its batches (its wake_batch) cross in one message instead of one per
+/// sample. For processes whose writers all flush (the plant's and the ACU's in virtual time).
+void set_write_batching(bool on) noexcept;
+
 class Participant {
  public:
   /// Throws DdsError naming the domain and the cause (bad id, missing config file, Cyclone

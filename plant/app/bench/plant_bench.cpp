@@ -57,13 +57,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "zenith-plant-bench: cannot start %s\n", plant_path.c_str());
     return 2;
   }
+  const auto spawned = std::chrono::steady_clock::now();
   control.start(2);
-  const auto wall0 = std::chrono::steady_clock::now();
 
   std::array<std::int32_t, 3> p0{};
   std::uint64_t frames = 0;
   const auto cycles = static_cast<std::int64_t>(sim_seconds * 1e9 / kCycle_ns);
   bus->clock().sleep_until(5'000'000);
+  // The clock starts once the plant is up and time runs: its start-up (exec, loading, building
+  // the model) is printed apart, as the bench's own speed figure does.
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double startup_s = std::chrono::duration<double>(wall0 - spawned).count();
   bus->send(can::encode(can::NmtFrame{can::NmtCommand::kStart, 0}));
   // No frame wakes the master: one wake-up per cycle, at its start, and the frames of the
   // cycle come out of the queue then, in order.
@@ -93,9 +97,9 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::printf(
       "plant in virtual time: %.1f s simulated in %.3f s wall = %.0fx real time "
-      "(%llu frames from the plant, %.1f us per 10 ms cycle)\n",
+      "(%llu frames from the plant, %.1f us per 10 ms cycle; start-up before that %.3f s)\n",
       sim_seconds, wall_s, sim_seconds / wall_s, static_cast<unsigned long long>(frames),
-      wall_s * 1e6 / static_cast<double>(cycles));
+      wall_s * 1e6 / static_cast<double>(cycles), startup_s);
   std::fflush(stdout);
   // Let the last sends go out, leave the bus, then stop the plant (SIGKILL after 5 s).
   bus->clock().sleep_until((cycles + 1) * kCycle_ns);

@@ -151,14 +151,18 @@ TEST(DdsAsyncWriter, ABatchLargerThanTheRingIsCutToIt) {
   EXPECT_EQ(async.wake_batch(), 4u);  // half the ring: the thread works before it fills
 }
 
-TEST(DdsStream, SamplesCrossProcessesOnLoopback) {
+// Every sample, in order, from a publisher in another process; with `batched`, one that
+// uses Cyclone's WriteBatch (set_write_batching), whose samples wait for the AsyncWriter's
+// flush after each batch of ten.
+static void samples_cross_processes(const char* mode) {
   const dds_domainid_t domain = test_domain();
   zd::Participant sub(domain);
   const auto qos = zd::reliable_stream_qos();
   zd::Reader<Ping> reader(sub, zenith_ddstest_Ping_desc, "cross", qos.get());
 
   const std::string domain_arg = std::to_string(domain);
-  const char* argv[] = {ZENITH_DDS_TEST_PUBLISHER, domain_arg.c_str(), "cross", "500", nullptr};
+  const char* argv[] = {
+      ZENITH_DDS_TEST_PUBLISHER, domain_arg.c_str(), "cross", "500", mode, nullptr};
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, const_cast<char**>(argv), environ), 0);
 
@@ -174,6 +178,10 @@ TEST(DdsStream, SamplesCrossProcessesOnLoopback) {
     ASSERT_STREQ(got[i].name, "child");
   }
 }
+
+TEST(DdsStream, SamplesCrossProcessesOnLoopback) { samples_cross_processes(nullptr); }
+
+TEST(DdsStream, BatchedSamplesCrossProcessesOnLoopback) { samples_cross_processes("batched"); }
 
 TEST(DomainLease, LeasesAreExclusiveUntilReleased) {
   std::optional<zd::DomainLease> a(std::in_place, 201, 203);
