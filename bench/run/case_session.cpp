@@ -22,9 +22,10 @@ namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
-// Virtual time: the recorder reads its queue at least this often (its queue holds 8192 frames;
-// the bus carries about 130 frames per 100 ms).
-constexpr std::int64_t kRecordChunkNs = 100 * kMs;
+// Virtual time: the recorder looks at its stop flag at least this often. Its queue (8192
+// frames) cannot overflow meanwhile: the bus wakes it when the queue is half full. Each of its
+// wake-ups holds time for everybody (a 100 ms chunk cost a 640 s pass 6400 of them).
+constexpr std::int64_t kRecordChunkNs = 10'000 * kMs;
 // What a run records per second, about: 13 frames per 10 ms cycle (more with bus load), and
 // telemetry and truth at 100 Hz.
 constexpr std::size_t kFramesPerSecondReserved = 1400, kSamplesPerSecondReserved = 105;

@@ -23,6 +23,11 @@ constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 // An observer is rung when this much waits for it (and by the daemon every few ms): ringing it
 // per frame would cost a system call per frame.
 constexpr std::size_t kObserverRingFill = kSlotRxCapacity / 8;
+// A participant that frames do not wake (its wake filters) is woken when its queue is this
+// full, so that it never loses frames to a deadline set too far: a recorder can sleep until
+// its next command and still read everything (deterministic: the fill depends only on the
+// frames).
+constexpr std::size_t kParticipantRingFill = kSlotRxCapacity / 2;
 
 bool any_match(const CanFilter* filters, std::uint16_t n, std::uint32_t id) noexcept {
   for (std::uint16_t i = 0; i < n; ++i) {
@@ -357,7 +362,9 @@ void SharedTimeline::finish_transmission() noexcept {
         s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_on_frame != 0 &&
         (s.n_wake_filters == 0 || any_match(s.wake_filters, s.n_wake_filters, done.frame.id));
     deliver(s, done.frame, done.ready_ns, wakes);
-    if (wakes) wake(s);
+    if (wakes || (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 &&
+                  s.rx.size() >= kParticipantRingFill))
+      wake(s);
   }
 }
 

@@ -363,11 +363,14 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
   if (closed_) return BusStatus::kClosed;
   if (timeline_.valid() && !virtual_) return observe(out, deadline_ns);
   if (virtual_) {
-    if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
-    const BusStatus s = block_until(deadline_ns, true);
-    if (s == BusStatus::kClosed) return s;
-    // Woken by a frame, or at the deadline with frames that did not wake us: oldest first.
-    return queue_pop(out) ? BusStatus::kOk : BusStatus::kTimeout;
+    for (;;) {
+      if (deadline_ns <= virtual_now_ns_) return BusStatus::kTimeout;
+      const BusStatus s = block_until(deadline_ns, true);
+      if (s == BusStatus::kClosed) return s;
+      // Woken by a frame, by a queue half full, or at the deadline with frames that did not
+      // wake us: oldest first.
+      if (queue_pop(out)) return BusStatus::kOk;
+    }
   }
   WireMessage m;
   for (;;) {
@@ -439,10 +442,12 @@ BusStatus SimBus::SimClock::sleep_until(std::int64_t t_ns) noexcept {
     RealTimeClock real;
     return real.sleep_until(t_ns);
   }
-  if (t_ns <= bus_.virtual_now_ns_) return BusStatus::kOk;
-  if (bus_.closed_) return BusStatus::kClosed;
-  const BusStatus s = bus_.block_until(t_ns, false);
-  return s == BusStatus::kTimeout ? BusStatus::kOk : s;
+  if (bus_.closed_) return t_ns <= bus_.virtual_now_ns_ ? BusStatus::kOk : BusStatus::kClosed;
+  // A queue half full wakes us early (the frames wait in the local queue): sleep on.
+  while (bus_.virtual_now_ns_ < t_ns) {
+    if (bus_.block_until(t_ns, false) == BusStatus::kClosed) return BusStatus::kClosed;
+  }
+  return BusStatus::kOk;
 }
 
 SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path) {

@@ -256,6 +256,42 @@ TEST(SimBusVirtualTime, WakeFiltersQueueOtherFramesWithoutWaking) {
   t.join();
 }
 
+// A recorder that no frame wakes and whose deadline lies far ahead still loses nothing: the bus
+// wakes it when its queue (8192 frames) is half full. Twenty thousand frames, one every 200 µs;
+// the recorder's clock shows it was woken early, and so is a sleep_until (which sleeps on).
+TEST(SimBusVirtualTime, AQueueHalfFullWakesARecorderThatFramesDoNot) {
+  TestDaemon daemon(true);
+  SimBusControl control(daemon.socket_path());
+  SimBus sender(daemon.socket_path(), named("sender")), rec(daemon.socket_path(), named("rec"));
+  const CanFilter none[] = {{0x800, 0x1FFFFFFF}};  // no 11-bit identifier matches
+  ASSERT_EQ(rec.set_wake_filters(none), BusStatus::kOk);
+  control.start(2);
+  constexpr int kFrames = 20000;
+  constexpr std::int64_t kEnd = kFrames * 200'000LL + 10 * kMs;
+  std::thread t([&] {
+    for (int i = 0; i < kFrames; ++i) {
+      sender.clock().sleep_until(static_cast<std::int64_t>(i) * 200'000);
+      EXPECT_EQ(sender.send(frame(0x300, {static_cast<std::uint8_t>(i)})), BusStatus::kOk);
+    }
+    sender.clock().sleep_until(kEnd + kMs);
+  });
+  int got = 0;
+  std::int64_t first_return_ns = -1;
+  TimedFrame f;
+  while (rec.receive(f, kEnd) == BusStatus::kOk) {
+    if (first_return_ns < 0) first_return_ns = rec.clock().now_ns();
+    EXPECT_EQ(f.frame.data[0], static_cast<std::uint8_t>(got)) << "frame " << got;
+    ++got;
+  }
+  EXPECT_EQ(got, kFrames);
+  EXPECT_EQ(rec.stats().rx_overruns, 0u);
+  EXPECT_GT(first_return_ns, 0);
+  EXPECT_LT(first_return_ns, kEnd / 2) << "woken by its queue, long before its deadline";
+  EXPECT_EQ(rec.clock().now_ns(), kEnd);
+  rec.clock().sleep_until(kEnd + kMs);  // meet the sender there, then both go
+  t.join();
+}
+
 TEST(SimBusVirtualTime, ADyingClientLeavesTheBarrier) {
   TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
