@@ -1,8 +1,10 @@
 // zenith-canbus-bench [--frames N] [--sim-seconds S] [--canbus PATH] [--daemon-arg ARG ...]
 //                     [--only floor|latency|throughput|virtual]
 // Figures of the built-in bus for docs/PERFORMANCE.md:
-//  1. real-time send-to-receive latency (median, p99), paced frames, with and without the
-//     frame's own time on the wire;
+//  0. the machine's floor: a process round trip over a Unix socket, and what a thread that
+//     only spins loses per frame-time window;
+//  1. real-time send-to-receive latency (median, p99) of a 1-, a 4- and an 8-byte frame, paced,
+//     with and without the frame's own time on the wire;
 //  2. real-time throughput, back to back;
 //  3. virtual-time speed for the bench's schedule, as simulated seconds per wall second: every
 //     10 ms the controller wakes once and sends SYNC and 3 drive targets, the plant answers
@@ -81,10 +83,11 @@ void process_round_trip(int n) {
       percentile(rtt, 0.5) / 1e3, percentile(rtt, 0.99) / 1e3);
 }
 
-void latency(const std::string& canbus, const std::vector<std::string>& daemon_args, int n) {
+// One frame, `n` times, paced.
+void latency_of(const std::string& canbus, const std::vector<std::string>& daemon_args, int n,
+                const CanFrame& f, const char* what) {
   DaemonProcess daemon(canbus, false, daemon_args);
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), named("rx"));
-  const CanFrame f = frame(0x185, 4, 0x5A);
   const std::int64_t wire_ns = bits_to_ns(frame_bits(f), 1'000'000);
   std::vector<std::int64_t> total, overhead;
   for (int i = 0; i < n; ++i) {
@@ -97,13 +100,21 @@ void latency(const std::string& canbus, const std::vector<std::string>& daemon_a
     overhead.push_back(dt - wire_ns);
     tx.clock().sleep_until(t0 + 500 * kUs);  // paced: measure latency, not queueing
   }
-  fmt::print("real-time latency, {} frames of 4 bytes (wire time {:.1f} us):\n", total.size(),
-             static_cast<double>(wire_ns) / 1e3);
+  fmt::print("real-time latency, {} frames of {} bytes, {} (wire time {:.1f} us):\n", total.size(),
+             f.len, what, static_cast<double>(wire_ns) / 1e3);
   fmt::print("  send to receive: median {:.1f} us, p99 {:.1f} us, max {:.1f} us\n",
              percentile(total, 0.5) / 1e3, percentile(total, 0.99) / 1e3,
              percentile(total, 1.0) / 1e3);
   fmt::print("  beyond the wire time: median {:.1f} us, p99 {:.1f} us\n",
              percentile(overhead, 0.5) / 1e3, percentile(overhead, 0.99) / 1e3);
+}
+
+// The frames of the 10 ms loop by length: SYNC with its counter, an encoder's position, a
+// drive's status (at 1 Mbit/s an 8-byte frame alone is on the wire for over 100 µs).
+void latency(const std::string& canbus, const std::vector<std::string>& daemon_args, int n) {
+  latency_of(canbus, daemon_args, n, frame(0x080, 1, 0x01), "SYNC");
+  latency_of(canbus, daemon_args, n, frame(0x185, 4, 0x5A), "encoder TPDO");
+  latency_of(canbus, daemon_args, n, frame(0x281, 8, 0x33), "drive TPDO");
 }
 
 void throughput(const std::string& canbus, const std::vector<std::string>& daemon_args, int n) {
