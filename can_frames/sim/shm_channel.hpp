@@ -42,8 +42,8 @@ struct ChannelHeader {
   std::int64_t timer_lead_ns = 0;
   /// Rung by the daemon; its `hint` is unused.
   Doorbell client_bell;
-  alignas(64) std::atomic<std::int32_t> spinning_cpu{
-      -1};                                           ///< where it spins now, -1 when it does not
+  /// Where the client spins now, -1 when it does not.
+  alignas(64) std::atomic<std::int32_t> spinning_cpu{-1};
   alignas(64) std::atomic<std::uint32_t> closed{0};  ///< the daemon dropped us or ended
   /// The daemon has messages the ring could not take: ring its bell after reading.
   std::atomic<std::uint32_t> backlog{0};

@@ -81,7 +81,7 @@ class SimBus final : public Bus {
   bool daemon_gone() noexcept;
   // Virtual time: blocks in our slot (advancing the timeline if we are the last to block) until
   // woken. Every frame delivered meanwhile, the waking one last, goes to the local queue. kOk
-  // when a frame woke us, kTimeout at t_ns.
+  // when a frame woke us, kTimeout at t_ns or earlier when our queue was half full.
   BusStatus block_until(std::int64_t t_ns, bool frame_wakes) noexcept;
   void note_frame(const WireMessage& m) noexcept;
   void note_entry(const RxEntry& e) noexcept;  ///< the same for a frame from our slot
