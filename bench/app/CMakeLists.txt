@@ -9,7 +9,7 @@ add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp replay_command.cp
                             import_command.cpp report_tool.cpp)
 target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_bench_replay_run
                                            zenith_can_log zenith_yaml_reader
-                                           CLI11::CLI11 fmt::fmt zenith_warnings)
+                                           zenith_process CLI11::CLI11 fmt::fmt zenith_warnings)
 target_compile_definitions(zenith-bench PRIVATE
   ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
   ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"

@@ -34,6 +34,7 @@
 #include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
 #include "bench/run/summary_json.hpp"
+#include "tools/process/heap_retention.hpp"
 
 namespace {
 
@@ -59,6 +60,7 @@ void on_signal(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
   CLI::App app{"zenith-bench: test cases for the antenna control unit"};
   app.require_subcommand(1);
   std::vector<std::string> paths;

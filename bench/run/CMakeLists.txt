@@ -2,7 +2,7 @@
 add_library(zenith_bench_run
   case_run.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
   child_process.cpp command_sender.cpp comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp bus_flood.cpp
-  os_floor.cpp summary_json.cpp junit_xml.cpp)
+  os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_run
   PUBLIC zenith_bench_cases zenith_acu zenith_plant_truth zenith_can_sim zenith_dds

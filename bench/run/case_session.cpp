@@ -10,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "bench/run/huge_pages.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/placement.hpp"
 #include "can_frames/bus/real_time_clock.hpp"
@@ -32,6 +33,10 @@ constexpr std::size_t kFramesPerSecondReserved = 1400, kSamplesPerSecondReserved
 // Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
 // and the controller (their --dds-batch): 100 ms of case time, a few milliseconds of wall time.
 constexpr int kVirtualDdsBatch = 10;
+// Virtual time: how often the DDS thread takes truth and telemetry out of the readers (wall
+// time). Samples left in a reader until the end grow its cache by 85 MB per 640 s pass, page by
+// page, in Cyclone's receive thread; taken while the run goes, their memory is reused.
+constexpr auto kVirtualDdsTakePeriod = std::chrono::milliseconds(20);
 using std::chrono::steady_clock;
 
 std::string describe_exit(int status) {
@@ -107,8 +112,13 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   data_.frames.reserve(seconds * kFramesPerSecondReserved);
   telemetry_raw_.reserve(seconds * kSamplesPerSecondReserved);
   truth_raw_.reserve(seconds * kSamplesPerSecondReserved);
-  if (!virtual_) {
-    capture_ = std::thread([this] { capture_loop(); });
+  advise_huge_pages(data_.frames);
+  advise_huge_pages(telemetry_raw_);
+  advise_huge_pages(truth_raw_);
+  if (virtual_) {
+    dds_taker_ = std::jthread([this](const std::stop_token& stop) { dds_take_loop(stop); });
+  } else {
+    capture_ = std::jthread([this](const std::stop_token& stop) { capture_loop(stop); });
     if (c.load.any()) {
       load_ = std::make_unique<LoadProcesses>(c.load, c.duration_s, o.dds_domain, o.dir);
       notes_.insert(notes_.end(), load_->started().begin(), load_->started().end());
@@ -174,8 +184,10 @@ CaseSession::~CaseSession() {
     }
     acu_->stop();
   }
-  stop_capture_ = true;
-  if (capture_.joinable()) capture_.join();
+  for (std::jthread* t : {&capture_, &dds_taker_}) {
+    t->request_stop();
+    if (t->joinable()) t->join();
+  }
   keeper_.reset();
   plant_.reset();
 }
@@ -194,10 +206,10 @@ void CaseSession::throw_if_exited(const char* what) {
   }
 }
 
-void CaseSession::capture_loop() {
+void CaseSession::capture_loop(const std::stop_token& stop) {
   can::TimedFrame f;
   std::vector<can::TimedFrame> batch;
-  while (!stop_capture_.load()) {
+  while (!stop.stop_requested()) {
     const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
     if (st == can::BusStatus::kOk) {
       if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
@@ -209,6 +221,19 @@ void CaseSession::capture_loop() {
       return;  // the bus ended: run_until notices the processes going
     }
   }
+}
+
+void CaseSession::dds_take_loop(const std::stop_token& stop) {
+  while (!stop.stop_requested()) {
+    std::this_thread::sleep_for(kVirtualDdsTakePeriod);
+    take_dds();
+  }
+}
+
+void CaseSession::take_dds() {
+  const std::lock_guard<std::mutex> lock(dds_mutex_);
+  telemetry_.take(telemetry_raw_, 1'000'000);
+  truth_.take(truth_raw_, 1'000'000);
 }
 
 void CaseSession::wait_for_plant() {
@@ -325,9 +350,7 @@ void CaseSession::run_until(std::int64_t t) {
     const std::int64_t remaining = t - now();
     if (remaining <= 0) return;
     clock.sleep_until(bus_now() + std::min<std::int64_t>(remaining, 100 * kMs));
-    // Keep the DDS queues short while time runs.
-    telemetry_.take(telemetry_raw_, 1'000'000);
-    truth_.take(truth_raw_, 1'000'000);
+    take_dds();  // keep the DDS queues short while time runs
   }
 }
 
@@ -380,8 +403,8 @@ Collected& CaseSession::finish() {
   const std::int64_t end = bus_now();
   const bool acu_alive = acu_ && !acu_->exited();
   for (;;) {
-    telemetry_.take(telemetry_raw_, 1'000'000);
-    truth_.take(truth_raw_, 1'000'000);
+    take_dds();
+    const std::lock_guard<std::mutex> lock(dds_mutex_);
     const bool t_ok =
         !acu_alive || (!telemetry_raw_.empty() && telemetry_raw_.back().t_ns + 20 * kMs >= end);
     // The controller still produces SYNC, so the plant has published up to the last cycle.
@@ -389,8 +412,14 @@ Collected& CaseSession::finish() {
     if ((t_ok && p_ok) || steady_clock::now() > deadline) break;
     telemetry_.wait(std::chrono::milliseconds(20));
   }
-  data_.telemetry = telemetry_raw_;
-  data_.truth = truth_raw_;
+  {
+    const std::lock_guard<std::mutex> lock(dds_mutex_);
+    // Moved, not copied: 80 MB for a 640 s pass, and a page fault per 4 KiB of the copy.
+    data_.telemetry = std::move(telemetry_raw_);
+    data_.truth = std::move(truth_raw_);
+    telemetry_raw_.clear();
+    truth_raw_.clear();
+  }
   for (auto& t : data_.telemetry) t.t_ns -= t0_ns_;
   for (auto& t : data_.truth) t.t_ns -= t0_ns_;
   if (!virtual_) {
@@ -405,7 +434,7 @@ Collected& CaseSession::finish() {
     }
     flood_.reset();
     load_.reset();
-    stop_capture_ = true;
+    capture_.request_stop();
     if (capture_.joinable()) capture_.join();
   }
   return data_;

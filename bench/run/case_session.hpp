@@ -65,8 +65,8 @@ class CaseSession {
   void crash_controller();
   /// Starts the controller (again) and waits until it has joined the bus.
   void start_controller();
-  /// Collects the DDS data up to now, in case time, and ends the load. The session stays
-  /// usable.
+  /// Collects the DDS data up to now, in case time, and ends the load. Once: the samples move
+  /// into the result. The session stays usable (time can run on, and it shuts down as usual).
   Collected& finish();
   /// What happened that the metrics do not show: placement applied or refused, load started.
   const std::vector<std::string>& notes() const { return notes_; }
@@ -74,7 +74,10 @@ class CaseSession {
  private:
   void wait_for_plant();
   void wait_for_controller();
-  void capture_loop();
+  void capture_loop(const std::stop_token& stop);
+  void dds_take_loop(const std::stop_token& stop);
+  /// Appends what the truth and telemetry readers hold (under dds_mutex_).
+  void take_dds();
   void throw_if_exited(const char* what);
   void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
@@ -96,18 +99,22 @@ class CaseSession {
   std::unique_ptr<ChildProcess> plant_, acu_;
   std::int64_t t0_ns_ = 0;  ///< bus time of case time 0
   int acu_starts_ = 0;
-  // Real time: the recording thread and what it saw.
-  std::thread capture_;
-  std::atomic<bool> stop_capture_{false};
+  // Real time: what the recording thread saw.
   std::atomic<int> heartbeats_{0};
   std::atomic<std::int64_t> bus_bits_{0};
   std::unique_ptr<LoadProcesses> load_;
   std::unique_ptr<BusFlood> flood_;
   std::vector<std::string> notes_;
   std::mutex frames_mutex_;
+  std::mutex dds_mutex_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;
   std::vector<zenith_plant_PlantTruth> truth_raw_;
   Collected data_;
+  // Last, so that they stop (jthread: stop, then join) before what they use goes, also when the
+  // constructor throws. Real time: the recording thread. Virtual time: a thread that takes truth
+  // and telemetry while the run goes (kVirtualDdsTakePeriod).
+  std::jthread capture_;
+  std::jthread dds_taker_;
 };
 
 }  // namespace zenith::bench

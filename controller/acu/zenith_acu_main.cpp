@@ -25,6 +25,7 @@
 #include "controller/config/acu_config.hpp"
 #include "controller/realtime/realtime_setup.hpp"
 #include "tools/dds/participant.hpp"
+#include "tools/process/heap_retention.hpp"
 #include "tools/process/stop_signal.hpp"
 
 namespace {
@@ -90,6 +91,7 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
 }  // namespace
 
 int main(int argc, char** argv) {
+  zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
   CLI::App app{"zenith-acu: the antenna control unit (CANopen master, 10 ms workspace loop)"};
   std::string uri, config_path, mode;
   int dds_domain = 0, wait_readers = 0;

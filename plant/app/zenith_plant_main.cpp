@@ -20,6 +20,7 @@
 #include "plant/app/plant_setup.hpp"
 #include "plant/truth/truth_publisher.hpp"
 #include "tools/dds/participant.hpp"
+#include "tools/process/heap_retention.hpp"
 #include "tools/process/memory_lock.hpp"
 #include "tools/process/stop_signal.hpp"
 
@@ -59,6 +60,7 @@ void print_setup(const plant::PlantSetup& s, const std::string& uri, std::option
 }  // namespace
 
 int main(int argc, char** argv) {
+  zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
   CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
   std::string uri, config_path;
   std::optional<std::uint64_t> seed;

@@ -1,5 +1,6 @@
 // zenith-bench as a process: no child outlives it, whether it is interrupted (Ctrl-C: the
-// summary is still written, exit 2) or killed (the children's parent-death signal).
+// summary is still written, exit 2) or killed (the children's parent-death signal); a child
+// that cannot start is the case's error, not the bench's crash.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -32,10 +33,11 @@ trajectory: {kind: hold, az_deg: 0, el_deg: 70}
 plant: {profile: ideal}
 )";
 
-pid_t spawn_bench(const std::filesystem::path& dir) {
+pid_t spawn_bench(const std::filesystem::path& dir, std::vector<std::string> extra = {}) {
   std::vector<std::string> args{
       ZENITH_BENCH_PATH,      "run",        (dir / "long.yaml").string(), "--out",
       (dir / "out").string(), "--no-report"};
+  args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -123,6 +125,25 @@ TEST(BenchProcess, KilledItLeavesNoChildBehind) {
   int status = 0;
   ASSERT_EQ(waitpid(bench, &status, 0), bench);
   EXPECT_TRUE(all_gone(kids, 20s));
+}
+
+TEST(BenchProcess, APlantThatCannotStartIsTheCasesErrorInBothTimeModes) {
+  // The session's threads (the recorder in real time, the DDS taker in virtual time) are
+  // running when the plant's exit is noticed: they must stop cleanly, not std::terminate.
+  for (const std::string time : {"virtual", "realtime"}) {
+    const auto dir = test_dir();
+    write_file(dir / "long.yaml", kLongCase);
+    const pid_t bench = spawn_bench(dir, {"--plant", "/bin/false", "--time", time});
+    int status = 0;
+    ASSERT_EQ(waitpid(bench, &status, 0), bench);
+    ASSERT_TRUE(WIFEXITED(status)) << time << ": ended by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 2) << time;
+    std::ifstream summary(dir / "out" / "summary.json");
+    std::stringstream text;
+    text << summary.rdbuf();
+    EXPECT_NE(text.str().find("zenith-plant exited at start"), std::string::npos)
+        << time << ": " << text.str();
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // What a hand-over between two processes costs on this machine, the figure that decides how
 // virtual time is scheduled (docs/decisions.md): a system call, a ping-pong through a futex
 // (the waiter sleeps), and a ping-pong by spinning on a shared word, on one CPU and on two.
+// Also a page fault on fresh memory: what a heap that is trimmed and touched again costs.
 #include <linux/futex.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -60,6 +61,20 @@ double ping_pong(bool sleep_in_futex, int cpu_parent, int cpu_child, int rounds)
   return us;
 }
 
+// Touches 64 MiB of fresh anonymous memory, one write per 4 KiB page: µs per fault.
+double page_fault_us() {
+  constexpr std::size_t kBytes = std::size_t{64} << 20, kPage = 4096;
+  void* p = ::mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) return -1.0;
+  ::madvise(p, kBytes, MADV_NOHUGEPAGE);  // one fault per small page, as a trimmed heap takes
+  auto* bytes = static_cast<volatile char*>(p);
+  const double start = now_s();
+  for (std::size_t i = 0; i < kBytes; i += kPage) bytes[i] = 1;
+  const double us = (now_s() - start) / static_cast<double>(kBytes / kPage) * 1e6;
+  ::munmap(p, kBytes);
+  return us;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,6 +87,7 @@ int main(int argc, char** argv) {
   double start = now_s();
   for (int i = 0; i < calls; ++i) ::syscall(SYS_getppid);
   std::printf("a system call (getppid): %.2f us\n", (now_s() - start) / calls * 1e6);
+  std::printf("a page fault on fresh memory: %.2f us\n", page_fault_us());
   const int cpus = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
   std::printf("futex ping-pong, one CPU: %.2f us per hand-over\n", ping_pong(true, 0, 0, rounds));
   if (cpus >= 2) {
