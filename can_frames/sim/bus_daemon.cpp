@@ -78,6 +78,10 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
     throw BusError(fmt::format("zenith-canbus: --bitrate {}: expected 10000..1000000 bit/s",
                                options_.bitrate_bps));
   }
+  if (options_.spin_ns == DaemonOptions::kModeDefaultSpin) {
+    options_.spin_ns =
+        options_.virtual_time ? DaemonOptions::kVirtualTimeSpinNs : DaemonOptions::kRealTimeSpinNs;
+  }
   if (options_.spin_ns < 0 || options_.spin_ns > kMaxWaitTuningNs || options_.timer_lead_ns < 0 ||
       options_.timer_lead_ns > kMaxWaitTuningNs) {
     throw BusError("zenith-canbus: --spin-us and --timer-lead-us: expected 0..10000");

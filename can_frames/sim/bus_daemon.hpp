@@ -43,8 +43,12 @@ struct DaemonOptions {
   bool verbose = false;  ///< client joins and leaves on stderr
   /// The clients' waits spin this long before sleeping (the daemon's advice; the daemon itself
   /// only spins to a precise deadline). Bounded: on two cores with three processes, spinning
-  /// takes the CPU from the one that has work.
-  std::int64_t spin_ns = 50'000;
+  /// takes the CPU from the one that has work. kModeDefaultSpin: 50 µs in real time, 200 µs in
+  /// virtual time, where the lockstep pair hands over to each other and nothing else needs the
+  /// CPUs (docs/PERFORMANCE.md: a 640 s pass 7 % faster than with 50 µs, 4 % than with 500 µs).
+  std::int64_t spin_ns = kModeDefaultSpin;
+  static constexpr std::int64_t kModeDefaultSpin = -1;
+  static constexpr std::int64_t kRealTimeSpinNs = 50'000, kVirtualTimeSpinNs = 200'000;
   /// Real time: wake this long before an end of transmission and spin to it (timer precision).
   std::int64_t timer_lead_ns = 40'000;
 };

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "can_frames/sim/bus_daemon.hpp"
 #include "tools/process/memory_lock.hpp"
@@ -32,11 +33,11 @@ int main(int argc, char** argv) {
   bool lock_memory = false;
   app.add_flag("--lock-memory", lock_memory,
                "mlockall: no page faults under memory pressure (a refusal is a warning)");
-  std::int64_t spin_us = options.spin_ns / 1000, lead_us = options.timer_lead_ns / 1000;
+  std::optional<std::int64_t> spin_us;
+  std::int64_t lead_us = options.timer_lead_ns / 1000;
   app.add_option("--spin-us", spin_us,
                  "the clients' waits spin this long before sleeping (virtual time: the "
-                 "participants')")
-      ->capture_default_str();
+                 "participants'); default 50 in real time, 200 in virtual time");
   app.add_option("--timer-lead-us", lead_us,
                  "real time: the daemon and the receivers wake this early before an end of "
                  "transmission and spin to it")
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
     std::cerr << "zenith-canbus: " << e.what() << "\n";
     return 2;
   }
-  options.spin_ns = spin_us * 1000;
+  if (spin_us) options.spin_ns = *spin_us * 1000;
   options.timer_lead_ns = lead_us * 1000;
   try {
     zenith::can::sim::BusDaemon daemon(options);

@@ -43,6 +43,9 @@ class SimBus final : public Bus {
   BusStatus receive(TimedFrame& out, std::int64_t deadline_ns) noexcept override;
   BusStatus set_filters(std::span<const CanFilter> filters) noexcept override;
   BusStats stats() const noexcept override { return stats_; }
+  /// How long its waits spin before they sleep: the daemon's advice (zenith-canbus --spin-us;
+  /// 0 for an observer, or on one CPU).
+  std::int64_t spin_ns() const noexcept { return spin_ns_; }
   Clock& clock() noexcept override { return clock_; }
   const std::string& uri() const noexcept override { return uri_; }
 

@@ -1,6 +1,7 @@
 // Multi-process tests of the built-in bus: a real zenith-canbus process, clients in threads
 // (and, for the dying-client test, in a child process).
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -436,6 +437,24 @@ TEST(SimBusDaemon, RefusesASharedDirectory) {
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+TEST(SimBusDaemon, WaitsSpinLongerInVirtualTimeUnlessTold) {
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  if (sched_getaffinity(0, sizeof(cpus), &cpus) != 0 || CPU_COUNT(&cpus) < 2)
+    GTEST_SKIP() << "on one CPU nobody spins";
+  struct Case {
+    bool virtual_time;
+    std::vector<std::string> args;
+    std::int64_t spin_ns;
+  };
+  for (const Case& c : {Case{false, {}, 50'000}, Case{true, {}, 200'000},
+                        Case{true, {"--spin-us", "20"}, 20'000}}) {
+    DaemonProcess daemon(ZENITH_CANBUS_PATH, c.virtual_time, c.args);
+    SimBus bus(daemon.socket_path(), named("node"));
+    EXPECT_EQ(bus.spin_ns(), c.spin_ns) << (c.virtual_time ? "virtual" : "real") << " time";
+  }
 }
 
 TEST(SimBusDaemon, ShutsDownOnRequest) {
