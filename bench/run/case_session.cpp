@@ -404,12 +404,16 @@ Collected& CaseSession::finish() {
   const bool acu_alive = acu_ && !acu_->exited();
   for (;;) {
     take_dds();
-    const std::lock_guard<std::mutex> lock(dds_mutex_);
-    const bool t_ok =
-        !acu_alive || (!telemetry_raw_.empty() && telemetry_raw_.back().t_ns + 20 * kMs >= end);
-    // The controller still produces SYNC, so the plant has published up to the last cycle.
-    const bool p_ok = !truth_raw_.empty() && truth_raw_.back().t_ns + 20 * kMs >= end;
-    if ((t_ok && p_ok) || steady_clock::now() > deadline) break;
+    bool complete = false;
+    {
+      const std::lock_guard<std::mutex> lock(dds_mutex_);
+      const bool t_ok =
+          !acu_alive || (!telemetry_raw_.empty() && telemetry_raw_.back().t_ns + 20 * kMs >= end);
+      // The controller still produces SYNC, so the plant has published up to the last cycle.
+      const bool p_ok = !truth_raw_.empty() && truth_raw_.back().t_ns + 20 * kMs >= end;
+      complete = t_ok && p_ok;
+    }
+    if (complete || steady_clock::now() > deadline) break;
     telemetry_.wait(std::chrono::milliseconds(20));
   }
   {

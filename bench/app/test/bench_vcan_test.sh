@@ -19,15 +19,35 @@ fi
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 name=$(sed -n 's/^name: *//p' "$case_file")
-"$bench" run "$case_file" --bus "socketcan:$iface" --no-report --out "$d" 2>&1 | tee "$d/bench.txt"
-status=${PIPESTATUS[0]}
 run=$d/$name
-if [ "$status" -ne 0 ]; then
+
+# True when the controller overran more than a fifth of its cycles: under software emulation
+# the host's load decides that (a slow phase: 475 of 1606 cycles, and the case failed; usual:
+# about 180), and such a run does not say whether the function works.
+starved() {
+  local line cycles overruns
+  line=$(grep -o 'shut down after [0-9]* cycles ([0-9]* overruns' "$run/controller.stderr" 2>/dev/null)
+  [ -n "$line" ] || return 1
+  cycles=$(echo "$line" | awk '{print $4}')
+  overruns=$(echo "$line" | awk '{print $6}' | tr -d '(')
+  [ "$cycles" -gt 0 ] && [ $((overruns * 5)) -gt "$cycles" ]
+}
+
+attempts=3
+for attempt in $(seq "$attempts"); do
+  rm -rf "${d:?}"/*
+  "$bench" run "$case_file" --bus "socketcan:$iface" --no-report --out "$d" 2>&1 | tee "$d/bench.txt"
+  status=${PIPESTATUS[0]}
+  [ "$status" -ne 0 ] || break
   for f in controller.stderr plant.stderr; do
     [ ! -s "$run/$f" ] || { echo "--- $f"; tail -n 20 "$run/$f"; }
   done
-  fail "zenith-bench run exit $status"
-fi
+  if starved && [ "$attempt" -lt "$attempts" ]; then
+    echo "attempt $attempt of $attempts: the controller was starved by the emulator; again"
+    continue
+  fi
+  fail "zenith-bench run exit $status (attempt $attempt of $attempts)"
+done
 
 # The summary: SocketCAN was the bus, every criterion was evaluated and passed.
 /usr/bin/python3 - "$d/summary.json" "socketcan:$iface" <<'PY' || fail "summary.json"
