@@ -46,7 +46,7 @@ if(ZENITH_BUILD_TESTS)
   add_test(NAME bench_vcan
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/bench_vcan_test.sh $<TARGET_FILE:zenith-bench>
                    ${CMAKE_CURRENT_SOURCE_DIR}/test/vcan/emulated-step-response.yaml)
-  set_tests_properties(bench_vcan PROPERTIES LABELS vcan TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+  set_tests_properties(bench_vcan PROPERTIES LABELS vcan TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
 endif()
 
 # Every case of the catalogue is a CTest test, labelled "bench" and with its tags. Real-time

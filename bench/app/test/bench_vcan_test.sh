@@ -21,10 +21,12 @@ trap 'rm -rf "$d"' EXIT
 name=$(sed -n 's/^name: *//p' "$case_file")
 run=$d/$name
 
-# True when the controller overran more than a fifth of its cycles: under software emulation
-# the host's load decides that (a slow phase: 475 of 1606 cycles, and the case failed; usual:
-# about 180), and such a run does not say whether the function works.
+# True when the emulator, not the function, decided the run: the controller overran more than a
+# fifth of its cycles (a slow phase of the host: 387-595 of about 1700, and the slew settled
+# late; usual: 200-290), or it did not reach its pointing state within the bench's 30 s start-up
+# (seen once in a slow phase). Under software emulation the host's load decides both.
 starved() {
+  grep -q 'was not ready for commands within' "$d/bench.txt" && return 0
   local line cycles overruns
   line=$(grep -o 'shut down after [0-9]* cycles ([0-9]* overruns' "$run/controller.stderr" 2>/dev/null)
   [ -n "$line" ] || return 1
@@ -33,7 +35,7 @@ starved() {
   [ "$cycles" -gt 0 ] && [ $((overruns * 5)) -gt "$cycles" ]
 }
 
-attempts=3
+attempts=4
 for attempt in $(seq "$attempts"); do
   rm -rf "${d:?}"/*
   "$bench" run "$case_file" --bus "socketcan:$iface" --no-report --out "$d" 2>&1 | tee "$d/bench.txt"
