@@ -208,7 +208,6 @@ void CaseSession::throw_if_exited(const char* what) {
 
 void CaseSession::capture_loop(const std::stop_token& stop) {
   can::TimedFrame f;
-  std::vector<can::TimedFrame> batch;
   while (!stop.stop_requested()) {
     const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
     if (st == can::BusStatus::kOk) {

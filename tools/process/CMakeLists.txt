@@ -8,11 +8,9 @@ if(ZENITH_BUILD_TESTS)
   target_include_directories(heap_retention_probe PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(heap_retention_probe PRIVATE -fno-sanitize=all)
   target_link_options(heap_retention_probe PRIVATE -fno-sanitize=all)
-endif()
-zenith_add_test(zenith_process_test
-  SOURCES test/heap_retention_test.cpp
-  LABELS unit)
-if(ZENITH_BUILD_TESTS)
+  zenith_add_test(zenith_process_test
+    SOURCES test/heap_retention_test.cpp
+    LABELS unit)
   target_compile_definitions(zenith_process_test
     PRIVATE ZENITH_HEAP_PROBE="$<TARGET_FILE:heap_retention_probe>")
   add_dependencies(zenith_process_test heap_retention_probe)
