@@ -137,12 +137,12 @@ inline constexpr auto kMetricNames = std::to_array<std::string_view>(
      "estimation_error_rms_deg", "track_error_rms_deg", "track_error_max_deg",
      // timing, from the bus
      "sync_period_mean_us", "sync_period_p50_us", "sync_jitter_p50_us", "sync_jitter_p99_us",
-     "sync_jitter_p999_us", "sync_jitter_max_us", "sync_lost", "target_latency_p99_us",
-     "target_latency_max_us", "targets_missed", "encoder_age_p99_us", "encoder_age_max_us",
-     "bus_load",
+     "sync_jitter_p999_us", "sync_jitter_max_us", "sync_lost", "sync_stamp_missing",
+     "sync_stamp_error_max_us", "target_latency_p99_us", "target_latency_max_us", "targets_missed",
+     "encoder_age_p99_us", "encoder_age_max_us", "bus_load",
      // timing, from the controller's telemetry
      "wake_latency_p99_us", "wake_latency_max_us", "compute_p99_us", "compute_max_us",
-     "deadline_misses", "telemetry_lost",
+     "deadline_misses", "telemetry_lost", "loop_page_faults",
      // the operating system's floor (cyclictest, real-time cases)
      "os_latency_p50_us", "os_latency_p99_us", "os_latency_p999_us", "os_latency_max_us",
      // faults and limits

@@ -24,14 +24,15 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d,
   tel << "seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,est_x,est_y,est_z,"
          "est_valid,error_norm_deg,target1_rad,target2_rad,target3_rad,alpha1_rad,alpha2_rad,"
          "alpha3_rad,beta1_rad,beta2_rad,beta3_rad,faults,reaction,compute_ns,input_wait_ns,"
-         "wake_latency_ns,beta_age_ns,sync_bus_s\n";
-  // The bus time of the SYNC each cycle sent, as the bench's recorder saw it (empty: lost).
+         "wake_latency_ns,beta_age_ns,sync_bus_s,acu_sync_bus_s,page_faults\n";
+  // The bus time of the SYNC each cycle sent, as the bench's recorder saw it (empty: lost), and
+  // as the controller stamped it (empty: it did not see it on the bus).
   const std::vector<std::int64_t> sync = sync_bus_times(d);
   for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
     const auto& t = d.telemetry[i];
     tel << fmt::format(
         "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},{:.9f},"
-        "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{}\n",
+        "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{},{},{}\n",
         t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
         t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
         t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
@@ -39,7 +40,10 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d,
         t.target_rad[2], t.alpha_rad[0], t.alpha_rad[1], t.alpha_rad[2], t.beta_rad[0],
         t.beta_rad[1], t.beta_rad[2], t.faults, t.reaction, t.compute_ns, t.input_wait_ns,
         t.wake_latency_ns, t.beta_age_ns,
-        sync[i] < 0 ? std::string() : fmt::format("{:.6f}", static_cast<double>(sync[i]) * 1e-9));
+        sync[i] < 0 ? std::string() : fmt::format("{:.6f}", static_cast<double>(sync[i]) * 1e-9),
+        t.sync_bus_ns == 0 ? std::string()
+                           : fmt::format("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9),
+        t.page_faults);
   }
   std::ofstream truth(dir / "truth.csv");
   truth << "seq,t_s,x,y,z,az_deg,el_deg,site_x,site_y,site_z,site_az_deg,site_el_deg,"

@@ -108,11 +108,18 @@ void telemetry_counts(const Collected& d, std::map<std::string, double>& m) {
 void controller_timing(const Collected& d, std::int64_t from, std::int64_t to,
                        std::map<std::string, double>& m) {
   std::vector<double> wake_us, compute_us;
+  const zenith_acu_AcuTelemetry* first = nullptr;
+  const zenith_acu_AcuTelemetry* last = nullptr;
   for (const auto& t : d.telemetry) {
     if (t.t_ns < from || t.t_ns >= to || t.t_ns < 1 * kS) continue;
     wake_us.push_back(static_cast<double>(t.wake_latency_ns) * 1e-3);
     compute_us.push_back(static_cast<double>(t.compute_ns) * 1e-3);
+    if (first == nullptr) first = &t;
+    last = &t;
   }
+  // After the first second (start-up touches its memory once), from the loop thread's count.
+  if (first != nullptr)
+    m["loop_page_faults"] = static_cast<double>(last->page_faults - first->page_faults);
   m["wake_latency_p99_us"] = quantile(wake_us, 0.99);
   m["wake_latency_max_us"] = max_of(wake_us);
   m["compute_p99_us"] = quantile(compute_us, 0.99);
@@ -125,10 +132,17 @@ void sync_timing(const Collected& d, std::int64_t from, std::int64_t to,
                  std::map<std::string, double>& m) {
   const std::vector<std::int64_t> sync = sync_bus_times(d);
   std::vector<double> jitter_us, periods_us;
-  double lost = 0;
+  double lost = 0, stamp_missing = 0, stamp_error_us = 0;
   for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
     const auto& t = d.telemetry[i];
     if (t.t_ns < from || t.t_ns >= to || t.t_ns <= 1 * kS) continue;  // the first second: start-up
+    // The controller's own stamp (its SYNC's echo) against the bench's recorder.
+    if ((t.sync_bus_ns != 0) != (sync[i] >= 0)) {
+      ++stamp_missing;
+    } else if (sync[i] >= 0) {
+      stamp_error_us =
+          std::max(stamp_error_us, std::abs(static_cast<double>(t.sync_bus_ns - sync[i])) * 1e-3);
+    }
     if (sync[i] < 0) {
       ++lost;
       continue;
@@ -148,7 +162,11 @@ void sync_timing(const Collected& d, std::int64_t from, std::int64_t to,
     m["sync_period_mean_us"] = sum / static_cast<double>(periods_us.size());
   }
   m["sync_period_p50_us"] = quantile(periods_us, 0.50);
-  if (!d.telemetry.empty()) m["sync_lost"] = lost;
+  if (!d.telemetry.empty()) {
+    m["sync_lost"] = lost;
+    m["sync_stamp_missing"] = stamp_missing;
+    m["sync_stamp_error_max_us"] = stamp_error_us;
+  }
 }
 
 // From bus timestamps: each drive's target after each SYNC, the encoders' age, the load.

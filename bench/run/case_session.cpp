@@ -434,7 +434,10 @@ Collected& CaseSession::finish() {
     telemetry_raw_.clear();
     truth_raw_.clear();
   }
-  for (auto& t : data_.telemetry) t.t_ns -= t0_ns_;
+  for (auto& t : data_.telemetry) {
+    t.t_ns -= t0_ns_;
+    if (t.sync_bus_ns != 0) t.sync_bus_ns -= t0_ns_;  // 0: no SYNC seen, stays 0
+  }
   for (auto& t : data_.truth) t.t_ns -= t0_ns_;
   if (!virtual_) {
     if (load_) {

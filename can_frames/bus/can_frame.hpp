@@ -36,6 +36,9 @@ constexpr bool is_valid(const CanFrame& f) noexcept {
 struct TimedFrame {
   CanFrame frame;
   std::int64_t t_ns = 0;
+  /// Our own frame echoed back (BusOptions::receive_own_frames): SocketCAN's MSG_CONFIRM, the
+  /// built-in bus's own-frame flag. Its t_ns is when it was on the bus.
+  bool own = false;
 };
 
 }  // namespace zenith::can

@@ -171,6 +171,7 @@ void BusDaemon::deliver(const InFlight& t) {
     if (!receives(*c, t.client, t.frame)) continue;
     ++c->rx_frames;
     m.arg = static_cast<std::int64_t>(c->overruns);
+    m.flags = c->id == t.client ? kFrameOwn : 0;
     queue_to(*c, m);
   }
 }

@@ -332,9 +332,9 @@ bool SharedTimeline::receives(const TimelineSlot& s, std::uint32_t sender,
 }
 
 void SharedTimeline::deliver(TimelineSlot& s, const CanFrame& f, std::int64_t t_ns,
-                             bool wakes) noexcept {
+                             std::uint32_t flags) noexcept {
   ++s.rx_frames;
-  const RxEntry e{f, t_ns, wakes ? 1u : 0u, static_cast<std::uint32_t>(s.overruns)};
+  const RxEntry e{f, t_ns, flags, static_cast<std::uint32_t>(s.overruns)};
   if (!s.rx.push(e)) {
     ++s.overruns;  // the receiver slept through more frames than its queue holds: counted
     return;
@@ -361,7 +361,8 @@ void SharedTimeline::finish_transmission() noexcept {
     const bool wakes =
         s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_on_frame != 0 &&
         (s.n_wake_filters == 0 || any_match(s.wake_filters, s.n_wake_filters, done.frame.id));
-    deliver(s, done.frame, done.ready_ns, wakes);
+    deliver(s, done.frame, done.ready_ns,
+            (wakes ? kRxWakes : 0u) | (s.client_id == done.client_id ? kRxOwn : 0u));
     if (wakes || (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 &&
                   s.rx.size() >= kParticipantRingFill))
       wake(s);

@@ -58,10 +58,15 @@ struct TxEntry {
   std::int64_t ready_ns = 0;
 };
 
+enum RxFlags : std::uint32_t {
+  kRxWakes = 1,  ///< the frame that ended the receiver's wait
+  kRxOwn = 2,    ///< the receiver sent it (kHelloReceiveOwn)
+};
+
 struct RxEntry {
   CanFrame frame;
   std::int64_t t_ns = 0;
-  std::uint32_t wakes = 0;  ///< 1: the frame that ended the receiver's wait
+  std::uint32_t flags = 0;  ///< RxFlags
   std::uint32_t overruns = 0;
 };
 
@@ -191,7 +196,7 @@ class SharedTimeline {
   void wake(TimelineSlot& s) noexcept;
   std::int64_t next_event_ns() const noexcept;
   bool receives(const TimelineSlot& s, std::uint32_t sender, const CanFrame& f) const noexcept;
-  void deliver(TimelineSlot& s, const CanFrame& f, std::int64_t t_ns, bool wakes) noexcept;
+  void deliver(TimelineSlot& s, const CanFrame& f, std::int64_t t_ns, std::uint32_t flags) noexcept;
   IdStatsEntry* id_stats(std::uint32_t id) noexcept;
   void hold(const HeldFrame& f) noexcept;
   TimelineSlot* owner(const HeldFrame& f) const noexcept;

@@ -43,7 +43,9 @@ SharedMemory SharedMemory::create(const char* what, std::size_t bytes) {
     throw BusError(fmt::format("zenith-canbus: cannot size shared memory for {} ({} bytes): {}",
                                what, bytes, std::strerror(errno)));
   }
-  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, m.fd_, 0);
+  // Populated at once: a real-time client must not take a page fault per 4 KiB of frames as
+  // its ring fills for the first time (measured: about 25 a second for the controller).
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, m.fd_, 0);
   if (p == MAP_FAILED) {
     throw BusError(fmt::format("zenith-canbus: cannot map shared memory for {} ({} bytes): {}",
                                what, bytes, std::strerror(errno)));
@@ -66,7 +68,7 @@ SharedMemory SharedMemory::map(int fd, std::size_t min_bytes, const std::string&
     throw BusError(fmt::format("{}: the bus's shared memory has {} bytes, expected at least {}",
                                what, bytes, min_bytes));
   }
-  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);
   if (p == MAP_FAILED) {
     throw BusError(fmt::format("{}: cannot map the bus's shared memory ({} bytes): {}", what, bytes,
                                std::strerror(errno)));

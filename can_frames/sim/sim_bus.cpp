@@ -324,8 +324,8 @@ BusStatus SimBus::block_until(std::int64_t t_ns, bool frame_wakes) noexcept {
   RxEntry e;
   while (s.rx.pop(e)) {
     note_entry(e);
-    queue_push({e.frame, e.t_ns});
-    by_frame = e.wakes != 0;
+    queue_push({e.frame, e.t_ns, (e.flags & kRxOwn) != 0});
+    by_frame = (e.flags & kRxWakes) != 0;
   }
   stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
   return frame_wakes && by_frame ? BusStatus::kOk : BusStatus::kTimeout;
@@ -345,7 +345,7 @@ BusStatus SimBus::observe(TimedFrame& out, std::int64_t deadline_ns) noexcept {
     if (s.rx.pop(e)) {
       note_entry(e);
       stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
-      out = {e.frame, e.t_ns};
+      out = {e.frame, e.t_ns, (e.flags & kRxOwn) != 0};
       return BusStatus::kOk;
     }
     stats_.rx_overruns = std::max<std::uint64_t>(stats_.rx_overruns, s.overruns);
@@ -378,7 +378,7 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
     while (!has_due_ && take(m)) {
       if (m.type != MsgType::kFrame) continue;
       note_frame(m);
-      due_ = {m.frame, m.t_ns};
+      due_ = {m.frame, m.t_ns, (m.flags & kFrameOwn) != 0};
       has_due_ = true;
     }
     if (has_due_) {

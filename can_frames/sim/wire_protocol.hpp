@@ -39,7 +39,7 @@ enum class MsgType : std::uint8_t {
                   ///< fd, then in real time (not for control) the channel's fd. Virtual time:
                   ///< arg bit 0 set, bits 32-63 the connection number; the second fd is the
                   ///< shared timeline (shared_timeline.hpp) and `reserved` the client's slot
-  kFrame,         ///< a delivered frame, t_ns = end of transmission; flags 1: the wake-up
+  kFrame,         ///< a delivered frame, t_ns = end of transmission; flags: FrameFlags
   kWake,          ///< virtual time: the block ended at t_ns without a frame
   kStats,         ///< one statistics record (stats)
   kStatsEnd,
@@ -51,6 +51,10 @@ enum HelloFlags : std::uint8_t {
   kHelloReceiveErrors = 0x2,
   kHelloObserver = 0x4,  ///< receives everything, never sends, never holds back virtual time
   kHelloControl = 0x8,   ///< control connection: no frames, not a participant
+};
+
+enum FrameFlags : std::uint8_t {
+  kFrameOwn = 0x2,  ///< delivered to its sender (kHelloReceiveOwn)
 };
 
 /// What a fault rule does to the frames it matches.

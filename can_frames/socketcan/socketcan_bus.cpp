@@ -276,6 +276,7 @@ SocketCanBus::ReadResult SocketCanBus::read_one(TimedFrame& out) noexcept {
     f.len = std::min<std::uint8_t>(in.len, CAN_MAX_DLEN);
     if ((f.flags & kFlagRtr) == 0) std::memcpy(f.data.data(), in.data, f.len);
     out.t_ns = t_ns;
+    out.own = (msg.msg_flags & MSG_CONFIRM) != 0;  // our frame, echoed (CAN_RAW_RECV_OWN_MSGS)
     return ReadResult::kFrame;
   }
 }

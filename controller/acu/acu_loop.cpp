@@ -1,9 +1,12 @@
 #include "controller/acu/acu_loop.hpp"
 
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
 
+#include "can_frames/frames/canopen_ids.hpp"
 #include "controller/mutation/mutant.hpp"
 
 namespace zenith::ctl {
@@ -17,6 +20,15 @@ constexpr std::uint64_t kStallEveryCycles = 100;
 // Mutant compute-3ms: 3 ms of the loop thread's CPU in every cycle, a release ten thousand times
 // slower than this one; in virtual time it shows in the compute time alone.
 constexpr std::int64_t kExtraComputeNs = 3'000'000;
+constexpr std::size_t kPageBytes = 4096;
+
+// The loop thread's page faults so far (minor and major): each is a trip through the kernel's
+// fault handler, and a major one waits for a disk.
+std::uint64_t thread_page_faults() noexcept {
+  rusage u{};
+  if (getrusage(RUSAGE_THREAD, &u) != 0) return 0;
+  return static_cast<std::uint64_t>(u.ru_minflt) + static_cast<std::uint64_t>(u.ru_majflt);
+}
 
 std::int64_t clock_ns(clockid_t id) noexcept {
   timespec ts{};
@@ -51,15 +63,38 @@ AcuLoop::AcuLoop(AcuCore& core, can::Bus& bus, AcuDds* dds, AcuCommandRing* comm
       snapshot_(snapshot),
       stop_requested_(stop_requested),
       out_(bus),
-      timing_(core.config().loop.cycle_ns) {}
+      timing_(core.config().loop.cycle_ns) {
+  if (mutant_active(Mutant::kPagePerCycle)) {
+    void* page =
+        mmap(nullptr, kPageBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (page != MAP_FAILED) mutant_page_ = static_cast<unsigned char*>(page);
+  }
+}
+
+AcuLoop::~AcuLoop() {
+  if (mutant_page_ != nullptr) munmap(mutant_page_, kPageBytes);
+}
+
+void AcuLoop::on_frame(const can::TimedFrame& f) noexcept {
+  if (f.own) {
+    // Our SYNC as the bus carried it, if it belongs to this cycle (a SYNC held past the next
+    // wake-up is that cycle's no longer).
+    if (f.frame.id == can::kIdSync && f.t_ns >= cycle_woke_ns_ &&
+        f.t_ns < cycle_woke_ns_ + core_.config().loop.cycle_ns) {
+      counters_.sync_bus_ns = f.t_ns;
+    }
+    return;
+  }
+  ++counters_.rx_frames;
+  core_.on_frame(f, out_);
+}
 
 bool AcuLoop::wait_until(std::int64_t deadline_ns) noexcept {
   can::TimedFrame f;
   for (;;) {
     const can::BusStatus st = bus_.receive(f, deadline_ns);
     if (st == can::BusStatus::kOk) {
-      ++counters_.rx_frames;
-      core_.on_frame(f, out_);
+      on_frame(f);
       continue;
     }
     if (st == can::BusStatus::kTimeout) return true;
@@ -76,8 +111,7 @@ void AcuLoop::wait_for_inputs(std::int64_t window_end_ns) noexcept {
       if (st != can::BusStatus::kTimeout) last_status_ = st;
       return;
     }
-    ++counters_.rx_frames;
-    core_.on_frame(f, out_);
+    on_frame(f);
   }
 }
 
@@ -170,6 +204,8 @@ LoopEnd AcuLoop::run(std::int64_t duration_ns) {
       }
     }
 
+    cycle_woke_ns_ = woke;
+    counters_.sync_bus_ns = 0;  // until its echo comes back
     core_.begin_cycle(woke, out_);
     wait_for_inputs(deadline + window_ns);
     const clockid_t compute_clock =
@@ -186,8 +222,15 @@ LoopEnd AcuLoop::run(std::int64_t duration_ns) {
       while (clock_ns(CLOCK_THREAD_CPUTIME_ID) < until) {
       }
     }
+    if (mutant_page_ != nullptr) {
+      // Mutant page-per-cycle: the page handed back and written again, a fresh zero page each
+      // time (with the memory locked, as configured, the kernel refuses to drop it).
+      (void)madvise(mutant_page_, kPageBytes, MADV_DONTNEED);
+      mutant_page_[counters_.cycle % kPageBytes] = 1;
+    }
     core_.end_cycle(clock.now_ns(), out_);
     const std::int64_t compute_end_mono = clock_ns(compute_clock);
+    counters_.page_faults = thread_page_faults();
 
     // Compute is measured on CLOCK_MONOTONIC or the thread's CPU clock (set_compute_clock; in
     // virtual time the bus clock stands still while we compute) and placed on the bus timeline

@@ -60,6 +60,9 @@ class AcuLoop {
   /// Runs until a stop request (then shuts the network down), the bus closing, or
   /// `duration_ns` after the start on the bus clock (kNever: no end).
   LoopEnd run(std::int64_t duration_ns);
+  ~AcuLoop();
+  AcuLoop(const AcuLoop&) = delete;
+  AcuLoop& operator=(const AcuLoop&) = delete;
 
   static constexpr std::int64_t kNever = INT64_MAX;
 
@@ -80,6 +83,8 @@ class AcuLoop {
 
  private:
   bool wait_until(std::int64_t deadline_ns) noexcept;  ///< false: the bus ended
+  /// Others' frames to the core; our own echoes (receive_own_frames) give the SYNC's bus time.
+  void on_frame(const can::TimedFrame& frame) noexcept;
   void wait_for_inputs(std::int64_t window_end_ns) noexcept;
   void take_commands() noexcept;
   void apply_due_commands() noexcept;
@@ -108,6 +113,8 @@ class AcuLoop {
   void (*hook_)(void*, const AcuCore&) = nullptr;
   void* hook_context_ = nullptr;
   ComputeClock compute_clock_ = ComputeClock::kMonotonic;
+  std::int64_t cycle_woke_ns_ = 0;
+  unsigned char* mutant_page_ = nullptr;  ///< mutant page-per-cycle only
 };
 
 }  // namespace zenith::ctl

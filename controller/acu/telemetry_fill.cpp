@@ -123,6 +123,8 @@ void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopC
                  mc.rx_bad_value + mc.rx_extended + mc.rx_remote;
   t.input_timeouts = core.counters().input_timeouts;
   t.telemetry_dropped = counters.telemetry_dropped;
+  t.page_faults = counters.page_faults;
+  t.sync_bus_ns = counters.sync_bus_ns;
   t.commands_applied = core.counters().commands_applied;
   t.events = master.events().total();
 }

@@ -15,6 +15,9 @@ struct LoopCounters {
   std::uint64_t tx_frames = 0;
   std::uint64_t tx_failed = 0;
   std::uint64_t telemetry_dropped = 0;
+  std::uint64_t page_faults = 0;  ///< the loop thread's, since it started (getrusage)
+  /// This cycle's SYNC on the bus (its own-frame echo's timestamp); 0 until it is seen.
+  std::int64_t sync_bus_ns = 0;
 };
 
 std::uint8_t phase_code(AcuPhase phase) noexcept;

@@ -204,6 +204,7 @@ int main(int argc, char** argv) {
     ctl::AcuCore core(config);
     can::BusOptions options;
     options.client_name = "acu";
+    options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
     const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
     if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
       const auto wake = wake_filters(config.canopen.can.nodes);
@@ -230,6 +231,10 @@ int main(int argc, char** argv) {
     rt.rt_priority = config.loop.rt_priority;
     rt.cpus = config.loop.cpus;
     rt.lock_memory = config.loop.lock_memory;
+    // Mutant normal-priority: the loop thread keeps SCHED_OTHER. Mutant page-per-cycle: memory
+    // not locked (so that the loop's fresh page each cycle can fault; acu_loop.cpp).
+    if (ctl::mutant_active(ctl::Mutant::kNormalPriority)) rt.rt_priority = 0;
+    if (ctl::mutant_active(ctl::Mutant::kPagePerCycle)) rt.lock_memory = false;
     const ctl::RealtimeReport report = ctl::apply_realtime(rt);
     for (const auto& w : report.warnings)
       std::fprintf(stderr, "zenith-acu: warning: %s\n", w.c_str());

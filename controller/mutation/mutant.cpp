@@ -7,7 +7,7 @@
 namespace zenith::ctl {
 namespace {
 
-constexpr std::array<MutantInfo, 17> kCatalogue{{
+constexpr std::array<MutantInfo, 19> kCatalogue{{
     {Mutant::kHeadingOff, "heading-off", "mount heading used 0.5 deg off the configured one"},
     {Mutant::kTiltSign, "tilt-sign",
      "sign of the levelling tilt about mount x flipped in the site-mount rotation"},
@@ -37,6 +37,10 @@ constexpr std::array<MutantInfo, 17> kCatalogue{{
      "3 ms of extra computation (the loop thread's CPU) in every cycle before its outputs"},
     {Mutant::kRelativeDeadline, "relative-deadline",
      "next deadline from the wake-up instead of the last deadline: the cycle drifts late"},
+    {Mutant::kNormalPriority, "normal-priority",
+     "loop thread left at normal priority (SCHED_OTHER) instead of the configured SCHED_FIFO"},
+    {Mutant::kPagePerCycle, "page-per-cycle",
+     "memory not locked and a fresh page touched every cycle (a page fault per cycle)"},
 }};
 
 }  // namespace

@@ -40,6 +40,8 @@ enum class Mutant : std::uint8_t {
   kStall12ms,
   kCompute3ms,
   kRelativeDeadline,
+  kNormalPriority,
+  kPagePerCycle,
 };
 
 #if defined(ZENITH_MUTANTS) && ZENITH_MUTANTS

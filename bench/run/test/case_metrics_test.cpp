@@ -209,6 +209,36 @@ TEST(CaseMetrics, LostSyncsAreCountedNotTakenForJitter) {
   EXPECT_NEAR(m.at("sync_jitter_max_us"), 10000.0, 1e-6);
 }
 
+// The controller stamps each sample with its SYNC's echo; the bench checks the stamp against
+// its own recorder, and that a stamp is missing only where the bus lost the SYNC.
+TEST(CaseMetrics, TheControllersSyncStampsAreCheckedAgainstTheRecorder) {
+  Collected d = run(300, 0.0);
+  for (int i = 0; i < 300; ++i) {
+    auto& t = d.telemetry[static_cast<std::size_t>(i)];
+    const std::int64_t on_bus = t.t_ns + 50'000;
+    if (i == 150) continue;  // lost on the bus: neither has it
+    d.frames.push_back(frame(0x080, on_bus));
+    t.sync_bus_ns = on_bus + (i == 120 ? 30'000 : 0);  // one stamp 30 us off
+    if (i == 130) t.sync_bus_ns = 0;                   // one the controller did not see
+  }
+  const auto m = metrics(d, 0, 3000 * kMs);
+  EXPECT_EQ(m.at("sync_lost"), 1.0);
+  EXPECT_EQ(m.at("sync_stamp_missing"), 1.0);
+  EXPECT_NEAR(m.at("sync_stamp_error_max_us"), 30.0, 1e-6);
+}
+
+// After the first second the loop thread should fault no page in: counted from its telemetry.
+TEST(CaseMetrics, LoopPageFaultsCountFromTheFirstSecondOn) {
+  Collected d = run(300, 0.0);
+  for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
+    // 40 faults in start-up, then one every cycle from 2 s on.
+    d.telemetry[i].page_faults = 40 + (i >= 200 ? i - 199 : 0);
+  }
+  EXPECT_EQ(metrics(d, 0, 3000 * kMs).at("loop_page_faults"), 100.0);
+  for (auto& t : d.telemetry) t.page_faults = 40;
+  EXPECT_EQ(metrics(d, 0, 3000 * kMs).at("loop_page_faults"), 0.0);
+}
+
 // A loop scheduled from its wake-ups drifts: every period is long by the wake-up's latency, and
 // the median period shows it although no single period is far off.
 TEST(CaseMetrics, TheMedianPeriodShowsADriftingCycle) {

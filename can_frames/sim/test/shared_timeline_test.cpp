@@ -121,7 +121,7 @@ TEST_F(TimelineDriven, AFrameTakesItsBitTimeAndWakesOnlyWhoWaitsForFrames) {
   ASSERT_TRUE(t_.slot(a_).rx.pop(e));
   EXPECT_EQ(e.frame, f);
   EXPECT_EQ(e.t_ns, bits_to_ns(frame_bits(f), 1'000'000));
-  EXPECT_EQ(e.wakes, 0u);
+  EXPECT_EQ(e.flags, 0u);
   EXPECT_FALSE(t_.slot(a_).rx.pop(e));
   EXPECT_FALSE(t_.slot(b_).rx.pop(e));  // no echo of its own frame
   const SimBusStatistics s = t_.statistics();
@@ -146,7 +146,7 @@ TEST_F(TimelineDriven, ALeavingClientsQueuedFramesStillGoOut) {
   RxEntry e;
   ASSERT_TRUE(t_.slot(a_).rx.pop(e));
   EXPECT_EQ(e.frame.id, 0x200u);
-  EXPECT_EQ(e.wakes, 1u);
+  EXPECT_EQ(e.flags, kRxWakes);
   block(a_, 50 * kMs, true);
   ASSERT_TRUE(t_.slot(a_).rx.pop(e));
   EXPECT_EQ(e.frame.id, 0x201u);

@@ -49,9 +49,14 @@ TEST(SimBus, BroadcastsToEveryOtherNodeInRealTime) {
   TimedFrame got;
   ASSERT_EQ(a.receive(got, real_deadline(a, 2000)), BusStatus::kOk);
   EXPECT_EQ(got.frame, frame(0x185, {1, 2, 3, 4}));
+  EXPECT_FALSE(got.own);
+  const std::int64_t seen_by_a_ns = got.t_ns;
   ASSERT_EQ(b.receive(got, real_deadline(b, 2000)), BusStatus::kOk);
   EXPECT_EQ(got.frame.id, 0x185u);
+  EXPECT_FALSE(got.own);
   ASSERT_EQ(c.receive(got, real_deadline(c, 2000)), BusStatus::kOk) << "own echo requested";
+  EXPECT_TRUE(got.own) << "the echo is marked as the sender's own frame";
+  EXPECT_EQ(got.t_ns, seen_by_a_ns) << "the echo carries the frame's time on the bus";
   // a did not ask for its own frames.
   ASSERT_EQ(a.send(frame(0x200, {9})), BusStatus::kOk);
   ASSERT_EQ(b.receive(got, real_deadline(b, 2000)), BusStatus::kOk);
@@ -143,6 +148,33 @@ TEST(SimBusVirtualTime, ArbitrationOrderAndExactBitTiming) {
   EXPECT_EQ(got[0].t_ns, t0);
   EXPECT_EQ(got[1].t_ns, t0 + bits_to_ns(frame_bits(f300), 1'000'000));
   EXPECT_EQ(got[2].t_ns, got[1].t_ns + bits_to_ns(frame_bits(f100), 1'000'000));
+}
+
+// The controller stamps its telemetry with its SYNC's time on the bus from the echo.
+TEST(SimBusVirtualTime, TheSendersEchoIsMarkedOwnAndStampedWithItsEndOfTransmission) {
+  TestDaemon daemon(true);
+  SimBusControl control(daemon.socket_path());
+  SimBus master(daemon.socket_path(), named("master", true)),
+      node(daemon.socket_path(), named("node"));
+  control.start(2);
+  const CanFrame sync = frame(0x080, {});
+  std::thread tn([&] {
+    node.clock().sleep_until(1 * kMs);
+    node.send(frame(0x181, {7}));
+    node.clock().sleep_until(100 * kMs);
+  });
+  ASSERT_EQ(master.send(sync), BusStatus::kOk);
+  std::vector<TimedFrame> got;
+  TimedFrame f;
+  while (master.receive(f, 50 * kMs) == BusStatus::kOk) got.push_back(f);
+  master.clock().sleep_until(100 * kMs);
+  tn.join();
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].frame, sync);
+  EXPECT_TRUE(got[0].own);
+  EXPECT_EQ(got[0].t_ns, bits_to_ns(frame_bits(sync), 1'000'000));
+  EXPECT_EQ(got[1].frame.id, 0x181u);
+  EXPECT_FALSE(got[1].own);
 }
 
 TEST(SimBusVirtualTime, SleepUntilAdvancesExactlyAndQueuesFrames) {

@@ -83,8 +83,10 @@ TEST_F(SocketCanBusTest, TheSenderGetsItsEchoWhenAsked) {
   TimedFrame echo, seen;
   ASSERT_EQ(receive_within(*sender, echo, 1'000 * kMs), BusStatus::kOk);
   EXPECT_EQ(echo.frame, f);
+  EXPECT_TRUE(echo.own) << "the kernel marks the echo MSG_CONFIRM";
   ASSERT_EQ(receive_within(*other, seen, 1'000 * kMs), BusStatus::kOk);
   EXPECT_EQ(seen.frame, f);
+  EXPECT_FALSE(seen.own);
   EXPECT_EQ(sender->stats().rx_frames, 1u);
 }
 

@@ -38,7 +38,9 @@ const std::vector<std::string> kMutantNames = {"heading-off",
                                                "fault-no-stop",
                                                "stall-12ms",
                                                "compute-3ms",
-                                               "relative-deadline"};
+                                               "relative-deadline",
+                                               "normal-priority",
+                                               "page-per-cycle"};
 
 struct ProcessResult {
   int status = -1;

@@ -30,7 +30,9 @@ TEST(MutantCatalogue, HoldsTheNamesInEnumOrder) {
                                              "fault-no-stop",
                                              "stall-12ms",
                                              "compute-3ms",
-                                             "relative-deadline"};
+                                             "relative-deadline",
+                                             "normal-priority",
+                                             "page-per-cycle"};
   const auto catalogue = mutant_catalogue();
   ASSERT_EQ(catalogue.size(), expected.size());
   for (std::size_t i = 0; i < catalogue.size(); ++i) {
