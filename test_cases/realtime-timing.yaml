@@ -2,12 +2,15 @@ name: realtime-timing
 description: "Real time on this machine: the 10 ms cycle holds (gross bounds; figures in the report)"
 tags: [timing, realtime]
 time: realtime
-duration_s: 20
+duration_s: 10
 trajectory: {kind: hold}
 plant: {profile: typical}
-# As started, no placement: at normal priority on this shared VM a SYNC comes up to 30 ms late
-# now and then (CI saw it); timing-nominal has the real-time settings. This case only catches a
-# stopped loop or lost telemetry.
+# As started, no placement: the controller's own configuration (normal priority, any CPU), as a
+# user gets it without tuning. TIM-1 and TIM-4 assume the real-time placement (timing-nominal);
+# here the cycle must not drift, compute in time and lose nothing.
 criteria:
-  - {metric: sync_jitter_max_us, max: 100000}
-  - {metric: telemetry_lost, max: 0}
+  - {metric: compute_p99_us, max: 1000}             # TIM-2
+  - {metric: sync_period_p50_us, min: 9990}         # TIM-3: no drift
+  - {metric: sync_period_p50_us, max: 10010}        # TIM-3
+  - {metric: telemetry_lost, max: 0}                # TEL-1
+  - {metric: sync_stamp_error_max_us, max: 100}     # TEL-2

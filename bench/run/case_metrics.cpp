@@ -289,8 +289,10 @@ std::vector<std::int64_t> sync_bus_times(const Collected& d) {
   std::vector<std::int64_t> out(d.telemetry.size(), -1);
   for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
     const std::int64_t woke = d.telemetry[i].t_ns;
+    std::int64_t until = woke + kSyncMatchNs;
+    if (i + 1 < d.telemetry.size()) until = std::min(until, d.telemetry[i + 1].t_ns);
     const auto it = std::lower_bound(syncs.begin(), syncs.end(), woke);
-    if (it != syncs.end() && *it < woke + kSyncMatchNs) out[i] = *it;
+    if (it != syncs.end() && *it < until) out[i] = *it;
   }
   return out;
 }

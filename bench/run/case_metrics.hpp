@@ -43,12 +43,13 @@ struct PlantFacts {
 /// virtual time they coincide).
 inline constexpr std::int64_t kTruthMatchNs = 5'000'000;
 
-/// A cycle's SYNC is on the bus within this of the controller's wake-up (it is the first frame
-/// the controller sends in a cycle, at the highest priority but NMT's).
-inline constexpr std::int64_t kSyncMatchNs = 2'000'000;
+/// A cycle's SYNC is on the bus before the next cycle begins: the controller sends it first in
+/// the cycle, at the highest priority but NMT's.
+inline constexpr std::int64_t kSyncMatchNs = 10'000'000;
 
-/// For each telemetry sample, the bus time of the SYNC its cycle sent (the first SYNC on the
-/// bus from its wake-up on, within kSyncMatchNs), or -1 when the bus lost it.
+/// For each telemetry sample, the bus time of the SYNC its cycle sent: the first SYNC on the bus
+/// from its wake-up on, before the next sample's wake-up and within kSyncMatchNs; -1 when the
+/// bus lost it (or held it past the next cycle).
 std::vector<std::int64_t> sync_bus_times(const Collected& data);
 
 /// Every metric of kMetricNames over [from_ns, to_ns); NaN where a metric does not apply.

@@ -105,7 +105,7 @@ bool AcuLoop::wait_until(std::int64_t deadline_ns) noexcept {
 
 void AcuLoop::wait_for_inputs(std::int64_t window_end_ns) noexcept {
   can::TimedFrame f;
-  while (!core_.inputs_complete()) {
+  while (!core_.inputs_complete() || (sync_echo_ && counters_.sync_bus_ns == 0)) {
     const can::BusStatus st = bus_.receive(f, window_end_ns);
     if (st != can::BusStatus::kOk) {
       if (st != can::BusStatus::kTimeout) last_status_ = st;

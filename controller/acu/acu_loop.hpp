@@ -75,6 +75,11 @@ class AcuLoop {
   enum class ComputeClock { kMonotonic, kThreadCpu };
   void set_compute_clock(ComputeClock clock) noexcept { compute_clock_ = clock; }
 
+  /// The bus echoes our frames (BusOptions::receive_own_frames): the input window also waits
+  /// for the SYNC's echo, so that the cycle's telemetry carries the SYNC's bus time even when
+  /// the drives answered before the echo was read.
+  void set_sync_echo(bool on) noexcept { sync_echo_ = on; }
+
   /// Called once after each cycle's work (tests: the allocation check). May be null.
   void set_cycle_hook(void (*hook)(void*, const AcuCore&), void* context) noexcept {
     hook_ = hook;
@@ -114,6 +119,7 @@ class AcuLoop {
   void* hook_context_ = nullptr;
   ComputeClock compute_clock_ = ComputeClock::kMonotonic;
   std::int64_t cycle_woke_ns_ = 0;
+  bool sync_echo_ = false;
   unsigned char* mutant_page_ = nullptr;  ///< mutant page-per-cycle only
 };
 

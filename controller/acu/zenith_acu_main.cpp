@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
 
     ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
                       &stop_requested);
+    loop.set_sync_echo(options.receive_own_frames);
     if (const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
         sim != nullptr && sim->virtual_time()) {
       loop.set_compute_clock(ctl::AcuLoop::ComputeClock::kThreadCpu);
