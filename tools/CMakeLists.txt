@@ -32,11 +32,17 @@ if(ZENITH_BUILD_TESTS)
 endif()
 
 # tools/mutants: the mutant subset of the catalogue against the controller and each of its
-# mutants (about a minute on two cores); alone, since it holds a real-time case.
-# `ctest -L mutation` runs it by itself.
+# mutants (about two minutes on two cores); alone, since it holds real-time cases.
+# `ctest -L mutation` runs it by itself. A sanitizer build leaves the timing mutants out: its
+# controller cannot lock its memory (AddressSanitizer intercepts mlockall) and is no release
+# to judge the timing of; tools/test runs them from the release build (its timing stage).
 if(ZENITH_BUILD_TESTS)
+  set(mutants_scope)
+  if(ZENITH_SANITIZE)
+    set(mutants_scope --virtual-only)
+  endif()
   add_test(NAME mutants
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutants --build-dir ${CMAKE_BINARY_DIR} --no-build
-                   --out ${CMAKE_BINARY_DIR}/mutants)
+                   --out ${CMAKE_BINARY_DIR}/mutants ${mutants_scope})
   set_tests_properties(mutants PROPERTIES LABELS mutation TIMEOUT 1200 RUN_SERIAL ON)
 endif()

@@ -1,11 +1,11 @@
 # zenith-bench, the command: validate, list and run test cases.
-add_library(zenith_bench_app process_configs.cpp)
+add_library(zenith_bench_app process_configs.cpp campaign.cpp)
 target_include_directories(zenith_bench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases
   PRIVATE zenith_bench_run zenith_plant_app zenith_yaml_reader fmt::fmt zenith_warnings)
 
-add_executable(zenith-bench zenith_bench_main.cpp campaign.cpp replay_command.cpp
+add_executable(zenith-bench zenith_bench_main.cpp replay_command.cpp
                             import_command.cpp report_tool.cpp)
 target_link_libraries(zenith-bench PRIVATE zenith_bench_app zenith_bench_run zenith_bench_replay_run
                                            zenith_can_log zenith_yaml_reader
@@ -15,6 +15,7 @@ target_compile_definitions(zenith-bench PRIVATE
   ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
   ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>"
   ZENITH_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/test_cases"
+  ZENITH_REQUIREMENTS_FILE="${PROJECT_SOURCE_DIR}/docs/requirements.md"
   ZENITH_REPORT_TOOL="${PROJECT_SOURCE_DIR}/tools/report/zenith-report")
 add_dependencies(zenith-bench zenith-acu zenith-plant zenith-canbus)
 
@@ -26,7 +27,7 @@ if(ZENITH_BUILD_TESTS)
 endif()
 
 zenith_add_test(zenith_bench_app_test
-  SOURCES test/process_configs_test.cpp
+  SOURCES test/process_configs_test.cpp test/campaign_test.cpp
   LIBS zenith_bench_app zenith_yaml_reader
   LABELS unit)
 if(ZENITH_BUILD_TESTS)
@@ -78,12 +79,22 @@ if(ZENITH_BUILD_TESTS)
         list(APPEND labels ${tag})
       endforeach()
     endif()
+    if(case_text MATCHES "\ntime: realtime")
+      list(APPEND labels realtime)  # whatever its tags: tools/test's timing stage selects it
+      list(REMOVE_DUPLICATES labels)
+    endif()
     add_test(NAME case.${case_name}
              COMMAND zenith-bench run ${case_file} --no-report
                      --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
     set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
     if(case_text MATCHES "\ntime: realtime")
       set_tests_properties(case.${case_name} PROPERTIES RUN_SERIAL ON)  # its timing, unshared
+      # Timing verdicts judge a release: a sanitizer build's controller cannot lock its memory
+      # (AddressSanitizer intercepts mlockall; TIM-5) and runs several times slower. tools/test
+      # runs these from the release build (its timing stage).
+      if(ZENITH_SANITIZE)
+        set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
+      endif()
     endif()
   endforeach()
 endif()

@@ -71,6 +71,12 @@ std::string utc_now() {
 
 }  // namespace
 
+std::string stalled_floor(const CaseOutcome& r) {
+  if (!r.os_floor || !(r.os_floor->max_us > kCleanFloorMaxUs)) return {};
+  return fmt::format("cyclictest max {:.1f} ms on the controller's CPUs, beyond TIM-1's 1 ms",
+                     r.os_floor->max_us * 1e-3);
+}
+
 std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
                                       const CampaignOptions& options) {
   std::vector<CaseOutcome> outcomes(cases.size());
@@ -113,7 +119,32 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
                  cases.size(), c.name, c.duration_s, time_name(time), o.bus, bus_reason);
     }
     const std::string started = utc_now();
-    outcomes[i] = run_case(c, o);
+    std::vector<std::string> discarded;
+    for (int attempt = 1;; ++attempt) {
+      outcomes[i] = run_case(c, o);
+      const std::string stall = stalled_floor(outcomes[i]);
+      if (time != TimeMode::kRealtime || outcomes[i].verdict != Verdict::kFail || stall.empty() ||
+          attempt >= options.realtime_attempts) {
+        if (!stall.empty() && outcomes[i].verdict == Verdict::kFail) {
+          outcomes[i].notes.push_back(
+              fmt::format("the OS floor stalled in this run too ({}): its failure may be the "
+                          "machine's",
+                          stall));
+        }
+        outcomes[i].attempts = attempt;
+        break;
+      }
+      std::string failing;
+      for (const auto& cr : outcomes[i].criteria) {
+        if (!cr.passed) failing += (failing.empty() ? "" : ", ") + cr.metric;
+      }
+      discarded.push_back(
+          fmt::format("run {} did not count: it failed ({}) while {}", attempt, failing, stall));
+      const std::lock_guard<std::mutex> lock(console);
+      fmt::print(stderr, "zenith-bench: [{}/{}] {}: {}; running it again\n", i + 1, cases.size(),
+                 c.name, discarded.back());
+    }
+    outcomes[i].notes.insert(outcomes[i].notes.begin(), discarded.begin(), discarded.end());
     outcomes[i].started_utc = started;
     outcomes[i].ended_utc = utc_now();
     const auto& r = outcomes[i];
@@ -144,6 +175,7 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
   for (auto& t : pool) t.join();
   for (const std::size_t i : realtime_cases) run_one(i);  // an interrupted one says so
   apply_comparisons(cases, outcomes);
+  for (std::size_t i = 0; i < cases.size(); ++i) apply_expected_failure(cases[i], outcomes[i]);
   return outcomes;
 }
 
@@ -154,6 +186,9 @@ void print_table(const std::vector<CaseOutcome>& outcomes) {
               "max_deg", "jitter_us", "os_p99_us", "fault_ms", "failed criteria");
   for (const auto& r : outcomes) {
     std::string failing = r.skip_reason;
+    if (r.verdict == Verdict::kXfail) failing = fmt::format("expected: {}; ", r.xfail);
+    if (r.verdict == Verdict::kXpass)
+      failing = "PASSES ALTHOUGH EXPECTED TO FAIL: remove its xfail";
     for (const auto& cr : r.criteria) {
       if (cr.passed) continue;
       const std::string what =

@@ -17,7 +17,18 @@ struct CampaignOptions {
   std::string bus = "auto";  ///< the --bus option
   int jobs = 1;
   std::filesystem::path out_dir;
+  /// Real time: runs of a case that failed while the OS floor itself stalled beyond
+  /// kCleanFloorMaxUs do not count, and the case runs again, at most this many runs in all.
+  int realtime_attempts = 3;
 };
+
+/// A real-time run counts only when cyclictest's maximum on the controller's CPUs stayed within
+/// TIM-1's tolerance (1 ms): a machine that stalls longer fails any controller.
+inline constexpr double kCleanFloorMaxUs = 1000.0;
+
+/// Why a run's OS floor makes its failure the machine's ("cyclictest max 14.1 ms on the
+/// controller's CPUs"), or empty when the floor was clean or not measured.
+std::string stalled_floor(const CaseOutcome& outcome);
 
 /// Adds the cases the given ones compare against, found by name among the case files beside
 /// them; throws config::ConfigError naming the case that refers to a missing one.

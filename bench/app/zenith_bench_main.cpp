@@ -30,6 +30,7 @@
 #include "bench/app/replay_command.hpp"
 #include "bench/app/report_tool.hpp"
 #include "bench/cases/case_loader.hpp"
+#include "bench/cases/requirement_set.hpp"
 #include "bench/run/case_run.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
@@ -75,7 +76,18 @@ int main(int argc, char** argv) {
                    "the controller that checks the cases' controller.config (default: the "
                    "zenith-acu built here)")
       ->check(CLI::ExistingFile);
+  // Each criterion's `req` is checked against the requirements (docs/requirements.md).
+  std::string requirements_path = ZENITH_REQUIREMENTS_FILE;
+  bool every_traced = false;
+  validate->add_flag("--every-criterion-traced", every_traced,
+                     "a criterion without `req` is an error too (the catalogue's rule)");
   auto* run = app.add_subcommand("run", "run test cases (default: the catalogue)");
+  for (auto* sub : {validate, run}) {
+    sub->add_option("--requirements", requirements_path,
+                    "the requirements the criteria's `req` name (default: docs/requirements.md "
+                    "of the source tree)")
+        ->check(CLI::ExistingFile);
+  }
   run->add_option("CASE_OR_DIR", paths, "case files or folders of them");
   bench::RunOptions options;
   options.controller_path = ZENITH_ACU_PATH;
@@ -102,6 +114,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
   bool no_report = false;
   run->add_flag("--no-report", no_report, "no HTML report (tools/report)");
+  run->add_option("--attempts", campaign.realtime_attempts,
+                  "real time: runs of a case at most, when a failed run's OS floor stalled "
+                  "beyond 1 ms (default 3; 1: never again)")
+      ->check(CLI::Range(1, 10));
   auto* replay = app.add_subcommand("replay", "replay a recorded CAN log into a controller");
   bench::ReplayCommandOptions replay_options;
   replay_options.controller_path = ZENITH_ACU_PATH;
@@ -163,11 +179,25 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "zenith-bench: no case files (*.yaml) in %s\n", join(paths).c_str());
     return 2;
   }
+  bench::RequirementSet requirements;
+  try {
+    requirements = bench::load_requirements(requirements_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-bench: %s\n", e.what());
+    return 2;
+  }
   int invalid = 0;
   std::vector<bench::TestCase> cases;
   for (const auto& f : files) {
     try {
       const bench::TestCase c = bench::load_case(f);
+      const std::vector<std::string> untraced =
+          bench::check_requirements(c, requirements, every_traced);
+      if (!untraced.empty()) {
+        for (std::size_t i = 0; i + 1 < untraced.size(); ++i)
+          std::fprintf(stderr, "zenith-bench: %s\n", untraced[i].c_str());
+        throw std::runtime_error(untraced.back());
+      }
       bench::check_process_configs(c, run->parsed() ? options.controller_path : check_controller);
       cases.push_back(c);
       if (list->parsed()) {
@@ -220,21 +250,37 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   const std::vector<bench::CaseOutcome> outcomes = bench::run_campaign(cases, campaign);
-  int failed = 0, errors = 0, skipped = 0;
+  int failed = 0, errors = 0, skipped = 0, xfailed = 0, xpassed = 0;
   for (const auto& r : outcomes) {
     failed += r.verdict == bench::Verdict::kFail ? 1 : 0;
     errors += r.verdict == bench::Verdict::kError ? 1 : 0;
     skipped += r.verdict == bench::Verdict::kSkipped ? 1 : 0;
+    xfailed += r.verdict == bench::Verdict::kXfail ? 1 : 0;
+    xpassed += r.verdict == bench::Verdict::kXpass ? 1 : 0;
   }
   std::filesystem::create_directories(out_dir);
-  bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes);
+  bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes,
+                            &requirements);
   bench::write_junit_xml(std::filesystem::path(out_dir) / "junit.xml", outcomes);
   bench::print_table(outcomes);
   if (!no_report && !bench::interrupted()) bench::make_report(out_dir);
-  std::printf("zenith-bench: %zu case(s): %zu passed, %d failed, %d errors%s; %s/summary.json\n",
-              outcomes.size(),
-              outcomes.size() - static_cast<std::size_t>(failed + errors + skipped), failed, errors,
-              skipped > 0 ? fmt::format(", {} skipped", skipped).c_str() : "", out_dir.c_str());
+  std::string others;
+  if (skipped > 0) others += fmt::format(", {} skipped", skipped);
+  if (xfailed > 0) others += fmt::format(", {} failed as expected (xfail)", xfailed);
+  if (xpassed > 0) others += fmt::format(", {} XPASS", xpassed);
+  std::printf(
+      "zenith-bench: %zu case(s): %zu passed, %d failed, %d errors%s; %s/summary.json\n",
+      outcomes.size(),
+      outcomes.size() - static_cast<std::size_t>(failed + errors + skipped + xfailed + xpassed),
+      failed, errors, others.c_str(), out_dir.c_str());
+  for (const auto& r : outcomes) {
+    if (r.verdict == bench::Verdict::kXpass) {
+      std::printf(
+          "zenith-bench: XPASS: %s passes although expected to fail (%s): remove its "
+          "xfail\n",
+          r.name.c_str(), r.xfail.c_str());
+    }
+  }
   if (bench::interrupted()) {
     std::fprintf(stderr, "zenith-bench: interrupted\n");
     return 2;

@@ -1,6 +1,6 @@
 # zenith-bench test cases: the schema of docs/test-cases.md, its loader and validator. The
 # bench's target from a case is bench/oracle/.
-add_library(zenith_bench_cases case_loader.cpp ephemeris_csv.cpp)
+add_library(zenith_bench_cases case_loader.cpp ephemeris_csv.cpp requirement_set.cpp)
 target_include_directories(zenith_bench_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_cases
   PUBLIC zenith_yaml_reader
@@ -8,7 +8,7 @@ target_link_libraries(zenith_bench_cases
 
 # The docs test also gives every example of docs/test-cases.md to the oracle.
 zenith_add_test(zenith_bench_cases_test
-  SOURCES test/case_loader_test.cpp test/docs_examples_test.cpp
+  SOURCES test/case_loader_test.cpp test/docs_examples_test.cpp test/requirement_set_test.cpp
   LIBS zenith_bench_cases zenith_bench_oracle
   LABELS unit)
 if(ZENITH_BUILD_TESTS)

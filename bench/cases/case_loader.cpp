@@ -1,5 +1,7 @@
 #include "bench/cases/case_loader.hpp"
 
+#include "bench/cases/requirement_set.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -273,9 +275,16 @@ void check_pointing_window(const YamlReader& r, const Entry& w, const std::strin
                             window.from_s, target_start_s, metric));
 }
 
+std::string requirement_id(const YamlReader& r, const Entry& e) {
+  const std::string id = r.string(e.value, e.loc);
+  if (!is_requirement_id(id)) r.expected(e.value, e.loc, "a requirement ID like PNT-2");
+  return id;
+}
+
 Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s,
                           double target_start_s) {
-  const Fields f(r, item.value, item.loc, {"metric", "max", "min", "max_ratio_to_os", "window"});
+  const Fields f(r, item.value, item.loc,
+                 {"metric", "max", "min", "max_ratio_to_os", "window", "req"});
   if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
   Criterion c;
   c.line = item.loc.line;
@@ -305,6 +314,7 @@ Criterion parse_criterion(const YamlReader& r, const Entry& item, double duratio
     c.window = parse_window(r, *w, duration_s);
     check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
   }
+  if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
   return c;
 }
 
@@ -379,7 +389,7 @@ Placement parse_placement(const YamlReader& r, const Entry& e) {
 Comparison parse_comparison(const YamlReader& r, const Entry& item, double duration_s,
                             const std::string& own_name, double target_start_s) {
   const Fields f(r, item.value, item.loc,
-                 {"metric", "against", "max_ratio", "min_ratio", "window"});
+                 {"metric", "against", "max_ratio", "min_ratio", "window", "req"});
   Comparison c;
   c.line = item.loc.line;
   c.metric = metric_name(r, f.require("metric"));
@@ -396,6 +406,7 @@ Comparison parse_comparison(const YamlReader& r, const Entry& item, double durat
     c.window = parse_window(r, *w, duration_s);
     check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
   }
+  if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
   return c;
 }
 
@@ -530,9 +541,10 @@ TestCase load_case(const std::filesystem::path& path) {
   const YamlReader r(path.string());
   const Loc root_loc{1, "<case>"};
   if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
-  const Fields f(r, root, {1, ""},
-                 {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
-                  "plant", "faults", "controller", "criteria", "load", "placement", "os_floor"});
+  const Fields f(
+      r, root, {1, ""},
+      {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s", "plant",
+       "faults", "controller", "criteria", "load", "placement", "os_floor", "xfail"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -599,6 +611,11 @@ TestCase load_case(const std::filesystem::path& path) {
   if (const Entry* e = f.find("load")) tc.load = parse_load(r, *e);
   if (const Entry* e = f.find("placement")) tc.placement = parse_placement(r, *e);
   if (const Entry* e = f.find("os_floor")) tc.os_floor = r.boolean(e->value, e->loc);
+  if (const Entry* e = f.find("xfail")) {
+    tc.xfail = r.string(e->value, e->loc);
+    tc.xfail_line = e->loc.line;
+    if (tc.xfail->empty()) r.expected(e->value, e->loc, "the reason, with the measured figure");
+  }
   if (tc.time == TimeMode::kVirtual) {
     // Load, placement and the OS floor are about real time; in virtual time they mean nothing.
     for (const char* key : {"load", "placement"}) {
@@ -629,6 +646,25 @@ TestCase load_case(const std::filesystem::path& path) {
     }
   }
   return tc;
+}
+
+std::vector<std::string> check_requirements(const TestCase& tc, const RequirementSet& set,
+                                            bool every) {
+  std::vector<std::string> errors;
+  const auto check = [&](const std::string& req, const std::string& metric, int line) {
+    const std::string at = fmt::format("{}:{}: criterion on {}", tc.source.string(), line, metric);
+    if (req.empty()) {
+      if (every) {
+        errors.push_back(fmt::format("{}: no req (the requirement it checks, e.g. req: PNT-2; {})",
+                                     at, set.source()));
+      }
+    } else if (set.find(req) == nullptr) {
+      errors.push_back(fmt::format("{}: req {} is not in {}", at, req, set.source()));
+    }
+  };
+  for (const Criterion& c : tc.criteria) check(c.req, c.metric, c.line);
+  for (const Comparison& c : tc.comparisons) check(c.req, c.metric, c.line);
+  return errors;
 }
 
 std::vector<std::filesystem::path> find_cases(const std::vector<std::string>& files_or_dirs) {

@@ -185,6 +185,7 @@ struct Criterion {
   /// The metric divided by its OS-floor counterpart (os_counterpart) must not exceed this.
   std::optional<double> max_ratio_to_os;
   std::optional<Window> window;  ///< seconds from case start; the whole case when absent
+  std::string req;               ///< the requirement it checks (docs/requirements.md), e.g. TIM-1
   int line = 0;
 };
 
@@ -197,6 +198,7 @@ struct Comparison {
   Criterion::Bound bound = Criterion::Bound::kMax;
   double ratio = 0.0;  ///< max_ratio or min_ratio
   std::optional<Window> window;
+  std::string req;
   int line = 0;
 };
 
@@ -251,6 +253,9 @@ struct TestCase {
   Load load;
   Placement placement;
   bool os_floor = true;  ///< real time: measure the OS's latency floor alongside (cyclictest)
+  /// Expected to fail, and why (the measured figure): a failure is XFAIL, a pass XPASS.
+  std::optional<std::string> xfail;
+  int xfail_line = 0;
 };
 
 }  // namespace zenith::bench

@@ -146,6 +146,7 @@ void check(const Criterion& cr, const std::map<std::string, double>& m,
   if (cr.bound != Criterion::Bound::kNone) {
     CriterionResult r;
     r.metric = cr.metric;
+    r.req = cr.req;
     r.bound = cr.bound == Criterion::Bound::kMax ? "max" : "min";
     r.limit = cr.value;
     r.value = value;
@@ -157,6 +158,7 @@ void check(const Criterion& cr, const std::map<std::string, double>& m,
   if (cr.max_ratio_to_os) {
     CriterionResult r;
     r.metric = cr.metric;
+    r.req = cr.req;
     r.against = "os";
     r.bound = "max_ratio_to_os";
     r.limit = *cr.max_ratio_to_os;
@@ -181,8 +183,19 @@ const char* to_string(Verdict v) noexcept {
       return "error";
     case Verdict::kSkipped:
       return "skipped";
+    case Verdict::kXfail:
+      return "xfail";
+    case Verdict::kXpass:
+      return "xpass";
   }
   return "?";
+}
+
+void apply_expected_failure(const TestCase& c, CaseOutcome& out) {
+  if (!c.xfail) return;
+  out.xfail = *c.xfail;
+  if (out.verdict == Verdict::kFail) out.verdict = Verdict::kXfail;
+  if (out.verdict == Verdict::kPass) out.verdict = Verdict::kXpass;
 }
 
 CaseOutcome run_case(const TestCase& c, const RunOptions& o) {

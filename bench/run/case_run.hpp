@@ -30,6 +30,7 @@ struct RunOptions {
 
 struct CriterionResult {
   std::string metric;
+  std::string req;    ///< the requirement it checks (the criterion's `req`), empty if none
   std::string bound;  ///< "max" or "min"
   double limit = 0;
   double value = 0;
@@ -43,8 +44,9 @@ struct CriterionResult {
 };
 
 /// kSkipped: not run, and why (CaseOutcome::skip_reason): a case that needs real time under
-/// `--time virtual`. Not a failure.
-enum class Verdict { kPass, kFail, kError, kSkipped };
+/// `--time virtual`. Not a failure. kXfail: failed as its `xfail` expects (not a failure of the
+/// campaign); kXpass: passed although expected to fail (its xfail should go).
+enum class Verdict { kPass, kFail, kError, kSkipped, kXfail, kXpass };
 const char* to_string(Verdict verdict) noexcept;
 
 struct CaseOutcome {
@@ -54,6 +56,8 @@ struct CaseOutcome {
   std::vector<CriterionResult> criteria;
   std::string error;        ///< why the case could not run (verdict error)
   std::string skip_reason;  ///< why it was not run (verdict skipped)
+  std::string xfail;        ///< the case's expected-failure reason (verdicts xfail, xpass)
+  int attempts = 1;         ///< real time: runs made (the others' OS floor stalled; notes say)
   double wall_s = 0;
   /// When the case began and ended (UTC, ISO 8601 with milliseconds): that no real-time case
   /// overlapped another can be checked from summary.json.
@@ -76,5 +80,9 @@ struct CaseOutcome {
 
 /// Runs a case. Never throws: set-up failures give verdict error with the reason.
 CaseOutcome run_case(const TestCase& test_case, const RunOptions& options);
+
+/// A case with `xfail`: fail becomes xfail, pass xpass (error and skipped stay). After the
+/// comparisons, which can turn a pass into a fail.
+void apply_expected_failure(const TestCase& test_case, CaseOutcome& outcome);
 
 }  // namespace zenith::bench

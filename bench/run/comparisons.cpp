@@ -71,6 +71,7 @@ void apply_comparisons(const std::vector<TestCase>& cases, std::vector<CaseOutco
       const auto j = index_of(cases, cmp.against);
       CriterionResult r;
       r.metric = cmp.metric;
+      r.req = cmp.req;
       r.against = cmp.against;
       r.bound = cmp.bound == Criterion::Bound::kMax ? "max_ratio" : "min_ratio";
       r.limit = cmp.ratio;

@@ -39,7 +39,7 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
   for (const auto& c : cases) {
     failures += c.verdict == Verdict::kFail ? 1 : 0;
     errors += c.verdict == Verdict::kError ? 1 : 0;
-    skipped += c.verdict == Verdict::kSkipped ? 1 : 0;
+    skipped += c.verdict == Verdict::kSkipped || c.verdict == Verdict::kXfail ? 1 : 0;
     total_s += c.wall_s;
   }
   std::ofstream out(path);
@@ -57,8 +57,18 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
     if (c.verdict == Verdict::kSkipped) {
       out << fmt::format("    <skipped message=\"{}\"/>\n", escaped(c.skip_reason));
     }
+    if (c.verdict == Verdict::kXfail) {
+      // Expected to fail and failed: shown as skipped with the reason, not as a failure.
+      out << fmt::format("    <skipped message=\"xfail: {}\"/>\n", escaped(c.xfail));
+    }
+    if (c.verdict == Verdict::kXpass) {
+      out << fmt::format(
+          "    <system-out>xpass: passes although expected to fail ({}): remove its "
+          "xfail</system-out>\n",
+          escaped(c.xfail));
+    }
     for (const auto& r : c.criteria) {
-      if (r.passed) continue;
+      if (r.passed || c.verdict == Verdict::kXfail) continue;
       const std::string what = r.against.empty()
                                    ? r.metric
                                    : fmt::format("{} / {} of {}", r.metric, r.metric, r.against);

@@ -28,7 +28,8 @@ std::string number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : 
 
 }  // namespace
 
-void write_summary_json(const std::filesystem::path& path, const std::vector<CaseOutcome>& cases) {
+void write_summary_json(const std::filesystem::path& path, const std::vector<CaseOutcome>& cases,
+                        const RequirementSet* requirements) {
   std::ofstream out(path);
   out << "{\"cases\": [";
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -40,6 +41,8 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
         << ", \"bus\": " << quoted(c.bus);
     if (!c.error.empty()) out << ", \"error\": " << quoted(c.error);
     if (!c.skip_reason.empty()) out << ", \"skip_reason\": " << quoted(c.skip_reason);
+    if (!c.xfail.empty()) out << ", \"xfail\": " << quoted(c.xfail);
+    if (c.attempts > 1) out << ", \"attempts\": " << c.attempts;
     if (!c.notes.empty()) {
       out << ", \"notes\": [";
       for (std::size_t j = 0; j < c.notes.size(); ++j) out << (j ? ", " : "") << quoted(c.notes[j]);
@@ -62,6 +65,7 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
     for (std::size_t j = 0; j < c.criteria.size(); ++j) {
       const CriterionResult& r = c.criteria[j];
       out << (j ? ", " : "") << "{\"metric\": " << quoted(r.metric);
+      if (!r.req.empty()) out << ", \"req\": " << quoted(r.req);
       if (!r.against.empty()) {
         out << ", \"against\": " << quoted(r.against) << ", \"own_value\": " << number(r.own_value)
             << ", \"other_value\": " << number(r.other_value);
@@ -72,7 +76,19 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
     }
     out << "]}";
   }
-  out << "\n]}\n";
+  out << "\n]";
+  if (requirements != nullptr) {
+    out << ",\n\"requirements_source\": " << quoted(requirements->source())
+        << ",\n\"requirements\": [";
+    const auto& all = requirements->all();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      out << (i ? ",\n  " : "\n  ") << "{\"id\": " << quoted(all[i].id)
+          << ", \"statement\": " << quoted(all[i].statement)
+          << ", \"bound\": " << quoted(all[i].bound) << "}";
+    }
+    out << "\n]";
+  }
+  out << "}\n";
 }
 
 }  // namespace zenith::bench

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -169,6 +170,86 @@ plant: {profile: ideal}
   EXPECT_NE(text.str().find("the controller refused the command of 1.000 s"), std::string::npos)
       << text.str();
   EXPECT_NE(text.str().find("\"verdict\": \"fail\""), std::string::npos) << text.str();
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A case expected to fail (xfail) that fails is no failure of the campaign, and one that passes
+// says so loudly; criteria carry their requirement into summary.json, with the requirements.
+TEST(BenchProcess, ExpectedFailuresAndRequirementsReachTheResults) {
+  const auto dir = test_dir();
+  write_file(dir / "cases" / "a-refused.yaml", R"yaml(name: a-refused
+description: "Points below the mount's elevation reach"
+xfail: "the controller refuses el 2 deg (below its reach)"
+duration_s: 3
+trajectory: {kind: hold, az_deg: 10, el_deg: 2}
+plant: {profile: ideal}
+)yaml");
+  write_file(dir / "cases" / "b-holds.yaml", R"(name: b-holds
+description: "Holds"
+xfail: "expected to lose telemetry"
+duration_s: 3
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+plant: {profile: ideal}
+criteria:
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+)");
+  const std::string out = (dir / "out").string();
+  const std::string command = std::string(ZENITH_BENCH_PATH) + " run " + (dir / "cases").string() +
+                              " --no-report --out " + out + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string console;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
+    console.append(buffer, n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << console;
+  EXPECT_NE(console.find("1 failed as expected (xfail), 1 XPASS"), std::string::npos) << console;
+  EXPECT_NE(console.find("XPASS: b-holds passes although expected to fail"), std::string::npos)
+      << console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"verdict\": \"xfail\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"verdict\": \"xpass\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("{\"metric\": \"telemetry_lost\", \"req\": \"TEL-1\""), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("{\"id\": \"TEL-1\", \"statement\": "), std::string::npos) << summary;
+  const std::string junit = file_text(dir / "out" / "junit.xml");
+  EXPECT_NE(junit.find("<skipped message=\"xfail: the controller refuses"), std::string::npos)
+      << junit;
+  EXPECT_EQ(junit.find("<failure"), std::string::npos) << junit;
+}
+
+// An unknown requirement is a validation error naming the file and line.
+TEST(BenchProcess, AnUnknownRequirementIsInvalid) {
+  const auto dir = test_dir();
+  write_file(dir / "bad.yaml", R"(name: bad-req
+description: "Names a requirement that does not exist"
+duration_s: 3
+trajectory: {kind: hold}
+criteria:
+  - {metric: telemetry_lost, max: 0, req: TEL-99}
+)");
+  const std::string command =
+      std::string(ZENITH_BENCH_PATH) + " validate " + (dir / "bad.yaml").string() + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string console;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
+    console.append(buffer, n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << console;
+  EXPECT_NE(console.find("bad.yaml:6: criterion on telemetry_lost: req TEL-99 is not in"),
+            std::string::npos)
+      << console;
 }
 
 // Real-time cases run after the virtual ones, one at a time, with nothing of the bench beside
