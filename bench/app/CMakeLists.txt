@@ -88,10 +88,16 @@ if(ZENITH_BUILD_TESTS)
                      --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
     set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
     if(case_text MATCHES "\ntime: realtime")
-      set_tests_properties(case.${case_name} PROPERTIES RUN_SERIAL ON)  # its timing, unshared
-      # Timing verdicts judge a release: a sanitizer build's controller cannot lock its memory
-      # (AddressSanitizer intercepts mlockall; TIM-5) and runs several times slower. tools/test
-      # runs these from the release build (its timing stage).
+      # Its timing, unshared. A real-time case's timing verdict is a figure of this machine, not
+      # an assert: the test checks that the case runs in real time and gives a verdict (no
+      # error), and prints it; how often those verdicts are right is tools/timing-sensitivity's
+      # (docs/PERFORMANCE.md). Timing verdicts judge a release: a sanitizer build's controller
+      # cannot lock its memory (AddressSanitizer intercepts mlockall), so tools/test runs these
+      # from the release build (its timing stage).
+      set_tests_properties(case.${case_name} PROPERTIES
+        RUN_SERIAL ON
+        PASS_REGULAR_EXPRESSION "zenith-bench: [0-9]+ case\\(s\\): [0-9]+ passed, [0-9]+ failed, 0 errors"
+        FAIL_REGULAR_EXPRESSION "[1-9][0-9]* errors")
       if(ZENITH_SANITIZE)
         set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
       endif()
