@@ -66,6 +66,7 @@ std::vector<std::string> missing_references(const std::vector<TestCase>& cases) 
 void apply_comparisons(const std::vector<TestCase>& cases, std::vector<CaseOutcome>& outcomes) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     CaseOutcome& own = outcomes[i];
+    if (own.verdict == Verdict::kSkipped) continue;  // not run: nothing to compare
     for (const Comparison& cmp : cases[i].comparisons) {
       const Window w = window_of(cmp, cases[i]);
       const auto j = index_of(cases, cmp.against);

@@ -64,5 +64,16 @@ TEST(Comparisons, AnOtherCaseWithoutTheMetricMakesItUnavailable) {
   EXPECT_EQ(out[0].verdict, Verdict::kFail);
 }
 
+// A case skipped (it needs real time under --time virtual) has nothing to compare.
+TEST(Comparisons, ASkippedCaseIsNotCompared) {
+  TestCase joint;
+  joint.name = "joint";
+  std::vector<CaseOutcome> out{outcome("workspace", 0.01), outcome("joint", 0.08)};
+  out[0].verdict = Verdict::kSkipped;
+  apply_comparisons({with_comparison(0.2), joint}, out);
+  EXPECT_TRUE(out[0].criteria.empty());
+  EXPECT_EQ(out[0].verdict, Verdict::kSkipped);
+}
+
 }  // namespace
 }  // namespace zenith::bench
