@@ -172,6 +172,16 @@ plant: {profile: ideal}
   EXPECT_NE(text.str().find("\"verdict\": \"fail\""), std::string::npos) << text.str();
 }
 
+// Runs a shell command; its output (stdout and stderr, with 2>&1 in it) goes to `output`.
+int run_command(const std::string& command, std::string& output) {
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
+    output.append(buffer, n);
+  return pclose(pipe);
+}
+
 std::string file_text(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream text;
@@ -202,14 +212,9 @@ criteria:
   const std::string out = (dir / "out").string();
   const std::string command = std::string(ZENITH_BENCH_PATH) + " run " + (dir / "cases").string() +
                               " --no-report --out " + out + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
   std::string console;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
-    console.append(buffer, n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
+  const int status = run_command(command, console);
+  ASSERT_TRUE(WIFEXITED(status)) << console;
   EXPECT_EQ(WEXITSTATUS(status), 0) << console;
   EXPECT_NE(console.find("1 failed as expected (xfail), 1 XPASS"), std::string::npos) << console;
   EXPECT_NE(console.find("XPASS: b-holds passes although expected to fail"), std::string::npos)
@@ -238,14 +243,9 @@ criteria:
 )");
   const std::string command =
       std::string(ZENITH_BENCH_PATH) + " validate " + (dir / "bad.yaml").string() + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
   std::string console;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
-    console.append(buffer, n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status));
+  const int status = run_command(command, console);
+  ASSERT_TRUE(WIFEXITED(status)) << console;
   EXPECT_EQ(WEXITSTATUS(status), 2) << console;
   EXPECT_NE(console.find("bad.yaml:6: criterion on telemetry_lost: req TEL-99 is not in"),
             std::string::npos)

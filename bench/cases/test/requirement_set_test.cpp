@@ -23,6 +23,15 @@ Prose with a | pipe that is not a table.
 | TIM-1 | SYNC every 10 ms | jitter p99 ≤ 1000 µs \| or less | the drives interpolate |
 )";
 
+std::string load_error(const std::filesystem::path& path) {
+  try {
+    load_case(path);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 std::string parse_error(const std::string& text) {
   try {
     parse_requirements(text, "req.md");
@@ -105,13 +114,9 @@ trajectory: {kind: hold}
 criteria:
   - {metric: telemetry_lost, max: 0, req: telemetry}
 )");
-  try {
-    load_case(path);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("case.yaml:6"));
-    EXPECT_THAT(e.what(), HasSubstr("a requirement ID like PNT-2"));
-  }
+  const std::string error = load_error(path);
+  EXPECT_THAT(error, HasSubstr("case.yaml:6"));
+  EXPECT_THAT(error, HasSubstr("a requirement ID like PNT-2"));
 }
 
 TEST(CaseLoader, ExpectedFailureNeedsItsReason) {
@@ -132,13 +137,9 @@ duration_s: 20
 xfail: ""
 trajectory: {kind: hold}
 )");
-  try {
-    load_case(empty);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("empty.yaml:4"));
-    EXPECT_THAT(e.what(), HasSubstr("the reason, with the measured figure"));
-  }
+  const std::string error = load_error(empty);
+  EXPECT_THAT(error, HasSubstr("empty.yaml:4"));
+  EXPECT_THAT(error, HasSubstr("the reason, with the measured figure"));
 }
 
 }  // namespace
