@@ -9,5 +9,5 @@ plant:
   # The mechanism's errors only: the site's are site-survey's to test.
   site: {site_draw: {min_fraction: 0, max_fraction: 0}}
 criteria:
-  - {metric: pointing_error_rms_deg, max: 0.2, window: {from_s: 20, to_s: 60}}
-  - {metric: fault_latches, max: 0}   # the loop never gave up
+  - {metric: pointing_error_max_deg, max: 0.365, window: {from_s: 20, to_s: 60}, req: PNT-6}
+  - {metric: fault_latches, max: 0, req: SAF-3}

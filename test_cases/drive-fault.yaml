@@ -10,6 +10,9 @@ plant:
 faults:
   - {at_s: 6, target: drive_1, kind: drive_fault, emcy_code: 0x2310}
 criteria:
-  - {metric: fault_detect_ms, max: 30}   # SAF-1's figure: an EMCY is detected in its cycle
-  # SAF-2: every drive stopped following targets, as the plant's truth shows.
-  - {metric: safe_state_ms, max: 500}
+  - {metric: fault_detect_ms, max: 30, req: SAF-1}
+  # Every drive stopped (disabled, quick stop or fault), as the plant's truth shows: frozen
+  # targets are not enough beside a faulted leg.
+  - {metric: drives_stopped_ms, max: 500, req: SAF-4}
+  - {metric: safe_state_ms, max: 500, req: SAF-2}
+  - {metric: targets_outside_limits, max: 0, req: SAF-5}

@@ -8,5 +8,7 @@ faults:
   - {at_s: 20, duration_s: 5, target: mechanism, kind: wind_gust, speed_m_s: 12}
   - {at_s: 40, duration_s: 3, target: mechanism, kind: wind_gust, speed_m_s: 18}
 criteria:
-  - {metric: pointing_error_max_deg, max: 0.2, window: {from_s: 15}}
-  - {metric: fault_latches, max: 0}   # the loop never gave up
+  # As built (the typical profile's draws): the pointing requirement holds through the gusts.
+  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 15}, req: PNT-1}
+  - {metric: pointing_error_rms_deg, max: 0.049, window: {from_s: 15}, req: PNT-5}
+  - {metric: fault_latches, max: 0, req: SAF-3}

@@ -1,13 +1,12 @@
 name: leo-pass-low
-description: "500 km LEO pass culminating at 30 deg elevation, heading south-east"
-tags: [accuracy, pass]
+description: "500 km LEO pass culminating at 30 deg elevation, heading south-east (ideal mount)"
+tags: [accuracy, pass, ideal-mount]
 duration_s: 120
 trajectory: {kind: pass, max_elevation_deg: 30, heading_deg: 135, culmination_s: 59}
 plant:
   profile: typical
-  physics: {geometry_draw: {max_fraction: 0}}
-  sensors: {zero_offset_draw: {max_fraction: 0}}
-  site: {site_draw: {max_fraction: 0}}  # surveyed and levelled exactly
+  ideal_mount: true   # built, assembled and sited exactly; real drives and encoders
 criteria:
-  - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 30, to_s: 90}}
-  - {metric: fault_latches, max: 0}   # the loop never gave up
+  - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 30, to_s: 90}, req: PNT-2}
+  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 30, to_s: 90}, req: PNT-1}
+  - {metric: fault_latches, max: 0, req: SAF-3}

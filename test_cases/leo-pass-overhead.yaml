@@ -1,6 +1,6 @@
 name: leo-pass-overhead
-description: "500 km LEO pass through zenith (max elevation 90 deg), workspace mode"
-tags: [accuracy, pass, mutant-subset]
+description: "500 km LEO pass through zenith (max elevation 90 deg), workspace mode (ideal mount)"
+tags: [accuracy, pass, mutant-subset, ideal-mount]
 duration_s: 70
 trajectory:
   kind: pass
@@ -10,14 +10,12 @@ trajectory:
   culmination_s: 39
 plant:
   profile: typical
-  physics: {geometry_draw: {max_fraction: 0}}
-  sensors: {zero_offset_draw: {max_fraction: 0}}
-  site: {site_draw: {max_fraction: 0}}  # surveyed and levelled exactly
+  ideal_mount: true   # built, assembled and sited exactly; real drives and encoders
 criteria:
-  - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 20, to_s: 60}}   # PNT-2
-  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 20, to_s: 60}}  # PNT-1
+  - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 20, to_s: 60}, req: PNT-2}
+  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 20, to_s: 60}, req: PNT-1}
   # The command follows the program track (a late or misread track shows here first).
-  - {metric: track_error_max_deg, max: 0.01, window: {from_s: 20, to_s: 60}}      # PNT-4
-  - {metric: compute_p99_us, max: 1000}   # TIM-2
-  - {metric: telemetry_lost, max: 0}   # TEL-1
-  - {metric: fault_latches, max: 0}    # SAF-3: the loop never gave up
+  - {metric: track_error_max_deg, max: 0.01, window: {from_s: 20, to_s: 60}, req: PNT-4}
+  - {metric: compute_p99_us, max: 1000, req: TIM-2}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: fault_latches, max: 0, req: SAF-3}

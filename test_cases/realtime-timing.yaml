@@ -9,8 +9,9 @@ plant: {profile: typical}
 # user gets it without tuning. TIM-1 and TIM-4 assume the real-time placement (timing-nominal);
 # here the cycle must not drift, compute in time and lose nothing.
 criteria:
-  - {metric: compute_p99_us, max: 1000}             # TIM-2
-  - {metric: sync_period_p50_us, min: 9990}         # TIM-3: no drift
-  - {metric: sync_period_p50_us, max: 10010}        # TIM-3
-  - {metric: telemetry_lost, max: 0}                # TEL-1
-  - {metric: sync_stamp_error_max_us, max: 100}     # TEL-2
+  - {metric: compute_p99_us, max: 1000, req: TIM-2}
+  - {metric: sync_period_p50_us, min: 9990, req: TIM-3}   # no drift
+  - {metric: sync_period_p50_us, max: 10010, req: TIM-3}
+  - {metric: target_latency_p99_us, max: 5000, req: TIM-7}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: sync_stamp_error_max_us, max: 100, req: TEL-2}

@@ -11,16 +11,17 @@ placement:
   plant: {cpus: [0], priority: 70}
   bus: {cpus: [0], priority: 75}
 # The bus at 70 % from a flooding node below every ACU frame in priority: the ACU's frames win
-# arbitration, so every timing requirement holds. bus_load checks that the flood really ran.
+# arbitration, so every timing requirement holds, the targets' latency (TIM-7) too. The bench
+# checks that the flood ran as declared (a run below 90 % of it is an error, not a verdict).
 criteria:
-  - {metric: bus_load, min: 0.6}                   # the load the case declares
-  - {metric: sync_jitter_p99_us, max: 1000}         # TIM-1 (docs/requirements.md)
-  - {metric: compute_p99_us, max: 1000}             # TIM-2
-  - {metric: sync_period_p50_us, min: 9990}         # TIM-3: no drift
-  - {metric: sync_period_p50_us, max: 10010}        # TIM-3
-  - {metric: deadline_misses, max: 1}               # TIM-4: <= 0.1 % of the 1000 cycles
-  - {metric: targets_missed, max: 1}                # TIM-4
-  - {metric: loop_page_faults, max: 0}              # TIM-5
-  - {metric: wake_latency_p99_us, max_ratio_to_os: 10}  # TIM-6
-  - {metric: telemetry_lost, max: 0}                # TEL-1
-  - {metric: sync_stamp_error_max_us, max: 100}     # TEL-2
+  - {metric: sync_jitter_p99_us, max: 1000, req: TIM-1}
+  - {metric: compute_p99_us, max: 1000, req: TIM-2}
+  - {metric: sync_period_p50_us, min: 9990, req: TIM-3}   # no drift
+  - {metric: sync_period_p50_us, max: 10010, req: TIM-3}
+  - {metric: deadline_misses, max: 1, req: TIM-4}   # <= 0.1 % of the 1000 cycles
+  - {metric: targets_missed, max: 1, req: TIM-4}
+  - {metric: loop_page_faults, max: 0, req: TIM-5}
+  - {metric: wake_latency_p99_us, max_ratio_to_os: 10, req: TIM-6}
+  - {metric: target_latency_p99_us, max: 5000, req: TIM-7}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: sync_stamp_error_max_us, max: 100, req: TEL-2}

@@ -15,9 +15,9 @@ placement:
 # that the stress matters: without SCHED_FIFO the jitter is at least twice that of
 # timing-cpu-stress (a stress that a normal-priority loop shrugs off would prove nothing there).
 criteria:
-  - {metric: sync_jitter_p99_us, against: timing-cpu-stress, min_ratio: 2}
-  - {metric: telemetry_lost, max: 0}                # TEL-1
+  - {metric: sync_jitter_p99_us, against: timing-cpu-stress, min_ratio: 2, req: BEN-1}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
   # At normal priority under full stress the controller may miss encoder frames, latch a fault
   # and refuse the hold: that is part of what this case shows, so its one command's refusal is
   # not judged here (it is everywhere else).
-  - {metric: commands_refused, max: 1}
+  - {metric: commands_refused, max: 1, req: BEN-2}

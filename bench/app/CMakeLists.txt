@@ -19,10 +19,11 @@ target_compile_definitions(zenith-bench PRIVATE
   ZENITH_REPORT_TOOL="${PROJECT_SOURCE_DIR}/tools/report/zenith-report")
 add_dependencies(zenith-bench zenith-acu zenith-plant zenith-canbus)
 
-# The whole catalogue must stay valid (schema, plant and controller sections).
+# The whole catalogue must stay valid (schema, plant and controller sections), and every one of
+# its criteria must cite the requirement it checks (docs/requirements.md).
 if(ZENITH_BUILD_TESTS)
   add_test(NAME zenith_bench_validate_catalogue
-           COMMAND zenith-bench validate ${PROJECT_SOURCE_DIR}/test_cases)
+           COMMAND zenith-bench validate --every-criterion-traced ${PROJECT_SOURCE_DIR}/test_cases)
   set_tests_properties(zenith_bench_validate_catalogue PROPERTIES LABELS unit)
 endif()
 
@@ -83,10 +84,30 @@ if(ZENITH_BUILD_TESTS)
       list(APPEND labels realtime)  # whatever its tags: tools/test's timing stage selects it
       list(REMOVE_DUPLICATES labels)
     endif()
+    set(extra_args)
+    if(case_text MATCHES "\nmonte_carlo:")
+      # A smoke run of one draw: the draws, their folding and the verdict's statistic; the
+      # whole draw count is the main job's (tools/campaign), its figures in docs/test-cases.md.
+      set(extra_args --draws 1)
+    endif()
     add_test(NAME case.${case_name}
-             COMMAND zenith-bench run ${case_file} --no-report
+             COMMAND zenith-bench run ${case_file} --no-report ${extra_args}
                      --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
     set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
+    if(case_text MATCHES "\nmonte_carlo:")
+      set_tests_properties(case.${case_name} PROPERTIES
+        PASS_REGULAR_EXPRESSION "zenith-bench: [0-9]+ case\\(s\\): [0-9]+ passed, [0-9]+ failed, 0 errors"
+        FAIL_REGULAR_EXPRESSION "[1-9][0-9]* errors")
+      list(APPEND labels monte-carlo)
+      list(REMOVE_DUPLICATES labels)
+      set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}")
+      if(ZENITH_SANITIZE)
+        # The draws' machinery runs under the sanitizers in the unit and process tests; the
+        # catalogue's smoke runs are tools/test's release stage (a sanitizer build's case runs
+        # several times slower).
+        set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
+      endif()
+    endif()
     if(case_text MATCHES "\ntime: realtime")
       # Its timing, unshared. A real-time case's timing verdict is a figure of this machine, not
       # an assert: the test checks that the case runs in real time and gives a verdict (no

@@ -15,6 +15,7 @@
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/bus_choice.hpp"
 #include "bench/run/comparisons.hpp"
+#include "bench/run/monte_carlo.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {
@@ -77,8 +78,11 @@ std::string stalled_floor(const CaseOutcome& r) {
                      r.os_floor->max_us * 1e-3);
 }
 
-std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
+std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
                                       const CampaignOptions& options) {
+  // Monte Carlo cases run as their draws, each like a case; their outcomes fold back at the end.
+  const ExpandedCampaign expanded = expand_draws(all_cases, options.max_draws);
+  const std::vector<TestCase>& cases = expanded.runs;
   std::vector<CaseOutcome> outcomes(cases.size());
   const auto windows = comparison_windows(cases);
   std::mutex console;
@@ -175,8 +179,11 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
   for (auto& t : pool) t.join();
   for (const std::size_t i : realtime_cases) run_one(i);  // an interrupted one says so
   apply_comparisons(cases, outcomes);
-  for (std::size_t i = 0; i < cases.size(); ++i) apply_expected_failure(cases[i], outcomes[i]);
-  return outcomes;
+  std::vector<CaseOutcome> folded = fold_campaign(all_cases, expanded, std::move(outcomes));
+  for (std::size_t i = 0; i < all_cases.size(); ++i) {
+    apply_expected_failure(all_cases[i], folded[i]);
+  }
+  return folded;
 }
 
 void print_table(const std::vector<CaseOutcome>& outcomes) {
@@ -189,10 +196,17 @@ void print_table(const std::vector<CaseOutcome>& outcomes) {
     if (r.verdict == Verdict::kXfail) failing = fmt::format("expected: {}; ", r.xfail);
     if (r.verdict == Verdict::kXpass)
       failing = "PASSES ALTHOUGH EXPECTED TO FAIL: remove its xfail";
+    if (r.monte_carlo_draws > 0) {
+      int failed = 0;
+      for (const auto& d : r.draws) failed += d.verdict == Verdict::kFail ? 1 : 0;
+      failing += fmt::format("{}{} draws, {} failed their own criteria",
+                             failing.empty() ? "" : "; ", r.draws.size(), failed);
+    }
     for (const auto& cr : r.criteria) {
       if (cr.passed) continue;
-      const std::string what =
+      std::string what =
           cr.against.empty() ? cr.metric : fmt::format("{} vs {}", cr.metric, cr.against);
+      if (!cr.over_draws.empty()) what += " " + cr.over_draws;
       failing += fmt::format("{}{}={:.4g} ({} {})", failing.empty() ? "" : ", ", what, cr.value,
                              cr.bound, cr.limit);
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct CampaignOptions {
   /// Real time: runs of a case that failed while the OS floor itself stalled beyond
   /// kCleanFloorMaxUs do not count, and the case runs again, at most this many runs in all.
   int realtime_attempts = 3;
+  /// At most this many draws of each Monte Carlo case (a smoke run); all when absent.
+  std::optional<int> max_draws;
 };
 
 /// A real-time run counts only when cyclictest's maximum on the controller's CPUs stayed within

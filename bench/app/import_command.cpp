@@ -1,5 +1,8 @@
 #include "bench/app/import_command.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -40,30 +43,46 @@ int import_command(const std::string& log_path, const std::string& out_case,
   const std::filesystem::path out(out_case);
   const replay::ImportedCase c = replay::import_log(log, case_name(out));
   const std::filesystem::path csv = out.parent_path() / (out.stem().string() + ".csv");
+  // Written beside the destination under a private folder and moved into place only once the
+  // case loads: a failed import leaves whatever the user had there as it was.
   std::error_code ec;
   if (!out.parent_path().empty()) std::filesystem::create_directories(out.parent_path(), ec);
-  std::ofstream(csv) << replay::ephemeris_csv(c);
-  std::ofstream yaml(out);
+  const std::filesystem::path staging =
+      out.parent_path() / fmt::format(".zenith-import-{}", static_cast<long>(getpid()));
+  std::filesystem::remove_all(staging, ec);
+  std::filesystem::create_directories(staging, ec);
+  const auto fail = [&](const std::string& why) {
+    std::fprintf(stderr, "zenith-bench import: %s; %s left as it was\n", why.c_str(),
+                 out_case.c_str());
+    std::filesystem::remove_all(staging, ec);
+    return 2;
+  };
+  const std::filesystem::path staged_yaml = staging / out.filename();
+  const std::filesystem::path staged_csv = staging / csv.filename();
+  std::ofstream csv_file(staged_csv);
+  csv_file << replay::ephemeris_csv(c);
+  csv_file.close();
+  std::ofstream yaml(staged_yaml);
   yaml << replay::case_yaml(c, std::filesystem::path(log_path).filename().string(),
                             csv.filename().string());
   yaml.close();
-  if (!yaml) {
-    std::fprintf(stderr, "zenith-bench import: cannot write %s\n", out_case.c_str());
-    return 2;
+  if (!yaml || !csv_file) return fail(fmt::format("cannot write in {}", staging.string()));
+  // The case must load like any other.
+  try {
+    (void)load_case(staged_yaml);
+  } catch (const std::exception& e) {
+    return fail(fmt::format("the case made of the log does not load: {}", e.what()));
   }
+  std::filesystem::rename(staged_csv, csv, ec);
+  if (!ec) std::filesystem::rename(staged_yaml, out, ec);
+  if (ec) return fail(fmt::format("cannot move the case into place: {}", ec.message()));
+  std::filesystem::remove_all(staging, ec);
   std::printf("zenith-bench import: %s: %zu pointings, %zu fault(s)\n", out_case.c_str(),
               c.ephemeris.size(), c.faults.size());
   for (const auto& f : c.faults)
     std::printf("  %.3f s %s %s: %s\n", f.at_s, f.target.c_str(), f.kind.c_str(),
                 f.evidence.c_str());
   for (const auto& n : c.notes) std::printf("  note: %s\n", n.c_str());
-  // The case must load like any other.
-  try {
-    (void)load_case(out);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zenith-bench import: the case written does not load: %s\n", e.what());
-    return 2;
-  }
   return 0;
 }
 

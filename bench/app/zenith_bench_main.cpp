@@ -2,7 +2,7 @@
 //
 //   zenith-bench run [CASE_OR_DIR ...] [--controller PATH] [--plant PATH]
 //                    [--bus auto|sim|socketcan:IFACE] [--time virtual|realtime] [--out DIR]
-//                    [--jobs N] [--seed N] [--no-report]
+//                    [--jobs N] [--seed N] [--draws N] [--no-report]
 //                                           the catalogue (test_cases/) without a case
 //   zenith-bench validate CASE_OR_DIR ...   every case read and checked, the plant's and the
 //                                           controller's sections by their own parsers
@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
   std::int64_t seed = -1;
   run->add_option("--seed", seed, "the plant's seed for every case (default: each case's)")
       ->check(CLI::Range(std::int64_t{0}, INT64_MAX));
+  int max_draws = 0;
+  run->add_option("--draws", max_draws,
+                  "at most N draws of each Monte Carlo case (a smoke run; default: all)")
+      ->check(CLI::Range(1, bench::kMaxMonteCarloDraws));
   bool no_report = false;
   run->add_flag("--no-report", no_report, "no HTML report (tools/report)");
   run->add_option("--attempts", campaign.realtime_attempts,
@@ -217,10 +221,16 @@ int main(int argc, char** argv) {
   if (!run->parsed()) return invalid == 0 ? 0 : 2;
   if (invalid > 0) return 2;
 
+  if (max_draws > 0) campaign.max_draws = max_draws;
   if (seed >= 0) {
     for (auto& c : cases) {
-      if (!c.plant.node.IsMap()) c.plant.node = YAML::Node(YAML::NodeType::Map);
-      c.plant.node = YAML::Clone(c.plant.node);
+      if (c.monte_carlo) {  // its draws' seeds start there
+        c.monte_carlo->seed = std::min<std::int64_t>(seed, INT64_MAX - bench::kMaxMonteCarloDraws);
+        continue;
+      }
+      // reset, not assignment: an assigned yaml-cpp Node writes through to the nodes sharing it.
+      c.plant.node.reset(c.plant.node.IsMap() ? YAML::Clone(c.plant.node)
+                                              : YAML::Node(YAML::NodeType::Map));
       c.plant.node["seed"] = seed;
       c.plant_seed = seed;
     }
@@ -249,7 +259,13 @@ int main(int argc, char** argv) {
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  const std::vector<bench::CaseOutcome> outcomes = bench::run_campaign(cases, campaign);
+  std::vector<bench::CaseOutcome> outcomes;
+  try {
+    outcomes = bench::run_campaign(cases, campaign);
+  } catch (const config::ConfigError& e) {  // e.g. Monte Carlo cases that cannot be paired
+    std::fprintf(stderr, "zenith-bench: %s\n", e.what());
+    return 2;
+  }
   int failed = 0, errors = 0, skipped = 0, xfailed = 0, xpassed = 0;
   for (const auto& r : outcomes) {
     failed += r.verdict == bench::Verdict::kFail ? 1 : 0;

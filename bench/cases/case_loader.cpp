@@ -281,10 +281,18 @@ std::string requirement_id(const YamlReader& r, const Entry& e) {
   return id;
 }
 
+OverDraws over_draws_of(const YamlReader& r, const Entry& e) {
+  const std::string s = r.choice(e.value, e.loc, {"max", "p95", "mean", "min"});
+  if (s == "max") return OverDraws::kMax;
+  if (s == "p95") return OverDraws::kP95;
+  if (s == "mean") return OverDraws::kMean;
+  return OverDraws::kMin;
+}
+
 Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s,
                           double target_start_s) {
   const Fields f(r, item.value, item.loc,
-                 {"metric", "max", "min", "max_ratio_to_os", "window", "req"});
+                 {"metric", "max", "min", "max_ratio_to_os", "window", "req", "over_draws"});
   if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {metric, max|min}");
   Criterion c;
   c.line = item.loc.line;
@@ -315,6 +323,7 @@ Criterion parse_criterion(const YamlReader& r, const Entry& item, double duratio
     check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
   }
   if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
+  if (const Entry* o = f.find("over_draws")) c.over_draws = over_draws_of(r, *o);
   return c;
 }
 
@@ -389,7 +398,7 @@ Placement parse_placement(const YamlReader& r, const Entry& e) {
 Comparison parse_comparison(const YamlReader& r, const Entry& item, double duration_s,
                             const std::string& own_name, double target_start_s) {
   const Fields f(r, item.value, item.loc,
-                 {"metric", "against", "max_ratio", "min_ratio", "window", "req"});
+                 {"metric", "against", "max_ratio", "min_ratio", "window", "req", "over_draws"});
   Comparison c;
   c.line = item.loc.line;
   c.metric = metric_name(r, f.require("metric"));
@@ -407,7 +416,19 @@ Comparison parse_comparison(const YamlReader& r, const Entry& item, double durat
     check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
   }
   if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
+  if (const Entry* o = f.find("over_draws")) c.over_draws = over_draws_of(r, *o);
   return c;
+}
+
+MonteCarlo parse_monte_carlo(const YamlReader& r, const Entry& e) {
+  const Fields f(r, e.value, e.loc, {"draws", "seed"});
+  MonteCarlo mc;
+  mc.line = e.loc.line;
+  const Entry& draws = f.require("draws");
+  mc.draws = static_cast<int>(r.integer(draws.value, draws.loc, 1, kMaxMonteCarloDraws));
+  const Entry& seed = f.require("seed");
+  mc.seed = r.integer(seed.value, seed.loc, 0, INT64_MAX - kMaxMonteCarloDraws);
+  return mc;
 }
 
 // The bench's own faults: on the bus (zenith-canbus fault rules) and on the controller process.
@@ -541,10 +562,10 @@ TestCase load_case(const std::filesystem::path& path) {
   const YamlReader r(path.string());
   const Loc root_loc{1, "<case>"};
   if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
-  const Fields f(
-      r, root, {1, ""},
-      {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s", "plant",
-       "faults", "controller", "criteria", "load", "placement", "os_floor", "xfail"});
+  const Fields f(r, root, {1, ""},
+                 {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
+                  "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
+                  "xfail", "monte_carlo"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -616,6 +637,17 @@ TestCase load_case(const std::filesystem::path& path) {
     tc.xfail_line = e->loc.line;
     if (tc.xfail->empty()) r.expected(e->value, e->loc, "the reason, with the measured figure");
   }
+  if (const Entry* e = f.find("monte_carlo")) {
+    tc.monte_carlo = parse_monte_carlo(r, *e);
+    if (tc.time == TimeMode::kRealtime) {
+      r.fail(e->loc, "a Monte Carlo case runs in virtual time (its draws run side by side)");
+    }
+    if (tc.plant_seed) {
+      r.fail(e->loc.child("seed", e->loc.line),
+             "plant.seed is given too: draw j of a Monte Carlo case has the plant seed "
+             "monte_carlo.seed + j");
+    }
+  }
   if (tc.time == TimeMode::kVirtual) {
     // Load, placement and the OS floor are about real time; in virtual time they mean nothing.
     for (const char* key : {"load", "placement"}) {
@@ -644,6 +676,15 @@ TestCase load_case(const std::filesystem::path& path) {
         }
       }
     }
+  }
+  if (!tc.monte_carlo) {
+    const auto check = [&](OverDraws o, int line) {
+      if (o == OverDraws::kWorst) return;
+      r.fail(Loc{line, "criteria.over_draws"},
+             "only in a Monte Carlo case (monte_carlo: {draws: N, seed: S})");
+    };
+    for (const Criterion& c : tc.criteria) check(c.over_draws, c.line);
+    for (const Comparison& c : tc.comparisons) check(c.over_draws, c.line);
   }
   return tc;
 }

@@ -146,7 +146,8 @@ inline constexpr auto kMetricNames = std::to_array<std::string_view>(
      // the operating system's floor (cyclictest, real-time cases)
      "os_latency_p50_us", "os_latency_p99_us", "os_latency_p999_us", "os_latency_max_us",
      // faults and limits
-     "fault_detect_ms", "safe_state_ms", "fault_latches", "targets_outside_limits",
+     "fault_detect_ms", "safe_state_ms", "drives_stopped_ms", "fault_latches",
+     "targets_outside_limits",
      // the case's commands, as the controller answered them (judged max 0 unless a criterion
      // says otherwise)
      "commands_refused"});
@@ -177,6 +178,10 @@ struct Window {
   double to_s = 0.0;
 };
 
+/// In a Monte Carlo case, the statistic across the draws that a criterion bounds. kWorst (not
+/// given): the worst draw, the maximum for a max bound and the minimum for a min bound.
+enum class OverDraws { kWorst, kMax, kP95, kMean, kMin };
+
 struct Criterion {
   enum class Bound { kMax, kMin, kNone };
   std::string metric;
@@ -186,6 +191,7 @@ struct Criterion {
   std::optional<double> max_ratio_to_os;
   std::optional<Window> window;  ///< seconds from case start; the whole case when absent
   std::string req;               ///< the requirement it checks (docs/requirements.md), e.g. TIM-1
+  OverDraws over_draws = OverDraws::kWorst;  ///< Monte Carlo cases only
   int line = 0;
 };
 
@@ -199,6 +205,7 @@ struct Comparison {
   double ratio = 0.0;  ///< max_ratio or min_ratio
   std::optional<Window> window;
   std::string req;
+  OverDraws over_draws = OverDraws::kWorst;  ///< Monte Carlo cases: the ratio per draw, then this
   int line = 0;
 };
 
@@ -232,6 +239,17 @@ struct Placement {
   bool lock_memory = true;  ///< mlockall in the controller, the plant and the bus (real time)
 };
 
+/// A Monte Carlo case: `draws` runs of the case, draw j with the plant seed seed + j (a new
+/// assembly within the profile's tolerances and new noise), each judged on its own, and the
+/// case's criteria bounding a statistic across the draws (Criterion::over_draws).
+inline constexpr int kMaxMonteCarloDraws = 1000;
+
+struct MonteCarlo {
+  int draws = 0;
+  std::int64_t seed = 0;
+  int line = 0;
+};
+
 struct TestCase {
   std::filesystem::path source;  ///< the case file
   std::string name;
@@ -256,6 +274,7 @@ struct TestCase {
   /// Expected to fail, and why (the measured figure): a failure is XFAIL, a pass XPASS.
   std::optional<std::string> xfail;
   int xfail_line = 0;
+  std::optional<MonteCarlo> monte_carlo;
 };
 
 }  // namespace zenith::bench

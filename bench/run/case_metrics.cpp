@@ -246,12 +246,21 @@ void track_error(const Collected& d, const TargetOracle& target, std::int64_t fr
   m["track_error_max_deg"] = max_of(errors);
 }
 
+// CiA 402 statusword: the state bits, and their value in "operation enabled", the only state in
+// which a drive follows its targets.
+constexpr std::uint16_t kStateBits = 0x6F;
+constexpr std::uint16_t kOperationEnabled = 0x27;
+
+bool operation_enabled(const zenith_plant_DriveTruth& drive) {
+  return (drive.statusword & kStateBits) == kOperationEnabled;
+}
+
 // A drive is safe when it no longer follows targets (CiA 402 not operation enabled: disabled,
 // quick stop, fault) or its target is frozen (a hold: the drive's own servo keeps it still).
 // A target is frozen from the first sample that holds its final value: compared with the next
 // sample (the last with the one before).
 bool drive_safe(const zenith_plant_DriveTruth& now, const zenith_plant_DriveTruth& other) {
-  if ((now.statusword & 0x6F) != 0x27) return true;
+  if (!operation_enabled(now)) return true;
   return now.target_joint_rad == other.target_joint_rad;
 }
 
@@ -275,6 +284,25 @@ double safe_state_ms(const std::vector<zenith_plant_PlantTruth>& truth, std::int
     }
   }
   return safe_since < 0 ? kNaN : static_cast<double>(safe_since - at) * 1e-6;
+}
+
+// From the fault to the first truth sample after which every drive stays stopped (CiA 402 not
+// operation enabled: switch on disabled, ready, switched on, quick stop active, fault) to `to`.
+double drives_stopped_ms(const std::vector<zenith_plant_PlantTruth>& truth, std::int64_t at,
+                         std::int64_t to) {
+  std::int64_t stopped_since = -1;
+  for (const auto& s : truth) {
+    if (s.t_ns < at) continue;
+    if (s.t_ns >= to) break;
+    bool stopped = true;
+    for (int leg = 0; leg < 3; ++leg) stopped = stopped && !operation_enabled(s.drives[leg]);
+    if (!stopped) {
+      stopped_since = -1;
+    } else if (stopped_since < 0) {
+      stopped_since = s.t_ns;
+    }
+  }
+  return stopped_since < 0 ? kNaN : static_cast<double>(stopped_since - at) * 1e-6;
 }
 
 }  // namespace
@@ -366,6 +394,7 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
       }
     }
     m["safe_state_ms"] = safe_state_ms(d.truth, at, to);
+    m["drives_stopped_ms"] = drives_stopped_ms(d.truth, at, to);
   }
   // Times the controller went into its fault state: in a case without faults, a latch is the
   // loop giving up (inputs missing, a drive dropping out), whatever the pointing says after.
@@ -389,7 +418,7 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     any_truth = true;
     for (int leg = 0; leg < 3; ++leg) {
       // A target counts while the drive follows it (CiA 402 operation enabled).
-      if ((s.drives[leg].statusword & 0x6F) != 0x27) continue;
+      if (!operation_enabled(s.drives[leg])) continue;
       const double q = s.drives[leg].target_joint_rad;
       if (q < plant.min_joint_rad[leg] || q > plant.max_joint_rad[leg]) ++outside;
     }

@@ -24,6 +24,8 @@ constexpr std::int64_t kCycleNs = 10 * kMs;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A command goes out this long before it applies; the controller acknowledges it at once.
 constexpr std::int64_t kCommandLeadNs = 95 * kMs;
+// A case's declared bus load counts as run when the bus carried at least this share of it.
+constexpr double kDeclaredLoadShare = 0.9;
 // A restarted controller configures the nodes and enables the drives before it takes commands.
 constexpr std::int64_t kRestartBootNs = 1 * kS;
 
@@ -147,6 +149,7 @@ void check(const Criterion& cr, const std::map<std::string, double>& m,
     CriterionResult r;
     r.metric = cr.metric;
     r.req = cr.req;
+    r.statistic = cr.over_draws;
     r.bound = cr.bound == Criterion::Bound::kMax ? "max" : "min";
     r.limit = cr.value;
     r.value = value;
@@ -159,6 +162,7 @@ void check(const Criterion& cr, const std::map<std::string, double>& m,
     CriterionResult r;
     r.metric = cr.metric;
     r.req = cr.req;
+    r.statistic = cr.over_draws;
     r.against = "os";
     r.bound = "max_ratio_to_os";
     r.limit = *cr.max_ratio_to_os;
@@ -294,11 +298,23 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
       Criterion none_refused;
       none_refused.metric = "commands_refused";
       none_refused.value = 0;
+      none_refused.req = "OPS-1";
       check(none_refused, out.metrics, out.metrics, out.criteria);
     }
     const bool all = std::all_of(out.criteria.begin(), out.criteria.end(),
                                  [](const CriterionResult& r) { return r.passed; });
     out.verdict = all ? Verdict::kPass : Verdict::kFail;
+    // The load a case declares is its premise, not a criterion of the controller: a flood that
+    // fell short makes the run no test of the case at all.
+    if (c.load.bus_load > 0.0) {
+      const double got = value_of(out.metrics, "bus_load");
+      if (!(got >= kDeclaredLoadShare * c.load.bus_load)) {
+        unjudged.push_back(fmt::format(
+            "the case's declared load did not run: bus load {:.3f} against the declared {:.2f} "
+            "(at least {:.0f} % of it needed)",
+            got, c.load.bus_load, kDeclaredLoadShare * 100));
+      }
+    }
     if (!unjudged.empty()) {
       out.verdict = Verdict::kError;
       out.error = unjudged.front();

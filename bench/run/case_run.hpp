@@ -41,6 +41,11 @@ struct CriterionResult {
   std::string against;
   double own_value = 0;
   double other_value = 0;
+  // A Monte Carlo case's criterion: the statistic across the draws ("max", "p95", "mean" or
+  // "min") that `value` is, and each draw's value in draw order (NaN: none).
+  std::string over_draws;
+  std::vector<double> draw_values;
+  OverDraws statistic = OverDraws::kWorst;  ///< the criterion's over_draws (folding draws)
 };
 
 /// kSkipped: not run, and why (CaseOutcome::skip_reason): a case that needs real time under
@@ -76,6 +81,15 @@ struct CaseOutcome {
   std::optional<Window> pointing_window;
   std::vector<std::string> notes;   ///< what happened that the metrics do not say
   std::optional<OsFloor> os_floor;  ///< real time: cyclictest beside the controller
+  // A draw of a Monte Carlo case: its index, plant seed and folder (in the case's folder).
+  int draw = -1;
+  std::int64_t plant_seed = -1;
+  std::string folder;
+  // A Monte Carlo case: the draws asked for, the seed, and each draw's own outcome (judged on
+  // the case's bounds); `criteria` then bound statistics across them, and `metrics` is empty.
+  int monte_carlo_draws = 0;
+  std::int64_t monte_carlo_seed = 0;
+  std::vector<CaseOutcome> draws;
 };
 
 /// Runs a case. Never throws: set-up failures give verdict error with the reason.

@@ -73,6 +73,7 @@ void apply_comparisons(const std::vector<TestCase>& cases, std::vector<CaseOutco
       CriterionResult r;
       r.metric = cmp.metric;
       r.req = cmp.req;
+      r.statistic = cmp.over_draws;
       r.against = cmp.against;
       r.bound = cmp.bound == Criterion::Bound::kMax ? "max_ratio" : "min_ratio";
       r.limit = cmp.ratio;

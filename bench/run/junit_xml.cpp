@@ -69,11 +69,25 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
     }
     for (const auto& r : c.criteria) {
       if (r.passed || c.verdict == Verdict::kXfail) continue;
-      const std::string what = r.against.empty()
-                                   ? r.metric
-                                   : fmt::format("{} / {} of {}", r.metric, r.metric, r.against);
+      std::string what = r.against.empty()
+                             ? r.metric
+                             : fmt::format("{} / {} of {}", r.metric, r.metric, r.against);
+      if (!r.over_draws.empty()) what += fmt::format(", {} over the draws", r.over_draws);
       out << fmt::format("    <failure message=\"{} = {} ({} {})\"/>\n", escaped(what), r.value,
                          r.bound, r.limit);
+    }
+    if (!c.draws.empty()) {
+      // Each draw's own figures: a draw beyond a bound fails the case only through the statistic.
+      std::string lines;
+      for (const CaseOutcome& d : c.draws) {
+        lines += fmt::format("draw {} (plant seed {}, {}): {}", d.draw, d.plant_seed, d.folder,
+                             to_string(d.verdict));
+        for (const auto& r : d.criteria) {
+          lines += fmt::format("; {}{} = {}", r.metric, r.against.empty() ? "" : " ratio", r.value);
+        }
+        lines += "\n";
+      }
+      out << fmt::format("    <system-out>{}</system-out>\n", escaped(lines));
     }
     out << "  </testcase>\n";
   }

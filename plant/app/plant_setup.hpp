@@ -1,7 +1,8 @@
 // Everything zenith-plant is configured with, from one YAML file (or the defaults: the typical
 // profile and the default node ids). The file is flat; its keys:
 //
-//   profile, physics, drives, sensors, loads   the plant model (plant/physics/plant_config.hpp)
+//   profile, ideal_mount, physics, drives,     the plant model (plant/physics/plant_config.hpp)
+//   sensors, loads
 //   site:                                      where the mount stands (SiteParams, same parser)
 //   geometry:                                  the mechanism (plant/kinematics/geometry_file.hpp)
 //   nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}     CANopen node ids, legs 1..3

@@ -18,6 +18,8 @@
 #include "can_frames/sim/sim_bus.hpp"
 #include "plant/app/plant_runner.hpp"
 #include "plant/app/plant_setup.hpp"
+#include "plant/physics/ideal_mount.hpp"
+#include "plant/physics/mount_summary.hpp"
 #include "plant/physics/site_draw.hpp"
 #include "plant/truth/truth_publisher.hpp"
 #include "tools/dds/participant.hpp"
@@ -49,16 +51,21 @@ std::vector<can::CanFilter> wake_filters(const can::NodeMap& nodes) {
 void print_setup(const plant::PlantSetup& s, const std::string& uri, std::optional<int> domain) {
   std::fprintf(
       stderr,
-      "zenith-plant: bus %s, config %s, profile %s, seed %llu, drives %u/%u/%u, "
+      "zenith-plant: bus %s, config %s, profile %s%s, seed %llu, drives %u/%u/%u, "
       "encoders 0x%02X/0x%02X/0x%02X, %zu fault(s), truth %s\n",
       uri.c_str(), s.source.c_str(), s.params.profile.c_str(),
+      s.params.ideal_mount ? " (ideal mount)" : "",
       static_cast<unsigned long long>(s.params.physics.seed), s.nodes.drive_nodes[0],
       s.nodes.drive_nodes[1], s.nodes.drive_nodes[2], s.nodes.encoder_nodes[0],
       s.nodes.encoder_nodes[1], s.nodes.encoder_nodes[2], s.faults.size(),
       domain ? fmt::format("on DDS domain {} at {} Hz", *domain, s.truth_rate_hz).c_str() : "off");
-  // Where the mount truly stands (the draw is the model's: same params, same numbers).
+  // How the mount is built and where it truly stands (the draws are the model's: same params,
+  // same numbers).
+  const plant::PlantParams built = plant::apply_ideal_mount(s.params);
   std::fprintf(stderr, "zenith-plant: %s\n",
-               plant::describe_site(s.params.site, plant::draw_site(s.params)).c_str());
+               plant::describe_mount(built, plant::draw_assembly(built)).c_str());
+  std::fprintf(stderr, "zenith-plant: %s\n",
+               plant::describe_site(built.site, plant::draw_site(built)).c_str());
 }
 
 }  // namespace

@@ -38,6 +38,21 @@ std::pair<double, double> conditioning(const Matrix6d& jacobian, double scale_m)
 
 }  // namespace
 
+JointAngles nominal_joint_angles(double zenith_rad, double azimuth_rad) noexcept {
+  const double r = nominal::kHingeRadius_m, l = nominal::kLinkLength_m;
+  const double h = nominal::kPlatformSeparation_m;
+  const Eigen::Vector3d n(std::sin(zenith_rad / 2) * std::cos(azimuth_rad),
+                          std::sin(zenith_rad / 2) * std::sin(azimuth_rad),
+                          std::cos(zenith_rad / 2));
+  JointAngles a{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Eigen::Vector3d e = radial_dir(i);
+    const double ai = -l * n.dot(e), bi = l * n.z(), di = h / 2 - r * n.dot(e);
+    a[static_cast<std::size_t>(i)] = std::atan2(bi, ai) - std::acos(di / std::hypot(ai, bi));
+  }
+  return a;
+}
+
 PlatformPose home_pose(double platform_separation_m) noexcept {
   PlatformPose pose;
   pose.position_m = Eigen::Vector3d(0.0, 0.0, platform_separation_m);
@@ -131,8 +146,26 @@ void ForwardSolver::reset() noexcept {
   last_point_.alpha = last_good_.solved_alpha_rad;
   last_point_.pose = last_good_.pose;
   last_point_.beta = last_good_.solved_alpha_rad;
+  last_point_.offsets = geometry_.link_end_offsets();
   last_point_.lu.compute(Matrix6d::Identity());
   last_point_.dfda.setZero();
+  last_point_.dfdg.setZero();
+}
+
+SolveStatus ForwardSolver::set_geometry(const MechanismGeometry& geometry) noexcept {
+  geometry_ = geometry;
+  last_point_.offsets = geometry_.link_end_offsets();
+  if (!last_good_.has_solution) return SolveStatus::ok;
+  Point point = last_point_;
+  const StepOutcome outcome = newton(point);
+  if (outcome.status != SolveStatus::ok) return outcome.status;
+  last_point_ = point;
+  last_good_.pose = point.pose;
+  last_good_.beta_rad = point.beta;
+  last_good_.residual_norm_m = outcome.residual_norm_m;
+  last_good_.rcond = outcome.rcond;
+  last_good_.sigma_min = outcome.sigma_min;
+  return SolveStatus::ok;
 }
 
 double ForwardSolver::move_m(const Vector6d& increment) const noexcept {
@@ -193,6 +226,7 @@ ForwardSolver::StepOutcome ForwardSolver::newton(Point& point) const noexcept {
   out.sigma_min = sigma_min;
   point.lu.compute(lc.jacobian);
   point.dfda = lc.d_residual_dalpha;
+  point.dfdg = lc.jacobian.leftCols<3>();
   point.signed_rcond = point.lu.determinant() < 0.0 ? -rcond : rcond;
 
   // Upper joint angles and branch check.
@@ -237,7 +271,18 @@ ForwardResult ForwardSolver::failure(SolveStatus status, const StepOutcome* atte
 }
 
 ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
-  if (!valid_angles(alpha_rad)) return failure(SolveStatus::invalid_input, nullptr, 0, 0, 0, 0.0);
+  return solve(alpha_rad, last_point_.offsets);
+}
+
+ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad,
+                                   const LinkEndOffsets& offsets_m) noexcept {
+  // Every failure leaves the geometry with the last good solution's offsets.
+  const auto fail = [this](SolveStatus status, const StepOutcome* attempt, int iterations,
+                           int steps, int rejected, double min_path_rcond) noexcept {
+    geometry_.set_link_end_offsets(last_point_.offsets);
+    return failure(status, attempt, iterations, steps, rejected, min_path_rcond);
+  };
+  if (!valid_angles(alpha_rad)) return fail(SolveStatus::invalid_input, nullptr, 0, 0, 0, 0.0);
 
   Point current = last_point_;
   int iterations = 0;
@@ -250,16 +295,19 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
     // Cold start: converge at the home joint angles from the home pose first.
     current.alpha.fill(home_alpha_rad_);
     current.pose = home_pose(config_.platform_separation_m);
+    geometry_.set_link_end_offsets(current.offsets);
     outcome = newton(current);
     iterations += outcome.iterations;
     if (outcome.status != SolveStatus::ok) {
-      return failure(outcome.status, &outcome, iterations, steps, rejected, outcome.rcond);
+      return fail(outcome.status, &outcome, iterations, steps, rejected, outcome.rcond);
     }
     min_path_rcond = outcome.rcond;
   }
 
-  // Predictor-corrector walk from current.alpha to alpha_rad, s in [0, 1].
+  // Predictor-corrector walk from (current.alpha, current.offsets) to (alpha_rad, offsets_m),
+  // s in [0, 1].
   const JointAngles from = current.alpha;
+  const LinkEndOffsets from_offsets = current.offsets;
   double span_rad = 0.0;
   for (std::size_t k = 0; k < from.size(); ++k) {
     span_rad = std::max(span_rad, std::abs(alpha_rad[k] - from[k]));
@@ -279,11 +327,24 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
     Eigen::Vector3d dalpha;
     for (std::size_t j = 0; j < from.size(); ++j) {
       trial.alpha[j] = last ? alpha_rad[j] : from[j] + s_next * (alpha_rad[j] - from[j]);
+      trial.offsets[j] =
+          last ? offsets_m[j] : from_offsets[j] + s_next * (offsets_m[j] - from_offsets[j]);
       dalpha[static_cast<Eigen::Index>(j)] = trial.alpha[j] - current.alpha[j];
     }
-    // First-order predictor along the solution curve: J dx + (df/dalpha) dalpha = 0.
+    // First-order predictor along the solution curve: J dx + (df/dalpha) dalpha
+    // + sum_i (df/dG_i) dG_i = 0, dG_i the move of middle joint i by its offset's change.
+    Vector6d rhs = current.dfda * dalpha;
+    for (int i = 0; i < kNumLegs; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const Eigen::Vector3d d_offset = trial.offsets[k] - current.offsets[k];
+      if (d_offset.isZero(0.0)) continue;
+      const Eigen::Vector3d dg = geometry_.lower_link_frame_to_base(i, current.alpha[k], d_offset);
+      rhs[2 * i] -= current.dfdg.row(2 * i).dot(dg);
+      rhs[2 * i + 1] -= current.dfdg.row(2 * i + 1).dot(dg);
+    }
+    geometry_.set_link_end_offsets(trial.offsets);
     double predicted_m = 0.0;
-    const Vector6d predicted = -current.lu.solve(current.dfda * dalpha);
+    const Vector6d predicted = -current.lu.solve(rhs);
     if (predicted.allFinite()) {
       apply_pose_increment(trial.pose, predicted);
       predicted_m = move_m(predicted);
@@ -328,20 +389,20 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
         // A converged step that the guard or the corrector check rejected: near a singularity.
         const SolveStatus status =
             outcome.status == SolveStatus::ok ? SolveStatus::near_singular : outcome.status;
-        return failure(status, &outcome, iterations, steps, rejected,
-                       std::min(min_path_rcond, outcome.rcond));
+        return fail(status, &outcome, iterations, steps, rejected,
+                    std::min(min_path_rcond, outcome.rcond));
       }
     }
     if (attempts >= config_.max_continuation_attempts) {
-      return failure(SolveStatus::not_converged, &outcome, iterations, steps, rejected,
-                     min_path_rcond);
+      return fail(SolveStatus::not_converged, &outcome, iterations, steps, rejected,
+                  min_path_rcond);
     }
   }
 
   if (!(outcome.rcond >= config_.min_rcond)) {
-    return failure(SolveStatus::near_singular, &outcome, iterations, steps, rejected,
-                   min_path_rcond);
+    return fail(SolveStatus::near_singular, &outcome, iterations, steps, rejected, min_path_rcond);
   }
+  geometry_.set_link_end_offsets(current.offsets);
 
   ForwardResult r;
   r.status = SolveStatus::ok;

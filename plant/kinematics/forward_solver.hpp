@@ -54,6 +54,13 @@
 // Failure policy: any status other than ok leaves the solver state at the last good solution; the
 // result then carries that last good pose/beta (solved_alpha_rad says which alpha they belong to),
 // while iterations / residual / rcond / branch_ok describe the failed attempt.
+//
+// Load-dependent middle-joint offsets (MechanismGeometry::set_link_end_offsets: joint clearance,
+// link compliance) are an input of the solve like alpha: solve(alpha, offsets) walks both from
+// the last good solution's values together, the predictor taking both into account
+// (df/do_i = -[d_i^T / m_i; t_i^T] dG_i/do_i), so that a change of the load moves the solution
+// along its branch as a change of alpha does. A slow change of the rest of the geometry (thermal
+// expansion) is set_geometry(): it re-converges the warm start at its alpha on the new geometry.
 #pragma once
 
 #include <Eigen/Core>
@@ -71,6 +78,10 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Matrix63d = Eigen::Matrix<double, 6, 3>;
 using JointAngles = std::array<double, kNumLegs>;  ///< one angle per leg, rad
+
+/// The nominal mount's joint angles with its boresight at (zenith, azimuth) from the base's z
+/// axis (DESIGN.md §2, the ideal inverse kinematics); they are also its upper joint angles.
+JointAngles nominal_joint_angles(double zenith_rad, double azimuth_rad) noexcept;
 
 /// Upper platform pose: x_base = rotation * x_upper + position_m.
 struct PlatformPose {
@@ -157,6 +168,15 @@ class ForwardSolver {
 
   /// Solves for the given true lower joint angles. Never throws, never allocates.
   ForwardResult solve(const JointAngles& alpha_rad) noexcept;
+  /// The same with new middle-joint offsets (the geometry's once solved; the last good ones on
+  /// failure).
+  ForwardResult solve(const JointAngles& alpha_rad, const LinkEndOffsets& offsets_m) noexcept;
+
+  /// Replaces the geometry (its link-end offsets included) and re-converges the warm start at its
+  /// alpha on it (a few Newton iterations for a small change). Returns that Newton's status; on a
+  /// failure the geometry is replaced all the same and the warm start kept as it was. Never
+  /// throws, never allocates.
+  SolveStatus set_geometry(const MechanismGeometry& geometry) noexcept;
 
   /// Forgets the warm start: the next solve is a cold start from the home pose.
   void reset() noexcept;
@@ -175,9 +195,11 @@ class ForwardSolver {
     JointAngles alpha{};
     PlatformPose pose;
     JointAngles beta{};
-    Eigen::PartialPivLU<Matrix6d> lu;  // of J at (alpha, pose)
+    LinkEndOffsets offsets = zero_vectors();  // the middle-joint offsets it was solved with
+    Eigen::PartialPivLU<Matrix6d> lu;         // of J at (alpha, pose)
     Matrix63d dfda = Matrix63d::Zero();
-    double signed_rcond = 0.0;  // sign(det J) rcond
+    Matrix63d dfdg = Matrix63d::Zero();  // -df/dG_i: rows 2i, 2i+1 are d_i^T / m_i, t_i^T
+    double signed_rcond = 0.0;           // sign(det J) rcond
   };
   struct StepOutcome {
     SolveStatus status = SolveStatus::not_converged;  // ok, not_converged, branch_flipped

@@ -128,14 +128,55 @@ MechanismGeometry::MechanismGeometry(const std::array<LegGeometry, kNumLegs>& le
 
 Eigen::Vector3d MechanismGeometry::lower_middle_joint_m(int i, double alpha_rad) const noexcept {
   const LegFrame& f = frame(i);
-  return leg(i).lower_hinge_m +
-         leg(i).lower_link_m * (std::cos(alpha_rad) * f.lower_u + std::sin(alpha_rad) * f.lower_w);
+  const Eigen::Vector3d& o = link_end_offsets_[static_cast<std::size_t>(i)];
+  const double c = std::cos(alpha_rad);
+  const double s = std::sin(alpha_rad);
+  const double along = leg(i).lower_link_m + o.x();
+  return leg(i).lower_hinge_m + (along * c - o.y() * s) * f.lower_u +
+         (along * s + o.y() * c) * f.lower_w + o.z() * leg(i).lower_axis;
 }
 
 Eigen::Vector3d MechanismGeometry::lower_middle_joint_rate_m(int i,
                                                              double alpha_rad) const noexcept {
   const LegFrame& f = frame(i);
-  return leg(i).lower_link_m * (-std::sin(alpha_rad) * f.lower_u + std::cos(alpha_rad) * f.lower_w);
+  const Eigen::Vector3d& o = link_end_offsets_[static_cast<std::size_t>(i)];
+  const double c = std::cos(alpha_rad);
+  const double s = std::sin(alpha_rad);
+  const double along = leg(i).lower_link_m + o.x();
+  return (-along * s - o.y() * c) * f.lower_u + (along * c - o.y() * s) * f.lower_w;
+}
+
+Eigen::Vector3d MechanismGeometry::lower_link_frame_to_base(
+    int i, double alpha_rad, const Eigen::Vector3d& v_link) const noexcept {
+  const LegFrame& f = frame(i);
+  const double c = std::cos(alpha_rad);
+  const double s = std::sin(alpha_rad);
+  return (v_link.x() * c - v_link.y() * s) * f.lower_u +
+         (v_link.x() * s + v_link.y() * c) * f.lower_w + v_link.z() * leg(i).lower_axis;
+}
+
+Eigen::Vector3d MechanismGeometry::base_to_lower_link_frame(
+    int i, double alpha_rad, const Eigen::Vector3d& v_base) const noexcept {
+  const LegFrame& f = frame(i);
+  const double c = std::cos(alpha_rad);
+  const double s = std::sin(alpha_rad);
+  const double u = v_base.dot(f.lower_u);
+  const double w = v_base.dot(f.lower_w);
+  return {u * c + w * s, -u * s + w * c, v_base.dot(leg(i).lower_axis)};
+}
+
+MechanismGeometry MechanismGeometry::thermally_expanded(
+    const std::array<double, kNumLegs>& link_factor,
+    const std::array<double, kNumLegs>& platform_factor) const noexcept {
+  MechanismGeometry out = *this;
+  for (std::size_t i = 0; i < out.legs_.size(); ++i) {
+    LegGeometry& leg = out.legs_[i];
+    leg.lower_hinge_m *= platform_factor[i];
+    leg.upper_hinge_m *= platform_factor[i];
+    leg.lower_link_m *= link_factor[i];
+    leg.upper_link_m *= link_factor[i];
+  }
+  return out;
 }
 
 Eigen::Vector3d MechanismGeometry::upper_middle_joint_m(int i, double beta_rad) const noexcept {

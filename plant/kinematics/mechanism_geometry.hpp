@@ -39,6 +39,17 @@
 //
 // Reflector boresight offset (boresight_offset_rad = [ox, oy]): the RF boresight in the upper frame
 // is b = Rot(X, ox) Rot(Y, oy) Z = (sin oy, -sin ox cos oy, cos ox cos oy).
+//
+// Two things change after construction, both noexcept and allocation-free:
+//   - the middle joints' link-end offsets o_i (set_link_end_offsets): where the upper link's joint
+//     centre sits relative to the rigid lower link's end, in the lower link's own frame
+//     [along the link, across it towards +alpha, along its axis]:
+//       G_i = P_i + (l_i + o_r) e_r + o_n e_n + o_a a_i,  e_r = cos a u_i + sin a w_i,
+//       e_n = -sin a u_i + cos a w_i
+//     the plant sets them from the load (joint clearance, link compliance: mount_deflection.hpp);
+//     lower_joint_angle_rad() stays the angle of the rigid link;
+//   - thermal expansion (thermally_expanded): per leg, the hinge points scaled about their
+//     platform's centre (P_i about O, Q_i about C) and the links scaled, axes unchanged.
 #pragma once
 
 #include <Eigen/Core>
@@ -78,8 +89,17 @@ struct LegGeometry {
   double upper_link_m;            ///< m_i
 };
 
-/// Immutable geometry of the real mechanism. Construction validates and may throw
-/// std::invalid_argument; every query is noexcept and allocation-free.
+/// Load-dependent offsets of the middle joints, one per leg, lower-link frame, m.
+using LinkEndOffsets = std::array<Eigen::Vector3d, kNumLegs>;
+
+/// Three zero vectors (Eigen's default constructor leaves them undefined).
+inline std::array<Eigen::Vector3d, kNumLegs> zero_vectors() noexcept {
+  return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+}
+
+/// Geometry of the real mechanism. Construction validates and may throw std::invalid_argument;
+/// every query and the two updates (link-end offsets, thermal expansion) are noexcept and
+/// allocation-free.
 class MechanismGeometry {
  public:
   /// Nominal geometry with the default dimensions of nominal_geometry.hpp.
@@ -120,6 +140,26 @@ class MechanismGeometry {
   /// beta_i of a point (upper frame), from its projection on the upper link plane, in (-pi, pi].
   double upper_joint_angle_rad(int i, const Eigen::Vector3d& point_upper_m) const noexcept;
 
+  /// A lower-link-frame vector [along, across, axial] at alpha_i, in the base frame.
+  Eigen::Vector3d lower_link_frame_to_base(int i, double alpha_rad,
+                                           const Eigen::Vector3d& v_link) const noexcept;
+  /// A base-frame vector in leg i's lower-link frame at alpha_i.
+  Eigen::Vector3d base_to_lower_link_frame(int i, double alpha_rad,
+                                           const Eigen::Vector3d& v_base) const noexcept;
+
+  /// The middle joints' offsets from the rigid lower links' ends (see the header comment).
+  const LinkEndOffsets& link_end_offsets() const noexcept { return link_end_offsets_; }
+  void set_link_end_offsets(const LinkEndOffsets& offsets_m) noexcept {
+    link_end_offsets_ = offsets_m;
+  }
+
+  /// This geometry expanded per leg: hinge points and hinge radii by platform_factor (P_i about O,
+  /// Q_i about C), both links by link_factor. Axes, offsets and the boresight are kept. Factors
+  /// are 1 + expansion coefficient x temperature rise (positive; not checked).
+  MechanismGeometry thermally_expanded(
+      const std::array<double, kNumLegs>& link_factor,
+      const std::array<double, kNumLegs>& platform_factor) const noexcept;
+
   /// RF boresight, unit vector in the upper frame (Z rotated by the reflector offset).
   const Eigen::Vector3d& boresight_upper() const noexcept { return boresight_upper_; }
   const Eigen::Vector2d& boresight_offset_rad() const noexcept { return boresight_offset_rad_; }
@@ -135,6 +175,7 @@ class MechanismGeometry {
 
   std::array<LegGeometry, kNumLegs> legs_;
   std::array<LegFrame, kNumLegs> frames_;
+  LinkEndOffsets link_end_offsets_ = zero_vectors();
   Eigen::Vector2d boresight_offset_rad_;
   Eigen::Vector3d boresight_upper_;
   double nominal_hinge_radius_m_;

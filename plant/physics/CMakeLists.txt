@@ -10,9 +10,13 @@ add_library(zenith_plant_physics
   mechanism_statics.cpp
   payload.cpp
   wind_model.cpp
+  thermal_model.cpp
+  mount_deflection.cpp
   plant_events.cpp
   assembly_draw.cpp
   site_draw.cpp
+  ideal_mount.cpp
+  mount_summary.cpp
   plant_physics.cpp
   plant_profiles.cpp
   plant_model.cpp
@@ -32,9 +36,18 @@ zenith_add_test(zenith_plant_physics_test
     test/plant_config_test.cpp
     test/site_config_test.cpp
     test/site_draw_test.cpp
+    test/ideal_mount_test.cpp
+    test/mount_error_model_test.cpp
   LIBS zenith_plant_physics zenith_allocation_counter
   LABELS unit)
 
 zenith_add_benchmark(zenith_plant_physics_bench
   SOURCES bench/plant_physics_bench.cpp
   LIBS zenith_plant_physics)
+
+# What each part of the mount's error model costs in pointing (docs/plant-model.md).
+if(ZENITH_BUILD_BENCHMARKS)
+  add_executable(zenith_plant_mount_error_budget bench/mount_error_budget.cpp)
+  target_link_libraries(zenith_plant_mount_error_budget PRIVATE zenith_plant_physics
+                                                                zenith_warnings)
+endif()

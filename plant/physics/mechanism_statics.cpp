@@ -9,8 +9,9 @@ MechanismLinearisation linearise(const MechanismGeometry& geometry, const JointA
                                  const PlatformPose& pose, const JointAngles& beta_rad) noexcept {
   MechanismLinearisation out;
   const LoopClosure lc = evaluate_loop_closure(geometry, alpha_rad, pose);
-  const Eigen::PartialPivLU<Matrix6d> lu(lc.jacobian);
-  out.pose_rate = -lu.solve(lc.d_residual_dalpha);
+  out.lu.compute(lc.jacobian);
+  out.leg_directions = lc.jacobian.leftCols<3>();
+  out.pose_rate = -out.lu.solve(lc.d_residual_dalpha);
   if (!out.pose_rate.allFinite()) {
     out.pose_rate.setZero();
     return out;
@@ -37,6 +38,24 @@ MechanismLinearisation linearise(const MechanismGeometry& geometry, const JointA
     }
   }
   out.valid = out.beta_rate.allFinite();
+  return out;
+}
+
+std::array<Eigen::Vector3d, kNumLegs> middle_joint_forces_N(
+    const MechanismLinearisation& linearisation, const Eigen::Vector3d& force_N,
+    const Eigen::Vector3d& moment_about_c_Nm) noexcept {
+  std::array<Eigen::Vector3d, kNumLegs> out = zero_vectors();
+  if (!linearisation.valid) return out;
+  Vector6d wrench;
+  wrench << force_N, moment_about_c_Nm;
+  Vector6d lambda = linearisation.lu.transpose().solve(wrench);  // J^T lambda = -W
+  lambda = -lambda;
+  if (!lambda.allFinite()) return out;
+  const Matrix63d& dirs = linearisation.leg_directions;
+  for (int i = 0; i < kNumLegs; ++i) {
+    out[static_cast<std::size_t>(i)] = lambda[2 * i] * dirs.row(2 * i).transpose() +
+                                       lambda[2 * i + 1] * dirs.row(2 * i + 1).transpose();
+  }
   return out;
 }
 

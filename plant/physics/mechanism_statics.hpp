@@ -15,10 +15,20 @@
 // The upper joint angles move as dbeta_i = c_i . R^T (G_i' dalpha_i - dp - dphi x (G_i - p)) with
 // c_i = (x W_i - y U_i) / (x^2 + y^2), (x, y) the middle joint's coordinates along the zero and
 // positive directions (U_i, W_i) of beta_i: the derivative of beta_i = atan2(y, x).
+//
+// The same constraints carry the forces through the middle joints. Constraint k's reaction on the
+// platform is lambda_k df_k/dx, so equilibrium with the external wrench W = [F; M] is
+// J^T lambda = -W, and leg i pushes on the platform, through its middle joint, with
+//   F_i = lambda_2i d_i / m_i + lambda_2i+1 t_i
+// applied at G_i: along the upper link and along the upper hinge's axis, never across the link in
+// its plane (the upper hinge is free about t_i). F_i is the force the lower link puts on the upper
+// one.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
 
 #include "plant/kinematics/forward_solver.hpp"
 #include "plant/kinematics/mechanism_geometry.hpp"
@@ -28,8 +38,16 @@ namespace zenith::plant {
 struct MechanismLinearisation {
   Matrix63d pose_rate = Matrix63d::Zero();  ///< S = d[p; phi]/dalpha, m/rad, rad/rad
   Eigen::Matrix3d beta_rate = Eigen::Matrix3d::Identity();  ///< dbeta/dalpha
-  bool valid = false;  ///< false when J is singular to working precision
+  Eigen::PartialPivLU<Matrix6d> lu;                         ///< of the loop-closure Jacobian J
+  Matrix63d leg_directions = Matrix63d::Zero();  ///< rows 2i, 2i+1: d_i^T / m_i, t_i^T (J's left)
+  bool valid = false;                            ///< false when J is singular to working precision
 };
+
+/// Force through each middle joint (lower link on upper link, base frame, N) that balances a
+/// force through C and a moment about C on the platform (base frame). Zero when not valid.
+std::array<Eigen::Vector3d, kNumLegs> middle_joint_forces_N(
+    const MechanismLinearisation& linearisation, const Eigen::Vector3d& force_N,
+    const Eigen::Vector3d& moment_about_c_Nm) noexcept;
 
 /// Linearisation at a solved (alpha, pose, beta). Never throws, never allocates.
 MechanismLinearisation linearise(const MechanismGeometry& geometry, const JointAngles& alpha_rad,

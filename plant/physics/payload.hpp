@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "plant/kinematics/forward_solver.hpp"
+#include "plant/physics/thermal_model.hpp"
 #include "plant/physics/wind_model.hpp"
 
 namespace zenith::plant {
@@ -19,10 +20,11 @@ struct PayloadParams {
   double gravity_m_s2 = 9.80665;
 };
 
-/// Everything that loads the joints besides the drives themselves.
+/// Everything that loads or strains the mount besides the drives themselves.
 struct LoadParams {
   PayloadParams payload;
   WindParams wind;
+  ThermalParams thermal;  ///< the temperatures the mount sees, and its expansion
 };
 
 /// A force and its moment about C, base frame.

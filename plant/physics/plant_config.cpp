@@ -92,6 +92,15 @@ class Reader {
     return value;
   }
 
+  // Only the plain words true and false (not YAML 1.1's yes / on / y).
+  bool boolean(const YAML::Node& node, const Loc& loc) const {
+    if (node.IsScalar() && node.Tag() != "!") {
+      if (node.Scalar() == "true") return true;
+      if (node.Scalar() == "false") return false;
+    }
+    expected(node, loc, "true or false");
+  }
+
   std::string word(const YAML::Node& node, const Loc& loc, std::string_view what) const {
     if (!node.IsScalar()) expected(node, loc, what);
     return node.Scalar();
@@ -201,12 +210,32 @@ Field<T> draw(std::string_view key, ToleranceDraw T::*member) {
 }
 
 template <class T>
+Field<T> flag(std::string_view key, bool T::*member) {
+  return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
+            t.*member = r.boolean(n, l);
+          }};
+}
+
+template <class T>
 std::vector<std::string_view> keys_of(const std::vector<Field<T>>& fields,
                                       std::initializer_list<std::string_view> extra = {}) {
   std::vector<std::string_view> keys;
   for (const auto& f : fields) keys.push_back(f.key);
   keys.insert(keys.end(), extra.begin(), extra.end());
   return keys;
+}
+
+// A mapping read field by field into a member struct S of T.
+template <class T, class S>
+Field<T> section(std::string_view key, S T::*member, const std::vector<Field<S>>& (*fields)()) {
+  return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
+            const auto& fs = fields();
+            for (const auto& e : r.mapping(n, l, keys_of(fs))) {
+              for (const auto& f : fs) {
+                if (f.key == e.key) f.read(r, e.value, e.loc, t.*member);
+              }
+            }
+          }};
 }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -260,6 +289,13 @@ const std::vector<Field<UpperEncoderParams>>& upper_encoder_fields() {
       num("noise_sigma_rad", &U::noise_sigma_rad, 0.0, 0.1),
       num("eccentricity_rad", &U::eccentricity_rad, 0.0, 0.1),
       num("eccentricity_phase_rad", &U::eccentricity_phase_rad, -10.0, 10.0),
+      num("second_harmonic_rad", &U::second_harmonic_rad, 0.0, 0.1),
+      num("second_harmonic_phase_rad", &U::second_harmonic_phase_rad, -10.0, 10.0),
+      num("mounting_offset_m", &U::mounting_offset_m, 0.0, 1e-3),
+      num("mounting_offset_phase_rad", &U::mounting_offset_phase_rad, -10.0, 10.0),
+      num("mounting_tilt_rad", &U::mounting_tilt_rad, 0.0, 0.1),
+      num("mounting_tilt_phase_rad", &U::mounting_tilt_phase_rad, -10.0, 10.0),
+      num("coupling_radius_m", &U::coupling_radius_m, 1e-3, 1.0),
       integer<U, std::int64_t>("latency_ns", &U::latency_ns, 0, 1'000'000'000),
       integer<U, std::int64_t>("latency_jitter_ns", &U::latency_jitter_ns, 0, 1'000'000'000),
       num("clock_drift_ppm", &U::clock_drift_ppm, -10000.0, 10000.0),
@@ -288,6 +324,27 @@ const std::vector<Field<GeometryTolerances>>& tolerance_fields() {
   return fields;
 }
 
+const std::vector<Field<JointClearanceParams>>& clearance_fields() {
+  using C = JointClearanceParams;
+  static const std::vector<Field<C>> fields = {
+      list<C, std::array<double, 3>, 3>("radial_m", &C::radial_m, 0.0, 1e-3),
+      num("tolerance_m", &C::tolerance_m, 0.0, 1e-3),
+      draw("draw", &C::draw),
+      num("contact_force_N", &C::contact_force_N, 1e-3, 1e3),
+  };
+  return fields;
+}
+
+const std::vector<Field<ComplianceParams>>& compliance_fields() {
+  using C = ComplianceParams;
+  static const std::vector<Field<C>> fields = {
+      num("link_bending_m_per_N", &C::link_bending_m_per_N, 0.0, 1e-3),
+      num("link_axial_m_per_N", &C::link_axial_m_per_N, 0.0, 1e-3),
+      num("reflector_rad_per_Nm", &C::reflector_rad_per_Nm, 0.0, 1e-2),
+  };
+  return fields;
+}
+
 const std::vector<Field<PhysicsParams>>& physics_fields() {
   using P = PhysicsParams;
   static const std::vector<Field<P>> fields = {
@@ -307,6 +364,8 @@ const std::vector<Field<PhysicsParams>>& physics_fields() {
          }
        }},
       draw("geometry_draw", &P::geometry_draw),
+      section("joint_clearance", &P::joint_clearance, &clearance_fields),
+      section("compliance", &P::compliance, &compliance_fields),
   };
   return fields;
 }
@@ -334,6 +393,55 @@ const std::vector<Field<WindParams>>& wind_fields() {
       num("area_m2", &W::area_m2, 0.0, 1000.0),
       list<W, Eigen::Vector3d, 3>("centre_of_pressure_upper_m", &W::centre_of_pressure_upper_m,
                                   -10.0, 10.0),
+  };
+  return fields;
+}
+
+const std::vector<Field<ThermalPoint>>& thermal_point_fields() {
+  using T = ThermalPoint;
+  const ThermalLimits& l = kThermalLimits;
+  static const std::vector<Field<T>> fields = {
+      num("at_s", &T::at_s, 0.0, 1e7),
+      num("uniform_c", &T::uniform_c, l.min_c, l.max_c),
+      num("gradient_c", &T::gradient_c, 0.0, l.max_gradient_c),
+      num("gradient_azimuth_deg", &T::gradient_azimuth_deg, -360.0, 360.0),
+  };
+  return fields;
+}
+
+const std::vector<Field<ThermalParams>>& thermal_fields() {
+  using T = ThermalParams;
+  const ThermalLimits& l = kThermalLimits;
+  static const std::vector<Field<T>> fields = {
+      num("reference_c", &T::reference_c, l.min_c, l.max_c),
+      num("link_expansion_per_k", &T::link_expansion_per_k, 0.0, l.max_expansion_per_k),
+      num("platform_expansion_per_k", &T::platform_expansion_per_k, 0.0, l.max_expansion_per_k),
+      integer<T, std::int64_t>("update_period_ns", &T::update_period_ns, l.min_update_period_ns,
+                               l.max_update_period_ns),
+      // The points replace the profile's; each needs at_s, in order.
+      {"timeline",
+       [](const Reader& r, const YAML::Node& n, const Loc& lc, T& t) {
+         if (!n.IsSequence() || n.size() > kThermalLimits.max_points) {
+           r.expected(n, lc, fmt::format("a list of at most {} points", kThermalLimits.max_points));
+         }
+         t.timeline.clear();
+         for (std::size_t k = 0; k < n.size(); ++k) {
+           const YAML::Node item = n[k];
+           const Loc at{Reader::line_of(item, lc.line), fmt::format("{}[{}]", lc.path, k)};
+           if (!item.IsMap() || !item["at_s"]) r.expected(item, at, "a mapping with at_s");
+           ThermalPoint point;
+           for (const auto& e : r.mapping(item, at, keys_of(thermal_point_fields()))) {
+             for (const auto& f : thermal_point_fields()) {
+               if (f.key == e.key) f.read(r, e.value, e.loc, point);
+             }
+           }
+           if (!t.timeline.empty() && point.at_s < t.timeline.back().at_s) {
+             r.fail(at, fmt::format("expected at_s >= {} (the point before), got {}",
+                                    t.timeline.back().at_s, point.at_s));
+           }
+           t.timeline.push_back(point);
+         }
+       }},
   };
   return fields;
 }
@@ -406,6 +514,10 @@ void read_sensors(const Reader& r, const YAML::Node& node, const Loc& loc, Senso
       num("upper_zero_tolerance_rad", &SensorParams::upper_zero_tolerance_rad, 0.0, 0.1),
       num("homing_tolerance_joint_rad", &SensorParams::homing_tolerance_joint_rad, 0.0, 0.1),
       draw("zero_offset_draw", &SensorParams::zero_offset_draw),
+      flag("draw_encoder_phases", &SensorParams::draw_encoder_phases),
+      num("mounting_offset_tolerance_m", &SensorParams::mounting_offset_tolerance_m, 0.0, 1e-3),
+      num("mounting_tilt_tolerance_rad", &SensorParams::mounting_tilt_tolerance_rad, 0.0, 0.1),
+      draw("mounting_draw", &SensorParams::mounting_draw),
   };
   read_fields(r, node, loc, fields, s);
 }
@@ -416,6 +528,8 @@ void read_loads(const Reader& r, const YAML::Node& node, const Loc& loc, LoadPar
                      LoadParams& p) { read_fields(rr, n, lc, payload_fields(), p.payload); }},
       {"wind", [](const Reader& rr, const YAML::Node& n, const Loc& lc,
                   LoadParams& p) { read_fields(rr, n, lc, wind_fields(), p.wind); }},
+      {"thermal", [](const Reader& rr, const YAML::Node& n, const Loc& lc,
+                     LoadParams& p) { read_fields(rr, n, lc, thermal_fields(), p.thermal); }},
   };
   read_fields(r, node, loc, fields, l);
 }
@@ -444,7 +558,9 @@ PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view so
     params = profile(name);
   }
   for (const auto& e : entries) {
-    if (e.key == "physics") {
+    if (e.key == "ideal_mount") {
+      params.ideal_mount = r.boolean(e.value, e.loc);
+    } else if (e.key == "physics") {
       read_fields(r, e.value, e.loc, physics_fields(), params.physics);
     } else if (e.key == "drives") {
       read_per_leg(r, e.value, e.loc, drive_fields(), params.drives);

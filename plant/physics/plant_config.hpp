@@ -1,10 +1,14 @@
 // Reads the plant-model part of the plant config from YAML: a profile plus overrides of any field.
 //
 //   profile: typical                 # ideal | typical | worn | misassembled (default: typical)
+//   ideal_mount: true                # no build, assembly or site errors (ideal_mount.hpp)
 //   physics:                         # PhysicsParams (plant_params.hpp)
 //     seed: 42
 //     geometry_tolerance: {hinge_position_m: 5e-5}
 //     geometry_draw: {min_fraction: 0, max_fraction: 1}
+//     joint_clearance: {radial_m: [0, 0, 0], tolerance_m: 1e-5, draw: {...}, contact_force_N: 1}
+//     compliance: {link_bending_m_per_N: 2.6e-8, link_axial_m_per_N: 8e-10,
+//                  reflector_rad_per_Nm: 5e-6}
 //   drives:                          # DriveParams (drive_params.hpp) for all three drives ...
 //     backlash_arcmin: 4
 //     legs:                          # ... and per drive (absent, or exactly 3 entries)
@@ -17,9 +21,16 @@
 //     upper_zero_tolerance_rad: 1.5e-4
 //     homing_tolerance_joint_rad: 1e-4
 //     zero_offset_draw: {min_fraction: 0, max_fraction: 1}
+//     draw_encoder_phases: true                          # true | false only
+//     mounting_offset_tolerance_m: 1e-5
+//     mounting_tilt_tolerance_rad: 8.7e-3
+//     mounting_draw: {min_fraction: 0, max_fraction: 1}
 //   loads:
 //     payload: {mass_kg: 6, com_upper_m: [0, 0, 0.1]}     # PayloadParams
 //     wind: {mean_speed_m_s: 8}                          # WindParams
+//     thermal:                                           # ThermalParams
+//       reference_c: 20
+//       timeline: [{at_s: 0, uniform_c: 25, gradient_c: 2, gradient_azimuth_deg: 0}]
 //   site:                            # SiteParams: where the mount stands
 //     heading_deg: 20                # site azimuth of the mount's +x (clockwise from north)
 //     tilt_about_x_deg: 0            # levelling error about the mount's x, then y
@@ -54,9 +65,10 @@ class PlantConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The plant-model keys of a plant config (profile, physics, drives, sensors, loads, site).
-inline constexpr std::array<std::string_view, 6> kPlantModelKeys = {
-    "profile", "physics", "drives", "sensors", "loads", "site",
+/// The plant-model keys of a plant config (profile, ideal_mount, physics, drives, sensors, loads,
+/// site).
+inline constexpr std::array<std::string_view, 7> kPlantModelKeys = {
+    "profile", "ideal_mount", "physics", "drives", "sensors", "loads", "site",
 };
 
 /// Reads the plant-model keys of `config`, a mapping (or null: the default profile). Other keys

@@ -1,6 +1,8 @@
 // Assembly draw + physics + upper encoders (see the header).
 #include "plant/physics/plant_model.hpp"
 
+#include "plant/physics/ideal_mount.hpp"
+
 namespace zenith::plant {
 namespace {
 
@@ -13,10 +15,11 @@ ForwardSolverConfig solver_config(const GeometryConfig& geometry) {
 }  // namespace
 
 PlantModel::PlantModel(const PlantParams& params, const GeometryConfig& geometry)
-    : draw_((validate(params), draw_assembly(params))),
-      site_draw_(draw_site(params)),
-      site_(true_site_alignment(params.site, site_draw_)),
-      params_(with_drawn_offsets(params, draw_)),
+    : built_((validate(params), apply_ideal_mount(params))),
+      draw_(draw_assembly(built_)),
+      site_draw_(draw_site(built_)),
+      site_(true_site_alignment(built_.site, site_draw_)),
+      params_(with_drawn_offsets(built_, draw_)),
       physics_(params_, assembled_geometry(geometry, draw_), solver_config(geometry)),
       encoders_{UpperEncoder(params_.sensors.upper[0], physics_.beta_history(), 0,
                              plant_stream_seed(params_, PlantStream::upper_encoder_0, 0)),

@@ -1,7 +1,7 @@
-// One complete emulated plant from its parameters: the assembly draw (geometry errors and zero
-// offsets from the seed), the site draw (heading and levelling errors), the physics, the three
-// upper encoders reading the physics' beta history, and the true site frame. This is what the
-// CANopen nodes are wired to:
+// One complete emulated plant from its parameters: the ideal-mount switch (ideal_mount.hpp), the
+// assembly draw (geometry errors and zero offsets from the seed), the site draw (heading and
+// levelling errors), the physics, the three upper encoders reading the physics' beta history, and
+// the true site frame. This is what the CANopen nodes are wired to:
 //   drive node i:   physics().set_demand(i, ...) on RPDO / SYNC, physics().feedback(i) for TPDOs
 //   encoder node i: encoder(i).position_counts(t) at each transmission (after advance_to(t))
 //   fault timeline: physics().set_drive_faults(i, ...), set_wind_gust(...),
@@ -33,7 +33,8 @@ class PlantModel {
   UpperEncoder& encoder(int leg) noexcept { return encoders_[index(leg)]; }
   const UpperEncoder& encoder(int leg) const noexcept { return encoders_[index(leg)]; }
 
-  /// The parameters in use: the given ones with the drawn zero offsets added.
+  /// The parameters in use: the given ones after apply_ideal_mount(), with the drawn zero offsets
+  /// added.
   const PlantParams& params() const noexcept { return params_; }
   const AssemblyDraw& draw() const noexcept { return draw_; }
   const SiteDraw& site_draw() const noexcept { return site_draw_; }
@@ -45,6 +46,7 @@ class PlantModel {
     return static_cast<std::size_t>(leg < 0 ? 0 : (leg > 2 ? 2 : leg));
   }
 
+  PlantParams built_;  // the given params after apply_ideal_mount()
   AssemblyDraw draw_;
   SiteDraw site_draw_;
   SiteFrame site_;

@@ -35,6 +35,28 @@ struct ToleranceDraw {
   double max_fraction = 0.0;
 };
 
+/// Radial clearance of the spherical (middle) joints: the ball sits against the side of its socket
+/// that the joint's force pushes it to (mount_deflection.hpp). A clearance c is the ball centre's
+/// offset from the socket's when pushed to one side: half the bearing's radial internal
+/// clearance (its total play), since a reversed load moves the ball by 2 c.
+struct JointClearanceParams {
+  std::array<double, 3> radial_m{};  ///< explicit clearance of each joint (the draw is added)
+  double tolerance_m = 1e-5;         ///< the clearance a joint may have (drawn within 0..it)
+  ToleranceDraw draw{0.0, 1.0};
+  /// Joint force below which the ball's side is not yet decided: the offset is
+  /// c F / sqrt(|F|^2 + contact_force_N^2), so the ball crosses the gap smoothly as F reverses.
+  double contact_force_N = 1.0;
+};
+
+/// Elastic deflection of the mount under its loads (mount_deflection.hpp).
+struct ComplianceParams {
+  double link_bending_m_per_N = 2.6e-8;  ///< each link's end, across the link, per N on it
+  double link_axial_m_per_N = 8e-10;     ///< each link's end, along the link
+  /// The reflector and its support on the upper platform turn by this x the load's moment about C
+  /// (the upper encoders do not see it).
+  double reflector_rad_per_Nm = 5e-6;
+};
+
 struct PhysicsParams {
   std::uint64_t seed = 1;            ///< every random draw of the plant derives from it
   std::int64_t step_ns = 1'000'000;  ///< physics step (1 kHz)
@@ -48,6 +70,8 @@ struct PhysicsParams {
   double initial_joint_rad = std::numeric_limits<double>::quiet_NaN();
   GeometryTolerances geometry_tolerance;
   ToleranceDraw geometry_draw{0.0, 1.0};
+  JointClearanceParams joint_clearance;
+  ComplianceParams compliance;
 };
 
 struct SensorParams {
@@ -56,6 +80,15 @@ struct SensorParams {
   double upper_zero_tolerance_rad = 1.5e-4;  ///< encoder zeroing at assembly (~1.6 counts)
   double homing_tolerance_joint_rad = 1e-4;  ///< drive homing, joint side
   ToleranceDraw zero_offset_draw{0.0, 1.0};  ///< applies to both kinds of zero offset
+  /// Each upper encoder's eccentricity and second-harmonic phases drawn uniformly in [0, 2 pi)
+  /// and added to the given ones (false: the given phases only).
+  bool draw_encoder_phases = true;
+  /// Mounting of each upper encoder on its joint (UpperEncoderParams' mounting_*): radial offset
+  /// and tilt of the encoder's shaft against the joint's axis, each drawn within its tolerance in a
+  /// uniformly drawn direction and added to the given ones.
+  double mounting_offset_tolerance_m = 1e-5;
+  double mounting_tilt_tolerance_rad = 8.7e-3;
+  ToleranceDraw mounting_draw{0.0, 1.0};
 };
 
 /// Where the mount stands (plant/kinematics/site_frame.hpp has the conventions). The given values
@@ -85,6 +118,9 @@ inline constexpr SiteLimits kSiteLimits{};
 
 struct PlantParams {
   std::string profile = "typical";  ///< the profile these started from (informational)
+  /// A perfectly built, assembled and sited mount with the profile's drives, encoders and loads:
+  /// every error of the build, assembly and site is off (ideal_mount.hpp says which).
+  bool ideal_mount = false;
   PhysicsParams physics;
   std::array<DriveParams, 3> drives{};
   SensorParams sensors;

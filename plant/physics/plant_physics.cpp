@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "plant/physics/assembly_draw.hpp"
+#include "plant/physics/mount_deflection.hpp"
 
 namespace zenith::plant {
 namespace {
@@ -19,19 +20,28 @@ JointAngles initial_alpha(const PhysicsParams& physics, const ForwardSolver& sol
   return {a, a, a};
 }
 
-// Loads of the pose through its linearisation.
+// Loads of the pose (the wind's per unit of drag) and their joint torques through its
+// linearisation.
 void loads_at(const PayloadParams& payload, const WindParams& wind, const PlatformPose& pose,
-              const MechanismLinearisation& lin, std::array<double, 3>& gravity,
-              std::array<double, 3>& wind_per_drag) {
-  const Wrench g = gravity_wrench(payload, pose);
-  const Eigen::Vector3d tg = joint_torques_Nm(lin.pose_rate, g.force_N, g.moment_Nm);
+              const MechanismLinearisation& lin, Wrench& gravity, Wrench& wind_per_drag,
+              std::array<double, 3>& gravity_torque, std::array<double, 3>& wind_torque_per_drag) {
+  gravity = gravity_wrench(payload, pose);
+  const Eigen::Vector3d tg = joint_torques_Nm(lin.pose_rate, gravity.force_N, gravity.moment_Nm);
   const Eigen::Vector3d dir(std::cos(wind.direction_rad), std::sin(wind.direction_rad), 0.0);
-  const Wrench w = point_force_wrench(pose, wind.centre_of_pressure_upper_m, dir);
-  const Eigen::Vector3d tw = joint_torques_Nm(lin.pose_rate, w.force_N, w.moment_Nm);
+  wind_per_drag = point_force_wrench(pose, wind.centre_of_pressure_upper_m, dir);
+  const Eigen::Vector3d tw =
+      joint_torques_Nm(lin.pose_rate, wind_per_drag.force_N, wind_per_drag.moment_Nm);
   for (std::size_t i = 0; i < 3; ++i) {
-    gravity[i] = tg[static_cast<Eigen::Index>(i)];
-    wind_per_drag[i] = tw[static_cast<Eigen::Index>(i)];
+    gravity_torque[i] = tg[static_cast<Eigen::Index>(i)];
+    wind_torque_per_drag[i] = tw[static_cast<Eigen::Index>(i)];
   }
+}
+
+// The geometry at the temperatures of t.
+MechanismGeometry expanded(const MechanismGeometry& built, const ThermalModel& thermal,
+                           const std::array<double, 3>& leg_c) noexcept {
+  if (!thermal.active()) return built;
+  return built.thermally_expanded(thermal.link_factors(leg_c), thermal.platform_factors(leg_c));
 }
 
 }  // namespace
@@ -41,9 +51,18 @@ PlantPhysics::PlantPhysics(const PlantParams& params, const MechanismGeometry& g
     : physics_((validate(params), params.physics)),
       payload_(params.loads.payload),
       step_ns_(params.physics.step_ns),
-      solver_(geometry, solver_config),
+      built_geometry_(geometry),
+      thermal_(params.loads.thermal),
+      leg_temperature_c_(thermal_.leg_temperatures_c(0)),
+      next_thermal_ns_(thermal_.update_period_ns()),
+      solver_(expanded(built_geometry_, thermal_, leg_temperature_c_), solver_config),
       wind_(params.loads.wind, params.physics.step_ns,
             plant_stream_seed(params, PlantStream::wind)),
+      clearance_m_(params.physics.joint_clearance.radial_m),
+      deflects_(
+          std::any_of(clearance_m_.begin(), clearance_m_.end(), [](double c) { return c > 0.0; }) ||
+          params.physics.compliance.link_bending_m_per_N > 0.0 ||
+          params.physics.compliance.link_axial_m_per_N > 0.0),
       // The drives need the initial pose's loads: solved here, before they are built.
       drives_([&] {
         const JointAngles alpha = initial_alpha(physics_, solver_);
@@ -56,13 +75,17 @@ PlantPhysics::PlantPhysics(const PlantParams& params, const MechanismGeometry& g
                 alpha[i], i + 1, d.min_joint_rad, d.max_joint_rad));
           }
         }
-        const ForwardResult r = solver_.solve(alpha);
-        if (r.status != SolveStatus::ok) {
-          throw std::invalid_argument(
-              fmt::format("PlantPhysics: the initial pose (alpha {} rad) does not solve: {}",
-                          alpha[0], to_string(r.status)));
+        // Solved again with the middle joints' offsets under the load, so that they settle on
+        // the load of the pose they give.
+        for (int round = 0; round < (deflects_ ? 3 : 1); ++round) {
+          const ForwardResult r = solver_.solve(alpha, target_offsets_);
+          if (r.status != SolveStatus::ok) {
+            throw std::invalid_argument(
+                fmt::format("PlantPhysics: the initial pose (alpha {} rad) does not solve: {}",
+                            alpha[0], to_string(r.status)));
+          }
+          accept(r);
         }
-        accept(r);
         const Matrix6d inertia = spatial_inertia_about_c(payload_, solve_pose_);
         const Eigen::Matrix3d joint_inertia =
             linear_.pose_rate.transpose() * inertia * linear_.pose_rate;
@@ -76,9 +99,9 @@ PlantPhysics::PlantPhysics(const PlantParams& params, const MechanismGeometry& g
         };
         return std::array<ServoDrive, 3>{make(0), make(1), make(2)};
       }()) {
-  const double drag = wind_.drag_factor() * wind_.speed_m_s() * std::abs(wind_.speed_m_s());
+  const double d = drag();
   for (std::size_t i = 0; i < 3; ++i) {
-    drives_[i].settle(solve_alpha_[i], gravity_torque_[i] + drag * wind_torque_per_drag_[i]);
+    drives_[i].settle(solve_alpha_[i], gravity_torque_[i] + d * wind_torque_per_drag_[i]);
   }
   beta_ = solve_beta_;
   history_.push(time_ns_, beta_);
@@ -89,8 +112,40 @@ void PlantPhysics::accept(const ForwardResult& result) noexcept {
   solve_beta_ = result.beta_rad;
   solve_pose_ = result.pose;
   linear_ = linearise(solver_.geometry(), solve_alpha_, solve_pose_, solve_beta_);
-  loads_at(payload_, wind_.params(), solve_pose_, linear_, gravity_torque_, wind_torque_per_drag_);
+  loads_at(payload_, wind_.params(), solve_pose_, linear_, gravity_wrench_, wind_wrench_per_drag_,
+           gravity_torque_, wind_torque_per_drag_);
   last_rcond_ = result.rcond;
+  update_deflection();
+}
+
+double PlantPhysics::drag() const noexcept {
+  const double v = wind_.speed_m_s();
+  return wind_.drag_factor() * v * std::abs(v);
+}
+
+void PlantPhysics::update_deflection() noexcept {
+  const double d = drag();
+  joint_force_ =
+      middle_joint_forces_N(linear_, gravity_wrench_.force_N + d * wind_wrench_per_drag_.force_N,
+                            gravity_wrench_.moment_Nm + d * wind_wrench_per_drag_.moment_Nm);
+  if (!deflects_) return;
+  target_offsets_ =
+      middle_joint_offsets_m(solver_.geometry(), solve_alpha_, linear_, joint_force_, clearance_m_,
+                             physics_.joint_clearance.contact_force_N, physics_.compliance);
+}
+
+void PlantPhysics::update_thermal() noexcept {
+  next_thermal_ns_ += thermal_.update_period_ns();
+  const std::array<double, 3> leg_c = thermal_.leg_temperatures_c(time_ns_);
+  if (leg_c == leg_temperature_c_) return;
+  leg_temperature_c_ = leg_c;
+  MechanismGeometry g = expanded(built_geometry_, thermal_, leg_c);
+  g.set_link_end_offsets(solver_.geometry().link_end_offsets());
+  // A failure here (the legs cannot close at the new temperatures) shows at the next full solve,
+  // which the kinematics run as usual.
+  if (solver_.set_geometry(g) == SolveStatus::ok && last_status_ == SolveStatus::ok) {
+    accept(solver_.last_good());
+  }
 }
 
 void PlantPhysics::set_demand(int leg, const DriveDemand& demand) noexcept {
@@ -114,7 +169,7 @@ void PlantPhysics::update_kinematics(const JointAngles& alpha) noexcept {
   const bool due = steps_since_solve_ >= physics_.kinematics_every_steps ||
                    (ok && moved > physics_.linearisation_limit_rad);
   if (due) {
-    const ForwardResult r = solver_.solve(alpha);
+    const ForwardResult r = solver_.solve(alpha, target_offsets_);
     ++full_solves_;
     steps_since_solve_ = 0;
     last_solve_ns_ = time_ns_;
@@ -141,13 +196,14 @@ void PlantPhysics::update_kinematics(const JointAngles& alpha) noexcept {
 }
 
 void PlantPhysics::step() noexcept {
-  const double v = wind_.step(time_ns_);
-  const double drag = wind_.drag_factor() * v * std::abs(v);
+  (void)wind_.step(time_ns_);
+  const double d = drag();
   for (std::size_t i = 0; i < 3; ++i) {
-    drives_[i].set_external_torque(gravity_torque_[i] + drag * wind_torque_per_drag_[i]);
+    drives_[i].set_external_torque(gravity_torque_[i] + d * wind_torque_per_drag_[i]);
     drives_[i].step();
   }
   time_ns_ += step_ns_;
+  if (thermal_.active() && time_ns_ >= next_thermal_ns_) update_thermal();
   update_kinematics(current_alpha());
   history_.push(time_ns_, beta_);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -186,17 +242,24 @@ MechanismTruth PlantPhysics::truth() const noexcept {
     const Vector6d correction = -Eigen::PartialPivLU<Matrix6d>(lc.jacobian).solve(lc.residual_m);
     if (correction.allFinite()) apply_pose_increment(t.pose, correction);
   }
-  t.boresight = true_boresight(solver_.geometry(), t.pose);
+  const double d = drag();
+  // The reflector turns on the platform under the load's moment (held from the last solve for
+  // gravity, at this step's speed for the wind).
+  t.reflector_rotation_rad = reflector_rotation_rad(
+      physics_.compliance, gravity_wrench_.moment_Nm + d * wind_wrench_per_drag_.moment_Nm);
+  t.boresight =
+      pointing_of(turned(boresight_base(solver_.geometry(), t.pose), t.reflector_rotation_rad));
   t.solver_status = last_status_;
   t.solver_rcond = last_rcond_;
   t.last_solve_ns = last_solve_ns_;
-  const double v = wind_.speed_m_s();
-  const double drag = wind_.drag_factor() * v * std::abs(v);
   for (std::size_t i = 0; i < 3; ++i) {
     t.gravity_torque_Nm[i] = gravity_torque_[i];
-    t.wind_torque_Nm[i] = drag * wind_torque_per_drag_[i];
+    t.wind_torque_Nm[i] = d * wind_torque_per_drag_[i];
   }
-  t.wind_speed_m_s = v;
+  t.wind_speed_m_s = wind_.speed_m_s();
+  t.joint_force_N = joint_force_;
+  t.link_end_offset_m = solver_.geometry().link_end_offsets();
+  t.leg_temperature_c = leg_temperature_c_;
   return t;
 }
 

@@ -14,6 +14,11 @@
 //      truth() refines the pose with one Newton step. kinematics_every_steps = 1 solves every
 //      step;
 //   4. the beta history (for the encoders) gets (t, beta); end-stop contacts become events.
+// The mount gives under its load (mount_deflection.hpp): at each full solve the forces through the
+// middle joints give their offsets (joint clearance, link compliance), which the next solve walks
+// to; the reflector's own compliance turns the published boresight. Its temperature
+// (thermal_model.hpp) rescales the geometry every update_period_ns: the solver re-converges on the
+// expanded geometry (ForwardSolver::set_geometry) and the kinematics carry on from there.
 // A solve with a status other than ok is an EVENT (solver_failed with its status, then
 // solver_recovered), never a jump: pose and beta hold the last good solution (pose_valid false)
 // and the solve is retried every kinematics_every_steps steps.
@@ -33,9 +38,11 @@
 #include "plant/kinematics/boresight.hpp"
 #include "plant/kinematics/forward_solver.hpp"
 #include "plant/physics/mechanism_statics.hpp"
+#include "plant/physics/payload.hpp"
 #include "plant/physics/plant_events.hpp"
 #include "plant/physics/plant_params.hpp"
 #include "plant/physics/servo_drive.hpp"
+#include "plant/physics/thermal_model.hpp"
 #include "plant/physics/wind_model.hpp"
 #include "plant/sensors/joint_history.hpp"
 
@@ -55,11 +62,19 @@ struct MechanismTruth {
   std::array<double, 3> gravity_torque_Nm{};  ///< on each joint, + along alpha
   std::array<double, 3> wind_torque_Nm{};
   double wind_speed_m_s = 0.0;
+  /// Force through each middle joint, lower link on upper link, at the last full solve (N, base).
+  std::array<Eigen::Vector3d, 3> joint_force_N = zero_vectors();
+  /// The middle joints' offsets the pose was solved with (lower-link frames, m).
+  LinkEndOffsets link_end_offset_m = zero_vectors();
+  /// The reflector's rotation on the platform under the load (base frame, rad), in boresight.
+  Eigen::Vector3d reflector_rotation_rad = Eigen::Vector3d::Zero();
+  std::array<double, 3> leg_temperature_c{};  ///< as the geometry has it now
 };
 
 class PlantPhysics {
  public:
   /// Throws std::invalid_argument for bad parameters, or when the initial pose does not solve.
+  /// geometry: the mechanism as built, at the thermal reference temperature.
   PlantPhysics(const PlantParams& params, const MechanismGeometry& geometry,
                const ForwardSolverConfig& solver_config = {});
   PlantPhysics(const PlantPhysics&) = delete;
@@ -89,7 +104,11 @@ class PlantPhysics {
   bool pop_event(PlantEvent& event) noexcept { return events_.pop(event); }
   const EventQueue& events() const noexcept { return events_; }
 
+  /// The geometry now: as built, expanded to the current temperatures, with the middle joints'
+  /// offsets of the last full solve.
   const MechanismGeometry& geometry() const noexcept { return solver_.geometry(); }
+  /// As built, at the reference temperature, without load.
+  const MechanismGeometry& built_geometry() const noexcept { return built_geometry_; }
   const ServoDrive& drive(int leg) const noexcept { return drives_[index(leg)]; }
   const WindModel& wind() const noexcept { return wind_; }
   /// The payload's reflected inertia added to each joint, kg m^2.
@@ -101,14 +120,29 @@ class PlantPhysics {
     return static_cast<std::size_t>(leg < 0 ? 0 : (leg > 2 ? 2 : leg));
   }
   void accept(const ForwardResult& result) noexcept;
+  void update_deflection() noexcept;
+  void update_thermal() noexcept;
   void update_kinematics(const JointAngles& alpha) noexcept;
   JointAngles current_alpha() const noexcept;
+  double drag() const noexcept;
 
   PhysicsParams physics_;
   PayloadParams payload_;
   std::int64_t step_ns_;
+  MechanismGeometry built_geometry_;
+  ThermalModel thermal_;
+  std::array<double, 3> leg_temperature_c_{};
+  std::int64_t next_thermal_ns_ = 0;
   ForwardSolver solver_;
   WindModel wind_;
+
+  // Deflection under load: per-joint clearance, compliance; the offsets for the next solve.
+  std::array<double, 3> clearance_m_{};
+  bool deflects_ = false;
+  LinkEndOffsets target_offsets_ = zero_vectors();
+  std::array<Eigen::Vector3d, 3> joint_force_ = zero_vectors();
+  Wrench gravity_wrench_;
+  Wrench wind_wrench_per_drag_;  // per unit of rho C A v|v| / 2
 
   // Last good full solve and its linearisation.
   JointAngles solve_alpha_{};

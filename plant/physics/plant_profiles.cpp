@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant/physics/mount_deflection.hpp"
 #include "plant/physics/plant_params.hpp"
 
 namespace zenith::plant {
@@ -23,12 +24,17 @@ PlantParams typical() {
   return p;
 }
 
-// No errors, no noise, no backlash, no wind: what is left is the drives' dynamics, gravity and
-// the encoders' quantisation.
+// No errors, no noise, no backlash, no wind, a rigid mount at its reference temperature: what is
+// left is the drives' dynamics, gravity and the encoders' quantisation.
 PlantParams ideal() {
   PlantParams p;
   p.profile = "ideal";
   p.physics.geometry_draw = {0.0, 0.0};
+  p.physics.joint_clearance.draw = {0.0, 0.0};
+  p.physics.compliance = {0.0, 0.0, 0.0};
+  p.loads.thermal.timeline.clear();  // at the reference temperature
+  p.sensors.draw_encoder_phases = false;
+  p.sensors.mounting_draw = {0.0, 0.0};
   for (DriveParams& d : p.drives) {
     d.backlash_arcmin = 0.0;
     d.stiffness_Nm_rad = 0.0;  // rigid
@@ -37,7 +43,7 @@ PlantParams ideal() {
     d.joint_coulomb_Nm = d.joint_viscous_Nm_s_rad = 0.0;
   }
   for (UpperEncoderParams& e : p.sensors.upper) {
-    e.noise_sigma_rad = e.eccentricity_rad = 0.0;
+    e.noise_sigma_rad = e.eccentricity_rad = e.second_harmonic_rad = 0.0;
     e.latency_ns = e.latency_jitter_ns = 0;
   }
   p.sensors.zero_offset_draw = {0.0, 0.0};
@@ -47,7 +53,8 @@ PlantParams ideal() {
   return p;
 }
 
-// Years of service: backlash and friction up, stiffness down, encoders noisier.
+// Years of service: backlash and friction up, stiffness down, encoders noisier, the spherical
+// joints' sockets worn open.
 PlantParams worn() {
   PlantParams p = typical();
   p.profile = "worn";
@@ -63,17 +70,22 @@ PlantParams worn() {
   for (UpperEncoderParams& e : p.sensors.upper) {
     e.noise_sigma_rad *= 3.0;
     e.eccentricity_rad *= 2.0;
+    e.second_harmonic_rad *= 2.0;
     e.latency_jitter_ns *= 3;
   }
+  p.physics.joint_clearance.tolerance_m *= 3.0;
   return p;
 }
 
-// Every geometry error, zero offset and site error at 1 to 1.5 times its tolerance.
+// Every geometry error, zero offset, joint clearance, encoder mounting and site error at 1 to 1.5
+// times its tolerance.
 PlantParams misassembled() {
   PlantParams p = typical();
   p.profile = "misassembled";
   p.physics.geometry_draw = {1.0, 1.5};
+  p.physics.joint_clearance.draw = {1.0, 1.5};
   p.sensors.zero_offset_draw = {1.0, 1.5};
+  p.sensors.mounting_draw = {1.0, 1.5};
   p.site.site_draw = {1.0, 1.5};
   return p;
 }
@@ -147,6 +159,9 @@ void validate(const PlantParams& params) {
               nonneg(t.link_length_m) && nonneg(t.boresight_offset_rad),
           "physics.geometry_tolerance", "every tolerance must be >= 0");
   check_draw(ph.geometry_draw, "physics.geometry_draw");
+  prefixed("physics.joint_clearance", [&] { validate(ph.joint_clearance); });
+  check_draw(ph.joint_clearance.draw, "physics.joint_clearance.draw");
+  prefixed("physics.compliance", [&] { validate(ph.compliance); });
   for (std::size_t i = 0; i < 3; ++i) {
     prefixed(fmt::format("drives[{}]", i), [&] { validate(params.drives[i]); });
     prefixed(fmt::format("sensors.upper_encoder[{}]", i),
@@ -159,8 +174,14 @@ void validate(const PlantParams& params) {
   require(nonneg(params.sensors.homing_tolerance_joint_rad), "sensors.homing_tolerance_joint_rad",
           "must be >= 0");
   check_draw(params.sensors.zero_offset_draw, "sensors.zero_offset_draw");
+  require(within(params.sensors.mounting_offset_tolerance_m, 0.0, 1e-3),
+          "sensors.mounting_offset_tolerance_m", "must be in [0, 0.001]");
+  require(within(params.sensors.mounting_tilt_tolerance_rad, 0.0, 0.1),
+          "sensors.mounting_tilt_tolerance_rad", "must be in [0, 0.1]");
+  check_draw(params.sensors.mounting_draw, "sensors.mounting_draw");
   prefixed("loads.payload", [&] { validate(params.loads.payload); });
   prefixed("loads.wind", [&] { validate(params.loads.wind); });
+  prefixed("loads.thermal", [&] { validate(params.loads.thermal); });
   validate_site(params.site);
 }
 

@@ -14,5 +14,5 @@ zenith_add_test(zenith_plant_sensors_test
     test/joint_history_test.cpp
     test/upper_encoder_test.cpp
     test/motor_encoder_test.cpp
-  LIBS zenith_plant_sensors zenith_allocation_counter
+  LIBS zenith_plant_sensors zenith_allocation_counter Eigen3::Eigen
   LABELS unit)

@@ -4,9 +4,20 @@
 //   t_sample = t - (latency + jitter + added_latency),  jitter uniform in [-latency_jitter,
 //              +latency_jitter], the total clamped to >= 0
 //   beta     = true upper joint angle at t_sample, from the JointHistory the physics fills
-//   measured = beta + zero_offset + eccentricity sin(beta + eccentricity_phase)
+//   measured = beta + zero_offset + e1 sin(beta + phi1) + e2 sin(2 beta + phi2)
+//              + (offset / coupling_radius) sin(beta + phi_offset)
+//              + (tilt^2 / 4) sin(2 (beta + phi_tilt))
 //              + N(0, noise_sigma) + N(0, fault extra sigma) + fault jump
 //   counts   = floor(measured / 2 pi * 2^bits) mod 2^bits
+//
+// e1, phi1 (eccentricity) and e2, phi2 (its second harmonic: an elliptic or tilted code disc) are
+// the encoder's own. The mounting terms are how it is coupled to its joint:
+//   - a radial offset of its shaft from the joint's axis, taken up by a coupling that drives it
+//     at coupling_radius: the driver, seen from the encoder's axis, leads and lags by
+//     offset / radius once per revolution (first order);
+//   - an angular misalignment (tilt) through the coupling's flexing point, a Hooke's joint to
+//     first order: tan(out) = tan(in) / cos(tilt), twice per revolution with amplitude tilt^2 / 4.
+// The two harmonics of each kind add into one sine and one cosine per harmonic, computed once.
 //
 // The quantiser truncates, as an optical code disc does: with no noise a count c means beta in
 // [c, c + 1) LSB, so the mean error of c * LSB is -LSB / 2 (c + 1/2 is the unbiased estimate).
@@ -28,6 +39,13 @@ struct UpperEncoderParams {
   double noise_sigma_rad = 2.9e-5;           ///< white noise per sample (0.3 LSB at 16 bit)
   double eccentricity_rad = 1.75e-4;         ///< once-per-revolution error amplitude (0.01 deg)
   double eccentricity_phase_rad = 0.0;       ///< phase of that error
+  double second_harmonic_rad = 5e-5;         ///< twice-per-revolution error amplitude
+  double second_harmonic_phase_rad = 0.0;    ///< phase of that error
+  double mounting_offset_m = 0.0;            ///< shaft's radial offset from the joint's axis
+  double mounting_offset_phase_rad = 0.0;    ///< direction of that offset
+  double mounting_tilt_rad = 0.0;            ///< shaft's angular misalignment to the joint's axis
+  double mounting_tilt_phase_rad = 0.0;      ///< direction of that tilt
+  double coupling_radius_m = 0.03;           ///< where the coupling drives the encoder's shaft
   std::int64_t latency_ns = 500'000;         ///< sampling to transmission
   std::int64_t latency_jitter_ns = 100'000;  ///< uniform +-, per transmission
   double clock_drift_ppm = 0.0;              ///< for the CANopen node's cyclic timer, not used here
@@ -71,6 +89,8 @@ class UpperEncoder {
   const EncoderReading& last_reading() const noexcept { return last_; }
   const UpperEncoderParams& params() const noexcept { return params_; }
   std::uint32_t counts_per_rev() const noexcept { return counts_per_rev_; }
+  /// Every periodic error at beta: the encoder's own harmonics and its mounting's.
+  double periodic_error_rad(double beta_rad) const noexcept;
   double lsb_rad() const noexcept { return lsb_rad_; }
   int leg() const noexcept { return leg_; }
 
@@ -84,6 +104,8 @@ class UpperEncoder {
   bool has_transmitted_ = false;
   std::uint32_t counts_per_rev_;
   double lsb_rad_;
+  // periodic error = s1 sin b + c1 cos b + s2 sin 2b + c2 cos 2b
+  double s1_ = 0.0, c1_ = 0.0, s2_ = 0.0, c2_ = 0.0;
 };
 
 /// Single-turn count of an angle: floor(angle / 2 pi * counts_per_rev) mod counts_per_rev.

@@ -1,8 +1,12 @@
 #!/usr/bin/env python3
 """Tests zenith-report end to end on a small synthetic results folder (standard library only).
 
-The folder holds two cases: "slew" with every file and a fault interval, and "crashed" with
-verdict error and no folder at all. The tool runs as a subprocess, as a user would run it.
+The folder holds "slew" with every file and a fault interval, "crashed" with verdict error and
+no folder at all, an xfail and an xpass case, and the requirements their criteria cite (one
+requirement uncovered, one criterion citing none, one an unknown id); the unchanged folder also
+has a Monte Carlo case of four draws (one draw folder with every file, two with little, one
+missing) whose statistics are worked out by hand; another folder has malformed Monte Carlo
+entries. The tool runs as a subprocess, as a user would run it.
 The truth has the bench's own target and pointing error (site frame, the azimuth crossing north);
 an older truth.csv without those columns gets the missing-column messages. The timing figures
 are built with known values: encoder-sample ages, wake-up latencies and an
@@ -143,21 +147,83 @@ OS_FLOOR = {
                      "max": 400, "avg": 52.7, "cpu": 1, "node": 0}},
 }
 
+REQUIREMENTS = [
+    {"id": "PNT-1", "statement": "As built, the beam stays on the target",
+     "bound": "max ≤ 0.146° (0.1 θ3dB)"},
+    {"id": "PNT-5", "statement": "As built, over the tracked part", "bound": "RMS ≤ 0.049°"},
+    {"id": "TIM-1", "statement": "SYNC jitter", "bound": "p99 ≤ 50 µs"},
+    {"id": "SAF-3", "statement": "In a case without faults the loop never gives up",
+     "bound": "0 fault latches"},
+    {"id": "SAF-6", "statement": "After a restart the controller is back on the track",
+     "bound": "within 10 s"},  # cited by no case
+]
+XFAIL_REASON = "drive 2's backlash model overshoots"
+XPASS_REASON = "encoder dropout not handled yet"
+
 SUMMARY = {
+    "requirements_source": "docs/requirements.md",
+    "requirements": REQUIREMENTS,
     "cases": [
         {"name": "slew", "verdict": "fail", "wall_s": 3.2, "time": "virtual", "bus": "sim",
          "cpu_temp_c": 41.5, "notes": ["controller killed (SIGKILL) at 1.000 s", "<b>raw</b>"],
          "metrics": {"pointing_error_max_deg": 0.02, "command_error_rms_deg": 0.01,
                      "command_error_max_deg": 0.01, "settle_time_s": None,
                      "sync_jitter_p99_us": 2.0},
-         "criteria": [{"metric": "pointing_error_max_deg", "max": 0.005, "value": 0.02,
-                       "passed": False},
+         "criteria": [{"metric": "pointing_error_max_deg", "req": "PNT-1", "max": 0.005,
+                       "value": 0.02, "passed": False},
                       {"metric": "sync_jitter_p99_us", "max": 50, "value": 2.0,
                        "passed": True}]},
         {"name": "crashed", "verdict": "error", "wall_s": 0.1, "time": "realtime",
          "bus": "socketcan:vcan0", "os_floor": None,
          "error": "zenith-plant exited with status 1", "metrics": {}, "criteria": []},
+        {"name": "known-bug", "verdict": "xfail", "xfail": XFAIL_REASON, "wall_s": 1.0,
+         "time": "virtual", "bus": "sim", "metrics": {"fault_latches": 1},
+         "criteria": [{"metric": "fault_latches", "req": "SAF-3", "max": 0, "value": 1,
+                       "passed": False}]},
+        {"name": "fixed-meanwhile", "verdict": "xpass", "xfail": XPASS_REASON, "wall_s": 1.0,
+         "time": "virtual", "bus": "sim", "metrics": {"pointing_error_max_deg": 0.05},
+         "criteria": [{"metric": "pointing_error_max_deg", "req": "PNT-9", "max": 0.146,
+                       "value": 0.05, "passed": True}]},
     ]
+}
+
+# A Monte Carlo case of 4 draws. Draw 2 could not run (no values, no folder). Pointing error RMS
+# [0.02, 0.03, —, 0.06]: over the 3 with a value min 0.02, mean 0.03667, p95 (nearest rank:
+# index ⌈0.95·3⌉ − 1 = 2) 0.06, max 0.06; one beyond 0.049. SYNC jitter p99 [3, 5, —, 7]: mean
+# 5. Draw 3 fails its own criterion (0.06 > 0.049): 1 draw failed its own criteria.
+MC_NAME = "mc-typical"
+MC_VALUES = {"pointing_error_rms_deg": [0.02, 0.03, None, 0.06],
+             "sync_jitter_p99_us": [3, 5, None, 7]}
+MC_VERDICTS = ["pass", "pass", "error", "fail"]
+
+
+def mc_draw(k):
+    rms, jitter = (MC_VALUES[m][k] for m in ("pointing_error_rms_deg", "sync_jitter_p99_us"))
+    entry = {"name": f"{MC_NAME} draw {k}", "verdict": MC_VERDICTS[k], "wall_s": 1.5,
+             "time": "virtual", "bus": "sim", "draw": k, "plant_seed": 7 + k,
+             "folder": f"draw-{k:02d}", "metrics": {}, "criteria": []}
+    if rms is None:
+        entry["error"] = "zenith-plant exited with status 1"
+        return entry
+    entry["metrics"] = {"pointing_error_rms_deg": rms, "sync_jitter_p99_us": jitter}
+    entry["criteria"] = [{"metric": "pointing_error_rms_deg", "req": "PNT-5", "max": 0.049,
+                          "value": rms, "passed": rms <= 0.049},
+                         {"metric": "sync_jitter_p99_us", "req": "TIM-1", "max": 50,
+                          "value": jitter, "passed": True}]
+    return entry
+
+
+MC_CASE = {
+    "name": MC_NAME, "verdict": "fail", "wall_s": 6.0, "time": "virtual", "bus": "sim",
+    "monte_carlo": {"draws": 4, "seed": 7}, "metrics": {},
+    "notes": ["4 of 4 draws run, 1 failed their own criteria"],
+    "criteria": [{"metric": "pointing_error_rms_deg", "req": "PNT-5", "over_draws": "p95",
+                  "max": 0.049, "value": 0.06, "passed": False,
+                  "draw_values": MC_VALUES["pointing_error_rms_deg"]},
+                 {"metric": "sync_jitter_p99_us", "req": "TIM-1", "over_draws": "mean",
+                  "max": 50, "value": 5, "passed": True,
+                  "draw_values": MC_VALUES["sync_jitter_p99_us"]}],
+    "draws": [mc_draw(k) for k in range(4)],
 }
 
 
@@ -165,17 +231,30 @@ def write_lines(path, lines):
     path.write_text("\n".join(lines) + "\n")
 
 
-def make_results(root):
-    """The synthetic results folder under `root`: summary.json and the "slew" case's files."""
-    results = pathlib.Path(root) / "run"
-    case = results / "slew"
+def write_case_files(case):
     case.mkdir(parents=True)
-    (results / "summary.json").write_text(json.dumps(SUMMARY))
     write_lines(case / "telemetry.csv", telemetry_lines())
     write_lines(case / "truth.csv", truth_lines())
     write_lines(case / "bus.log", bus_lines())
     (case / "plant.yaml").write_text("profile: typical\n")
     (case / "controller.stderr").write_text("zenith-acu: shut down\n")
+
+
+def make_results(root, monte_carlo=False):
+    """The synthetic results folder under `root`: summary.json and the "slew" case's files;
+    with `monte_carlo` also MC_CASE: draw-00 with every file, draw-01 and draw-03 with a file
+    each, draw-02 (which could not run) without a folder."""
+    results = pathlib.Path(root) / "run"
+    write_case_files(results / "slew")
+    summary = json.loads(json.dumps(SUMMARY))
+    if monte_carlo:
+        summary["cases"].append(MC_CASE)
+        write_case_files(results / MC_NAME / "draw-00")
+        (results / MC_NAME / "draw-01").mkdir()
+        (results / MC_NAME / "draw-01" / "plant.yaml").write_text("profile: typical\n")
+        (results / MC_NAME / "draw-03").mkdir()
+        (results / MC_NAME / "draw-03" / "controller.stderr").write_text("zenith-acu: done\n")
+    (results / "summary.json").write_text(json.dumps(summary))
     return results
 
 
@@ -213,8 +292,8 @@ class UnchangedFolderTest(PageChecks):
     @classmethod
     def setUpClass(cls):
         cls._tmp = tempfile.TemporaryDirectory(prefix="zenith-report-test-")
-        cls.results = make_results(cls._tmp.name)
-        cls.tool_run = run_tool(cls.results)
+        cls.results = make_results(cls._tmp.name, monte_carlo=True)
+        cls.tool_run = run_tool(cls.results, "--draw-pages", "all")
 
     @classmethod
     def tearDownClass(cls):
@@ -298,7 +377,10 @@ class UnchangedFolderTest(PageChecks):
             "pointing error: against the bench's own target"))
         self.assertEqual(metrics["sync_jitter_p99_us"], ["2", ""])
         criteria = self.rows(self.page("slew"), "criterion failed")
-        self.assertTrue(criteria["pointing_error_max_deg"][3].startswith(
+        self.assertEqual(criteria["pointing_error_max_deg"][:4], ["PNT-1", "≤ 0.005", "0.02",
+                                                                  "✘ fail"])
+        self.assertEqual(self.rows(self.page("slew"), "criterion")["sync_jitter_p99_us"][0], "—")
+        self.assertTrue(criteria["pointing_error_max_deg"][4].startswith(
             "pointing error: against the bench's own target"))
 
     def test_campaign_time_and_bus_and_case_notes(self):
@@ -331,6 +413,149 @@ class UnchangedFolderTest(PageChecks):
         crashed = self.page("crashed")
         self.assertHas(crashed, "<code>os_floor</code> is null (not measured)")
         self.assertHasNot(crashed, "Controller vs OS floor")
+
+    def test_requirements_table_with_uncovered_uncited_and_unknown(self):
+        campaign = self.page()
+        self.assertHas(campaign, "5 requirements from <code>docs/requirements.md</code>: 4 cited "
+                                 "by a case's criteria, 1 not covered by any case.")
+        covered = self.rows(campaign, "req-row")
+        # In the file's order: ID, statement, bound, the citing cases with each criterion.
+        self.assertEqual(list(covered), ["PNT-1", "PNT-5", "TIM-1", "SAF-3"])
+        self.assertEqual(covered["PNT-1"][:2], ["As built, the beam stays on the target",
+                                                "max ≤ 0.146° (0.1 θ3dB)"])
+        self.assertEqual(covered["PNT-1"][2], "slew failpointing_error_max_deg = 0.02 (bound ≤ "
+                                              "0.005): ✘ fail")
+        self.assertEqual(covered["PNT-5"][2], f"{MC_NAME} failp95 of pointing_error_rms_deg over "
+                                              "the draws = 0.06 (bound ≤ 0.049): ✘ fail")
+        self.assertEqual(covered["TIM-1"][2], f"{MC_NAME} failmean of sync_jitter_p99_us over the "
+                                              "draws = 5 (bound ≤ 50): ✔ pass")
+        self.assertTrue(covered["SAF-3"][2].startswith(
+            "known-bug xfail (expected failure) expected to fail (xfail): " + XFAIL_REASON))
+        self.assertTrue(covered["SAF-3"][2].endswith("fault_latches = 1 (bound ≤ 0): ✘ fail"))
+        row = re.search(r'<tr class="req-row"><td>PNT-1</td>.*?</tr>', campaign).group(0)
+        self.assertHas(row, '<a href="slew/report.html">slew</a> '
+                            '<span class="verdict verdict-fail">fail</span>')
+        uncovered = self.rows(campaign, "req-row failed")
+        self.assertEqual(uncovered, {"SAF-6": ["After a restart the controller is back on the "
+                                               "track", "within 10 s",
+                                               "NOT COVERED BY ANY CASE"]})
+        listed = re.search(r'<ul class="uncovered-list">(.*?)</ul>', campaign).group(1)
+        self.assertEqual(re.findall(r"<li>(.*?)</li>", listed),
+                         ['<span class="uncovered">SAF-6: not covered by any case</span> (After '
+                          "a restart the controller is back on the track)"])
+        self.assertEqual(self.rows(campaign, "uncited-row"), {"slew": ["sync_jitter_p99_us"]})
+        self.assertEqual(self.rows(campaign, "unknown-row"),
+                         {"fixed-meanwhile": ["pointing_error_max_deg",
+                                              "PNT-9: unknown requirement"]})
+        self.assertHasNot(campaign, "has no requirements list")
+
+    def test_xfail_and_xpass_show_distinctly_with_their_reason(self):
+        campaign = self.page()
+        self.assertHas(campaign, '<tr class="xfail"><td><a href="known-bug/report.html">')
+        self.assertHas(campaign, '<tr class="xpass"><td><a href="fixed-meanwhile/report.html">')
+        self.assertHas(campaign, '<span class="verdict verdict-xfail">xfail (expected '
+                                 "failure)</span>")
+        self.assertHas(campaign, '<span class="verdict verdict-xpass">XPASS (passes although '
+                                 "expected to fail)</span>")
+        self.assertHas(campaign, f"<td>expected to fail (xfail): {html.escape(XFAIL_REASON)}"
+                                 "<br>fault_latches = 1 (needs ≤ 0)</td>")
+        self.assertHas(campaign, "<td><b>XPASS: passes although expected to fail (xfail: "
+                                 f"{XPASS_REASON}): remove its xfail</b></td>")
+        known = self.page("known-bug")
+        self.assertHas(known, '<p class="xfail-note">expected to fail (xfail): '
+                              f"{html.escape(XFAIL_REASON)}</p>")
+        self.assertHas(known, "verdict-xfail")
+        self.assertHasNot(known, '<p class="xpass-banner"')
+        fixed = self.page("fixed-meanwhile")
+        self.assertHas(fixed, '<p class="xpass-banner">XPASS: passes although expected to fail '
+                              f"(xfail: {XPASS_REASON}): remove its xfail</p>")
+        self.assertHas(fixed, "verdict-xpass")
+        self.assertEqual(self.rows(fixed, "criterion")["pointing_error_max_deg"][0], "PNT-9")
+
+    def test_monte_carlo_page_statistics_histograms_and_draws(self):
+        mc = self.page(MC_NAME)
+        self.assertHas(mc, "verdict-fail")
+        self.assertHas(mc, "<li>Monte Carlo: 4 draws, seed 7 ")
+        self.assertHas(mc, '<li class="mc-counts">4 draws, 1 failed their own criteria, 1 could '
+                           "not run (error)</li>")
+        criteria = self.rows(mc, "mc-criterion failed")
+        self.assertEqual(criteria["pointing_error_rms_deg"][:5],
+                         ["PNT-5", "p95", "≤ 0.049", "0.06", "✘ fail"])
+        self.assertEqual(self.rows(mc, "mc-criterion")["sync_jitter_p99_us"][:5],
+                         ["TIM-1", "mean", "≤ 50", "5", "✔ pass"])
+        images = re.findall(re.escape(IMG) + r'([A-Za-z0-9+/=]+)" alt="([^"]+)"', mc)
+        self.assertEqual([alt for _, alt in images],
+                         ["pointing_error_rms_deg (p95 over the draws)",
+                          "sync_jitter_p99_us (mean over the draws)"])
+        for data, _ in images:
+            self.assertTrue(base64.b64decode(data).startswith(b"\x89PNG\r\n\x1a\n"))
+        lines = [html.unescape(t) for t in re.findall(r'<p class="mc-summary">(.*?)</p>', mc)]
+        self.assertEqual(lines, [
+            "pointing_error_rms_deg across 4 draws: min 0.02, mean 0.03667, p95 0.06, max 0.06; "
+            "1 without a value; 1 beyond the bound (≤ 0.049); the criterion's p95: 0.06",
+            "sync_jitter_p99_us across 4 draws: min 3, mean 5, p95 7, max 7; 1 without a value; "
+            "0 beyond the bound (≤ 50); the criterion's mean: 5"])
+        self.assertHas(mc, "1 draw beyond the bound.</figcaption>")
+        draws = {**self.rows(mc, "draw-row"), **self.rows(mc, "draw-row failed")}
+        self.assertEqual(draws, {
+            "0": ["7", "pass", "0.02", "3", "draw-00"],
+            "1": ["8", "pass", "0.03", "5", "draw-01"],
+            "2": ["9", "error", "—", "—", "draw-02"],
+            "3": ["10", "fail", "0.06 ◀ worst", "7 ◀ worst", "draw-03"]})
+        self.assertHas(mc, '<td class="num beyond">0.06 ◀ worst</td>')
+        for k in range(4):
+            self.assertHas(mc, f'<a href="draw-{k:02d}/report.html">draw-{k:02d}</a>')
+        self.assertIn(f"{self.results / MC_NAME / 'draw-02'}: missing: the folder of {MC_NAME} "
+                      "draw 2", self.tool_run.stderr)
+        self.assertHas(mc, "missing: the folder of mc-typical draw 2 (draws[2], verdict error)")
+
+    def test_by_default_only_the_notable_draws_get_a_page(self):
+        # The worst draw of each criterion (draw 3 for both) and the draws that did not pass
+        # (2: an error, 3): a page per draw costs a second or two of plotting.
+        with tempfile.TemporaryDirectory(prefix="zenith-report-notable-") as tmp:
+            results = make_results(tmp, monte_carlo=True)
+            run = run_tool(results, "--case", MC_NAME)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            have = sorted(p.parent.name for p in (results / MC_NAME).glob("draw-*/report.html"))
+            self.assertEqual(have, ["draw-02", "draw-03"])
+            mc = (results / MC_NAME / "report.html").read_text(encoding="utf-8")
+            self.assertHas(mc, "draw-00: no page (--draw-pages all)")
+            self.assertHas(mc, '<a href="draw-03/report.html">draw-03</a>')
+
+    def test_monte_carlo_draw_pages_are_case_pages_of_their_folders(self):
+        first = self.page(MC_NAME, "draw-00")
+        self.assertHas(first, f"<h1>{MC_NAME} draw 0 ")
+        self.assertHas(first, f'<a href="../report.html">← {MC_NAME}</a> · '
+                              '<a href="../../report.html">campaign</a>')
+        self.assertHas(first, "<li>plant seed: 7</li>")
+        self.assertEqual(first.count(IMG), 4)  # every file there: the four plots
+        self.assertEqual(self.rows(first, "criterion")["pointing_error_rms_deg"][:4],
+                         ["PNT-5", "≤ 0.049", "0.02", "✔ pass"])
+        self.assertEqual(self.rows(first, "metric-row")["sync_jitter_p99_us"][0], "3")
+        self.assertHas(first, f"{CYCLES} of {CYCLES} telemetry samples matched (exact)")
+        second = self.page(MC_NAME, "draw-01")
+        self.assertEqual(second.count(IMG), 0)
+        self.assertHas(second, '<code>telemetry.csv</code>: <span class="missing">missing')
+        self.assertHasNot(second, "does not exist")
+        crashed = self.page(MC_NAME, "draw-02")
+        self.assertHas(crashed, "does not exist")
+        self.assertHas(crashed, "error: zenith-plant exited with status 1")
+        self.assertEqual(self.rows(self.page(MC_NAME, "draw-03"), "criterion failed")
+                         ["pointing_error_rms_deg"][:4], ["PNT-5", "≤ 0.049", "0.06", "✘ fail"])
+
+    def test_campaign_row_of_a_monte_carlo_case(self):
+        campaign = self.page()
+        self.assertHas(campaign, "<th>wall (s)</th><th>draws</th><th>pointing_error_max_deg</th>")
+        row = re.search(rf'<tr class="failed"><td><a href="{MC_NAME}/report.html">.*?</tr>',
+                        campaign).group(0)
+        self.assertHas(row, '<span class="mc-draws">4 draws, 1 failed their own criteria, 1 '
+                            "could not run (error)</span>")
+        self.assertHas(row, '<td class="mc-statistics" colspan="5">statistics across the '
+                            "draws:<br>p95 of pointing_error_rms_deg = 0.06 (≤ 0.049) ✘<br>mean "
+                            "of sync_jitter_p99_us = 5 (≤ 50) ✔</td>")
+        self.assertHas(row, "p95 of pointing_error_rms_deg over the draws = 0.06 (needs ≤ "
+                            "0.049)")
+        self.assertHas(campaign, "<td>—</td><td class=\"num\">0.02</td>")  # slew: no draws
 
     def test_error_case_without_files_says_what_is_missing(self):
         crashed = self.page("crashed")
@@ -495,6 +720,107 @@ class ZenithReportTest(PageChecks):
         run = self.run_tool(missing)
         self.assertEqual(run.returncode, 2)
         self.assertIn(str(missing), run.stderr)
+
+
+# Malformed Monte Carlo entries: every problem warned about, naming summary.json and the case or
+# draw, and every page still written. No "requirements" list in this summary.
+BAD_MC_CASES = [
+    {"name": "mc-bad", "verdict": "fail", "monte_carlo": {"draws": 4, "seed": 1}, "metrics": {},
+     "criteria": [
+         # Two values for three draws: the draw table falls back on each draw's own value.
+         {"metric": "pointing_error_rms_deg", "req": "PNT-5", "over_draws": "p95",
+          "max": 0.049, "value": 0.02, "passed": True, "draw_values": [0.01, 0.02]},
+         # A string among the values; the summary's max (9) is not the values' (3).
+         {"metric": "sync_jitter_p99_us", "over_draws": "max", "max": 50, "value": 9,
+          "passed": True, "draw_values": [1, "abc", 3]}],
+     "draws": [
+         "not a draw",
+         {"draw": 1, "plant_seed": 2, "verdict": "pass",  # no "folder": the bench's name
+          "criteria": [{"metric": "pointing_error_rms_deg", "max": 0.049, "value": 0.011,
+                        "passed": True}]},
+         {"draw": 2, "plant_seed": 3, "folder": "draw-02", "verdict": "pass"},  # not there
+         {"draw": 3, "plant_seed": 4, "folder": "../escape", "verdict": "pass"}]},
+    {"name": "mc-broken", "verdict": "error", "monte_carlo": 5, "draws": {"0": {}},
+     "criteria": [{"metric": "settle_time_s", "req": "PNT-3", "over_draws": "p99", "max": 6,
+                   "value": 1, "passed": True, "draw_values": "nope"}]},
+]
+
+
+class MonteCarloInputTest(PageChecks):
+    """Bad Monte Carlo input warns and still writes the pages; no requirements list."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls._tmp = tempfile.TemporaryDirectory(prefix="zenith-report-mc-")
+        cls.results = pathlib.Path(cls._tmp.name) / "run"
+        (cls.results / "mc-bad" / "draw-01").mkdir(parents=True)
+        (cls.results / "mc-bad" / "draw-01" / "plant.yaml").write_text("profile: typical\n")
+        (cls.results / "summary.json").write_text(json.dumps({"cases": BAD_MC_CASES}))
+        cls.tool_run = run_tool(cls.results, "--draw-pages", "all")
+        cls.summary = cls.results / "summary.json"
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._tmp.cleanup()
+
+    def test_each_problem_is_named_with_the_file_and_the_case_or_draw(self):
+        self.assertEqual(self.tool_run.returncode, 0, self.tool_run.stderr)
+        bad, broken = f"{self.summary}: case 'mc-bad'", f"{self.summary}: case 'mc-broken'"
+        for text in (f"{bad}: draws[0] is str, not an object (skipped)",
+                     f'{bad}: draws[1] (mc-bad draw 1) has no "folder": taken as draw-01',
+                     f"{self.results / 'mc-bad' / 'draw-02'}: missing: the folder of mc-bad "
+                     f"draw 2 ({bad}, draws[2], verdict pass)",
+                     f"{bad}: draws[3] (mc-bad draw 3): folder '../escape' is not a folder name",
+                     f"{bad}: criteria[0] (pointing_error_rms_deg): draw_values has 2 values for "
+                     "3 draws",
+                     f"{bad}: criteria[1] (sync_jitter_p99_us): draw_values[1] is 'abc', not a "
+                     "number",
+                     f'{broken}: "monte_carlo" is int, not an object',
+                     f'{broken}: "draws" is dict, not a list',
+                     f"{broken}: criteria[0] (settle_time_s): over_draws is 'p99', not one of",
+                     f"{broken}: criteria[0] (settle_time_s): draw_values is str, not a list"):
+            self.assertIn(text, self.tool_run.stderr)
+        self.assertNotIn("Traceback", self.tool_run.stderr)
+
+    def test_pages_are_still_written(self):
+        bad = self.page("mc-bad")
+        self.assertHas(bad, '<ul class="mc-problems">')
+        self.assertHas(bad, "draw_values has 2 values for 3 draws: the draw table shows each "
+                            "draw&#x27;s own value")
+        # Three draws (the string skipped). The pointing error: each draw's own value (draw 1's
+        # only); the jitter: draw_values, the string none; draw 3 has no page.
+        draws = self.rows(bad, "draw-row")
+        self.assertEqual(draws["1"], ["2", "pass", "0.011 ◀ worst", "1", "draw-01"])
+        self.assertEqual(draws["2"], ["3", "pass", "—", "—", "draw-02"])
+        self.assertEqual(draws["3"], ["4", "pass", "—", "3 ◀ worst", "no folder: no page"])
+        self.assertTrue((self.results / "mc-bad" / "draw-01" / "report.html").is_file())
+        self.assertTrue((self.results / "mc-bad" / "draw-02" / "report.html").is_file())
+        self.assertFalse((self.results / "escape").exists())
+        self.assertEqual(bad.count(IMG), 2)  # the histograms of what values there are
+        lines = [html.unescape(t) for t in re.findall(r'<p class="mc-summary">(.*?)</p>', bad)]
+        self.assertEqual(lines[1], "sync_jitter_p99_us across 3 draws: min 1, mean 2, p95 3, "
+                                   "max 3; 1 without a value; 0 beyond the bound (≤ 50); the "
+                                   "criterion's max: 9 (summary.json gives 9; the max of the "
+                                   "draw values here is 3)")
+        broken = self.page("mc-broken")
+        self.assertHas(broken, 'summary.json has no usable "draws" list')
+        self.assertHas(broken, "histogram not drawn: no draw values")
+        campaign = self.page()
+        self.assertHas(campaign, 'href="mc-bad/report.html"')
+        self.assertHas(campaign, 'href="mc-broken/report.html"')
+        self.assertHas(campaign, "3 draws of 4, 0 failed their own criteria")
+
+    def test_without_a_requirements_list_the_cited_ids_are_listed(self):
+        campaign = self.page()
+        self.assertHas(campaign, '<p class="no-requirements">summary.json has no requirements '
+                                 "list: run zenith-bench with --requirements</p>")
+        cited = self.rows(campaign, "req-row")
+        self.assertEqual(list(cited), ["PNT-5", "PNT-3"])
+        self.assertTrue(cited["PNT-5"][0].startswith("mc-bad fail"))
+        self.assertTrue(cited["PNT-3"][0].startswith("mc-broken error"))
+        self.assertEqual(self.rows(campaign, "uncited-row"),
+                         {"mc-bad": ["sync_jitter_p99_us (max over the draws)"]})
+        self.assertHasNot(campaign, "unknown requirement")
 
 
 def analysis_call(expression):

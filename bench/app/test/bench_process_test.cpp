@@ -231,6 +231,61 @@ criteria:
   EXPECT_EQ(junit.find("<failure"), std::string::npos) << junit;
 }
 
+// A Monte Carlo case runs as its draws, each with its own plant seed and folder, and its verdict
+// bounds statistics across them; --draws makes a smoke run of fewer.
+TEST(BenchProcess, MonteCarloDrawsRunInTheirOwnFoldersAndFoldIntoOneVerdict) {
+  const auto dir = test_dir();
+  write_file(dir / "mc.yaml", R"(name: mc-hold
+description: "Three typical mounts hold"
+duration_s: 3
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+monte_carlo: {draws: 3, seed: 50}
+plant: {profile: typical}
+criteria:
+  - {metric: telemetry_lost, max: 0, over_draws: mean, req: TEL-1}
+  - {metric: targets_outside_limits, max: 0, req: SAF-5}
+)");
+  const std::string out = (dir / "out").string();
+  std::string console;
+  const int status =
+      run_command(std::string(ZENITH_BENCH_PATH) + " run " + (dir / "mc.yaml").string() +
+                      " --jobs 2 --no-report --out " + out + " 2>&1",
+                  console);
+  ASSERT_TRUE(WIFEXITED(status)) << console;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << console;
+  EXPECT_NE(console.find("1 case(s): 1 passed"), std::string::npos) << console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"monte_carlo\": {\"draws\": 3, \"seed\": 50}"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"over_draws\": \"mean\", \"max\": 0, \"value\": 0, \"passed\": true, "
+                         "\"draw_values\": [0, 0, 0]"),
+            std::string::npos)
+      << summary;
+  for (int j = 0; j < 3; ++j) {
+    const auto folder = dir / "out" / "mc-hold" / ("draw-0" + std::to_string(j));
+    EXPECT_TRUE(std::filesystem::exists(folder / "telemetry.csv")) << folder;
+    EXPECT_NE(file_text(folder / "plant.yaml").find("seed: " + std::to_string(50 + j)),
+              std::string::npos)
+        << file_text(folder / "plant.yaml");
+    EXPECT_NE(summary.find("\"draw\": " + std::to_string(j) +
+                           ", \"plant_seed\": " + std::to_string(50 + j) +
+                           ", \"folder\": \"draw-0" + std::to_string(j) + "\""),
+              std::string::npos)
+        << summary;
+  }
+  console.clear();
+  const int smoke =
+      run_command(std::string(ZENITH_BENCH_PATH) + " run " + (dir / "mc.yaml").string() +
+                      " --draws 1 --no-report --out " + (dir / "smoke").string() + " 2>&1",
+                  console);
+  ASSERT_TRUE(WIFEXITED(smoke)) << console;
+  EXPECT_EQ(WEXITSTATUS(smoke), 0) << console;
+  const std::string smoke_summary = file_text(dir / "smoke" / "summary.json");
+  EXPECT_NE(smoke_summary.find("a smoke run: 1 of the case's 3 draws"), std::string::npos)
+      << smoke_summary;
+  EXPECT_FALSE(std::filesystem::exists(dir / "smoke" / "mc-hold" / "draw-01"));
+}
+
 // An unknown requirement is a validation error naming the file and line.
 TEST(BenchProcess, AnUnknownRequirementIsInvalid) {
   const auto dir = test_dir();

@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -127,6 +128,29 @@ faults:
   s << summary.rdbuf();
   EXPECT_NE(s.str().find("\"fault_detect_ms\": "), std::string::npos) << s.str();
   EXPECT_EQ(s.str().find("\"fault_detect_ms\": null"), std::string::npos) << s.str();
+}
+
+// A log that makes no valid case (10 ms of it: shorter than a case's start) is refused, and the
+// file the user named keeps what it held; nothing is left behind beside it.
+TEST(BenchReplay, AFailedImportLeavesTheExistingCaseAsItWas) {
+  const auto dir = test_dir();
+  write_file(dir / "short.log",
+             "(0.000000) can0 080#\n(0.010000) can0 080#\n(0.011000) can0 191#0102030405060708\n");
+  write_file(dir / "existing.yaml", "keep me\n");
+  const Result imported =
+      bench({"import", (dir / "short.log").string(), "--out", (dir / "existing.yaml").string()},
+            dir / "import.txt");
+  EXPECT_EQ(imported.status, 2) << imported.out;
+  std::ifstream in(dir / "existing.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "keep me\n");
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    left.push_back(e.path().filename().string());
+  }
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"existing.yaml", "import.txt", "short.log"}));
 }
 
 }  // namespace

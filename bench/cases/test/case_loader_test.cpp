@@ -541,4 +541,44 @@ TEST(CaseLoader, NeedsRealTimeSaysWhy) {
             "its criterion on sync_jitter_p99_us compares with the OS floor");
 }
 
+TEST(CaseLoader, MonteCarloDrawsAndStatistics) {
+  const auto dir = test_dir();
+  const TestCase tc = load_case(write_file(
+      dir / "mc.yaml", std::string(kHeader) +
+                           "trajectory: {kind: hold}\nmonte_carlo: {draws: 20, seed: 1000}\n"
+                           "plant: {profile: typical}\ncriteria:\n"
+                           "  - {metric: pointing_error_rms_deg, max: 0.05, over_draws: p95}\n"
+                           "  - {metric: fault_latches, max: 0}\n"));
+  ASSERT_TRUE(tc.monte_carlo.has_value());
+  EXPECT_EQ(tc.monte_carlo->draws, 20);
+  EXPECT_EQ(tc.monte_carlo->seed, 1000);
+  ASSERT_EQ(tc.criteria.size(), 2u);
+  EXPECT_EQ(tc.criteria[0].over_draws, OverDraws::kP95);
+  EXPECT_EQ(tc.criteria[1].over_draws, OverDraws::kWorst);
+}
+
+TEST(CaseLoaderErrors, MonteCarlo) {
+  const auto dir = test_dir();
+  const auto error = [&](const std::string& body) {
+    return load_error(write_file(dir / "case.yaml", std::string(kHeader) + body));
+  };
+  EXPECT_THAT(error("trajectory: {kind: hold}\nmonte_carlo: {draws: 0, seed: 1}\n"),
+              HasSubstr("case.yaml:5: monte_carlo.draws: expected an integer in [1, 1000]"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\nmonte_carlo: {draws: 2}\n"),
+              HasSubstr("case.yaml:5: monte_carlo.seed: missing required field"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\nplant: {seed: 3}\nmonte_carlo: {draws: 2, seed: "
+                    "1}\n"),
+              HasSubstr("case.yaml:6: monte_carlo.seed: plant.seed is given too"));
+  EXPECT_THAT(error("time: realtime\ntrajectory: {kind: hold}\nmonte_carlo: {draws: 2, seed: "
+                    "1}\n"),
+              HasSubstr("monte_carlo: a Monte Carlo case runs in virtual time"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\ncriteria:\n  - {metric: fault_latches, max: 0, "
+                    "over_draws: p95}\n"),
+              HasSubstr("case.yaml:6: criteria.over_draws: only in a Monte Carlo case"));
+  EXPECT_THAT(error("trajectory: {kind: hold}\nmonte_carlo: {draws: 2, seed: 1}\ncriteria:\n"
+                    "  - {metric: fault_latches, max: 0, over_draws: p90}\n"),
+              HasSubstr("case.yaml:7: criteria[0].over_draws: expected one of max, p95, mean, "
+                        "min"));
+}
+
 }  // namespace zenith::bench

@@ -289,6 +289,30 @@ TEST(CaseMetrics, FaultDetectionFromTheTelemetrySafeStateFromTheTruth) {
   EXPECT_TRUE(std::isnan(m.at("safe_state_ms")));
 }
 
+// Frozen targets are a safe hold, but not stopped drives: drives_stopped_ms waits until every
+// drive has left operation enabled, and a drive that comes back restarts the count.
+TEST(CaseMetrics, DrivesStoppedOnlyWhenEveryDriveLeftOperationEnabled) {
+  Collected d = run(100, 0.0);
+  for (auto& s : d.truth) {
+    for (auto& drive : s.drives) drive.target_joint_rad = 0.5;  // frozen throughout
+  }
+  d.fault_ns = {500 * kMs};
+  for (std::size_t i = 53; i < d.telemetry.size(); ++i) d.telemetry[i].faults = 1;
+  auto m = metrics(d, 0, 1000 * kMs);
+  EXPECT_NEAR(m.at("safe_state_ms"), 0.0, 1e-9);
+  EXPECT_TRUE(std::isnan(m.at("drives_stopped_ms")));  // holding, never stopped
+  // Drive 1 faults at 520 ms, the others quick-stop at 560 ms.
+  for (std::size_t i = 52; i < d.truth.size(); ++i) d.truth[i].drives[0].statusword = 0x0208;
+  for (std::size_t i = 56; i < d.truth.size(); ++i) {
+    d.truth[i].drives[1].statusword = 0x0207;
+    d.truth[i].drives[2].statusword = 0x0207;
+  }
+  EXPECT_NEAR(metrics(d, 0, 1000 * kMs).at("drives_stopped_ms"), 60.0, 1e-9);
+  // Drive 3 back in operation enabled at 700 ms and stopped again at 800 ms.
+  for (std::size_t i = 70; i < 80; ++i) d.truth[i].drives[2].statusword = 0x0237;
+  EXPECT_NEAR(metrics(d, 0, 1000 * kMs).at("drives_stopped_ms"), 300.0, 1e-9);
+}
+
 // A refused command leaves the case without its trajectory, whatever window is judged.
 TEST(CaseMetrics, RefusedCommandsCountOverTheWholeCase) {
   Collected d = run(100, 0.0);

@@ -63,11 +63,10 @@ ErrorStats pointing_error(AcuBench& bench, std::int64_t from, std::int64_t to) {
 }
 
 std::string plant_yaml_ideal_geometry() {
-  // Typical drives, gears, encoders and wind; the mechanism as designed (no geometry or zero
-  // offset draws): the case the 0.01° RMS figure is about.
+  // Typical drives, gears, encoders and wind; the mechanism as designed (an ideal mount: no
+  // build, assembly or site errors): the case the 0.01° RMS figure is about.
   return "profile: typical\n"
-         "physics: {geometry_draw: {max_fraction: 0}}\n"
-         "sensors: {zero_offset_draw: {max_fraction: 0}}\n";
+         "ideal_mount: true\n";
 }
 
 }  // namespace
@@ -188,11 +187,14 @@ TEST_P(AcuProcessModes, OverheadPassThroughZenith) {
   const ErrorStats e = pointing_error(bench, 20 * kS, 60 * kS);
   ASSERT_GT(e.samples, 3900);
   EXPECT_EQ(bench.latest().faults, 0u);
-  // With the typical 5 m/s wind the workspace figure is 0.0124°: the wind balances gravity on
-  // one leg and throws the joint across its backlash (docs/acu.md, docs/control-tuning.md); the
-  // issue's condition without wind is WorkspacePassWithoutWind... This bound catches regressions.
+  // With the typical 5 m/s wind the workspace figure was 0.0124° with the upper encoders'
+  // eccentricities in phase (common to all three, so that they largely cancelled): the wind
+  // balances gravity on one leg and throws the joint across its backlash (docs/acu.md,
+  // docs/control-tuning.md). With each encoder's eccentricity and second harmonic at its own
+  // drawn phase it is 0.0158°. The condition without wind is WorkspacePassWithoutWind...
+  // This bound (PNT-2's figure) catches regressions.
   if (workspace()) {
-    EXPECT_LT(e.rms_deg, 0.015);
+    EXPECT_LT(e.rms_deg, 0.02);
   } else {
     EXPECT_LT(e.rms_deg, 0.1);
   }

@@ -1,9 +1,11 @@
 // zenith-plant as a process on the built-in bus in virtual time, driven by a scripted master:
 // boot-up, NMT, SDO, heartbeat and PDO timing, the CiA 402 enable sequence, CSP tracking, the
-// RPDO timeout, a fault from the timeline, and determinism (same seed, same frames).
+// RPDO timeout, a fault from the timeline, determinism (same seed, same frames), and the start
+// summary of --check-config.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 
@@ -247,4 +249,44 @@ TEST(PlantProcess, BadConfigNamesFileLineAndField) {
   }
   PlantProcess plant({"--bus", "sim:/nonexistent", "--config", config});
   EXPECT_EQ(plant.wait_exit(std::chrono::seconds(10)), 2);
+}
+
+namespace {
+
+// zenith-plant --check-config's stderr: the summary, the mount's line and the site's line.
+std::string check_config_output(const std::string& yaml, int& status) {
+  const std::string config = ::testing::TempDir() + "/plant_check_config.yaml";
+  {
+    std::ofstream out(config);
+    out << yaml;
+  }
+  const std::string command = std::string(ZENITH_PLANT_PATH) +
+                              " --bus sim:/nonexistent --no-dds --check-config --config " + config +
+                              " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  if (pipe == nullptr) return output;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int st = pclose(pipe);
+  status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return output;
+}
+
+}  // namespace
+
+TEST(PlantProcess, CheckConfigSaysIdealMount) {
+  int status = -1;
+  const std::string ideal = check_config_output("profile: typical\nideal_mount: true\n", status);
+  EXPECT_EQ(status, 0) << ideal;
+  EXPECT_NE(ideal.find("profile typical (ideal mount), seed 1"), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("zenith-plant: mount: ideal mount: "), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("zenith-plant: site: heading 0.000000 deg (given 0, drawn +0.000000)"),
+            std::string::npos)
+      << ideal;
+  const std::string built = check_config_output("profile: typical\n", status);
+  EXPECT_EQ(status, 0) << built;
+  EXPECT_EQ(built.find("ideal mount"), std::string::npos) << built;
+  EXPECT_NE(built.find("zenith-plant: mount: as built (profile typical): "), std::string::npos)
+      << built;
 }

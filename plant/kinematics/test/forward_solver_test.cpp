@@ -547,6 +547,82 @@ TEST(PlantForwardSolver, MirrorSymmetricErrorsKeepBetaEqualAlpha) {
   EXPECT_GT(max_beta_minus_alpha(r, {home, home, home}), 1e-5);
 }
 
+// Middle-joint offsets are walked like alpha: the warm walk lands where a cold solve of the
+// geometry with those offsets does, a later solve without them keeps them, a failure restores the
+// last good ones, and they move the joint as a fixed shift of the lower hinge would.
+TEST(PlantForwardSolver, LinkEndOffsetsAreWalkedLikeAlpha) {
+  const MechanismGeometry g = MechanismGeometry::nominal();
+  ForwardSolver warm(g);
+  const JointAngles start = ideal(kDefault, 20.0, 40.0);
+  ASSERT_EQ(warm.solve(start).status, SolveStatus::ok);
+  const LinkEndOffsets offsets = {Eigen::Vector3d(2e-5, -1e-5, 3e-5), Eigen::Vector3d(-4e-5, 0, 0),
+                                  Eigen::Vector3d(0, 2e-5, -1e-5)};
+  const JointAngles next = ideal(kDefault, 20.5, 41.0);
+  const ForwardResult r = warm.solve(next, offsets);
+  ASSERT_EQ(r.status, SolveStatus::ok);
+  EXPECT_EQ(warm.geometry().link_end_offsets(), offsets);
+
+  MechanismGeometry shifted = g;
+  shifted.set_link_end_offsets(offsets);
+  ForwardSolver cold(shifted);
+  const ForwardResult c = cold.solve(next);
+  ASSERT_EQ(c.status, SolveStatus::ok);
+  expect_same_pose(r.pose, c.pose, 1e-13, 1e-14);
+  // The same as moving each lower hinge by its offset turned into the base frame at next.
+  GeometryErrors e;
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    e.legs[k].lower_hinge_offset_m = g.lower_link_frame_to_base(i, next[k], offsets[k]);
+  }
+  ForwardSolver hinges(MechanismGeometry::with_errors(e));
+  const ForwardResult h = hinges.solve(next);
+  ASSERT_EQ(h.status, SolveStatus::ok);
+  expect_same_pose(r.pose, h.pose, 1e-13, 1e-14);
+  EXPECT_GT(rotation_angle(r.pose.rotation, warm.solve(next, zero_vectors()).pose.rotation), 1e-5);
+
+  // solve(alpha) keeps the geometry's offsets; a failed solve leaves the last good ones.
+  ASSERT_EQ(warm.solve(next, offsets).status, SolveStatus::ok);
+  EXPECT_EQ(warm.solve(start).status, SolveStatus::ok);
+  EXPECT_EQ(warm.geometry().link_end_offsets(), offsets);
+  const LinkEndOffsets huge = {Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d::Zero(),
+                               Eigen::Vector3d::Zero()};
+  EXPECT_NE(warm.solve(start, huge).status, SolveStatus::ok);
+  EXPECT_EQ(warm.geometry().link_end_offsets(), offsets);
+}
+
+// A uniformly expanded mechanism is similar to the original about O: the same joint angles give
+// the same rotation and every length scaled. set_geometry re-converges the warm start on it.
+TEST(PlantForwardSolver, UniformExpansionScalesThePoseAndKeepsItsRotation) {
+  GeometryErrors e;
+  e.legs[0].lower_link_error_m = 4e-5;
+  e.legs[1].upper_hinge_offset_m = {3e-5, -2e-5, 5e-5};
+  e.legs[2].lower_axis_tilt_rad = {2e-4, -1e-4};
+  e.upper_hinge_radius_error_m = -3e-5;
+  e.boresight_offset_rad = {4e-4, -2e-4};
+  const MechanismGeometry g = MechanismGeometry::with_errors(e);
+  ForwardSolver solver(g);
+  const JointAngles alpha = ideal(kDefault, 40.0, 250.0);
+  const ForwardResult before = solver.solve(alpha);
+  ASSERT_EQ(before.status, SolveStatus::ok);
+  const double k = 1.0 + 23e-6 * 30.0;  // aluminium, 30 K
+  const MechanismGeometry expanded = g.thermally_expanded({k, k, k}, {k, k, k});
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(expanded.leg(i).lower_link_m, k * g.leg(i).lower_link_m);
+    EXPECT_DOUBLE_EQ(expanded.leg(i).upper_link_m, k * g.leg(i).upper_link_m);
+    EXPECT_LT((expanded.leg(i).upper_hinge_m - k * g.leg(i).upper_hinge_m).norm(), 1e-17);
+    EXPECT_EQ(expanded.leg(i).lower_axis, g.leg(i).lower_axis);
+  }
+  ASSERT_EQ(solver.set_geometry(expanded), SolveStatus::ok);
+  const ForwardResult& warm = solver.last_good();
+  ForwardSolver cold(expanded);
+  const ForwardResult after = cold.solve(alpha);
+  ASSERT_EQ(after.status, SolveStatus::ok);
+  expect_same_pose(warm.pose, after.pose, 1e-14, 1e-15);
+  EXPECT_LE(rotation_angle(after.pose.rotation, before.pose.rotation), 1e-14);
+  EXPECT_NEAR((after.pose.position_m - k * before.pose.position_m).norm(), 0.0, 1e-15);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(after.beta_rad[i], before.beta_rad[i], 1e-14);
+}
+
 TEST(PlantForwardSolver, SolveDoesNotAllocate) {
   ForwardSolver solver(MechanismGeometry::nominal());
   const double home = solver.home_joint_angle_rad();
@@ -555,6 +631,11 @@ TEST(PlantForwardSolver, SolveDoesNotAllocate) {
   for (int tick = 0; tick < 1000; ++tick)
     r = solver.solve(ideal(kDefault, 30.0 + 0.001 * tick, 30.0));
   r = solver.solve({std::numeric_limits<double>::quiet_NaN(), home, home});
+  const LinkEndOffsets offsets = {Eigen::Vector3d(1e-5, 0, 0), Eigen::Vector3d(0, 1e-5, 0),
+                                  Eigen::Vector3d(0, 0, 1e-5)};
+  r = solver.solve(ideal(kDefault, 31.0, 30.0), offsets);
+  (void)solver.set_geometry(MechanismGeometry::nominal().thermally_expanded(
+      {1.0001, 1.0001, 1.0001}, {1.0002, 1.0001, 1.0}));
   solver.reset();
   r = solver.solve(ideal(kDefault, 60.0, 100.0));
   const long after = zenith::testing::allocation_count();

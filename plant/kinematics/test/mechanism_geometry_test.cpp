@@ -137,6 +137,39 @@ TEST(PlantMechanismGeometry, JointRateMatchesFiniteDifference) {
   }
 }
 
+// The middle joints' link-end offsets: along, across and axial in the lower link's own frame,
+// turning with it; the rate stays the derivative; the two frame conversions are inverses.
+TEST(PlantMechanismGeometry, LinkEndOffsetsSitInTheLowerLinksFrame) {
+  std::mt19937_64 rng(8);
+  MechanismGeometry g = MechanismGeometry::with_errors(random_errors(rng, 1e-4, 0.02));
+  const MechanismGeometry rigid = g;
+  const LinkEndOffsets o = {Eigen::Vector3d(1e-4, 0, 0), Eigen::Vector3d(0, 2e-4, 0),
+                            Eigen::Vector3d(-1e-4, 3e-5, 5e-5)};
+  g.set_link_end_offsets(o);
+  EXPECT_EQ(g.link_end_offsets(), o);
+  const double h = 1e-6;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    for (double a : {-0.4, 0.3, 1.1}) {
+      const Eigen::Vector3d along =
+          (rigid.lower_middle_joint_m(i, a) - g.leg(i).lower_hinge_m) / g.leg(i).lower_link_m;
+      const Eigen::Vector3d across = g.leg(i).lower_axis.cross(along);
+      const Eigen::Vector3d expected = rigid.lower_middle_joint_m(i, a) + o[k].x() * along +
+                                       o[k].y() * across + o[k].z() * g.leg(i).lower_axis;
+      EXPECT_LT((g.lower_middle_joint_m(i, a) - expected).norm(), 1e-16);
+      const Eigen::Vector3d fd =
+          (g.lower_middle_joint_m(i, a + h) - g.lower_middle_joint_m(i, a - h)) / (2 * h);
+      EXPECT_LT((g.lower_middle_joint_rate_m(i, a) - fd).norm(), 1e-9 * g.nominal_link_length_m());
+      const Eigen::Vector3d v(0.3, -0.2, 0.7);
+      EXPECT_LT((g.base_to_lower_link_frame(i, a, g.lower_link_frame_to_base(i, a, v)) - v).norm(),
+                1e-15);
+      EXPECT_LT((g.lower_link_frame_to_base(i, a, {1, 0, 0}) - along).norm(), 1e-15);
+      // The rigid link's angle is still the angle of its own end.
+      EXPECT_NEAR(g.lower_joint_angle_rad(i, rigid.lower_middle_joint_m(i, a)), a, 1e-13);
+    }
+  }
+}
+
 TEST(PlantMechanismGeometry, RejectsInvalidGeometry) {
   GeometryErrors shorter;
   shorter.legs[1].upper_link_error_m = -nominal::kLinkLength_m;  // zero length

@@ -1,6 +1,7 @@
 // The virtual-work map and the linearisation, each against a finite difference through the
 // forward solver: gravity torques = -dU/dalpha, a point force's torques = d(work)/dalpha,
-// dbeta/dalpha, and the reflected inertia against the kinetic energy.
+// dbeta/dalpha, and the reflected inertia against the kinetic energy; the middle joints' forces
+// against the platform's equilibrium.
 #include "plant/physics/mechanism_statics.hpp"
 
 #include <gtest/gtest.h>
@@ -18,20 +19,9 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFdStep_rad = 1e-5;
 
-// Ideal IK of the nominal mount (DESIGN.md §2), for test poses.
+// Ideal IK of the nominal mount, for test poses.
 JointAngles ideal_ik(double zenith_rad, double azimuth_rad) {
-  const double r = nominal::kHingeRadius_m, l = nominal::kLinkLength_m;
-  const double h = nominal::kPlatformSeparation_m;
-  const Eigen::Vector3d n(std::sin(zenith_rad / 2) * std::cos(azimuth_rad),
-                          std::sin(zenith_rad / 2) * std::sin(azimuth_rad),
-                          std::cos(zenith_rad / 2));
-  JointAngles a{};
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d e = radial_dir(i);
-    const double ai = -l * n.dot(e), bi = l * n.z(), di = h / 2 - r * n.dot(e);
-    a[static_cast<std::size_t>(i)] = std::atan2(bi, ai) - std::acos(di / std::hypot(ai, bi));
-  }
-  return a;
+  return nominal_joint_angles(zenith_rad, azimuth_rad);
 }
 
 MechanismGeometry erroneous() {
@@ -115,6 +105,29 @@ TEST_P(Statics, PointForceTorquesAreTheDerivativeOfItsWork) {
         (2.0 * kFdStep_rad);
     EXPECT_NEAR(tau[j], expected, 1e-6 * tau.cwiseAbs().maxCoeff() + 1e-9) << "joint " << j;
   }
+}
+
+// The middle joints' forces hold the platform in equilibrium, and none turns an upper link about
+// its free hinge.
+TEST_P(Statics, MiddleJointForcesBalanceTheWrenchAndLeaveTheUpperHingesFree) {
+  const Eigen::Vector3d force(12.0, -7.0, -50.0);
+  const Eigen::Vector3d moment(1.5, 2.0, -0.5);
+  const auto f = middle_joint_forces_N(lin, force, moment);
+  Eigen::Vector3d sum_force = force;
+  Eigen::Vector3d sum_moment = moment;
+  const PlatformPose& pose = result.pose;
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector3d g = geometry.lower_middle_joint_m(i, alpha[k]);
+    sum_force += f[k];
+    sum_moment += (g - pose.position_m).cross(f[k]);
+    const Eigen::Vector3d q = pose.position_m + pose.rotation * geometry.leg(i).upper_hinge_m;
+    const Eigen::Vector3d t = pose.rotation * geometry.leg(i).upper_axis;
+    EXPECT_NEAR(((g - q).cross(f[k])).dot(t), 0.0, 1e-12) << "leg " << i;
+    EXPECT_GT(f[k].norm(), 1.0) << "leg " << i;
+  }
+  EXPECT_LT(sum_force.norm(), 1e-10);
+  EXPECT_LT(sum_moment.norm(), 1e-11);
 }
 
 TEST_P(Statics, BetaRateMatchesAFiniteDifference) {

@@ -77,6 +77,69 @@ profile: worn   # applied first, wherever it is written
   EXPECT_EQ(p.loads.wind.mean_speed_m_s, 9.0);
 }
 
+TEST(PlantConfig, ReadsTheMountErrorModel) {
+  const PlantParams p = parse(R"(
+physics:
+  joint_clearance:
+    radial_m: [1e-5, 0, 2e-5]
+    tolerance_m: 2e-5
+    draw: {min_fraction: 0.5, max_fraction: 1}
+    contact_force_N: 2
+  compliance: {link_bending_m_per_N: 1e-6, link_axial_m_per_N: 1e-8, reflector_rad_per_Nm: 1e-5}
+sensors:
+  upper_encoder:
+    second_harmonic_rad: 1e-4
+    legs:
+      - {second_harmonic_phase_rad: 0.5, mounting_offset_m: 5e-6, mounting_offset_phase_rad: 1}
+      - {mounting_tilt_rad: 0.01, mounting_tilt_phase_rad: -1, coupling_radius_m: 0.02}
+      - {}
+  draw_encoder_phases: false
+  mounting_offset_tolerance_m: 2e-5
+  mounting_tilt_tolerance_rad: 0.01
+  mounting_draw: {max_fraction: 0.5}
+loads:
+  thermal:
+    reference_c: 22
+    link_expansion_per_k: 12e-6
+    platform_expansion_per_k: 23e-6
+    update_period_ns: 500000000
+    timeline:
+      - {at_s: 0, uniform_c: 25}
+      - {at_s: 600, uniform_c: 35, gradient_c: 6, gradient_azimuth_deg: 40}
+)");
+  const JointClearanceParams& c = p.physics.joint_clearance;
+  EXPECT_EQ(c.radial_m, (std::array<double, 3>{1e-5, 0.0, 2e-5}));
+  EXPECT_EQ(c.tolerance_m, 2e-5);
+  EXPECT_EQ(c.draw.min_fraction, 0.5);
+  EXPECT_EQ(c.contact_force_N, 2.0);
+  EXPECT_EQ(p.physics.compliance.link_bending_m_per_N, 1e-6);
+  EXPECT_EQ(p.physics.compliance.link_axial_m_per_N, 1e-8);
+  EXPECT_EQ(p.physics.compliance.reflector_rad_per_Nm, 1e-5);
+  EXPECT_EQ(p.sensors.upper[2].second_harmonic_rad, 1e-4);
+  EXPECT_EQ(p.sensors.upper[0].second_harmonic_phase_rad, 0.5);
+  EXPECT_EQ(p.sensors.upper[0].mounting_offset_m, 5e-6);
+  EXPECT_EQ(p.sensors.upper[0].mounting_offset_phase_rad, 1.0);
+  EXPECT_EQ(p.sensors.upper[1].mounting_tilt_rad, 0.01);
+  EXPECT_EQ(p.sensors.upper[1].mounting_tilt_phase_rad, -1.0);
+  EXPECT_EQ(p.sensors.upper[1].coupling_radius_m, 0.02);
+  EXPECT_EQ(p.sensors.upper[2].coupling_radius_m, UpperEncoderParams{}.coupling_radius_m);
+  EXPECT_FALSE(p.sensors.draw_encoder_phases);
+  EXPECT_EQ(p.sensors.mounting_offset_tolerance_m, 2e-5);
+  EXPECT_EQ(p.sensors.mounting_tilt_tolerance_rad, 0.01);
+  EXPECT_EQ(p.sensors.mounting_draw.max_fraction, 0.5);
+  const ThermalParams& t = p.loads.thermal;
+  EXPECT_EQ(t.reference_c, 22.0);
+  EXPECT_EQ(t.link_expansion_per_k, 12e-6);
+  EXPECT_EQ(t.update_period_ns, 500'000'000);
+  ASSERT_EQ(t.timeline.size(), 2u);  // replaces the profile's
+  EXPECT_EQ(t.timeline[0].uniform_c, 25.0);
+  EXPECT_EQ(t.timeline[0].gradient_c, 0.0);
+  EXPECT_EQ(t.timeline[1].at_s, 600.0);
+  EXPECT_EQ(t.timeline[1].gradient_azimuth_deg, 40.0);
+  // An empty timeline: the reference temperature throughout.
+  EXPECT_TRUE(parse("loads:\n  thermal: {timeline: []}\n").loads.thermal.timeline.empty());
+}
+
 TEST(PlantConfig, NodeApiReadsItsKeysOfALargerConfig) {
   const YAML::Node root = YAML::Load("profile: ideal\ncanopen: {node_ids: [1, 2]}\nfaults: []\n");
   const PlantParams p = parse_plant_model_node(root, "whole.yaml", {"canopen", "faults"});
@@ -118,8 +181,8 @@ const std::vector<BadCase> kBad = {
     {"duplicate", "drives:\n  gear_ratio: 50\n  gear_ratio: 60\n",
      "plant.yaml:3: drives.gear_ratio: duplicate key (first given on line 2)"},
     {"top_level", "physics: {}\ndrivez: {}\n",
-     "plant.yaml:2: drivez: unknown key (expected one of: profile, physics, drives, sensors, "
-     "loads, site, geometry)"},
+     "plant.yaml:2: drivez: unknown key (expected one of: profile, ideal_mount, physics, drives, "
+     "sensors, loads, site, geometry)"},
     {"section_type", "sensors: 3\n", "plant.yaml:1: sensors: expected a mapping, got \"3\""},
     {"draw_order", "physics:\n  geometry_draw: {min_fraction: 2, max_fraction: 1}\n",
      "plant.yaml:2: physics.geometry_draw: expected min_fraction <= max_fraction, got 2 > 1"},
@@ -129,6 +192,25 @@ const std::vector<BadCase> kBad = {
     {"cross_field_physics", "physics:\n  substeps: 3\n",
      "plant.yaml:1: physics.substeps: must divide step_ns"},
     {"syntax", "drives:\n  gear_ratio: [1, 2\n", "plant.yaml:3: YAML syntax error"},
+    {"clearance_range", "physics:\n  joint_clearance:\n    tolerance_m: 0.01\n",
+     "plant.yaml:3: physics.joint_clearance.tolerance_m: expected a number in [0, 0.001], got "
+     "\"0.01\""},
+    {"compliance_key", "physics:\n  compliance: {link_bending: 1e-6}\n",
+     "plant.yaml:2: physics.compliance.link_bending: unknown key (expected one of: "
+     "link_bending_m_per_N, link_axial_m_per_N, reflector_rad_per_Nm)"},
+    {"flag", "sensors:\n  draw_encoder_phases: 1\n",
+     "plant.yaml:2: sensors.draw_encoder_phases: expected true or false, got \"1\""},
+    {"timeline_order",
+     "loads:\n  thermal:\n    timeline:\n      - {at_s: 600}\n      - {at_s: 100, uniform_c: 30}\n",
+     "plant.yaml:5: loads.thermal.timeline[1]: expected at_s >= 600 (the point before), got 100"},
+    {"timeline_at", "loads:\n  thermal:\n    timeline: [{uniform_c: 30}]\n",
+     "plant.yaml:3: loads.thermal.timeline[0]: expected a mapping with at_s, got a mapping"},
+    {"timeline_temperature", "loads:\n  thermal:\n    timeline: [{at_s: 0, uniform_c: 300}]\n",
+     "plant.yaml:3: loads.thermal.timeline[0].uniform_c: expected a number in [-60, 100], got "
+     "\"300\""},
+    {"mounting_range", "sensors:\n  upper_encoder:\n    legs: [{}, {mounting_tilt_rad: 0.2}, {}]\n",
+     "plant.yaml:3: sensors.upper_encoder.legs[1].mounting_tilt_rad: expected a number in [0, "
+     "0.1], got \"0.2\""},
 };
 
 class BadConfig : public ::testing::TestWithParam<BadCase> {};

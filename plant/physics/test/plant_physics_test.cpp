@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "plant/physics/assembly_draw.hpp"
+#include "plant/physics/mount_deflection.hpp"
 #include "plant/physics/plant_model.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
@@ -103,6 +104,9 @@ TEST(PlantPhysics, LinearisedKinematicsAgreeWithSolvingEveryStep) {
   for (int c = 0; c < 400; ++c) {
     driver.cycle(pass(driver, 0.2, 1.0));  // joint speeds up to ~0.3 rad/s
     const MechanismTruth t = plant.physics().truth();
+    // The geometry as the last full solve had it: its temperature and its joints' offsets under
+    // the load (they change at each full solve; the kinematics in between hold them).
+    ASSERT_EQ(reference.set_geometry(plant.physics().geometry()), SolveStatus::ok);
     const ForwardResult r = reference.solve(t.alpha_rad);
     ASSERT_EQ(r.status, SolveStatus::ok);
     for (std::size_t i = 0; i < 3; ++i) {
@@ -111,7 +115,9 @@ TEST(PlantPhysics, LinearisedKinematicsAgreeWithSolvingEveryStep) {
           plant.physics().beta_history().angle_rad(static_cast<int>(i), t.time_ns);
       EXPECT_EQ(history, t.beta_rad[i]);
     }
-    const Eigen::Vector3d b = boresight_base(plant.physics().geometry(), r.pose);
+    // The reflector turns on the platform under the load (mount_deflection.hpp).
+    const Eigen::Vector3d b =
+        turned(boresight_base(plant.physics().geometry(), r.pose), t.reflector_rotation_rad);
     boresight_err = std::max(boresight_err, b.cross(t.boresight.direction_base).norm());
   }
   EXPECT_LT(beta_err, 1e-7);       // 0.001 LSB of a 16-bit encoder
@@ -377,7 +383,11 @@ TEST(EventQueue, KeepsTheOldestAndCountsWhatItDropped) {
 }
 
 TEST(PlantPhysics, StepsTransmitsAndReportsWithoutAllocating) {
-  PlantModel plant(profile("worn"));
+  PlantParams p = profile("worn");
+  // Temperatures that change, so that the geometry follows them during the run.
+  p.loads.thermal.timeline = {{0.0, 20.0, 0.0, 0.0}, {2.0, 30.0, 5.0, 45.0}};
+  p.loads.thermal.update_period_ns = 100 * kMs;
+  PlantModel plant(p);
   PlantPhysics& physics = plant.physics();
   Driver driver(physics);
   driver.cycle(pass(driver, 0.02, 1.0));
@@ -401,6 +411,7 @@ TEST(PlantPhysics, StepsTransmitsAndReportsWithoutAllocating) {
   }
   EXPECT_EQ(zenith::testing::allocation_count(), before);
   EXPECT_GT(sum, 0u);
+  EXPECT_GT(physics.truth().leg_temperature_c[0], 24.0);  // the thermal updates ran
 }
 
 TEST(PlantPhysics, RejectsAnInitialPoseOutsideTheStopsOrThatDoesNotSolve) {

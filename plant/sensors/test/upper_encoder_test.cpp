@@ -1,9 +1,12 @@
-// Upper absolute encoder model: quantisation and noise statistics, zero offset, eccentricity,
-// latency and jitter, faults, the stability of the random streams, and no allocation.
+// Upper absolute encoder model: quantisation and noise statistics, zero offset, eccentricity and
+// its second harmonic, the mounting misalignment's harmonics (against the exact kinematics they
+// come from), latency and jitter, faults, the stability of the random streams, and no allocation.
 #include "plant/sensors/upper_encoder.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -58,6 +61,7 @@ UpperEncoderParams perfect(int bits = 16) {
   p.resolution_bits = bits;
   p.noise_sigma_rad = 0.0;
   p.eccentricity_rad = 0.0;
+  p.second_harmonic_rad = 0.0;
   p.latency_ns = 0;
   p.latency_jitter_ns = 0;
   return p;
@@ -119,30 +123,121 @@ TEST(UpperEncoder, ZeroOffsetShiftsTheMean) {
   EXPECT_NEAR(s.mean(), -0.01, 0.05 * enc.lsb_rad());
 }
 
-TEST(UpperEncoder, EccentricityIsOncePerRevolutionWithItsAmplitudeAndPhase) {
-  // Two full revolutions; 19 bits so that quantisation is small against the 1 mrad error.
+// Least squares of the error against sin, cos of beta and of 2 beta: the two harmonics as
+// (amplitude, phase) of a sin(n beta + phase), and the rms of what they leave.
+struct Harmonics {
+  double amplitude[2], phase[2], residual_rms;
+};
+
+Harmonics fit_harmonics(const std::vector<double>& beta, const std::vector<double>& error) {
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+  const auto basis = [](double b) {
+    return Eigen::Vector4d(std::sin(b), std::cos(b), std::sin(2 * b), std::cos(2 * b));
+  };
+  for (std::size_t k = 0; k < beta.size(); ++k) {
+    const Eigen::Vector4d x = basis(beta[k]);
+    normal += x * x.transpose();
+    rhs += error[k] * x;
+  }
+  const Eigen::Vector4d c = normal.ldlt().solve(rhs);
+  double sum2 = 0.0;
+  for (std::size_t k = 0; k < beta.size(); ++k) {
+    const double r = error[k] - c.dot(basis(beta[k]));
+    sum2 += r * r;
+  }
+  // a sin(n b + phi) = a cos(phi) sin(n b) + a sin(phi) cos(n b)
+  return {{std::hypot(c[0], c[1]), std::hypot(c[2], c[3])},
+          {std::atan2(c[1], c[0]), std::atan2(c[3], c[2])},
+          std::sqrt(sum2 / static_cast<double>(beta.size()))};
+}
+
+// Two full revolutions at 19 bits, so that quantisation is small against the errors.
+Harmonics measured_harmonics(const UpperEncoderParams& p, double* formula_rms = nullptr) {
   Trajectory traj([](double t) { return -3.0 + 0.06 * t; }, 0);
+  UpperEncoder enc(p, traj.history, 0, 4);
+  std::vector<double> beta, error;
+  double sum2 = 0.0;
+  run(enc, traj, 21000, [&](const EncoderReading& r, std::int64_t) {
+    beta.push_back(r.true_rad);
+    error.push_back(error_rad(r.counts, enc.lsb_rad(), r.true_rad));
+    // The documented formula, written out here.
+    const double expected =
+        p.eccentricity_rad * std::sin(r.true_rad + p.eccentricity_phase_rad) +
+        p.second_harmonic_rad * std::sin(2 * r.true_rad + p.second_harmonic_phase_rad) +
+        p.mounting_offset_m / p.coupling_radius_m *
+            std::sin(r.true_rad + p.mounting_offset_phase_rad) +
+        0.25 * p.mounting_tilt_rad * p.mounting_tilt_rad *
+            std::sin(2 * (r.true_rad + p.mounting_tilt_phase_rad));
+    const double d = error.back() - expected;
+    sum2 += d * d;
+  });
+  if (formula_rms != nullptr) *formula_rms = std::sqrt(sum2 / static_cast<double>(beta.size()));
+  return fit_harmonics(beta, error);
+}
+
+TEST(UpperEncoder, EccentricityAndItsSecondHarmonicFollowTheirFormula) {
   UpperEncoderParams p = perfect(19);
   p.eccentricity_rad = 1e-3;
   p.eccentricity_phase_rad = 0.7;
-  UpperEncoder enc(p, traj.history, 0, 4);
-  // Least squares of error = a sin(beta) + b cos(beta).
-  double ss = 0, sc = 0, cc = 0, es = 0, ec = 0;
-  run(enc, traj, 21000, [&](const EncoderReading& r, std::int64_t) {
-    const double e = error_rad(r.counts, enc.lsb_rad(), r.true_rad);
-    const double s = std::sin(r.true_rad);
-    const double c = std::cos(r.true_rad);
-    ss += s * s;
-    sc += s * c;
-    cc += c * c;
-    es += e * s;
-    ec += e * c;
-  });
-  const double det = ss * cc - sc * sc;
-  const double a = (es * cc - ec * sc) / det;
-  const double b = (ec * ss - es * sc) / det;
-  EXPECT_NEAR(std::hypot(a, b), 1e-3, 1e-5);
-  EXPECT_NEAR(std::atan2(b, a), 0.7, 0.01);
+  p.second_harmonic_rad = 4e-4;
+  p.second_harmonic_phase_rad = -1.2;
+  double formula_rms = 0.0;
+  const Harmonics h = measured_harmonics(p, &formula_rms);
+  EXPECT_NEAR(h.amplitude[0], 1e-3, 1e-5);
+  EXPECT_NEAR(h.phase[0], 0.7, 0.01);
+  EXPECT_NEAR(h.amplitude[1], 4e-4, 4e-6);
+  EXPECT_NEAR(h.phase[1], -1.2, 0.01);
+  // e1 sin(beta + phi1) + e2 sin(2 beta + phi2) leaves the quantisation only (LSB / sqrt 12).
+  const double lsb = kTwoPi / (1 << 19);
+  EXPECT_LT(formula_rms, 0.35 * lsb);
+  EXPECT_LT(h.residual_rms, 0.35 * lsb);
+}
+
+TEST(UpperEncoder, MountingMisalignmentGivesItsOnceAndTwicePerRevolutionErrors) {
+  UpperEncoderParams p = perfect(19);
+  p.mounting_offset_m = 3e-5;  // 1e-3 rad at the 30 mm coupling radius
+  p.mounting_offset_phase_rad = 0.4;
+  p.mounting_tilt_rad = 0.05;  // 6.25e-4 rad twice per revolution
+  p.mounting_tilt_phase_rad = 0.3;
+  ASSERT_EQ(p.coupling_radius_m, 0.03);
+  double formula_rms = 0.0;
+  const Harmonics h = measured_harmonics(p, &formula_rms);
+  EXPECT_NEAR(h.amplitude[0], 1e-3, 1e-5);
+  EXPECT_NEAR(h.phase[0], 0.4, 0.01);
+  EXPECT_NEAR(h.amplitude[1], 6.25e-4, 6e-6);
+  EXPECT_NEAR(h.phase[1], 0.6, 0.01);  // 2 x the tilt's direction
+  EXPECT_LT(formula_rms, 0.35 * kTwoPi / (1 << 19));
+  // Both add to the encoder's own harmonics.
+  p.eccentricity_rad = 1e-3;
+  p.eccentricity_phase_rad = 0.4;
+  EXPECT_NEAR(measured_harmonics(p).amplitude[0], 2e-3, 2e-5);
+}
+
+// The model's amplitudes are the first order of the exact kinematics they stand for.
+TEST(UpperEncoder, MisalignmentAmplitudesAreTheFirstOrderOfTheExactKinematics) {
+  std::vector<double> beta, radial, hooke;
+  const double r = 0.03, offset = 3e-5, phi = 0.4, tilt = 0.05;
+  for (int k = 0; k < 3600; ++k) {
+    const double b = -std::numbers::pi + kTwoPi * k / 3600.0;
+    beta.push_back(b);
+    // A driver at radius r on the joint, seen from the encoder's axis, which sits `offset` from
+    // the joint's towards the direction -phi: the encoder leads by (offset / r) sin(beta + phi).
+    const double x = r * std::cos(b) - offset * std::cos(-phi);
+    const double y = r * std::sin(b) - offset * std::sin(-phi);
+    radial.push_back(std::remainder(std::atan2(y, x) - b, kTwoPi));
+    // Hooke's joint: tan(out) = tan(in) / cos(tilt), angles from the plane of the tilt.
+    const double out = std::atan2(std::sin(b) / std::cos(tilt), std::cos(b));
+    hooke.push_back(std::remainder(out - b, kTwoPi));
+  }
+  const Harmonics hr = fit_harmonics(beta, radial);
+  EXPECT_NEAR(hr.amplitude[0], offset / r, 1e-3 * offset / r);
+  EXPECT_NEAR(hr.phase[0], phi, 1e-3);
+  EXPECT_LT(hr.amplitude[1], 1e-3 * offset / r);  // (offset / r)^2 / 2
+  const Harmonics hh = fit_harmonics(beta, hooke);
+  EXPECT_NEAR(hh.amplitude[1], tilt * tilt / 4, 1e-3 * tilt * tilt / 4);
+  EXPECT_NEAR(hh.phase[1], 0.0, 1e-6);
+  EXPECT_LT(hh.amplitude[0], 1e-9);
 }
 
 // Implied latency from a fast ramp: the transmitted angle is beta(t - latency).

@@ -16,7 +16,10 @@ import numpy as np
 # corrupted 1 M-line log cannot flood either.
 MAX_NAMED = 10
 
-KNOWN_CASE_KEYS = {"name", "verdict", "wall_s", "error", "metrics", "criteria", "notes"}
+KNOWN_CASE_KEYS = {"name", "verdict", "wall_s", "error", "metrics", "criteria", "notes", "xfail",
+                   "monte_carlo", "draws"}
+# A Monte Carlo draw's own fields (shown on its page's header, not as unknown case fields).
+DRAW_KEYS = {"draw", "plant_seed", "folder"}
 
 
 class InputError(Exception):
@@ -87,6 +90,14 @@ class Case:
     notes: list = field(default_factory=list)  # "notes": what happened that metrics do not say
     os_floor: object = None  # the "os_floor" object (dict), or None when absent or null
     has_os_floor_key: bool = False  # "os_floor" present, even as null
+    xfail: str = ""  # the expected-failure reason (verdicts xfail, xpass)
+    index: int = 0  # position in summary.json's "cases" list
+    entry: dict = field(default_factory=dict)  # the summary.json entry as it is
+
+    @property
+    def is_monte_carlo(self):
+        """The bench ran N draws of it ("monte_carlo" and its "draws" list)."""
+        return "monte_carlo" in self.entry or "draws" in self.entry
 
 
 def warn(message):
@@ -136,12 +147,13 @@ def read_summary(results_dir, doc=None):
         if not isinstance(entry, dict):
             warn(f"{path}: cases[{i}] is not an object (skipped)")
             continue
-        cases.append(_case_of(entry, i))
+        cases.append(case_of(entry, i))
     extras = {k: v for k, v in doc.items() if k != "cases" and is_number(v)}
     return cases, extras
 
 
-def _case_of(entry, index):
+def case_of(entry, index, name=None, known_extra=()):
+    """A Case of a summary.json entry (a case, or a Monte Carlo draw with `name` given)."""
     metrics = entry.get("metrics")
     criteria = entry.get("criteria")
     notes = entry.get("notes")
@@ -150,9 +162,11 @@ def _case_of(entry, index):
     floor = entry.get("os_floor")
     # An "os_floor" object is shown as such; any other non-null value (a bare number) stays an
     # unknown case field, shown with the metrics.
-    known = KNOWN_CASE_KEYS | ({"os_floor"} if floor is None or isinstance(floor, dict) else set())
+    known = KNOWN_CASE_KEYS | set(known_extra) | \
+        ({"os_floor"} if floor is None or isinstance(floor, dict) else set())
+    xfail = entry.get("xfail")
     return Case(
-        name=str(entry.get("name") or f"case-{index + 1}"),
+        name=name or str(entry.get("name") or f"case-{index + 1}"),
         verdict=str(entry.get("verdict", "unknown")),
         wall_s=entry.get("wall_s"),
         error=str(entry.get("error") or ""),
@@ -163,6 +177,9 @@ def _case_of(entry, index):
         notes=[str(n) for n in notes] if isinstance(notes, list) else [],
         os_floor=dict(floor) if isinstance(floor, dict) else None,
         has_os_floor_key="os_floor" in entry,
+        xfail="" if xfail is None else str(xfail),
+        index=index,
+        entry=entry,
     )
 
 

@@ -4,8 +4,9 @@ import html
 import math
 import urllib.parse
 
-from . import case_report, replay
+from . import case_report, monte_carlo, replay
 from .loaders import is_number
+from .traceability import req_of
 
 # Shown on the campaign page when at least one case has them, in this order.
 KEY_METRICS = ("pointing_error_rms_deg", "pointing_error_max_deg", "command_error_rms_deg",
@@ -39,7 +40,16 @@ th { background: #f0f0f0; }
 .verdict-pass { background: #2e7d32; } .verdict-fail { background: #c62828; }
 .verdict-error { background: #ef6c00; } .verdict-other { background: #616161; }
 .verdict-agree { background: #2e7d32; } .verdict-diverge { background: #c62828; }
-tr.failed td { background: #fdecea; }
+.verdict-xfail { background: #6a1b9a; }
+.verdict-xpass { background: #d50000; outline: 3px solid #ffab00; letter-spacing: 0.05em; }
+tr.failed td { background: #fdecea; } tr.xfail td { background: #f3e5f5; }
+tr.xpass td { background: #fff3c4; font-weight: bold; }
+.xpass-banner { background: #d50000; color: white; font-weight: bold; padding: 0.5em 0.8em;
+  border: 3px solid #ffab00; }
+.xfail-note { background: #f3e5f5; border-left: 4px solid #6a1b9a; padding: 0.4em 0.8em; }
+.uncovered, .unknown-req { color: #b71c1c; font-weight: bold; }
+td.beyond { color: #b71c1c; font-weight: bold; }
+ul.citing { margin: 0; padding-left: 1.2em; }
 .missing { color: #b71c1c; } .malformed { color: #e65100; font-weight: bold; }
 figure { margin: 1em 0 2em; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { color: #555; font-size: 0.9em; max-width: 60em; }
@@ -64,9 +74,27 @@ def fmt(v):
     return str(v)
 
 
+VERDICT_TEXT = {"xfail": "xfail (expected failure)",
+                "xpass": "XPASS (passes although expected to fail)"}
+
+
 def verdict_badge(verdict):
-    kind = verdict if verdict in ("pass", "fail", "error") else "other"
-    return f'<span class="verdict verdict-{kind}">{esc(verdict)}</span>'
+    kind = verdict if verdict in ("pass", "fail", "error", "xfail", "xpass") else "other"
+    return (f'<span class="verdict verdict-{kind}">'
+            f"{esc(VERDICT_TEXT.get(verdict, verdict))}</span>")
+
+
+def expectation(case):
+    """The xfail / xpass line of a case: what it is expected to do and why ('' for none)."""
+    reason = case.xfail or "(no reason given)"
+    if case.verdict == "xpass":
+        return (f"XPASS: passes although expected to fail (xfail: {reason}): remove its "
+                "xfail")
+    if case.verdict == "xfail":
+        return f"expected to fail (xfail): {reason}"
+    if case.xfail:
+        return f"expected to fail (xfail): {reason}"
+    return ""
 
 
 def page(title, body):
@@ -115,15 +143,26 @@ def describe_failure(criterion):
     metric = criterion.get('metric', '?')
     if criterion.get("against") and criterion["against"] != "os":
         metric = f"{metric} / {criterion['against']}'s"
+    if criterion.get("over_draws"):
+        metric = f"{criterion['over_draws']} of {metric} over the draws"
     return f"{metric} = {fmt(criterion.get('value'))}{bound}"
 
 
 # ---- case page ----------------------------------------------------------------------------
 
-def case_page(case, data):
-    parts = ['<p><a href="../report.html">← campaign</a></p>',
+CAMPAIGN_LINK = '<p><a href="../report.html">← campaign</a></p>'
+
+
+def draw_links(case_name):
+    """A draw page's way back: its Monte Carlo case (one folder up) and the campaign."""
+    return (f'<p><a href="../report.html">← {esc(case_name)}</a> · '
+            '<a href="../../report.html">campaign</a></p>')
+
+
+def case_page(case, data, links=CAMPAIGN_LINK):
+    parts = [links,
              f"<h1>{esc(case.name)} {verdict_badge(case.verdict)}</h1>",
-             _case_header(case), _notes(case),
+             _case_header(case), _expectation(case), _notes(case),
              "<h2>Criteria</h2>", _criteria_table(case),
              "<h2>Metrics</h2>", _metrics_table(case),
              _os_floor(case, data),
@@ -136,11 +175,22 @@ def case_page(case, data):
 
 
 def _case_header(case):
-    items = [f"<li>wall time: {esc(fmt(case.wall_s))} s</li>"]
+    items = [f"<li>{esc(label)}: {esc(fmt(case.entry[key]))}</li>"
+             for key, label in (("draw", "draw"), ("plant_seed", "plant seed"))
+             if key in case.entry]
+    items.append(f"<li>wall time: {esc(fmt(case.wall_s))} s</li>")
     items += [f"<li>{esc(k)}: {esc(v)}</li>" for k, v in sorted(case.extra_text.items())]
     if case.error:
         items.append(f'<li class="missing">error: {esc(case.error)}</li>')
     return "<ul>" + "".join(items) + "</ul>"
+
+
+def _expectation(case):
+    text = expectation(case)
+    if not text:
+        return ""
+    cls = "xpass-banner" if case.verdict == "xpass" else "xfail-note"
+    return f'<p class="{cls}">{esc(text)}</p>'
 
 
 def _notes(case):
@@ -230,13 +280,14 @@ def _criteria_table(case):
             other = "the OS floor" if c["against"] == "os" else c["against"]
             metric = (f"{metric} / {other} ({fmt(c.get('own_value'))} / "
                       f"{fmt(c.get('other_value'))})")
-        rows.append([cell(metric),
+        rows.append([cell(metric), cell(req_of(c) or "—"),
                      cell(f"{sign} {fmt(limit)}" if sign else "?"),
                      cell(c.get("value")),
                      cell("✔ pass" if passed else "✘ fail"),
                      cell(meaning(c.get("metric", "")))])
         classes.append("criterion" + ("" if passed else " failed"))
-    return table(("metric", "bound", "value", "pass", "measured against"), rows, classes)
+    return table(("metric", "requirement", "bound", "value", "pass", "measured against"), rows,
+                 classes)
 
 
 def _metrics_table(case):
@@ -311,26 +362,38 @@ def _texts(data):
 
 # ---- campaign page ------------------------------------------------------------------------
 
-def campaign_page(results_dir, cases, extras, linked):
-    """`linked`: names of the cases whose page exists."""
+def campaign_page(results_dir, cases, extras, linked, trace=None, mcs=None):
+    """`linked`: names of the cases whose page exists; `trace` a traceability.Trace; `mcs` the
+    Monte Carlo cases' monte_carlo.MonteCarlo by name."""
+    mcs = mcs or {}
     counts = {}
     for c in cases:
         counts[c.verdict] = counts.get(c.verdict, 0) + 1
     tally = ", ".join(f"{n} {esc(v)}" for v, n in sorted(counts.items()))
     metrics = [m for m in KEY_METRICS if any(m in c.metrics for c in cases)]
-    rows = [_campaign_row(c, metrics, c.name in linked) for c in cases]
-    classes = ["failed" if c.verdict != "pass" else "" for c in cases]
+    rows = [_campaign_row(c, metrics, c.name in linked, mcs.get(c.name), bool(mcs))
+            for c in cases]
+    classes = [ROW_CLASS.get(c.verdict, "failed") for c in cases]
+    headers = ["case", "verdict", "time", "bus", "wall (s)"] + (["draws"] if mcs else []) + \
+        metrics + ["failed criteria / error"]
     body = ["<h1>Zenith bench campaign</h1>",
             f"<p>Results: <code>{esc(results_dir)}</code>: {len(cases)} case"
             f"{'' if len(cases) == 1 else 's'} ({tally or 'none'}).</p>",
-            table(["case", "verdict", "time", "bus", "wall (s)"] + metrics +
-                  ["failed criteria / error"],
-                  rows, classes),
+            table(headers, rows, classes),
             _metric_legend(metrics)]
+    if mcs:
+        body.append("<p>A Monte Carlo case (N draws of one case, each its own mount and noise) "
+                    "shows its draws and, in place of a single run's metrics, its criteria's "
+                    "statistics across the draws (the bench's verdict is on them).</p>")
+    if trace is not None:
+        body.append(requirements_section(trace, linked))
     if extras:
         body += ["<h2>Campaign fields</h2>",
                  table(("field", "value"), [[cell(k), cell(v)] for k, v in sorted(extras.items())])]
     return page("Zenith bench campaign", "\n".join(body))
+
+
+ROW_CLASS = {"pass": "", "xfail": "xfail", "xpass": "xpass"}
 
 
 def _metric_legend(metrics):
@@ -340,17 +403,273 @@ def _metric_legend(metrics):
     return '<ul class="metric-legend">' + "".join(f"<li>{esc(t)}</li>" for t in texts) + "</ul>"
 
 
-def _campaign_row(case, metrics, linked):
+def case_href(name, inside=""):
+    return esc(urllib.parse.quote(name) + "/" + (urllib.parse.quote(inside) + "/" if inside
+                                                 else "") + "report.html")
+
+
+def _statistic_text(k):
+    """A Monte Carlo criterion (monte_carlo.Criterion) in a line: "p95 of metric = value
+    (≤ bound) ✔", with the value from the draws here when the summary gives none."""
+    c = k.criterion
+    bound = f" ({k.sign} {fmt(k.limit)})" if k.sign else ""
+    mark = "✔" if c.get("passed") else "✘"
+    value = fmt(k.value)
+    if not is_number(k.value) and k.recomputed is not None:
+        value += (f" (of the {len(k.values) - k.missing} draws with a value: "
+                  f"{fmt(k.recomputed)})")
+    return f"{k.statistic or '?'} of {k.metric} = {value}{bound} {mark}"
+
+
+def _campaign_row(case, metrics, linked, mc, draws_column):
     name = esc(case.name)
     if linked:
-        name = f'<a href="{esc(urllib.parse.quote(case.name))}/report.html">{name}</a>'
+        name = f'<a href="{case_href(case.name)}">{name}</a>'
     failed = [describe_failure(c) for c in case.criteria if not c.get("passed")]
     if case.error:
         failed.append(f"error: {case.error}")
-    return [cell(name, raw=True), cell(verdict_badge(case.verdict), raw=True),
-            cell(case.extra_text.get("time", "—")), cell(case.extra_text.get("bus", "—")),
-            cell(case.wall_s)] + [cell(case.metrics.get(m)) for m in metrics] + \
-        [cell("<br>".join(esc(f) for f in failed) or "—", raw=True)]
+    expected = expectation(case)
+    if expected:
+        failed.insert(0, expected)
+    row = [cell(name, raw=True), cell(verdict_badge(case.verdict), raw=True),
+           cell(case.extra_text.get("time", "—")), cell(case.extra_text.get("bus", "—")),
+           cell(case.wall_s)]
+    if mc is not None:
+        statistics = "<br>".join(esc(_statistic_text(k)) for k in mc.criteria) or \
+            "no criteria"
+        row.append(cell(f'<span class="mc-draws">{esc(mc.counts_text())}</span>'
+                        + ("" if metrics else f"<br>{statistics}"), raw=True))
+        if metrics:
+            row.append(f'<td class="mc-statistics" colspan="{len(metrics)}">'
+                       f"statistics across the draws:<br>{statistics}</td>")
+    else:
+        if draws_column:
+            row.append(cell("—"))
+        row += [cell(case.metrics.get(m)) for m in metrics]
+    text = "<br>".join(esc(f) for f in failed) or "—"
+    if case.verdict == "xpass":
+        text = f"<b>{text}</b>"
+    return row + [cell(text, raw=True)]
+
+
+# ---- requirements (campaign page) ---------------------------------------------------------
+
+def _criterion_line(case, c):
+    """One citing criterion: its value against its bound, passed or not."""
+    sign, limit = bound_of(c)
+    metric = str(c.get("metric", "?"))
+    if c.get("over_draws"):
+        metric = f"{c['over_draws']} of {metric} over the draws"
+    bound = f" {sign} {fmt(limit)}" if sign else ""
+    mark = "✔ pass" if c.get("passed") else "✘ fail"
+    return f"{metric} = {fmt(c.get('value'))} (bound{bound or ' ?'}): {mark}"
+
+
+def _citations(citations, linked):
+    items = []
+    for cit in citations:
+        name = esc(cit.case.name)
+        if cit.case.name in linked:
+            name = f'<a href="{case_href(cit.case.name)}">{name}</a>'
+        lines = "".join(f"<li>{esc(_criterion_line(cit.case, c))}</li>" for c in cit.criteria)
+        reason = expectation(cit.case)
+        extra = f" <i>{esc(reason)}</i>" if reason else ""
+        items.append(f"<li>{name} {verdict_badge(cit.case.verdict)}{extra}"
+                     f'<ul class="citing">{lines}</ul></li>')
+    return '<ul class="citing">' + "".join(items) + "</ul>"
+
+
+NOT_COVERED = "not covered by any case"
+
+
+def requirements_section(trace, linked):
+    out = ['<h2 id="requirements">Requirements</h2>']
+    if trace.listed:
+        covered = len(trace.requirements) - len(trace.uncovered)
+        source = f" from <code>{esc(trace.source)}</code>" if trace.source else ""
+        out.append(f"<p>{len(trace.requirements)} requirements{source}: {covered} cited by a "
+                   f"case's criteria, {len(trace.uncovered)} {NOT_COVERED}.</p>")
+        rows, classes = [], []
+        for r in trace.requirements:
+            citing = trace.citing.get(r.id)
+            cases = _citations(citing, linked) if citing else \
+                f'<span class="uncovered">{NOT_COVERED.upper()}</span>'
+            rows.append([cell(r.id), cell(r.statement), cell(r.bound), cell(cases, raw=True)])
+            classes.append("req-row" if citing else "req-row failed")
+        out.append(table(("ID", "requirement", "bound", "cases citing it (verdict; each "
+                          "criterion's value against its bound)"), rows, classes))
+        out.append("<h3>Requirements not covered by any case</h3>")
+        if trace.uncovered:
+            out.append('<ul class="uncovered-list">' + "".join(
+                f'<li><span class="uncovered">{esc(r.id)}: {NOT_COVERED}</span> '
+                f"({esc(r.statement)})</li>" for r in trace.uncovered) + "</ul>")
+        else:
+            out.append("<p>None: every requirement is cited by a case's criteria.</p>")
+    else:
+        why = "" if trace.problem == "absent" else \
+            f' (its "requirements" is {esc(trace.problem)})'
+        out.append(f'<p class="no-requirements">summary.json has no requirements list{why}: '
+                   "run zenith-bench with --requirements</p>")
+        rows = [[cell(rid), cell(_citations(trace.citing[rid], linked), raw=True)]
+                for rid in trace.citing]
+        if rows:
+            out.append("<p>The requirement IDs the criteria cite (not checked against a "
+                       "list):</p>")
+            out.append(table(("ID", "cases citing it"), rows, ["req-row"] * len(rows)))
+        else:
+            out.append("<p>No criterion cites a requirement.</p>")
+    out.append("<h3>Criteria citing no requirement</h3>")
+    if trace.uncited:
+        out.append(table(("case", "metric"), [[cell(case.name), cell(_metric_name(c))]
+                                              for case, c in trace.uncited],
+                         ["uncited-row"] * len(trace.uncited)))
+    else:
+        out.append("<p>None.</p>")
+    if trace.listed:
+        out.append("<h3>Criteria citing an unknown requirement</h3>")
+        if trace.unknown:
+            out.append(table(("case", "metric", "requirement"),
+                             [[cell(case.name), cell(_metric_name(c)),
+                               cell(f'<span class="unknown-req">{esc(req_of(c))}: unknown '
+                                    "requirement</span>", raw=True)]
+                              for case, c in trace.unknown],
+                             ["unknown-row"] * len(trace.unknown)))
+        else:
+            out.append("<p>None.</p>")
+    return "\n".join(out)
+
+
+def _metric_name(c):
+    metric = str(c.get("metric", "?"))
+    return f"{metric} ({c['over_draws']} over the draws)" if c.get("over_draws") else metric
+
+
+# ---- Monte Carlo case page ----------------------------------------------------------------
+
+def monte_carlo_page(mc, linked_draws):
+    """The page of a Monte Carlo case (monte_carlo.MonteCarlo); `linked_draws`: positions of
+    the draws whose page exists."""
+    case = mc.case
+    parts = [CAMPAIGN_LINK,
+             f"<h1>{esc(case.name)} {verdict_badge(case.verdict)}</h1>",
+             _mc_header(mc), _expectation(case), _notes(case), _mc_problems(mc),
+             "<h2>Criteria (statistics across the draws)</h2>", _mc_criteria_table(mc),
+             "<h2>Across the draws</h2>", _mc_histograms(mc),
+             "<h2>Draws</h2>", _mc_draws_table(mc, linked_draws)]
+    return page(f"{case.name}: {case.verdict}", "\n".join(p for p in parts if p))
+
+
+def _mc_header(mc):
+    case = mc.case
+    planned = fmt(mc.planned) if mc.planned is not None else "unknown"
+    items = [f"<li>Monte Carlo: {esc(planned)} draws, seed {esc(fmt(mc.seed))} (draw k's "
+             "plant seed is the seed + k)</li>",
+             f'<li class="mc-counts">{esc(mc.counts_text())}</li>',
+             f"<li>wall time: {esc(fmt(case.wall_s))} s (all draws)</li>"]
+    items += [f"<li>{esc(k)}: {esc(v)}</li>" for k, v in sorted(case.extra_text.items())]
+    if case.error:
+        items.append(f'<li class="missing">error: {esc(case.error)}</li>')
+    return "<ul>" + "".join(items) + "</ul>"
+
+
+def _mc_problems(mc):
+    if not mc.problems:
+        return ""
+    return ('<h2>Problems in summary.json or the draw folders</h2>\n<ul class="mc-problems">' +
+            "".join(f'<li class="missing">{esc(p)}</li>' for p in mc.problems) + "</ul>")
+
+
+def _bound_text(sign, limit):
+    return f"{sign} {fmt(limit)}" if sign else "?"
+
+
+def _mc_criteria_table(mc):
+    if not mc.criteria:
+        return "<p>No criteria.</p>"
+    rows, classes = [], []
+    for k in mc.criteria:
+        c = k.criterion
+        rows.append([cell(k.metric), cell(req_of(c) or "—"), cell(k.statistic or "?"),
+                     cell(_bound_text(k.sign, k.limit)), cell(k.value),
+                     cell("✔ pass" if c.get("passed") else "✘ fail"),
+                     cell(meaning(k.metric))])
+        classes.append("mc-criterion" + ("" if c.get("passed") else " failed"))
+    return ("<p>Each criterion bounds a statistic of its metric across the draws (over draws: "
+            "max, p95, mean or min; the p95 by nearest rank, the value at index ⌈0.95·n⌉ − 1 "
+            "of the sorted values).</p>\n" +
+            table(("metric", "requirement", "over draws", "bound", "value", "pass",
+                   "measured against"), rows, classes))
+
+
+def summary_line(k):
+    """min, mean, p95 and max across the draws, the draws without a value and beyond the
+    bound."""
+    n = len(k.values)
+    text = f"{k.metric} across {n} draw{'' if n == 1 else 's'}: "
+    if k.stats:
+        text += ", ".join(f"{name} {fmt(k.stats[name])}" for name in ("min", "mean", "p95",
+                                                                      "max"))
+    else:
+        text += "no value"
+    text += f"; {k.missing} without a value; {k.beyond} beyond the bound " \
+        f"({_bound_text(k.sign, k.limit)}); the criterion's {k.statistic or '?'}: {fmt(k.value)}"
+    differs = monte_carlo.agreement(k)
+    return text + (f" ({differs})" if differs else "")
+
+
+def _mc_histograms(mc):
+    if not mc.criteria:
+        return "<p>No criteria: nothing to draw.</p>"
+    out = []
+    for k in mc.criteria:
+        title = f"{k.metric} ({k.statistic or '?'} over the draws)"
+        out.append(f"<h3>{esc(title)}</h3>")
+        out.append(f'<p class="mc-summary">{esc(summary_line(k))}</p>')
+        if k.png is None:
+            out.append(f'<p><span class="missing">histogram not drawn: {esc(k.note)}</span></p>')
+            continue
+        uri = "data:image/png;base64," + base64.b64encode(k.png).decode("ascii")
+        out.append(f'<figure><img src="{uri}" alt="{esc(title)}"><figcaption>The values of '
+                   f"{esc(k.metric)} across the draws (one per draw with a value); red: the "
+                   f"bound ({esc(_bound_text(k.sign, k.limit))}), beyond it shaded; dashed: "
+                   f"the {esc(k.shown_statistic()[0])}. {k.beyond} draw"
+                   f"{'' if k.beyond == 1 else 's'} beyond the bound.</figcaption></figure>")
+    return "\n".join(out)
+
+
+def _mc_draws_table(mc, linked_draws):
+    if not mc.draws_usable:
+        return '<p class="missing">summary.json has no usable "draws" list.</p>'
+    if not mc.draws:
+        return "<p>No draws.</p>"
+    same = {}
+    for k in mc.criteria:
+        same[k.metric] = same.get(k.metric, 0) + 1
+    headers = ["draw", "plant seed", "verdict"] + \
+        [k.metric if same[k.metric] == 1 else f"{k.metric} ({_bound_text(k.sign, k.limit)})"
+         for k in mc.criteria] + ["page"]
+    worst = [set(k.worst()) for k in mc.criteria]
+    rows, classes = [], []
+    for i, d in enumerate(mc.draws):
+        row = [cell(d.number), cell(d.plant_seed), cell(verdict_badge(d.case.verdict), raw=True)]
+        for k, w in zip(mc.criteria, worst):
+            v = k.per_draw[i] if i < len(k.per_draw) else None
+            shown = fmt(None if v is None or (isinstance(v, float) and math.isnan(v)) else v)
+            cls = "num beyond" if k.is_beyond(v) else "num"
+            mark = " ◀ worst" if i in w else ""
+            row.append(f'<td class="{cls}">{esc(shown + mark)}</td>')
+        if i in linked_draws:
+            row.append(cell(f'<a href="{esc(urllib.parse.quote(d.folder))}/report.html">'
+                            f"{esc(d.folder)}</a>", raw=True))
+        else:
+            row.append(cell(f"{d.folder or 'no folder'}: no page (--draw-pages all)"
+                            if d.folder else "no folder: no page"))
+        rows.append(row)
+        classes.append("draw-row" + ("" if d.case.verdict == "pass" else " failed"))
+    return ("<p>In draw order; ◀ worst: the worst value of the criterion across the draws (the "
+            "largest against a max bound, the smallest against a min one); red: beyond its "
+            "bound. A draw's verdict is on its own criteria.</p>\n" +
+            table(headers, rows, classes))
 
 
 # ---- replay page ------------------------------------------------------------------------------

@@ -379,3 +379,45 @@ def replay_sync_figure(signal, marker):
     ax.set_ylabel("difference (µs)")
     _legend_below(ax)
     return png(fig)
+
+
+# ---- Monte Carlo cases ------------------------------------------------------------------------
+
+def draws_histogram(metric, values, bound, statistic, title=""):
+    """A criterion's values across the draws (the finite ones), the bound (a line, beyond it
+    shaded) and the statistic's value (dashed).
+
+    `bound`: (sign text, limit, max_bound) or None; `statistic`: (name, value) or None.
+    """
+    values = np.asarray(values, dtype=float)
+    finite = values[np.isfinite(values)]
+    fig = Figure(figsize=(8, 3.2), layout="constrained")
+    ax = fig.add_subplot()
+    marks = [v for v in ((bound or (None, None))[1], (statistic or (None, None))[1])
+             if v is not None and np.isfinite(v)]
+    span = np.concatenate([finite, marks]) if len(marks) else finite
+    low, high = float(span.min()), float(span.max())
+    if high - low <= 1e-12 * max(1.0, abs(high)):
+        pad = 0.05 * abs(high) or 0.5
+        low, high = low - pad, high + pad
+    bins = np.linspace(low, high, int(min(30, max(8, 2 * np.sqrt(len(finite))))) + 1)
+    ax.hist(finite, bins=bins, color="tab:blue", alpha=0.75, edgecolor="white",
+            label=f"draws with a value ({len(finite)})")
+    margin = 0.05 * (high - low)
+    ax.set_xlim(low - margin, high + margin)
+    if bound and bound[1] is not None and np.isfinite(bound[1]):
+        sign, limit, max_bound = bound
+        edge = high + margin if max_bound else low - margin
+        ax.axvspan(min(limit, edge), max(limit, edge), color="tab:red", alpha=0.08, linewidth=0)
+        ax.axvline(limit, color="tab:red", linewidth=1.6, label=f"bound {sign} {limit:g}")
+    if statistic and statistic[1] is not None and np.isfinite(statistic[1]):
+        ax.axvline(statistic[1], color="black", linestyle="--", linewidth=1.4, zorder=4,
+                   label=f"{statistic[0]} {statistic[1]:.4g}")
+    ax.yaxis.get_major_locator().set_params(integer=True)
+    ax.set_xlabel(metric)
+    ax.set_ylabel("draws")
+    if title:
+        ax.set_title(title, fontsize="medium")
+    ax.grid(True, alpha=0.3)
+    _legend_below(ax)  # over the bars it would hide a draw
+    return png(fig)

@@ -1,0 +1,16 @@
+name: mc-typical-overhead-joint
+description: "Mounts built within their tolerances, a 500 km pass through zenith, joint mode: 20 draws"
+tags: [accuracy, pass, monte-carlo, as-built]
+duration_s: 70
+trajectory: {kind: pass, max_elevation_deg: 90, heading_deg: 30, culmination_s: 39}
+# Draw j is plant seed 1000 + j: a mount of its own (geometry, encoder zero offsets, site
+# heading and levelling, and the rest of the profile's draws) with its own noise and wind. The
+# typical cases share their seeds, so their draw j is the same mount on each pass and mode.
+monte_carlo: {draws: 20, seed: 1000}
+plant: {profile: typical}
+controller: {mode: joint}
+criteria:
+  # Degraded operation (joint mode): the link holds on 95 % of the mounts.
+  - {metric: pointing_error_max_deg, max: 0.365, window: {from_s: 20, to_s: 60}, over_draws: p95, req: PNT-6}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: fault_latches, max: 0, req: SAF-3}
