@@ -37,12 +37,14 @@ if(ZENITH_BUILD_TESTS)
 endif()
 
 zenith_add_test(zenith_bench_process_test
-  SOURCES test/bench_process_test.cpp test/bench_replay_test.cpp
+  SOURCES test/bench_process_test.cpp test/bench_replay_test.cpp test/bench_complete_run_test.cpp
   LIBS zenith_bench_cases
   LABELS integration)
 if(ZENITH_BUILD_TESTS)
   target_compile_definitions(zenith_bench_process_test
-    PRIVATE ZENITH_BENCH_PATH="$<TARGET_FILE:zenith-bench>")
+    PRIVATE ZENITH_BENCH_PATH="$<TARGET_FILE:zenith-bench>"
+            ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
+            ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>")
   add_dependencies(zenith_bench_process_test zenith-bench)
 endif()
 

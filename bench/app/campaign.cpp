@@ -13,9 +13,13 @@
 
 #include "bench/app/process_configs.hpp"
 #include "bench/cases/case_loader.hpp"
+#include "bench/run/atomic_file.hpp"
 #include "bench/run/bus_choice.hpp"
 #include "bench/run/comparisons.hpp"
+#include "bench/run/interrupt.hpp"
+#include "bench/run/junit_xml.hpp"
 #include "bench/run/monte_carlo.hpp"
+#include "bench/run/summary_json.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {
@@ -86,8 +90,46 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
   std::vector<CaseOutcome> outcomes(cases.size());
   const auto windows = comparison_windows(cases);
   std::mutex console;
+  create_out_dir(options.out_dir);
+  // On disk as each case finishes: its result.json, and a summary.json of the finished ones
+  // that says the campaign is not complete (what a killed bench leaves).
+  std::vector<bool> finished(cases.size(), false);
+  const auto record = [&](std::size_t i) {
+    const std::lock_guard<std::mutex> lock(console);
+    finished[i] = true;
+    try {
+      create_out_dir(options.out_dir / cases[i].name);
+      write_case_result_json(options.out_dir / cases[i].name / "result.json", outcomes[i]);
+    } catch (const WriteError& e) {
+      outcomes[i].verdict = Verdict::kError;
+      outcomes[i].error = e.what();
+    }
+    std::vector<CaseOutcome> done;
+    CampaignProgress progress;
+    progress.complete = false;
+    progress.interrupted = interrupted();
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      if (finished[k]) {
+        done.push_back(outcomes[k]);
+      } else {
+        progress.not_run.push_back(cases[k].name);
+      }
+    }
+    try {
+      write_summary_json(options.out_dir / "summary.json", done, options.requirements, progress);
+    } catch (const WriteError& e) {
+      fmt::print(stderr, "zenith-bench: {}\n", e.what());
+    }
+  };
   const auto run_one = [&](std::size_t i) {
     const TestCase& c = cases[i];
+    if (interrupted()) {  // not started: the campaign was cut short before it
+      CaseOutcome& r = outcomes[i];
+      r.name = c.name;
+      r.verdict = Verdict::kInterrupted;
+      r.error = "not run: the campaign was interrupted";
+      return;
+    }
     RunOptions o = options.run;
     o.out_dir = options.out_dir / c.name;
     o.extra_windows = windows[i];
@@ -161,6 +203,10 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
     fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}{}\n", i + 1, cases.size(),
                c.name, to_string(r.verdict), r.wall_s, speed, r.error.empty() ? "" : ": ", r.error);
   };
+  const auto run_and_record = [&](std::size_t i) {
+    run_one(i);
+    record(i);
+  };
   // Virtual-time cases share the machine, --jobs at a time; real-time cases then run one at a
   // time with nothing else of the bench beside them (their timing is theirs alone).
   std::vector<std::size_t> virtual_cases, realtime_cases;
@@ -170,14 +216,16 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
   }
   std::atomic<std::size_t> next{0};
   const auto worker = [&] {
-    for (std::size_t k = next++; k < virtual_cases.size(); k = next++) run_one(virtual_cases[k]);
+    for (std::size_t k = next++; k < virtual_cases.size(); k = next++) {
+      run_and_record(virtual_cases[k]);
+    }
   };
   std::vector<std::thread> pool;
   for (int j = 0; j < std::min<int>(options.jobs, static_cast<int>(virtual_cases.size())); ++j) {
     pool.emplace_back(worker);
   }
   for (auto& t : pool) t.join();
-  for (const std::size_t i : realtime_cases) run_one(i);  // an interrupted one says so
+  for (const std::size_t i : realtime_cases) run_and_record(i);  // an interrupted one says so
   apply_comparisons(cases, outcomes);
   std::vector<CaseOutcome> folded = fold_campaign(all_cases, expanded, std::move(outcomes));
   for (std::size_t i = 0; i < all_cases.size(); ++i) {
@@ -220,6 +268,58 @@ void print_table(const std::vector<CaseOutcome>& outcomes) {
                 failing.c_str());
   }
   std::fflush(stdout);
+}
+
+int finish_campaign(const std::vector<CaseOutcome>& outcomes, const CampaignOptions& options,
+                    void (*report)(const std::string& results_dir)) {
+  int failed = 0, errors = 0, skipped = 0, xfailed = 0, xpassed = 0, cut = 0;
+  CampaignProgress progress;
+  progress.interrupted = interrupted();
+  for (const auto& r : outcomes) {
+    failed += r.verdict == Verdict::kFail ? 1 : 0;
+    errors += r.verdict == Verdict::kError ? 1 : 0;
+    skipped += r.verdict == Verdict::kSkipped ? 1 : 0;
+    xfailed += r.verdict == Verdict::kXfail ? 1 : 0;
+    xpassed += r.verdict == Verdict::kXpass ? 1 : 0;
+    if (r.verdict == Verdict::kInterrupted) {
+      ++cut;
+      progress.not_run.push_back(r.name);
+    }
+  }
+  progress.complete = cut == 0;
+  try {
+    write_summary_json(options.out_dir / "summary.json", outcomes, options.requirements, progress);
+    write_junit_xml(options.out_dir / "junit.xml", outcomes);
+  } catch (const WriteError& e) {
+    print_table(outcomes);
+    fmt::print(stderr, "zenith-bench: {}: the campaign's results are not on disk\n", e.what());
+    return 2;
+  }
+  print_table(outcomes);
+  if (report != nullptr && !interrupted()) report(options.out_dir.string());
+  std::string others;
+  if (skipped > 0) others += fmt::format(", {} skipped", skipped);
+  if (xfailed > 0) others += fmt::format(", {} failed as expected (xfail)", xfailed);
+  if (xpassed > 0) others += fmt::format(", {} XPASS", xpassed);
+  if (cut > 0) others += fmt::format(", {} interrupted or not run", cut);
+  fmt::print("zenith-bench: {} case(s): {} passed, {} failed, {} errors{}; {}/summary.json\n",
+             outcomes.size(),
+             outcomes.size() -
+                 static_cast<std::size_t>(failed + errors + skipped + xfailed + xpassed + cut),
+             failed, errors, others, options.out_dir.string());
+  for (const auto& r : outcomes) {
+    if (r.verdict == Verdict::kXpass) {
+      fmt::print(
+          "zenith-bench: XPASS: {} passes although expected to fail ({}): remove its xfail\n",
+          r.name, r.xfail);
+    }
+  }
+  std::fflush(stdout);
+  if (interrupted() || cut > 0) {
+    fmt::print(stderr, "zenith-bench: interrupted: the summary says which cases did not run\n");
+    return 2;
+  }
+  return errors > 0 ? 2 : (failed > 0 ? 1 : 0);
 }
 
 }  // namespace zenith::bench

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/cases/requirement_set.hpp"
 #include "bench/cases/test_case.hpp"
 #include "bench/run/case_run.hpp"
 
@@ -23,6 +24,8 @@ struct CampaignOptions {
   int realtime_attempts = 3;
   /// At most this many draws of each Monte Carlo case (a smoke run); all when absent.
   std::optional<int> max_draws;
+  /// The requirements the summaries carry for the report's traceability table.
+  const RequirementSet* requirements = nullptr;
 };
 
 /// A real-time run counts only when cyclictest's maximum on the controller's CPUs stayed within
@@ -37,11 +40,20 @@ std::string stalled_floor(const CaseOutcome& outcome);
 /// them; throws config::ConfigError naming the case that refers to a missing one.
 void add_compared_cases(std::vector<TestCase>& cases, const std::string& controller_path);
 
-/// Runs every case; the outcomes parallel `cases`. Prints progress to stderr.
+/// Runs every case; the outcomes parallel `cases`. Prints progress to stderr. Each case's
+/// result.json and a summary.json saying how far the campaign got are on disk as each case
+/// finishes. Throws WriteError when the results folder cannot be made (a file of that name).
 std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& cases,
                                       const CampaignOptions& options);
 
 /// The table at the end: one line per case with its verdict and key figures.
 void print_table(const std::vector<CaseOutcome>& outcomes);
+
+/// After run_campaign: the complete summary.json and junit.xml, the table, the HTML report
+/// (`report`, unless interrupted or null) and the count line. Returns the exit status: 0 all passed
+/// (or failed as expected, or skipped), 1 a case failed, 2 an error, an interruption, or results
+/// that could not be written.
+int finish_campaign(const std::vector<CaseOutcome>& outcomes, const CampaignOptions& options,
+                    void (*report)(const std::string& results_dir));
 
 }  // namespace zenith::bench

@@ -14,6 +14,7 @@
 #include "bench/replay/compare.hpp"
 #include "bench/replay/cycles.hpp"
 #include "bench/replay/replay_session.hpp"
+#include "bench/run/atomic_file.hpp"
 #include "bench/run/case_commands.hpp"
 #include "can_frames/log/log_writer.hpp"
 
@@ -82,8 +83,13 @@ int replay_command(const ReplayCommandOptions& o) {
     ro.mode = test_case->controller_mode == ControllerMode::kJoint ? "joint" : "workspace";
     const std::string acu_yaml = controller_config_yaml(*test_case);
     if (!acu_yaml.empty()) {
-      std::filesystem::create_directories(out_dir);
-      std::ofstream(std::filesystem::path(out_dir) / "acu.yaml") << acu_yaml;
+      try {
+        create_out_dir(out_dir);
+        write_file_atomically(std::filesystem::path(out_dir) / "acu.yaml", acu_yaml);
+      } catch (const WriteError& e) {
+        std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
+        return 2;
+      }
       ro.controller_config = std::filesystem::path(out_dir) / "acu.yaml";
     }
     std::fprintf(stderr, "zenith-bench replay: commands of %s (%zu)\n", test_case->source.c_str(),
@@ -99,26 +105,33 @@ int replay_command(const ReplayCommandOptions& o) {
 
   replay::ReplayRun run;
   try {
+    create_out_dir(out_dir);
     run = replay::run_replay(log, ro);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
     return 2;
   }
-  {
-    can::LogWriter out(std::filesystem::path(out_dir) / "replay.log");
-    for (const auto& f : run.controller_frames) out.write(f.t_ns, "zenith0", f.frame);
-  }
   const auto recorded = replay::controller_cycles(log.frames, can::kDefaultNodeMap);
   const auto replayed = replay::controller_cycles(run.controller_frames, can::kDefaultNodeMap);
   const replay::Comparison cmp = replay::compare(recorded.cycles, replayed.cycles, tolerances);
-  {
-    std::ofstream summary(std::filesystem::path(out_dir) / "summary.json");
-    summary << fmt::format(
-        "{{\"replay\": {{\"log\": \"{}\", \"frames\": {}, \"plant_frames_sent\": {}, "
-        "\"sdo_answered\": {}, \"sdo_unanswered\": {}, \"malformed_lines\": {}, "
-        "\"comparison\": {}}}}}\n",
-        o.log, log.frames.size(), run.plant_frames_sent, run.sdo_answered, run.sdo_unanswered,
-        log.malformed_lines, replay::to_json(cmp));
+  try {
+    AtomicFile file(std::filesystem::path(out_dir) / "replay.log");
+    {
+      can::LogWriter out(file.file());
+      for (const auto& f : run.controller_frames) out.write(f.t_ns, "zenith0", f.frame);
+    }
+    file.commit();
+    write_file_atomically(
+        std::filesystem::path(out_dir) / "summary.json",
+        fmt::format("{{\"replay\": {{\"log\": \"{}\", \"frames\": {}, \"plant_frames_sent\": {}, "
+                    "\"sdo_answered\": {}, \"sdo_unanswered\": {}, \"malformed_lines\": {}, "
+                    "\"comparison\": {}}}}}\n",
+                    o.log, log.frames.size(), run.plant_frames_sent, run.sdo_answered,
+                    run.sdo_unanswered, log.malformed_lines, replay::to_json(cmp)));
+  } catch (const WriteError& e) {
+    std::fprintf(stderr, "zenith-bench replay: %s: the replay's results are not on disk\n",
+                 e.what());
+    return 2;
   }
   std::printf("zenith-bench replay: %s\n", replay::describe(cmp).c_str());
   std::printf(

@@ -2,7 +2,8 @@
 add_library(zenith_bench_run
   case_run.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
   child_process.cpp command_sender.cpp comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp bus_flood.cpp
-  os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp)
+  os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp
+  atomic_file.cpp process_memory.cpp record_coverage.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_run
   PUBLIC zenith_bench_cases zenith_bench_oracle zenith_acu_interface zenith_plant_truth zenith_can_sim zenith_dds
@@ -13,5 +14,6 @@ zenith_add_test(zenith_bench_run_test
   SOURCES test/case_metrics_test.cpp test/case_commands_test.cpp test/comparisons_test.cpp
           test/bus_choice_test.cpp test/os_floor_test.cpp test/load_placement_test.cpp
           test/huge_pages_test.cpp test/monte_carlo_test.cpp
+          test/record_coverage_test.cpp test/atomic_file_test.cpp
   LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)

@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <system_error>
 
+#include "bench/run/atomic_file.hpp"
 #include "can_frames/log/log_writer.hpp"
 
 namespace zenith::bench {
@@ -14,23 +15,30 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-void write_artifacts(const std::filesystem::path& dir, const Collected& d,
-                     const TargetOracle& target) {
+namespace {
+
+void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
   {
-    can::LogWriter log(dir / "bus.log");
-    for (const auto& f : d.frames) log.write(f.t_ns, "zenith0", f.frame);
+    AtomicFile file(dir / "bus.log");
+    {
+      can::LogWriter log(file.file());
+      for (const auto& f : d.frames) log.write(f.t_ns, "zenith0", f.frame);
+    }
+    file.commit();
   }
-  std::ofstream tel(dir / "telemetry.csv");
-  tel << "seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,est_x,est_y,est_z,"
-         "est_valid,error_norm_deg,target1_rad,target2_rad,target3_rad,alpha1_rad,alpha2_rad,"
-         "alpha3_rad,beta1_rad,beta2_rad,beta3_rad,faults,reaction,compute_ns,input_wait_ns,"
-         "wake_latency_ns,beta_age_ns,sync_bus_s,acu_sync_bus_s,page_faults\n";
+  AtomicFile tel(dir / "telemetry.csv");
+  tel.write(
+      "seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,est_x,est_y,est_z,"
+      "est_valid,error_norm_deg,target1_rad,target2_rad,target3_rad,alpha1_rad,alpha2_rad,"
+      "alpha3_rad,beta1_rad,beta2_rad,beta3_rad,faults,reaction,compute_ns,input_wait_ns,"
+      "wake_latency_ns,beta_age_ns,sync_bus_s,acu_sync_bus_s,page_faults\n");
   // The bus time of the SYNC each cycle sent, as the bench's recorder saw it (empty: lost), and
   // as the controller stamped it (empty: it did not see it on the bus).
   const std::vector<std::int64_t> sync = sync_bus_times(d);
   for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
     const auto& t = d.telemetry[i];
-    tel << fmt::format(
+    fmt::print(
+        tel.file(),
         "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},{:.9f},"
         "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{},{},{}\n",
         t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
@@ -45,10 +53,12 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d,
                            : fmt::format("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9),
         t.page_faults);
   }
-  std::ofstream truth(dir / "truth.csv");
-  truth << "seq,t_s,x,y,z,az_deg,el_deg,site_x,site_y,site_z,site_az_deg,site_el_deg,"
-           "target_az_deg,target_el_deg,pointing_error_deg,alpha1_rad,alpha2_rad,alpha3_rad,"
-           "beta1_rad,beta2_rad,beta3_rad,active_faults\n";
+  tel.commit();
+  AtomicFile truth(dir / "truth.csv");
+  truth.write(
+      "seq,t_s,x,y,z,az_deg,el_deg,site_x,site_y,site_z,site_az_deg,site_el_deg,"
+      "target_az_deg,target_el_deg,pointing_error_deg,alpha1_rad,alpha2_rad,alpha3_rad,"
+      "beta1_rad,beta2_rad,beta3_rad,active_faults\n");
   for (const auto& p : d.truth) {
     // The target and the error as the metrics see them; nan before the trajectory starts.
     double target_az_deg = kNaN, target_el_deg = kNaN, error_deg = kNaN;
@@ -58,7 +68,8 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d,
       target_el_deg = wanted.el_deg;
       error_deg = angle_between_deg(site_boresight(p), *want);
     }
-    truth << fmt::format(
+    fmt::print(
+        truth.file(),
         "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},"
         "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{}\n",
         p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
@@ -66,6 +77,18 @@ void write_artifacts(const std::filesystem::path& dir, const Collected& d,
         p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,
         target_el_deg, error_deg, p.alpha_rad[0], p.alpha_rad[1], p.alpha_rad[2], p.beta_rad[0],
         p.beta_rad[1], p.beta_rad[2], p.active_faults);
+  }
+  truth.commit();
+}
+
+}  // namespace
+
+void write_artifacts(const std::filesystem::path& dir, const Collected& d,
+                     const TargetOracle& target) {
+  try {
+    write_all(dir, d, target);
+  } catch (const std::system_error& e) {  // fmt's own write error: say where
+    throw WriteError(fmt::format("cannot write the record in {}: {}", dir.string(), e.what()));
   }
 }
 

@@ -5,13 +5,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <memory>
 
 #include "bench/app/process_configs.hpp"
+#include "bench/run/atomic_file.hpp"
 #include "bench/run/case_artifacts.hpp"
 #include "bench/run/case_session.hpp"
+#include "bench/run/interrupt.hpp"
+#include "bench/run/record_coverage.hpp"
 #include "plant/app/plant_setup.hpp"
 #include "tools/dds/domain_lease.hpp"
 
@@ -31,10 +33,15 @@ constexpr std::int64_t kRestartBootNs = 1 * kS;
 
 std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-PlantFacts plant_facts(const TestCase& c) {
+struct RunFacts : PlantFacts {
+  std::int64_t truth_period_ns = 10 * kMs;
+};
+
+RunFacts plant_facts(const TestCase& c) {
   const plant::PlantSetup setup = plant::parse_plant_setup_string(plant_config_yaml(c), "plant");
-  PlantFacts f;
+  RunFacts f;
   f.nodes = setup.nodes;
+  f.truth_period_ns = std::llround(1e9 / setup.truth_rate_hz);
   for (int leg = 0; leg < 3; ++leg) {
     f.min_joint_rad[leg] = setup.params.drives[leg].min_joint_rad;
     f.max_joint_rad[leg] = setup.params.drives[leg].max_joint_rad;
@@ -191,6 +198,8 @@ const char* to_string(Verdict v) noexcept {
       return "xfail";
     case Verdict::kXpass:
       return "xpass";
+    case Verdict::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -216,7 +225,7 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
                       "--time realtime)",
                       o.bus));
     }
-    const PlantFacts facts = plant_facts(c);
+    const RunFacts facts = plant_facts(c);
     // A DDS domain no other run on this machine uses while this case runs.
     const dds::DomainLease lease;
     SessionOptions so;
@@ -227,13 +236,14 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     so.canbus_path = o.canbus_path;
     so.dir = o.out_dir;
     so.dds_domain = o.dds_domain != 0 ? o.dds_domain : lease.id();
-    std::filesystem::create_directories(o.out_dir);
-    std::ofstream(o.out_dir / "plant.yaml") << plant_config_yaml(c);
+    create_out_dir(o.out_dir);
+    write_file_atomically(o.out_dir / "plant.yaml", plant_config_yaml(c));
     // zenith-bench replay finds the case that made bus.log by this.
-    std::ofstream(o.out_dir / "case_file") << std::filesystem::absolute(c.source).string() << "\n";
+    write_file_atomically(o.out_dir / "case_file",
+                          std::filesystem::absolute(c.source).string() + "\n");
     const std::string acu_yaml = controller_config_yaml(c);
     so.acu_config = !acu_yaml.empty();
-    if (so.acu_config) std::ofstream(o.out_dir / "acu.yaml") << acu_yaml;
+    if (so.acu_config) write_file_atomically(o.out_dir / "acu.yaml", acu_yaml);
 
     CaseSession s(c, so);
     const auto started = std::chrono::steady_clock::now();
@@ -241,11 +251,27 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     s.add_bus_faults(c.faults);
     std::unique_ptr<OsFloorRun> floor;
     if (time == TimeMode::kRealtime && c.os_floor) floor = start_os_floor(c, s, o, out.notes);
-    play(c, s, time == TimeMode::kVirtual, out.notes);
+    // Why the run stopped short of the case's end: then there is no verdict, but what was
+    // recorded is kept (the artefacts) for whoever looks into it.
+    std::string cut_short;
+    bool was_interrupted = false;
+    try {
+      play(c, s, time == TimeMode::kVirtual, out.notes);
+      cut_short = s.ended_children("before the case ended");
+    } catch (const Interrupted&) {
+      was_interrupted = true;
+      cut_short =
+          fmt::format("interrupted at {:.3f} s of case time", static_cast<double>(s.now()) * 1e-9);
+    } catch (const std::exception& e) {
+      // A child that ended is the cause of what failed after it (an unanswered command).
+      cut_short = s.ended_children("while the case ran");
+      if (cut_short.empty()) cut_short = e.what();
+    }
     out.run_wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    Collected& d = s.finish();
+    Collected& d = s.finish(cut_short.empty());
     if (floor) finish_os_floor(*floor, out);
+    for (const auto& [who, m] : s.memory()) out.memory.push_back({who, m});
     for (const Fault& f : c.faults) {
       if (f.site != FaultSite::kController) d.fault_ns.push_back(to_ns(f.at_s));
     }
@@ -256,8 +282,25 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
       out.notes.push_back("no truth at the trajectory's start: the hold has no target");
     }
     write_artifacts(o.out_dir, d, target);
+    out.notes.insert(out.notes.begin(), s.notes().begin(), s.notes().end());
+    if (!cut_short.empty()) {
+      out.verdict = was_interrupted ? Verdict::kInterrupted : Verdict::kError;
+      out.error = cut_short;
+      out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return out;
+    }
     const std::int64_t end = to_ns(c.duration_s);
     out.metrics = metrics_of(d, facts, target, 0, end);
+    const RecordCoverage coverage =
+        record_coverage(d, end, facts.truth_period_ns, s.controller_meant_up());
+    out.metrics["truth_lost"] = coverage.truth_lost;
+    out.metrics["truth_gap_max_ms"] = coverage.truth_gap_max_ms;
+    if (coverage.telemetry_tail_lost > 0) {
+      out.metrics["telemetry_lost"] += coverage.telemetry_tail_lost;
+      out.notes.push_back(fmt::format(
+          "the controller's telemetry stopped {:.0f} cycles before the end: counted as lost",
+          coverage.telemetry_tail_lost));
+    }
     if (out.os_floor) {
       out.metrics["os_latency_p50_us"] = out.os_floor->p50_us;
       out.metrics["os_latency_p99_us"] = out.os_floor->p99_us;
@@ -267,8 +310,7 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     for (const Window& w : o.extra_windows) {
       out.windows.push_back({w, metrics_of(d, facts, target, to_ns(w.from_s), to_ns(w.to_s))});
     }
-    out.notes.insert(out.notes.begin(), s.notes().begin(), s.notes().end());
-    std::vector<std::string> unjudged;
+    std::vector<std::string> unjudged = coverage.problems;
     bool pointing_judged = false;
     for (const Criterion& cr : c.criteria) {
       const auto m =
@@ -301,6 +343,18 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
       none_refused.req = "OPS-1";
       check(none_refused, out.metrics, out.metrics, out.criteria);
     }
+    // Every case judges lost telemetry (TEL-1), stated or not: a controller that falls silent
+    // fails whatever else the case looks at.
+    const bool telemetry_judged =
+        std::any_of(c.criteria.begin(), c.criteria.end(),
+                    [](const Criterion& cr) { return cr.metric == "telemetry_lost"; });
+    if (!telemetry_judged) {
+      Criterion none_lost;
+      none_lost.metric = "telemetry_lost";
+      none_lost.value = 0;
+      none_lost.req = "TEL-1";
+      check(none_lost, out.metrics, out.metrics, out.criteria);
+    }
     const bool all = std::all_of(out.criteria.begin(), out.criteria.end(),
                                  [](const CriterionResult& r) { return r.passed; });
     out.verdict = all ? Verdict::kPass : Verdict::kFail;
@@ -320,6 +374,9 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
       out.error = unjudged.front();
       for (std::size_t i = 1; i < unjudged.size(); ++i) out.error += "; " + unjudged[i];
     }
+  } catch (const Interrupted&) {  // while the processes started
+    out.verdict = Verdict::kInterrupted;
+    out.error = "interrupted while the case started";
   } catch (const std::exception& e) {
     out.verdict = Verdict::kError;
     out.error = e.what();

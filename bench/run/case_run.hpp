@@ -13,6 +13,7 @@
 
 #include "bench/cases/test_case.hpp"
 #include "bench/run/os_floor.hpp"
+#include "bench/run/process_memory.hpp"
 
 namespace zenith::bench {
 
@@ -51,7 +52,9 @@ struct CriterionResult {
 /// kSkipped: not run, and why (CaseOutcome::skip_reason): a case that needs real time under
 /// `--time virtual`. Not a failure. kXfail: failed as its `xfail` expects (not a failure of the
 /// campaign); kXpass: passed although expected to fail (its xfail should go).
-enum class Verdict { kPass, kFail, kError, kSkipped, kXfail, kXpass };
+/// kInterrupted: stopped short by SIGINT or SIGTERM to the bench: no verdict, but what it
+/// recorded is on disk.
+enum class Verdict { kPass, kFail, kError, kSkipped, kXfail, kXpass, kInterrupted };
 const char* to_string(Verdict verdict) noexcept;
 
 struct CaseOutcome {
@@ -81,6 +84,8 @@ struct CaseOutcome {
   std::optional<Window> pointing_window;
   std::vector<std::string> notes;   ///< what happened that the metrics do not say
   std::optional<OsFloor> os_floor;  ///< real time: cyclictest beside the controller
+  /// Each process's memory over the run (CaseSession::memory), by name.
+  std::vector<std::pair<std::string, MemoryTrace>> memory;
   // A draw of a Monte Carlo case: its index, plant seed and folder (in the case's folder).
   int draw = -1;
   std::int64_t plant_seed = -1;

@@ -39,11 +39,9 @@ constexpr int kVirtualDdsBatch = 10;
 constexpr auto kVirtualDdsTakePeriod = std::chrono::milliseconds(20);
 using std::chrono::steady_clock;
 
-std::string describe_exit(int status) {
-  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("signal {}", WTERMSIG(status));
-  return "unknown status";
-}
+// A process's memory is taken once warm after this much case time (or a tenth of a shorter
+// case): start-up has touched its buffers by then.
+constexpr std::int64_t kMemoryWarmNs = 60 * kS;
 
 // Ready for commands: pointing, which the controller does by itself once its drives are
 // enabled (in standby they may still be disabled, and point-to is refused there).
@@ -153,6 +151,7 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     }
   }
   start_controller();
+  sample_memory(0);
   if (!virtual_ && c.load.bus_load > 0) {
     flood_ = std::make_unique<BusFlood>(bus_uri_, c.load.bus_load, c.load.bus_flood_id, 1'000'000,
                                         bus_bits_);
@@ -195,15 +194,55 @@ CaseSession::~CaseSession() {
 std::int64_t CaseSession::bus_now() { return keeper_->clock().now_ns(); }
 std::int64_t CaseSession::now() { return bus_now() - t0_ns_; }
 
-void CaseSession::throw_if_exited(const char* what) {
+std::string CaseSession::ended_children(const char* what) {
+  std::string ended;
+  const auto last_heard = [&](const auto& samples, const char* of) -> std::string {
+    const std::lock_guard<std::mutex> lock(dds_mutex_);
+    if (samples.empty()) return fmt::format("; no {} from it", of);
+    return fmt::format("; its last {} at {:.3f} s", of,
+                       static_cast<double>(samples.back().t_ns - t0_ns_) * 1e-9);
+  };
+  const auto add = [&](const std::string& who, const std::string& how, const std::string& heard,
+                       const char* log) {
+    const std::string tail = log_tail(options_.dir / log);
+    ended += fmt::format("{}{} ended {} ({}{}); {}: {}", ended.empty() ? "" : "; ", who, what, how,
+                         heard, log, tail.empty() ? "(empty)" : tail);
+  };
+  if (plant_ || acu_) take_dds();
   if (plant_ && plant_->exited()) {
-    throw std::runtime_error(fmt::format("zenith-plant exited {} ({}; see plant.stderr)", what,
-                                         describe_exit(plant_->wait_status())));
+    add("zenith-plant", describe_wait_status(plant_->wait_status()),
+        last_heard(truth_raw_, "truth"), "plant.stderr");
   }
-  if (acu_ && acu_->exited()) {
-    throw std::runtime_error(fmt::format("the controller exited {} ({}; see controller.stderr)",
-                                         what, describe_exit(acu_->wait_status())));
+  if (acu_ && !acu_killed_ && acu_->exited()) {
+    add("the controller", describe_wait_status(acu_->wait_status()),
+        last_heard(telemetry_raw_, "telemetry"), "controller.stderr");
   }
+  if (daemon_) {
+    if (const int st = daemon_->poll_exit(); st >= 0) {
+      ended += fmt::format("{}the built-in bus's daemon (zenith-canbus) ended {} ({} {})",
+                           ended.empty() ? "" : "; ", what, st >= 128 ? "signal" : "exit status",
+                           st >= 128 ? st - 128 : st);
+    }
+  }
+  return ended;
+}
+
+void CaseSession::throw_if_exited(const char* what) {
+  if (std::string ended = ended_children(what); !ended.empty()) throw ChildEnded(ended);
+}
+
+void CaseSession::sample_memory(int instant) {
+  const auto put = [&](const char* who, pid_t pid) {
+    auto it =
+        std::find_if(memory_.begin(), memory_.end(), [&](const auto& m) { return m.first == who; });
+    if (it == memory_.end()) it = memory_.insert(memory_.end(), {who, MemoryTrace{}});
+    const ProcessMemory m = process_memory(pid);
+    (instant == 0 ? it->second.start : instant == 1 ? it->second.warm : it->second.end) = m;
+  };
+  if (acu_ && !acu_killed_ && !acu_->exited()) put("controller", acu_->pid());
+  if (plant_ && !plant_->exited()) put("plant", plant_->pid());
+  if (daemon_ && daemon_->pid() > 0) put("bus", daemon_->pid());
+  put("bench", 0);
 }
 
 void CaseSession::capture_loop(const std::stop_token& stop) {
@@ -278,9 +317,15 @@ void CaseSession::start_controller() {
   }
   acu_ = std::make_unique<ChildProcess>(options_.controller_path, args,
                                         options_.dir / "controller.stderr", acu_starts_ > 0);
+  acu_killed_ = false;
   if (virtual_ && acu_starts_ == 0) control_->start(3);
   ++acu_starts_;
   wait_for_controller();
+  if (acu_starts_ > 1) {  // a restart: its memory is the new process's
+    const auto it = std::find_if(memory_.begin(), memory_.end(),
+                                 [](const auto& m) { return m.first == "controller"; });
+    if (it != memory_.end()) it->second = MemoryTrace{process_memory(acu_->pid()), {}, {}};
+  }
   if (!virtual_ && pl.controller) {
     notes_.push_back(
         fmt::format("placement: controller asked CPUs {} priority {} for its loop: {}",
@@ -334,7 +379,12 @@ void CaseSession::run_until(std::int64_t t) {
         data_.frames.push_back(f);
         continue;
       }
-      if (st != can::BusStatus::kTimeout) throw std::runtime_error("the bus ended");
+      if (st != can::BusStatus::kTimeout) {
+        throw_if_exited("while the case ran");
+        throw std::runtime_error("the bus ended");
+      }
+      throw_if_exited("while the case ran");
+      warm_memory();
       if (deadline >= t) break;
     }
     if (const auto lost = keeper_->stats().rx_overruns; lost > 0) {
@@ -345,12 +395,21 @@ void CaseSession::run_until(std::int64_t t) {
   can::RealTimeClock clock;
   for (;;) {
     if (interrupted()) throw Interrupted();
-    if (plant_->exited()) throw_if_exited("while the case ran");
+    throw_if_exited("while the case ran");
+    warm_memory();
     const std::int64_t remaining = t - now();
     if (remaining <= 0) return;
     clock.sleep_until(bus_now() + std::min<std::int64_t>(remaining, 100 * kMs));
     take_dds();  // keep the DDS queues short while time runs
   }
+}
+
+void CaseSession::warm_memory() {
+  if (memory_warm_) return;
+  const std::int64_t duration = static_cast<std::int64_t>(case_.duration_s * 1e9);
+  if (now() < std::min(kMemoryWarmNs, duration / 10)) return;
+  memory_warm_ = true;
+  sample_memory(1);
 }
 
 void CaseSession::send(const Command& c) {
@@ -391,6 +450,7 @@ void CaseSession::add_bus_faults(const std::vector<Fault>& faults) {
 }
 
 void CaseSession::crash_controller() {
+  acu_killed_ = true;
   acu_->signal(SIGKILL);
   const auto deadline = steady_clock::now() + std::chrono::seconds(10);
   while (!acu_->exited()) {
@@ -408,8 +468,10 @@ void CaseSession::crash_controller() {
   }
 }
 
-Collected& CaseSession::finish() {
-  const auto deadline = steady_clock::now() + std::chrono::seconds(10);
+Collected& CaseSession::finish(bool complete_run) {
+  if (complete_run) sample_memory(2);
+  // A cut-short run takes what has arrived; a complete one waits for the rest in flight.
+  const auto deadline = steady_clock::now() + std::chrono::seconds(complete_run ? 10 : 0);
   const std::int64_t end = bus_now();
   const bool acu_alive = acu_ && !acu_->exited();
   for (;;) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "bench/run/child_process.hpp"
 #include "bench/run/command_sender.hpp"
 #include "bench/run/load_processes.hpp"
+#include "bench/run/process_memory.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -43,6 +45,11 @@ struct SessionOptions {
   bool acu_config = false;  ///< dir/acu.yaml exists
 };
 
+/// A child the bench did not end has ended: the run is no test of the case.
+struct ChildEnded : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class CaseSession {
  public:
   /// Starts everything; the controller has joined when it returns. Throws std::runtime_error
@@ -54,7 +61,9 @@ class CaseSession {
 
   /// Case time, ns.
   std::int64_t now();
-  /// Lets case time run to t_ns (recording frames). Throws when interrupted or the bus ends.
+  /// Lets case time run to t_ns (recording frames). Throws Interrupted when interrupted,
+  /// ChildEnded when a child ended (checked at least every kRecordChunkNs in virtual time),
+  /// std::runtime_error when the bus ends.
   void run_until(std::int64_t t_ns);
   /// Sends a command (at_ns in case time) and waits for its acknowledgement (the clock is held
   /// meanwhile in virtual time). A refusal is recorded (Collected::refused_commands, a note);
@@ -68,9 +77,21 @@ class CaseSession {
   void start_controller();
   /// Collects the DDS data up to now, in case time, and ends the load. Once: the samples move
   /// into the result. The session stays usable (time can run on, and it shuts down as usual).
-  Collected& finish();
+  /// `complete_run`: the case ran to its end, so the samples still in flight are waited for
+  /// (and the processes' memory taken); false (interrupted, a child ended): what has arrived.
+  Collected& finish(bool complete_run = true);
+  /// What ended of the children the bench did not end, in words ("" when none did): the
+  /// plant, the bus's daemon, or the controller other than by the case's own crash fault.
+  /// Names the process, how it ended, when the record last heard of it, and its last stderr
+  /// lines.
+  std::string ended_children(const char* when);
   /// What happened that the metrics do not show: placement applied or refused, load started.
   const std::vector<std::string>& notes() const { return notes_; }
+  /// The controller is meant to be running now: not down after a crash of the fault timeline.
+  bool controller_meant_up() const { return !acu_killed_; }
+  /// Each process's memory when the case began, once warm and at the end (finish()), by name:
+  /// "controller" (its last run), "plant", "bus" (the built-in bus's daemon), "bench".
+  const std::vector<std::pair<std::string, MemoryTrace>>& memory() const { return memory_; }
 
  private:
   void wait_for_plant();
@@ -79,7 +100,12 @@ class CaseSession {
   void dds_take_loop(const std::stop_token& stop);
   /// Appends what the truth and telemetry readers hold (under dds_mutex_).
   void take_dds();
+  /// Throws ChildEnded with ended_children's words when a child ended.
   void throw_if_exited(const char* what);
+  /// Once warm (kMemoryWarmNs of case time, or a tenth of a shorter case): sample_memory(1).
+  void warm_memory();
+  /// Each process's memory now, as the start (0), warm (1) or end (2) of its MemoryTrace.
+  void sample_memory(int instant);
   void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
 
@@ -100,6 +126,9 @@ class CaseSession {
   std::unique_ptr<ChildProcess> plant_, acu_;
   std::int64_t t0_ns_ = 0;  ///< bus time of case time 0
   int acu_starts_ = 0;
+  bool acu_killed_ = false;  ///< down after a crash fault, until it restarts
+  bool memory_warm_ = false;
+  std::vector<std::pair<std::string, MemoryTrace>> memory_;
   // Real time: what the recording thread saw.
   std::atomic<int> heartbeats_{0};
   std::atomic<std::int64_t> bus_bits_{0};

@@ -6,12 +6,49 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
+#include <deque>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
+
+#include <fmt/format.h>
 
 extern char** environ;
 
 namespace zenith::bench {
+
+std::string describe_wait_status(int status) {
+  if (status < 0) return "still running";
+  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const char* name = sigabbrev_np(WTERMSIG(status));
+    return fmt::format("signal {} (SIG{})", WTERMSIG(status), name != nullptr ? name : "?");
+  }
+  return fmt::format("wait status {}", status);
+}
+
+std::string log_tail(const std::filesystem::path& path, int lines, std::size_t max_chars) {
+  std::ifstream in(path);
+  if (!in) return {};
+  // Only the end matters, and a log can be long: read its last 64 KiB.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  constexpr std::streamoff kTailBytes = 64 * 1024;
+  in.seekg(size > kTailBytes ? size - kTailBytes : 0);
+  std::deque<std::string> last;
+  std::string line;
+  if (size > kTailBytes) std::getline(in, line);  // a partial first line
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line.size() > max_chars) line = line.substr(0, max_chars) + " ...";
+    last.push_back(line);
+    if (static_cast<int>(last.size()) > lines) last.pop_front();
+  }
+  std::string out;
+  for (const auto& l : last) out += (out.empty() ? "" : " | ") + l;
+  return out;
+}
 
 ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args,
                            const std::filesystem::path& stderr_log, bool append_log,

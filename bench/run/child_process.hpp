@@ -12,6 +12,13 @@
 
 namespace zenith::bench {
 
+/// A wait status in words: "exit status 3", "signal 11 (SIGSEGV)".
+std::string describe_wait_status(int status);
+
+/// The last `lines` lines of a log file, each cut to `max_chars` characters, for an error
+/// message: a child's last words. Empty when the file is missing or empty.
+std::string log_tail(const std::filesystem::path& path, int lines = 5, std::size_t max_chars = 200);
+
 class ChildProcess {
  public:
   /// Throws std::runtime_error when fork fails; an exec failure shows as exit status 127.

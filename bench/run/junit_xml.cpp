@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 #include <string>
+
+#include "bench/run/atomic_file.hpp"
 
 namespace zenith::bench {
 namespace {
@@ -38,11 +40,11 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
   double total_s = 0;
   for (const auto& c : cases) {
     failures += c.verdict == Verdict::kFail ? 1 : 0;
-    errors += c.verdict == Verdict::kError ? 1 : 0;
+    errors += c.verdict == Verdict::kError || c.verdict == Verdict::kInterrupted ? 1 : 0;
     skipped += c.verdict == Verdict::kSkipped || c.verdict == Verdict::kXfail ? 1 : 0;
     total_s += c.wall_s;
   }
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << fmt::format(
       "<testsuite name=\"zenith-bench\" tests=\"{}\" failures=\"{}\" errors=\"{}\" "
@@ -53,6 +55,9 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
                        escaped(c.name), c.wall_s);
     if (c.verdict == Verdict::kError) {
       out << fmt::format("    <error message=\"{}\"/>\n", escaped(c.error));
+    }
+    if (c.verdict == Verdict::kInterrupted) {
+      out << fmt::format("    <error type=\"interrupted\" message=\"{}\"/>\n", escaped(c.error));
     }
     if (c.verdict == Verdict::kSkipped) {
       out << fmt::format("    <skipped message=\"{}\"/>\n", escaped(c.skip_reason));
@@ -92,6 +97,7 @@ void write_junit_xml(const std::filesystem::path& path, const std::vector<CaseOu
     out << "  </testcase>\n";
   }
   out << "</testsuite>\n";
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace zenith::bench

@@ -239,6 +239,14 @@ CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
     out.error = errors.front();
     for (std::size_t i = 1; i < errors.size(); ++i) out.error += "; " + errors[i];
   }
+  // A draw cut short leaves the statistic over fewer draws than the case asks: no verdict.
+  const auto cut = std::find_if(draws.begin(), draws.end(), [](const CaseOutcome& d) {
+    return d.verdict == Verdict::kInterrupted;
+  });
+  if (cut != draws.end()) {
+    out.verdict = Verdict::kInterrupted;
+    out.error = fmt::format("draw {}: {}", cut->draw, cut->error);
+  }
   out.draws = std::move(draws);
   return out;
 }

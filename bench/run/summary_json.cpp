@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <string>
+
+#include "bench/run/atomic_file.hpp"
 
 namespace zenith::bench {
 namespace {
@@ -55,6 +58,20 @@ void write_case_fields(std::ostream& out, const CaseOutcome& c) {
         << ", \"p999_us\": " << number(f.p999_us) << ", \"max_us\": " << number(f.max_us)
         << ", \"mean_us\": " << number(f.mean_us) << ", \"overflows\": " << f.overflows << "}";
   }
+  if (!c.memory.empty()) {
+    // kB as the kernel counts them (VmRSS, VmHWM); null: the process was gone.
+    const auto kib = [](std::int64_t v) { return v < 0 ? std::string("null") : std::to_string(v); };
+    out << ", \"memory_kib\": {";
+    for (std::size_t j = 0; j < c.memory.size(); ++j) {
+      const MemoryTrace& m = c.memory[j].second;
+      out << (j ? ", " : "") << quoted(c.memory[j].first)
+          << ": {\"rss_start\": " << kib(m.start.rss_kib)
+          << ", \"rss_warm\": " << kib(m.warm.rss_kib) << ", \"rss_end\": " << kib(m.end.rss_kib)
+          << ", \"peak\": " << kib(std::max({m.start.peak_kib, m.warm.peak_kib, m.end.peak_kib}))
+          << "}";
+    }
+    out << "}";
+  }
   out << ", \"metrics\": {";
   bool first = true;
   for (const auto& [k, v] : c.metrics) {
@@ -99,9 +116,18 @@ void write_case_fields(std::ostream& out, const CaseOutcome& c) {
 }  // namespace
 
 void write_summary_json(const std::filesystem::path& path, const std::vector<CaseOutcome>& cases,
-                        const RequirementSet* requirements) {
-  std::ofstream out(path);
-  out << "{\"cases\": [";
+                        const RequirementSet* requirements, const CampaignProgress& progress) {
+  std::ostringstream out;
+  out << "{\"complete\": " << (progress.complete ? "true" : "false");
+  if (progress.interrupted) out << ", \"interrupted\": true";
+  if (!progress.not_run.empty()) {
+    out << ", \"cases_not_run\": [";
+    for (std::size_t i = 0; i < progress.not_run.size(); ++i) {
+      out << (i ? ", " : "") << quoted(progress.not_run[i]);
+    }
+    out << "]";
+  }
+  out << ",\n\"cases\": [";
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const CaseOutcome& c = cases[i];
     out << (i ? ",\n  " : "\n  ") << "{\"name\": " << quoted(c.name)
@@ -122,6 +148,15 @@ void write_summary_json(const std::filesystem::path& path, const std::vector<Cas
     out << "\n]";
   }
   out << "}\n";
+  write_file_atomically(path, out.str());
+}
+
+void write_case_result_json(const std::filesystem::path& path, const CaseOutcome& c) {
+  std::ostringstream out;
+  out << "{\"name\": " << quoted(c.name) << ", \"verdict\": " << quoted(to_string(c.verdict));
+  write_case_fields(out, c);
+  out << "}\n";
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace zenith::bench

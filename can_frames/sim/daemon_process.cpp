@@ -59,13 +59,18 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
   throw BusError(daemon_path + " did not come up at " + socket_);
 }
 
+int DaemonProcess::poll_exit() {
+  int status = 0;
+  if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+    pid_ = -1;
+    exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  return exit_status_;
+}
+
 int DaemonProcess::wait_exit(int timeout_ms) {
   for (int waited = 0; waited < timeout_ms; waited += 5) {
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
+    if (const int st = poll_exit(); st >= 0) return st;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return -1;

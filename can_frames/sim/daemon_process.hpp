@@ -24,10 +24,14 @@ class DaemonProcess {
   pid_t pid() const { return pid_; }
   /// Waits for the daemon to exit; returns its exit status, or -1 after timeout_ms.
   int wait_exit(int timeout_ms);
+  /// Without waiting: its exit status as wait_exit gives it once it has exited, else -1. The
+  /// status stays readable after.
+  int poll_exit();
 
  private:
   std::string dir_, socket_;
   pid_t pid_ = -1;
+  int exit_status_ = -1;
 };
 
 }  // namespace zenith::can::sim

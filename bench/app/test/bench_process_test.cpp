@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/app/test/bench_command.hpp"
 #include "bench/cases/test/case_files.hpp"
 
 extern char** environ;
@@ -24,6 +25,8 @@ extern char** environ;
 namespace {
 
 using namespace std::chrono_literals;
+using zenith::bench::test::file_text;
+using zenith::bench::test::run_command;
 using zenith::bench::test::test_dir;
 using zenith::bench::test::write_file;
 
@@ -113,8 +116,9 @@ TEST(BenchProcess, InterruptedItStopsItsChildrenAndStillWritesTheSummary) {
   std::ifstream summary(dir / "out" / "summary.json");
   std::stringstream text;
   text << summary.rdbuf();
-  EXPECT_NE(text.str().find("\"verdict\": \"error\""), std::string::npos) << text.str();
-  EXPECT_NE(text.str().find("interrupted"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"verdict\": \"interrupted\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"complete\": false, \"interrupted\": true"), std::string::npos)
+      << text.str();
 }
 
 TEST(BenchProcess, KilledItLeavesNoChildBehind) {
@@ -143,7 +147,7 @@ TEST(BenchProcess, APlantThatCannotStartIsTheCasesErrorInBothTimeModes) {
     std::ifstream summary(dir / "out" / "summary.json");
     std::stringstream text;
     text << summary.rdbuf();
-    EXPECT_NE(text.str().find("zenith-plant exited at start"), std::string::npos)
+    EXPECT_NE(text.str().find("zenith-plant ended at start (exit status 1"), std::string::npos)
         << time << ": " << text.str();
   }
 }
@@ -170,23 +174,6 @@ plant: {profile: ideal}
   EXPECT_NE(text.str().find("the controller refused the command of 1.000 s"), std::string::npos)
       << text.str();
   EXPECT_NE(text.str().find("\"verdict\": \"fail\""), std::string::npos) << text.str();
-}
-
-// Runs a shell command; its output (stdout and stderr, with 2>&1 in it) goes to `output`.
-int run_command(const std::string& command, std::string& output) {
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;)
-    output.append(buffer, n);
-  return pclose(pipe);
-}
-
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // A case expected to fail (xfail) that fails is no failure of the campaign, and one that passes

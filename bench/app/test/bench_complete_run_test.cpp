@@ -1,0 +1,247 @@
+// A verdict only from a complete run: a controller or plant that dies or quits before the bench
+// ends it makes the case an error naming it; results that cannot be written are an error, never
+// a pass; a killed or interrupted bench leaves what it had finished and says it was cut short.
+//
+// The processes are the real ones. A wrapper script stands in for the controller or the plant
+// and ends the real process a few seconds (wall) into a case of an hour of virtual time: the
+// case cannot end first, whatever the machine's speed.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "bench/app/test/bench_command.hpp"
+#include "bench/cases/test/case_files.hpp"
+
+extern char** environ;
+
+namespace {
+
+using namespace std::chrono_literals;
+using zenith::bench::test::file_text;
+using zenith::bench::test::run_command;
+using zenith::bench::test::test_dir;
+using zenith::bench::test::write_file;
+
+constexpr const char* kHourCase = R"(name: hour-hold
+description: "Holds for an hour of virtual time"
+duration_s: 3600
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+plant: {profile: ideal}
+)";
+
+constexpr const char* kShortCase = R"(name: a-short-hold
+description: "Holds for three seconds"
+duration_s: 3
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+plant: {profile: ideal}
+)";
+
+// A script that runs `binary` as itself (exec) and has it sent `signal` after `after_s`.
+std::filesystem::path ending_wrapper(const std::filesystem::path& dir, const char* name,
+                                     const char* binary, const char* signal, int after_s) {
+  const auto path = write_file(
+      dir / name, std::string("#!/bin/sh\n( sleep ") + std::to_string(after_s) + "; kill -" +
+                      signal + " $$ ) >/dev/null 2>&1 &\nexec " + binary + " \"$@\"\n");
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  return path;
+}
+
+struct BenchRun {
+  int status = -1;
+  std::string console;
+};
+
+BenchRun bench(const std::string& args) {
+  BenchRun r;
+  r.status =
+      run_command(std::string(ZENITH_BENCH_PATH) + " run --no-report " + args + " 2>&1", r.console);
+  return r;
+}
+
+int exit_code(const BenchRun& r) { return WIFEXITED(r.status) ? WEXITSTATUS(r.status) : -1; }
+
+TEST(BenchCompleteRun, AControllerKilledBySegfaultMidCaseIsAnErrorNamingIt) {
+  const auto dir = test_dir();
+  write_file(dir / "hour.yaml", kHourCase);
+  const auto acu = ending_wrapper(dir, "acu-segv", ZENITH_ACU_PATH, "SEGV", 3);
+  const BenchRun r = bench((dir / "hour.yaml").string() + " --controller " + acu.string() +
+                           " --out " + (dir / "out").string());
+  EXPECT_EQ(exit_code(r), 2) << r.console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"verdict\": \"error\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("the controller ended while the case ran (signal 11 (SIGSEGV); its last "
+                         "telemetry at"),
+            std::string::npos)
+      << summary;
+  // What it recorded up to then is kept for whoever looks into it.
+  EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "truth.csv"), 1000u);
+}
+
+TEST(BenchCompleteRun, AControllerThatQuitsEarlyIsAnError) {
+  const auto dir = test_dir();
+  write_file(dir / "hour.yaml", kHourCase);
+  const auto acu = ending_wrapper(dir, "acu-quits", ZENITH_ACU_PATH, "TERM", 3);
+  const BenchRun r = bench((dir / "hour.yaml").string() + " --controller " + acu.string() +
+                           " --out " + (dir / "out").string());
+  EXPECT_EQ(exit_code(r), 2) << r.console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("the controller ended while the case ran (exit status"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("controller.stderr: "), std::string::npos) << summary;
+}
+
+TEST(BenchCompleteRun, APlantThatDiesMidCaseIsAnError) {
+  const auto dir = test_dir();
+  write_file(dir / "hour.yaml", kHourCase);
+  const auto plant = ending_wrapper(dir, "plant-killed", ZENITH_PLANT_PATH, "KILL", 3);
+  const BenchRun r = bench((dir / "hour.yaml").string() + " --plant " + plant.string() + " --out " +
+                           (dir / "out").string());
+  EXPECT_EQ(exit_code(r), 2) << r.console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(
+      summary.find("zenith-plant ended while the case ran (signal 9 (SIGKILL); its last truth at"),
+      std::string::npos)
+      << summary;
+}
+
+// The case's own fault timeline may end the controller for good: that is the case, not an
+// error, and the telemetry it no longer sends is not lost.
+TEST(BenchCompleteRun, AControllerTheCaseKillsForGoodIsNoError) {
+  const auto dir = test_dir();
+  write_file(dir / "crash.yaml", R"(name: crash-for-good
+description: "The controller is killed at 3 s and not restarted"
+duration_s: 6
+trajectory: {kind: hold, az_deg: 0, el_deg: 70}
+plant: {profile: ideal}
+faults:
+  - {at_s: 3, target: controller, kind: crash}
+)");
+  const BenchRun r = bench((dir / "crash.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(exit_code(r), 0) << r.console;
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"verdict\": \"pass\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("{\"metric\": \"telemetry_lost\", \"req\": \"TEL-1\", \"max\": 0, "
+                         "\"value\": 0, \"passed\": true}"),
+            std::string::npos)
+      << summary;
+}
+
+TEST(BenchCompleteRun, AnOutThatIsAFileIsRefused) {
+  const auto dir = test_dir();
+  write_file(dir / "short.yaml", kShortCase);
+  write_file(dir / "taken", "a file, not a folder\n");
+  const BenchRun r = bench((dir / "short.yaml").string() + " --out " + (dir / "taken").string());
+  EXPECT_EQ(exit_code(r), 2) << r.console;
+  EXPECT_NE(r.console.find((dir / "taken").string() + " exists and is not a folder"),
+            std::string::npos)
+      << r.console;
+  EXPECT_EQ(file_text(dir / "taken"), "a file, not a folder\n");
+}
+
+// Results that do not fit (a file-size limit here: the same write errors as a full disk) are
+// an error with the path, never a pass with empty files.
+TEST(BenchCompleteRun, ResultsThatCannotBeWrittenAreAnError) {
+  const auto dir = test_dir();
+  write_file(dir / "short.yaml", kShortCase);
+  const BenchRun r = bench((dir / "short.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(exit_code(r), 0) << "without the limit it passes: " << r.console;
+  // 64 blocks per file: the bus log of three seconds (about 50 KiB per second) does not fit.
+  BenchRun limited;
+  limited.status = run_command(
+      std::string("(trap '' XFSZ; ulimit -f 64; exec ") + ZENITH_BENCH_PATH + " run --no-report " +
+          (dir / "short.yaml").string() + " --out " + (dir / "limited").string() + ") 2>&1",
+      limited.console);
+  EXPECT_EQ(exit_code(limited), 2) << limited.console;
+  EXPECT_NE(limited.console.find("cannot write " + (dir / "limited" / "a-short-hold").string()),
+            std::string::npos)
+      << limited.console;
+  EXPECT_EQ(limited.console.find("1 passed"), std::string::npos) << limited.console;
+}
+
+// A real full file system where the machine lets the test mount one (root).
+TEST(BenchCompleteRun, AFullTmpfsIsAnError) {
+  const auto dir = test_dir();
+  write_file(dir / "short.yaml", kShortCase);
+  const auto mnt = dir / "tiny";
+  std::filesystem::create_directories(mnt);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=200k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs here (not root)";
+  }
+  const BenchRun r = bench((dir / "short.yaml").string() + " --out " + (mnt / "out").string());
+  ::umount2(mnt.c_str(), MNT_DETACH);
+  EXPECT_EQ(exit_code(r), 2) << r.console;
+  EXPECT_NE(r.console.find("No space left on device"), std::string::npos) << r.console;
+  EXPECT_EQ(r.console.find("1 passed"), std::string::npos) << r.console;
+}
+
+pid_t spawn(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  return pid;
+}
+
+// Waits until `path` exists (the bench wrote it), for at most a minute.
+bool appears(const std::filesystem::path& path) {
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(path)) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+// SIGKILL gives the bench no chance to write anything more: what it wrote as each case
+// finished stays, and says the campaign did not complete.
+TEST(BenchCompleteRun, AKilledBenchLeavesTheFinishedCasesAndSaysItWasCutShort) {
+  const auto dir = test_dir();
+  write_file(dir / "cases" / "a-short.yaml", kShortCase);
+  write_file(dir / "cases" / "hour.yaml", kHourCase);
+  const pid_t pid = spawn({ZENITH_BENCH_PATH, "run", "--no-report", (dir / "cases").string(),
+                           "--out", (dir / "out").string()});
+  ASSERT_TRUE(appears(dir / "out" / "a-short-hold" / "result.json"));
+  ASSERT_TRUE(appears(dir / "out" / "hour-hold" / "plant.yaml"));  // the second case has begun
+  kill(pid, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("{\"complete\": false, \"cases_not_run\": [\"hour-hold\"]"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("{\"name\": \"a-short-hold\", \"verdict\": \"pass\""), std::string::npos)
+      << summary;
+  EXPECT_NE(file_text(dir / "out" / "a-short-hold" / "result.json").find("\"verdict\": \"pass\""),
+            std::string::npos);
+}
+
+// SIGINT: the running case stops with verdict `interrupted` and keeps what it recorded.
+TEST(BenchCompleteRun, AnInterruptedCaseKeepsWhatItRecorded) {
+  const auto dir = test_dir();
+  write_file(dir / "hour.yaml", kHourCase);
+  const pid_t pid = spawn({ZENITH_BENCH_PATH, "run", "--no-report", (dir / "hour.yaml").string(),
+                           "--out", (dir / "out").string()});
+  ASSERT_TRUE(appears(dir / "out" / "hour-hold" / "plant.yaml"));
+  std::this_thread::sleep_for(3s);  // well into the case
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string summary = file_text(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"verdict\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("interrupted at "), std::string::npos) << summary;
+  EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "bus.log"), 10'000u);
+  EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "truth.csv"), 10'000u);
+}
+
+}  // namespace
