@@ -79,8 +79,10 @@ LoadProcesses::LoadProcesses(const Load& l, double duration_s, int domain,
   const std::vector<std::string> stress = stress_ng_args(l, duration_s);
   if (!stress.empty()) start("stress-ng", "stress-ng", stress, "stress-ng.stderr", {});
   if (l.dds_rate_hz > 0) {
-    // ddsperf reads CYCLONEDDS_URI: the same loopback-only configuration as every Zenith process.
-    const std::vector<std::string> env{"CYCLONEDDS_URI=file://" + dds::config_path()};
+    // ddsperf reads CYCLONEDDS_URI: the same loopback-only configuration as every Zenith
+    // process; the preloaded shim keeps its sockets on the loopback device as theirs are.
+    const std::vector<std::string> env{"CYCLONEDDS_URI=file://" + dds::config_path(),
+                                       std::string("LD_PRELOAD=") + ZENITH_LOOPBACK_PRELOAD};
     start("ddsperf", "cyclonedds-tools", ddsperf_args(l, domain, duration_s, false),
           "ddsperf-sub.stderr", env);
     start("ddsperf", "cyclonedds-tools", ddsperf_args(l, domain, duration_s, true),

@@ -1,13 +1,24 @@
 // A DDS domain id of one's own on this machine. Bench runs and tests that start processes each
 // need a domain no other run uses at the same time, or their samples would cross (DESIGN.md §6);
 // picking one from the pid alone collides now and then under `ctest -j`. A lease is an exclusive
-// flock on /tmp/zenith-dds-domains/<id>.lock, held while the object lives and released by the
-// kernel if the process dies.
+// flock on /tmp/zenith-dds-domains-UID/<id>.lock (a folder per user, mode 0700, its owner
+// checked, lock files opened without following links), held while the object lives and
+// released by the kernel if the process dies. A domain whose first discovery port is already
+// bound (another user's run, or a process without a lease) is skipped.
 #pragma once
 
 #include <dds/dds.h>
 
+#include <string>
+
 namespace zenith::dds {
+
+/// This user's lock folder (/tmp/zenith-dds-domains-UID) through private_directory.
+std::string lease_directory();
+
+/// `dir`, created 0700 if missing. Throws DdsError when it is not a folder (a link, a file) of
+/// ours that only we can write.
+std::string private_directory(const std::string& dir);
 
 class DomainLease {
  public:

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "tools/dds/dds_error.hpp"
+#include "tools/dds/loopback_only.hpp"
 
 namespace zenith::dds {
 
@@ -95,6 +96,14 @@ Participant::Participant(dds_domainid_t domain_id, const std::string& config_fil
   if (participant_ < 0) {
     release_domain(domain_id);
     check(participant_, fmt::format("DDS participant in domain {}", domain_id));
+  }
+  // Cyclone has opened the domain's sockets (on its first participant): loopback only.
+  try {
+    confine_sockets_to_loopback();
+  } catch (const DdsError&) {
+    dds_delete(participant_);
+    release_domain(domain_id);
+    throw;
   }
 }
 

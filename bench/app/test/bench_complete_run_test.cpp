@@ -13,12 +13,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "bench/app/test/bench_command.hpp"
 #include "bench/cases/test/case_files.hpp"
+#include "tools/testing/udp_sockets.hpp"
 
 extern char** environ;
 
@@ -242,6 +246,47 @@ TEST(BenchCompleteRun, AnInterruptedCaseKeepsWhatItRecorded) {
   EXPECT_NE(summary.find("interrupted at "), std::string::npos) << summary;
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "bus.log"), 10'000u);
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "truth.csv"), 10'000u);
+}
+
+// The children of `parent` (the bench's bus daemon, plant and controller).
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos || close + 4 >= line.size()) continue;
+    if (std::stoi(line.substr(close + 4)) == parent) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+// Listed from outside (ss) while a case runs: no socket of the bench, the controller or the
+// plant takes traffic from another interface.
+TEST(BenchCompleteRun, NoSocketOfARunningCaseTakesTrafficFromBeyondLoopback) {
+  if (std::system("command -v ss >/dev/null") != 0) GTEST_SKIP() << "no ss (iproute2)";
+  const auto dir = test_dir();
+  write_file(dir / "hour.yaml", kHourCase);
+  const pid_t pid = spawn({ZENITH_BENCH_PATH, "run", "--no-report", (dir / "hour.yaml").string(),
+                           "--out", (dir / "out").string()});
+  ASSERT_TRUE(appears(dir / "out" / "hour-hold" / "plant.yaml"));
+  std::this_thread::sleep_for(3s);  // every process up, DDS discovered
+  std::vector<pid_t> pids = children_of(pid);
+  pids.push_back(pid);
+  std::vector<std::string> sockets;
+  for (const pid_t p : pids) {
+    for (const std::string& s : zenith::testing::udp_sockets_of(p)) {
+      sockets.push_back(s);
+      EXPECT_TRUE(zenith::testing::loopback_only(s)) << "pid " << p << ": " << s;
+    }
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_GE(sockets.size(), 9u) << "the bench, the plant and the controller: 3 DDS sockets each";
 }
 
 }  // namespace
