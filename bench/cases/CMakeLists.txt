@@ -1,15 +1,20 @@
 # zenith-bench test cases: the schema of docs/test-cases.md, its loader and validator. The
 # bench's target from a case is bench/oracle/.
-add_library(zenith_bench_cases case_loader.cpp ephemeris_csv.cpp requirement_set.cpp)
+add_library(zenith_bench_cases case_loader.cpp ephemeris_csv.cpp excerpt.cpp input_file.cpp
+                               line_reader.cpp requirement_set.cpp)
 target_include_directories(zenith_bench_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_cases
   PUBLIC zenith_yaml_reader
   PRIVATE fmt::fmt zenith_warnings)
 
 # The docs test also gives every example of docs/test-cases.md to the oracle.
+# The bounds' test checks them against the sizes of what a run records (the DDS samples, the bus
+# frames) and the built-in bus's fault rule slots.
 zenith_add_test(zenith_bench_cases_test
   SOURCES test/case_loader_test.cpp test/docs_examples_test.cpp test/requirement_set_test.cpp
-  LIBS zenith_bench_cases zenith_bench_oracle
+          test/case_bounds_test.cpp test/input_file_test.cpp test/excerpt_test.cpp
+  LIBS zenith_bench_cases zenith_bench_oracle zenith_acu_interface zenith_plant_truth_types
+       fmt::fmt
   LABELS unit)
 if(ZENITH_BUILD_TESTS)
   # The docs test reads docs/test-cases.md from the source tree.

@@ -4,13 +4,20 @@
 
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <system_error>
 
+#include "bench/cases/case_bounds.hpp"
 #include "bench/cases/ephemeris_csv.hpp"
+#include "bench/cases/excerpt.hpp"
+#include "bench/cases/input_file.hpp"
 
 namespace zenith::bench {
 namespace {
@@ -78,6 +85,45 @@ double positive(const YamlReader& r, const Entry& e) {
 double non_negative(const YamlReader& r, const Entry& e) {
   const double v = r.number(e.value, e.loc);
   if (v < 0.0) r.expected(e.value, e.loc, "a number >= 0");
+  return v;
+}
+
+// A length of time in (0, kMaxCaseDurationS]: no time of a case goes beyond the longest case.
+double positive_time(const YamlReader& r, const Entry& e) {
+  const double v = positive(r, e);
+  if (v > kMaxCaseDurationS) {
+    r.expected(e.value, e.loc,
+               fmt::format("at most {} s (the longest case; docs/test-cases.md, \"Bounds\")",
+                           kMaxCaseDurationS));
+  }
+  return v;
+}
+
+double non_negative_time(const YamlReader& r, const Entry& e) {
+  const double v = non_negative(r, e);
+  if (v > kMaxCaseDurationS) {
+    r.expected(e.value, e.loc,
+               fmt::format("at most {} s (the longest case; docs/test-cases.md, \"Bounds\")",
+                           kMaxCaseDurationS));
+  }
+  return v;
+}
+
+double case_duration(const YamlReader& r, const Entry& e) {
+  const double v = r.number(e.value, e.loc);
+  if (v < kMinCaseDurationS) {
+    r.fail(e.loc, fmt::format("expected at least {} s, got {}: the timing metrics leave out the "
+                              "first second (start-up) and need one more (docs/test-cases.md, "
+                              "\"Bounds\")",
+                              kMinCaseDurationS, YamlReader::describe(e.value)));
+  }
+  if (v > kMaxCaseDurationS) {
+    r.fail(e.loc, fmt::format("expected at most {} s, got {}: a run reserves its recording up "
+                              "front, some 150 kB per second of case, within {} MiB "
+                              "(docs/test-cases.md, \"Bounds\")",
+                              kMaxCaseDurationS, YamlReader::describe(e.value),
+                              kRecordingBudgetBytes >> 20));
+  }
   return v;
 }
 
@@ -171,12 +217,19 @@ Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::file
     const Fields f(r, t.value, t.loc, {"kind", "points"});
     const Entry& list = f.require("points");
     PointsTrajectory p;
-    for (const Entry& item : r.list(list.value, list.loc)) {
+    const std::vector<Entry> items = r.list(list.value, list.loc);
+    if (items.size() > kMaxTableRows) {
+      r.fail(list.loc, fmt::format("{} points, more than {}: each is a command, and the "
+                                   "controller takes a table of at most that many rows "
+                                   "(docs/test-cases.md, \"Bounds\")",
+                                   items.size(), kMaxTableRows));
+    }
+    for (const Entry& item : items) {
       const Fields pf(r, item.value, item.loc, {"az_deg", "el_deg", "dwell_s"});
       if (!item.value.IsMap())
         r.expected(item.value, item.loc, "a mapping {az_deg, el_deg, dwell_s}");
       p.points.push_back({{azimuth(r, pf.require("az_deg")), elevation(r, pf.require("el_deg"))},
-                          positive(r, pf.require("dwell_s"))});
+                          positive_time(r, pf.require("dwell_s"))});
     }
     if (p.points.empty()) r.expected(list.value, list.loc, "a list of at least 1 point");
     return p;
@@ -184,7 +237,7 @@ Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::file
   if (kind == "step") {
     const Fields f(r, t.value, t.loc, {"kind", "from", "to", "at_s"});
     return StepTrajectory{site(r, f.require("from")), site(r, f.require("to")),
-                          non_negative(r, f.require("at_s"))};
+                          non_negative_time(r, f.require("at_s"))};
   }
   if (kind == "sinusoid") {
     const Fields f(r, t.value, t.loc, {"kind", "centre", "amplitude_deg", "period_s"});
@@ -210,7 +263,7 @@ Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::file
     if (!rate.value.IsMap()) r.expected(rate.value, rate.loc, "a mapping {az, el}");
     s.rate_az_deg_s = r.number(rf.require("az").value, rf.require("az").loc);
     s.rate_el_deg_s = r.number(rf.require("el").value, rf.require("el").loc);
-    s.duration_s = positive(r, f.require("duration_s"));
+    s.duration_s = positive_time(r, f.require("duration_s"));
     const double end_el = s.start.el_deg + s.rate_el_deg_s * s.duration_s;
     if (end_el < -90.0 || end_el > 90.0) {
       r.fail(rate.loc, fmt::format("the scan ends at elevation {} deg, outside [-90, 90]", end_el));
@@ -230,9 +283,14 @@ Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::file
   const std::filesystem::path relative = r.string(file.value, file.loc);
   if (relative.empty()) r.expected(file.value, file.loc, "a file name");
   e.file = relative.is_absolute() ? relative : dir / relative;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(e.file, ec)) {
-    r.fail(file.loc, fmt::format("cannot open {:?}", e.file.string()));
+  // A FIFO or a device would hang the read: said here, with the case's line.
+  struct stat st {};
+  if (::stat(e.file.c_str(), &st) != 0) {
+    r.fail(file.loc, fmt::format("cannot open {:?}: {}", e.file.string(), std::strerror(errno)));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    r.fail(file.loc, fmt::format("cannot open {:?}: it is {}, not a regular file", e.file.string(),
+                                 file_kind(st.st_mode)));
   }
   try {
     e.points = load_ephemeris_csv(e.file);
@@ -438,7 +496,7 @@ void parse_bench_fault(const YamlReader& r, const Entry& item, Fault& fault) {
     if (fault.kind != "crash") {
       r.expected(f.require("kind").value, f.require("kind").loc, "a controller fault kind (crash)");
     }
-    if (const Entry* e = f.find("restart_after_s")) fault.restart_after_s = positive(r, *e);
+    if (const Entry* e = f.find("restart_after_s")) fault.restart_after_s = positive_time(r, *e);
     return;
   }
   const Fields f(
@@ -448,7 +506,7 @@ void parse_bench_fault(const YamlReader& r, const Entry& item, Fault& fault) {
   if (fault.kind != "frame_loss" && fault.kind != "frame_delay") {
     r.expected(kind.value, kind.loc, "a bus fault kind (frame_loss, frame_delay)");
   }
-  if (const Entry* e = f.find("duration_s")) fault.duration_s = positive(r, *e);
+  if (const Entry* e = f.find("duration_s")) fault.duration_s = positive_time(r, *e);
   if (const Entry* e = f.find("probability")) {
     fault.probability = r.number_in(e->value, e->loc, 0.0, 1.0);
     if (fault.probability <= 0.0) r.expected(e->value, e->loc, "a probability in (0, 1]");
@@ -473,7 +531,7 @@ void parse_bench_fault(const YamlReader& r, const Entry& item, Fault& fault) {
   }
 }
 
-Fault parse_fault(const YamlReader& r, const Entry& item) {
+Fault parse_fault(const YamlReader& r, const Entry& item, double case_duration_s) {
   if (!item.value.IsMap()) r.expected(item.value, item.loc, "a mapping {at_s, target, kind, ...}");
   Fault fault;
   fault.node = {item.value, item.loc.line};
@@ -485,6 +543,12 @@ Fault parse_fault(const YamlReader& r, const Entry& item) {
   };
   const Entry at = field("at_s");
   fault.at_s = non_negative(r, at);
+  // A fault from the end of the case on never acts: a mistake, not a test.
+  if (fault.at_s >= case_duration_s) {
+    r.fail(at.loc, fmt::format("{} s is not within the case (from 0 to duration_s {} s): the "
+                               "fault would never act",
+                               fault.at_s, case_duration_s));
+  }
   const Entry target = field("target");
   fault.target = r.string(target.value, target.loc);
   const Entry kind = field("kind");
@@ -557,8 +621,12 @@ std::string_view trajectory_kind(const Trajectory& trajectory) noexcept {
   return kKinds[trajectory.index()];
 }
 
-TestCase load_case(const std::filesystem::path& path) {
-  const YAML::Node root = config::load_yaml_file(path);
+namespace {
+
+// `paths`: the files read, for the error message.
+TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& paths) {
+  const YAML::Node root =
+      config::load_yaml_text(read_input_file(path, "case", kMaxCaseFileBytes), path.string());
   const YamlReader r(path.string());
   const Loc root_loc{1, "<case>"};
   if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
@@ -580,10 +648,15 @@ TestCase load_case(const std::filesystem::path& path) {
                   ? TimeMode::kVirtual
                   : TimeMode::kRealtime;
   }
-  tc.duration_s = positive(r, f.require("duration_s"));
+  tc.duration_s = case_duration(r, f.require("duration_s"));
   const Entry& t = f.require("trajectory");
   tc.trajectory_line = t.loc.line;
   bool culmination_given = false;
+  if (const YAML::Node file = t.value.IsMap() ? t.value["file"] : YAML::Node();
+      file && file.IsScalar()) {
+    const std::filesystem::path csv(file.Scalar());
+    paths.push_back((csv.is_absolute() ? csv : path.parent_path() / csv).string());
+  }
   tc.trajectory = parse_trajectory(r, t, path.parent_path(), culmination_given);
   const bool ephemeris = std::holds_alternative<EphemerisTrajectory>(tc.trajectory);
   if (const Entry* e = f.find("start_s")) {
@@ -600,6 +673,21 @@ TestCase load_case(const std::filesystem::path& path) {
   if (auto* pass = std::get_if<PassTrajectory>(&tc.trajectory); pass && !culmination_given) {
     pass->culmination_s = 0.5 * (tc.duration_s - tc.start_s);
   }
+  // A step or a table that begins after the case ends would never be commanded.
+  if (const auto* step = std::get_if<StepTrajectory>(&tc.trajectory);
+      step && tc.start_s + step->at_s >= tc.duration_s) {
+    r.fail(t.loc.child("at_s", YamlReader::line_of(t.value["at_s"], t.loc.line)),
+           fmt::format("the step comes at {} s of case time (start_s {} + at_s {}), not before the "
+                       "case ends (duration_s {})",
+                       tc.start_s + step->at_s, tc.start_s, step->at_s, tc.duration_s));
+  }
+  if (const auto* table = std::get_if<EphemerisTrajectory>(&tc.trajectory);
+      table && table->points.front().t_s >= tc.duration_s) {
+    r.fail(t.loc.child("file", YamlReader::line_of(t.value["file"], t.loc.line)),
+           fmt::format("the table's first row is at {} s, not before the case ends (duration_s "
+                       "{}): the case would have no target",
+                       table->points.front().t_s, tc.duration_s));
+  }
   if (const Entry* e = f.find("plant")) {
     if (!e->value.IsNull() && !e->value.IsMap()) r.expected(e->value, e->loc, "a mapping");
     tc.plant = {e->value, e->loc.line};
@@ -615,7 +703,16 @@ TestCase load_case(const std::filesystem::path& path) {
     }
   }
   if (const Entry* e = f.find("faults")) {
-    for (const Entry& item : r.list(e->value, e->loc)) tc.faults.push_back(parse_fault(r, item));
+    std::size_t bus_faults = 0;
+    for (const Entry& item : r.list(e->value, e->loc)) {
+      tc.faults.push_back(parse_fault(r, item, tc.duration_s));
+      if (tc.faults.back().site == FaultSite::kBus && ++bus_faults > kMaxBusFaults) {
+        r.fail(item.loc, fmt::format("more than {} bus faults: each is a rule of the built-in "
+                                     "bus, which has {} rule slots (docs/test-cases.md, "
+                                     "\"Bounds\")",
+                                     kMaxBusFaults, kMaxBusFaults));
+      }
+    }
   }
   if (const Entry* e = f.find("controller")) {
     const Fields cf(r, e->value, e->loc, {"mode", "config"});
@@ -687,6 +784,18 @@ TestCase load_case(const std::filesystem::path& path) {
     for (const Comparison& c : tc.comparisons) check(c.over_draws, c.line);
   }
   return tc;
+}
+
+}  // namespace
+
+TestCase load_case(const std::filesystem::path& path) {
+  std::vector<std::string> paths{path.string()};
+  try {
+    return read_case(path, paths);
+  } catch (const ConfigError& e) {
+    // What the reader echoes of the file (a value, a key) comes back bounded; paths whole.
+    throw ConfigError(bound_echoes(e.what(), paths));
+  }
 }
 
 std::vector<std::string> check_requirements(const TestCase& tc, const RequirementSet& set,

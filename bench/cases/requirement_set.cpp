@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "bench/cases/case_bounds.hpp"
+#include "bench/cases/input_file.hpp"
+#include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {
 namespace {
@@ -100,14 +101,13 @@ RequirementSet parse_requirements(std::string_view markdown, const std::string& 
 }
 
 RequirementSet load_requirements(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw RequirementError(
-        fmt::format("{}: cannot read the requirements: {}", path.string(), std::strerror(errno)));
+  std::string text;
+  try {
+    text = read_input_file(path, "requirements", kMaxCaseFileBytes);
+  } catch (const config::ConfigError& e) {
+    throw RequirementError(e.what());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_requirements(text.str(), path.string());
+  return parse_requirements(text, path.string());
 }
 
 }  // namespace zenith::bench

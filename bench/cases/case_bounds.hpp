@@ -1,0 +1,42 @@
+// What a case may ask of `zenith-bench run`, checked when the case loads so that `validate`
+// refuses what `run` cannot do. Each bound follows from what a run does (docs/test-cases.md,
+// "Bounds", has the table and the arithmetic).
+#pragma once
+
+#include <cstddef>
+
+namespace zenith::bench {
+
+/// The timing metrics leave out the first second (start-up: the controller configures its
+/// nodes and touches its memory once); a case needs at least one second more to judge them.
+inline constexpr double kMinCaseDurationS = 2.0;
+
+/// A run reserves its recording up front: per second of case 1400 bus frames of 32 bytes and
+/// 105 telemetry (568 bytes) and truth (432 bytes) samples each, 149 800 bytes, 540 MB at an
+/// hour. The budget is 1 GiB per case: the other half is room for what grows with the case
+/// (the samples as the interface gains fields, the metrics' own arrays). Every other time of a
+/// case (a step, a dwell, a fault's length, a row's time) is bounded by it too, so that no
+/// instant comes near the 9.2e9 s where nanoseconds overflow an int64.
+inline constexpr double kMaxCaseDurationS = 3600.0;
+inline constexpr std::size_t kRecordingBudgetBytes = std::size_t{1} << 30;
+
+/// Rows of a trajectory table the case gives itself (an ephemeris's rows, a points list): the
+/// controller's default max_track_points (docs/acu-config.md). A longer table the controller
+/// would refuse; its one command is 24 bytes a row.
+inline constexpr std::size_t kMaxTableRows = 100'000;
+
+/// Bus faults: each is a rule of the built-in bus, which has 256 rule slots
+/// (can_frames/sim/shared_timeline.hpp, kMaxFaultRules).
+inline constexpr std::size_t kMaxBusFaults = 256;
+
+/// A case file is read whole: 16 MiB is some 300 000 lines, far more than a case of
+/// kMaxTableRows points needs.
+inline constexpr std::size_t kMaxCaseFileBytes = std::size_t{16} << 20;
+
+/// An ephemeris CSV line: a row is three numbers, some 60 characters.
+inline constexpr std::size_t kMaxCsvLineBytes = 1024;
+
+/// What an error message echoes of its input: at most this many characters of a value.
+inline constexpr std::size_t kMaxEchoChars = 120;
+
+}  // namespace zenith::bench
