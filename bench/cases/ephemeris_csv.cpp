@@ -31,7 +31,7 @@ double parse_number(std::string_view text, const std::string& source, std::size_
   double value = 0.0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (t.empty() || ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(value)) {
-    fail(source, line, field, fmt::format("expected a number, got {:?}", excerpt(text)));
+    fail(source, line, field, fmt::format("expected a number, got {}", quoted_excerpt(text)));
   }
   return value;
 }
@@ -44,16 +44,19 @@ class EphemerisParser {
 
   void line(std::string_view row, std::size_t bytes, std::size_t number) {
     last_line_ = number;
-    if (!row.empty() && row.back() == '\r' && bytes == row.size()) row.remove_suffix(1);
+    if (!row.empty() && row.back() == '\r' && bytes == row.size()) {
+      row.remove_suffix(1);
+      --bytes;
+    }
     if (bytes > kMaxCsvLineBytes) {
       fail(source_, number, "",
-           fmt::format("a line of {} bytes, more than a row can be ({}): {:?}", bytes,
-                       kMaxCsvLineBytes, excerpt(row)));
+           fmt::format("a line of {} bytes, more than a row can be ({}): {}", bytes,
+                       kMaxCsvLineBytes, quoted_excerpt(row, bytes)));
     }
     if (!header_) {
       if (row != kHeader) {
         fail(source_, number, "",
-             fmt::format("expected the header {:?}, got {:?}", kHeader, excerpt(row)));
+             fmt::format("expected the header {:?}, got {}", kHeader, quoted_excerpt(row, bytes)));
       }
       header_ = true;
       return;

@@ -25,6 +25,13 @@ std::string excerpt_of(std::string_view head, std::size_t total_bytes, std::size
   return fmt::format("{}… ({} bytes)", utf8_prefix(head, max_chars), total_bytes);
 }
 
+std::string quoted_excerpt(std::string_view head, std::size_t total_bytes, std::size_t max_chars) {
+  if (total_bytes <= max_chars && head.size() == total_bytes) return fmt::format("{:?}", head);
+  std::string quoted = fmt::format("{:?}", utf8_prefix(head, max_chars));
+  quoted.insert(quoted.size() - 1, "…");
+  return fmt::format("{} ({} bytes)", quoted, total_bytes);
+}
+
 std::string bound_echoes(std::string_view message, const std::vector<std::string>& verbatim,
                          std::size_t max_chars, std::size_t max_message) {
   std::string out;

@@ -20,6 +20,13 @@ std::string excerpt(std::string_view text, std::size_t max_chars = kMaxEchoChars
 std::string excerpt_of(std::string_view head, std::size_t total_bytes,
                        std::size_t max_chars = kMaxEchoChars);
 
+/// Quoted as fmt's {:?} quotes: `"abc"`, or `"abcd…" (1000 bytes)` for a text too long.
+std::string quoted_excerpt(std::string_view head, std::size_t total_bytes,
+                           std::size_t max_chars = kMaxEchoChars);
+inline std::string quoted_excerpt(std::string_view text) {
+  return quoted_excerpt(text, text.size());
+}
+
 /// A message with every quoted string ("..." as fmt's {:?} writes them) and every other run
 /// without blanks longer than `max_chars` cut to an excerpt, and the rest at most
 /// `max_message` bytes: for messages built elsewhere that echo what they read. Occurrences of

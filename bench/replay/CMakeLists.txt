@@ -2,16 +2,23 @@
 # side, the controller's output cut into SYNC cycles, and the comparison of two runs' cycles.
 # Pure library; the processes and the bus are zenith-bench's.
 add_library(zenith_bench_replay
-  replay_log.cpp cycles.cpp compare.cpp compare_report.cpp tolerance_spec.cpp)
+  log_stream.cpp replay_log.cpp cycles.cpp compare.cpp compare_report.cpp tolerance_spec.cpp)
 target_include_directories(zenith_bench_replay PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_replay
-  PUBLIC zenith_can_frames zenith_can_log
+  PUBLIC zenith_bench_cases zenith_can_frames zenith_can_log
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt zenith_warnings)
 
 zenith_add_test(zenith_bench_replay_test
   SOURCES test/replay_log_test.cpp test/cycles_test.cpp test/compare_test.cpp
-          test/tolerance_spec_test.cpp test/python_can_log_test.cpp
+          test/tolerance_spec_test.cpp test/python_can_log_test.cpp test/log_stream_test.cpp
   LIBS zenith_bench_replay zenith_can_frames zenith_can_log nlohmann_json::nlohmann_json
+       fmt::fmt
+  LABELS unit)
+
+# Counts every allocation (operator new replaced): an executable of its own.
+zenith_add_test(zenith_bench_replay_memory_test
+  SOURCES test/log_memory_test.cpp
+  LIBS zenith_bench_replay zenith_can_frames zenith_can_log
   LABELS unit)
 if(TARGET zenith_bench_replay_test)
   target_compile_definitions(zenith_bench_replay_test PRIVATE

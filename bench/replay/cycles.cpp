@@ -14,48 +14,57 @@ int rpdo1_leg(std::uint32_t id, const can::NodeMap& nodes) {
   return info.role == can::NodeRole::kDrive ? info.leg : 0;
 }
 
+// One frame at a time into `out`.
+void add_frame(const LoggedFrame& lf, const can::NodeMap& nodes, ControllerOutput& out) {
+  const can::CanFrame& f = lf.frame;
+  if ((f.flags & (can::kFlagExtended | can::kFlagError)) != 0) return;
+
+  if (f.id == can::kIdSync) {
+    can::Sync sync;
+    const can::DecodeResult r = can::decode(f, sync);
+    if (!r.ok()) {
+      out.bad_frames.push_back({lf.t_ns, f.id, r, lf.line_number});
+      return;
+    }
+    ControllerCycle cycle;
+    cycle.sync_ns = lf.t_ns;
+    cycle.sync_counter_or_none = sync.counter;
+    out.cycles.push_back(cycle);
+    return;
+  }
+
+  const int leg = rpdo1_leg(f.id, nodes);
+  if (leg == 0) return;
+  can::DriveCommand command;
+  const can::DecodeResult r = can::decode(f, command);
+  if (!r.ok()) {
+    out.bad_frames.push_back({lf.t_ns, f.id, r, lf.line_number});
+    return;
+  }
+  if (out.cycles.empty()) {
+    ++out.outputs_before_first_sync;
+    return;
+  }
+  std::optional<DriveOutput>& slot = out.cycles.back().drives[static_cast<std::size_t>(leg - 1)];
+  if (slot) {
+    ++out.repeated_outputs;
+    return;
+  }
+  slot = DriveOutput{command.controlword, command.target_position_pu, lf.t_ns};
+}
+
 }  // namespace
 
 ControllerOutput controller_cycles(const std::vector<LoggedFrame>& frames,
                                    const can::NodeMap& nodes) {
   ControllerOutput out;
-  for (const LoggedFrame& lf : frames) {
-    const can::CanFrame& f = lf.frame;
-    if ((f.flags & (can::kFlagExtended | can::kFlagError)) != 0) continue;
+  for (const LoggedFrame& f : frames) add_frame(f, nodes, out);
+  return out;
+}
 
-    if (f.id == can::kIdSync) {
-      can::Sync sync;
-      const can::DecodeResult r = can::decode(f, sync);
-      if (!r.ok()) {
-        out.bad_frames.push_back({lf.t_ns, f.id, r, lf.line_number});
-        continue;
-      }
-      ControllerCycle cycle;
-      cycle.sync_ns = lf.t_ns;
-      cycle.sync_counter_or_none = sync.counter;
-      out.cycles.push_back(cycle);
-      continue;
-    }
-
-    const int leg = rpdo1_leg(f.id, nodes);
-    if (leg == 0) continue;
-    can::DriveCommand command;
-    const can::DecodeResult r = can::decode(f, command);
-    if (!r.ok()) {
-      out.bad_frames.push_back({lf.t_ns, f.id, r, lf.line_number});
-      continue;
-    }
-    if (out.cycles.empty()) {
-      ++out.outputs_before_first_sync;
-      continue;
-    }
-    std::optional<DriveOutput>& slot = out.cycles.back().drives[static_cast<std::size_t>(leg - 1)];
-    if (slot) {
-      ++out.repeated_outputs;
-      continue;
-    }
-    slot = DriveOutput{command.controlword, command.target_position_pu, lf.t_ns};
-  }
+ControllerOutput controller_cycles(const LogFrames& frames, const can::NodeMap& nodes) {
+  ControllerOutput out;
+  for (const LoggedFrame& f : frames) add_frame(f, nodes, out);
   return out;
 }
 

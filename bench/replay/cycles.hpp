@@ -52,4 +52,9 @@ struct ControllerOutput {
 ControllerOutput controller_cycles(const std::vector<LoggedFrame>& frames,
                                    const can::NodeMap& nodes = can::kDefaultNodeMap);
 
+/// The same of a log's frames, read from its file as they come: the cycles are kept (about 90
+/// bytes each, 100 a second), not the frames.
+ControllerOutput controller_cycles(const LogFrames& frames,
+                                   const can::NodeMap& nodes = can::kDefaultNodeMap);
+
 }  // namespace zenith::bench::replay

@@ -54,6 +54,60 @@ void gaps(const std::vector<std::int64_t>& times, std::int64_t log_end, const st
   }
 }
 
+// The pointing the encoders show, every 0.5 s where all three are fresh, from the frames as they
+// come: the mechanism as designed is mirror-symmetric (beta = alpha), so its pose from
+// alpha := beta (the plant's own solver, warm from row to row) is the pose the encoders read; a
+// level mount heading north. It keeps each encoder's last sample, not the log.
+class PointingTable {
+ public:
+  explicit PointingTable(std::vector<TablePoint>& rows)
+      : rows_(rows), solver_(plant::MechanismGeometry::nominal()) {}
+
+  // Rows due before a frame at t_ns (a sample at a row's instant counts for it).
+  void before(std::int64_t t_ns) {
+    while (next_row_ns() < t_ns) emit();
+  }
+  void sample(int leg, std::int64_t t_ns, double beta_rad) {
+    last_[static_cast<std::size_t>(leg)] = {t_ns, beta_rad};
+  }
+  // The rows up to the log's end.
+  void finish(std::int64_t log_end_ns) {
+    while (row_s() <= seconds(log_end_ns)) emit();
+  }
+
+ private:
+  struct Sample {
+    std::int64_t t_ns = -1;  ///< -1: none yet
+    double beta_rad = 0.0;
+  };
+  double row_s() const { return kFirstRowS + static_cast<double>(row_) * kTableStepS; }
+  std::int64_t next_row_ns() const {
+    return static_cast<std::int64_t>(std::llround(row_s() * 1e9));
+  }
+  void emit() {
+    const double t = row_s();
+    const std::int64_t t_ns = next_row_ns();
+    ++row_;
+    plant::JointAngles b{};
+    for (std::size_t leg = 0; leg < 3; ++leg) {
+      const Sample& s = last_[leg];
+      if (s.t_ns < 0 || s.t_ns > t_ns || t_ns - s.t_ns >= 50 * kMs) return;
+      b[leg] = s.beta_rad;
+    }
+    const plant::ForwardResult pose = solver_.solve(b);
+    if (pose.status != plant::SolveStatus::ok) return;
+    const plant::SitePointing p =
+        site_.pointing(plant::boresight_base(solver_.geometry(), pose.pose));
+    rows_.push_back({t, p.azimuth_deg, p.elevation_deg});
+  }
+
+  std::vector<TablePoint>& rows_;
+  plant::ForwardSolver solver_;
+  const plant::SiteFrame site_;
+  std::array<Sample, 3> last_{};
+  std::int64_t row_ = 0;
+};
+
 }  // namespace
 
 ImportedCase import_log(const RecordedLog& log, const std::string& name) {
@@ -62,19 +116,21 @@ ImportedCase import_log(const RecordedLog& log, const std::string& name) {
   const can::NodeMap nodes = can::kDefaultNodeMap;
   const std::int64_t log_end = log.frames.empty() ? 0 : log.frames.back().t_ns;
   c.duration_s = std::ceil(seconds(log_end));
-  // Each encoder's samples, decoded with the default scaling.
-  std::array<std::vector<std::pair<std::int64_t, double>>, 3> beta;
+  // The periodic streams' times, for their periods and gaps: 8 bytes per SYNC, encoder position
+  // and heartbeat frame (about 3.7 kB per second of Zenith's bus), not the frames.
   std::array<std::vector<std::int64_t>, 3> encoder_times;
   std::map<std::uint8_t, std::vector<std::int64_t>> heartbeats;
   std::vector<std::int64_t> syncs;
   const can::EncoderScaling scaling;
+  PointingTable table(c.ephemeris);
   for (const LoggedFrame& f : log.frames) {
     const std::uint32_t id = f.frame.id;
+    table.before(f.t_ns);
     for (int leg = 0; leg < 3; ++leg) {
       if (id != 0x180u + nodes.encoder_nodes[leg]) continue;
       can::EncoderPosition p;
       if (!can::decode(f.frame, p).ok()) continue;
-      beta[leg].push_back({f.t_ns, can::encoder_counts_to_rad(scaling, p.position_counts)});
+      table.sample(leg, f.t_ns, can::encoder_counts_to_rad(scaling, p.position_counts));
       encoder_times[leg].push_back(f.t_ns);
     }
     if (id == 0x080 && f.side == Side::kController) syncs.push_back(f.t_ns);
@@ -98,29 +154,7 @@ ImportedCase import_log(const RecordedLog& log, const std::string& name) {
       }
     }
   }
-  // The pointing the encoders show, every 0.5 s where all three are fresh: the mechanism as
-  // designed is mirror-symmetric (beta = alpha), so its pose from alpha := beta (the plant's own
-  // solver, warm from row to row) is the pose the encoders read; a level mount heading north.
-  std::array<std::size_t, 3> at{};
-  plant::ForwardSolver solver(plant::MechanismGeometry::nominal());
-  const plant::SiteFrame site;
-  for (double t = kFirstRowS; t <= seconds(log_end); t += kTableStepS) {
-    const auto t_ns = static_cast<std::int64_t>(std::llround(t * 1e9));
-    plant::JointAngles b{};
-    bool fresh = true;
-    for (int leg = 0; leg < 3; ++leg) {
-      auto& s = beta[leg];
-      while (at[leg] + 1 < s.size() && s[at[leg] + 1].first <= t_ns) ++at[leg];
-      fresh = fresh && !s.empty() && s[at[leg]].first <= t_ns && t_ns - s[at[leg]].first < 50 * kMs;
-      if (!s.empty()) b[static_cast<std::size_t>(leg)] = s[at[leg]].second;
-    }
-    if (!fresh) continue;
-    const plant::ForwardResult pose = solver.solve(b);
-    if (pose.status != plant::SolveStatus::ok) continue;
-    const plant::SitePointing p =
-        site.pointing(plant::boresight_base(solver.geometry(), pose.pose));
-    c.ephemeris.push_back({t, p.azimuth_deg, p.elevation_deg});
-  }
+  table.finish(log_end);
   for (int leg = 0; leg < 3; ++leg) {
     if (encoder_times[leg].empty()) continue;
     gaps(encoder_times[leg], log_end, fmt::format("encoder_{}", leg + 1), "dropout",
@@ -153,20 +187,30 @@ std::string ephemeris_csv(const ImportedCase& c) {
   return s;
 }
 
+// A file name in a YAML comment: a line end in it would end the comment and add to the case.
+std::string comment_safe(std::string_view text) {
+  std::string out(text);
+  for (char& ch : out) {
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F) ch = '?';
+  }
+  return out;
+}
+
 std::string case_yaml(const ImportedCase& c, const std::string& log_name,
                       const std::string& csv_name) {
   std::string y;
   y += fmt::format("# Imported by zenith-bench import from {}. Edit the criteria to taste.\n",
-                   log_name);
-  for (const auto& n : c.notes) y += "# note: " + n + "\n";
+                   comment_safe(log_name));
+  for (const auto& n : c.notes) y += "# note: " + comment_safe(n) + "\n";
   y += fmt::format("name: {}\n", c.name);
-  y += fmt::format("description: \"Reproduces {} ({} fault(s) found)\"\n", log_name,
-                   c.faults.size());
+  // Double-quoted YAML takes fmt's escapes (\", \\, \n, \xNN, \uNNNN).
+  y += fmt::format("description: {:?}\n",
+                   fmt::format("Reproduces {} ({} fault(s) found)", log_name, c.faults.size()));
   y += "tags: [imported]\n";
   y += fmt::format("duration_s: {}\n", c.duration_s);
   if (c.ephemeris.size() >= 2) {
     y += "# The pointing the log's upper encoders show (the patent's estimate), every 0.5 s.\n";
-    y += fmt::format("trajectory: {{kind: ephemeris, file: {}}}\n", csv_name);
+    y += fmt::format("trajectory: {{kind: ephemeris, file: {:?}}}\n", csv_name);
   } else {
     y += "trajectory: {kind: hold}\n";
   }

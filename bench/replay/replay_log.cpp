@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <optional>
 #include <set>
 #include <stdexcept>
-#include <system_error>
+
+#include "bench/replay/log_stream.hpp"
 
 #include "can_frames/frames/canopen_ids.hpp"
 
@@ -69,73 +71,148 @@ std::uint32_t unknown_id_key(const can::CanFrame& frame) noexcept {
   return key;
 }
 
-RecordedLog make_recorded_log(const can::LogContents& contents, const BusRoles& roles) {
-  RecordedLog log;
-  log.malformed_lines = contents.malformed_lines;
-  log.errors = contents.errors;
-  if (!contents.records.empty()) log.start_ns = contents.records.front().t_ns;
-  log.frames.reserve(contents.records.size());
-  for (const can::LogRecord& r : contents.records) {
-    const Side side = classify(r.frame, roles);
-    log.frames.push_back({r.t_ns - log.start_ns, r.frame, r.iface, side, r.line_number});
-    switch (side) {
-      case Side::kPlant:
-        ++log.plant_frames;
-        break;
-      case Side::kController:
-        ++log.controller_frames;
-        break;
-      case Side::kUnknown:
-        ++log.unknown_frames;
-        ++log.unknown_ids[unknown_id_key(r.frame)];
-        break;
-    }
+struct LogFrames::Source {
+  std::filesystem::path path;
+  can::InterfaceMap interfaces;
+  BusRoles roles;
+  std::optional<std::string> iface;  ///< only this interface's frames
+  std::int64_t start_ns = 0;
+  FileIdentity identity;
+  std::size_t frames = 0;  ///< as many as the first reading found
+};
+
+struct LogFrames::iterator::Cursor {
+  explicit Cursor(std::shared_ptr<const Source> s)
+      : source(std::move(s)), stream(source->path, {source->interfaces, 0}) {
+    if (stream.identity() != source->identity) changed();
   }
-  return log;
+  [[noreturn]] void changed() const {
+    throw LogError(fmt::format("log {} changed since it was first read", source->path.string()));
+  }
+  // The next frame into `frame`; false at the end.
+  bool advance() {
+    can::LogRecord r;
+    while (stream.next(r)) {
+      if (source->iface && r.iface != *source->iface) continue;
+      frame = {r.t_ns - source->start_ns, r.frame, std::move(r.iface),
+               classify(r.frame, source->roles), r.line_number};
+      if (++count > source->frames) changed();
+      return true;
+    }
+    if (count != source->frames) changed();
+    return false;
+  }
+  std::shared_ptr<const Source> source;
+  LogStream stream;
+  LoggedFrame frame;
+  std::size_t count = 0;
+};
+
+LogFrames::iterator LogFrames::begin() const {
+  if (!source_ || size_ == 0) return {};
+  auto cursor = std::make_shared<iterator::Cursor>(source_);
+  return cursor->advance() ? iterator(std::move(cursor)) : iterator();
 }
+
+LogFrames::iterator LogFrames::end() const { return {}; }
+
+const LoggedFrame& LogFrames::iterator::operator*() const noexcept { return cursor_->frame; }
+
+LogFrames::iterator& LogFrames::iterator::operator++() {
+  if (!cursor_->advance()) cursor_.reset();
+  return *this;
+}
+
+// One reading of the file, counting what RecordedLog says of it.
+class FramePass {
+ public:
+  static RecordedLog read(const std::shared_ptr<LogFrames::Source>& source,
+                          std::set<std::string>* interfaces_seen) {
+    RecordedLog log;
+    LogStream stream(source->path, {source->interfaces, 1000});
+    source->identity = stream.identity();
+    can::LogRecord r;
+    bool first = true;
+    std::size_t frames = 0;
+    while (stream.next(r)) {
+      if (interfaces_seen != nullptr) interfaces_seen->insert(r.iface);
+      if (first && !source->iface) source->start_ns = r.t_ns;
+      first = false;
+      if (source->iface && r.iface != *source->iface) continue;
+      const Side side = classify(r.frame, source->roles);
+      ++frames;
+      log.frames.last_ = {r.t_ns - source->start_ns, r.frame, std::move(r.iface), side,
+                          r.line_number};
+      switch (side) {
+        case Side::kPlant:
+          ++log.plant_frames;
+          break;
+        case Side::kController:
+          ++log.controller_frames;
+          break;
+        case Side::kUnknown: {
+          ++log.unknown_frames;
+          const std::uint32_t key = unknown_id_key(r.frame);
+          if (auto it = log.unknown_ids.find(key); it != log.unknown_ids.end()) {
+            ++it->second;
+          } else if (log.unknown_ids.size() < kMaxUnknownIds) {
+            log.unknown_ids.emplace(key, 1);
+          } else {
+            ++log.unknown_frames_of_further_ids;
+          }
+          break;
+        }
+      }
+    }
+    source->frames = frames;
+    log.start_ns = source->start_ns;
+    log.malformed_lines = stream.malformed_lines();
+    log.errors = stream.errors();
+    log.frames.size_ = frames;
+    log.frames.source_ = source;
+    if (frames == 0 && !source->iface) {
+      std::string why =
+          fmt::format("{} lines, {} malformed", stream.lines(), stream.malformed_lines());
+      if (!stream.errors().empty()) {
+        why += fmt::format("; line {}: {}", stream.errors().front().line_number,
+                           stream.errors().front().message);
+      }
+      throw std::runtime_error(
+          fmt::format("log {} holds no CAN frame ({})", source->path.string(), why));
+    }
+    return log;
+  }
+
+  static const LogFrames::Source& source_of(const RecordedLog& log) { return *log.frames.source_; }
+};
 
 RecordedLog load_log(const std::filesystem::path& path, const can::InterfaceMap& interfaces,
                      const BusRoles& roles) {
-  // An ifstream opens a directory and then reads nothing: say what it is instead of "no frame".
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw std::runtime_error(fmt::format("cannot read log {}: it is a directory", path.string()));
-  }
-  can::LogReaderOptions options;
-  options.interface_map = interfaces;
-  const can::LogContents contents = can::read_log_file(path, std::move(options));
-  if (contents.records.empty()) {
-    std::string why =
-        fmt::format("{} lines, {} malformed", contents.lines, contents.malformed_lines);
-    if (!contents.errors.empty()) {
-      why += fmt::format("; line {}: {}", contents.errors.front().line_number,
-                         contents.errors.front().message);
-    }
-    throw std::runtime_error(fmt::format("log {} holds no CAN frame ({})", path.string(), why));
-  }
-  return make_recorded_log(contents, roles);
+  auto source = std::make_shared<LogFrames::Source>();
+  source->path = path;
+  source->interfaces = interfaces;
+  source->roles = roles;
+  return FramePass::read(source, nullptr);
 }
 
 void keep_interface(RecordedLog& log, const std::string& iface) {
-  std::vector<LoggedFrame> kept;
-  std::set<std::string> seen;
-  for (auto& f : log.frames) {
-    seen.insert(f.iface);
-    if (f.iface == iface) kept.push_back(std::move(f));
+  if (log.frames.empty()) throw std::runtime_error("the log has no frame on interface " + iface);
+  const LogFrames::Source& kept_before = FramePass::source_of(log);
+  if (kept_before.iface && *kept_before.iface != iface) {  // kept to one interface already
+    throw std::runtime_error("the log has no frame on interface " + iface + " (it has " +
+                             *kept_before.iface + ")");
   }
-  if (kept.empty()) {
+  auto source = std::make_shared<LogFrames::Source>(kept_before);
+  source->iface = iface;
+  std::set<std::string> seen;
+  RecordedLog kept = FramePass::read(source, &seen);
+  if (kept.frames.empty()) {
     std::string names;
     for (const auto& n : seen) names += (names.empty() ? "" : ", ") + n;
     throw std::runtime_error("the log has no frame on interface " + iface + " (it has " + names +
                              ")");
   }
-  log.frames = std::move(kept);
-  log.plant_frames = log.controller_frames = log.unknown_frames = 0;
-  for (const auto& f : log.frames) {
-    (f.side == Side::kPlant        ? log.plant_frames
-     : f.side == Side::kController ? log.controller_frames
-                                   : log.unknown_frames)++;
-  }
+  log = std::move(kept);
 }
 
 }  // namespace zenith::bench::replay

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <deque>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -39,7 +40,7 @@ std::uint64_t sdo_key(std::uint32_t node, const can::CanFrame& request) {
          (static_cast<std::uint64_t>(request.data[2]) << 8) | request.data[3];
 }
 
-// The recorded answers, in the order the nodes gave them.
+// The recorded answers, in the order the nodes gave them (kept: a few hundred at start-up).
 std::map<std::uint64_t, std::deque<can::CanFrame>> recorded_answers(const RecordedLog& log) {
   std::map<std::uint64_t, std::deque<can::CanFrame>> out;
   std::map<std::uint32_t, can::CanFrame> pending;  // node -> its open request
@@ -71,14 +72,22 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
   ReplayRun run;
   run.offset_ns = log_time_offset_ns(log);
   // The plant's frames, each sent one transmission time early so that it ends on the bus when
-  // the recorded one did (a log stamps the end of a frame).
-  std::vector<Timed> timed;
-  for (const LoggedFrame& f : log.frames) {
-    if (f.side != Side::kPlant || (o.answer_sdo && is_sdo_response(f.frame))) continue;
-    const std::int64_t end = run.offset_ns + f.t_ns;
-    timed.push_back(
-        {end - can::sim::bits_to_ns(can::sim::frame_bits(f.frame), kBitrateBps), f.frame});
-  }
+  // the recorded one did (a log stamps the end of a frame), read from the log as they are due.
+  auto logged = log.frames.begin();
+  std::optional<Timed> next_timed;
+  const auto next_plant_frame = [&] {
+    next_timed.reset();
+    for (; logged != log.frames.end(); ++logged) {
+      const LoggedFrame& f = *logged;
+      if (f.side != Side::kPlant || (o.answer_sdo && is_sdo_response(f.frame))) continue;
+      const std::int64_t end = run.offset_ns + f.t_ns;
+      next_timed =
+          Timed{end - can::sim::bits_to_ns(can::sim::frame_bits(f.frame), kBitrateBps), f.frame};
+      ++logged;
+      return;
+    }
+  };
+  next_plant_frame();
   // Case time (the commands') is the bus time of a bench log, and the log's time of a field log.
   const std::int64_t case_offset = run.offset_ns == log.start_ns ? 0 : run.offset_ns;
   auto answers = recorded_answers(log);
@@ -158,9 +167,9 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
     t = t - t % (10 * kMs) + 5 * kMs;
     command_times.push_back({t, &c});
   }
-  std::size_t next_frame = 0, next_command = 0;
+  std::size_t next_command = 0;
   for (;;) {
-    const std::int64_t tf = next_frame < timed.size() ? timed[next_frame].send_ns : INT64_MAX;
+    const std::int64_t tf = next_timed ? next_timed->send_ns : INT64_MAX;
     const std::int64_t tc =
         next_command < command_times.size() ? command_times[next_command].first : INT64_MAX;
     const std::int64_t t = std::min({tf, tc, end_ns});
@@ -174,8 +183,9 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
                                              static_cast<double>(c.at_ns) * 1e-9, answer.reason));
       }
     } else {
-      bus.send(timed[next_frame++].frame);
+      bus.send(next_timed->frame);
       ++run.plant_frames_sent;
+      next_plant_frame();
     }
   }
   // The controller shuts down in virtual time.

@@ -107,7 +107,9 @@ TEST(ControllerCycles, DrivesAreFoundThroughTheNodeMap) {
   EXPECT_TRUE(out.bad_frames.empty());
 }
 
-TEST(ControllerCycles, NoSyncNoCycle) { EXPECT_TRUE(controller_cycles({}).cycles.empty()); }
+TEST(ControllerCycles, NoSyncNoCycle) {
+  EXPECT_TRUE(controller_cycles(std::vector<LoggedFrame>{}).cycles.empty());
+}
 
 }  // namespace
 }  // namespace zenith::bench::replay

@@ -32,11 +32,13 @@ TEST(LogImport, FindsTheFaultsTheLogShows) {
       log.frame(kLogStartNs + k * kCycleNs + 5'000'000,
                 can::encode(can::Heartbeat{1, can::NmtState::kOperational}));
     }
+    if (k == 400) {  // an EMCY from drive 2 at 4.007 s
+      can::Emergency e;
+      e.node = 2;
+      e.error_code = 0x2310;
+      log.frame(kLogStartNs + 4'000'000'000LL + 7'000'000, can::encode(e));
+    }
   }
-  can::Emergency e;
-  e.node = 2;
-  e.error_code = 0x2310;
-  log.frame(kLogStartNs + 4'000'000'000LL + 7'000'000, can::encode(e));
   const auto dir = test_dir();
   const RecordedLog rec = load_log(log.write(dir / "faults.log"));
   const ImportedCase c = import_log(rec, "faults");

@@ -21,8 +21,9 @@ void check_python_can_run(const RecordedLog& log) {
   EXPECT_EQ(log.malformed_lines, 0u);
   ASSERT_EQ(log.frames.size(), 59u);
   EXPECT_EQ(log.start_ns, 1'700'000'000'000'000'000);
-  EXPECT_EQ(log.frames[0].side, Side::kController);  // NMT start
-  EXPECT_EQ(log.frames[0].iface, "can0");
+  const LoggedFrame first = *log.frames.begin();
+  EXPECT_EQ(first.side, Side::kController);  // NMT start
+  EXPECT_EQ(first.iface, "can0");
   EXPECT_EQ(log.controller_frames, 1u + 5 * 4);  // NMT, 5 × (SYNC + 3 RPDO1)
   EXPECT_EQ(log.plant_frames, 6u + 5 * 6);       // heartbeats, 5 × 6 TPDO1
   EXPECT_EQ(log.unknown_frames, 2u);

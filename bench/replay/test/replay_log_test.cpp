@@ -92,19 +92,22 @@ TEST(LoadLog, TimesFromTheFirstFrameSidesAndLineNumbers) {
   text.frame(kLogStartNs + 10'201'000, can::encode(can::DriveStatus{2, 0x0237, -5}), "can0");
   text.frame(kLogStartNs + 12'001'000, can::encode(can::DriveCommand{2, 0x000F, -5}), "can0");
   const RecordedLog log = load_log(text.write(test::test_dir() / "run.log"));
+  const std::vector<LoggedFrame> frames = test::frames_of(log);
 
   ASSERT_EQ(log.frames.size(), 5u);
+  ASSERT_EQ(frames.size(), 5u);
   EXPECT_EQ(log.start_ns, kLogStartNs + 1'000);
   const std::int64_t t[] = {0, 500'000, 10'000'000, 10'200'000, 12'000'000};
   const Side side[] = {Side::kController, Side::kPlant, Side::kController, Side::kPlant,
                        Side::kController};
-  for (std::size_t i = 0; i < log.frames.size(); ++i) {
-    EXPECT_EQ(log.frames[i].t_ns, t[i]) << i;
-    EXPECT_EQ(log.frames[i].side, side[i]) << i;
-    EXPECT_EQ(log.frames[i].line_number, i + 2) << i;  // line 1 is the comment
-    EXPECT_EQ(log.frames[i].iface, "can0");
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].t_ns, t[i]) << i;
+    EXPECT_EQ(frames[i].side, side[i]) << i;
+    EXPECT_EQ(frames[i].line_number, i + 2) << i;  // line 1 is the comment
+    EXPECT_EQ(frames[i].iface, "can0");
   }
-  EXPECT_EQ(log.frames[4].frame, can::encode(can::DriveCommand{2, 0x000F, -5}));
+  EXPECT_EQ(log.frames.back().line_number, 6u);
+  EXPECT_EQ(frames[4].frame, can::encode(can::DriveCommand{2, 0x000F, -5}));
   EXPECT_EQ(log.plant_frames, 2u);
   EXPECT_EQ(log.controller_frames, 3u);
   EXPECT_EQ(log.unknown_frames, 0u);
@@ -122,10 +125,12 @@ TEST(LoadLog, UnknownIdentifiersAreKeptAndCountedPerId) {
   text.line("(1700000000.005000) zenith0 123#R");
   text.line("(1700000000.006000) zenith0 20000080#0000000000000000");
   const RecordedLog log = load_log(text.write(test::test_dir() / "unknown.log"));
+  const std::vector<LoggedFrame> frames = test::frames_of(log);
 
   ASSERT_EQ(log.frames.size(), 7u);  // kept, in order
-  EXPECT_EQ(log.frames[1].side, Side::kUnknown);
-  EXPECT_EQ(log.frames[1].frame.id, 0x123u);
+  ASSERT_EQ(frames.size(), 7u);
+  EXPECT_EQ(frames[1].side, Side::kUnknown);
+  EXPECT_EQ(frames[1].frame.id, 0x123u);
   EXPECT_EQ(log.unknown_frames, 6u);
   EXPECT_EQ(log.controller_frames, 1u);
   const std::map<std::uint32_t, std::size_t> expected{
@@ -161,9 +166,10 @@ TEST(LoadLog, InterfacesAreRemapped) {
   can::InterfaceMap map;
   map.add("can0", "vcan0");
   const RecordedLog log = load_log(text.write(test::test_dir() / "ifaces.log"), map);
-  ASSERT_EQ(log.frames.size(), 2u);
-  EXPECT_EQ(log.frames[0].iface, "vcan0");
-  EXPECT_EQ(log.frames[1].iface, "can1");
+  const std::vector<LoggedFrame> frames = test::frames_of(log);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].iface, "vcan0");
+  EXPECT_EQ(frames[1].iface, "can1");
 }
 
 std::string load_error(const std::filesystem::path& path) {

@@ -27,6 +27,11 @@ inline std::filesystem::path test_dir() {
   return zenith::testing::fresh_test_dir("zenith_bench_replay");
 }
 
+/// A log's frames in memory, for the tests to index.
+inline std::vector<LoggedFrame> frames_of(const RecordedLog& log) {
+  return {log.frames.begin(), log.frames.end()};
+}
+
 /// The text of a log, line by line.
 struct LogText {
   std::string text;
@@ -48,20 +53,25 @@ inline std::int32_t target_of(std::int64_t k, int leg) {
 }
 
 /// One cycle of a synthetic run at kLogStartNs + offset_ns + k·10 ms: SYNC, the drives' and
-/// encoders' TPDOs (plant), then the three RPDO1s (controller). `target_delta` is added to
-/// drive `delta_leg`'s target.
+/// encoders' TPDOs (plant), then the three RPDO1s (controller), in time order as a bus logs
+/// them. `target_delta` is added to drive `delta_leg`'s target.
 inline void add_cycle(LogText& log, std::int64_t k, std::int64_t offset_ns = 0, int delta_leg = 0,
                       std::int32_t target_delta = 0) {
   const std::int64_t t = kLogStartNs + offset_ns + k * kCycleNs;
   log.frame(t, can::encode(can::Sync{static_cast<std::uint8_t>(k % 240 + 1)}));
   for (int leg = 1; leg <= 3; ++leg) {
-    const auto drive = static_cast<std::uint8_t>(leg);
-    const auto enc = static_cast<std::uint8_t>(0x10 + leg);
     log.frame(t + 200'000 + leg * 1000,
-              can::encode(can::DriveStatus{drive, 0x0237, target_of(k - 1, leg)}));
-    log.frame(t + 300'000 + leg * 1000, can::encode(can::DriveVelocity{drive, 100, 2}));
+              can::encode(
+                  can::DriveStatus{static_cast<std::uint8_t>(leg), 0x0237, target_of(k - 1, leg)}));
+  }
+  for (int leg = 1; leg <= 3; ++leg) {
+    log.frame(t + 300'000 + leg * 1000,
+              can::encode(can::DriveVelocity{static_cast<std::uint8_t>(leg), 100, 2}));
+  }
+  for (int leg = 1; leg <= 3; ++leg) {
     log.frame(t + 400'000 + leg * 1000,
-              can::encode(can::EncoderPosition{enc, static_cast<std::uint32_t>(k * 10 + leg)}));
+              can::encode(can::EncoderPosition{static_cast<std::uint8_t>(0x10 + leg),
+                                               static_cast<std::uint32_t>(k * 10 + leg)}));
   }
   for (int leg = 1; leg <= 3; ++leg) {
     const std::int32_t delta = leg == delta_leg ? target_delta : 0;
