@@ -9,7 +9,8 @@
 //   zenith-bench list CASE_OR_DIR ...       one line per case
 //   zenith-bench replay LOG [--controller PATH] [--case CASE] [--tolerance SIGNAL=VALUE ...]
 //                                           a recorded log into a controller, compared
-//   zenith-bench import LOG --out CASE.yaml  a recorded log becomes a test case
+//   zenith-bench import LOG --out CASE.yaml [--force]
+//                                           a recorded log becomes a test case
 //
 // Exit status: 0 when every case passed (or is valid), 1 when a case failed, 2 for invalid
 // input or set-up errors (each error printed with file, line and field).
@@ -151,12 +152,15 @@ int main(int argc, char** argv) {
   replay->add_option("--tolerance", replay_options.tolerances,
                      "per signal, e.g. target_pu=5, sync_ns=100000, controlword_mask=0x027F");
   auto* import = app.add_subcommand("import", "turn a recorded CAN log into a test case");
-  std::string import_log, import_out;
-  import->add_option("LOG", import_log, "candump -L log")->required();
-  import->add_option("--out", import_out, "the case file to write (its ephemeris beside it)")
+  bench::ImportOptions import_options;
+  import->add_option("LOG", import_options.log, "candump -L log")->required();
+  import
+      ->add_option("--out", import_options.out_case,
+                   "the case file to write (its ephemeris beside it)")
       ->required();
-  std::string import_interface;
-  import->add_option("--interface", import_interface, "only the frames of this interface");
+  import->add_option("--interface", import_options.interface, "only the frames of this interface");
+  import->add_flag("--force", import_options.force,
+                   "replace an existing case file and its ephemeris (default: refuse)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -166,7 +170,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (import->parsed()) return bench::import_command(import_log, import_out, import_interface);
+  if (import->parsed()) return bench::import_command(import_options);
   if (replay->parsed()) {
     replay_options.answer_sdo = sdo_mode == "answer";
     return bench::replay_command(replay_options);
