@@ -831,7 +831,8 @@ std::vector<std::filesystem::path> find_cases(const std::vector<std::string>& fi
     }
     std::vector<std::filesystem::path> found;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(p)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+      // Not only regular files: a FIFO named like a case is then refused by name, not skipped.
+      if (!entry.is_directory(ec) && entry.path().extension() == ".yaml") {
         found.push_back(entry.path());
       }
     }

@@ -1,4 +1,4 @@
-// A recorded log becomes a test case (issue 8 §2): the pointing the log's upper encoders show
+// A recorded log becomes a test case: the pointing the log's upper encoders show
 // (the patent's estimate) as an ephemeris the controller is commanded to follow, so that the
 // plant reproduces the recorded sensor trajectories, and the faults the log shows as the
 // case's fault timeline: silent encoders, EMCY from a drive, missing heartbeats, SYNC gaps. The

@@ -1,4 +1,4 @@
-// Replaying a recorded log into a controller (issue 8 §1): a private built-in bus in virtual
+// Replaying a recorded log into a controller: a private built-in bus in virtual
 // time, the controller under test as a child, and the bench as the plant's stand-in. It sends
 // the log's plant-side frames (encoder and drive PDOs, heartbeats, EMCY) at their recorded
 // times, timed so that each ends its transmission when the recorded one did, gives the

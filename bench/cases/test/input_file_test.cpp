@@ -56,6 +56,16 @@ TEST(InputFile, AFifoAsTheCaseIsRefusedWithoutBlocking) {
                                         "file"));
 }
 
+TEST(InputFile, AFifoInAFolderOfCasesIsNamedNotSkipped) {
+  const auto dir = test_dir();
+  write_file(dir / "a.yaml", "");
+  const auto fifo = make_fifo(dir / "b.yaml");
+  const auto found = find_cases({dir.string()});
+  EXPECT_EQ(found, (std::vector<std::filesystem::path>{dir / "a.yaml", fifo}));
+  EXPECT_THAT(error_within_a_second(fifo, [&] { load_case(found[1]); }),
+              HasSubstr("it is a FIFO, not a regular file"));
+}
+
 TEST(InputFile, AFifoAsTheEphemerisIsRefusedAtTheCasesLine) {
   const auto dir = test_dir();
   const auto fifo = make_fifo(dir / "pass.csv");
