@@ -172,6 +172,7 @@ void CaseSession::place(const char* who, pid_t pid, const std::optional<ProcessP
 CaseSession::~CaseSession() {
   flood_.reset();
   load_.reset();
+  shutting_down_ = true;  // what ends now, the bench ends
   if (acu_ && !acu_->exited()) {
     acu_->signal(SIGTERM);
     if (virtual_) {
@@ -371,21 +372,27 @@ void CaseSession::wait_for_controller() {
 void CaseSession::run_until(std::int64_t t) {
   if (virtual_) {
     can::TimedFrame f;
+    // Fixed per chunk, not moved on with each frame: frames arrive all the time (the queue
+    // half full wakes the recorder), and a deadline that moved with them would not come
+    // before t, nor the checks below.
+    std::int64_t deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
     for (;;) {
       if (interrupted()) throw Interrupted();
-      const std::int64_t deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
       const auto st = keeper_->receive(f, deadline);
       if (st == can::BusStatus::kOk) {
         data_.frames.push_back(f);
         continue;
       }
       if (st != can::BusStatus::kTimeout) {
-        throw_if_exited("while the case ran");
+        if (!shutting_down_) throw_if_exited("while the case ran");
         throw std::runtime_error("the bus ended");
       }
-      throw_if_exited("while the case ran");
-      warm_memory();
+      if (!shutting_down_) {
+        throw_if_exited("while the case ran");
+        warm_memory();
+      }
       if (deadline >= t) break;
+      deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
     }
     if (const auto lost = keeper_->stats().rx_overruns; lost > 0) {
       throw std::runtime_error(fmt::format("the recorder lost {} frames (queue full)", lost));

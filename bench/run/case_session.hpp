@@ -126,7 +126,8 @@ class CaseSession {
   std::unique_ptr<ChildProcess> plant_, acu_;
   std::int64_t t0_ns_ = 0;  ///< bus time of case time 0
   int acu_starts_ = 0;
-  bool acu_killed_ = false;  ///< down after a crash fault, until it restarts
+  bool acu_killed_ = false;     ///< down after a crash fault, until it restarts
+  bool shutting_down_ = false;  ///< in the destructor: the children's ends are the bench's
   bool memory_warm_ = false;
   std::vector<std::pair<std::string, MemoryTrace>> memory_;
   // Real time: what the recording thread saw.

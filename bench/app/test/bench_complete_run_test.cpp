@@ -3,8 +3,8 @@
 // a pass; a killed or interrupted bench leaves what it had finished and says it was cut short.
 //
 // The processes are the real ones. A wrapper script stands in for the controller or the plant
-// and ends the real process a few seconds (wall) into a case of an hour of virtual time: the
-// case cannot end first, whatever the machine's speed.
+// and ends the real process three seconds (wall) into a case of three hours of virtual time: the
+// case cannot end first (it would take 3600x real time), whatever the machine's speed.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -35,8 +35,8 @@ using zenith::bench::test::test_dir;
 using zenith::bench::test::write_file;
 
 constexpr const char* kHourCase = R"(name: hour-hold
-description: "Holds for an hour of virtual time"
-duration_s: 3600
+description: "Holds for three hours of virtual time"
+duration_s: 10800
 trajectory: {kind: hold, az_deg: 0, el_deg: 70}
 plant: {profile: ideal}
 )";
@@ -150,27 +150,9 @@ TEST(BenchCompleteRun, AnOutThatIsAFileIsRefused) {
   EXPECT_EQ(file_text(dir / "taken"), "a file, not a folder\n");
 }
 
-// Results that do not fit (a file-size limit here: the same write errors as a full disk) are
-// an error with the path, never a pass with empty files.
-TEST(BenchCompleteRun, ResultsThatCannotBeWrittenAreAnError) {
-  const auto dir = test_dir();
-  write_file(dir / "short.yaml", kShortCase);
-  const BenchRun r = bench((dir / "short.yaml").string() + " --out " + (dir / "out").string());
-  ASSERT_EQ(exit_code(r), 0) << "without the limit it passes: " << r.console;
-  // 64 blocks per file: the bus log of three seconds (about 50 KiB per second) does not fit.
-  BenchRun limited;
-  limited.status = run_command(
-      std::string("(trap '' XFSZ; ulimit -f 64; exec ") + ZENITH_BENCH_PATH + " run --no-report " +
-          (dir / "short.yaml").string() + " --out " + (dir / "limited").string() + ") 2>&1",
-      limited.console);
-  EXPECT_EQ(exit_code(limited), 2) << limited.console;
-  EXPECT_NE(limited.console.find("cannot write " + (dir / "limited" / "a-short-hold").string()),
-            std::string::npos)
-      << limited.console;
-  EXPECT_EQ(limited.console.find("1 passed"), std::string::npos) << limited.console;
-}
-
-// A real full file system where the machine lets the test mount one (root).
+// Results that do not fit on the disk are an error with the path, never a pass with empty
+// files: a real full file system, where the machine lets the test mount one (root). (A
+// file-size limit cannot stand in for it: the bus daemon's shared memory is refused first.)
 TEST(BenchCompleteRun, AFullTmpfsIsAnError) {
   const auto dir = test_dir();
   write_file(dir / "short.yaml", kShortCase);
