@@ -12,13 +12,13 @@ namespace zenith::bench {
 inline constexpr double kMinCaseDurationS = 2.0;
 
 /// A run reserves its recording up front: per second of case 1400 bus frames of 32 bytes and
-/// 105 telemetry (568 bytes) and truth (432 bytes) samples each, 149 800 bytes, 540 MB at an
-/// hour. The budget is 1 GiB per case: the other half is room for what grows with the case
+/// 105 telemetry (568 bytes) and truth (432 bytes) samples each, 149 800 bytes, 1.08 GB at two
+/// hours. The budget is 2 GiB per case: the other half is room for what grows with the case
 /// (the samples as the interface gains fields, the metrics' own arrays). Every other time of a
 /// case (a step, a dwell, a fault's length, a row's time) is bounded by it too, so that no
 /// instant comes near the 9.2e9 s where nanoseconds overflow an int64.
-inline constexpr double kMaxCaseDurationS = 3600.0;
-inline constexpr std::size_t kRecordingBudgetBytes = std::size_t{1} << 30;
+inline constexpr double kMaxCaseDurationS = 7200.0;
+inline constexpr std::size_t kRecordingBudgetBytes = std::size_t{2} << 30;
 
 /// Rows of a trajectory table the case gives itself (an ephemeris's rows, a points list): the
 /// controller's default max_track_points (docs/acu-config.md). A longer table the controller

@@ -119,10 +119,10 @@ double case_duration(const YamlReader& r, const Entry& e) {
   }
   if (v > kMaxCaseDurationS) {
     r.fail(e.loc, fmt::format("expected at most {} s, got {}: a run reserves its recording up "
-                              "front, some 150 kB per second of case, within {} MiB "
+                              "front, some 150 kB per second of case, within {} GiB "
                               "(docs/test-cases.md, \"Bounds\")",
                               kMaxCaseDurationS, YamlReader::describe(e.value),
-                              kRecordingBudgetBytes >> 20));
+                              kRecordingBudgetBytes >> 30));
   }
   return v;
 }

@@ -79,6 +79,9 @@ struct LogFrames::Source {
   std::int64_t start_ns = 0;
   FileIdentity identity;
   std::size_t frames = 0;  ///< as many as the first reading found
+  /// The interfaces' names (after remapping), which the frames' `iface` views (at most
+  /// kMaxLogInterfaces: the stream refuses more).
+  std::set<std::string, std::less<>> names;
 };
 
 struct LogFrames::iterator::Cursor {
@@ -94,8 +97,10 @@ struct LogFrames::iterator::Cursor {
     can::LogRecord r;
     while (stream.next(r)) {
       if (source->iface && r.iface != *source->iface) continue;
-      frame = {r.t_ns - source->start_ns, r.frame, std::move(r.iface),
-               classify(r.frame, source->roles), r.line_number};
+      const auto name = source->names.find(r.iface);
+      if (name == source->names.end()) changed();
+      frame = {r.t_ns - source->start_ns, r.frame, *name, classify(r.frame, source->roles),
+               r.line_number};
       if (++count > source->frames) changed();
       return true;
     }
@@ -136,13 +141,13 @@ class FramePass {
     std::size_t frames = 0;
     while (stream.next(r)) {
       if (interfaces_seen != nullptr) interfaces_seen->insert(r.iface);
+      const std::string_view name = *source->names.insert(r.iface).first;
       if (first && !source->iface) source->start_ns = r.t_ns;
       first = false;
       if (source->iface && r.iface != *source->iface) continue;
       const Side side = classify(r.frame, source->roles);
       ++frames;
-      log.frames.last_ = {r.t_ns - source->start_ns, r.frame, std::move(r.iface), side,
-                          r.line_number};
+      log.frames.last_ = {r.t_ns - source->start_ns, r.frame, name, side, r.line_number};
       switch (side) {
         case Side::kPlant:
           ++log.plant_frames;

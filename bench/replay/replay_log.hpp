@@ -48,10 +48,13 @@ Side classify(const can::CanFrame& frame, const BusRoles& roles = {}) noexcept;
 /// number (extended | 0x80000000, remote | 0x40000000, error | 0x20000000).
 std::uint32_t unknown_id_key(const can::CanFrame& frame) noexcept;
 
+/// 56 bytes: a replay keeps one per frame of the bus it replays.
 struct LoggedFrame {
   std::int64_t t_ns = 0;  ///< from the log's first frame (negative: another interface's earlier)
   can::CanFrame frame;
-  std::string iface;  ///< after interface remapping
+  /// After interface remapping; a name the log holds, valid while its RecordedLog (or a copy of
+  /// its `frames`) lives.
+  std::string_view iface;
   Side side = Side::kUnknown;
   std::size_t line_number = 0;  ///< 1-based line in the log; 0 for frames not from a file
 };

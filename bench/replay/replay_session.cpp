@@ -27,6 +27,7 @@ namespace {
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kBitrateBps = 1'000'000;
+constexpr std::string_view kReplayInterface = "zenith0";
 using std::chrono::steady_clock;
 
 bool is_sdo_request(const can::CanFrame& f) { return (f.id & 0x780) == 0x600 && f.len == 8; }
@@ -148,7 +149,7 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
       const auto st = bus.receive(f, t);
       if (st == can::BusStatus::kTimeout) return;
       if (st != can::BusStatus::kOk) throw std::runtime_error("the bus ended");
-      run.controller_frames.push_back({f.t_ns, f.frame, "zenith0", classify(f.frame), 0});
+      run.controller_frames.push_back({f.t_ns, f.frame, kReplayInterface, classify(f.frame), 0});
       if (!o.answer_sdo || !is_sdo_request(f.frame)) continue;
       auto it = answers.find(sdo_key(f.frame.id & 0x7F, f.frame));
       if (it == answers.end() || it->second.empty()) {
@@ -167,6 +168,9 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
     t = t - t % (10 * kMs) + 5 * kMs;
     command_times.push_back({t, &c});
   }
+  // The replayed bus holds about the log's frames of both sides: room for them and a tenth more,
+  // so that the recording is not copied as it grows.
+  run.controller_frames.reserve((log.plant_frames + log.controller_frames) / 10 * 11 + 1024);
   std::size_t next_command = 0;
   for (;;) {
     const std::int64_t tf = next_timed ? next_timed->send_ns : INT64_MAX;

@@ -299,7 +299,7 @@ TEST(BenchInput, ValidateRefusesWhatRunCannotDo) {
                                "{kind: hold}\n");
   const Result r = bench({"validate", path.string()}, dir / "validate.txt", kQuick);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find(path.string() + ":3: duration_s: expected at most 3600 s, got \"1e12\""),
+  EXPECT_NE(r.err.find(path.string() + ":3: duration_s: expected at most 7200 s, got \"1e12\""),
             std::string::npos)
       << r.err;
 }

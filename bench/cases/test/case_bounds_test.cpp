@@ -51,11 +51,11 @@ TEST(CaseBounds, TheLongestCaseIsRecordedWithinTheBudget) {
 
 TEST(CaseBounds, DurationsOutsideTheBoundsAreRefusedWithFileLineAndField) {
   const auto dir = test_dir();
-  for (const char* huge : {"1e12", "1e308", "3600.5"}) {
+  for (const char* huge : {"1e12", "1e308", "7200.5"}) {
     const auto path = write_file(dir / "long.yaml", with_duration(huge));
     EXPECT_THAT(
         load_error(path),
-        HasSubstr(path.string() + ":3: duration_s: expected at most 3600 s, got \"" + huge + "\""));
+        HasSubstr(path.string() + ":3: duration_s: expected at most 7200 s, got \"" + huge + "\""));
   }
   for (const char* tiny : {"1.5", "0.001"}) {
     const auto path = write_file(dir / "short.yaml", with_duration(tiny, "start_s: 0\n"));
@@ -63,7 +63,7 @@ TEST(CaseBounds, DurationsOutsideTheBoundsAreRefusedWithFileLineAndField) {
                 HasSubstr(path.string() + ":3: duration_s: expected at least 2 s, got \"" + tiny +
                           "\": the timing metrics leave out the first second"));
   }
-  EXPECT_NO_THROW(load_case(write_file(dir / "max.yaml", with_duration("3600"))));
+  EXPECT_NO_THROW(load_case(write_file(dir / "max.yaml", with_duration("7200"))));
   EXPECT_NO_THROW(load_case(write_file(dir / "min.yaml", with_duration("2"))));
 }
 
@@ -90,12 +90,12 @@ TEST(CaseBounds, AFaultMustActWithinTheCase) {
                             with_duration("20",
                                           "faults:\n  - {at_s: 5, target: controller, kind: "
                                           "crash, restart_after_s: 1e12}\n"))),
-      HasSubstr(":6: faults[0].restart_after_s: expected at most 3600 s"));
+      HasSubstr(":6: faults[0].restart_after_s: expected at most 7200 s"));
   EXPECT_THAT(load_error(write_file(dir / "bus.yaml",
                                     with_duration("20",
                                                   "faults:\n  - {at_s: 5, duration_s: 1e300, "
                                                   "target: bus, kind: frame_loss}\n"))),
-              HasSubstr(":6: faults[0].duration_s: expected at most 3600 s"));
+              HasSubstr(":6: faults[0].duration_s: expected at most 7200 s"));
 }
 
 TEST(CaseBounds, AtMostAsManyBusFaultsAsTheBusHasRuleSlots) {
@@ -143,19 +143,19 @@ TEST(CaseBounds, TrajectoryTimesStayWithinTheLongestCase) {
   };
   EXPECT_THAT(error("{kind: step, from: {az_deg: 0, el_deg: 40}, to: {az_deg: 0, el_deg: 45}, "
                     "at_s: 1e300}"),
-              HasSubstr(":4: trajectory.at_s: expected at most 3600 s"));
+              HasSubstr(":4: trajectory.at_s: expected at most 7200 s"));
   EXPECT_THAT(error("{kind: step, from: {az_deg: 0, el_deg: 40}, to: {az_deg: 0, el_deg: 45}, "
                     "at_s: 19}"),
               HasSubstr(":4: trajectory.at_s: the step comes at 20 s of case time (start_s 1 + "
                         "at_s 19), not before the case ends (duration_s 20)"));
   EXPECT_THAT(error("{kind: points, points: [{az_deg: 0, el_deg: 40, dwell_s: 1e20}]}"),
-              HasSubstr("trajectory.points[0].dwell_s: expected at most 3600 s"));
+              HasSubstr("trajectory.points[0].dwell_s: expected at most 7200 s"));
   EXPECT_THAT(error("{kind: scan, start: {az_deg: 0, el_deg: 40}, rate_deg_s: {az: 0, el: 0}, "
                     "duration_s: 1e10}"),
-              HasSubstr("trajectory.duration_s: expected at most 3600 s"));
+              HasSubstr("trajectory.duration_s: expected at most 7200 s"));
   EXPECT_THAT(
       error("{kind: ephemeris, file: t.csv}", "t_s,az_deg,el_deg\n1,1,45\n1e12,1,45\n"),
-      HasSubstr("t.csv:3: t_s: must be at most 3600 (the longest case), got 1000000000000"));
+      HasSubstr("t.csv:3: t_s: must be at most 7200 (the longest case), got 1000000000000"));
   EXPECT_THAT(error("{kind: ephemeris, file: t.csv}", "t_s,az_deg,el_deg\n30,1,45\n40,1,45\n"),
               HasSubstr(":4: trajectory.file: the table's first row is at 30 s, not before the "
                         "case ends (duration_s 20): the case would have no target"));
