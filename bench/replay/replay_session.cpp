@@ -28,6 +28,8 @@ constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kBitrateBps = 1'000'000;
 constexpr std::string_view kReplayInterface = "zenith0";
+// How often (bus time) the telemetry the replay does not use is taken out of its reader.
+constexpr std::int64_t kDrainPeriodNs = 1 * kS;
 using std::chrono::steady_clock;
 
 bool is_sdo_request(const can::CanFrame& f) { return (f.id & 0x780) == 0x600 && f.len == 8; }
@@ -172,12 +174,20 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
   // so that the recording is not copied as it grows.
   run.controller_frames.reserve((log.plant_frames + log.controller_frames) / 10 * 11 + 1024);
   std::size_t next_command = 0;
+  std::vector<zenith_acu_AcuTelemetry> drained;
+  std::int64_t next_drain_ns = 0;
   for (;;) {
     const std::int64_t tf = next_timed ? next_timed->send_ns : INT64_MAX;
     const std::int64_t tc =
         next_command < command_times.size() ? command_times[next_command].first : INT64_MAX;
     const std::int64_t t = std::min({tf, tc, end_ns});
     receive_until(t);
+    if (t >= next_drain_ns) {
+      // The telemetry reader is there for the controller to start; what it receives is not
+      // used, and left in the reader it would grow its cache by 200 MB per hour replayed.
+      while (telemetry.take(drained, 4096) > 0) drained.clear();
+      next_drain_ns = t + kDrainPeriodNs;
+    }
     if (t == end_ns && tf >= end_ns && tc >= end_ns) break;
     if (tc <= tf) {
       const Command& c = *command_times[next_command++].second;
