@@ -5,12 +5,12 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "bench/app/process_configs.hpp"
 #include "bench/app/report_tool.hpp"
 #include "bench/cases/case_loader.hpp"
+#include "bench/cases/input_file.hpp"
 #include "bench/replay/compare.hpp"
 #include "bench/replay/cycles.hpp"
 #include "bench/replay/replay_session.hpp"
@@ -42,9 +42,9 @@ int replay_command(const ReplayCommandOptions& o) {
     std::optional<std::string> case_file = o.case_file;
     const auto beside = std::filesystem::path(o.log).parent_path() / "case_file";
     if (!case_file && std::filesystem::exists(beside)) {
-      std::ifstream in(beside);
-      std::string line;
-      std::getline(in, line);
+      // Refused unless a regular file (a FIFO there would hang the replay), and short.
+      const std::string text = read_input_file(beside, "the case that made the log", 4096);
+      const std::string line = text.substr(0, text.find('\n'));
       if (!line.empty()) case_file = line;
     }
     if (case_file) {

@@ -263,47 +263,13 @@ int main(int argc, char** argv) {
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  campaign.requirements = &requirements;
   std::vector<bench::CaseOutcome> outcomes;
   try {
     outcomes = bench::run_campaign(cases, campaign);
-  } catch (const config::ConfigError& e) {  // e.g. Monte Carlo cases that cannot be paired
+  } catch (const std::exception& e) {  // Monte Carlo cases that cannot be paired; --out a file
     std::fprintf(stderr, "zenith-bench: %s\n", e.what());
     return 2;
   }
-  int failed = 0, errors = 0, skipped = 0, xfailed = 0, xpassed = 0;
-  for (const auto& r : outcomes) {
-    failed += r.verdict == bench::Verdict::kFail ? 1 : 0;
-    errors += r.verdict == bench::Verdict::kError ? 1 : 0;
-    skipped += r.verdict == bench::Verdict::kSkipped ? 1 : 0;
-    xfailed += r.verdict == bench::Verdict::kXfail ? 1 : 0;
-    xpassed += r.verdict == bench::Verdict::kXpass ? 1 : 0;
-  }
-  std::filesystem::create_directories(out_dir);
-  bench::write_summary_json(std::filesystem::path(out_dir) / "summary.json", outcomes,
-                            &requirements);
-  bench::write_junit_xml(std::filesystem::path(out_dir) / "junit.xml", outcomes);
-  bench::print_table(outcomes);
-  if (!no_report && !bench::interrupted()) bench::make_report(out_dir);
-  std::string others;
-  if (skipped > 0) others += fmt::format(", {} skipped", skipped);
-  if (xfailed > 0) others += fmt::format(", {} failed as expected (xfail)", xfailed);
-  if (xpassed > 0) others += fmt::format(", {} XPASS", xpassed);
-  std::printf(
-      "zenith-bench: %zu case(s): %zu passed, %d failed, %d errors%s; %s/summary.json\n",
-      outcomes.size(),
-      outcomes.size() - static_cast<std::size_t>(failed + errors + skipped + xfailed + xpassed),
-      failed, errors, others.c_str(), out_dir.c_str());
-  for (const auto& r : outcomes) {
-    if (r.verdict == bench::Verdict::kXpass) {
-      std::printf(
-          "zenith-bench: XPASS: %s passes although expected to fail (%s): remove its "
-          "xfail\n",
-          r.name.c_str(), r.xfail.c_str());
-    }
-  }
-  if (bench::interrupted()) {
-    std::fprintf(stderr, "zenith-bench: interrupted\n");
-    return 2;
-  }
-  return errors > 0 ? 2 : (failed > 0 ? 1 : 0);
+  return bench::finish_campaign(outcomes, campaign, no_report ? nullptr : &bench::make_report);
 }

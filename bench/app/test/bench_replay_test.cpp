@@ -280,7 +280,11 @@ TEST(BenchInput, AFifoForAnyInputFileIsRefusedAtOnce) {
        (dir / "replay").string()},
       {"import", fifo.string(), "--out", (dir / "imported.yaml").string()},
       {"validate", "/dev/zero"},
+      // A run folder's `case_file` beside the log names the case that made it.
+      {"replay", (dir / "beside" / "bus.log").string(), "--out", (dir / "replay").string()},
   };
+  write_file(dir / "beside" / "bus.log", plant_log(3));
+  ASSERT_EQ(::mkfifo((dir / "beside" / "case_file").c_str(), 0600), 0);
   for (const auto& args : commands) {
     const Result r = bench(args, dir / "out.txt", kQuick);
     EXPECT_EQ(r.status, 2) << args[0] << " " << args[1] << ": " << r.err;
