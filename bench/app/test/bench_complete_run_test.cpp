@@ -3,8 +3,8 @@
 // a pass; a killed or interrupted bench leaves what it had finished and says it was cut short.
 //
 // The processes are the real ones. A wrapper script stands in for the controller or the plant
-// and ends the real process three seconds (wall) into a case of three hours of virtual time: the
-// case cannot end first (it would take 3600x real time), whatever the machine's speed.
+// and ends the real process three seconds (wall) into a case of two hours of virtual time: the
+// case cannot end first (it would take 2400x real time), whatever the machine's speed.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -35,8 +35,8 @@ using zenith::bench::test::test_dir;
 using zenith::bench::test::write_file;
 
 constexpr const char* kHourCase = R"(name: hour-hold
-description: "Holds for three hours of virtual time"
-duration_s: 10800
+description: "Holds for two hours of virtual time"
+duration_s: 7200
 trajectory: {kind: hold, az_deg: 0, el_deg: 70}
 plant: {profile: ideal}
 )";
