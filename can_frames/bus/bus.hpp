@@ -77,6 +77,13 @@ class Bus {
   /// Waits for the next frame until deadline_ns on the bus clock. kTimeout when it passes.
   virtual BusStatus receive(TimedFrame& out, std::int64_t deadline_ns) noexcept = 0;
 
+  /// Withdraws every frame this node handed over that has not started on the bus, as a CAN
+  /// controller's transmit abort request does: each comes back through receive() as an own
+  /// frame with TimedFrame::aborted set, in the order sent (a frame already on the wire goes on
+  /// and echoes as usual). Never blocks. False when the backend cannot withdraw frames
+  /// (SocketCAN has no abort: the kernel and the controller send what they were given).
+  virtual bool abort_pending() noexcept { return false; }
+
   /// Replaces the receive filters; an empty list receives everything. Up to kMaxFilters.
   virtual BusStatus set_filters(std::span<const CanFilter> filters) noexcept = 0;
 

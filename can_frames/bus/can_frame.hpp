@@ -39,6 +39,9 @@ struct TimedFrame {
   /// Our own frame echoed back (BusOptions::receive_own_frames): SocketCAN's MSG_CONFIRM, the
   /// built-in bus's own-frame flag. Its t_ns is when it was on the bus.
   bool own = false;
+  /// With own: our frame withdrawn by Bus::abort_pending before it started; it never went on
+  /// the bus (t_ns: when it was withdrawn).
+  bool aborted = false;
 };
 
 }  // namespace zenith::can

@@ -19,7 +19,8 @@ target_link_libraries(zenith-canbus PRIVATE zenith_can_sim zenith_process CLI11:
 
 zenith_add_test(zenith_can_sim_test
   SOURCES test/fault_probability_test.cpp test/frame_timing_test.cpp test/shm_transport_test.cpp
-          test/shared_timeline_test.cpp test/sim_bus_test.cpp test/sim_bus_transport_test.cpp
+          test/shared_timeline_test.cpp test/sim_bus_abort_test.cpp test/sim_bus_test.cpp
+          test/sim_bus_transport_test.cpp
   LIBS zenith_can_sim zenith_can_bus
   LABELS can)
 if(TARGET zenith_can_sim_test)

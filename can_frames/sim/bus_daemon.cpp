@@ -396,6 +396,20 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
     case MsgType::kWakeFilters:
     case MsgType::kBlock:
       break;  // virtual time only, and then in the slot
+    case MsgType::kAbort: {
+      // What has not started goes back to its sender, marked: a controller's abort request.
+      WireMessage back;
+      back.type = MsgType::kFrame;
+      back.flags = kFrameOwn | kFrameAborted;
+      back.t_ns = real_now_ns();
+      for (const Pending& p : c.tx_queue) {
+        back.frame = p.frame;
+        back.arg = static_cast<std::int64_t>(c.overruns);
+        queue_to(c, back);
+      }
+      c.tx_queue.clear();
+      break;
+    }
     case MsgType::kBye:
       c.to_drop = true;
       c.drop_reason = "closed";

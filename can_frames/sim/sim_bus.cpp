@@ -132,6 +132,7 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
   // An observer keeps a real-time clock even on a virtual-time bus: it never blocks the
   // daemon, it just reads frames (with their virtual timestamps) as they come.
   virtual_ = (welcome.arg & 1) != 0 && !observer;
+  observer_ = observer;
   // An observer of virtual time holds nobody up: spinning, it would only take a CPU from
   // the participants.
   if ((welcome.arg & 1) != 0 && observer) spin_ns_ = 0;
@@ -378,7 +379,7 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
     while (!has_due_ && take(m)) {
       if (m.type != MsgType::kFrame) continue;
       note_frame(m);
-      due_ = {m.frame, m.t_ns, (m.flags & kFrameOwn) != 0};
+      due_ = {m.frame, m.t_ns, (m.flags & kFrameOwn) != 0, (m.flags & kFrameAborted) != 0};
       has_due_ = true;
     }
     if (has_due_) {
@@ -400,6 +401,25 @@ BusStatus SimBus::receive(TimedFrame& out, std::int64_t deadline_ns) noexcept {
     if (monotonic_now_ns() >= deadline_ns) return BusStatus::kTimeout;
     wait_for_daemon(key, deadline_ns);
   }
+}
+
+bool SimBus::abort_pending() noexcept {
+  if (closed_ || observer_) return false;  // an observer sends nothing
+  if (timeline_.valid()) {
+    // We hold time, so no arbitration takes from our queue meanwhile; what is on the wire
+    // left it already.
+    const TimelineLock lock(timeline_, client_lock_tag(client_id_));
+    TxEntry e;
+    while (my_slot().tx.pop(e)) {
+      (void)queue_push({e.frame, virtual_now_ns_, true, true});
+    }
+    return true;
+  }
+  WireMessage m;
+  m.type = MsgType::kAbort;
+  if (push(m) != BusStatus::kOk) return false;  // in the ring behind our sends
+  ring(*daemon_bell_, waking_);
+  return true;
 }
 
 BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {

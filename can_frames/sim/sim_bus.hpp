@@ -41,6 +41,9 @@ class SimBus final : public Bus {
   /// speed, so that runs stay deterministic.
   BusStatus send(const CanFrame& frame) noexcept override;
   BusStatus receive(TimedFrame& out, std::int64_t deadline_ns) noexcept override;
+  /// Real time: asks the daemon, which sends back what it still queues (a moment later, through
+  /// receive). Virtual time: at once, since nobody arbitrates while we run.
+  bool abort_pending() noexcept override;
   BusStatus set_filters(std::span<const CanFilter> filters) noexcept override;
   BusStats stats() const noexcept override { return stats_; }
   /// How long its waits spin before they sleep: the daemon's advice (zenith-canbus --spin-us;
@@ -94,6 +97,7 @@ class SimBus final : public Bus {
   std::string uri_;
   int fd_ = -1;
   bool virtual_ = false;
+  bool observer_ = false;
   bool closed_ = false;
   std::int64_t virtual_now_ns_ = 0;
   SimClock clock_{*this};

@@ -19,7 +19,7 @@
 namespace zenith::can::sim {
 
 /// 3: FaultRule gained probability_ppm and seed. 4: virtual time in the shared timeline.
-inline constexpr std::uint32_t kProtocolVersion = 5;
+inline constexpr std::uint32_t kProtocolVersion = 6;
 
 enum class MsgType : std::uint8_t {
   // client → daemon
@@ -34,6 +34,7 @@ enum class MsgType : std::uint8_t {
   kStatsRequest,  ///< control: ask for statistics (answered by kStats messages, then kStatsEnd)
   kShutdown,      ///< control: end the daemon
   kBye,           ///< leaving: the frames before it still go out
+  kAbort,         ///< real time: withdraw the frames queued and not started (sent back aborted)
   // daemon → client
   kWelcome = 64,  ///< t_ns = now; flags: 1 when time has started; carries the bell page's
                   ///< fd, then in real time (not for control) the channel's fd. Virtual time:
@@ -54,7 +55,8 @@ enum HelloFlags : std::uint8_t {
 };
 
 enum FrameFlags : std::uint8_t {
-  kFrameOwn = 0x2,  ///< delivered to its sender (kHelloReceiveOwn)
+  kFrameOwn = 0x2,      ///< delivered to its sender (kHelloReceiveOwn)
+  kFrameAborted = 0x4,  ///< with kFrameOwn: withdrawn by kAbort, never on the bus
 };
 
 /// What a fault rule does to the frames it matches.

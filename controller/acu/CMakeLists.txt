@@ -7,8 +7,12 @@ zenith_controller_library(zenith_acu MUTATION_POINTS
     acu_dds.cpp
     acu_loop.cpp
     acu_phase.cpp
+    bus_transmitter.cpp
     command_decode.cpp
+    fault_events.cpp
+    fault_log.cpp
     telemetry_fill.cpp
+    tx_queue.cpp
   PUBLIC zenith_acu_config zenith_controller_canopen zenith_controller_control
          zenith_controller_supervision_canopen zenith_controller_realtime zenith_can_bus
          zenith_dds zenith_acu_interface
@@ -53,7 +57,8 @@ endif()
 
 if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_core_test
-    SOURCES test/acu_core_test.cpp test/command_decode_test.cpp
+    SOURCES test/acu_core_test.cpp test/bus_transmitter_test.cpp test/command_decode_test.cpp
+            test/fault_log_test.cpp
     LIBS zenith_acu zenith_plant_canopen zenith_plant_physics zenith_plant_app zenith_allocation_counter
     LABELS unit)
 endif()
@@ -77,4 +82,17 @@ if(ZENITH_BUILD_TESTS)
     ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
     ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
   add_dependencies(zenith_acu_loop_alloc_test zenith-plant zenith-canbus)
+endif()
+
+if(ZENITH_BUILD_TESTS)
+  # Another node on the bus: a flood below the drives' RPDOs, a second master on their COB-IDs.
+  zenith_add_test(zenith_acu_foreign_traffic_test
+    SOURCES test/acu_foreign_traffic_test.cpp
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim
+    LABELS integration)
+  target_compile_definitions(zenith_acu_foreign_traffic_test PRIVATE
+    ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
+    ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
+    ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_acu_foreign_traffic_test zenith-acu zenith-plant zenith-canbus)
 endif()

@@ -145,9 +145,18 @@ CommandResult AcuCore::execute(LoopCommand& command, std::int64_t now_ns) noexce
     case LoopAction::kFaultReset:
       if (phase_ != AcuPhase::kFault) return refuse("state: no fault is latched");
       if (reset_pending_) return refuse("state: a fault reset is in progress");
-      // Drives in fault need their CiA 402 fault reset before the supervisor can see them
-      // healthy; the enable sequence starts with it. The supervisor decides once they are up.
-      if (!master_.all_drives_enabled() && !master_.enable_drives(now_ns)) {
+      if ((acu_faults_ & kFaultForeignRpdo) != 0 &&
+          now_ns - master_.foreign_rpdos().last_t_ns < kForeignRpdoQuietNs) {
+        return refuse("network: another node sent on the drives' RPDO COB-IDs less than 1 s ago");
+      }
+      reset_enable_due_ = false;
+      if (master_.drives_isolated()) {
+        // NMT start first; the enable follows once their heartbeats say operational.
+        master_.rejoin_drives();
+        reset_enable_due_ = true;
+      } else if (!master_.all_drives_enabled() && !master_.enable_drives(now_ns)) {
+        // Drives in fault need their CiA 402 fault reset before the supervisor can see them
+        // healthy; the enable sequence starts with it. The supervisor decides once they are up.
         return refuse("network: a node is faulted, drives cannot be reset");
       }
       reset_pending_ = true;
@@ -248,6 +257,14 @@ Reaction AcuCore::supervise() noexcept {
   return supervisor_.step(in);
 }
 
+Reaction AcuCore::reaction() const noexcept {
+  Reaction r = supervisor_.reaction();
+  // A drive that will not run stops the others: no motion on two legs of three.
+  if ((acu_faults_ & kFaultDriveNotEnabled) != 0) r = std::max(r, Reaction::kQuickStop);
+  if ((acu_faults_ & kFaultForeignRpdo) != 0) r = Reaction::kDisable;
+  return r;
+}
+
 void AcuCore::react(Reaction reaction, std::int64_t now_ns) noexcept {
   if (reaction <= applied_reaction_) return;
   if (mutant_active(Mutant::kFaultNoStop)) return;
@@ -257,7 +274,10 @@ void AcuCore::react(Reaction reaction, std::int64_t now_ns) noexcept {
 }
 
 void AcuCore::follow_fault_reset(std::int64_t now_ns) noexcept {
-  if (master_.all_drives_enabled()) {
+  if (reset_enable_due_ && !master_.network_fault()) {
+    reset_enable_due_ = !master_.enable_drives(now_ns);
+  }
+  if (!reset_enable_due_ && master_.all_drives_enabled()) {
     const ResetOutcome r = supervisor_.fault_reset();
     if (r == ResetOutcome::kAccepted) {
       reset_pending_ = false;
@@ -273,6 +293,7 @@ void AcuCore::follow_fault_reset(std::int64_t now_ns) noexcept {
   }
   if (now_ns - reset_since_ns_ > 4 * config_.canopen.drive.state_timeout_ns) {
     reset_pending_ = false;
+    reset_enable_due_ = false;
     if (*reset_failure_ == '\0') reset_failure_ = "drives did not reach operation enabled";
     // The reset enabled drives that the reaction had stopped: stop them again.
     const Reaction again = applied_reaction_;
@@ -281,13 +302,30 @@ void AcuCore::follow_fault_reset(std::int64_t now_ns) noexcept {
   }
 }
 
+void AcuCore::watch_foreign_rpdos() noexcept {
+  const std::uint64_t frames = master_.foreign_rpdos().frames;
+  if (frames == foreign_frames_seen_) return;
+  foreign_frames_seen_ = frames;
+  acu_faults_ |= kFaultForeignRpdo;
+  if (reset_pending_) {
+    // The other master is back: no reset while it commands the drives.
+    reset_pending_ = false;
+    reset_enable_due_ = false;
+    reset_failure_ = "another node sent on the drives' RPDO COB-IDs";
+    applied_reaction_ = Reaction::kNone;  // the reset enabled drives: apply the reaction again
+  }
+}
+
 void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept {
   ++counters_.cycles;
   target_sent_ = {};
   read_inputs();
-  if (!inputs_were_complete_ && master_.state() == canopen::MasterState::kOperational) {
+  // Isolated drives (a second master) send no TPDOs: that is the reaction, not a timeout.
+  if (!inputs_were_complete_ && master_.state() == canopen::MasterState::kOperational &&
+      !master_.drives_isolated()) {
     ++counters_.input_timeouts;
   }
+  watch_foreign_rpdos();
   follow_network(now_ns, out);
 
   if (shutdown_requested_ || master_.state() != canopen::MasterState::kOperational) {
@@ -313,18 +351,17 @@ void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept
     law_.step(inputs_, outputs_);
   }
   // Every operational cycle, drives on or off: a fault in standby blocks the next enable.
-  Reaction reaction = supervise();
+  (void)supervise();
   if (law_running_ && !stopping_ && !reset_pending_ && !master_.all_drives_enabled()) {
     acu_faults_ |= kFaultDriveNotEnabled;  // a drive left operation enabled by itself
   }
-  if (reset_pending_) {
-    follow_fault_reset(now_ns);
-    reaction = supervisor_.reaction();
+  if (reset_pending_) follow_fault_reset(now_ns);
+  const Reaction effective = reaction();
+  if ((acu_faults_ & kFaultForeignRpdo) != 0 && !reset_pending_) {
+    // Another master commands the drives: disable voltage at once, then NMT stop to the drive
+    // nodes (docs/decisions.md).
+    master_.isolate_drives(now_ns);
   }
-  // A drive that will not run stops the others: no motion on two legs of three.
-  const Reaction effective = (acu_faults_ & kFaultDriveNotEnabled) != 0
-                                 ? std::max(reaction, Reaction::kQuickStop)
-                                 : reaction;
 
   if (effective != Reaction::kNone) {
     if (phase_ != AcuPhase::kFault) {

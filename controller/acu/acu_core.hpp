@@ -36,6 +36,9 @@ struct AcuCounters {
   std::uint64_t startup_attempts = 0;
 };
 
+/// A fault reset is refused while another node sent on the drives' RPDO COB-IDs this recently.
+inline constexpr std::int64_t kForeignRpdoQuietNs = 1'000'000'000;
+
 class AcuCore {
  public:
   /// Throws std::invalid_argument for a configuration validate() rejects.
@@ -67,7 +70,9 @@ class AcuCore {
   AcuPhase phase() const noexcept { return phase_; }
   /// AcuStatus.faults: the supervisor's latched faults and the ACU's own bits.
   std::uint32_t faults() const noexcept { return supervisor_.active_faults() | acu_faults_; }
-  Reaction reaction() const noexcept { return supervisor_.reaction(); }
+  /// The reaction in force: the supervisor's, raised by the ACU's own faults (a drive not
+  /// enabled: quick stop; another master on the drives' RPDOs: disable).
+  Reaction reaction() const noexcept;
   ControlMode mode() const noexcept { return law_.mode(); }
   std::int64_t sync_ns() const noexcept { return sync_ns_; }
   const ControlInputs& inputs() const noexcept { return inputs_; }
@@ -90,6 +95,7 @@ class AcuCore {
   void follow_network(std::int64_t now_ns, canopen::FrameOutput& out) noexcept;
   Reaction supervise() noexcept;
   void follow_fault_reset(std::int64_t now_ns) noexcept;
+  void watch_foreign_rpdos() noexcept;
   void react(Reaction reaction, std::int64_t now_ns) noexcept;
   void run_stopping(std::int64_t now_ns) noexcept;
   bool begin_enable(std::int64_t now_ns) noexcept;
@@ -116,6 +122,8 @@ class AcuCore {
   bool reset_pending_ = false;  ///< fault reset: drives being reset and enabled, then supervisor
   std::int64_t reset_since_ns_ = 0;
   const char* reset_failure_ = "";  ///< why the last fault reset did not clear the faults
+  bool reset_enable_due_ = false;   ///< fault reset: enable once the isolated drives rejoined
+  std::uint64_t foreign_frames_seen_ = 0;
   Reaction applied_reaction_ = Reaction::kNone;  ///< what was done to the drives in this fault
   std::uint32_t acu_faults_ = 0;
 

@@ -55,14 +55,15 @@ const char* to_string(LoopEnd end) noexcept {
 }
 
 AcuLoop::AcuLoop(AcuCore& core, can::Bus& bus, AcuDds* dds, AcuCommandRing* commands,
-                 LoopSnapshot* snapshot, StopPredicate stop_requested)
+                 LoopSnapshot* snapshot, StopPredicate stop_requested, FaultEventRing* fault_events)
     : core_(core),
       bus_(bus),
       dds_(dds),
       commands_(commands),
       snapshot_(snapshot),
       stop_requested_(stop_requested),
-      out_(bus),
+      fault_events_(fault_events),
+      out_(bus, 0),
       timing_(core.config().loop.cycle_ns) {
   if (mutant_active(Mutant::kPagePerCycle)) {
     void* page =
@@ -77,6 +78,7 @@ AcuLoop::~AcuLoop() {
 
 void AcuLoop::on_frame(const can::TimedFrame& f) noexcept {
   if (f.own) {
+    out_.on_own_frame(f);  // frees its place: the next frame may go
     // Our SYNC as the bus carried it, if it belongs to this cycle (a SYNC held past the next
     // wake-up is that cycle's no longer).
     if (f.frame.id == can::kIdSync && f.t_ns >= cycle_woke_ns_ &&
@@ -85,14 +87,32 @@ void AcuLoop::on_frame(const can::TimedFrame& f) noexcept {
     }
     return;
   }
+  out_.on_other_frame(f);
   ++counters_.rx_frames;
   core_.on_frame(f, out_);
+}
+
+can::BusStatus AcuLoop::receive(can::TimedFrame& f, std::int64_t deadline_ns) noexcept {
+  for (;;) {
+    // While frames wait for an echo, the bus must wake us for it.
+    if (echo_wake_ != nullptr && out_.blocked() != echo_wake_on_) {
+      echo_wake_on_ = out_.blocked();
+      echo_wake_(echo_wake_context_, echo_wake_on_);
+    }
+    const std::int64_t until = std::min(deadline_ns, out_.next_timeout_ns());
+    const can::BusStatus st = bus_.receive(f, until);
+    if (st == can::BusStatus::kTimeout && until < deadline_ns) {
+      out_.poll();  // an echo overdue: the frame is taken as lost, the next one goes
+      continue;
+    }
+    return st;
+  }
 }
 
 bool AcuLoop::wait_until(std::int64_t deadline_ns) noexcept {
   can::TimedFrame f;
   for (;;) {
-    const can::BusStatus st = bus_.receive(f, deadline_ns);
+    const can::BusStatus st = receive(f, deadline_ns);
     if (st == can::BusStatus::kOk) {
       on_frame(f);
       continue;
@@ -106,7 +126,7 @@ bool AcuLoop::wait_until(std::int64_t deadline_ns) noexcept {
 void AcuLoop::wait_for_inputs(std::int64_t window_end_ns) noexcept {
   can::TimedFrame f;
   while (!core_.inputs_complete() || (sync_echo_ && counters_.sync_bus_ns == 0)) {
-    const can::BusStatus st = bus_.receive(f, window_end_ns);
+    const can::BusStatus st = receive(f, window_end_ns);
     if (st != can::BusStatus::kOk) {
       if (st != can::BusStatus::kTimeout) last_status_ = st;
       return;
@@ -149,25 +169,57 @@ void AcuLoop::apply_due_commands() noexcept {
   }
 }
 
+void AcuLoop::supervise_sync(std::int64_t deadline_ns, bool sync_sent) noexcept {
+  // Only with the echo is the SYNC's time on the bus known; a cycle without a SYNC (start-up
+  // failed, shut down) has none to be late.
+  if (!sync_echo_ || !sync_sent) return;
+  const std::int64_t bus_ns = counters_.sync_bus_ns;
+  if (bus_ns != 0 && bus_ns - deadline_ns <= kSyncLateNs) return;
+  ++counters_.sync_late;
+  if (fault_events_ != nullptr) {
+    fault_watch_.sync_late(core_.sync_ns(), counters_.cycle,
+                           bus_ns == 0 ? -1 : bus_ns - deadline_ns, counters_.sync_late,
+                           *fault_events_);
+  }
+}
+
 void AcuLoop::publish(const CycleFigures& figures) noexcept {
   if (snapshot_ != nullptr) {
     snapshot_->store(core_.phase(), core_.sync_ns(), core_.outputs().commanded.boresight,
                      core_.faults());
   }
+  if (fault_events_ != nullptr) fault_watch_.after_cycle(core_, counters_.cycle, *fault_events_);
   if (dds_ == nullptr) return;
-  counters_.tx_frames = out_.sent();
-  counters_.tx_failed = out_.failed();
+  const TransmitterCounters& tx = out_.counters();
+  counters_.tx_frames = tx.sent;
+  counters_.tx_failed = tx.failed;
+  counters_.tx_superseded = tx.superseded;
+  counters_.tx_aborted = tx.aborted;
+  counters_.tx_echo_lost = tx.echo_lost;
+  counters_.tx_waiting = static_cast<std::uint32_t>(out_.waiting());
   fill_telemetry(core_, figures, counters_, telemetry_);
   if (!dds_->publish_telemetry(telemetry_)) ++counters_.telemetry_dropped;
   const std::uint8_t state = telemetry_.state;
-  if (state != last_state_ || telemetry_.faults != last_faults_ || telemetry_.mode != last_mode_) {
-    fill_status(core_, counters_.cycle, status_);
+  // A late SYNC shows in the status at once the first time, then at most once a second.
+  const bool sync_late_news = counters_.sync_late != last_sync_late_ &&
+                              (last_sync_late_ == 0 || core_.sync_ns() - status_sync_late_ns_ >=
+                                                           FaultWatch::kSyncLateLogEveryNs);
+  if (state != last_state_ || telemetry_.faults != last_faults_ || telemetry_.mode != last_mode_ ||
+      sync_late_news) {
+    fill_status(core_, counters_, status_);
     if (dds_->publish_status(status_)) {
       last_state_ = state;
       last_faults_ = telemetry_.faults;
       last_mode_ = telemetry_.mode;
+      if (counters_.sync_late != last_sync_late_) status_sync_late_ns_ = core_.sync_ns();
+      last_sync_late_ = counters_.sync_late;
     }
   }
+}
+
+LoopEnd AcuLoop::finish(LoopEnd end) noexcept {
+  out_.flush();  // the shutdown's last frames (NMT) must not stay behind in our queue
+  return end;
 }
 
 LoopEnd AcuLoop::run(std::int64_t duration_ns) {
@@ -183,9 +235,11 @@ LoopEnd AcuLoop::run(std::int64_t duration_ns) {
   std::int64_t deadline = start_ns + cycle_ns;
   for (;;) {
     if (!wait_until(deadline)) {
-      return last_status_ == can::BusStatus::kClosed ? LoopEnd::kBusClosed : LoopEnd::kBusError;
+      return finish(last_status_ == can::BusStatus::kClosed ? LoopEnd::kBusClosed
+                                                            : LoopEnd::kBusError);
     }
     const std::int64_t woke = clock.now_ns();
+    out_.poll();  // what the bus refused as full, echoes overdue
     // Deadlines already gone by are skipped, not run back to back.
     if (woke >= deadline + cycle_ns) {
       const std::int64_t skipped = (woke - deadline) / cycle_ns;
@@ -206,7 +260,9 @@ LoopEnd AcuLoop::run(std::int64_t duration_ns) {
 
     cycle_woke_ns_ = woke;
     counters_.sync_bus_ns = 0;  // until its echo comes back
+    const std::uint64_t syncs_before = core_.master().sync().sent();
     core_.begin_cycle(woke, out_);
+    const bool sync_sent = core_.master().sync().sent() != syncs_before;
     wait_for_inputs(deadline + window_ns);
     const clockid_t compute_clock =
         compute_clock_ == ComputeClock::kThreadCpu ? CLOCK_THREAD_CPUTIME_ID : CLOCK_MONOTONIC;
@@ -242,12 +298,13 @@ LoopEnd AcuLoop::run(std::int64_t duration_ns) {
     s.compute_end_ns = clock.now_ns();
     const CycleFigures figures = timing_.add(s);
     if (figures.overrun) ++counters_.overruns;
+    supervise_sync(deadline, sync_sent);
     publish(figures);
     ++counters_.cycle;
     if (hook_ != nullptr) hook_(hook_context_, core_);
 
-    if (core_.shut_down()) return end_time_reached ? LoopEnd::kEndTime : LoopEnd::kShutDown;
-    if (woke >= shutdown_deadline_ns) return LoopEnd::kShutdownTimeout;
+    if (core_.shut_down()) return finish(end_time_reached ? LoopEnd::kEndTime : LoopEnd::kShutDown);
+    if (woke >= shutdown_deadline_ns) return finish(LoopEnd::kShutdownTimeout);
     // Mutant relative-deadline: each cycle scheduled from its wake-up, so every wake-up's
     // latency adds to the period.
     if (mutant_active(Mutant::kRelativeDeadline)) deadline = woke;

@@ -5,7 +5,10 @@
 //   deadline t_k ── SYNC ── drive TPDOs (≤ input window) ── compute ── RPDOs ── … ── t_k+1
 //
 // A cycle that ends after the next deadline is an overrun; deadlines already past are skipped
-// (counted), never caught up in a burst. Nothing in run() allocates after the first cycle.
+// (counted), never caught up in a burst. The core's frames go out through a BusTransmitter, in
+// CAN priority order. A SYNC on the bus more than kSyncLateNs after its deadline, or not at all
+// within its cycle, is a late SYNC (counted, logged). Nothing in run() allocates after the first
+// cycle.
 #pragma once
 
 #include <array>
@@ -14,6 +17,8 @@
 #include "can_frames/bus/bus.hpp"
 #include "controller/acu/acu_core.hpp"
 #include "controller/acu/acu_dds.hpp"
+#include "controller/acu/bus_transmitter.hpp"
+#include "controller/acu/fault_events.hpp"
 #include "controller/acu/telemetry_fill.hpp"
 #include "controller/realtime/cycle_timing.hpp"
 
@@ -28,34 +33,20 @@ enum class LoopEnd : std::uint8_t {
 };
 const char* to_string(LoopEnd end) noexcept;
 
-/// The core's frames to the bus; a refused frame is counted, never retried here.
-class BusFrameOutput final : public canopen::FrameOutput {
- public:
-  explicit BusFrameOutput(can::Bus& bus) noexcept : bus_(bus) {}
-  bool send(const can::CanFrame& frame) noexcept override {
-    if (bus_.send(frame) == can::BusStatus::kOk) {
-      ++sent_;
-      return true;
-    }
-    ++failed_;
-    return false;
-  }
-  std::uint64_t sent() const noexcept { return sent_; }
-  std::uint64_t failed() const noexcept { return failed_; }
-
- private:
-  can::Bus& bus_;
-  std::uint64_t sent_ = 0, failed_ = 0;
-};
-
 /// Tells the loop to stop (SIGTERM); polled once per cycle.
 using StopPredicate = bool (*)() noexcept;
 
+/// TIM-1 (docs/requirements.md): the SYNC period within ±1 ms of 10 ms. A SYNC whose end of
+/// transmission is later than this after its deadline is late.
+inline constexpr std::int64_t kSyncLateNs = 1'000'000;
+
 class AcuLoop {
  public:
-  /// `dds` and `commands` may be null (no DDS). The loop thread is the caller of run().
+  /// `dds`, `commands` and `fault_events` may be null (no DDS, no fault log). The loop thread
+  /// is the caller of run().
   AcuLoop(AcuCore& core, can::Bus& bus, AcuDds* dds, AcuCommandRing* commands,
-          LoopSnapshot* snapshot, StopPredicate stop_requested);
+          LoopSnapshot* snapshot, StopPredicate stop_requested,
+          FaultEventRing* fault_events = nullptr);
 
   /// Runs until a stop request (then shuts the network down), the bus closing, or
   /// `duration_ns` after the start on the bus clock (kNever: no end).
@@ -75,10 +66,24 @@ class AcuLoop {
   enum class ComputeClock { kMonotonic, kThreadCpu };
   void set_compute_clock(ComputeClock clock) noexcept { compute_clock_ = clock; }
 
-  /// The bus echoes our frames (BusOptions::receive_own_frames): the input window also waits
-  /// for the SYNC's echo, so that the cycle's telemetry carries the SYNC's bus time even when
-  /// the drives answered before the echo was read.
-  void set_sync_echo(bool on) noexcept { sync_echo_ = on; }
+  /// The bus echoes our frames (BusOptions::receive_own_frames): the transmitter keeps
+  /// `tx_window` frames unconfirmed on the bus at most, the next going out on an echo; the input
+  /// window also waits for the SYNC's echo, so that the cycle's telemetry carries the SYNC's bus
+  /// time even when the drives answered before the echo was read; late SYNCs are counted.
+  /// Before run() only.
+  void set_own_frame_echo(bool on, std::size_t tx_window = 1) noexcept {
+    sync_echo_ = on;
+    out_.set_window(on ? tx_window : 0);
+  }
+
+  /// Called with true when frames wait for an echo to go out, false when none do: a bus whose
+  /// receive wakes only for some frames (the built-in bus's wake filters in virtual time) must
+  /// then wake for our own echoes too. May be null.
+  void set_echo_wake(void (*wake)(void*, bool), void* context) noexcept {
+    echo_wake_ = wake;
+    echo_wake_context_ = context;
+  }
+  const BusTransmitter& transmitter() const noexcept { return out_; }
 
   /// Called once after each cycle's work (tests: the allocation check). May be null.
   void set_cycle_hook(void (*hook)(void*, const AcuCore&), void* context) noexcept {
@@ -87,13 +92,17 @@ class AcuLoop {
   }
 
  private:
+  /// The bus's receive, woken also for the transmitter's timeouts.
+  can::BusStatus receive(can::TimedFrame& out, std::int64_t deadline_ns) noexcept;
   bool wait_until(std::int64_t deadline_ns) noexcept;  ///< false: the bus ended
   /// Others' frames to the core; our own echoes (receive_own_frames) give the SYNC's bus time.
   void on_frame(const can::TimedFrame& frame) noexcept;
   void wait_for_inputs(std::int64_t window_end_ns) noexcept;
   void take_commands() noexcept;
   void apply_due_commands() noexcept;
+  void supervise_sync(std::int64_t deadline_ns, bool sync_sent) noexcept;
   void publish(const CycleFigures& figures) noexcept;
+  LoopEnd finish(LoopEnd end) noexcept;
 
   AcuCore& core_;
   can::Bus& bus_;
@@ -101,7 +110,9 @@ class AcuLoop {
   AcuCommandRing* commands_;
   LoopSnapshot* snapshot_;
   StopPredicate stop_requested_;
-  BusFrameOutput out_;
+  FaultEventRing* fault_events_;
+  BusTransmitter out_;
+  FaultWatch fault_watch_;
   CycleTiming timing_;
   LoopCounters counters_;
   can::BusStatus last_status_ = can::BusStatus::kOk;
@@ -115,11 +126,16 @@ class AcuLoop {
   std::uint8_t last_state_ = 0xFF;
   std::uint32_t last_faults_ = 0xFFFFFFFF;
   std::uint8_t last_mode_ = 0xFF;
+  std::uint64_t last_sync_late_ = 0;
+  std::int64_t status_sync_late_ns_ = 0;  ///< status last republished for a late SYNC
   void (*hook_)(void*, const AcuCore&) = nullptr;
   void* hook_context_ = nullptr;
   ComputeClock compute_clock_ = ComputeClock::kMonotonic;
   std::int64_t cycle_woke_ns_ = 0;
   bool sync_echo_ = false;
+  void (*echo_wake_)(void*, bool) = nullptr;
+  void* echo_wake_context_ = nullptr;
+  bool echo_wake_on_ = false;
   unsigned char* mutant_page_ = nullptr;  ///< mutant page-per-cycle only
 };
 

@@ -57,6 +57,7 @@ void fault_mask_text(std::uint32_t mask, char* out, std::size_t size) noexcept {
   }
   if (mask & kFaultStartupFailed) append("startup_failed");
   if (mask & kFaultDriveNotEnabled) append("drive_not_enabled");
+  if (mask & kFaultForeignRpdo) append("foreign_rpdo");
 }
 
 }  // namespace zenith::ctl

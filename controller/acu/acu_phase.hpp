@@ -27,6 +27,8 @@ AcuState validation_state(AcuPhase phase) noexcept;
 inline constexpr std::uint32_t kFaultStartupFailed = 1u << 8;  ///< network start-up failed
 /// A drive left operation enabled without being asked, or its enable sequence failed.
 inline constexpr std::uint32_t kFaultDriveNotEnabled = 1u << 9;
+/// Another node sent on the drives' RPDO COB-IDs: a second master (canopen::ForeignRpdos).
+inline constexpr std::uint32_t kFaultForeignRpdo = 1u << 10;
 
 /// Names of the bits of an AcuStatus.faults mask, comma-separated, into `out` (truncated).
 void fault_mask_text(std::uint32_t mask, char* out, std::size_t size) noexcept;

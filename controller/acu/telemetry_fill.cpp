@@ -29,7 +29,7 @@ static_assert(static_cast<int>(TrajectoryKind::kHold) == 0 &&
               static_cast<int>(TrajectoryKind::kStow) == 2 &&
               static_cast<int>(TrajectoryKind::kProgramTrack) == 3);
 static_assert(kFaultStartupFailed == 1u << 8 && kFaultDriveNotEnabled == 1u << 9 &&
-              kFaultCount == 8);
+              kFaultForeignRpdo == 1u << 10 && kFaultCount == 8);
 
 void put3(double (&dst)[3], const Vec3& v) noexcept {
   for (int i = 0; i < 3; ++i) dst[i] = v[i];
@@ -127,11 +127,20 @@ void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopC
   t.sync_bus_ns = counters.sync_bus_ns;
   t.commands_applied = core.counters().commands_applied;
   t.events = master.events().total();
+  t.sync_late = counters.sync_late;
+  t.foreign_rpdo_frames = master.foreign_rpdos().frames;
+  t.foreign_rpdo_cob_id = master.foreign_rpdos().last_cob_id;
+  t.tx_waiting = counters.tx_waiting;
+  t.tx_superseded = counters.tx_superseded;
+  t.tx_aborted = counters.tx_aborted;
+  t.tx_echo_lost = counters.tx_echo_lost;
 }
 
-void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& s) noexcept {
+void fill_status(const AcuCore& core, const LoopCounters& counters, AcuStatusSample& s) noexcept {
   s.t_ns = core.sync_ns();
-  s.cycle = cycle;
+  s.cycle = counters.cycle;
+  s.sync_late = counters.sync_late;
+  s.foreign_rpdo_cob_id = core.master().foreign_rpdos().last_cob_id;
   s.state = phase_code(core.phase());
   s.mode = core.mode() == ControlMode::kJoint ? 0 : 1;
   s.faults = core.faults();
@@ -141,9 +150,17 @@ void fill_status(const AcuCore& core, std::uint64_t cycle, AcuStatusSample& s) n
   const std::string_view phase = to_string(core.phase());
   const char* reset = core.last_reset_failure();
   // format_to_n writes into the fixed array (no allocation) and truncates.
+  const auto& foreign = core.master().foreign_rpdos();
+  char other[64] = "";
+  if ((s.faults & kFaultForeignRpdo) != 0) {
+    const auto o = fmt::format_to_n(other, sizeof(other) - 1,
+                                    "; another node on RPDO COB-ID 0x{:03X} ({} frames)",
+                                    foreign.last_cob_id, foreign.frames);
+    *o.out = '\0';
+  }
   const auto r =
-      fmt::format_to_n(s.detail, sizeof(s.detail) - 1, "{}{}{}{}{}", phase, names[0] ? ": " : "",
-                       names, reset[0] ? "; reset refused: " : "", reset);
+      fmt::format_to_n(s.detail, sizeof(s.detail) - 1, "{}{}{}{}{}{}", phase, names[0] ? ": " : "",
+                       names, other, reset[0] ? "; reset refused: " : "", reset);
   *r.out = '\0';
 }
 

@@ -3,7 +3,7 @@
 //
 //   zenith-acu --bus URI [--config FILE] [--dds-domain N | --no-dds] [--wait-for-readers N]
 //              [--rt-priority P] [--cpus LIST] [--no-lock-memory] [--mode joint|workspace]
-//              [--duration-s S] [--check-config] [--quiet]
+//              [--duration-s S] [--tx-window N] [--check-config] [--quiet]
 //
 // Exit status: 0 after a stop request (drives disabled), the end of --duration-s or the bus
 // closing; 1 when the bus failed or the drives could not be shut down in time; 2 for bad
@@ -27,6 +27,7 @@
 #include "controller/acu/acu_core.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "controller/acu/acu_loop.hpp"
+#include "controller/acu/fault_log.hpp"
 #include "controller/config/acu_config.hpp"
 #include "controller/mutation/mutant.hpp"
 #include "controller/realtime/realtime_setup.hpp"
@@ -56,6 +57,25 @@ std::vector<can::CanFilter> wake_filters(const can::NodeMap& nodes) {
     }
   }
   return f;
+}
+
+// The loop's own frames as they come back (NMT, SYNC, the drives' RPDO1, SDO requests): in
+// virtual time they wake the loop only while frames wait for an echo to go out.
+std::vector<can::CanFilter> own_frame_filters(const can::NodeMap& nodes) {
+  std::vector<can::CanFilter> f = {{0x000, 0x7FF}, {0x080, 0x7FF}};
+  for (const auto n : nodes.drive_nodes) f.push_back({0x200u + n, 0x7FF});
+  f.push_back({0x600, 0x780});  // SDO requests to any node
+  return f;
+}
+
+struct EchoWake {
+  can::sim::SimBus* bus = nullptr;
+  std::vector<can::CanFilter> quiet, with_echoes;
+};
+
+void set_echo_wake(void* context, bool on) noexcept {
+  auto& w = *static_cast<EchoWake*>(context);
+  (void)w.bus->set_wake_filters(on ? w.with_echoes : w.quiet);
 }
 
 void print_setup(const ctl::AcuConfig& c, const std::string& uri, std::optional<int> domain) {
@@ -97,14 +117,17 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
   std::fprintf(stderr,
                "zenith-acu: %s after %llu cycles (%llu overruns, %llu skipped), state %s; "
                "compute p50 %.1f us p99 %.1f us max %.1f us; wake latency p99 %.1f us max %.1f "
-               "us; %llu input timeouts; %llu telemetry samples dropped\n",
+               "us; %llu input timeouts; %llu telemetry samples dropped; %llu late SYNCs; %llu "
+               "frames of another node on the drives' RPDOs\n",
                to_string(end), static_cast<unsigned long long>(loop.counters().cycle),
                static_cast<unsigned long long>(t.overruns),
                static_cast<unsigned long long>(t.skipped), to_string(core.phase()).data(),
                us(t.compute.p50_ns), us(t.compute.p99_ns), us(t.compute.max_ns),
                us(t.wake_latency.p99_ns), us(t.wake_latency.max_ns),
                static_cast<unsigned long long>(core.counters().input_timeouts),
-               static_cast<unsigned long long>(loop.counters().telemetry_dropped));
+               static_cast<unsigned long long>(loop.counters().telemetry_dropped),
+               static_cast<unsigned long long>(loop.counters().sync_late),
+               static_cast<unsigned long long>(core.master().foreign_rpdos().frames));
   if (dds != nullptr) {
     const auto s = dds->stats();
     std::fprintf(stderr, "zenith-acu: DDS: %llu telemetry written, %llu commands (%llu rejected)\n",
@@ -132,6 +155,7 @@ int main(int argc, char** argv) {
   std::optional<std::vector<int>> cpus;
   double duration_s = 0.0;
   std::size_t dds_batch = 1;
+  std::size_t tx_window = 1;
   app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
   app.add_option("--config", config_path, "ACU configuration (YAML, docs/acu-config.md)");
   app.add_option("--dds-domain", dds_domain, "DDS domain of commands and telemetry (0..232)")
@@ -141,6 +165,11 @@ int main(int argc, char** argv) {
                  "telemetry samples handed to DDS together (default 1: each at once; the bench "
                  "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
       ->check(CLI::Range(1, 1000));
+  app.add_option("--tx-window", tx_window,
+                 "frames the ACU keeps on the bus unconfirmed by their echo (default 1: a SYNC "
+                 "waits behind at most one frame; 0: every frame to the bus at once, in the "
+                 "order sent, as a FIFO)")
+      ->check(CLI::Range(0, static_cast<int>(ctl::BusTransmitter::kMaxWindow)));
   app.add_option("--wait-for-readers", wait_readers,
                  "before starting, wait up to 20 s for this many telemetry readers")
       ->check(CLI::NonNegativeNumber);
@@ -206,10 +235,19 @@ int main(int argc, char** argv) {
     options.client_name = "acu";
     options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
     const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
+    EchoWake echo_wake;
     if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
-      const auto wake = wake_filters(config.canopen.can.nodes);
-      sim->set_wake_filters(wake);
+      echo_wake.bus = sim;
+      echo_wake.quiet = wake_filters(config.canopen.can.nodes);
+      echo_wake.with_echoes = echo_wake.quiet;
+      for (const auto& f : own_frame_filters(config.canopen.can.nodes)) {
+        echo_wake.with_echoes.push_back(f);
+      }
+      sim->set_wake_filters(echo_wake.quiet);
     }
+    // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
+    ctl::FaultEventRing fault_events;
+    ctl::FaultLog fault_log(fault_events, stderr);
 
     ctl::AcuCommandRing commands;
     ctl::LoopSnapshot snapshot;
@@ -241,8 +279,11 @@ int main(int argc, char** argv) {
     if (!quiet) std::fprintf(stderr, "zenith-acu: loop thread: %s\n", report.summary().c_str());
 
     ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
-                      &stop_requested);
-    loop.set_sync_echo(options.receive_own_frames);
+                      &stop_requested, &fault_events);
+    loop.set_own_frame_echo(options.receive_own_frames, tx_window);
+    if (echo_wake.bus != nullptr && echo_wake.bus->virtual_time()) {
+      loop.set_echo_wake(&set_echo_wake, &echo_wake);
+    }
     if (const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
         sim != nullptr && sim->virtual_time()) {
       loop.set_compute_clock(ctl::AcuLoop::ComputeClock::kThreadCpu);
@@ -252,6 +293,7 @@ int main(int argc, char** argv) {
     if (dds && !dds->flush(std::chrono::seconds(2)) && !quiet) {
       std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
     }
+    fault_log.stop();  // its last lines before the summary
     if (!quiet) print_summary(loop, core, end, dds.get());
     switch (end) {
       case ctl::LoopEnd::kShutDown:

@@ -92,6 +92,7 @@ bool CanopenMaster::start(std::int64_t now_ns, FrameOutput& out) noexcept {
   sync_.restart();
   unexpected_state_ = {};
   fault_reacted_ = false;
+  isolated_ = nmt_stop_sent_ = nmt_start_due_ = false;
   state_ = MasterState::kStartingUp;
   startup_.begin(now_ns, o);
   return true;
@@ -153,6 +154,9 @@ void CanopenMaster::on_frame(const can::TimedFrame& timed, FrameOutput& out) noe
     case kFcRpdo2:
     case kFcRpdo3:
     case kFcRpdo4:
+      ++counters_.rx_master_ids;
+      on_foreign_rpdo(timed);
+      return;
     case can::kIdSdoClientToServerBase:
       ++counters_.rx_master_ids;
       return;
@@ -220,6 +224,11 @@ void CanopenMaster::on_heartbeat(int slot, const can::TimedFrame& timed,
     }
     return;
   }
+  if (isolated_ && slots_[slot].kind == NodeKind::kDrive) {
+    // Out of operational on purpose; back in (someone started it): stop it again.
+    if (hb.state == can::NmtState::kOperational) nmt_stop_sent_ = false;
+    return;
+  }
   auto& reported = unexpected_state_[static_cast<unsigned>(slot)];
   if (hb.state == can::NmtState::kOperational) {
     reported = false;
@@ -229,6 +238,24 @@ void CanopenMaster::on_heartbeat(int slot, const can::TimedFrame& timed,
                  static_cast<std::uint32_t>(hb.state),
                  static_cast<std::int64_t>(can::NmtState::kOperational));
   }
+}
+
+void CanopenMaster::on_foreign_rpdo(const can::TimedFrame& timed) noexcept {
+  const int slot = slots_.slot_of(can::node_of(timed.frame.id));
+  if (slot < 0 || slots_[slot].kind != NodeKind::kDrive) return;
+  ForeignRpdos& f = foreign_rpdos_;
+  const std::uint32_t cob_id = timed.frame.id;
+  if (f.frames == 0) {
+    f.first_cob_id = cob_id;
+    f.first_t_ns = timed.t_ns;
+  }
+  // One event per identifier change: a flood of them would overwrite the rest of the log.
+  if (f.frames == 0 || cob_id != f.last_cob_id) {
+    events_.push(EventKind::kForeignRpdo, slots_[slot].node_id, timed.t_ns, cob_id);
+  }
+  ++f.frames;
+  f.last_cob_id = cob_id;
+  f.last_t_ns = timed.t_ns;
 }
 
 bool CanopenMaster::node_faulted(int slot) const noexcept {
@@ -245,6 +272,7 @@ bool CanopenMaster::network_fault() const noexcept {
 }
 
 void CanopenMaster::react_to_node_faults(std::int64_t now_ns) noexcept {
+  if (isolated_) return;  // the drives are disabled and stopped already
   int first = -1;
   for (int s = 0; s < kNodeCount && first < 0; ++s) {
     if (node_faulted(s)) first = s;
@@ -280,7 +308,10 @@ void CanopenMaster::cycle(std::int64_t now_ns, FrameOutput& out) noexcept {
     startup_.advance(now_ns, o);
     follow_startup();
   }
-  if (state_ == MasterState::kOperational) react_to_node_faults(now_ns);
+  if (state_ == MasterState::kOperational) {
+    react_to_node_faults(now_ns);
+    send_isolation_nmt(now_ns, o);
+  }
   if (state_ == MasterState::kShuttingDown) {
     shutdown_.advance(now_ns, drives_, pdo_, o);
     if (shutdown_.done()) {
@@ -304,13 +335,46 @@ void CanopenMaster::send_drive_rpdos(std::int64_t now_ns, FrameOutput& out) noex
 }
 
 bool CanopenMaster::enable_drives(std::int64_t now_ns) noexcept {
-  if (state_ != MasterState::kOperational || network_fault()) return false;
+  if (state_ != MasterState::kOperational || isolated_ || nmt_start_due_ || network_fault())
+    return false;
   for (DriveCommander& d : drives_) d.enable(now_ns);
   return true;
 }
 
 void CanopenMaster::disable_drives(std::int64_t now_ns) noexcept {
   for (DriveCommander& d : drives_) d.disable(now_ns);
+}
+
+void CanopenMaster::isolate_drives(std::int64_t now_ns) noexcept {
+  for (DriveCommander& d : drives_) d.disable_at_once(now_ns);
+  if (isolated_) return;
+  isolated_ = true;
+  nmt_stop_sent_ = false;
+  nmt_start_due_ = false;
+  isolated_ns_ = now_ns;
+}
+
+void CanopenMaster::rejoin_drives() noexcept {
+  if (!isolated_) return;
+  isolated_ = false;
+  nmt_start_due_ = true;
+}
+
+void CanopenMaster::send_isolation_nmt(std::int64_t now_ns, FrameOutput& out) noexcept {
+  if (isolated_ && !nmt_stop_sent_ && now_ns > isolated_ns_) {
+    // A cycle after the disable voltage: a drive still enabled would take NMT stop as a lost
+    // connection (0x6007) and fault.
+    nmt_stop_sent_ = true;
+    for (const DriveCommander& d : drives_) {
+      (void)out.send(can::encode(can::NmtFrame{can::NmtCommand::kStop, d.node()}));
+    }
+  }
+  if (nmt_start_due_) {
+    nmt_start_due_ = false;
+    for (const DriveCommander& d : drives_) {
+      (void)out.send(can::encode(can::NmtFrame{can::NmtCommand::kStart, d.node()}));
+    }
+  }
 }
 
 void CanopenMaster::quick_stop_drives(std::int64_t now_ns) noexcept {

@@ -51,10 +51,21 @@ struct MasterCounters {
   std::uint64_t rx_wrong_length = 0;     ///< EMCY, heartbeat or PDO of another length
   std::uint64_t rx_bad_value = 0;        ///< heartbeat with a state CiA 301 does not define
   std::uint64_t rx_master_ids = 0;       ///< NMT, RPDO, SDO request: another master, or an echo
+                                         ///< (RPDOs to our drives also in foreign_rpdos())
   std::uint64_t rx_sync = 0;             ///< SYNC: the plant's in lockstep, else another producer
   std::uint64_t rx_sdo_unsolicited = 0;  ///< SDO answers outside start-up
   std::uint64_t tx_frames = 0;
   std::uint64_t tx_failed = 0;  ///< FrameOutput::send refused
+};
+
+/// Frames on the drives' RPDO COB-IDs (RPDO1..4, 0x200/0x300/0x400/0x500 + drive node) that
+/// reached on_frame. The master is the only producer of those PDOs (CiA 301), and the caller
+/// passes it no frame of its own (the ACU drops its own echoes first): each is another node
+/// commanding the drives, a second master.
+struct ForeignRpdos {
+  std::uint64_t frames = 0;
+  std::uint32_t first_cob_id = 0, last_cob_id = 0;
+  std::int64_t first_t_ns = 0, last_t_ns = 0;
 };
 
 class CanopenMaster {
@@ -79,6 +90,15 @@ class CanopenMaster {
   /// A drive target for the next RPDOs; false unless that drive is enabled (see DriveCommander).
   bool set_target_pu(int leg_index, std::int32_t target_pu, std::int64_t now_ns) noexcept;
   bool set_target_rad(int leg_index, double alpha_rad, std::int64_t now_ns) noexcept;
+  /// Against a second master on the drives' RPDOs: disable voltage to every drive at once, and
+  /// from the next cycle (once that RPDO is out) NMT stop to the drive nodes, so that they
+  /// process nobody's PDO or SDO. NMT stop again whenever a drive reports operational
+  /// meanwhile. enable_drives refuses until rejoin_drives.
+  void isolate_drives(std::int64_t now_ns) noexcept;
+  /// NMT start to the drive nodes at the next cycle; enable_drives works again once their
+  /// heartbeats say operational (network_fault() false).
+  void rejoin_drives() noexcept;
+  bool drives_isolated() const noexcept { return isolated_; }
   /// The RPDO of every drive whose state is known (drive sequences advanced with the latest
   /// statusword), when operational or shutting down; for CycleConfig::rpdos_in_cycle = false.
   void send_drive_rpdos(std::int64_t now_ns, FrameOutput& out) noexcept;
@@ -103,6 +123,7 @@ class CanopenMaster {
   const ShutdownSequence& shutdown_sequence() const noexcept { return shutdown_; }
   const SyncProducer& sync() const noexcept { return sync_; }
   const MasterCounters& counters() const noexcept { return counters_; }
+  const ForeignRpdos& foreign_rpdos() const noexcept { return foreign_rpdos_; }
   EventLog& events() noexcept { return events_; }
   const EventLog& events() const noexcept { return events_; }
 
@@ -113,10 +134,12 @@ class CanopenMaster {
 
  private:
   void on_heartbeat(int slot, const can::TimedFrame& frame, FrameOutput& out) noexcept;
+  void on_foreign_rpdo(const can::TimedFrame& frame) noexcept;
   void follow_startup() noexcept;
   bool node_faulted(int slot) const noexcept;
   void react_to_node_faults(std::int64_t now_ns) noexcept;
   void send_rpdos(std::int64_t now_ns, FrameOutput& out) noexcept;
+  void send_isolation_nmt(std::int64_t now_ns, FrameOutput& out) noexcept;
 
   MasterConfig config_;
   NodeSlots slots_;
@@ -129,9 +152,15 @@ class CanopenMaster {
   ShutdownSequence shutdown_;
   SyncProducer sync_;
   MasterCounters counters_;
+  ForeignRpdos foreign_rpdos_;
   MasterState state_ = MasterState::kIdle;
   std::array<bool, kNodeCount> unexpected_state_{};
   bool fault_reacted_ = false;
+  // isolate_drives / rejoin_drives
+  bool isolated_ = false;
+  bool nmt_stop_sent_ = false;
+  bool nmt_start_due_ = false;
+  std::int64_t isolated_ns_ = 0;
 };
 
 }  // namespace zenith::ctl::canopen

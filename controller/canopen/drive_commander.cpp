@@ -66,10 +66,18 @@ void DriveCommander::disable(std::int64_t now_ns) noexcept {
   enabled_ = false;
   failed_ = false;
   if (goal_ == DriveGoal::kDisabled && (disable_pending_ || power_off())) return;
+  // A disable at once stays so until the next enable.
+  const bool forced = goal_ == DriveGoal::kDisabled && disable_forced_;
   goal_ = DriveGoal::kDisabled;
   disable_pending_ = !power_off();
-  disable_forced_ = false;
+  disable_forced_ = forced;
   disable_requested_ns_ = now_ns;
+}
+
+void DriveCommander::disable_at_once(std::int64_t now_ns) noexcept {
+  disable(now_ns);
+  disable_pending_ = !power_off();
+  disable_forced_ = true;
 }
 
 void DriveCommander::quick_stop(std::int64_t) noexcept {

@@ -9,7 +9,8 @@
 //            fault_reset_attempts times. From quick stop active: wait for the drive's own ramp to
 //            end in switch on disabled (quick_stop_wait_ns), then disable voltage.
 //   disable: operation enabled -0x07-> switched on -0x06-> ready to switch on -0x00-> switch on
-//            disabled; disable voltage (0x00) at once after disable_timeout_ns.
+//            disabled; disable voltage (0x00) at once after disable_timeout_ns (or at once
+//            with disable_at_once).
 //   quick stop: 0x02 until the drive is in quick stop active or switch on disabled.
 //
 // Targets: until the drive reports operation enabled the target sent is its position actual;
@@ -55,6 +56,9 @@ class DriveCommander {
   void reset() noexcept;
   void enable(std::int64_t now_ns) noexcept;
   void disable(std::int64_t now_ns) noexcept;
+  /// Disable voltage (0x00) from the next RPDO on, without the graceful steps: every state but
+  /// fault obeys it at once (CiA 402 transitions 7, 9, 10, 12).
+  void disable_at_once(std::int64_t now_ns) noexcept;
   void quick_stop(std::int64_t now_ns) noexcept;
   /// Refuses new targets (shutdown holds the last one).
   void freeze_targets(bool frozen) noexcept { frozen_ = frozen; }

@@ -57,6 +57,8 @@ std::string_view to_string(EventKind kind) noexcept {
       return "shutdown_complete";
     case EventKind::kShutdownForced:
       return "shutdown_forced";
+    case EventKind::kForeignRpdo:
+      return "foreign_rpdo";
   }
   return "unknown";
 }

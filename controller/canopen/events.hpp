@@ -41,6 +41,8 @@ enum class EventKind : std::uint8_t {
   // shutdown
   kShutdownComplete,
   kShutdownForced,  ///< a drive did not confirm switch on disabled in time
+  // other masters
+  kForeignRpdo,  ///< a frame on a drive's RPDO COB-ID not sent by this master; code: COB-ID
 };
 
 std::string_view to_string(EventKind kind) noexcept;

@@ -20,7 +20,8 @@
 //   reaction                        ctl::Reaction (controller/supervision/supervisor.hpp):
 //                                   0 none, 1 hold, 2 quick stop, 3 disable
 //   faults                          bits 0..7 ctl::FaultCode (supervisor.hpp), bit 8 start-up
-//                                   failed, bit 9 drive not enabled (controller/acu/acu_phase.hpp)
+//                                   failed, bit 9 drive not enabled, bit 10 foreign RPDO (another
+//                                   node on a drive's RPDO COB-ID) (controller/acu/acu_phase.hpp)
 //   AcuTelemetry.drive_state[3]     ctl::canopen::DriveState (controller/canopen/cia402.hpp),
 //                                   the CiA 402 state decoded from the statusword:
 //                                   0 unknown (no statusword yet), 1 not ready to switch on,

@@ -5,14 +5,17 @@
 // DDS latency, and runs are repeatable.
 #pragma once
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -22,6 +25,7 @@
 
 #include "acu.h"
 #include "can_frames/sim/daemon_process.hpp"
+#include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_dds.hpp"
 #include "plant/truth/truth_publisher.hpp"
@@ -38,7 +42,9 @@ inline constexpr std::int64_t kS = 1'000'000'000;
 /// A child process; SIGTERM, then SIGKILL, when the object goes.
 class Child {
  public:
-  Child(const std::string& path, std::vector<std::string> args) {
+  /// `stderr_path`: where its stderr goes (appended); empty: this process's.
+  Child(const std::string& path, std::vector<std::string> args,
+        const std::string& stderr_path = {}) {
     args.insert(args.begin(), path);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -48,6 +54,10 @@ class Child {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addclosefrom_np(&actions, 3);
+    if (!stderr_path.empty()) {
+      posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(),
+                                       O_WRONLY | O_CREAT | O_APPEND, 0644);
+    }
     const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error("cannot start " + path);
@@ -94,6 +104,7 @@ struct BenchOptions {
   std::string plant_yaml = "profile: typical\n";
   std::vector<std::string> acu_args;  ///< extra zenith-acu arguments
   std::string acu_yaml;               ///< an ACU config file's text (empty: defaults)
+  bool capture_acu_stderr = false;    ///< into a file (acu_stderr()) instead of the console
 };
 
 class AcuBench {
@@ -148,7 +159,14 @@ class AcuBench {
       args.push_back(dir_ + "/acu.yaml");
     }
     for (const auto& a : options_.acu_args) args.push_back(a);
-    acu_ = std::make_unique<Child>(options_.acu_path, args);
+    acu_ = std::make_unique<Child>(options_.acu_path, args,
+                                   options_.capture_acu_stderr ? dir_ + "/acu.stderr" : "");
+  }
+
+  /// What the ACU wrote to stderr so far (BenchOptions::capture_acu_stderr).
+  std::string acu_stderr() const {
+    std::ifstream in(dir_ + "/acu.stderr");
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 
   /// Signals the ACU and keeps the clock running until it exits; its exit status.
@@ -201,6 +219,45 @@ class AcuBench {
     }
   }
   void run_for(std::int64_t dt_ns) { run_until(now() + dt_ns); }
+
+  /// Sends a frame from the test's own node (another node on the bus), now.
+  void send(const can::CanFrame& frame) {
+    if (keeper_->send(frame) != can::BusStatus::kOk) throw std::runtime_error("send refused");
+  }
+
+  /// Lets virtual time run to t_ns while the test's node floods the bus, as the bench's
+  /// BusFlood does: every millisecond it tops the bus up to `fraction` of its 1 Mbit/s (every
+  /// frame on the bus counted since the flood began) with 8-byte frames of identifier `id`, at
+  /// most 12 at once.
+  void flood_until(std::int64_t t_ns, std::uint32_t id, double fraction) {
+    constexpr std::int64_t kStepNs = kMs;
+    constexpr int kMaxBurst = 12;
+    can::CanFrame flood{};
+    flood.id = id;
+    flood.len = 8;
+    const int flood_bits = can::sim::frame_bits(flood);
+    const std::int64_t t0 = now();
+    std::int64_t bits = 0;
+    std::uint8_t counter = 0;
+    for (std::int64_t step = t0; step < t_ns; step += kStepNs) {
+      can::TimedFrame f;
+      for (;;) {
+        const can::BusStatus st = keeper_->receive(f, step);
+        if (st == can::BusStatus::kTimeout) break;
+        if (st != can::BusStatus::kOk) throw std::runtime_error("bus ended");
+        frames_.push_back(f);
+        if (f.t_ns >= t0) bits += can::sim::frame_bits(f.frame);
+      }
+      const double wanted = fraction * 1e6 * static_cast<double>(step - t0) * 1e-9;
+      const int n = std::clamp(static_cast<int>((wanted - static_cast<double>(bits)) / flood_bits),
+                               0, kMaxBurst);
+      for (int i = 0; i < n; ++i) {
+        flood.data[0] = counter++;
+        if (keeper_->send(flood) == can::BusStatus::kOk) bits += flood_bits;
+      }
+    }
+    run_until(t_ns);
+  }
 
   /// Sends a command (the clock is held meanwhile) and waits for its first acknowledgement.
   zenith_acu_AcuCommandAck command(std::uint8_t kind, std::int64_t at_ns, double az_deg = 0,

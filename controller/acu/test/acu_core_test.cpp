@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "can_frames/frames/nmt.hpp"
+#include "can_frames/frames/pdo.hpp"
 #include "controller/acu/test/in_process_plant.hpp"
 #include "controller/config/acu_config.hpp"
 #include "controller/control/site_frame.hpp"
@@ -427,6 +429,52 @@ TEST(AcuCoreFaults, StopDuringAFaultDisablesAndKeepsItLatched) {
   ASSERT_GE(cycles_until(b, AcuPhase::kHolding, 2 * kCyclesPerSecond), 0)
       << "reset: " << b.core.last_reset_failure();
   EXPECT_TRUE(b.all_plant_drives(DriveState::kOperationEnabled));
+}
+
+// ---- 6b. another master ----------------------------------------------------------------------
+
+/// A frame on drive 1's RPDO1 COB-ID (0x201) that the core did not send, to the drives and the
+/// core alike, as another node on the bus: enable operation with a target 30° away.
+void foreign_rpdo(Bench& b) {
+  const auto& scaling = b.core.config().canopen.can.drive;
+  const std::int32_t far_pu =
+      can::drive_rad_to_pu(scaling, b.core.inputs().alpha_actual_rad[0] + deg_to_rad(30.0));
+  const can::CanFrame f = can::encode(can::DriveCommand{1, 0x0F, far_pu});
+  (void)b.plant.core_output().send(f);
+  b.core.on_frame({f, b.plant.now(), false}, b.plant.core_output());
+}
+
+TEST(AcuCoreFaults, ForeignRpdoDisablesStopsTheDriveNodesAndBlocksTheResetWhileHeard) {
+  Bench b;
+  b.boot_to_holding();
+  b.plant.core_allocations = 0;
+  foreign_rpdo(b);
+  b.plant.cycle();
+  ASSERT_EQ(b.core.phase(), AcuPhase::kFault);
+  EXPECT_NE(b.core.faults() & kFaultForeignRpdo, 0u);
+  EXPECT_EQ(b.core.reaction(), Reaction::kDisable);
+  EXPECT_EQ(b.core.master().foreign_rpdos().last_cob_id, 0x201u);
+  EXPECT_TRUE(b.core.master().drives_isolated());
+  b.plant.cycles(5);
+  for (int leg = 0; leg < 3; ++leg) {
+    EXPECT_EQ(b.plant.drive(leg).drive_state(), DriveState::kSwitchOnDisabled) << "leg " << leg;
+    EXPECT_EQ(b.plant.drive(leg).nmt_state(), can::NmtState::kStopped) << "leg " << leg;
+  }
+  // Still heard: no reset.
+  foreign_rpdo(b);
+  const CommandResult early = b.execute(LoopAction::kFaultReset);
+  EXPECT_EQ(early.outcome, CommandOutcome::kRefused);
+  EXPECT_NE(std::string_view(early.reason).find("RPDO"), std::string_view::npos) << early.reason;
+  EXPECT_EQ(b.core.counters().input_timeouts, 0u) << "isolated drives are silent on purpose";
+  // Quiet for a second: the reset starts the drive nodes, enables them and holds.
+  b.plant.cycles(kCyclesPerSecond + 5);
+  ASSERT_EQ(b.execute(LoopAction::kFaultReset).outcome, CommandOutcome::kApplied);
+  ASSERT_GE(cycles_until(b, AcuPhase::kHolding, 2 * kCyclesPerSecond), 0)
+      << "phase " << to_string(b.core.phase()) << ", reset: " << b.core.last_reset_failure();
+  EXPECT_EQ(b.core.faults(), 0u);
+  EXPECT_FALSE(b.core.master().drives_isolated());
+  EXPECT_TRUE(b.all_plant_drives(DriveState::kOperationEnabled));
+  EXPECT_EQ(b.plant.core_allocations, 0) << "the reaction and the recovery allocate";
 }
 
 // ---- 7. shutdown ----------------------------------------------------------------------------
