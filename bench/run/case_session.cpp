@@ -316,6 +316,8 @@ void CaseSession::start_controller() {
     args.push_back("--config");
     args.push_back((options_.dir / "acu.yaml").string());
   }
+  // Before it can match: what matches from here on is the new controller's reader.
+  if (acu_starts_ > 0) commands_.expect_new_reader();
   acu_ = std::make_unique<ChildProcess>(options_.controller_path, args,
                                         options_.dir / "controller.stderr", acu_starts_ > 0);
   acu_killed_ = false;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "bench/run/interrupt.hpp"
 #include "controller/interface/acu_topics.hpp"
@@ -18,8 +19,18 @@ CommandSender::CommandSender(dds::Participant& participant)
             dds::reliable_stream_qos().get()) {}
 
 CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_ns) {
-  if (!dds::wait_for_matches(writer_.get(), 1, std::chrono::seconds(10))) {
-    throw std::runtime_error("the controller reads no commands");
+  const auto match_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    dds_publication_matched_status_t st{};
+    dds_get_publication_matched_status(writer_.get(), &st);
+    if (st.total_count >= readers_needed_ && st.current_count > 0) break;
+    if (interrupted()) throw Interrupted();
+    if (std::chrono::steady_clock::now() > match_deadline) {
+      throw std::runtime_error(st.total_count < readers_needed_ && st.current_count > 0
+                                   ? "the restarted controller reads no commands"
+                                   : "the controller reads no commands");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   zenith_acu_AcuCommand s{};
   s.seq = ++seq_;
@@ -49,6 +60,12 @@ CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_
     }
     acks_.wait(std::chrono::milliseconds(20));
   }
+}
+
+void CommandSender::expect_new_reader() {
+  dds_publication_matched_status_t st{};
+  dds_get_publication_matched_status(writer_.get(), &st);
+  readers_needed_ = st.total_count + 1;
 }
 
 }  // namespace zenith::bench

@@ -30,11 +30,17 @@ class CommandSender {
   /// 10 s, and Interrupted when the bench is interrupted.
   Answer send(const Command& command, std::int64_t offset_ns);
 
+  /// A controller (re)starts: the next command waits until the reader of this new one has
+  /// matched. The dead one's reader stays matched until its DDS lease runs out, and a command
+  /// written meanwhile would reach only it.
+  void expect_new_reader();
+
  private:
   dds::Entity writer_;
   dds::Reader<zenith_acu_AcuCommandAck> acks_;
   std::vector<zenith_acu_AcuCommandAck> log_;
   std::uint64_t seq_ = 0;
+  std::uint32_t readers_needed_ = 1;  ///< matches ever made (total_count) before a send
 };
 
 }  // namespace zenith::bench
