@@ -466,6 +466,12 @@ void CaseSession::crash_controller() {
     if (steady_clock::now() > deadline) throw std::runtime_error("SIGKILL did not end it");
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  // Its DDS participant lives on in ours until its lease runs out (LeaseDuration in
+  // tools/dds/cyclonedds-loopback.xml): a controller started meanwhile takes over its ports
+  // while our writer still sends the commands to the dead one's reader there.
+  if (!commands_.wait_until_unmatched(std::chrono::seconds(30))) {
+    throw std::runtime_error("the killed controller's DDS reader was still matched after 30 s");
+  }
   if (!virtual_) return;
   // The daemon drops it at once: wait until it has, so that the restart joins afresh.
   for (;;) {

@@ -62,6 +62,18 @@ CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_
   }
 }
 
+bool CommandSender::wait_until_unmatched(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    dds_publication_matched_status_t st{};
+    dds_get_publication_matched_status(writer_.get(), &st);
+    if (st.current_count == 0) return true;
+    if (interrupted()) throw Interrupted();
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 void CommandSender::expect_new_reader() {
   dds_publication_matched_status_t st{};
   dds_get_publication_matched_status(writer_.get(), &st);

@@ -3,6 +3,7 @@
 // (accepted or rejected at once by the controller's command thread).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ class CommandSender {
   /// matched. The dead one's reader stays matched until its DDS lease runs out, and a command
   /// written meanwhile would reach only it.
   void expect_new_reader();
+
+  /// Waits (wall time, at most `timeout`) until no controller reads commands: after a kill,
+  /// until the dead one's DDS lease has run out. True when it came to that.
+  bool wait_until_unmatched(std::chrono::milliseconds timeout);
 
  private:
   dds::Entity writer_;

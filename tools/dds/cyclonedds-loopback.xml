@@ -4,7 +4,10 @@
      Loopback on Linux has no multicast, so discovery is unicast to 127.0.0.1, probing the
      participant indices up to MaxAutoParticipantIndex (the default 9 admits about ten processes
      per host; a bench running cases in parallel has more). The domain id comes from the process
-     (each bench case has its own), so this file applies to any domain. -->
+     (each bench case has its own), so this file applies to any domain.
+     LeaseDuration 5 s (default 10 s): a participant killed without goodbye is dropped that much
+     later; the bench waits for that before it restarts a controller, whose new participant
+     would take over the dead one's ports. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -16,6 +19,7 @@
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>60</MaxAutoParticipantIndex>
+      <LeaseDuration>5 s</LeaseDuration>
       <Peers>
         <Peer address="127.0.0.1"/>
       </Peers>
