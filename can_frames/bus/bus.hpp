@@ -83,6 +83,8 @@ class Bus {
   /// and echoes as usual). Never blocks. False when the backend cannot withdraw frames
   /// (SocketCAN has no abort: the kernel and the controller send what they were given).
   virtual bool abort_pending() noexcept { return false; }
+  /// Whether abort_pending can withdraw anything here (the built-in bus: yes; SocketCAN: no).
+  virtual bool can_abort() const noexcept { return false; }
 
   /// Replaces the receive filters; an empty list receives everything. Up to kMaxFilters.
   virtual BusStatus set_filters(std::span<const CanFilter> filters) noexcept = 0;

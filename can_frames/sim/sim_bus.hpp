@@ -44,6 +44,7 @@ class SimBus final : public Bus {
   /// Real time: asks the daemon, which sends back what it still queues (a moment later, through
   /// receive). Virtual time: at once, since nobody arbitrates while we run.
   bool abort_pending() noexcept override;
+  bool can_abort() const noexcept override { return !observer_; }
   BusStatus set_filters(std::span<const CanFilter> filters) noexcept override;
   BusStats stats() const noexcept override { return stats_; }
   /// How long its waits spin before they sleep: the daemon's advice (zenith-canbus --spin-us;

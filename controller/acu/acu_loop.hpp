@@ -66,14 +66,16 @@ class AcuLoop {
   enum class ComputeClock { kMonotonic, kThreadCpu };
   void set_compute_clock(ComputeClock clock) noexcept { compute_clock_ = clock; }
 
-  /// The bus echoes our frames (BusOptions::receive_own_frames): the transmitter keeps
-  /// `tx_window` frames unconfirmed on the bus at most, the next going out on an echo; the input
-  /// window also waits for the SYNC's echo, so that the cycle's telemetry carries the SYNC's bus
-  /// time even when the drives answered before the echo was read; late SYNCs are counted.
-  /// Before run() only.
-  void set_own_frame_echo(bool on, std::size_t tx_window = 1) noexcept {
+  /// The bus echoes our frames (BusOptions::receive_own_frames): the transmitter sends in
+  /// priority order, releasing frames on their echoes (`tx_window`: unconfirmed frames at most
+  /// where the bus cannot withdraw them; 0: all at once, a FIFO); the input window also waits
+  /// for the SYNC's echo, so that the cycle's telemetry carries the SYNC's bus time even when
+  /// the drives answered before the echo was read; late SYNCs are counted. `tx_abort` false:
+  /// never withdraw a frame, as on SocketCAN. Before run() only.
+  void set_own_frame_echo(bool on, std::size_t tx_window = 1, bool tx_abort = true) noexcept {
     sync_echo_ = on;
     out_.set_window(on ? tx_window : 0);
+    if (!tx_abort) out_.disable_abort();
   }
 
   /// Called with true when frames wait for an echo to go out, false when none do: a bus whose

@@ -15,7 +15,21 @@ bool same_frame(const can::CanFrame& a, const can::CanFrame& b) noexcept {
 }  // namespace
 
 BusTransmitter::BusTransmitter(can::Bus& bus, std::size_t window) noexcept
-    : bus_(bus), window_(std::min(window, kMaxWindow)) {}
+    : bus_(bus), window_(std::min(window, kMaxWindow)), abort_supported_(bus.can_abort()) {}
+
+std::size_t BusTransmitter::limit() const noexcept {
+  // Where a better frame can withdraw the others, more of them in the controller cost a SYNC
+  // nothing, and save the round trips of an echo each.
+  return abort_supported_ ? kMaxWindow : window_;
+}
+
+bool BusTransmitter::fits_behind_unconfirmed(const can::CanFrame& frame) const noexcept {
+  const std::uint32_t key = arbitration_key(frame);
+  for (std::size_t i = 0; i < in_flight_count_; ++i) {
+    if (arbitration_key(in_flight_[i].frame) > key) return false;
+  }
+  return true;
+}
 
 bool BusTransmitter::send(const can::CanFrame& frame) noexcept {
   switch (queue_.push(frame)) {
@@ -36,10 +50,13 @@ bool BusTransmitter::send(const can::CanFrame& frame) noexcept {
 void BusTransmitter::pump() noexcept {
   const std::int64_t now_ns = bus_.clock().now_ns();
   if (abort_requested_ && now_ns - abort_requested_ns_ > kArbitrationProofNs) {
-    // What was not withdrawn was not waiting: it was on the wire (and has echoed by now) or
-    // lost.
-    counters_.echo_lost += in_flight_count_;
-    release(in_flight_count_);
+    // What was handed over before the request and did not come back was not waiting: it was
+    // on the wire (and has echoed by now) or lost. (Frames handed after it were not asked for.)
+    std::size_t gone = 0;
+    while (gone < in_flight_count_ && in_flight_[gone].seq < abort_seq_) ++gone;
+    counters_.echo_lost += gone;
+    release(gone);
+    abort_requested_ = false;
   }
   std::size_t expired = 0;
   while (expired < in_flight_count_ && now_ns - in_flight_[expired].handed_ns >= kEchoTimeoutNs) {
@@ -53,7 +70,10 @@ void BusTransmitter::pump() noexcept {
       release(expired);
     }
   }
-  while (!queue_.empty() && (window_ == 0 || in_flight_count_ < window_)) {
+  // In the FIFO below, only behind frames it does not beat: the controller's order stays the
+  // priority order.
+  while (!queue_.empty() && (window_ == 0 || (in_flight_count_ < limit() &&
+                                              fits_behind_unconfirmed(queue_.front())))) {
     const can::CanFrame frame = queue_.front();
     const can::BusStatus st = bus_.send(frame);
     if (st == can::BusStatus::kBufferFull) break;  // stays first; the next pump tries again
@@ -63,25 +83,22 @@ void BusTransmitter::pump() noexcept {
       continue;
     }
     ++counters_.sent;
-    if (window_ > 0) in_flight_[in_flight_count_++] = InFlight{frame, now_ns};
+    if (window_ > 0) in_flight_[in_flight_count_++] = InFlight{frame, now_ns, next_seq_};
+    ++next_seq_;
   }
   abort_if_inverted(now_ns);
 }
 
 void BusTransmitter::request_abort(std::int64_t now_ns) noexcept {
+  abort_seq_ = next_seq_;
   abort_requested_ = bus_.abort_pending();
-  abort_supported_ = abort_requested_;
+  abort_supported_ = abort_requested_;  // refused: the bus cannot, after all
   abort_requested_ns_ = now_ns;
 }
 
 void BusTransmitter::abort_if_inverted(std::int64_t now_ns) noexcept {
   if (queue_.empty() || in_flight_count_ == 0 || !abort_supported_ || abort_requested_) return;
-  const std::uint32_t waiting = arbitration_key(queue_.front());
-  bool inverted = false;
-  for (std::size_t i = 0; i < in_flight_count_; ++i) {
-    inverted = inverted || arbitration_key(in_flight_[i].frame) > waiting;
-  }
-  if (inverted) request_abort(now_ns);
+  if (!fits_behind_unconfirmed(queue_.front())) request_abort(now_ns);
 }
 
 void BusTransmitter::release(std::size_t count) noexcept {
@@ -101,22 +118,22 @@ void BusTransmitter::remove(std::size_t index) noexcept {
 }
 
 void BusTransmitter::on_own_frame(const can::TimedFrame& echo) noexcept {
-  for (std::size_t i = 0; i < in_flight_count_; ++i) {
-    if (!same_frame(in_flight_[i].frame, echo.frame)) continue;
-    if (echo.aborted) {
-      // Withdrawn unsent: it goes again, after what beat it (unless a newer value replaced it).
-      ++counters_.aborted;
-      remove(i);
-      if (queue_.push_again(echo.frame) == TxQueue::Push::kSuperseded) ++counters_.superseded;
-    } else {
-      // The bus sends our frames in the order handed over: older ones are not coming any more.
-      counters_.echo_lost += i;
-      release(i + 1);
-    }
-    pump();
-    return;
+  std::size_t i = 0;
+  while (i < in_flight_count_ && !same_frame(in_flight_[i].frame, echo.frame)) ++i;
+  if (echo.aborted) {
+    // Withdrawn unsent (even if given up on meanwhile: it never went out): it goes again,
+    // after what beat it, unless a newer value replaced it.
+    ++counters_.aborted;
+    if (i < in_flight_count_) remove(i);
+    if (queue_.push_again(echo.frame) == TxQueue::Push::kSuperseded) ++counters_.superseded;
+  } else if (i < in_flight_count_) {
+    // The bus sends our frames in the order handed over: older ones are not coming any more.
+    counters_.echo_lost += i;
+    release(i + 1);
+  } else {
+    return;  // given up on earlier, and sent after all: nothing to release
   }
-  // Not ours any more (given up on earlier): nothing to release, nothing to send again.
+  pump();
 }
 
 void BusTransmitter::on_other_frame(const can::TimedFrame& f) noexcept {

@@ -3,14 +3,17 @@
 // Both backends are FIFOs per node: the built-in bus keeps each node's frames in order, and
 // SocketCAN's queue and driver send in the order written. A SYNC handed to either behind drive
 // RPDOs that lose arbitration waits for all of them. The transmitter therefore keeps its frames
-// in a TxQueue (lowest identifier first) and hands the bus at most `window` unconfirmed frames
-// at a time; the own-frame echo of one (BusOptions::receive_own_frames, TimedFrame::own on both
-// backends) releases the next. With a window of 1 a SYNC waits for at most the one frame
-// already in the controller. Where the backend can withdraw that frame (Bus::abort_pending:
-// the built-in bus, as a controller's transmit abort request does), a frame waiting behind
-// unconfirmed frames of lower priority has them withdrawn and goes first; they follow (the
-// mailbox behaviour). SocketCAN cannot withdraw a frame: there one that loses arbitration to a
-// node saturating the bus holds the SYNC behind it until it wins.
+// in a TxQueue (lowest identifier first) and hands the bus a frame only behind frames it does
+// not beat, so that the FIFO's order is the priority order; the own-frame echo of a frame
+// (BusOptions::receive_own_frames, TimedFrame::own on both backends) frees its place.
+//
+// - Where the bus cannot withdraw a frame (SocketCAN), at most `window` frames are unconfirmed
+//   (1 by default): a SYNC then waits for at most the one frame already in the controller, but
+//   for as long as that one loses arbitration (to a node saturating the bus, for instance).
+// - Where it can (Bus::abort_pending: the built-in bus, as a controller's transmit abort
+//   request does), up to kMaxWindow go together, and a frame that beats one of them has them
+//   withdrawn: they come back (TimedFrame::aborted), it goes first, they follow. That is the
+//   mailbox behaviour: a SYNC never waits behind a frame of lower priority that has not started.
 //
 // An echo that never comes (a frame lost to a bus fault, a bus-off) must not stop the ACU. A
 // frame is taken as gone when the bus carries a frame of another node that it would have beaten
@@ -50,8 +53,11 @@ class BusTransmitter final : public canopen::FrameOutput {
   static constexpr std::int64_t kEchoTimeoutNs = 10'000'000;  ///< one cycle
   static constexpr std::int64_t kNever = INT64_MAX;
 
-  /// `window`: unconfirmed frames the bus may hold (1 .. kMaxWindow), or 0 without echoes.
+  /// `window`: unconfirmed frames a bus that cannot withdraw them may hold (1 .. kMaxWindow),
+  /// or 0: no echoes, every frame at once.
   BusTransmitter(can::Bus& bus, std::size_t window) noexcept;
+  /// Never withdraw frames, even where the bus could (what SocketCAN does: for comparison).
+  void disable_abort() noexcept { abort_supported_ = false; }
   /// Before the first frame only (once the bus's echo is known).
   void set_window(std::size_t window) noexcept {
     window_ = window < kMaxWindow ? window : kMaxWindow;
@@ -76,7 +82,7 @@ class BusTransmitter final : public canopen::FrameOutput {
   std::size_t waiting() const noexcept { return queue_.size(); }
   std::size_t unconfirmed() const noexcept { return in_flight_count_; }
   std::size_t window() const noexcept { return window_; }
-  /// False once the bus said it cannot withdraw frames.
+  /// Frames are withdrawn for a better one (the bus can, and disable_abort was not called).
   bool can_abort() const noexcept { return abort_supported_; }
   const TransmitterCounters& counters() const noexcept { return counters_; }
 
@@ -84,8 +90,12 @@ class BusTransmitter final : public canopen::FrameOutput {
   struct InFlight {
     can::CanFrame frame;
     std::int64_t handed_ns = 0;
+    std::uint64_t seq = 0;  ///< order of handing over
   };
   void pump() noexcept;
+  std::size_t limit() const noexcept;  ///< unconfirmed frames at most (window_ > 0)
+  /// It beats no unconfirmed frame: behind them in the controller's FIFO it keeps the order.
+  bool fits_behind_unconfirmed(const can::CanFrame& frame) const noexcept;
   void release(std::size_t count) noexcept;  ///< the oldest `count` unconfirmed frames
   void remove(std::size_t index) noexcept;
   /// A waiting frame beats an unconfirmed one: withdraw those from the bus (once at a time).
@@ -97,9 +107,11 @@ class BusTransmitter final : public canopen::FrameOutput {
   TxQueue queue_;
   std::array<InFlight, kMaxWindow> in_flight_{};  ///< oldest first
   std::size_t in_flight_count_ = 0;
-  bool abort_supported_ = true;
+  bool abort_supported_;
   bool abort_requested_ = false;  ///< until the unconfirmed frames are resolved
   std::int64_t abort_requested_ns_ = 0;
+  std::uint64_t abort_seq_ = 0;  ///< frames handed over before the request have seq below it
+  std::uint64_t next_seq_ = 0;
   TransmitterCounters counters_;
 };
 

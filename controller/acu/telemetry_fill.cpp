@@ -150,12 +150,11 @@ void fill_status(const AcuCore& core, const LoopCounters& counters, AcuStatusSam
   const std::string_view phase = to_string(core.phase());
   const char* reset = core.last_reset_failure();
   // format_to_n writes into the fixed array (no allocation) and truncates.
-  const auto& foreign = core.master().foreign_rpdos();
-  char other[64] = "";
+  char other[48] = "";
   if ((s.faults & kFaultForeignRpdo) != 0) {
-    const auto o = fmt::format_to_n(other, sizeof(other) - 1,
-                                    "; another node on RPDO COB-ID 0x{:03X} ({} frames)",
-                                    foreign.last_cob_id, foreign.frames);
+    const auto o =
+        fmt::format_to_n(other, sizeof(other) - 1, "; another node on RPDO COB-ID 0x{:03X}",
+                         core.master().foreign_rpdos().last_cob_id);
     *o.out = '\0';
   }
   const auto r =

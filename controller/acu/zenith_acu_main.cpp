@@ -3,7 +3,7 @@
 //
 //   zenith-acu --bus URI [--config FILE] [--dds-domain N | --no-dds] [--wait-for-readers N]
 //              [--rt-priority P] [--cpus LIST] [--no-lock-memory] [--mode joint|workspace]
-//              [--duration-s S] [--tx-window N] [--check-config] [--quiet]
+//              [--duration-s S] [--tx-window N] [--no-tx-abort] [--check-config] [--quiet]
 //
 // Exit status: 0 after a stop request (drives disabled), the end of --duration-s or the bus
 // closing; 1 when the bus failed or the drives could not be shut down in time; 2 for bad
@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
   CLI::App app{"zenith-acu: the antenna control unit (CANopen master, 10 ms workspace loop)"};
   std::string uri, config_path, mode;
   int dds_domain = 0, wait_readers = 0;
-  bool no_dds = false, check_only = false, quiet = false, no_lock = false;
+  bool no_dds = false, check_only = false, quiet = false, no_lock = false, no_tx_abort = false;
   std::optional<int> rt_priority;
   std::optional<std::vector<int>> cpus;
   double duration_s = 0.0;
@@ -166,10 +166,13 @@ int main(int argc, char** argv) {
                  "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
       ->check(CLI::Range(1, 1000));
   app.add_option("--tx-window", tx_window,
-                 "frames the ACU keeps on the bus unconfirmed by their echo (default 1: a SYNC "
-                 "waits behind at most one frame; 0: every frame to the bus at once, in the "
-                 "order sent, as a FIFO)")
+                 "frames the ACU leaves unconfirmed by their echo on a bus that cannot withdraw "
+                 "them (SocketCAN; default 1: a SYNC waits behind at most one frame); 0: every "
+                 "frame to the bus at once, in the order sent, a FIFO")
       ->check(CLI::Range(0, static_cast<int>(ctl::BusTransmitter::kMaxWindow)));
+  app.add_flag("--no-tx-abort", no_tx_abort,
+               "never withdraw a frame from the bus for a SYNC, even where the bus can (the "
+               "built-in bus): what SocketCAN does");
   app.add_option("--wait-for-readers", wait_readers,
                  "before starting, wait up to 20 s for this many telemetry readers")
       ->check(CLI::NonNegativeNumber);
@@ -280,7 +283,7 @@ int main(int argc, char** argv) {
 
     ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
                       &stop_requested, &fault_events);
-    loop.set_own_frame_echo(options.receive_own_frames, tx_window);
+    loop.set_own_frame_echo(options.receive_own_frames, tx_window, !no_tx_abort);
     if (echo_wake.bus != nullptr && echo_wake.bus->virtual_time()) {
       loop.set_echo_wake(&set_echo_wake, &echo_wake);
     }

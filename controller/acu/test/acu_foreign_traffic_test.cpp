@@ -45,54 +45,64 @@ std::int64_t max_of(const std::vector<std::int64_t>& v) {
   return v.empty() ? kNoSync : *std::max_element(v.begin(), v.end());
 }
 
-BenchOptions tx_window(const char* window) {
-  BenchOptions o;
-  o.acu_args = {"--tx-window", window};
-  return o;
-}
-
 }  // namespace
 
 // Another node floods identifier 0x100 (above the SYNC, below every RPDO) and saturates the bus:
 // its queue never empties, so no frame with a higher identifier wins arbitration. As a FIFO
 // (--tx-window 0) the ACU's SYNCs wait behind its drive RPDOs, which never win: no SYNC at all.
-// In priority order (one frame unconfirmed on the bus, withdrawn when a SYNC must pass), each
-// SYNC goes out on its deadline. (The plant's frames starve too: the ACU faults, as it should.)
-class AcuFlood : public ::testing::TestWithParam<const char*> {};
+// In priority order, the RPDOs in the controller withdrawn whenever a SYNC must pass, each SYNC
+// goes out on its deadline. Without the withdrawal (--no-tx-abort, as on SocketCAN) the one RPDO
+// in the controller holds the SYNC: the bound that the window alone gives. (The plant's frames
+// starve too: the ACU faults, as it should.)
+struct FloodCase {
+  const char* name;
+  std::vector<std::string> acu_args;
+  bool sync_on_time;  ///< else: the SYNCs are late, and the ACU counts them
+};
+
+class AcuFlood : public ::testing::TestWithParam<FloodCase> {};
 
 TEST_P(AcuFlood, SyncOnTimeEveryCycleWhileAnotherNodeFloodsBelowTheRpdos) {
-  const bool fifo = std::string(GetParam()) == "0";
-  AcuBench bench(tx_window(GetParam()));
+  BenchOptions options;
+  options.acu_args = GetParam().acu_args;
+  AcuBench bench(options);
   bench.run_until(1005 * kMs);
   ASSERT_EQ(bench.latest().state, zenith_acu_kStateHolding);
   // 1.3 × the bus's capacity: the flooding node's queue never empties.
   bench.flood_until(2505 * kMs, 0x100, 1.3);
+  // The premise: nothing of the ACU's below the flood's priority got through.
+  int rpdos = 0;
+  for (const auto& f : bench.frames()) {
+    rpdos += (f.t_ns > 1200 * kMs && f.t_ns < 2500 * kMs && (f.frame.id & 0x780) == 0x200);
+  }
+  EXPECT_EQ(rpdos, 0) << "the flood let RPDOs through: it does not saturate the bus";
   const std::vector<std::int64_t> delays = sync_delays(bench, 1100 * kMs, 2500 * kMs);
   ASSERT_GT(delays.size(), 130u);
   const std::int64_t worst = max_of(delays);
   const auto& last = bench.latest();
   if (worst == kNoSync) {
-    std::printf("tx window %s: a SYNC missing from its cycle; %llu late SYNCs\n", GetParam(),
+    std::printf("%s: a SYNC missing from its cycle; %llu late SYNCs\n", GetParam().name,
                 static_cast<unsigned long long>(last.sync_late));
   } else {
-    std::printf("tx window %s: worst SYNC %.3f ms after its deadline; %llu late SYNCs\n",
-                GetParam(), static_cast<double>(worst) * 1e-6,
-                static_cast<unsigned long long>(last.sync_late));
+    std::printf("%s: worst SYNC %.3f ms after its deadline; %llu late SYNCs\n", GetParam().name,
+                static_cast<double>(worst) * 1e-6, static_cast<unsigned long long>(last.sync_late));
   }
-  if (fifo) {
-    // The defect, as the FIFO has it: SYNCs far behind, and the ACU knows it.
+  if (!GetParam().sync_on_time) {
+    // SYNCs far behind, and the ACU knows it.
     EXPECT_GT(worst, 5 * kMs);
-    EXPECT_GT(last.sync_late, 10u);
+    EXPECT_GT(last.sync_late, 100u);
     return;
   }
   EXPECT_LE(worst, 1 * kMs) << "a SYNC more than 1 ms late (TIM-1)";
   EXPECT_EQ(last.sync_late, 0u);
+  EXPECT_GT(last.tx_aborted, 100u) << "the RPDOs were withdrawn for the SYNCs";
 }
 
-INSTANTIATE_TEST_SUITE_P(TxWindow, AcuFlood, ::testing::Values("1", "0"),
-                         [](const auto& test_info) {
-                           return std::string(test_info.param) == "0" ? "Fifo" : "PriorityQueue";
-                         });
+INSTANTIATE_TEST_SUITE_P(Tx, AcuFlood,
+                         ::testing::Values(FloodCase{"PriorityQueue", {}, true},
+                                           FloodCase{"Fifo", {"--tx-window", "0"}, false},
+                                           FloodCase{"WithoutAbort", {"--no-tx-abort"}, false}),
+                         [](const auto& test_info) { return std::string(test_info.param.name); });
 
 namespace {
 
@@ -200,6 +210,10 @@ TEST(AcuSecondMaster, ForeignRpdosLatchAFaultAndTheDrivesStop) {
   }
   ASSERT_GT(samples, 50);
   EXPECT_LT(moved_deg, 0.5) << "joint 1 followed the other master";
+  std::printf(
+      "second master: latched %.0f ms after its first frame; joint 1 moved %.4f deg; "
+      "status \"%s\"\n",
+      static_cast<double>(detected->t_ns - attack_ns) * 1e-6, moved_deg, statuses.back().detail);
 
   // Quiet for a second: a fault reset starts the drives' nodes, enables and holds again.
   const auto again = bench.command(zenith_acu_kCommandFaultReset, 2705 * kMs);

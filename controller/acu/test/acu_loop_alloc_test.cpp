@@ -7,6 +7,7 @@
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_loop.hpp"
+#include "controller/acu/fault_events.hpp"
 #include "tools/dds/domain_lease.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
@@ -70,4 +71,37 @@ TEST(AcuLoopAllocation, TheLoopAllocatesNothingAfterStartUp) {
       << "allocations in the loop between cycle " << p.start_cycle << " and " << p.end_cycle;
   EXPECT_GT(dds.stats().telemetry.published, 250u);
   EXPECT_EQ(loop.counters().telemetry_dropped, 0u);
+}
+
+// The same with the bus echoing the ACU's frames, as zenith-acu runs: the transmit queue
+// releasing each frame on its echo, the SYNC supervision and the fault records.
+TEST(AcuLoopAllocation, WithOwnFrameEchoesTheTransmitQueueAllocatesNothing) {
+  can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
+  can::sim::SimBusControl control(daemon.socket_path());
+  const dds::DomainLease lease;
+  acu_test::Child plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"});
+
+  ctl::AcuCore core(ctl::default_acu_config());
+  ctl::AcuCommandRing commands;
+  ctl::LoopSnapshot snapshot;
+  ctl::AcuDds dds(lease.id(), core.config().control, commands, snapshot, 4096);
+  can::BusOptions options;
+  options.client_name = "acu";
+  options.receive_own_frames = true;
+  can::sim::SimBus bus(daemon.socket_path(), options);
+  control.start(2);
+
+  ctl::FaultEventRing faults;
+  ctl::AcuLoop loop(core, bus, &dds, &commands, &snapshot, &never_stop, &faults);
+  loop.set_own_frame_echo(true);
+  AllocationProbe p;
+  loop.set_cycle_hook(&probe, &p);
+  EXPECT_EQ(loop.run(3'000'000'000), ctl::LoopEnd::kEndTime);
+  ASSERT_GE(p.at_start, 0) << "never reached holding";
+  EXPECT_GT(p.end_cycle - p.start_cycle, 150u);
+  EXPECT_EQ(p.at_end - p.at_start, 0)
+      << "allocations in the loop between cycle " << p.start_cycle << " and " << p.end_cycle;
+  EXPECT_EQ(loop.transmitter().window(), 1u);
+  EXPECT_GT(loop.transmitter().counters().sent, 1000u);
+  EXPECT_EQ(loop.counters().sync_late, 0u);
 }

@@ -145,29 +145,28 @@ TEST(BusTransmitter, WhereTheBusCanWithdrawAFrameTheBestWaitingOneOvertakesIt) {
   EXPECT_EQ(tx.unconfirmed(), 0u);
 }
 
-// The defect: a SYNC behind an RPDO that another node's flood keeps from winning.
-TEST(BusTransmitter, ASyncBehindAStarvedRpdoHasItWithdrawnAndGoesFirst) {
+// The defect: a SYNC behind RPDOs that another node's flood keeps from winning.
+TEST(BusTransmitter, ASyncBehindStarvedRpdosHasThemWithdrawnAndGoesFirst) {
   FifoTestBus bus;
   BusTransmitter tx(bus, 1);
   tx.send(rpdo(1, 10));
   tx.send(rpdo(2, 20));
-  ASSERT_EQ(bus.waiting(), 1u);
-  bus.set_time(7000 * kUs);  // the RPDO still loses arbitration at the next deadline
+  ASSERT_EQ(bus.waiting(), 2u) << "in priority order they go together";
+  bus.set_time(7000 * kUs);  // they still lose arbitration at the next deadline
   tx.send(sync(1));
-  EXPECT_EQ(bus.aborts(), 1) << "the RPDO in the controller is withdrawn";
-  read_echoes(bus, tx);  // it comes back aborted; the SYNC takes its place
-  ASSERT_EQ(bus.waiting(), 1u);
+  EXPECT_EQ(bus.aborts(), 1) << "the RPDOs in the controller are withdrawn";
+  EXPECT_EQ(bus.waiting(), 0u);
+  read_echoes(bus, tx);  // they come back aborted; the SYNC goes first, they follow
+  ASSERT_EQ(bus.waiting(), 3u);
   EXPECT_EQ(bus.waiting_at(0), sync(1));
-  EXPECT_EQ(tx.counters().aborted, 1u);
-  bus.transmit_head(7050 * kUs);
-  read_echoes(bus, tx);
-  // Then the RPDOs again, in order.
-  bus.transmit_head(7200 * kUs);
-  read_echoes(bus, tx);
-  bus.transmit_head(7300 * kUs);
-  read_echoes(bus, tx);
+  EXPECT_EQ(tx.counters().aborted, 2u);
+  for (int i = 0; i < 3; ++i) {
+    bus.transmit_head(7050 * kUs + i * 100 * kUs);
+    read_echoes(bus, tx);
+  }
   EXPECT_EQ(ids(bus.on_bus()), (std::vector<std::uint32_t>{0x080, 0x201, 0x202}));
   EXPECT_EQ(bus.on_bus()[1], rpdo(1, 10));
+  EXPECT_EQ(tx.unconfirmed(), 0u);
 }
 
 TEST(BusTransmitter, WithoutAbortTheSyncWaitsForTheOneFrameInTheController) {
@@ -188,6 +187,7 @@ TEST(BusTransmitter, WithoutAbortTheSyncWaitsForTheOneFrameInTheController) {
 
 TEST(BusTransmitter, ANewerTargetReplacesTheOneStillWaiting) {
   FifoTestBus bus;
+  bus.set_abort_supported(false);
   BusTransmitter tx(bus, 1);
   tx.send(rpdo(1, 10));  // handed over
   tx.send(rpdo(2, 20));  // waits
@@ -201,6 +201,7 @@ TEST(BusTransmitter, ANewerTargetReplacesTheOneStillWaiting) {
 
 TEST(BusTransmitter, ALostEchoIsInferredFromALowerPriorityFrameOfAnotherNode) {
   FifoTestBus bus;
+  bus.set_abort_supported(false);
   BusTransmitter tx(bus, 1);
   tx.send(rpdo(1, 10));
   tx.send(rpdo(2, 20));
@@ -244,27 +245,32 @@ TEST(BusTransmitter, AtTheTimeoutAStarvedFrameComesBackALostOneDoesNot) {
   FifoTestBus bus;
   BusTransmitter tx(bus, 1);
   tx.send(rpdo(1, 10));
-  tx.send(rpdo(2, 20));
+  ASSERT_EQ(bus.waiting(), 1u);
   bus.set_time(BusTransmitter::kEchoTimeoutNs);
-  tx.poll();  // 0x201 starved: withdrawn, back in the queue ahead of 0x202
+  tx.poll();  // starved: withdrawn, and handed over again
   EXPECT_EQ(bus.aborts(), 1);
   read_echoes(bus, tx);
   ASSERT_EQ(bus.waiting(), 1u);
   EXPECT_EQ(bus.waiting_at(0), rpdo(1, 10));
+  EXPECT_EQ(tx.counters().aborted, 1u);
   EXPECT_EQ(tx.counters().echo_lost, 0u);
 
   bus.transmit_head(BusTransmitter::kEchoTimeoutNs + 100 * kUs, /*lost=*/true);
+  tx.send(sdo(1, 0));  // waits behind nothing it beats: handed over too
+  ASSERT_EQ(bus.waiting(), 1u);
   const std::int64_t t = 2 * BusTransmitter::kEchoTimeoutNs;
   bus.set_time(t);
-  tx.poll();  // nothing to withdraw this time
+  tx.poll();  // the lost one is not there to withdraw; the SDO request is, and goes again
   EXPECT_EQ(bus.aborts(), 2);
-  EXPECT_EQ(bus.waiting(), 0u);
+  read_echoes(bus, tx);
+  EXPECT_EQ(tx.counters().aborted, 2u);
+  ASSERT_EQ(bus.waiting(), 1u);
+  EXPECT_EQ(bus.waiting_at(0), sdo(1, 0));
   EXPECT_EQ(tx.next_timeout_ns(), t + BusTransmitter::kArbitrationProofNs + 1);
   bus.set_time(tx.next_timeout_ns());
   tx.poll();
-  EXPECT_EQ(tx.counters().echo_lost, 1u);
-  ASSERT_EQ(bus.waiting(), 1u);
-  EXPECT_EQ(bus.waiting_at(0), rpdo(2, 20));
+  EXPECT_EQ(tx.counters().echo_lost, 1u) << "the lost one; not the SDO request handed after";
+  EXPECT_EQ(tx.unconfirmed(), 1u);
 }
 
 TEST(BusTransmitter, AFullBusQueueKeepsTheFrameForTheNextTry) {
@@ -292,6 +298,7 @@ TEST(BusTransmitter, WindowZeroHandsEveryFrameOverAtOnceInTheOrderSent) {
 
 TEST(BusTransmitter, FlushHandsEverythingOverBeforeTheEnd) {
   FifoTestBus bus;
+  bus.set_abort_supported(false);
   BusTransmitter tx(bus, 1);
   for (std::uint8_t n = 1; n <= 3; ++n) tx.send(sdo(n, 0));
   ASSERT_EQ(bus.waiting(), 1u);
@@ -300,31 +307,44 @@ TEST(BusTransmitter, FlushHandsEverythingOverBeforeTheEnd) {
   EXPECT_EQ(tx.waiting(), 0u);
 }
 
+/// What the loop's receive does until t_ns: wakes for the transmitter's timeouts.
+void run_until(FifoTestBus& bus, BusTransmitter& tx, std::int64_t t_ns) {
+  while (tx.next_timeout_ns() <= t_ns) {
+    bus.set_time(tx.next_timeout_ns());
+    tx.poll();
+    read_echoes(bus, tx);
+  }
+  bus.set_time(t_ns);
+}
+
 TEST(BusTransmitter, AllocatesNothing) {
   FifoTestBus bus;
   BusTransmitter tx(bus, 1);
   const long before = zenith::testing::allocation_count();
   for (int cycle = 0; cycle < 200; ++cycle) {
     const std::int64_t t = cycle * 10'000 * kUs;
-    bus.set_time(t);
+    run_until(bus, tx, t);
     tx.send(sync(static_cast<std::uint8_t>(cycle % 240 + 1)));
-    read_echoes(bus, tx);  // an RPDO starved in the controller comes back withdrawn
-    ASSERT_EQ(bus.waiting(), 1u);
-    bus.transmit_head(t + 50 * kUs, /*lost=*/cycle % 7 == 0);
+    read_echoes(bus, tx);  // RPDOs starved in the controller come back withdrawn
+    ASSERT_GT(bus.waiting(), 0u) << "cycle " << cycle;
+    ASSERT_EQ(bus.waiting_at(0).id, 0x080u) << "cycle " << cycle;
+    const bool sync_lost = cycle % 7 == 0;
+    bus.transmit_head(t + 50 * kUs, sync_lost);
     read_echoes(bus, tx);
+    if (sync_lost) tx.on_other_frame({other(0x191), t + 1000 * kUs, false});  // proves it gone
+    run_until(bus, tx, t + 3000 * kUs);
     for (std::uint8_t n = 1; n <= 3; ++n) tx.send(rpdo(n, cycle));
-    tx.on_other_frame({other(0x281), t + 3000 * kUs, false});  // proves a lost SYNC gone
-    // Every third cycle the RPDOs starve (a flood): the next SYNC finds one in the controller.
-    while (bus.waiting() > 0 && cycle % 3 != 2) {
-      bus.transmit_head(t + 4000 * kUs);
+    read_echoes(bus, tx);  // the last cycle's, still starved, withdrawn for these
+    // Every third cycle the RPDOs starve (a flood): the next SYNC finds them in the controller.
+    for (int k = 0; bus.waiting() > 0 && cycle % 3 != 2; ++k) {
+      bus.transmit_head(t + 3100 * kUs + k * 100 * kUs);
       read_echoes(bus, tx);
     }
-    tx.poll();
   }
   EXPECT_EQ(zenith::testing::allocation_count() - before, 0);
-  EXPECT_GT(tx.counters().sent, 600u);
-  EXPECT_GT(tx.counters().aborted, 60u);
-  EXPECT_GT(tx.counters().echo_lost, 20u);
+  EXPECT_GT(tx.counters().sent, 800u);
+  EXPECT_GE(tx.counters().aborted, 66u * 3);
+  EXPECT_EQ(tx.counters().echo_lost, 29u) << "the lost SYNCs, nothing else";
 }
 
 }  // namespace

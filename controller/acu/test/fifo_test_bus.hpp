@@ -39,6 +39,7 @@ class FifoTestBus final : public can::Bus {
     waiting_.clear();
     return true;
   }
+  bool can_abort() const noexcept override { return abort_supported_; }
   can::BusStatus set_filters(std::span<const can::CanFilter>) noexcept override {
     return can::BusStatus::kOk;
   }
@@ -62,6 +63,7 @@ class FifoTestBus final : public can::Bus {
   const can::CanFrame& waiting_at(std::size_t i) const { return waiting_[i]; }
   const std::vector<can::CanFrame>& on_bus() const { return on_bus_; }
   void set_time(std::int64_t t_ns) { clock_.t_ns = t_ns; }
+  /// Before the transmitter is made (it asks can_abort() then).
   void set_abort_supported(bool on) { abort_supported_ = on; }
   void set_capacity(std::size_t frames) { capacity_ = frames; }
   std::uint64_t sent() const { return sent_; }
