@@ -104,6 +104,43 @@ void telemetry_counts(const Collected& d, std::map<std::string, double>& m) {
   m["deadline_misses"] = misses;
 }
 
+// A counter of the controller's telemetry over the window: in each run (its seq starts again at
+// 0) the last value in the window less the last one before it (0 when the run began inside it).
+double counter_in_window(const Collected& d, std::int64_t from, std::int64_t to,
+                         std::uint64_t zenith_acu_AcuTelemetry::*counter) {
+  double sum = 0;
+  std::uint64_t before = 0, last = 0;
+  bool inside = false;
+  const auto close_run = [&] {
+    if (inside) sum += static_cast<double>(last - std::min(last, before));
+    before = last = 0;
+    inside = false;
+  };
+  for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
+    const auto& t = d.telemetry[i];
+    if (i > 0 && t.seq <= d.telemetry[i - 1].seq) close_run();
+    if (t.t_ns < from) {
+      before = t.*counter;
+    } else if (t.t_ns < to) {
+      last = t.*counter;
+      inside = true;
+    }
+  }
+  close_run();
+  return sum;
+}
+
+// The controller's own supervision of the bus: SYNCs it saw late on the bus (after the first
+// second, as the SYNC jitter), and frames another node sent on its drives' RPDO COB-IDs.
+void controller_counters(const Collected& d, std::int64_t from, std::int64_t to,
+                         std::map<std::string, double>& m) {
+  if (d.telemetry.empty()) return;
+  m["sync_late"] =
+      counter_in_window(d, std::max(from, 1 * kS), to, &zenith_acu_AcuTelemetry::sync_late);
+  m["foreign_rpdo_frames"] =
+      counter_in_window(d, from, to, &zenith_acu_AcuTelemetry::foreign_rpdo_frames);
+}
+
 // From the controller's telemetry: how late it woke and how long it computed, per cycle.
 void controller_timing(const Collected& d, std::int64_t from, std::int64_t to,
                        std::map<std::string, double>& m) {
@@ -381,6 +418,7 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
   }
   telemetry_counts(d, m);
   controller_timing(d, from, to, m);
+  controller_counters(d, from, to, m);
   bus_timing(d, plant, from, to, m);
   sync_timing(d, from, to, m);
   // Faults: from the first fault's start to the controller's detection (its telemetry) and to a

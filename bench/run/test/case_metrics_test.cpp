@@ -239,6 +239,32 @@ TEST(CaseMetrics, LoopPageFaultsCountFromTheFirstSecondOn) {
   EXPECT_EQ(metrics(d, 0, 3000 * kMs).at("loop_page_faults"), 0.0);
 }
 
+// The controller's own counts, over the window and across a restart (its counters start again).
+TEST(CaseMetrics, LateSyncsAndForeignRpdosCountFromTheControllersTelemetry) {
+  Collected d = run(300, 0.0);
+  for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
+    auto& t = d.telemetry[i];
+    t.sync_late = i >= 50 ? 1 : 0;            // one in start-up, not counted
+    t.sync_late += i >= 150 ? (i - 149) : 0;  // then one late SYNC every cycle from 1.5 s
+    t.foreign_rpdo_frames = i >= 100 ? 3 * (i - 99) : 0;
+  }
+  auto m = metrics(d, 0, 2000 * kMs);
+  EXPECT_EQ(m.at("sync_late"), 50.0);  // cycles 150..199
+  EXPECT_EQ(m.at("foreign_rpdo_frames"), 300.0);
+  EXPECT_EQ(metrics(d, 1500 * kMs, 2000 * kMs).at("foreign_rpdo_frames"), 150.0);
+  // A restart at cycle 200: the new run counts from 0 again.
+  for (std::size_t i = 200; i < d.telemetry.size(); ++i) {
+    auto& t = d.telemetry[i];
+    t.seq = i - 200;
+    t.sync_late = 0;
+    t.foreign_rpdo_frames = i >= 250 ? 1 : 0;
+  }
+  m = metrics(d, 0, 3000 * kMs);
+  EXPECT_EQ(m.at("sync_late"), 50.0);
+  EXPECT_EQ(m.at("foreign_rpdo_frames"), 301.0);
+  EXPECT_EQ(metrics(run(300, 0.0), 0, 3000 * kMs).at("sync_late"), 0.0);
+}
+
 // A loop scheduled from its wake-ups drifts: every period is long by the wake-up's latency, and
 // the median period shows it although no single period is far off.
 TEST(CaseMetrics, TheMedianPeriodShowsADriftingCycle) {
