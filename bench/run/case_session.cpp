@@ -328,6 +328,8 @@ void CaseSession::start_controller() {
     const auto it = std::find_if(memory_.begin(), memory_.end(),
                                  [](const auto& m) { return m.first == "controller"; });
     if (it != memory_.end()) it->second = MemoryTrace{process_memory(acu_->pid()), {}, {}};
+    controller_warm_at_ns_ =
+        now() + std::min(kMemoryWarmNs, static_cast<std::int64_t>(case_.duration_s * 1e8));
   }
   if (!virtual_ && pl.controller) {
     notes_.push_back(
@@ -414,11 +416,21 @@ void CaseSession::run_until(std::int64_t t) {
 }
 
 void CaseSession::warm_memory() {
-  if (memory_warm_) return;
   const std::int64_t duration = static_cast<std::int64_t>(case_.duration_s * 1e9);
-  if (now() < std::min(kMemoryWarmNs, duration / 10)) return;
-  memory_warm_ = true;
-  sample_memory(1);
+  const std::int64_t warm_after = std::min(kMemoryWarmNs, duration / 10);
+  if (!memory_warm_ && now() >= warm_after) {
+    memory_warm_ = true;
+    sample_memory(1);
+  }
+  // A restarted controller warms up again: its own warm sample as long after its start.
+  if (controller_warm_at_ns_ >= 0 && now() >= controller_warm_at_ns_) {
+    controller_warm_at_ns_ = -1;
+    const auto it = std::find_if(memory_.begin(), memory_.end(),
+                                 [](const auto& m) { return m.first == "controller"; });
+    if (it != memory_.end() && acu_ && !acu_killed_ && !acu_->exited()) {
+      it->second.warm = process_memory(acu_->pid());
+    }
+  }
 }
 
 void CaseSession::send(const Command& c) {

@@ -129,6 +129,7 @@ class CaseSession {
   bool acu_killed_ = false;     ///< down after a crash fault, until it restarts
   bool shutting_down_ = false;  ///< in the destructor: the children's ends are the bench's
   bool memory_warm_ = false;
+  std::int64_t controller_warm_at_ns_ = -1;  ///< a restarted controller's warm sample, case time
   std::vector<std::pair<std::string, MemoryTrace>> memory_;
   // Real time: what the recording thread saw.
   std::atomic<int> heartbeats_{0};
