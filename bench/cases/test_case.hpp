@@ -139,6 +139,9 @@ inline constexpr auto kMetricNames = std::to_array<std::string_view>(
      "sync_period_mean_us", "sync_period_p50_us", "sync_jitter_p50_us", "sync_jitter_p99_us",
      "sync_jitter_p999_us", "sync_jitter_max_us", "sync_lost", "sync_stamp_missing",
      "sync_stamp_error_max_us", "target_latency_p99_us", "target_latency_max_us", "targets_missed",
+     // the controller's own supervision of the bus: its SYNCs late on the bus, and frames of
+     // another node on its drives' RPDOs
+     "sync_late", "foreign_rpdo_frames",
      "encoder_age_p99_us", "encoder_age_max_us", "bus_load",
      // timing, from the controller's telemetry
      "wake_latency_p99_us", "wake_latency_max_us", "compute_p99_us", "compute_max_us",
