@@ -81,10 +81,11 @@ TEST(BenchCompleteRun, AControllerKilledBySegfaultMidCaseIsAnErrorNamingIt) {
   EXPECT_EQ(exit_code(r), 2) << r.console;
   const std::string summary = file_text(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"verdict\": \"error\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("the controller ended while the case ran (signal 11 (SIGSEGV); its last "
-                         "telemetry at"),
-            std::string::npos)
+  // Ended by the signal, or (a sanitizer build) by its handler's exit after its report.
+  EXPECT_NE(summary.find("the controller ended while the case ran ("), std::string::npos)
       << summary;
+  EXPECT_NE(summary.find("SEGV"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("; its last telemetry at "), std::string::npos) << summary;
   // What it recorded up to then is kept for whoever looks into it.
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "truth.csv"), 1000u);
 }

@@ -129,8 +129,8 @@ TEST(CaseBounds, AnEphemerisOfAMillionRowsIsRefusedAtItsFirstRowTooMany) {
   EXPECT_THAT(load_error(path), HasSubstr("(the ephemeris of " + path.string() + ":4)"));
   csv.resize(csv.find(fmt::format("\n{:.2f},", 100'000 * 0.01)) + 1);  // exactly the bound
   write_file(dir / "big.csv", csv);
-  const auto& table = std::get<EphemerisTrajectory>(load_case(path).trajectory);
-  EXPECT_EQ(table.points.size(), kMaxTableRows);
+  const TestCase loaded = load_case(path);
+  EXPECT_EQ(std::get<EphemerisTrajectory>(loaded.trajectory).points.size(), kMaxTableRows);
 }
 
 TEST(CaseBounds, TrajectoryTimesStayWithinTheLongestCase) {
