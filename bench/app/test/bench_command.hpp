@@ -1,5 +1,5 @@
 // zenith-bench (or any command) run by a test through the shell: its exit status and what it
-// printed, and a file's text, for the process-level tests.
+// printed; a process's children; a file's text: for the process-level tests.
 #pragma once
 
 #include <sys/wait.h>
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace zenith::bench::test {
 
@@ -22,6 +23,26 @@ inline int run_command(const std::string& command, std::string& output) {
     output.append(buffer, n);
   }
   return pclose(pipe);
+}
+
+/// The processes whose parent is `parent` (the bench's bus daemon, plant and controller).
+inline std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent) out.push_back(std::stoi(name));
+  }
+  return out;
 }
 
 inline std::string file_text(const std::filesystem::path& path) {

@@ -29,6 +29,7 @@ extern char** environ;
 namespace {
 
 using namespace std::chrono_literals;
+using zenith::bench::test::children_of;
 using zenith::bench::test::file_text;
 using zenith::bench::test::run_command;
 using zenith::bench::test::test_dir;
@@ -229,22 +230,6 @@ TEST(BenchCompleteRun, AnInterruptedCaseKeepsWhatItRecorded) {
   EXPECT_NE(summary.find("interrupted at "), std::string::npos) << summary;
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "bus.log"), 10'000u);
   EXPECT_GT(std::filesystem::file_size(dir / "out" / "hour-hold" / "truth.csv"), 10'000u);
-}
-
-// The children of `parent` (the bench's bus daemon, plant and controller).
-std::vector<pid_t> children_of(pid_t parent) {
-  std::vector<pid_t> out;
-  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-    const std::string name = e.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string line;
-    std::getline(stat, line);
-    const auto close = line.rfind(')');
-    if (close == std::string::npos || close + 4 >= line.size()) continue;
-    if (std::stoi(line.substr(close + 4)) == parent) out.push_back(std::stoi(name));
-  }
-  return out;
 }
 
 // Listed from outside (ss) while a case runs: no socket of the bench, the controller or the

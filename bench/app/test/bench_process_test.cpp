@@ -25,6 +25,7 @@ extern char** environ;
 namespace {
 
 using namespace std::chrono_literals;
+using zenith::bench::test::children_of;
 using zenith::bench::test::file_text;
 using zenith::bench::test::run_command;
 using zenith::bench::test::test_dir;
@@ -49,25 +50,6 @@ pid_t spawn_bench(const std::filesystem::path& dir, std::vector<std::string> ext
   pid_t pid = 0;
   EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
   return pid;
-}
-
-std::vector<pid_t> children_of(pid_t parent) {
-  std::vector<pid_t> out;
-  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
-    const std::string name = e.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string line;
-    std::getline(stat, line);
-    const auto close = line.rfind(')');
-    if (close == std::string::npos) continue;
-    std::istringstream rest(line.substr(close + 2));
-    char state = 0;
-    pid_t ppid = 0;
-    rest >> state >> ppid;
-    if (ppid == parent) out.push_back(std::stoi(name));
-  }
-  return out;
 }
 
 bool alive(pid_t pid) {
