@@ -58,8 +58,11 @@ summary = json.load(open(sys.argv[1]))
 case = summary["cases"][0]
 assert case["bus"] == sys.argv[2], f"bus {case['bus']}, expected {sys.argv[2]}"
 assert case["time"] == "realtime", case["time"]
-assert case["verdict"] == "pass", case["verdict"]
-assert case["criteria"] and all(c["passed"] for c in case["criteria"]), case["criteria"]
+# The case may be expected to fail on its accuracy under emulation (its xfail says why): then
+# it ran and was judged, which is what this test checks.
+assert case["verdict"] in ("pass", "xfail", "xpass"), case["verdict"]
+assert case["criteria"], case
+assert case["verdict"] != "pass" or all(c["passed"] for c in case["criteria"]), case["criteria"]
 print("summary:", ", ".join(f"{c['metric']} {c['value']:.4g}" for c in case["criteria"]))
 PY
 
