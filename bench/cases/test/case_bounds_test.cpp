@@ -22,14 +22,7 @@ using test::test_dir;
 using test::write_file;
 using ::testing::HasSubstr;
 
-std::string load_error(const std::filesystem::path& path) {
-  try {
-    load_case(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::load_error;
 
 std::string with_duration(const std::string& duration, const std::string& rest = "") {
   return "name: a-case\ndescription: \"A case\"\nduration_s: " + duration +

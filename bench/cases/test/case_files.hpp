@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "bench/cases/case_loader.hpp"
+#include "tools/config/yaml_reader.hpp"
 #include "tools/testing/test_dir.hpp"
 
 namespace zenith::bench::test {
@@ -21,6 +23,16 @@ inline std::filesystem::path write_file(const std::filesystem::path& path,
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << text;
   return path;
+}
+
+/// The error loading the case gives, or "no error".
+inline std::string load_error(const std::filesystem::path& path) {
+  try {
+    load_case(path);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 }  // namespace zenith::bench::test

@@ -17,14 +17,7 @@ description: "A case"
 duration_s: 20
 )";
 
-std::string load_error(const std::filesystem::path& path) {
-  try {
-    load_case(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::load_error;
 
 TEST(CaseLoader, ReadsEveryTopLevelField) {
   const auto dir = test_dir();

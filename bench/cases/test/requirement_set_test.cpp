@@ -23,14 +23,7 @@ Prose with a | pipe that is not a table.
 | TIM-1 | SYNC every 10 ms | jitter p99 ≤ 1000 µs \| or less | the drives interpolate |
 )";
 
-std::string load_error(const std::filesystem::path& path) {
-  try {
-    load_case(path);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::load_error;
 
 std::string parse_error(const std::string& text) {
   try {
