@@ -74,6 +74,12 @@ std::string utc_now() {
                      fmt::gmtime(std::chrono::system_clock::to_time_t(now)), ms);
 }
 
+// A run's outcome as its case expects it (an xfail case's failure is `xfail`); a Monte Carlo
+// draw has no expectation of its own.
+CaseOutcome as_expected(const TestCase& c, CaseOutcome r) {
+  apply_expected_failure(c, r);
+  return r;
+}
 }  // namespace
 
 std::string stalled_floor(const CaseOutcome& r) {
@@ -99,7 +105,8 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
     finished[i] = true;
     try {
       create_out_dir(options.out_dir / cases[i].name);
-      write_case_result_json(options.out_dir / cases[i].name / "result.json", outcomes[i]);
+      write_case_result_json(options.out_dir / cases[i].name / "result.json",
+                             as_expected(cases[i], outcomes[i]));
     } catch (const WriteError& e) {
       outcomes[i].verdict = Verdict::kError;
       outcomes[i].error = e.what();
@@ -110,7 +117,7 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
     progress.interrupted = interrupted();
     for (std::size_t k = 0; k < cases.size(); ++k) {
       if (finished[k]) {
-        done.push_back(outcomes[k]);
+        done.push_back(as_expected(cases[k], outcomes[k]));
       } else {
         progress.not_run.push_back(cases[k].name);
       }
@@ -201,7 +208,8 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
                           c.duration_s, c.duration_s / r.run_wall_s, r.start_wall_s)
             : "";
     fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}{}\n", i + 1, cases.size(),
-               c.name, to_string(r.verdict), r.wall_s, speed, r.error.empty() ? "" : ": ", r.error);
+               c.name, to_string(as_expected(c, r).verdict), r.wall_s, speed,
+               r.error.empty() ? "" : ": ", r.error);
   };
   const auto run_and_record = [&](std::size_t i) {
     run_one(i);
@@ -230,6 +238,15 @@ std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
   std::vector<CaseOutcome> folded = fold_campaign(all_cases, expanded, std::move(outcomes));
   for (std::size_t i = 0; i < all_cases.size(); ++i) {
     apply_expected_failure(all_cases[i], folded[i]);
+    // The comparisons may have changed a case's verdict since its result.json was written.
+    const auto dir = options.out_dir / folded[i].name;
+    if (folded[i].monte_carlo_draws > 0 || !std::filesystem::is_directory(dir)) continue;
+    try {
+      write_case_result_json(dir / "result.json", folded[i]);
+    } catch (const WriteError& e) {
+      folded[i].verdict = Verdict::kError;
+      folded[i].error = e.what();
+    }
   }
   return folded;
 }
