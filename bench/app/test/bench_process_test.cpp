@@ -188,6 +188,13 @@ criteria:
   EXPECT_NE(console.find("1 failed as expected (xfail), 1 XPASS"), std::string::npos) << console;
   EXPECT_NE(console.find("XPASS: b-holds passes although expected to fail"), std::string::npos)
       << console;
+  // Each case's own line and result.json say so too, as the case finishes.
+  EXPECT_NE(console.find("a-refused: xfail in"), std::string::npos) << console;
+  EXPECT_NE(console.find("b-holds: xpass in"), std::string::npos) << console;
+  EXPECT_NE(file_text(dir / "out" / "a-refused" / "result.json").find("\"verdict\": \"xfail\""),
+            std::string::npos);
+  EXPECT_NE(file_text(dir / "out" / "b-holds" / "result.json").find("\"verdict\": \"xpass\""),
+            std::string::npos);
   const std::string summary = file_text(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"verdict\": \"xfail\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"verdict\": \"xpass\""), std::string::npos) << summary;
