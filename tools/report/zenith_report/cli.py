@@ -8,7 +8,8 @@ import pathlib
 import sys
 import traceback
 
-from . import case_report, loaders, monte_carlo, pages, replay, traceability
+from . import (campaign_page, case_report, loaders, monte_carlo, monte_carlo_page, pages, replay,
+               replay_page, traceability)
 
 EXIT_OK, EXIT_INTERNAL, EXIT_INPUT = 0, 1, 2
 
@@ -39,7 +40,7 @@ def write(path, text):
     path.write_text(text, encoding="utf-8")
 
 
-def write_case(results_dir, case, time_mode, mc=None, draw_pages="notable"):
+def write_case(results_dir, case, mc=None, draw_pages="notable"):
     """Writes the case page (a Monte Carlo case's, `mc`, and its draws'); returns the number of
     problems of ours (unwritable page, plot bug)."""
     if not safe_folder_name(case.name):
@@ -52,7 +53,7 @@ def write_case(results_dir, case, time_mode, mc=None, draw_pages="notable"):
             loaders.warn(f"{results_dir / case.name}: internal error in the Monte Carlo pages:\n"
                          f"{traceback.format_exc()}")
             return 1
-    return _write_page(results_dir / case.name, case, time_mode)
+    return _write_page(results_dir / case.name, case)
 
 
 def parse_monte_carlo(results_dir, cases):
@@ -70,8 +71,8 @@ def parse_monte_carlo(results_dir, cases):
     return out, errors
 
 
-def _write_page(folder, case, time_mode, links=pages.CAMPAIGN_LINK):
-    data = case_report.build(folder, time_mode)
+def _write_page(folder, case, links=pages.CAMPAIGN_LINK):
+    data = case_report.build(folder, case)
     try:
         write(folder / "report.html", pages.case_page(case, data, links))
     except OSError as e:
@@ -108,12 +109,12 @@ def write_monte_carlo(results_dir, mc, draw_pages="notable"):
     for i, d in enumerate(mc.draws):
         if not d.folder or i not in chosen:
             continue
-        problems += _write_page(folder / d.folder, d.case, d.case.extra_text.get("time"), links)
+        problems += _write_page(folder / d.folder, d.case, links)
         if (folder / d.folder / "report.html").is_file():
             linked.add(i)
     problems += monte_carlo.draw_histograms(mc)
     try:
-        write(folder / "report.html", pages.monte_carlo_page(mc, linked))
+        write(folder / "report.html", monte_carlo_page.monte_carlo_page(mc, linked))
     except OSError as e:
         loaders.warn(f"{folder / 'report.html'}: cannot write: {e}")
         problems += 1
@@ -124,11 +125,11 @@ def write_replay(results_dir, replay_summary):
     data = replay.build(results_dir, replay_summary)
     path = results_dir / "report.html"
     try:
-        write(path, pages.replay_page(data))
+        write(path, replay_page.replay_page(data))
     except OSError as e:
         loaders.warn(f"{path}: cannot write: {e}")
         return EXIT_INTERNAL
-    print(f"zenith-report: wrote {path} (replay: {pages.replay_verdict(data.comparison)})")
+    print(f"zenith-report: wrote {path} (replay: {replay_page.replay_verdict(data.comparison)})")
     if data.internal_errors:
         loaders.warn(f"{data.internal_errors} plot problem(s), see above")
         return EXIT_INTERNAL
@@ -157,15 +158,15 @@ def main(argv=None):
         return EXIT_INPUT
     selected = [c for c in cases if not args.case or c.name in args.case]
     mcs, failures = parse_monte_carlo(args.results_dir, cases)
-    failures += sum(write_case(args.results_dir, c, c.extra_text.get("time"), mcs.get(c.name),
-                              args.draw_pages)
+    failures += sum(write_case(args.results_dir, c, mcs.get(c.name), args.draw_pages)
                    for c in selected)
     linked = {c.name for c in cases if safe_folder_name(c.name)
               and (args.results_dir / c.name / "report.html").is_file()}
     campaign = args.results_dir / "report.html"
     try:
         trace = traceability.build(doc, cases, args.results_dir / "summary.json")
-        write(campaign, pages.campaign_page(args.results_dir, cases, extras, linked, trace, mcs))
+        write(campaign, campaign_page.campaign_page(args.results_dir, cases, extras, linked,
+                                                    trace, mcs))
     except OSError as e:
         loaders.warn(f"{campaign}: cannot write: {e}")
         return EXIT_INTERNAL

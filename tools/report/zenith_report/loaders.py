@@ -183,17 +183,28 @@ def case_of(entry, index, name=None, known_extra=()):
     )
 
 
-def read_csv(path, wanted):
+def why_not(table, names):
+    """Why `table` cannot give `names`: the file's problem or the absent columns; '' if it can."""
+    if not table.source.ok:
+        return f"{table.source.path.name} {table.source.detail}"
+    if len(table) == 0:
+        return f"{table.source.path.name} has no data rows"
+    absent = [n for n in names if n not in table.columns]
+    return f"{table.source.path.name} has no column {', '.join(absent)}" if absent else ""
+
+
+def read_csv(path, wanted, blank_is_nan=()):
     """The `wanted` columns of a headed CSV as float arrays, read by header name.
 
     A row whose field count differs from the header's or whose wanted field is not a number
-    is skipped and counted. The bench writes plain CSV (no quoting), so a split suffices and
-    is faster than the csv module on 60 000 rows.
+    is skipped and counted; an empty field of a column in `blank_is_nan` (the bench writes
+    none there for "no value") is NaN. The bench writes plain CSV (no quoting), so a split
+    suffices and is faster than the csv module on 60 000 rows.
     """
     source = Source(pathlib.Path(path))
     try:
         with open(path, encoding="utf-8", errors="replace") as f:
-            return _read_csv_lines(f, source, wanted)
+            return _read_csv_lines(f, source, wanted, set(blank_is_nan))
     except FileNotFoundError:
         source.fail("missing", "missing")
     except OSError as e:
@@ -201,13 +212,14 @@ def read_csv(path, wanted):
     return Table(source)
 
 
-def _read_csv_lines(f, source, wanted):
+def _read_csv_lines(f, source, wanted, blank_is_nan):
     header_line = f.readline()
     if not header_line.strip():
         source.fail("unusable", "empty (no header line)")
         return Table(source)
     header = [h.strip() for h in header_line.rstrip("\r\n").split(",")]
     picked = [(name, header.index(name)) for name in wanted if name in header]
+    blanks = [i for name, i in picked if name in blank_is_nan]
     values = [[] for _ in picked]
     width = len(header)
     accepted = 0
@@ -218,6 +230,8 @@ def _read_csv_lines(f, source, wanted):
         if len(fields) != width:
             source.skip(number, f"{len(fields)} fields, the header has {width}")
             continue
+        for i in blanks:
+            fields[i] = fields[i] or "nan"
         try:
             row = [float(fields[i]) for _, i in picked]
         except ValueError:
@@ -237,52 +251,6 @@ def _parses(text):
         return True
     except ValueError:
         return False
-
-
-def read_bus_log(path, ids):
-    """Frame times (integer µs) per CAN id in `ids` (3-digit hex strings, e.g. "080").
-
-    Each line is checked for the candump -L shape `(S.U) IFACE ID#DATA`; only frames with a
-    wanted id have their timestamp parsed, which keeps a 1 M-frame log to about a second.
-    """
-    source = Source(pathlib.Path(path))
-    times = {i: [] for i in ids}
-    try:
-        with open(path, encoding="ascii", errors="replace") as f:
-            _read_bus_lines(f, source, times)
-    except FileNotFoundError:
-        source.fail("missing", "missing")
-    except OSError as e:
-        source.fail("unusable", f"unreadable: {e}")
-    return source, {i: np.array(t, dtype=np.int64) for i, t in times.items()}
-
-
-def _read_bus_lines(f, source, times):
-    frames = 0
-    for number, line in enumerate(f, start=1):
-        parts = line.split()
-        if not parts:
-            continue
-        if len(parts) != 3 or parts[0][:1] != "(" or parts[0][-1:] != ")" or "#" not in parts[2]:
-            source.skip(number, "not a candump -L line '(seconds) interface id#data'")
-            continue
-        bucket = times.get(parts[2].partition("#")[0].upper())
-        if bucket is not None:
-            stamp = _stamp_us(parts[0][1:-1])
-            if stamp is None:
-                source.skip(number, f"timestamp {parts[0]!r} is not seconds.microseconds")
-                continue
-            bucket.append(stamp)
-        frames += 1
-    source.rows = frames
-
-
-def _stamp_us(text):
-    # Integer µs, not float seconds: exact differences whatever the run's length.
-    seconds, _, fraction = text.partition(".")
-    if not seconds.isdigit() or not fraction.isdigit():
-        return None
-    return int(seconds) * 1_000_000 + int(fraction.ljust(6, "0")[:6])
 
 
 @dataclass

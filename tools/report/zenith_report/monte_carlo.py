@@ -9,16 +9,15 @@ The entry (bench/run/monte_carlo.cpp, summary_json.cpp):
                 "error"}, ...]}
 
 Each draw's files are in RESULTS_DIR/<case>/<folder>/. Whatever is malformed is warned about
-(naming summary.json and the case or draw) and left out; nothing here raises.
+(naming summary.json and the case or draw) and left out; nothing here raises. The statistic
+across the draws is the bench's ("value"): nothing here recomputes it.
 """
 import math
 import pathlib
 import traceback
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from . import analysis, loaders
+from . import loaders
 
 STATISTICS = ("max", "p95", "mean", "min")
 
@@ -43,10 +42,6 @@ class Criterion:
     statistic: str = ""  # over_draws as given
     values: list = field(default_factory=list)  # float (NaN: no value), as the histogram has it
     per_draw: list = field(default_factory=list)  # value of Draw k (NaN: none), per draw
-    stats: dict = field(default_factory=dict)  # min, mean, p95, max over the finite values
-    missing: int = 0  # draws without a value
-    beyond: int = 0  # finite values beyond the bound
-    recomputed: object = None  # the statistic from the values here (None: cannot)
     png: bytes = None
     note: str = ""  # why the histogram is not drawn
 
@@ -67,16 +62,6 @@ class Criterion:
         if not loaders.is_number(v) or not math.isfinite(v) or not loaders.is_number(self.limit):
             return False
         return v > self.limit if self.max_bound else v < self.limit
-
-    def shown_statistic(self):
-        """(label, value) of the statistic line: the summary's value, else the one computed
-        from the draw values here (labelled so), else (label, None)."""
-        name = self.statistic or "statistic"
-        if loaders.is_number(self.value) and math.isfinite(self.value):
-            return name, float(self.value)
-        if self.recomputed is not None:
-            return f"{name} of the draws with a value (computed here)", self.recomputed
-        return name, None
 
     def worst(self):
         """The draw positions holding the worst finite value (the largest against a max bound,
@@ -227,21 +212,6 @@ def _own_value(draw, k, criterion):
     return _number_or_nan(same[0].get("value")) if same else math.nan
 
 
-def statistic_of(name, finite):
-    """The bench's statistic over the finite values (quantiles by nearest rank), or None."""
-    if len(finite) == 0:
-        return None
-    if name == "max":
-        return float(np.max(finite))
-    if name == "min":
-        return float(np.min(finite))
-    if name == "mean":
-        return float(np.mean(finite))
-    if name == "p95":
-        return analysis.quantile(finite, 0.95)
-    return None
-
-
 def _criterion(mc, k, c, expected, bound_of, problem):
     out = Criterion(c)
     out.sign, out.limit = bound_of(c)
@@ -274,28 +244,7 @@ def _criterion(mc, k, c, expected, bound_of, problem):
                                                 f"{type(given).__name__}, not a list") +
                 ": the values are each draw's own")
         out.values = out.per_draw = own
-    finite = np.array([v for v in out.values if math.isfinite(v)], dtype=float)
-    out.missing = len(out.values) - len(finite)
-    if len(finite):
-        out.stats = {"min": float(finite.min()), "mean": float(finite.mean()),
-                     "p95": analysis.quantile(finite, 0.95), "max": float(finite.max())}
-    out.beyond = sum(out.is_beyond(v) for v in finite)
-    out.recomputed = statistic_of(out.statistic, finite)
     return out
-
-
-def agreement(criterion):
-    """'' when the summary's value is the statistic of the values here; else what differs."""
-    given, here = criterion.value, criterion.recomputed
-    if here is None:
-        return ""
-    if not loaders.is_number(given):
-        return (f"summary.json gives no value; over the {len(criterion.values) - criterion.missing}"
-                f" draws with one, the {criterion.statistic} is {here:.6g}")
-    if math.isclose(given, here, rel_tol=1e-9, abs_tol=1e-12):
-        return ""
-    return (f"summary.json gives {given:.6g}; the {criterion.statistic} of the draw values here "
-            f"is {here:.6g}")
 
 
 def draw_histograms(mc):
@@ -307,15 +256,15 @@ def draw_histograms(mc):
         if not any(math.isfinite(v) for v in k.values):
             k.note = "no draw has a value" if k.values else "no draw values"
             continue
-        name, statistic = k.shown_statistic()
+        statistic = k.value if loaders.is_number(k.value) and math.isfinite(k.value) else None
         n = len(k.values)
-        title = (f"{k.metric} across {n} draw{'' if n == 1 else 's'}: {k.beyond} beyond the "
-                 f"bound, {k.missing} without a value")
+        title = f"{k.metric} across {n} draw{'' if n == 1 else 's'}"
         try:
             k.png = plots.draws_histogram(
                 k.metric, k.values,
                 (k.sign, k.limit, k.max_bound) if loaders.is_number(k.limit) else None,
-                (name, statistic) if statistic is not None else None, title)
+                None if statistic is None else
+                (f"{k.statistic or 'statistic'} (summary.json)", statistic), title)
         except Exception as e:  # noqa: BLE001 (a plot's bug must not cost the page)
             errors += 1
             loaders.warn(f"{mc.case.name}: internal error in the histogram of {k.metric!r}:\n"

@@ -21,6 +21,16 @@ FAULT_STYLES = {
 }
 
 
+@dataclass
+class Plot:
+    """A plot of a page: its PNG, or the note saying why it is not drawn."""
+
+    title: str
+    caption: str
+    png: bytes = None
+    note: str = ""  # why it is not drawn
+
+
 def png(fig):
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=DPI)
@@ -54,36 +64,29 @@ def no_data(ax, text):
     ax.set_yticks([])
 
 
-def pointing_figure(bench, diag, faults):
-    """The bench's pointing error against time, with the diagnostics beneath, log scale.
+def pointing_figure(bench, own, faults):
+    """The bench's pointing error against time, the controller's own error beneath, log scale.
 
-    `bench`: (t_s, degrees) from truth.csv pointing_error_deg (NaN: no target); `diag`: an
-    analysis.Diagnostics (command and estimation error per telemetry cycle) or None.
+    `bench`: (t_s, degrees) from truth.csv pointing_error_deg (NaN: no target); `own`:
+    (t_s, degrees) from telemetry error_norm_deg, or None.
     """
     fig = Figure(figsize=(10, 4.5), layout="constrained")
     ax = fig.add_subplot()
     t_s, error = bench
-    # The pointing error first in the legend and on top; the diagnostics underneath, the
-    # noisier estimation error lowest.
+    # The pointing error first in the legend and on top; the diagnostic underneath.
     curves = [(t_s, error, "pointing error: true boresight on the sky vs the bench's target "
                            "(truth.csv pointing_error_deg)",
                dict(color="tab:blue", linewidth=1.4, zorder=3))]
-    if diag is not None:
-        curves += [(diag.t_s, diag.command_deg,
-                    "diagnostic: command error (truth vs the controller's own command), "
-                    "holding/tracking", dict(color="0.3", linewidth=0.8, linestyle="--",
-                                             zorder=2)),
-                   (diag.t_s, diag.estimation_deg,
-                    "diagnostic: estimation error (estimated vs true boresight, estimate valid)",
-                    dict(color="tab:orange", linewidth=0.6, alpha=0.6, zorder=1))]
+    if own is not None:
+        curves.append((own[0], own[1], "diagnostic: the controller's own error, its estimate "
+                                       "vs its command (telemetry error_norm_deg)",
+                       dict(color="tab:orange", linewidth=0.7, alpha=0.7, zorder=2)))
     for t, values, label, style in curves:
         if np.isfinite(values).any():
             ax.plot(t, np.maximum(values, LOG_FLOOR_DEG), label=label, **style)
     ax.set_yscale("log")
     shade_faults(ax, faults)
-    matched = f"\n(telemetry matched to truth by t_s: {diag.matching.mode})" if diag else ""
-    ax.set_title("Pointing error against the bench's target; diagnostics against the "
-                 f"controller's command and estimate{matched}")
+    ax.set_title("Pointing error against the bench's target; the controller's own error")
     ax.set_xlabel("time t_s (s)")
     ax.set_ylabel("angle (deg, log scale)")
     ax.grid(True, which="both", alpha=0.3)
@@ -193,7 +196,8 @@ class Panel:
     series: list  # (label, values) or (label, values, counts)
     missing: str = ""  # shown in the panel when no series has data
     share: str = ""  # panels with the same non-empty key get the same bins (compare them)
-    extra: str = ""  # appended to the statistics line
+    figures: str = ""  # the bench's figures (summary.json), under the title
+    lines: tuple = ()  # x values drawn dashed: the bench's p99
 
     @property
     def has_data(self):
@@ -212,7 +216,9 @@ def _series(panel):
 
 def _edges(panels):
     """60 common bin edges over the data of `panels` (one panel, or a `share` group)."""
-    values = np.concatenate([v for p in panels for _, v, _ in _series(p)])
+    # The dashed lines too: the bench's figure may lie beyond the samples drawn.
+    values = np.concatenate([v for p in panels for _, v, _ in _series(p)] +
+                            [np.asarray(p.lines, dtype=float) for p in panels])
     low, high = values.min(), values.max()
     if high - low < 1.0:  # constant (virtual time): a readable 1 µs-wide range
         low, high = low - 0.5, high + 0.5
@@ -229,12 +235,8 @@ def _histogram(ax, panel, edges):
     for label, v, counts in series:
         ax.hist(v, bins=edges, weights=counts, histtype="step" if many else "stepfilled",
                 alpha=0.9 if many else 0.7, linewidth=1.2, label=label)
-    values = np.concatenate([v for _, v, _ in series])
-    counts = np.concatenate([np.ones(len(v), dtype=np.int64) if c is None else c
-                             for _, v, c in series])
-    st = analysis.stats(values, counts)
-    if not many:  # the caption says what the dashed line is: no legend to hide a bar
-        ax.axvline(st.p99, color="black", linestyle="--", linewidth=0.8)
+    for x in panel.lines:
+        ax.axvline(x, color="black", linestyle="--", linewidth=0.8)
     ax.set_yscale("log")  # the rare slow cycles are the point of these plots
     ax.set_ylim(bottom=0.5)  # a bucket of a few counts still shows as a bar
     margin = 0.015 * (edges[-1] - edges[0])  # so that a bar at either end stays visible
@@ -242,9 +244,8 @@ def _histogram(ax, panel, edges):
     ax.set_xlabel(panel.xlabel)
     ax.set_ylabel("count (log)")
     ax.grid(True, alpha=0.3)
-    # Statistics in the title, where they cannot hide a bar.
-    ax.set_title(f"{panel.title}\nn={st.n}, min {st.min:.1f}, median {st.median:.1f}, "
-                 f"p99 {st.p99:.1f}, max {st.max:.1f}{panel.extra}", fontsize="medium")
+    # The bench's figures in the title, where they cannot hide a bar.
+    ax.set_title(f"{panel.title}\n{panel.figures}", fontsize="medium")
     if many:
         ax.legend(loc="best", fontsize="small")
 

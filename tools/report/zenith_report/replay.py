@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import loaders, plots
-from .case_report import Plot
+from .plots import Plot
 
 SYNC_ID = 0x080
 DRIVE_IDS = (0x201, 0x202, 0x203)  # RPDO1 (controlword u16, target i32, LE) of drives 1..3
