@@ -124,9 +124,24 @@ class ReplayPageTest(PageChecks):
         self.assertHas(page, "line 11: expected &#x27;(timestamp) interface frame&#x27;")
         self.assertIn("bus.log:11:", run.stderr)
         self.assertIn("replay.log:21:", run.stderr)
-        # The logs, cut into cycles here, give the summary's divergence.
-        self.assertHas(page, f"first divergence from the logs here: cycle {REPLAY_DIVERGES} "
-                             f"(drive2.target_pu); summary.json: cycle {REPLAY_DIVERGES}")
+        # The plots' figures are the summary's, which the logs are not checked against here.
+        self.assertHas(page, "Drive 2 target (202).</b> Top: the target position")
+        self.assertHas(page, f"bench: largest |difference| 5 pu, {REPLAY_CYCLES - 57} cycles "
+                             "over the tolerance.</figcaption>")
+        self.assertHas(page, "bench: largest |difference| 2.0 µs, 0 cycles over the tolerance.")
+        self.assertHasNot(page, "from the logs here")
+
+    def test_plot_figures_are_the_summary_ones(self):
+        self.make(self.root / "bus.log")
+        summary = json.loads((self.results / "summary.json").read_text())
+        drive2 = summary["replay"]["comparison"]["signals"][3]
+        self.assertEqual(drive2["signal"], "drive2.target_pu")
+        drive2.update(max_abs_diff=7.0, cycles_over_tolerance=99)
+        (self.results / "summary.json").write_text(json.dumps(summary))
+        run = run_tool(self.results)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertHas(self.page(), "bench: largest |difference| 7 pu, 99 cycles over the "
+                                    "tolerance.</figcaption>")
 
     def test_agreeing_replay_says_agree(self):
         self.make(self.results / "recorded.log", diverge=False)  # "log" relative to the folder
@@ -138,7 +153,7 @@ class ReplayPageTest(PageChecks):
         self.assertHas(page, f"The outputs agree over {REPLAY_CYCLES} cycles.")
         self.assertHas(page, "None: every compared cycle is within tolerance")
         self.assertEqual(page.count(IMG), 4)
-        self.assertHas(page, "first divergence from the logs here: none; summary.json: none")
+        self.assertHas(page, "bench: largest |difference| 0 pu, 0 cycles over the tolerance.")
         self.assertHasNot(page, "malformed line skipped")
         self.assertEqual(self.rows(page, "signal-row failed"), {})
 

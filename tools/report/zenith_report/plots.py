@@ -9,6 +9,7 @@ from matplotlib.figure import Figure  # noqa: E402  (after the backend is chosen
 import numpy as np  # noqa: E402
 
 from . import analysis  # noqa: E402
+from .loaders import is_number  # noqa: E402
 
 DPI = 100
 LOG_FLOOR_DEG = 1e-6  # errors below this (or exactly 0) are drawn at it on the log axis
@@ -284,7 +285,7 @@ def _divergence_line(ax, x, text):
 
 
 def _difference_panel(ax, x, signal, scale, unit):
-    """replayed − recorded (scaled), the tolerance band, cycles over it and one-sided ones."""
+    """replayed − recorded (scaled), the tolerance band and the one-sided outputs."""
     diff = signal.diff / scale
     tol = signal.tolerance / scale
     ax.axhspan(-tol, tol, color="tab:green", alpha=0.15, linewidth=0,
@@ -292,16 +293,11 @@ def _difference_panel(ax, x, signal, scale, unit):
     ax.axhline(0, color="0.5", linewidth=0.6)
     ax.plot(x, diff, color="black", linewidth=0.9, drawstyle="steps-mid",
             label="replayed − recorded")
-    over = signal.over & np.isfinite(diff)
-    if over.any():
-        ax.plot(x[over], diff[over], "o", color="tab:red", markersize=2,
-                label=f"over tolerance ({int(signal.over.sum())} cycles)")
     if signal.missing.any():
         ax.plot(x[signal.missing], np.zeros(int(signal.missing.sum())), "x", color="0.4",
-                markersize=4, label=f"on one side only ({int(signal.missing.sum())})")
+                markersize=4, label="on one side only")
     finite = diff[np.isfinite(diff)]
-    largest = float(np.abs(finite).max()) if len(finite) else 0.0
-    if largest <= tol:  # all within: the band, with room around it
+    if not len(finite) or np.abs(finite).max() <= tol:  # the band, with room around it
         half = max(1.5 * tol, 1.0)
         ax.set_ylim(-half, half)
     else:
@@ -310,7 +306,18 @@ def _difference_panel(ax, x, signal, scale, unit):
         ax.set_ylim(low - margin, high + margin)
     ax.ticklabel_format(axis="y", useOffset=False, style="plain")
     ax.grid(True, alpha=0.3)
-    return largest
+
+
+def bench_figures(signal, amount):
+    """The comparison's figures of `signal` (summary.json): largest |difference|, cycles over
+    the tolerance; `amount` formats a difference."""
+    given = signal.bench
+    largest = given.get("max_abs_diff")
+    over = given.get("cycles_over_tolerance")
+    if not given:
+        return "summary.json has no figures for this signal"
+    return (f"bench: largest |difference| {amount(largest) if is_number(largest) else '—'}, "
+            f"{over if is_number(over) else '—'} cycles over the tolerance")
 
 
 def _legend_below(ax, skip=None):
@@ -336,7 +343,7 @@ def replay_drive_figure(drive, can_id, recorded, replayed, diff_t_s, signal, mar
     top.ticklabel_format(axis="y", useOffset=False, style="plain")
     top.set_ylabel("target position (pu)")
     top.grid(True, alpha=0.3)
-    largest = _difference_panel(bottom, diff_t_s, signal, 1.0, "pu")
+    _difference_panel(bottom, diff_t_s, signal, 1.0, "pu")
     if len(signal.diff) == 0:
         bottom.text(0.5, 0.5, "no cycle on both sides: nothing to compare", ha="center",
                     va="center", transform=bottom.transAxes, color="0.4")
@@ -351,10 +358,9 @@ def replay_drive_figure(drive, can_id, recorded, replayed, diff_t_s, signal, mar
                                (bottom, (signal.diff[cycle],))):
                 ax.plot([t_s] * len(values), values, "D", color="tab:red", markersize=6,
                         markerfacecolor="none", markeredgewidth=1.5)
-    over = int(signal.over.sum())
     top.set_title(f"Drive {drive} (RPDO1 {can_id}): target position, recorded vs replayed\n"
-                  f"largest |difference| {largest:g} pu, {over} cycle{'' if over == 1 else 's'} "
-                  f"over the tolerance of {signal.tolerance:g} pu")
+                  f"{bench_figures(signal, lambda v: f'{v:g} pu')} (tolerance "
+                  f"{signal.tolerance:g} pu)")
     top.legend(loc="best", fontsize="small")
     _legend_below(bottom, skip="first divergence")
     return png(fig)
@@ -365,17 +371,16 @@ def replay_sync_figure(signal, marker):
     fig = Figure(figsize=(10, 3.8), layout="constrained")
     ax = fig.add_subplot()
     cycles = np.arange(len(signal.diff))
-    largest = _difference_panel(ax, cycles, signal, 1e3, "µs")
+    _difference_panel(ax, cycles, signal, 1e3, "µs")
     if marker:
         cycle, name = marker[1], marker[2]
         _divergence_line(ax, cycle, f"first divergence: cycle {cycle} ({name})")
         if name == signal.name and 0 <= cycle < len(signal.diff):
             ax.plot([cycle], [signal.diff[cycle] / 1e3], "D", color="tab:red", markersize=6,
                     markerfacecolor="none", markeredgewidth=1.5)
-    over = int(signal.over.sum())
     ax.set_title("SYNC timing: (replayed SYNC k − SYNC 0) − (recorded SYNC k − SYNC 0)\n"
-                 f"largest |difference| {largest:.1f} µs, {over} cycle{'' if over == 1 else 's'}"
-                 f" over the tolerance of {signal.tolerance / 1e3:g} µs")
+                 f"{bench_figures(signal, lambda v: f'{v / 1e3:.1f} µs')} (tolerance "
+                 f"{signal.tolerance / 1e3:g} µs)")
     ax.set_xlabel("cycle k (from each side's first SYNC)")
     ax.set_ylabel("difference (µs)")
     _legend_below(ax)

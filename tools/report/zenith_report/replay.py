@@ -1,6 +1,7 @@
 """A replay folder (`zenith-bench replay LOG --out DIR`): the recorded and the replayed
-controller output, cycle by cycle, as bench/replay/cycles.cpp and compare.cpp cut and compare
-them, and the plots of the page.
+controller output, cut into cycles as bench/replay/cycles.cpp does and paired cycle by cycle as
+compare.cpp pairs them, for the plots of the page. The comparison's figures and verdict are the
+bench's (summary.json "comparison"): nothing here judges a cycle.
 
 DIR/summary.json holds {"replay": {"log", "frames", "plant_frames_sent", "sdo_answered",
 "sdo_unanswered", "malformed_lines", "comparison": {...}}} (compare_report.cpp's to_json); the
@@ -80,33 +81,32 @@ def controller_cycles(frames):
     return out
 
 
-# ---- the comparison, recomputed from the logs (bench/replay/compare.cpp) --------------------
+# ---- the two sides paired cycle by cycle (bench/replay/compare.cpp), for the plots ----------
 
 @dataclass
 class Signal:
     name: str  # "sync.time_ns", "driveN.target_pu", "driveN.controlword"
-    tolerance: float  # time: ns; target: pu; controlword: 0 (under mask)
-    recorded: np.ndarray  # per compared cycle, NaN where missing
+    tolerance: float  # time: ns; target: pu; controlword: 0 (under mask): the band drawn
+    recorded: np.ndarray  # per paired cycle, NaN where missing
     replayed: np.ndarray
     diff: np.ndarray  # replayed − recorded (signed), NaN unless both present
-    over: np.ndarray  # bool: out of tolerance, or present on one side only (not the last cycle)
     missing: np.ndarray  # bool: present on one side only (not the last cycle)
     mask: int = 0xFFFF
+    bench: dict = field(default_factory=dict)  # the comparison's entry of this signal
 
 
 @dataclass
-class Recomputed:
+class Paired:
     compared: int
-    signals: list  # Signal, in the bench's order (also its tie-break)
-    first_cycle: object = None  # int or None
-    first_signal: str = ""
+    signals: list  # Signal, in the bench's order
 
     def signal(self, name):
         return next((s for s in self.signals if s.name == name), None)
 
 
 def tolerances_of(comparison):
-    """The tolerances the bench compared with: {signal name: (tolerance, mask)}."""
+    """The tolerances the bench compared with: {signal name: (tolerance, mask)}, and the
+    comparison's signal entries by name."""
     tol = dict(DEFAULT_TOLERANCES)
     given = comparison.get("tolerances") if isinstance(comparison, dict) else None
     if isinstance(given, dict):
@@ -126,43 +126,33 @@ def tolerances_of(comparison):
         old_tol, old_mask = out.get(name, (0, 0xFFFF))
         out[name] = (s["tolerance"] if loaders.is_number(s.get("tolerance")) else old_tol,
                      int(s["mask"]) if loaders.is_number(s.get("mask")) else old_mask)
-    return out, int(tol["cycles"])
+    return out, by_signal
 
 
-def compare(rec, rep, tolerances, cycle_slack):
-    """Cycle k of each side from its first SYNC; the same rules as compare.cpp."""
+def pair(rec, rep, tolerances, bench_signals):
+    """Cycle k of each side from its first SYNC, as compare.cpp pairs them."""
     n = min(rec.n, rep.n)
     last = np.arange(n) == n - 1  # the open last cycle: an output there may not have come yet
     signals = []
 
-    def add(name, r, p, masked):
+    def add(name, r, p):
         tol, mask = tolerances[name]
         has_r, has_p = np.isfinite(r), np.isfinite(p)
-        both = has_r & has_p
         missing = (has_r != has_p) & ~last
-        diff = np.where(both, p - r, np.nan)
-        with np.errstate(invalid="ignore"):
-            out = (diff != 0) if masked else (np.abs(diff) > tol)
-        signals.append(Signal(name, float(tol), r, p, diff, (out & both) | missing, missing,
-                              int(mask)))
+        diff = np.where(has_r & has_p, p - r, np.nan)
+        signals.append(Signal(name, float(tol), r, p, diff, missing, int(mask),
+                              bench_signals.get(name, {})))
 
     add("sync.time_ns", (rec.sync_ns[:n] - rec.sync_ns[0]).astype(float) if n else np.array([]),
-        (rep.sync_ns[:n] - rep.sync_ns[0]).astype(float) if n else np.array([]), False)
+        (rep.sync_ns[:n] - rep.sync_ns[0]).astype(float) if n else np.array([]))
     for d in range(3):
-        add(f"drive{d + 1}.target_pu", rec.target[d][:n], rep.target[d][:n], False)
+        add(f"drive{d + 1}.target_pu", rec.target[d][:n], rep.target[d][:n])
         mask = tolerances[f"drive{d + 1}.controlword"][1]
         r, p = (np.where(c[:n] >= 0, c[:n] & mask, -1).astype(float) for c in
                 (rec.controlword[d], rep.controlword[d]))
         add(f"drive{d + 1}.controlword", np.where(r >= 0, r, np.nan),
-            np.where(p >= 0, p, np.nan), True)
-    out = Recomputed(n, signals)
-    firsts = [(int(np.argmax(s.over)), i) for i, s in enumerate(signals) if s.over.any()]
-    if firsts:
-        k, i = min(firsts)
-        out.first_cycle, out.first_signal = k, signals[i].name
-    elif abs(rec.n - rep.n) > cycle_slack:
-        out.first_cycle, out.first_signal = n, "cycles"
-    return out
+            np.where(p >= 0, p, np.nan))
+    return Paired(n, signals)
 
 
 # ---- the page's data --------------------------------------------------------------------------
@@ -181,7 +171,7 @@ class ReplayData:
     internal_errors: int = 0
     recorded: Cycles = None
     replayed: Cycles = None
-    recomputed: Recomputed = None
+    paired: Paired = None
 
     @property
     def first_divergence(self):
@@ -213,9 +203,9 @@ def build(results_dir, replay):
     comparison = replay.get("comparison")
     data = ReplayData(results_dir, replay, comparison if isinstance(comparison, dict) else {})
     if not isinstance(comparison, dict):
-        data.facts.append(("comparison", 'summary.json has no "comparison" object: no verdict; '
-                           "the plots are compared here with the bench's default tolerances",
-                           True))
+        data.facts.append(("comparison", 'summary.json has no "comparison" object: no verdict '
+                           "and no first divergence; the plots' bands are the bench's default "
+                           "tolerances", True))
     data.texts = {name: loaders.read_text(results_dir / name) for name in TEXT_FILES}
     given = replay.get("log")
     if isinstance(given, str) and given:
@@ -232,9 +222,8 @@ def build(results_dir, replay):
         data.plots = [Plot(t, "", note=note) for t in plot_titles()]
         return data
     data.recorded, data.replayed = controller_cycles(recorded), controller_cycles(replayed)
-    tolerances, slack = tolerances_of(data.comparison)
-    data.recomputed = compare(data.recorded, data.replayed, tolerances, slack)
-    _facts(data)
+    tolerances, bench_signals = tolerances_of(data.comparison)
+    data.paired = pair(data.recorded, data.replayed, tolerances, bench_signals)
     for d in range(3):
         data.plots.append(_guarded(plot_titles()[d], lambda d=d: drive_plot(data, d), data))
     data.plots.append(_guarded(plot_titles()[3], lambda: sync_plot(data), data))
@@ -256,48 +245,15 @@ def _guarded(title, make, data):
         return Plot(title, "", note=f"internal error while plotting: {e!r}")
 
 
-def _facts(data):
-    rec, rep, rc = data.recorded, data.replayed, data.recomputed
-    for label, c in (("recorded log", rec), ("replayed bus", rep)):
-        outputs = sum(int(np.isfinite(t).sum()) for t in c.target)
-        text = f"{c.n} cycles (SYNC), {outputs} drive outputs (first RPDO1 per drive and cycle)"
-        extra = [f"{c.refused} SYNC/RPDO1 frames refused by their codec (length, counter, "
-                 "remote request)" if c.refused else "",
-                 f"{c.before_first_sync} RPDO1 before the first SYNC" if c.before_first_sync
-                 else "",
-                 f"{c.repeated} further RPDO1 within a cycle (not counted)" if c.repeated
-                 else ""]
-        text += "".join(f"; {e}" for e in extra if e)
-        data.facts.append((f"{label}, cut into cycles here", text,
-                           bool(c.refused) or c.n == 0))
-    # The logs as read here against the summary: tells a log changed (or a tool disagreeing).
-    here = (f"cycle {rc.first_cycle} ({rc.first_signal})" if rc.first_cycle is not None
-            else "none")
-    fd = data.first_divergence
-    if data.comparison:
-        theirs = f"cycle {fd.get('cycle')} ({fd.get('signal')})" if fd else "none"
-        counts = (data.comparison.get("recorded_cycles"), data.comparison.get("replayed_cycles"))
-        same = here == theirs and counts == (rec.n, rep.n)
-        data.facts.append(("cross-check", f"first divergence from the logs here: {here}; "
-                           f"summary.json: {theirs}; cycles here {rec.n}/{rep.n}, summary "
-                           f"{counts[0]}/{counts[1]}" + ("" if same else
-                                                         " — the logs and the summary differ"),
-                           not same))
-    else:
-        data.facts.append(("first divergence from the logs here", here, False))
-
-
 # ---- plots ------------------------------------------------------------------------------------
 
 def _marker(data):
-    """(time after recorded SYNC 0 in s, cycle, signal) of the first divergence, or None."""
+    """(time after recorded SYNC 0 in s, cycle, signal) of summary.json's first divergence, or
+    None."""
     fd = data.first_divergence
-    if fd and loaders.is_number(fd.get("cycle")):
-        cycle, signal = int(fd["cycle"]), str(fd.get("signal", ""))
-    elif not data.comparison and data.recomputed.first_cycle is not None:
-        cycle, signal = data.recomputed.first_cycle, data.recomputed.first_signal
-    else:
+    if not (fd and loaders.is_number(fd.get("cycle"))):
         return None
+    cycle, signal = int(fd["cycle"]), str(fd.get("signal", ""))
     t = data.since_sync0_s(cycle)
     return (t, cycle, signal) if t is not None else (None, cycle, signal)
 
@@ -309,13 +265,15 @@ def drive_plot(data, d):
                 f"Top: the target position (pu) of drive {d + 1} (RPDO1 {can}: the first in each "
                 "cycle, as the drive latches it), recorded and replayed, each against its own "
                 "cycle k's SYNC time after its SYNC 0. Bottom: replayed − recorded per cycle, "
-                "against the recorded time; shaded: the tolerance; red: cycles over it; grey "
-                "crosses: an output on one side only. Dotted line: the first divergence.")
+                "against the recorded time; shaded: the tolerance; grey crosses: an output on "
+                "one side only. Dotted line: summary.json's first divergence; the figures in "
+                "the title are its comparison's.")
     rec, rep = data.recorded, data.replayed
     if not (np.isfinite(rec.target[d]).any() or np.isfinite(rep.target[d]).any()):
         plot.note = f"no RPDO1 {can} in a cycle of either log"
         return plot
-    s = data.recomputed.signal(name)
+    s = data.paired.signal(name)
+    plot.caption += f" {plots.bench_figures(s, lambda v: f'{v:g} pu')}."
     plot.png = plots.replay_drive_figure(
         d + 1, can, (rec.seconds_since_sync0(), rec.target[d]),
         (rep.seconds_since_sync0(), rep.target[d]), rec.seconds_since_sync0()[:len(s.diff)], s,
@@ -327,10 +285,12 @@ def sync_plot(data):
     plot = Plot(plot_titles()[3],
                 "Replayed SYNC k − SYNC 0 minus recorded SYNC k − SYNC 0 (µs), against the cycle "
                 "k: the replay's SYNC timing, cumulative, against the log's. Shaded: the "
-                "tolerance; red: cycles over it. Dotted line: the first divergence.")
-    s = data.recomputed.signal("sync.time_ns")
-    if data.recomputed.compared < 1:
+                "tolerance. Dotted line: summary.json's first divergence; the figures in the "
+                "title are its comparison's.")
+    s = data.paired.signal("sync.time_ns")
+    if data.paired.compared < 1:
         plot.note = "no SYNC (080) on one side or both"
         return plot
+    plot.caption += f" {plots.bench_figures(s, lambda v: f'{v / 1e3:.1f} µs')}."
     plot.png = plots.replay_sync_figure(s, _marker(data))
     return plot
