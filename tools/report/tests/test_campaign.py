@@ -8,6 +8,8 @@ from report_fixtures import MC_NAME, XFAIL_REASON, XPASS_REASON, SharedFolderChe
 
 
 class CampaignPageTest(SharedFolderChecks):
+    """The campaign page of the folder as built (one shared run)."""
+
     def test_campaign_time_and_bus_and_case_notes(self):
         campaign = self.page()
         self.assertHas(campaign, "<th>time</th><th>bus</th>")

@@ -98,16 +98,6 @@ class CasePagesTest(SharedFolderChecks):
         self.assertTrue(criteria["pointing_error_max_deg"][4].startswith(
             "pointing error: against the bench's own target"))
 
-    def test_campaign_time_and_bus_and_case_notes(self):
-        campaign = self.page()
-        self.assertHas(campaign, "<th>time</th><th>bus</th>")
-        self.assertHas(campaign, "<td>virtual</td><td>sim</td>")
-        self.assertHas(campaign, "<td>realtime</td><td>socketcan:vcan0</td>")
-        slew = self.page("slew")
-        self.assertHas(slew, '<ul class="notes"><li>controller killed (SIGKILL) at 1.000 s</li>'
-                             "<li>&lt;b&gt;raw&lt;/b&gt;</li></ul>")
-        self.assertHasNot(self.page("crashed"), 'class="notes"')
-
     def test_timing_plot_marks_the_bench_figures(self):
         slew = self.page("slew")
         # summary.json's figures, not the samples' (compute p99 is 40.6 µs in the telemetry).
