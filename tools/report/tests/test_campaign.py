@@ -1,10 +1,13 @@
 """The campaign page of zenith-report: the rows, the time and bus, the requirements, xfail and
 xpass (report_fixtures' shared run)."""
 import html
+import json
 import re
+import tempfile
 import unittest
 
-from report_fixtures import MC_NAME, XFAIL_REASON, XPASS_REASON, SharedFolderChecks
+from report_fixtures import (MC_NAME, XFAIL_REASON, XPASS_REASON, PageChecks,
+                             SharedFolderChecks, make_results, run_tool)
 
 
 class CampaignPageTest(SharedFolderChecks):
@@ -77,6 +80,26 @@ class CampaignPageTest(SharedFolderChecks):
                               f"(xfail: {XPASS_REASON}): remove its xfail</p>")
         self.assertHas(fixed, "verdict-xpass")
         self.assertEqual(self.rows(fixed, "criterion")["pointing_error_max_deg"][0], "PNT-9")
+
+    def test_a_finished_campaign_says_nothing_of_progress(self):
+        self.assertHasNot(self.page(), "campaign-progress")
+
+
+class UnfinishedCampaignTest(PageChecks):
+    def test_the_cases_not_run_yet_are_said(self):
+        with tempfile.TemporaryDirectory(prefix="zenith-report-progress-") as tmp:
+            self.results = make_results(tmp)
+            summary = json.loads((self.results / "summary.json").read_text())
+            left = [f"later-{k}" for k in range(12)]
+            summary.update({"complete": False, "cases_not_run": left})
+            (self.results / "summary.json").write_text(json.dumps(summary))
+            run = run_tool(self.results, "--case", "crashed")
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertHas(self.page(), '<p class="missing campaign-progress">the campaign is not '
+                                        "complete (summary.json &quot;complete&quot;: false): 12 "
+                                        "not run yet (later-0, later-1, later-2, later-3, "
+                                        "later-4, later-5, later-6, later-7, later-8, later-9 "
+                                        "and 2 more)</p>")
 
 
 if __name__ == "__main__":

@@ -8,9 +8,9 @@ from .traceability import req_of
 
 # ---- campaign page ------------------------------------------------------------------------
 
-def campaign_page(results_dir, cases, extras, linked, trace=None, mcs=None):
+def campaign_page(results_dir, cases, extras, linked, trace=None, mcs=None, progress=""):
     """`linked`: names of the cases whose page exists; `trace` a traceability.Trace; `mcs` the
-    Monte Carlo cases' monte_carlo.MonteCarlo by name."""
+    Monte Carlo cases' monte_carlo.MonteCarlo by name; `progress` loaders.progress_of's line."""
     mcs = mcs or {}
     counts = {}
     for c in cases:
@@ -25,6 +25,7 @@ def campaign_page(results_dir, cases, extras, linked, trace=None, mcs=None):
     body = ["<h1>Zenith bench campaign</h1>",
             f"<p>Results: <code>{esc(results_dir)}</code>: {len(cases)} case"
             f"{'' if len(cases) == 1 else 's'} ({tally or 'none'}).</p>",
+            f'<p class="missing campaign-progress">{esc(progress)}</p>' if progress else "",
             table(headers, rows, classes),
             _metric_legend(metrics)]
     if mcs:

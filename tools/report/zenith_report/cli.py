@@ -166,7 +166,7 @@ def main(argv=None):
     try:
         trace = traceability.build(doc, cases, args.results_dir / "summary.json")
         write(campaign, campaign_page.campaign_page(args.results_dir, cases, extras, linked,
-                                                    trace, mcs))
+                                                    trace, mcs, loaders.progress_of(doc)))
     except OSError as e:
         loaders.warn(f"{campaign}: cannot write: {e}")
         return EXIT_INTERNAL

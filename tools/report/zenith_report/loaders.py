@@ -152,6 +152,18 @@ def read_summary(results_dir, doc=None):
     return cases, extras
 
 
+def progress_of(doc):
+    """'' for a finished campaign, else what summary.json says is left: its "complete" false
+    (the bench rewrites it after each case) and "cases_not_run"."""
+    if doc.get("complete") is not False:
+        return ""
+    left = doc.get("cases_not_run")
+    left = [str(n) for n in left] if isinstance(left, list) else []
+    shown = ", ".join(left[:10]) + (f" and {len(left) - 10} more" if len(left) > 10 else "")
+    return (f'the campaign is not complete (summary.json "complete": false): {len(left)} not '
+            "run yet" + (f" ({shown})" if left else ""))
+
+
 def case_of(entry, index, name=None, known_extra=()):
     """A Case of a summary.json entry (a case, or a Monte Carlo draw with `name` given)."""
     metrics = entry.get("metrics")
