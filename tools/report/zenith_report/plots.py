@@ -9,6 +9,7 @@ from matplotlib.figure import Figure  # noqa: E402  (after the backend is chosen
 import numpy as np  # noqa: E402
 
 from . import analysis  # noqa: E402
+from .loaders import is_number  # noqa: E402
 
 DPI = 100
 LOG_FLOOR_DEG = 1e-6  # errors below this (or exactly 0) are drawn at it on the log axis
@@ -19,6 +20,16 @@ FAULT_STYLES = {
     "telemetry": dict(facecolor="none", edgecolor="tab:purple", hatch="//", alpha=0.5,
                       linewidth=0, label="fault latched (telemetry faults ≠ 0)"),
 }
+
+
+@dataclass
+class Plot:
+    """A plot of a page: its PNG, or the note saying why it is not drawn."""
+
+    title: str
+    caption: str
+    png: bytes = None
+    note: str = ""  # why it is not drawn
 
 
 def png(fig):
@@ -54,36 +65,29 @@ def no_data(ax, text):
     ax.set_yticks([])
 
 
-def pointing_figure(bench, diag, faults):
-    """The bench's pointing error against time, with the diagnostics beneath, log scale.
+def pointing_figure(bench, own, faults):
+    """The bench's pointing error against time, the controller's own error beneath, log scale.
 
-    `bench`: (t_s, degrees) from truth.csv pointing_error_deg (NaN: no target); `diag`: an
-    analysis.Diagnostics (command and estimation error per telemetry cycle) or None.
+    `bench`: (t_s, degrees) from truth.csv pointing_error_deg (NaN: no target); `own`:
+    (t_s, degrees) from telemetry error_norm_deg, or None.
     """
     fig = Figure(figsize=(10, 4.5), layout="constrained")
     ax = fig.add_subplot()
     t_s, error = bench
-    # The pointing error first in the legend and on top; the diagnostics underneath, the
-    # noisier estimation error lowest.
+    # The pointing error first in the legend and on top; the diagnostic underneath.
     curves = [(t_s, error, "pointing error: true boresight on the sky vs the bench's target "
                            "(truth.csv pointing_error_deg)",
                dict(color="tab:blue", linewidth=1.4, zorder=3))]
-    if diag is not None:
-        curves += [(diag.t_s, diag.command_deg,
-                    "diagnostic: command error (truth vs the controller's own command), "
-                    "holding/tracking", dict(color="0.3", linewidth=0.8, linestyle="--",
-                                             zorder=2)),
-                   (diag.t_s, diag.estimation_deg,
-                    "diagnostic: estimation error (estimated vs true boresight, estimate valid)",
-                    dict(color="tab:orange", linewidth=0.6, alpha=0.6, zorder=1))]
+    if own is not None:
+        curves.append((own[0], own[1], "diagnostic: the controller's own error, its estimate "
+                                       "vs its command (telemetry error_norm_deg)",
+                       dict(color="tab:orange", linewidth=0.7, alpha=0.7, zorder=2)))
     for t, values, label, style in curves:
         if np.isfinite(values).any():
             ax.plot(t, np.maximum(values, LOG_FLOOR_DEG), label=label, **style)
     ax.set_yscale("log")
     shade_faults(ax, faults)
-    matched = f"\n(telemetry matched to truth by t_s: {diag.matching.mode})" if diag else ""
-    ax.set_title("Pointing error against the bench's target; diagnostics against the "
-                 f"controller's command and estimate{matched}")
+    ax.set_title("Pointing error against the bench's target; the controller's own error")
     ax.set_xlabel("time t_s (s)")
     ax.set_ylabel("angle (deg, log scale)")
     ax.grid(True, which="both", alpha=0.3)
@@ -193,7 +197,8 @@ class Panel:
     series: list  # (label, values) or (label, values, counts)
     missing: str = ""  # shown in the panel when no series has data
     share: str = ""  # panels with the same non-empty key get the same bins (compare them)
-    extra: str = ""  # appended to the statistics line
+    figures: str = ""  # the bench's figures (summary.json), under the title
+    lines: tuple = ()  # x values drawn dashed: the bench's p99
 
     @property
     def has_data(self):
@@ -212,7 +217,9 @@ def _series(panel):
 
 def _edges(panels):
     """60 common bin edges over the data of `panels` (one panel, or a `share` group)."""
-    values = np.concatenate([v for p in panels for _, v, _ in _series(p)])
+    # The dashed lines too: the bench's figure may lie beyond the samples drawn.
+    values = np.concatenate([v for p in panels for _, v, _ in _series(p)] +
+                            [np.asarray(p.lines, dtype=float) for p in panels])
     low, high = values.min(), values.max()
     if high - low < 1.0:  # constant (virtual time): a readable 1 µs-wide range
         low, high = low - 0.5, high + 0.5
@@ -229,12 +236,8 @@ def _histogram(ax, panel, edges):
     for label, v, counts in series:
         ax.hist(v, bins=edges, weights=counts, histtype="step" if many else "stepfilled",
                 alpha=0.9 if many else 0.7, linewidth=1.2, label=label)
-    values = np.concatenate([v for _, v, _ in series])
-    counts = np.concatenate([np.ones(len(v), dtype=np.int64) if c is None else c
-                             for _, v, c in series])
-    st = analysis.stats(values, counts)
-    if not many:  # the caption says what the dashed line is: no legend to hide a bar
-        ax.axvline(st.p99, color="black", linestyle="--", linewidth=0.8)
+    for x in panel.lines:
+        ax.axvline(x, color="black", linestyle="--", linewidth=0.8)
     ax.set_yscale("log")  # the rare slow cycles are the point of these plots
     ax.set_ylim(bottom=0.5)  # a bucket of a few counts still shows as a bar
     margin = 0.015 * (edges[-1] - edges[0])  # so that a bar at either end stays visible
@@ -242,9 +245,8 @@ def _histogram(ax, panel, edges):
     ax.set_xlabel(panel.xlabel)
     ax.set_ylabel("count (log)")
     ax.grid(True, alpha=0.3)
-    # Statistics in the title, where they cannot hide a bar.
-    ax.set_title(f"{panel.title}\nn={st.n}, min {st.min:.1f}, median {st.median:.1f}, "
-                 f"p99 {st.p99:.1f}, max {st.max:.1f}{panel.extra}", fontsize="medium")
+    # The bench's figures in the title, where they cannot hide a bar.
+    ax.set_title(f"{panel.title}\n{panel.figures}", fontsize="medium")
     if many:
         ax.legend(loc="best", fontsize="small")
 
@@ -283,7 +285,7 @@ def _divergence_line(ax, x, text):
 
 
 def _difference_panel(ax, x, signal, scale, unit):
-    """replayed − recorded (scaled), the tolerance band, cycles over it and one-sided ones."""
+    """replayed − recorded (scaled), the tolerance band and the one-sided outputs."""
     diff = signal.diff / scale
     tol = signal.tolerance / scale
     ax.axhspan(-tol, tol, color="tab:green", alpha=0.15, linewidth=0,
@@ -291,16 +293,11 @@ def _difference_panel(ax, x, signal, scale, unit):
     ax.axhline(0, color="0.5", linewidth=0.6)
     ax.plot(x, diff, color="black", linewidth=0.9, drawstyle="steps-mid",
             label="replayed − recorded")
-    over = signal.over & np.isfinite(diff)
-    if over.any():
-        ax.plot(x[over], diff[over], "o", color="tab:red", markersize=2,
-                label=f"over tolerance ({int(signal.over.sum())} cycles)")
     if signal.missing.any():
         ax.plot(x[signal.missing], np.zeros(int(signal.missing.sum())), "x", color="0.4",
-                markersize=4, label=f"on one side only ({int(signal.missing.sum())})")
+                markersize=4, label="on one side only")
     finite = diff[np.isfinite(diff)]
-    largest = float(np.abs(finite).max()) if len(finite) else 0.0
-    if largest <= tol:  # all within: the band, with room around it
+    if not len(finite) or np.abs(finite).max() <= tol:  # the band, with room around it
         half = max(1.5 * tol, 1.0)
         ax.set_ylim(-half, half)
     else:
@@ -309,7 +306,18 @@ def _difference_panel(ax, x, signal, scale, unit):
         ax.set_ylim(low - margin, high + margin)
     ax.ticklabel_format(axis="y", useOffset=False, style="plain")
     ax.grid(True, alpha=0.3)
-    return largest
+
+
+def bench_figures(signal, amount):
+    """The comparison's figures of `signal` (summary.json): largest |difference|, cycles over
+    the tolerance; `amount` formats a difference."""
+    given = signal.bench
+    largest = given.get("max_abs_diff")
+    over = given.get("cycles_over_tolerance")
+    if not given:
+        return "summary.json has no figures for this signal"
+    return (f"bench: largest |difference| {amount(largest) if is_number(largest) else '—'}, "
+            f"{over if is_number(over) else '—'} cycles over the tolerance")
 
 
 def _legend_below(ax, skip=None):
@@ -335,7 +343,7 @@ def replay_drive_figure(drive, can_id, recorded, replayed, diff_t_s, signal, mar
     top.ticklabel_format(axis="y", useOffset=False, style="plain")
     top.set_ylabel("target position (pu)")
     top.grid(True, alpha=0.3)
-    largest = _difference_panel(bottom, diff_t_s, signal, 1.0, "pu")
+    _difference_panel(bottom, diff_t_s, signal, 1.0, "pu")
     if len(signal.diff) == 0:
         bottom.text(0.5, 0.5, "no cycle on both sides: nothing to compare", ha="center",
                     va="center", transform=bottom.transAxes, color="0.4")
@@ -350,10 +358,9 @@ def replay_drive_figure(drive, can_id, recorded, replayed, diff_t_s, signal, mar
                                (bottom, (signal.diff[cycle],))):
                 ax.plot([t_s] * len(values), values, "D", color="tab:red", markersize=6,
                         markerfacecolor="none", markeredgewidth=1.5)
-    over = int(signal.over.sum())
     top.set_title(f"Drive {drive} (RPDO1 {can_id}): target position, recorded vs replayed\n"
-                  f"largest |difference| {largest:g} pu, {over} cycle{'' if over == 1 else 's'} "
-                  f"over the tolerance of {signal.tolerance:g} pu")
+                  f"{bench_figures(signal, lambda v: f'{v:g} pu')} (tolerance "
+                  f"{signal.tolerance:g} pu)")
     top.legend(loc="best", fontsize="small")
     _legend_below(bottom, skip="first divergence")
     return png(fig)
@@ -364,17 +371,16 @@ def replay_sync_figure(signal, marker):
     fig = Figure(figsize=(10, 3.8), layout="constrained")
     ax = fig.add_subplot()
     cycles = np.arange(len(signal.diff))
-    largest = _difference_panel(ax, cycles, signal, 1e3, "µs")
+    _difference_panel(ax, cycles, signal, 1e3, "µs")
     if marker:
         cycle, name = marker[1], marker[2]
         _divergence_line(ax, cycle, f"first divergence: cycle {cycle} ({name})")
         if name == signal.name and 0 <= cycle < len(signal.diff):
             ax.plot([cycle], [signal.diff[cycle] / 1e3], "D", color="tab:red", markersize=6,
                     markerfacecolor="none", markeredgewidth=1.5)
-    over = int(signal.over.sum())
     ax.set_title("SYNC timing: (replayed SYNC k − SYNC 0) − (recorded SYNC k − SYNC 0)\n"
-                 f"largest |difference| {largest:.1f} µs, {over} cycle{'' if over == 1 else 's'}"
-                 f" over the tolerance of {signal.tolerance / 1e3:g} µs")
+                 f"{bench_figures(signal, lambda v: f'{v / 1e3:.1f} µs')} (tolerance "
+                 f"{signal.tolerance / 1e3:g} µs)")
     ax.set_xlabel("cycle k (from each side's first SYNC)")
     ax.set_ylabel("difference (µs)")
     _legend_below(ax)
