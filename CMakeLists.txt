@@ -21,7 +21,7 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# Cyclone DDS and its IDL compiler: used from the plant and controller issues on; found here so
+# Cyclone DDS and its IDL compiler: used by the plant, the controller and the bench; found here so
 # that set-up problems show at the first configure.
 find_package(CycloneDDS REQUIRED)
 if(ZENITH_BUILD_TESTS)

@@ -1,5 +1,5 @@
 // `zenith-bench replay LOG`: a recorded log into a controller, and where its output departs
-// from the recorded controller's (issue 8 §1).
+// from the recorded controller's.
 #pragma once
 
 #include <optional>

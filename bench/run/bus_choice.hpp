@@ -1,4 +1,4 @@
-// Which bus a case runs on (`zenith-bench run --bus auto|sim|socketcan:IFACE`, issue 6 §1):
+// Which bus a case runs on (`zenith-bench run --bus auto|sim|socketcan:IFACE`):
 // auto takes vcan0 through SocketCAN for real-time cases where the kernel has it, and the
 // built-in bus otherwise; virtual time always needs the built-in bus.
 #pragma once

@@ -1,4 +1,4 @@
-// A low-priority flooding node (issue 7 §1): keeps the total bus load at a fraction of the
+// A low-priority flooding node: keeps the total bus load at a fraction of the
 // bitrate by sending frames of a high (low-priority) identifier from its own bus connection,
 // topping up every millisecond to what the recorder has counted so far.
 #pragma once

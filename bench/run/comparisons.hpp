@@ -1,4 +1,4 @@
-// Comparison criteria (issue 6 §4): a case's metric against the same metric of another case of
+// Comparison criteria: a case's metric against the same metric of another case of
 // the same campaign, as a ratio with a bound — the patent's claim is workspace mode at least 5×
 // better than joint mode on the same pass.
 #pragma once

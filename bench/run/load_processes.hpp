@@ -1,4 +1,4 @@
-// The load of a real-time case (issue 7 §1) that runs as processes: stress-ng workers (CPU,
+// The load of a real-time case that runs as processes: stress-ng workers (CPU,
 // memory, cache) on the chosen CPUs, and DDS traffic from Cyclone DDS's ddsperf (a publisher
 // and a subscriber on the case's own domain, loopback only). Started before the controller,
 // ended with the object.

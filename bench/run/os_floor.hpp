@@ -1,4 +1,4 @@
-// The operating system's latency floor beside a real-time case (issue 7 §2): cyclictest with the
+// The operating system's latency floor beside a real-time case: cyclictest with the
 // controller's interval, SCHED_FIFO priority, CPUs and duration, started as a child of the bench,
 // and its --json results read back as latency figures (samples, quantiles from the histogram,
 // overflows).

@@ -1,4 +1,4 @@
-// CPU affinity and SCHED_FIFO priority for a running process (issue 7 §1), set on each of its
+// CPU affinity and SCHED_FIFO priority for a running process, set on each of its
 // threads, and what its threads really run with: the bench reports what the machine refused
 // (no permission, no real-time budget) and carries on with what it could apply.
 #pragma once

@@ -131,7 +131,7 @@ bool wait_spinning(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
     const std::int64_t sleep_end =
         deadline_ns != kNever && policy.lead_ns > 0 ? deadline_ns - policy.lead_ns : deadline_ns;
     if (sleep_end <= now) {
-      // The lead before a precise deadline: spin to it, even if descheduled once.
+      // Within the spin margin before a precise deadline: spin to it, even if descheduled once.
       Spin s;
       do {
         s = spin_until(bell, key, deadline_ns, policy);
@@ -153,7 +153,7 @@ bool wait_spinning(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
       return true;
     }
     if (e == EINTR) return true;  // let the caller look at its stop flag
-    // ETIMEDOUT (or a spurious wake-up): the loop spins the lead, or sleeps on.
+    // ETIMEDOUT (or a spurious wake-up): the loop spins the margin, or sleeps on.
   }
 }
 

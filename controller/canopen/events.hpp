@@ -1,4 +1,4 @@
-// What happened on the network, as plain records in a fixed ring: the lead drains them each
+// What happened on the network, as plain records in a fixed ring: the caller drains them each
 // cycle into telemetry and logs. Pushing never allocates; when the ring is full the oldest
 // record is overwritten and counted, so the newest (most relevant) ones survive.
 #pragma once

@@ -1,4 +1,4 @@
-// Where the CANopen master puts the frames it sends: the lead's bus adapter in the ACU, an array
+// Where the CANopen master puts the frames it sends: the ACU's bus adapter, an array
 // in tests. The master never blocks on it and never allocates through it.
 #pragma once
 

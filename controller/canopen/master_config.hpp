@@ -40,7 +40,7 @@ struct StartupConfig {
 struct CycleConfig {
   /// The master sends SYNC each cycle (real time). False in lockstep, where the plant does.
   bool produce_sync = true;
-  /// cycle() sends the drives' RPDOs just before its SYNC. False: the lead sends them itself
+  /// cycle() sends the drives' RPDOs just before its SYNC. False: the caller sends them itself
   /// with send_drive_rpdos() once its targets are computed (after the SYNC's TPDOs arrived), so
   /// they reach the drives well before the next SYNC and their latency after SYNC is visible.
   bool rpdos_in_cycle = true;

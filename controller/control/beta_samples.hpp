@@ -18,7 +18,7 @@
 namespace zenith::ctl {
 
 struct BetaSample {
-  double beta_rad = 0.0;        ///< decoded angle (counts + ½ LSB, see the lead's decoder)
+  double beta_rad = 0.0;        ///< decoded angle (counts + ½ LSB, see the ACU's decoder)
   std::int64_t receive_ns = 0;  ///< bus receive timestamp of the frame
   bool valid = false;           ///< decoded from a frame received since start, no error flag
 };

@@ -1,5 +1,5 @@
-// The control law closed around the simple mount model, cycle by cycle, as the lead's 10 ms loop
-// will run it around the real plant: SYNC → read → step() → targets. For tests, tuning and the
+// The control law closed around the simple mount model, cycle by cycle, as the ACU's 10 ms loop
+// runs it around the real plant: SYNC → read → step() → targets. For tests, tuning and the
 // benchmark; pointing error here is the bench's figure (DESIGN.md §7): great-circle angle between
 // the true boresight and the commanded one at the same instant.
 #pragma once

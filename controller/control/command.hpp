@@ -1,4 +1,4 @@
-// Commands the control law accepts (the lead maps the DDS command topic onto these), and the ACU
+// Commands the control law accepts (the ACU maps the DDS command topic onto these), and the ACU
 // states they are checked against. Site-frame directions: site_frame.hpp.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace zenith::ctl {
 
-/// The ACU's state as the lead's state machine sees it; only used to accept or refuse commands.
+/// The ACU's state as the ACU loop's state machine sees it; only used to accept or refuse commands.
 enum class AcuState {
   kInitialising,  ///< nodes booting / being configured
   kDisabled,      ///< drives not in Operation Enabled

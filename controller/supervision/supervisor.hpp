@@ -1,4 +1,4 @@
-// The ACU's safety supervision (issue 5 §5): evaluated once per 10 ms cycle from plain inputs,
+// The ACU's safety supervision: evaluated once per 10 ms cycle from plain inputs,
 // it detects faults, latches them and decides the reaction (none < hold < quick stop < disable).
 // Pure logic: no I/O; step(), fault_reset() and the accessors never allocate or throw.
 #pragma once

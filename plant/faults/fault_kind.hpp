@@ -1,4 +1,4 @@
-// The faults the plant can inject (issue 4 §4), what each applies to and which parameter it
+// The faults the plant can inject, what each applies to and which parameter it
 // takes. One table, so that the YAML reader, the truth output and the docs agree.
 #pragma once
 

@@ -64,7 +64,7 @@ ErrorStats pointing_error(AcuBench& bench, std::int64_t from, std::int64_t to) {
 
 std::string plant_yaml_ideal_geometry() {
   // Typical drives, gears, encoders and wind; the mechanism as designed (an ideal mount: no
-  // build, assembly or site errors): the case the 0.01° RMS figure is about.
+  // build, assembly or site errors): the case the tuning target of 0.01° RMS is about.
   return "profile: typical\n"
          "ideal_mount: true\n";
 }
@@ -191,7 +191,7 @@ TEST_P(AcuProcessModes, OverheadPassThroughZenith) {
   // eccentricities in phase (common to all three, so that they largely cancelled): the wind
   // balances gravity on one leg and throws the joint across its backlash (docs/acu.md,
   // docs/control-tuning.md). With each encoder's eccentricity and second harmonic at its own
-  // drawn phase it is 0.0158°. The condition without wind is WorkspacePassWithoutWind...
+  // drawn phase it is 0.0158°. Without wind (the tuning target): WorkspacePassWithoutWind...
   // This bound (PNT-2's figure) catches regressions.
   if (workspace()) {
     EXPECT_LT(e.rms_deg, 0.02);
@@ -358,7 +358,7 @@ TEST(AcuProcess, StowModeSwitchStopAndEnableOverDds) {
   for (int leg = 0; leg < 3; ++leg) EXPECT_EQ(bench.latest().drive_state[leg], kOperationEnabled);
 }
 
-// The tuning condition read literally: typical drive-side errors (backlash, compliance,
+// The tuning target's condition read literally: typical drive-side errors (backlash, compliance,
 // friction, transmission error, homing), typical encoders, ideal geometry, no wind load. With the
 // typical 5 m/s wind the figure is 0.0124° (OverheadPassThroughZenith/workspace, docs/acu.md).
 TEST(AcuProcess, WorkspacePassWithoutWindIsWithinAHundredthOfADegree) {

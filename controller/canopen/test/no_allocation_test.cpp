@@ -54,7 +54,7 @@ TEST(NoAllocation, AFailedStartupAndItsMessage) {
   rig.start();
   ASSERT_TRUE(rig.run_until(MasterState::kStartupFailed, 100));
   rig.cycles(30);
-  // Start again (the lead may retry), and fail again.
+  // Start again (the caller may retry), and fail again.
   rig.bus.measured([&] { ASSERT_TRUE(rig.master->start(rig.t_ns, rig.bus.master_output())); });
   ASSERT_TRUE(rig.run_until(MasterState::kStartupFailed, 300));
   EXPECT_FALSE(rig.master->startup_failure().message().empty());

@@ -23,7 +23,7 @@ std::vector<can::DriveCommand> rpdos(const Rig& rig, int leg, std::size_t from =
   return v;
 }
 
-// rpdos_in_cycle = false: cycle() sends SYNC only; the lead's send_drive_rpdos() sends the
+// rpdos_in_cycle = false: cycle() sends SYNC only; the caller's send_drive_rpdos() sends the
 // RPDOs after its compute, between two SYNCs, and the drives still go through their sequence.
 TEST(Operation, RpdosOnRequestGoOutBetweenSyncs) {
   RigOptions options;

@@ -98,7 +98,7 @@ TEST(InverseKinematics, ExactlyZenithAndAnyAzimuth) {
 }
 
 TEST(InverseKinematics, WholeRequiredWorkspaceIsInsideTheLimits) {
-  // Issue requirement: elevation 10°..90° at every azimuth, with the margins of WorkspaceLimits.
+  // Required workspace: elevation 10°..90° at every azimuth, with the margins of WorkspaceLimits.
   for (double el_deg = 10.0; el_deg <= 90.0; el_deg += 1.0) {
     for (double az_deg = 0.0; az_deg < 360.0; az_deg += 2.0) {
       JointAngles alpha{};
