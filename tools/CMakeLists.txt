@@ -23,6 +23,13 @@ if(ZENITH_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/zenith_kin/test/cli_test.sh $<TARGET_FILE:zenith-kin>
                    ${PROJECT_SOURCE_DIR}/plant/config/geometry_example.yaml)
   set_tests_properties(zenith_kin_cli PROPERTIES LABELS cli)
+  # The README's examples and counts, and tools/perf-report's usage (no benchmark run).
+  add_test(NAME readme_examples
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_checks/readme_examples_test.py
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:zenith-kin>)
+  add_test(NAME perf_report_usage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_checks/perf_report_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(readme_examples perf_report_usage PROPERTIES LABELS docs)
 endif()
 
 # tools/vcan-vm: boots the VM twice (about 15 s); skipped (77) where it cannot run.
