@@ -87,13 +87,20 @@ elif (int(m.group(1)), int(m.group(2))) != (len(cases), len(realtime)):
          f"test_cases/ holds {len(cases)}, {len(realtime)} in real time")
 
 cases_readme = (src / "test_cases" / "README.md").read_text()
-m = re.search(r"The catalogue holds (\d+) cases: (\d+) in virtual time .*? and (\d+) in real time",
-              cases_readme, re.S)
+draws = {}
+for c in cases:
+    d = re.search(r"^monte_carlo:\s*\{\s*draws:\s*(\d+)", c.read_text(), re.M)
+    if d:
+        draws[c.stem] = int(d.group(1))
+held = (len(cases), len(virtual), len(virtual) - len(draws), len(draws),
+        *sorted(set(draws.values())), len(realtime))
+m = re.search(r"The catalogue holds (\d+) cases: (\d+) in virtual time \((\d+) plain cases and (\d+)"
+              r"\s+Monte Carlo cases of (\d+)\s+draws each\) and (\d+) in real time", cases_readme)
 if not m:
-    fail("test_cases/README.md: no 'The catalogue holds N cases: V in virtual time ... R in real time'")
-elif tuple(map(int, m.groups())) != (len(cases), len(virtual), len(realtime)):
-    fail(f"test_cases/README.md says {m.groups()}; the folder holds "
-         f"{(len(cases), len(virtual), len(realtime))}")
+    fail("test_cases/README.md: no 'The catalogue holds N cases: V in virtual time (P plain cases "
+         "and M Monte Carlo cases of D draws each) and R in real time'")
+elif tuple(map(int, m.groups())) != held:
+    fail(f"test_cases/README.md says {m.groups()}; the folder holds {held}")
 table = sorted(set(re.findall(r"^\| ([a-z0-9-]+) \| (?:pass|xfail|fail) \|", cases_readme, re.M)))
 if table != virtual:
     fail(f"test_cases/README.md's table: missing {sorted(set(virtual) - set(table))}, "
