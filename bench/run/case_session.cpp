@@ -501,15 +501,22 @@ Collected& CaseSession::finish(bool complete_run) {
   const auto deadline = steady_clock::now() + std::chrono::seconds(complete_run ? 10 : 0);
   const std::int64_t end = bus_now();
   const bool acu_alive = acu_ && !acu_->exited();
+  // Virtual time: the clock stands at the end, so every sample before it was published; wait
+  // for the last of them (the series' own period before the end), not for "about there", and
+  // keep none at or after the end: the same record every run. Real time: within 20 ms.
+  const auto covers_end = [&](const auto& samples) {
+    if (samples.size() < 2) return false;
+    const std::int64_t period_ns = samples.back().t_ns - samples[samples.size() - 2].t_ns;
+    return samples.back().t_ns + (virtual_ ? period_ns : 20 * kMs) >= end;
+  };
   for (;;) {
     take_dds();
     bool complete = false;
     {
       const std::lock_guard<std::mutex> lock(dds_mutex_);
-      const bool t_ok =
-          !acu_alive || (!telemetry_raw_.empty() && telemetry_raw_.back().t_ns + 20 * kMs >= end);
+      const bool t_ok = !acu_alive || covers_end(telemetry_raw_);
       // The controller still produces SYNC, so the plant has published up to the last cycle.
-      const bool p_ok = !truth_raw_.empty() && truth_raw_.back().t_ns + 20 * kMs >= end;
+      const bool p_ok = covers_end(truth_raw_);
       complete = t_ok && p_ok;
     }
     if (complete || steady_clock::now() > deadline) break;
@@ -522,6 +529,11 @@ Collected& CaseSession::finish(bool complete_run) {
     data_.truth = std::move(truth_raw_);
     telemetry_raw_.clear();
     truth_raw_.clear();
+  }
+  if (virtual_) {
+    const auto at_or_after_end = [end](const auto& sample) { return sample.t_ns >= end; };
+    std::erase_if(data_.telemetry, at_or_after_end);
+    std::erase_if(data_.truth, at_or_after_end);
   }
   for (auto& t : data_.telemetry) {
     t.t_ns -= t0_ns_;
