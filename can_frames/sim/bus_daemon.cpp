@@ -27,9 +27,6 @@ namespace zenith::can::sim {
 namespace {
 
 constexpr std::int64_t kMaxWaitTuningNs = 10'000'000;
-// An observer (or anyone in real time) that falls this far behind loses frames (counted)
-// rather than stalling the bus.
-constexpr std::size_t kObserverOutboxLimit = 65536;
 // Real time: a client's transmit queue in the daemon, like a controller's FIFO. Beyond it,
 // its sends stay in its ring, which then fills and refuses frames (counted by the client).
 constexpr std::size_t kRealTimeTxQueueLimit = 1024;
@@ -118,7 +115,7 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
   ::chmod(options_.socket_path.c_str(), 0600);
   started_ = !options_.virtual_time;
   start_ns_ = options_.virtual_time ? 0 : real_now_ns();
-  bus_free_ns_ = start_ns_;
+  bus_ = RealTimeBus(options_.bitrate_bps, start_ns_);
   poll_interval_ns_ = kPollMinNs;
   // On one CPU a spinner only delays the one it waits for.
   if (usable_cpus() < 2) options_.spin_ns = 0;
@@ -181,78 +178,6 @@ void BusDaemon::accept_client() {
     }
     clients_.emplace(c->id, std::move(c));
   }
-}
-
-void BusDaemon::queue_to(Client& c, const WireMessage& m) {
-  // (Frames come here in real time only.) A client that stops reading loses frames as a
-  // kernel socket would, counted.
-  if (c.has_channel() && c.outbox.empty()) {
-    const RingWriter::Push r = c.channel.out.push(&m, wire_size(m));
-    if (r == RingWriter::Push::kOk) {
-      c.notify = true;
-      return;
-    }
-    if (r == RingWriter::Push::kCorrupt) {
-      c.to_drop = true;
-      c.drop_reason = "corrupted its shared memory";
-      any_to_drop_ = true;
-      return;
-    }
-  }
-  if (m.type == MsgType::kFrame && c.outbox.size() >= kObserverOutboxLimit) {
-    ++c.overruns;
-    return;
-  }
-  c.outbox.push_back(m);
-  if (c.has_channel()) {
-    // The client rings us when it has made room; notify_clients() pushes the rest.
-    c.channel.header->backlog.store(1, std::memory_order_seq_cst);
-    c.notify = true;
-  } else {
-    flush(c);
-  }
-}
-
-void BusDaemon::flush(Client& c) {
-  if (c.has_channel()) {
-    while (!c.outbox.empty()) {
-      const WireMessage& m = c.outbox.front();
-      const RingWriter::Push r = c.channel.out.push(&m, wire_size(m));
-      if (r != RingWriter::Push::kOk) return;  // still full: backlog stays set
-      c.outbox.pop_front();
-      c.notify = true;
-    }
-    c.channel.header->backlog.store(0, std::memory_order_relaxed);
-    return;
-  }
-  // Control connections: one sendmmsg per batch of statistics records.
-  while (!c.outbox.empty()) {
-    const WireMessage* batch[64];
-    const std::size_t n = std::min<std::size_t>(64, c.outbox.size());
-    for (std::size_t i = 0; i < n; ++i) batch[i] = &c.outbox[i];
-    std::size_t sent = 0;
-    const int e = send_messages(c.fd, batch, n, true, sent);
-    c.outbox.erase(c.outbox.begin(), c.outbox.begin() + static_cast<std::ptrdiff_t>(sent));
-    if (e != 0) return;  // EAGAIN: poll for POLLOUT and retry; else the read side sees the hang-up
-  }
-}
-
-void BusDaemon::notify_clients() {
-  for (auto& [id, c] : clients_) {
-    if (!c->has_channel()) continue;
-    if (!c->outbox.empty()) {
-      std::atomic_thread_fence(std::memory_order_seq_cst);  // pairs with the client's drain
-      flush(*c);
-    }
-    if (c->notify) {
-      c->notify = false;
-      ring_client(*c);
-    }
-  }
-}
-
-void BusDaemon::ring_client(Client& c) noexcept {
-  ring(c.channel.header->client_bell, &bell_page_->waking);
 }
 
 void BusDaemon::welcome(Client& c) {
@@ -327,10 +252,8 @@ void BusDaemon::drop_client(std::uint32_t id, const char* why) {
   }
   log(fmt::format("client {} '{}' left ({})", id, c.name, why));
   // Frames it queued are on their way, as with a CAN controller's transmit buffer: they still go.
-  for (Pending& p : c.tx_queue) held_.push_back(p);
+  bus_.leave(id);
   ::close(c.fd);
-  if (in_flight_ && in_flight_->client == id)
-    in_flight_->client = std::numeric_limits<std::uint32_t>::max();
   clients_.erase(it);
 }
 
@@ -344,72 +267,104 @@ void BusDaemon::drop_marked_clients() {
   }
 }
 
+void BusDaemon::send_error(Client& c, const std::string& text) {
+  WireMessage err;
+  err.type = MsgType::kError;
+  std::snprintf(err.name, sizeof(err.name), "%s", text.c_str());
+  queue_to(c, err);
+}
+
+void BusDaemon::handle_hello(Client& c, const WireMessage& m) {
+  if (c.hello_done) return;
+  if (m.arg != kProtocolVersion) {
+    send_error(c, fmt::format("protocol {}, bus has {}", m.arg % 1000, kProtocolVersion));
+    return;
+  }
+  c.name.assign(m.name, strnlen(m.name, sizeof(m.name)));
+  c.flags = m.flags;
+  c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
+  c.hello_done = true;
+  if (timeline_.valid()) {
+    timeline_joined(c, m);
+    if (c.to_drop) return;
+  } else if (c.participant()) {
+    bus_.join(c.id, c.name);
+  }
+  welcome(c);
+  log(fmt::format("client {} '{}' joined", c.id, c.name));
+}
+
+void BusDaemon::handle_send(Client& c, const WireMessage& m) {
+  // (Virtual time: frames go into the client's slot, never through here.)
+  if (!c.participant() || !is_valid(m.frame) || options_.virtual_time) {
+    ++c.dropped;
+    return;
+  }
+  // The sender's own stamp, within reason: it cannot be in the future, and a frame stamped
+  // long ago (a stalled daemon) starts no earlier than a second back.
+  const std::int64_t now = real_now_ns();
+  bus_.send(c.id, m.frame, std::clamp(m.t_ns, now - 1'000'000'000, now));
+  ++c.tx_frames;
+}
+
+void BusDaemon::handle_abort(Client& c) {
+  // What has not started goes back to its sender, marked: a controller's abort request.
+  WireMessage back;
+  back.type = MsgType::kFrame;
+  back.flags = kFrameOwn | kFrameAborted;
+  back.t_ns = real_now_ns();
+  for (const CanFrame& f : bus_.abort(c.id)) {
+    back.frame = f;
+    back.arg = static_cast<std::int64_t>(c.overruns);
+    queue_to(c, back);
+  }
+}
+
+void BusDaemon::handle_fault(Client& c, const WireMessage& m) {
+  if (m.type == MsgType::kFaultAdd) {
+    if (const std::string why = fault_rule_error(m.fault); !why.empty()) {
+      // SimBusControl checks first, so this is a foreign or broken client: refuse the rule.
+      std::fprintf(stderr, "zenith-canbus: client '%s': %s: refused\n", c.name.c_str(),
+                   why.c_str());
+      send_error(c, "fault rule refused (see daemon)");
+      return;
+    }
+  }
+  if (!timeline_.valid()) {
+    if (m.type == MsgType::kFaultAdd) bus_.add_fault(m.fault);
+    if (m.type == MsgType::kFaultClear) bus_.clear_faults();
+    return;
+  }
+  std::optional<TimelineLock> lock;
+  lock_timeline(lock);
+  if (m.type == MsgType::kFaultClear) {
+    timeline_.clear_faults();
+  } else if (!timeline_.add_fault(m.fault)) {
+    send_error(c, fmt::format("more than {} fault rules", kMaxFaultRules));
+  }
+}
+
 void BusDaemon::handle_message(Client& c, const WireMessage& m) {
   if (!c.hello_done && m.type != MsgType::kHello) {
-    WireMessage err;
-    err.type = MsgType::kError;
-    std::snprintf(err.name, sizeof(err.name), "expected HELLO first");
-    queue_to(c, err);
+    send_error(c, "expected HELLO first");
     return;
   }
   switch (m.type) {
-    case MsgType::kHello: {
-      if (c.hello_done) break;
-      if (m.arg != kProtocolVersion) {
-        WireMessage err;
-        err.type = MsgType::kError;
-        std::snprintf(err.name, sizeof(err.name), "protocol %lld, bus has %u",
-                      static_cast<long long>(m.arg % 1000), kProtocolVersion);
-        queue_to(c, err);
-        return;
-      }
-      c.name.assign(m.name, strnlen(m.name, sizeof(m.name)));
-      c.flags = m.flags;
-      c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
-      c.hello_done = true;
-      if (timeline_.valid()) {
-        timeline_joined(c, m);
-        if (c.to_drop) return;
-      }
-      welcome(c);
-      log(fmt::format("client {} '{}' joined", c.id, c.name));
+    case MsgType::kHello:
+      handle_hello(c, m);
       break;
-    }
-    case MsgType::kSend: {
-      // (Virtual time: frames go into the client's slot, never through here.)
-      if (c.flags & (kHelloObserver | kHelloControl) || !is_valid(m.frame) ||
-          options_.virtual_time) {
-        ++c.dropped;
-        break;
-      }
-      // The sender's own stamp, within reason: it cannot be in the future, and a frame
-      // stamped long ago (a stalled daemon) starts no earlier than a second back.
-      const std::int64_t now = real_now_ns();
-      const std::int64_t ready = std::clamp(m.t_ns, now - 1'000'000'000, now);
-      c.tx_queue.push_back({m.frame, c.id, ready, false});
-      ++c.tx_frames;
+    case MsgType::kSend:
+      handle_send(c, m);
       break;
-    }
     case MsgType::kFilters:
       c.filters.assign(m.filters, m.filters + std::min<std::size_t>(m.n, kMaxFilters));
       break;
     case MsgType::kWakeFilters:
     case MsgType::kBlock:
       break;  // virtual time only, and then in the slot
-    case MsgType::kAbort: {
-      // What has not started goes back to its sender, marked: a controller's abort request.
-      WireMessage back;
-      back.type = MsgType::kFrame;
-      back.flags = kFrameOwn | kFrameAborted;
-      back.t_ns = real_now_ns();
-      for (const Pending& p : c.tx_queue) {
-        back.frame = p.frame;
-        back.arg = static_cast<std::int64_t>(c.overruns);
-        queue_to(c, back);
-      }
-      c.tx_queue.clear();
+    case MsgType::kAbort:
+      handle_abort(c);
       break;
-    }
     case MsgType::kBye:
       c.to_drop = true;
       c.drop_reason = "closed";
@@ -423,46 +378,16 @@ void BusDaemon::handle_message(Client& c, const WireMessage& m) {
         timeline_.advance();
       }
       break;
-    case MsgType::kFaultAdd: {
-      if (const std::string why = fault_rule_error(m.fault); !why.empty()) {
-        // SimBusControl checks first, so this is a foreign or broken client: refuse the rule.
-        std::fprintf(stderr, "zenith-canbus: client '%s': %s: refused\n", c.name.c_str(),
-                     why.c_str());
-        WireMessage err;
-        err.type = MsgType::kError;
-        std::snprintf(err.name, sizeof(err.name), "fault rule refused (see daemon)");
-        queue_to(c, err);
-        break;
-      }
-      if (timeline_.valid()) {
-        std::optional<TimelineLock> lock;
-        lock_timeline(lock);
-        if (!timeline_.add_fault(m.fault)) {
-          WireMessage err;
-          err.type = MsgType::kError;
-          std::snprintf(err.name, sizeof(err.name), "more than %zu fault rules", kMaxFaultRules);
-          queue_to(c, err);
-        }
-        break;
-      }
-      faults_.emplace_back(m.fault);
-      break;
-    }
+    case MsgType::kFaultAdd:
     case MsgType::kFaultClear:
-      if (timeline_.valid()) {
-        std::optional<TimelineLock> lock;
-        lock_timeline(lock);
-        timeline_.clear_faults();
-        break;
-      }
-      faults_.clear();
+      handle_fault(c, m);
       break;
     case MsgType::kStatsRequest:
       if (timeline_.valid()) {
         send_timeline_stats(c);
-        break;
+      } else {
+        send_stats(c);
       }
-      send_stats(c);
       break;
     case MsgType::kShutdown:
       stop_.store(true);
@@ -477,7 +402,7 @@ void BusDaemon::service_channel(Client& c) {
   std::size_t len = 0;
   while (!c.to_drop) {
     // Real time: a full transmit queue leaves the rest in the ring (the sender sees it full).
-    if (!options_.virtual_time && c.tx_queue.size() >= kRealTimeTxQueueLimit) return;
+    if (!options_.virtual_time && bus_.queued(c.id) >= kRealTimeTxQueueLimit) return;
     const RingReader::Pop r = c.channel.in.pop(&m, sizeof(m), len);
     if (r == RingReader::Pop::kEmpty) return;
     if (r == RingReader::Pop::kCorrupt || !is_well_formed(m, len)) {
@@ -541,78 +466,6 @@ bool BusDaemon::poll_sockets() {
   return true;
 }
 
-void BusDaemon::lock_timeline(std::optional<TimelineLock>& lock) {
-  for (;;) {
-    lock.emplace(timeline_, kDaemonLockTag, 2'000'000);
-    if (lock->locked()) return;
-    lock.reset();
-    // Held for milliseconds: by a client that died inside the scheduler? (Its hang-up may not
-    // have been read yet; the daemon must not wait for it behind the lock.) What it was doing
-    // there is lost, the bus's state may be off by that step: say so.
-    const std::uint32_t tag = timeline_.header().lock.load(std::memory_order_acquire);
-    if (tag == 0 || tag == kDaemonLockTag || tag < client_lock_tag(0)) continue;
-    const auto it = clients_.find(tag - client_lock_tag(0));
-    bool gone = it == clients_.end();
-    if (!gone) {
-      pollfd p{it->second->fd, POLLIN, 0};
-      gone = ::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR)) != 0;
-    }
-    if (gone && force_release(timeline_, tag)) {
-      std::fprintf(stderr,
-                   "zenith-canbus: client '%s' died while advancing virtual time; the bus goes "
-                   "on from where it left off\n",
-                   it == clients_.end() ? "?" : it->second->name.c_str());
-    }
-  }
-}
-
-void BusDaemon::timeline_joined(Client& c, const WireMessage& hello) {
-  std::optional<TimelineLock> lock;
-  lock_timeline(lock);
-  if (c.joining) {
-    c.joining = false;
-    --timeline_.header().joining;
-  }
-  if (c.flags & kHelloControl) {
-    timeline_.advance();  // it held time while it was joining
-    return;
-  }
-  c.slot = timeline_.join(c.id, hello);
-  if (c.slot == kNoSlot) {
-    WireMessage err;
-    err.type = MsgType::kError;
-    std::snprintf(err.name, sizeof(err.name), "the bus is full (%u clients)", kMaxSlots);
-    send_message(c.fd, err, true);
-    c.to_drop = true;
-    c.drop_reason = "bus full";
-    any_to_drop_ = true;
-  }
-  timeline_.advance();
-}
-
-void BusDaemon::timeline_left(Client& c) {
-  // (A client that died inside the scheduler left the lock taken: lock_timeline releases it.)
-  std::optional<TimelineLock> lock;
-  lock_timeline(lock);
-  if (c.joining) {
-    c.joining = false;
-    --timeline_.header().joining;
-  }
-  if (c.slot != kNoSlot) timeline_.leave(c.slot, c.id);
-  c.slot = kNoSlot;
-  timeline_.advance();
-}
-
-void BusDaemon::send_timeline_stats(Client& c) {
-  SimBusStatistics s;
-  {
-    std::optional<TimelineLock> lock;
-    lock_timeline(lock);
-    s = timeline_.statistics();
-  }
-  queue_statistics(c, s);
-}
-
 int BusDaemon::run() {
   Doorbell& bell = bell_page_->bell;
   std::int64_t last_activity_ns = real_now_ns();
@@ -663,7 +516,10 @@ int BusDaemon::run() {
       }
     }
     drop_marked_clients();
-    if (!options_.virtual_time) advance_real_time(real_now_ns());
+    if (!options_.virtual_time) {
+      bus_.advance(real_now_ns(), [this](const CanFrame& f, std::uint32_t sender,
+                                         std::int64_t end_ns) { deliver(f, sender, end_ns); });
+    }
     notify_clients();
     drop_marked_clients();
     if (active) {
@@ -679,7 +535,7 @@ int BusDaemon::run() {
     policy.ringer_cpu = &ringer_cpu_;
     std::int64_t deadline = next_poll_ns_;
     if (!options_.virtual_time) {
-      const std::int64_t t = next_event_ns();
+      const std::int64_t t = bus_.next_event_ns(real_now_ns());
       if (t <= deadline) {
         deadline = t;
         policy.lead_ns = options_.timer_lead_ns;

@@ -14,8 +14,11 @@
 // Real-time transport: a client connects over the Unix socket; participants and observers then
 // talk through shared-memory rings with futex doorbells (shm_channel.hpp). The daemon waits on
 // its one doorbell for all of them, and looks at the sockets (joins, hang-ups, control) when a
-// control client hints so and every few milliseconds. Connections are in bus_daemon.cpp, the
-// real-time bus (arbitration, faults, time) in bus_timeline.cpp.
+// control client hints so and every few milliseconds. The daemon holds the connections
+// (bus_daemon.cpp), hands frames to them (bus_daemon_delivery.cpp) and joins them to the shared
+// timeline (bus_daemon_timeline.cpp); the real-time bus itself (queues, wire, faults, time) is a
+// RealTimeBus (real_time_bus.hpp), and what goes on the wire next, in either time mode, is the
+// arbiter's call (bus_arbiter.hpp).
 #pragma once
 
 #include <poll.h>
@@ -29,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "can_frames/sim/fault_rules.hpp"
+#include "can_frames/sim/real_time_bus.hpp"
 #include "can_frames/sim/shared_timeline.hpp"
 #include "can_frames/sim/shm_channel.hpp"
 #include "can_frames/sim/wire_protocol.hpp"
@@ -69,23 +72,8 @@ class BusDaemon {
 
  private:
   struct Client;
-  struct Pending {
-    CanFrame frame;
-    std::uint32_t client = 0;  ///< 0: the babbling node
-    std::int64_t ready_ns = 0;
-    bool delayed = false;
-  };
-  struct InFlight {
-    CanFrame frame;
-    std::uint32_t client = 0;
-    std::int64_t end_ns = 0;
-    bool drop = false;
-  };
-  struct IdStats {
-    std::uint64_t frames = 0, bits = 0, dropped = 0;
-  };
 
-  // Connections and transport (bus_daemon.cpp).
+  // Connections and their messages (bus_daemon.cpp).
   std::int64_t real_now_ns() const noexcept;
   std::int64_t now_ns() const noexcept;
   void accept_client();
@@ -95,32 +83,32 @@ class BusDaemon {
   void read_socket(Client& c);
   void welcome(Client& c);
   void handle_message(Client& c, const WireMessage& m);
+  void handle_hello(Client& c, const WireMessage& m);
+  void handle_send(Client& c, const WireMessage& m);
+  void handle_abort(Client& c);
+  void handle_fault(Client& c, const WireMessage& m);
+  void send_error(Client& c, const std::string& text);
   void drop_client(std::uint32_t id, const char* why);
   void drop_marked_clients();
+  void log(const std::string& text) const;
+
+  // What goes to the clients (bus_daemon_delivery.cpp).
   void queue_to(Client& c, const WireMessage& m);
   void flush(Client& c);
   void notify_clients();
   void ring_client(Client& c) noexcept;
+  bool matches(const Client& c, const CanFrame& f) const;
+  bool receives(const Client& c, std::uint32_t sender, const CanFrame& f) const;
+  void deliver(const CanFrame& frame, std::uint32_t sender, std::int64_t end_ns);
   void send_stats(Client& c);
   void queue_statistics(Client& c, const SimBusStatistics& s);
-  void log(const std::string& text) const;
 
-  // Virtual time: the shared timeline (bus_daemon.cpp).
+  // Virtual time: the daemon's side of the shared timeline (bus_daemon_timeline.cpp).
   /// Takes the arena's lock, releasing it from a client that died holding it.
   void lock_timeline(std::optional<TimelineLock>& lock);
   void timeline_joined(Client& c, const WireMessage& hello);
   void timeline_left(Client& c);
   void send_timeline_stats(Client& c);
-
-  // The real-time bus (bus_timeline.cpp).
-  std::size_t participant_count() const;
-  void advance_real_time(std::int64_t now);
-  void try_start_transmission(std::int64_t now);
-  std::int64_t next_event_ns() const;
-  std::int64_t earliest_ready_ns() const;
-  bool matches(const Client& c, const CanFrame& f) const;
-  bool receives(const Client& c, std::uint32_t sender, const CanFrame& f) const;
-  void deliver(const InFlight& t);
 
   DaemonOptions options_;
   int listen_fd_ = -1;
@@ -142,15 +130,7 @@ class BusDaemon {
 
   bool started_ = false;
   std::int64_t start_ns_ = 0;
-  std::int64_t bus_free_ns_ = 0;  ///< real time: when the last transmission ended
-
-  std::vector<Pending> held_;  ///< delayed frames, waiting for their ready time
-  std::optional<InFlight> in_flight_;
-  std::vector<ActiveFault> faults_;  ///< in the order they were added (and applied)
-
-  std::map<std::uint32_t, IdStats> id_stats_;
-  std::int64_t busy_ns_ = 0;
-  std::uint64_t bus_dropped_ = 0;
+  RealTimeBus bus_;  ///< real time only
 };
 
 }  // namespace zenith::can::sim

@@ -1,4 +1,4 @@
-// The daemon's record of one connection (internal to bus_daemon.cpp and bus_timeline.cpp).
+// The daemon's record of one connection (internal to the daemon's files, bus_daemon*.cpp).
 #pragma once
 
 #include <cstdint>
@@ -30,7 +30,6 @@ struct BusDaemon::Client {
   const char* drop_reason = "";
   // What the ring (or the socket) could not take yet, in order.
   std::deque<WireMessage> outbox;
-  std::deque<Pending> tx_queue;
   std::uint64_t tx_frames = 0, rx_frames = 0, overruns = 0, dropped = 0;
 
   bool has_channel() const { return channel.header != nullptr; }

@@ -1,7 +1,6 @@
-// The virtual-time scheduler over the shared arena (shared_timeline.hpp). Its rules are the
-// daemon's: arbitration by identifier, then client name, then connection number; a frame's end
-// of transmission before wake-ups at the same instant; faults applied in the order they were
-// added, each drawing from its own PRNG once per frame.
+// The virtual-time scheduler over the shared arena (shared_timeline.hpp): what goes on the wire
+// next is the bus's one arbiter's call (bus_arbiter.hpp), as in real time; here are the wire's
+// end before wake-ups at the same instant, and who is woken.
 #include "can_frames/sim/shared_timeline.hpp"
 
 #include <sched.h>
@@ -14,7 +13,7 @@
 #include <new>
 
 #include "can_frames/bus/real_time_clock.hpp"
-#include "can_frames/sim/frame_timing.hpp"
+#include "can_frames/sim/bus_arbiter.hpp"
 
 namespace zenith::can::sim {
 namespace {
@@ -189,36 +188,18 @@ TimelineSlot* SharedTimeline::owner(const HeldFrame& f) const noexcept {
 void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
   TimelineHeader& h = header();
   if (h.in_flight || !h.started) return;
-  const std::int64_t bitrate = h.bitrate_bps;
-  // Candidates: each client's oldest frame, delayed frames now due, a babbling node, and an
-  // error frame whose time has come.
-  if (take_due_error_frame(h.faults, h.faults + h.n_faults, now)) {
-    const CanFrame ef = bus_error_frame();
-    const std::int64_t duration = bits_to_ns(frame_bits(ef), bitrate);
-    h.wire = {ef, kNoSlot, 0, now + duration, 0};
+  BusArbiter arbiter({h.faults, h.n_faults}, now, h.bitrate_bps);
+  if (const auto ef = arbiter.take_error_frame()) {
+    h.wire = {ef->frame, kNoSlot, 0, now + ef->duration_ns, 0};
     h.in_flight = 1;
-    h.busy_ns += duration;
+    h.busy_ns += ef->duration_ns;
     ++h.progress;
     return;
   }
-  bool bus_off = false;
-  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
-    const FaultRule& f = h.faults[k].rule;
-    if (f.action == FaultAction::kBusOff && f.start_ns <= now && now < f.end_ns) bus_off = true;
-  }
-  // The best candidate so far: where it comes from and what it is.
-  enum class From : std::uint8_t { kNone, kSlot, kHeld, kBabble };
-  From from = From::kNone;
+  // The leading candidate: a slot's oldest frame or a held one.
   HeldFrame best{};
   std::uint32_t best_index = 0;
-  const char* best_name = "";
-  auto better = [&](const HeldFrame& p, const char* name) {
-    if (from == From::kNone) return true;
-    const int a = arbitration_key(p.frame), b = arbitration_key(best.frame);
-    if (a != b) return a < b;
-    if (const int c = std::strcmp(name, best_name); c != 0) return c < 0;
-    return p.client_id < best.client_id;
-  };
+  bool best_held = false;
   for (std::uint32_t i = 0; i < header().slots_used; ++i) {
     TimelineSlot& s = slot(i);
     if (s.state.load(std::memory_order_relaxed) != SlotState::kActive) continue;
@@ -228,97 +209,77 @@ void SharedTimeline::try_start_transmission(std::int64_t now) noexcept {
       s.tx_pending = 0;
       continue;
     }
-    if (e.ready_ns > now) continue;
-    if (bus_off) {
-      // The controllers are bus-off: what they send now is lost, and counted.
-      while (s.tx.pop(e)) {
-        if (IdStatsEntry* st = id_stats(e.frame.id)) ++st->dropped;
-        ++s.dropped;
-        ++h.bus_dropped;
-      }
-      ++h.progress;
-      continue;
-    }
-    const HeldFrame candidate{e.frame, i, s.client_id, e.ready_ns, 0};
-    if (better(candidate, s.name)) {
-      best = candidate;
-      best_name = s.name;
-      best_index = i;
-      from = From::kSlot;
-    }
+    const BusArbiter::Offer offer = arbiter.offer({e.frame, e.ready_ns, s.client_id, s.name});
+    if (offer == BusArbiter::Offer::kLost) drop_queue(s);
+    if (offer != BusArbiter::Offer::kLeads) continue;
+    best = {e.frame, i, s.client_id, e.ready_ns, 0};
+    best_index = i;
   }
-  if (bus_off) {
-    // Delayed frames coming due now are lost as well.
-    std::uint32_t kept = 0;
-    for (std::uint32_t k = 0; k < h.n_held; ++k) {
-      const HeldFrame& f = h.held[k];
-      if (f.ready_ns > now) {
-        h.held[kept++] = f;
-        continue;
-      }
-      if (IdStatsEntry* st = id_stats(f.frame.id)) ++st->dropped;
-      ++h.bus_dropped;
-      if (TimelineSlot* o = owner(f)) ++o->dropped;
-      ++h.progress;
-    }
-    h.n_held = kept;
-    return;
-  }
+  std::uint32_t kept = 0;  // held frames lost to a bus-off go
   for (std::uint32_t k = 0; k < h.n_held; ++k) {
     const HeldFrame& f = h.held[k];
-    if (f.ready_ns > now) continue;
     const TimelineSlot* o = owner(f);
-    if (better(f, o ? o->name : "")) {
+    const BusArbiter::Offer offer = arbiter.offer(
+        {f.frame, f.ready_ns, f.client_id, o ? std::string_view(o->name) : "", f.delayed != 0});
+    if (offer == BusArbiter::Offer::kLost) {
+      count_loss(f);
+      continue;
+    }
+    if (offer == BusArbiter::Offer::kLeads) {
       best = f;
-      best_name = o ? o->name : "";
-      best_index = k;
-      from = From::kHeld;
+      best_index = kept;
+      best_held = true;
     }
+    h.held[kept++] = f;
   }
-  for (std::uint32_t k = 0; k < h.n_faults; ++k) {
-    const FaultRule& f = h.faults[k].rule;
-    if (f.action == FaultAction::kBabble && f.start_ns <= now && now < f.end_ns &&
-        participant_count() > 0) {
-      const HeldFrame babble{f.frame, kNoSlot, 0, now, 0};
-      if (better(babble, "")) {
-        best = babble;
-        best_name = "";
-        from = From::kBabble;
-      }
-    }
-  }
-  if (from == From::kNone) return;
-
-  // The babbling node's frames are not anybody's; they occupy the bus.
-  if (from == From::kHeld) {
+  h.n_held = kept;
+  const BusDecision d = arbiter.decide(participant_count() > 0);
+  if (d.outcome == BusDecision::Outcome::kIdle) return;
+  if (d.babble) {
+    best = {d.transmission.frame, kNoSlot, 0, now, 0};
+  } else if (best_held) {
     std::copy(h.held + best_index + 1, h.held + h.n_held, h.held + best_index);
     --h.n_held;
-  } else if (from == From::kSlot) {
+  } else {
     slot(best_index).tx.pop_front();
   }
-  HeldFrame chosen = best;
-  const FrameFaults faults =
-      apply_frame_faults(h.faults, h.faults + h.n_faults, chosen.frame, now, chosen.delayed != 0);
-  if (faults.delay_ns >= 0) {
-    chosen.delayed = 1;
-    chosen.ready_ns = now + faults.delay_ns;
-    hold(chosen);
+  best.frame = d.transmission.frame;
+  if (d.outcome == BusDecision::Outcome::kHold) {
+    best.delayed = 1;
+    best.ready_ns = d.hold_until_ns;
+    hold(best);
     try_start_transmission(now);  // the bus is free for somebody else
     return;
   }
-  const bool drop = faults.drop;
-  const int bits = frame_bits(chosen.frame);
-  const std::int64_t duration = bits_to_ns(bits, bitrate);
-  h.wire = {chosen.frame, chosen.slot, chosen.client_id, now + duration, drop ? 1u : 0u};
+  const BusTransmission& tx = d.transmission;
+  h.wire = {tx.frame, best.slot, best.client_id, now + tx.duration_ns, tx.drop ? 1u : 0u};
   h.in_flight = 1;
   ++h.progress;
-  h.busy_ns += duration;
-  if (IdStatsEntry* st = id_stats(chosen.frame.id)) {
+  h.busy_ns += tx.duration_ns;
+  if (IdStatsEntry* st = id_stats(tx.frame.id)) {
     ++st->frames;
-    st->bits += static_cast<std::uint64_t>(bits);
-    if (drop) ++st->dropped;
+    st->bits += static_cast<std::uint64_t>(tx.bits);
+    if (tx.drop) ++st->dropped;
   }
-  if (drop) ++h.bus_dropped;
+  if (tx.drop) ++h.bus_dropped;
+}
+
+void SharedTimeline::drop_queue(TimelineSlot& s) noexcept {
+  // The controllers are bus-off: what they send now is lost, and counted.
+  TxEntry e;
+  while (s.tx.pop(e)) {
+    if (IdStatsEntry* st = id_stats(e.frame.id)) ++st->dropped;
+    ++s.dropped;
+    ++header().bus_dropped;
+  }
+  ++header().progress;
+}
+
+void SharedTimeline::count_loss(const HeldFrame& f) noexcept {
+  if (IdStatsEntry* st = id_stats(f.frame.id)) ++st->dropped;
+  ++header().bus_dropped;
+  if (TimelineSlot* o = owner(f)) ++o->dropped;
+  ++header().progress;
 }
 
 bool SharedTimeline::receives(const TimelineSlot& s, std::uint32_t sender,

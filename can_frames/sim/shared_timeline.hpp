@@ -191,6 +191,8 @@ class SharedTimeline {
  private:
   bool all_participants_blocked() const noexcept;
   void try_start_transmission(std::int64_t now) noexcept;
+  void drop_queue(TimelineSlot& s) noexcept;
+  void count_loss(const HeldFrame& f) noexcept;
   void finish_transmission() noexcept;
   void wake_due(std::int64_t now) noexcept;
   void wake(TimelineSlot& s) noexcept;

@@ -176,9 +176,12 @@ BusOptions named(const std::string& name) {
 TEST(SharedTimelineDaemon, AFullBusSaysSo) {
   TestDaemon daemon;
   std::vector<std::unique_ptr<SimBus>> clients;
-  for (std::uint32_t i = 0; i < kMaxSlots; ++i)
-    clients.push_back(
-        std::make_unique<SimBus>(daemon.socket_path(), named("c" + std::to_string(i)), true));
+  for (std::uint32_t i = 0; i < kMaxSlots; ++i) {
+    // (Not "c" + std::to_string(i): GCC 12 at -O3 takes that for an overlapping memcpy.)
+    std::string name = "c";
+    name += std::to_string(i);
+    clients.push_back(std::make_unique<SimBus>(daemon.socket_path(), named(name), true));
+  }
   try {
     SimBus one_more(daemon.socket_path(), named("late"), true);
     FAIL() << "a 33rd client was let in";

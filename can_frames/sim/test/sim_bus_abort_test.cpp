@@ -8,26 +8,15 @@
 
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
+#include "can_frames/sim/test/sim_bus_test_frames.hpp"
 
 namespace zenith::can::sim {
 namespace {
 
+using test::frame;
+using test::named;
+
 constexpr std::int64_t kMs = 1'000'000;
-
-CanFrame frame(std::uint32_t id, std::uint8_t byte) {
-  CanFrame f;
-  f.id = id;
-  f.len = 1;
-  f.data[0] = byte;
-  return f;
-}
-
-BusOptions named(const char* name, bool own) {
-  BusOptions o;
-  o.client_name = name;
-  o.receive_own_frames = own;
-  return o;
-}
 
 /// A babbling node on identifier 0x100 from 0 to `end_ns`: nothing above it wins meanwhile.
 FaultRule babble_until(std::int64_t end_ns) {
