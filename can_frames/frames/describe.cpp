@@ -141,7 +141,10 @@ std::string describe(const CanFrame& frame, const CanConfig& config) {
     if (any.result.byte >= 0) text += fmt::format(" at byte {}", any.result.byte);
     if ((frame.flags & kFlagRtr) != 0) return text + ": remote request";
     text += fmt::format(": {} bytes", frame.len);
-    if (frame.len > 0) text += " " + data_hex(frame);
+    if (frame.len > 0) {
+      text += ' ';  // (not " " + data_hex(): GCC 12 at -O3 takes that for an overlapping memcpy)
+      text += data_hex(frame);
+    }
     return text;
   }
   const std::string signals = std::visit(Describer{config}, any.value);

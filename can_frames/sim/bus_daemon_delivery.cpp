@@ -14,6 +14,16 @@ namespace {
 // rather than stalling the bus.
 constexpr std::size_t kObserverOutboxLimit = 65536;
 
+StatsRecord counts(std::uint8_t kind, std::uint64_t frames, std::uint64_t bits,
+                   std::uint64_t dropped) {
+  StatsRecord r{};
+  r.kind = kind;
+  r.frames = frames;
+  r.bits = bits;
+  r.dropped = dropped;
+  return r;
+}
+
 }  // namespace
 
 void BusDaemon::queue_to(Client& c, const WireMessage& m) {
@@ -136,20 +146,13 @@ void BusDaemon::queue_statistics(Client& c, const SimBusStatistics& s) {
   WireMessage m;
   m.type = MsgType::kStats;
   for (const auto& id : s.ids) {
-    m.stats = {};
-    m.stats.kind = 0;
+    m.stats = counts(0, id.frames, id.bits, id.dropped);
     m.stats.id = id.id;
-    m.stats.frames = id.frames;
-    m.stats.bits = id.bits;
-    m.stats.dropped = id.dropped;
     queue_to(c, m);
   }
   for (const auto& cl : s.clients) {
-    m.stats = {};
-    m.stats.kind = 1;
-    m.stats.frames = cl.sent;
-    m.stats.bits = cl.received;
-    m.stats.dropped = cl.dropped;
+    // A client's record: frames sent, received (in `bits`), lost, overrun.
+    m.stats = counts(1, cl.sent, cl.received, cl.dropped);
     m.stats.overruns = cl.overruns;
     std::snprintf(m.stats.name, sizeof(m.stats.name), "%s", cl.name.c_str());
     queue_to(c, m);

@@ -12,6 +12,7 @@
 #include "can_frames/sim/sim_bus.hpp"
 
 namespace zenith::can::sim {
+
 SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path) {
   WireMessage hello;
   hello.type = MsgType::kHello;

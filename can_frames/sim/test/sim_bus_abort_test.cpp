@@ -13,27 +13,13 @@
 namespace zenith::can::sim {
 namespace {
 
-using test::frame;
-using test::named;
-
-constexpr std::int64_t kMs = 1'000'000;
-
-/// A babbling node on identifier 0x100 from 0 to `end_ns`: nothing above it wins meanwhile.
-FaultRule babble_until(std::int64_t end_ns) {
-  FaultRule b{};
-  b.action = FaultAction::kBabble;
-  b.start_ns = 0;
-  b.end_ns = end_ns;
-  b.frame = frame(0x100, 0xAA);
-  b.frame.len = 8;
-  return b;
-}
+using namespace test;  // the frames, options and faults these tests share
 
 TEST(SimBusAbortVirtualTime, AWaitingFrameComesBackAbortedAndNeverGoesOnTheBus) {
   DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
   SimBusControl control(daemon.socket_path());
   SimBus tx(daemon.socket_path(), named("tx", true)), rx(daemon.socket_path(), named("rx", false));
-  control.add_fault(babble_until(5 * kMs));
+  control.add_fault(babbling(0x100, 0, 5 * kMs));
   const CanFilter ours[] = {{0x080, 0x7FF}, {0x201, 0x7FF}};
   ASSERT_EQ(rx.set_filters(ours), BusStatus::kOk);
   ASSERT_EQ(tx.set_filters(ours), BusStatus::kOk);
@@ -98,10 +84,8 @@ TEST(SimBusAbortRealTime, AWaitingFrameComesBackAbortedOthersFramesStay) {
   SimBus tx(daemon.socket_path(), tx_options), other(daemon.socket_path(), named("o", false)),
       rx(daemon.socket_path(), rx_options);
   // The babbling node holds the bus for a while in real time too.
-  FaultRule b = babble_until(0);
-  b.start_ns = tx.clock().now_ns();
-  b.end_ns = b.start_ns + 300 * kMs;
-  control.add_fault(b);
+  const std::int64_t now = tx.clock().now_ns();
+  control.add_fault(babbling(0x100, now, now + 300 * kMs));
   ASSERT_EQ(other.send(frame(0x203, 3)), BusStatus::kOk);
   ASSERT_EQ(tx.send(frame(0x201, 1)), BusStatus::kOk);
   ASSERT_TRUE(tx.abort_pending());

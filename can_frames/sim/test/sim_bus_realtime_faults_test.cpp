@@ -13,10 +13,7 @@
 namespace zenith::can::sim {
 namespace {
 
-using test::frame;
-using test::named;
-
-constexpr std::int64_t kMs = 1'000'000;
+using namespace test;  // the frames, options and faults these tests share
 
 std::int64_t in_ms(SimBus& bus, std::int64_t ms) { return bus.clock().now_ns() + ms * kMs; }
 
@@ -59,13 +56,7 @@ TEST(SimBusRealTimeFaults, BabblingNodeStarvesHigherIdentifiersUntilCleared) {
   BusOptions rx_options = named("rx");
   rx_options.filters = {{0x500, 0x7FF}};  // not the babbling node's
   SimBus tx(daemon.socket_path(), named("tx")), rx(daemon.socket_path(), rx_options);
-  FaultRule babble{};
-  babble.action = FaultAction::kBabble;
-  babble.start_ns = 0;
-  babble.end_ns = INT64_MAX;
-  babble.frame = frame(0x001, 0xAA);
-  babble.frame.len = 8;
-  control.add_fault(babble);
+  control.add_fault(babbling(0x001, 0, INT64_MAX));
   control.statistics();
   ASSERT_EQ(tx.send(frame(0x500, 1)), BusStatus::kOk);
   TimedFrame got;
