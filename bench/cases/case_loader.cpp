@@ -4,302 +4,29 @@
 
 #include <fmt/format.h>
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstring>
-#include <numbers>
 #include <system_error>
 
 #include "bench/cases/case_bounds.hpp"
-#include "bench/cases/ephemeris_csv.hpp"
+#include "bench/cases/case_fields.hpp"
 #include "bench/cases/excerpt.hpp"
 #include "bench/cases/input_file.hpp"
+#include "bench/cases/trajectory_loader.hpp"
 
 namespace zenith::bench {
 namespace {
 
-using config::ConfigError;
-using config::Loc;
-using config::YamlReader;
-using Entry = YamlReader::Entry;
-
-/// The entries of a mapping read with YamlReader::mapping, looked up by key.
-class Fields {
- public:
-  Fields(const YamlReader& r, const YAML::Node& node, const Loc& loc,
-         const std::vector<std::string_view>& allowed)
-      : r_(r), loc_(loc), entries_(r.mapping(node, loc, allowed)) {}
-
-  const Entry* find(std::string_view key) const {
-    for (const Entry& e : entries_) {
-      if (e.key == key) return &e;
-    }
-    return nullptr;
-  }
-  const Entry& require(std::string_view key) const {
-    if (const Entry* e = find(key)) return *e;
-    r_.fail(loc_.child(key, loc_.line), "missing required field");
-  }
-  const Loc& loc() const { return loc_; }
-
- private:
-  const YamlReader& r_;
-  Loc loc_;
-  std::vector<Entry> entries_;
-};
-
-bool matches(std::string_view text, std::string_view extra) {
-  if (text.empty()) return false;
-  return std::all_of(text.begin(), text.end(), [&](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-           extra.find(c) != std::string_view::npos;
-  });
-}
-
-std::string identifier(const YamlReader& r, const Entry& e, std::string_view extra,
-                       std::string_view what) {
-  if (!e.value.IsScalar() || !matches(e.value.Scalar(), extra)) r.expected(e.value, e.loc, what);
-  return e.value.Scalar();
-}
-
-double azimuth(const YamlReader& r, const Entry& e) {
-  const double v = r.number(e.value, e.loc);
-  if (v < 0.0 || v >= 360.0) r.expected(e.value, e.loc, "an azimuth in [0, 360)");
-  return v;
-}
-
-double elevation(const YamlReader& r, const Entry& e) {
-  return r.number_in(e.value, e.loc, -90.0, 90.0);
-}
-
-double positive(const YamlReader& r, const Entry& e) {
-  const double v = r.number(e.value, e.loc);
-  if (!(v > 0.0)) r.expected(e.value, e.loc, "a number > 0");
-  return v;
-}
-
-double non_negative(const YamlReader& r, const Entry& e) {
-  const double v = r.number(e.value, e.loc);
-  if (v < 0.0) r.expected(e.value, e.loc, "a number >= 0");
-  return v;
-}
-
-// A length of time in (0, kMaxCaseDurationS]: no time of a case goes beyond the longest case.
-double positive_time(const YamlReader& r, const Entry& e) {
-  const double v = positive(r, e);
-  if (v > kMaxCaseDurationS) {
-    r.expected(e.value, e.loc,
-               fmt::format("at most {} s (the longest case; docs/test-cases.md, \"Bounds\")",
-                           kMaxCaseDurationS));
-  }
-  return v;
-}
-
-double non_negative_time(const YamlReader& r, const Entry& e) {
-  const double v = non_negative(r, e);
-  if (v > kMaxCaseDurationS) {
-    r.expected(e.value, e.loc,
-               fmt::format("at most {} s (the longest case; docs/test-cases.md, \"Bounds\")",
-                           kMaxCaseDurationS));
-  }
-  return v;
-}
-
-double case_duration(const YamlReader& r, const Entry& e) {
-  const double v = r.number(e.value, e.loc);
-  if (v < kMinCaseDurationS) {
-    r.fail(e.loc, fmt::format("expected at least {} s, got {}: the timing metrics leave out the "
-                              "first second (start-up) and need one more (docs/test-cases.md, "
-                              "\"Bounds\")",
-                              kMinCaseDurationS, YamlReader::describe(e.value)));
-  }
-  if (v > kMaxCaseDurationS) {
-    r.fail(e.loc, fmt::format("expected at most {} s, got {}: a run reserves its recording up "
-                              "front, some 150 kB per second of case, within {} GiB "
-                              "(docs/test-cases.md, \"Bounds\")",
-                              kMaxCaseDurationS, YamlReader::describe(e.value),
-                              kRecordingBudgetBytes >> 30));
-  }
-  return v;
-}
-
-SiteDeg site(const YamlReader& r, const Entry& e) {
-  const Fields f(r, e.value, e.loc, {"az_deg", "el_deg"});
-  if (!e.value.IsMap()) r.expected(e.value, e.loc, "a mapping {az_deg, el_deg}");
-  return {azimuth(r, f.require("az_deg")), elevation(r, f.require("el_deg"))};
-}
-
-double wrap_deg(double deg) {
-  const double w = std::fmod(deg, 360.0);
-  return w < 0.0 ? w + 360.0 : (w >= 360.0 ? 0.0 : w);
-}
-
-PassTrajectory parse_pass(const YamlReader& r, const Fields& f) {
-  PassTrajectory p;
-  if (const Entry* e = f.find("altitude_km"))
-    p.altitude_km = r.number_in(e->value, e->loc, 100.0, 50000.0);
-  {
-    const Entry& e = f.require("max_elevation_deg");
-    p.max_elevation_deg = r.number(e.value, e.loc);
-    if (!(p.max_elevation_deg > 0.0 && p.max_elevation_deg <= 90.0)) {
-      r.expected(e.value, e.loc, "a number in (0, 90]");
-    }
-  }
-  const Entry* az = f.find("culmination_az_deg");
-  const Entry* dir = f.find("direction");
-  const Entry* heading = f.find("heading_deg");
-  if ((dir != nullptr) == (heading != nullptr)) {
-    r.fail(f.loc(), "give exactly one of direction (ascending|descending) and heading_deg");
-  }
-  if (az != nullptr) p.culmination_az_deg = azimuth(r, *az);
-  if (dir != nullptr) {
-    if (az == nullptr)
-      r.fail(f.loc().child("culmination_az_deg", f.loc().line),
-             "missing required field (with direction)");
-    p.direction = r.choice(dir->value, dir->loc, {"ascending", "descending"}) == "ascending"
-                      ? PassDirection::kAscending
-                      : PassDirection::kDescending;
-    // Motion perpendicular to the culmination azimuth, northwards when ascending.
-    const double s = std::sin(p.culmination_az_deg * std::numbers::pi / 180.0);
-    if (std::abs(s) < 1e-9) {
-      r.fail(az->loc,
-             "a pass culminating due north or south moves east-west: it is neither "
-             "ascending nor descending, give heading_deg instead");
-    }
-    const bool left = (*p.direction == PassDirection::kAscending) == (s < 0.0);
-    p.heading_deg = wrap_deg(p.culmination_az_deg + (left ? 90.0 : -90.0));
-  } else {
-    p.heading_deg = azimuth(r, *heading);
-    if (az == nullptr) {
-      p.culmination_az_deg = wrap_deg(p.heading_deg - 90.0);
-    } else {
-      const double d = wrap_deg(p.culmination_az_deg - p.heading_deg);
-      if (std::abs(d - 90.0) > 1e-6 && std::abs(d - 270.0) > 1e-6) {
-        r.fail(az->loc,
-               fmt::format("the culmination azimuth must be heading_deg ± 90 ({} or {})",
-                           wrap_deg(p.heading_deg - 90.0), wrap_deg(p.heading_deg + 90.0)));
-      }
-    }
-  }
-  // The model culminates to the left of its heading (azimuth heading - 90).
-  const double left_az = wrap_deg(p.heading_deg - 90.0);
-  const double gap = std::abs(wrap_deg(p.culmination_az_deg - left_az + 180.0) - 180.0);
-  p.time_reversed = gap > 1.0;
-  p.model_heading_deg = p.time_reversed ? wrap_deg(p.heading_deg + 180.0) : p.heading_deg;
-  if (const Entry* e = f.find("culmination_s")) p.culmination_s = r.number(e->value, e->loc);
-  return p;
-}
-
-Trajectory parse_trajectory(const YamlReader& r, const Entry& t, const std::filesystem::path& dir,
-                            bool& culmination_given) {
-  if (!t.value.IsMap()) r.expected(t.value, t.loc, "a mapping with a kind");
-  const YAML::Node kind_node = t.value["kind"];
-  if (!kind_node) r.fail(t.loc.child("kind", t.loc.line), "missing required field");
-  const Loc kind_loc = t.loc.child("kind", YamlReader::line_of(kind_node, t.loc.line));
-  const std::string kind = r.choice(
-      kind_node, kind_loc, {"hold", "points", "step", "sinusoid", "scan", "pass", "ephemeris"});
-  if (kind == "hold") {
-    const Fields f(r, t.value, t.loc, {"kind", "az_deg", "el_deg"});
-    const Entry* az = f.find("az_deg");
-    const Entry* el = f.find("el_deg");
-    if ((az != nullptr) != (el != nullptr)) {
-      r.fail(t.loc, "give both az_deg and el_deg, or neither to hold where the antenna is");
-    }
-    HoldTrajectory h;
-    if (az != nullptr) h.at = SiteDeg{azimuth(r, *az), elevation(r, *el)};
-    return h;
-  }
-  if (kind == "points") {
-    const Fields f(r, t.value, t.loc, {"kind", "points"});
-    const Entry& list = f.require("points");
-    PointsTrajectory p;
-    const std::vector<Entry> items = r.list(list.value, list.loc);
-    if (items.size() > kMaxTableRows) {
-      r.fail(list.loc, fmt::format("{} points, more than {}: each is a command, and the "
-                                   "controller takes a table of at most that many rows "
-                                   "(docs/test-cases.md, \"Bounds\")",
-                                   items.size(), kMaxTableRows));
-    }
-    for (const Entry& item : items) {
-      const Fields pf(r, item.value, item.loc, {"az_deg", "el_deg", "dwell_s"});
-      if (!item.value.IsMap())
-        r.expected(item.value, item.loc, "a mapping {az_deg, el_deg, dwell_s}");
-      p.points.push_back({{azimuth(r, pf.require("az_deg")), elevation(r, pf.require("el_deg"))},
-                          positive_time(r, pf.require("dwell_s"))});
-    }
-    if (p.points.empty()) r.expected(list.value, list.loc, "a list of at least 1 point");
-    return p;
-  }
-  if (kind == "step") {
-    const Fields f(r, t.value, t.loc, {"kind", "from", "to", "at_s"});
-    return StepTrajectory{site(r, f.require("from")), site(r, f.require("to")),
-                          non_negative_time(r, f.require("at_s"))};
-  }
-  if (kind == "sinusoid") {
-    const Fields f(r, t.value, t.loc, {"kind", "centre", "amplitude_deg", "period_s"});
-    SinusoidTrajectory s;
-    s.centre = site(r, f.require("centre"));
-    const Entry& a = f.require("amplitude_deg");
-    const Fields af(r, a.value, a.loc, {"az", "el"});
-    if (!a.value.IsMap()) r.expected(a.value, a.loc, "a mapping {az, el}");
-    s.amplitude_az_deg = r.number_in(af.require("az").value, af.require("az").loc, 0.0, 180.0);
-    s.amplitude_el_deg = r.number_in(af.require("el").value, af.require("el").loc, 0.0, 90.0);
-    if (std::abs(s.centre.el_deg) + s.amplitude_el_deg > 90.0) {
-      r.fail(af.require("el").loc, "centre.el_deg ± amplitude leaves [-90, 90]");
-    }
-    s.period_s = positive(r, f.require("period_s"));
-    return s;
-  }
-  if (kind == "scan") {
-    const Fields f(r, t.value, t.loc, {"kind", "start", "rate_deg_s", "duration_s"});
-    ScanTrajectory s;
-    s.start = site(r, f.require("start"));
-    const Entry& rate = f.require("rate_deg_s");
-    const Fields rf(r, rate.value, rate.loc, {"az", "el"});
-    if (!rate.value.IsMap()) r.expected(rate.value, rate.loc, "a mapping {az, el}");
-    s.rate_az_deg_s = r.number(rf.require("az").value, rf.require("az").loc);
-    s.rate_el_deg_s = r.number(rf.require("el").value, rf.require("el").loc);
-    s.duration_s = positive_time(r, f.require("duration_s"));
-    const double end_el = s.start.el_deg + s.rate_el_deg_s * s.duration_s;
-    if (end_el < -90.0 || end_el > 90.0) {
-      r.fail(rate.loc, fmt::format("the scan ends at elevation {} deg, outside [-90, 90]", end_el));
-    }
-    return s;
-  }
-  if (kind == "pass") {
-    const Fields f(r, t.value, t.loc,
-                   {"kind", "altitude_km", "max_elevation_deg", "culmination_az_deg", "direction",
-                    "heading_deg", "culmination_s"});
-    culmination_given = f.find("culmination_s") != nullptr;
-    return parse_pass(r, f);
-  }
-  const Fields f(r, t.value, t.loc, {"kind", "file"});
-  const Entry& file = f.require("file");
-  EphemerisTrajectory e;
-  const std::filesystem::path relative = r.string(file.value, file.loc);
-  if (relative.empty()) r.expected(file.value, file.loc, "a file name");
-  e.file = relative.is_absolute() ? relative : dir / relative;
-  // A FIFO or a device would hang the read: said here, with the case's line.
-  struct stat st {};
-  if (::stat(e.file.c_str(), &st) != 0) {
-    r.fail(file.loc, fmt::format("cannot open {:?}: {}", e.file.string(), std::strerror(errno)));
-  }
-  if (!S_ISREG(st.st_mode)) {
-    r.fail(file.loc, fmt::format("cannot open {:?}: it is {}, not a regular file", e.file.string(),
-                                 file_kind(st.st_mode)));
-  }
-  try {
-    e.points = load_ephemeris_csv(e.file);
-  } catch (const ConfigError& ex) {
-    throw ConfigError(
-        fmt::format("{} (the ephemeris of {}:{})", ex.what(), r.source(), file.loc.line));
-  }
-  return e;
-}
+using case_yaml::case_duration;
+using case_yaml::ConfigError;
+using case_yaml::Entry;
+using case_yaml::Fields;
+using case_yaml::identifier;
+using case_yaml::Loc;
+using case_yaml::non_negative;
+using case_yaml::non_negative_time;
+using case_yaml::positive;
+using case_yaml::positive_time;
+using case_yaml::YamlReader;
 
 std::optional<Window> parse_window(const YamlReader& r, const Entry& w, double duration_s) {
   const Fields f(r, w.value, w.loc, {"from_s", "to_s"});
@@ -623,31 +350,9 @@ std::string_view trajectory_kind(const Trajectory& trajectory) noexcept {
 
 namespace {
 
-// `paths`: the files read, for the error message.
-TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& paths) {
-  const YAML::Node root =
-      config::load_yaml_text(read_input_file(path, "case", kMaxCaseFileBytes), path.string());
-  const YamlReader r(path.string());
-  const Loc root_loc{1, "<case>"};
-  if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
-  const Fields f(r, root, {1, ""},
-                 {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
-                  "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
-                  "xfail", "monte_carlo"});
-  TestCase tc;
-  tc.source = path;
-  tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
-  tc.description = r.string(f.require("description").value, f.require("description").loc);
-  if (const Entry* e = f.find("tags")) {
-    for (const Entry& item : r.list(e->value, e->loc)) {
-      tc.tags.push_back(identifier(r, item, "_-", "a tag of [a-z0-9_-]+"));
-    }
-  }
-  if (const Entry* e = f.find("time")) {
-    tc.time = r.choice(e->value, e->loc, {"virtual", "realtime"}) == "virtual"
-                  ? TimeMode::kVirtual
-                  : TimeMode::kRealtime;
-  }
+// duration_s, trajectory and start_s, and what they must agree on.
+void read_timing(const YamlReader& r, const Fields& f, const std::filesystem::path& path,
+                 std::vector<std::string>& paths, TestCase& tc) {
   tc.duration_s = case_duration(r, f.require("duration_s"));
   const Entry& t = f.require("trajectory");
   tc.trajectory_line = t.loc.line;
@@ -657,7 +362,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
     const std::filesystem::path csv(file.Scalar());
     paths.push_back((csv.is_absolute() ? csv : path.parent_path() / csv).string());
   }
-  tc.trajectory = parse_trajectory(r, t, path.parent_path(), culmination_given);
+  tc.trajectory = case_yaml::parse_trajectory(r, t, path.parent_path(), culmination_given);
   const bool ephemeris = std::holds_alternative<EphemerisTrajectory>(tc.trajectory);
   if (const Entry* e = f.find("start_s")) {
     if (ephemeris) r.fail(e->loc, "not used with an ephemeris (its t_s are from case start)");
@@ -688,6 +393,11 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
                        "{}): the case would have no target",
                        table->points.front().t_s, tc.duration_s));
   }
+}
+
+// plant:, faults: and controller:, the processes' sections (checked by the processes themselves,
+// bench/app/process_configs.hpp).
+void read_processes(const YamlReader& r, const Fields& f, TestCase& tc) {
   if (const Entry* e = f.find("plant")) {
     if (!e->value.IsNull() && !e->value.IsMap()) r.expected(e->value, e->loc, "a mapping");
     tc.plant = {e->value, e->loc.line};
@@ -726,31 +436,9 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
       tc.controller_config = {c->value, c->loc.line};
     }
   }
-  if (const Entry* e = f.find("load")) tc.load = parse_load(r, *e);
-  if (const Entry* e = f.find("placement")) tc.placement = parse_placement(r, *e);
-  if (const Entry* e = f.find("os_floor")) tc.os_floor = r.boolean(e->value, e->loc);
-  if (const Entry* e = f.find("xfail")) {
-    tc.xfail = r.string(e->value, e->loc);
-    tc.xfail_line = e->loc.line;
-    if (tc.xfail->empty()) r.expected(e->value, e->loc, "the reason, with the measured figure");
-  }
-  if (const Entry* e = f.find("monte_carlo")) {
-    tc.monte_carlo = parse_monte_carlo(r, *e);
-    if (tc.time == TimeMode::kRealtime) {
-      r.fail(e->loc, "a Monte Carlo case runs in virtual time (its draws run side by side)");
-    }
-    if (tc.plant_seed) {
-      r.fail(e->loc.child("seed", e->loc.line),
-             "plant.seed is given too: draw j of a Monte Carlo case has the plant seed "
-             "monte_carlo.seed + j");
-    }
-  }
-  if (tc.time == TimeMode::kVirtual) {
-    // Load, placement and the OS floor are about real time; in virtual time they mean nothing.
-    for (const char* key : {"load", "placement"}) {
-      if (const Entry* e = f.find(key)) r.fail(e->loc, "only for real-time cases (time: realtime)");
-    }
-  }
+}
+
+void read_criteria(const YamlReader& r, const Fields& f, TestCase& tc) {
   if (const Entry* e = f.find("criteria")) {
     for (const Entry& item : r.list(e->value, e->loc)) {
       if (item.value.IsMap() && item.value["against"]) {
@@ -783,6 +471,61 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
     for (const Criterion& c : tc.criteria) check(c.over_draws, c.line);
     for (const Comparison& c : tc.comparisons) check(c.over_draws, c.line);
   }
+}
+
+// `paths`: the files read, for the error message.
+TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& paths) {
+  const YAML::Node root =
+      config::load_yaml_text(read_input_file(path, "case", kMaxCaseFileBytes), path.string());
+  const YamlReader r(path.string());
+  const Loc root_loc{1, "<case>"};
+  if (!root.IsMap()) r.expected(root, root_loc, "a mapping (a test case)");
+  const Fields f(r, root, {1, ""},
+                 {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
+                  "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
+                  "xfail", "monte_carlo"});
+  TestCase tc;
+  tc.source = path;
+  tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
+  tc.description = r.string(f.require("description").value, f.require("description").loc);
+  if (const Entry* e = f.find("tags")) {
+    for (const Entry& item : r.list(e->value, e->loc)) {
+      tc.tags.push_back(identifier(r, item, "_-", "a tag of [a-z0-9_-]+"));
+    }
+  }
+  if (const Entry* e = f.find("time")) {
+    tc.time = r.choice(e->value, e->loc, {"virtual", "realtime"}) == "virtual"
+                  ? TimeMode::kVirtual
+                  : TimeMode::kRealtime;
+  }
+  read_timing(r, f, path, paths, tc);
+  read_processes(r, f, tc);
+  if (const Entry* e = f.find("load")) tc.load = parse_load(r, *e);
+  if (const Entry* e = f.find("placement")) tc.placement = parse_placement(r, *e);
+  if (const Entry* e = f.find("os_floor")) tc.os_floor = r.boolean(e->value, e->loc);
+  if (const Entry* e = f.find("xfail")) {
+    tc.xfail = r.string(e->value, e->loc);
+    tc.xfail_line = e->loc.line;
+    if (tc.xfail->empty()) r.expected(e->value, e->loc, "the reason, with the measured figure");
+  }
+  if (const Entry* e = f.find("monte_carlo")) {
+    tc.monte_carlo = parse_monte_carlo(r, *e);
+    if (tc.time == TimeMode::kRealtime) {
+      r.fail(e->loc, "a Monte Carlo case runs in virtual time (its draws run side by side)");
+    }
+    if (tc.plant_seed) {
+      r.fail(e->loc.child("seed", e->loc.line),
+             "plant.seed is given too: draw j of a Monte Carlo case has the plant seed "
+             "monte_carlo.seed + j");
+    }
+  }
+  if (tc.time == TimeMode::kVirtual) {
+    // Load, placement and the OS floor are about real time; in virtual time they mean nothing.
+    for (const char* key : {"load", "placement"}) {
+      if (const Entry* e = f.find(key)) r.fail(e->loc, "only for real-time cases (time: realtime)");
+    }
+  }
+  read_criteria(r, f, tc);
   return tc;
 }
 

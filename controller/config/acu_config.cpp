@@ -107,7 +107,7 @@ AcuConfig from_yaml(const YAML::Node& root, const std::string& source) {
   AcuConfig c = default_acu_config();
   c.source = source;
   const Fields f(r);
-  f.read(Entry{"", root, {1, ""}},
+  f.read(Entry{"", root, {1, ""}, 1},
          {f.section("canopen", acu_yaml::read_canopen, c.canopen),
           Fields::custom("control",
                          [&](const Entry& e) {

@@ -24,7 +24,7 @@ add_library(zenith_plant_physics
 target_include_directories(zenith_plant_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_physics
   PUBLIC zenith_plant_kinematics zenith_plant_sensors Eigen3::Eigen yaml-cpp
-  PRIVATE fmt::fmt zenith_warnings)
+  PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
 
 zenith_add_test(zenith_plant_physics_test
   SOURCES

@@ -2,150 +2,24 @@
 // file:line:field messages (see the header).
 #include "plant/physics/plant_config.hpp"
 
+#include "tools/config/yaml_reader.hpp"
+
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace zenith::plant {
 namespace {
 
-struct Loc {
-  int line = 0;  // 1-based, 0 = unknown
-  std::string path;
-  Loc key(std::string_view name, int key_line) const {
-    return {key_line, path.empty() ? std::string(name) : fmt::format("{}.{}", path, name)};
-  }
-};
-
-class Reader {
- public:
-  explicit Reader(std::string_view source) : source_(source) {}
-
-  [[noreturn]] void fail(const Loc& loc, std::string_view what) const {
-    const std::string where = loc.path.empty() ? "<root>" : loc.path;
-    if (loc.line > 0) {
-      throw PlantConfigError(fmt::format("{}:{}: {}: {}", source_, loc.line, where, what));
-    }
-    throw PlantConfigError(fmt::format("{}: {}: {}", source_, where, what));
-  }
-
-  static int line_of(const YAML::Node& node, int fallback) {
-    const YAML::Mark mark = node.Mark();
-    return mark.is_null() ? fallback : mark.line + 1;
-  }
-
-  static std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-      case YAML::NodeType::Null:
-        return "nothing (null)";
-      case YAML::NodeType::Scalar:
-        return node.Tag() == "!" ? fmt::format("{:?} (a quoted string)", node.Scalar())
-                                 : fmt::format("{:?}", node.Scalar());
-      case YAML::NodeType::Sequence:
-        return fmt::format("a list of {} item{}", node.size(), node.size() == 1 ? "" : "s");
-      case YAML::NodeType::Map:
-        return "a mapping";
-      case YAML::NodeType::Undefined:
-        break;
-    }
-    return "nothing";
-  }
-
-  [[noreturn]] void expected(const YAML::Node& node, const Loc& loc, std::string_view what) const {
-    fail(loc, fmt::format("expected {}, got {}", what, describe(node)));
-  }
-
-  double number(const YAML::Node& node, const Loc& loc, double lo, double hi) const {
-    const std::string what = fmt::format("a number in [{}, {}]", lo, hi);
-    if (!node.IsScalar() || node.Tag() == "!") expected(node, loc, what);
-    std::string_view text = node.Scalar();
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc{} || end != text.data() + text.size() ||
-        !std::isfinite(value) || value < lo || value > hi) {
-      expected(node, loc, what);
-    }
-    return value;
-  }
-
-  template <class Int>
-  Int integer(const YAML::Node& node, const Loc& loc, Int lo, Int hi) const {
-    const std::string what = fmt::format("an integer in [{}, {}]", lo, hi);
-    if (!node.IsScalar() || node.Tag() == "!") expected(node, loc, what);
-    std::string_view text = node.Scalar();
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    Int value{};
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc{} || end != text.data() + text.size() || value < lo ||
-        value > hi) {
-      expected(node, loc, what);
-    }
-    return value;
-  }
-
-  // Only the plain words true and false (not YAML 1.1's yes / on / y).
-  bool boolean(const YAML::Node& node, const Loc& loc) const {
-    if (node.IsScalar() && node.Tag() != "!") {
-      if (node.Scalar() == "true") return true;
-      if (node.Scalar() == "false") return false;
-    }
-    expected(node, loc, "true or false");
-  }
-
-  std::string word(const YAML::Node& node, const Loc& loc, std::string_view what) const {
-    if (!node.IsScalar()) expected(node, loc, what);
-    return node.Scalar();
-  }
-
-  struct Entry {
-    std::string key;
-    YAML::Node value;
-    Loc loc;  // of the value (the key's line when the value is null)
-    int key_line = 0;
-  };
-
-  // Entries of a mapping, rejecting unknown, duplicate and non-scalar keys. Null = empty.
-  std::vector<Entry> mapping(const YAML::Node& node, const Loc& loc,
-                             const std::vector<std::string_view>& allowed) const {
-    std::vector<Entry> entries;
-    if (!node.IsDefined() || node.IsNull()) return entries;
-    if (!node.IsMap()) expected(node, loc, "a mapping");
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const int key_line = line_of(key, loc.line);
-      if (!key.IsScalar()) {
-        fail({key_line, loc.path}, fmt::format("expected a field name, got {}", describe(key)));
-      }
-      const std::string name = key.Scalar();
-      const Loc key_loc = loc.key(name, key_line);
-      bool known = false;
-      for (const auto a : allowed) known = known || a == name;
-      if (!known) {
-        fail(key_loc, fmt::format("unknown key (expected one of: {})", fmt::join(allowed, ", ")));
-      }
-      for (const Entry& e : entries) {
-        if (e.key == name) {
-          fail(key_loc, fmt::format("duplicate key (first given on line {})", e.loc.line));
-        }
-      }
-      const int value_line = it->second.IsNull() ? key_line : line_of(it->second, key_line);
-      entries.push_back({name, it->second, {value_line, key_loc.path}, key_line});
-    }
-    return entries;
-  }
-
- private:
-  std::string source_;
-};
+using config::Loc;
+using Reader = config::YamlReader;
 
 // A field of struct T: its key and how to read it into T.
 template <class T>
@@ -157,7 +31,7 @@ struct Field {
 template <class T>
 Field<T> num(std::string_view key, double T::*member, double lo, double hi) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
-            t.*member = r.number(n, l, lo, hi);
+            t.*member = r.number_within(n, l, lo, hi);
           }};
 }
 
@@ -166,14 +40,18 @@ template <class T>
 Field<T> optional_num(std::string_view key, std::optional<double> T::*member, double lo,
                       double hi) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
-            t.*member = r.number(n, l, lo, hi);
+            t.*member = r.number_within(n, l, lo, hi);
           }};
 }
 
 template <class T, class Int>
 Field<T> integer(std::string_view key, Int T::*member, Int lo, Int hi) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
-            t.*member = r.template integer<Int>(n, l, lo, hi);
+            if constexpr (std::is_unsigned_v<Int>) {
+              t.*member = static_cast<Int>(r.unsigned_integer(n, l, lo, hi));
+            } else {
+              t.*member = static_cast<Int>(r.integer(n, l, lo, hi));
+            }
           }};
 }
 
@@ -186,8 +64,8 @@ Field<T> list(std::string_view key, V T::*member, double lo, double hi) {
             }
             for (int k = 0; k < N; ++k) {
               const YAML::Node item = n[static_cast<std::size_t>(k)];
-              (t.*member)[k] = r.number(
-                  item, {Reader::line_of(item, l.line), fmt::format("{}[{}]", l.path, k)}, lo, hi);
+              (t.*member)[k] =
+                  r.number_within(item, l.index(k, Reader::line_of(item, l.line)), lo, hi);
             }
           }};
 }
@@ -199,7 +77,7 @@ Field<T> draw(std::string_view key, ToleranceDraw T::*member) {
             ToleranceDraw d = t.*member;
             for (const auto& e : r.mapping(n, l, {"min_fraction", "max_fraction"})) {
               (e.key == "min_fraction" ? d.min_fraction : d.max_fraction) =
-                  r.number(e.value, e.loc, 0.0, 10.0);
+                  r.number_within(e.value, e.loc, 0.0, 10.0);
             }
             if (d.min_fraction > d.max_fraction) {
               r.fail(l, fmt::format("expected min_fraction <= max_fraction, got {} > {}",
@@ -427,7 +305,7 @@ const std::vector<Field<ThermalParams>>& thermal_fields() {
          t.timeline.clear();
          for (std::size_t k = 0; k < n.size(); ++k) {
            const YAML::Node item = n[k];
-           const Loc at{Reader::line_of(item, lc.line), fmt::format("{}[{}]", lc.path, k)};
+           const Loc at = lc.index(k, Reader::line_of(item, lc.line));
            if (!item.IsMap() || !item["at_s"]) r.expected(item, at, "a mapping with at_s");
            ThermalPoint point;
            for (const auto& e : r.mapping(item, at, keys_of(thermal_point_fields()))) {
@@ -495,9 +373,8 @@ void read_per_leg(const Reader& r, const YAML::Node& node, const Loc& loc,
   }
   for (std::size_t i = 0; i < 3; ++i) {
     const YAML::Node item = legs->value[i];
-    read_fields(r, item,
-                {Reader::line_of(item, legs->loc.line), fmt::format("{}[{}]", legs->loc.path, i)},
-                fields, targets[i]);
+    read_fields(r, item, legs->loc.index(i, Reader::line_of(item, legs->loc.line)), fields,
+                targets[i]);
   }
 }
 
@@ -534,11 +411,9 @@ void read_loads(const Reader& r, const YAML::Node& node, const Loc& loc, LoadPar
   read_fields(r, node, loc, fields, l);
 }
 
-}  // namespace
-
-PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view source_name,
-                                   std::initializer_list<std::string_view> other_keys) {
-  const Reader r(source_name);
+PlantParams read_plant_model(const YAML::Node& config, std::string_view source_name,
+                             std::initializer_list<std::string_view> other_keys) {
+  const Reader r{std::string(source_name)};
   const Loc root{Reader::line_of(config, 1), ""};
   std::vector<std::string_view> allowed(kPlantModelKeys.begin(), kPlantModelKeys.end());
   allowed.insert(allowed.end(), other_keys.begin(), other_keys.end());
@@ -548,7 +423,8 @@ PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view so
   PlantParams params = profile("typical");
   for (const auto& e : entries) {
     if (e.key != "profile") continue;
-    const std::string name = r.word(e.value, e.loc, "a profile name");
+    if (!e.value.IsScalar()) r.expected(e.value, e.loc, "a profile name");
+    const std::string name = e.value.Scalar();
     bool known = false;
     for (const auto n : profile_names()) known = known || n == name;
     if (!known) {
@@ -592,16 +468,24 @@ PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view so
   return params;
 }
 
+}  // namespace
+
+PlantParams parse_plant_model_node(const YAML::Node& config, std::string_view source_name,
+                                   std::initializer_list<std::string_view> other_keys) {
+  try {
+    return read_plant_model(config, source_name, other_keys);
+  } catch (const config::ConfigError& e) {
+    throw PlantConfigError(e.what());
+  }
+}
+
 PlantModelConfig parse_plant_model_string(std::string_view yaml_text,
                                           std::string_view source_name) {
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& ex) {
-    const int line = ex.mark.is_null() ? 0 : ex.mark.line + 1;
-    throw PlantConfigError(
-        line > 0 ? fmt::format("{}:{}: YAML syntax error: {}", source_name, line, ex.msg)
-                 : fmt::format("{}: YAML syntax error: {}", source_name, ex.msg));
+    root = config::load_yaml_text(std::string(yaml_text), std::string(source_name));
+  } catch (const config::ConfigError& e) {
+    throw PlantConfigError(e.what());
   }
   PlantModelConfig out;
   out.params = parse_plant_model_node(root, source_name, {"geometry"});

@@ -19,10 +19,11 @@ Loc Loc::index(std::size_t i, int child_line) const {
 }
 
 void YamlReader::fail(const Loc& loc, std::string_view what) const {
+  const std::string_view where = loc.path.empty() ? "<root>" : std::string_view(loc.path);
   if (loc.line > 0) {
-    throw ConfigError(fmt::format("{}:{}: {}: {}", source_, loc.line, loc.path, what));
+    throw ConfigError(fmt::format("{}:{}: {}: {}", source_, loc.line, where, what));
   }
-  throw ConfigError(fmt::format("{}: {}: {}", source_, loc.path, what));
+  throw ConfigError(fmt::format("{}: {}: {}", source_, where, what));
 }
 
 void YamlReader::expected(const YAML::Node& node, const Loc& loc, std::string_view what) const {
@@ -51,17 +52,21 @@ std::string YamlReader::describe(const YAML::Node& node) {
   return "nothing";
 }
 
-double YamlReader::number(const YAML::Node& node, const Loc& loc) const {
-  if (!node.IsScalar() || node.Tag() == "!") expected(node, loc, "a number");
+std::optional<double> YamlReader::parse_number(const YAML::Node& node) {
+  if (!node.IsScalar() || node.Tag() == "!") return std::nullopt;
   std::string_view text = node.Scalar();
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) {
-    expected(node, loc, "a number");
-  }
-  if (!std::isfinite(value)) expected(node, loc, "a finite number");
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty()) return std::nullopt;
   return value;
+}
+
+double YamlReader::number(const YAML::Node& node, const Loc& loc) const {
+  const std::optional<double> value = parse_number(node);
+  if (!value) expected(node, loc, "a number");
+  if (!std::isfinite(*value)) expected(node, loc, "a finite number");
+  return *value;
 }
 
 double YamlReader::number_in(const YAML::Node& node, const Loc& loc, double min, double max) const {
@@ -70,14 +75,21 @@ double YamlReader::number_in(const YAML::Node& node, const Loc& loc, double min,
   return v;
 }
 
-std::int64_t YamlReader::integer(const YAML::Node& node, const Loc& loc, std::int64_t min,
-                                 std::int64_t max) const {
-  const std::string what = fmt::format("an integer in [{}, {}]", min, max);
-  if (!node.IsScalar() || node.Tag() == "!") expected(node, loc, what);
+double YamlReader::number_within(const YAML::Node& node, const Loc& loc, double min,
+                                 double max) const {
+  const std::optional<double> v = parse_number(node);
+  if (!v || !std::isfinite(*v) || *v < min || *v > max) {
+    expected(node, loc, fmt::format("a number in [{}, {}]", min, max));
+  }
+  return *v;
+}
+
+std::optional<YamlReader::SignedMagnitude> YamlReader::parse_integer(const YAML::Node& node) {
+  if (!node.IsScalar() || node.Tag() == "!") return std::nullopt;
   std::string_view text = node.Scalar();
-  bool negative = false;
+  SignedMagnitude out;
   if (!text.empty() && (text.front() == '-' || text.front() == '+')) {
-    negative = text.front() == '-';
+    out.negative = text.front() == '-';
     text.remove_prefix(1);
   }
   int base = 10;
@@ -85,16 +97,30 @@ std::int64_t YamlReader::integer(const YAML::Node& node, const Loc& loc, std::in
     base = 16;
     text.remove_prefix(2);
   }
-  std::uint64_t magnitude = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), magnitude, base);
-  if (text.empty() || ec != std::errc{} || end != text.data() + text.size() ||
-      magnitude > static_cast<std::uint64_t>(INT64_MAX)) {
-    expected(node, loc, what);
-  }
-  const std::int64_t v =
-      negative ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+  const auto [end, ec] =
+      std::from_chars(text.data(), text.data() + text.size(), out.magnitude, base);
+  if (text.empty() || ec != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return out;
+}
+
+std::int64_t YamlReader::integer(const YAML::Node& node, const Loc& loc, std::int64_t min,
+                                 std::int64_t max) const {
+  const std::string what = fmt::format("an integer in [{}, {}]", min, max);
+  const std::optional<SignedMagnitude> m = parse_integer(node);
+  if (!m || m->magnitude > static_cast<std::uint64_t>(INT64_MAX)) expected(node, loc, what);
+  const std::int64_t v = m->negative ? -static_cast<std::int64_t>(m->magnitude)
+                                     : static_cast<std::int64_t>(m->magnitude);
   if (v < min || v > max) expected(node, loc, what);
   return v;
+}
+
+std::uint64_t YamlReader::unsigned_integer(const YAML::Node& node, const Loc& loc,
+                                           std::uint64_t min, std::uint64_t max) const {
+  const std::optional<SignedMagnitude> m = parse_integer(node);
+  if (!m || (m->negative && m->magnitude != 0) || m->magnitude < min || m->magnitude > max) {
+    expected(node, loc, fmt::format("an integer in [{}, {}]", min, max));
+  }
+  return m->magnitude;
 }
 
 bool YamlReader::boolean(const YAML::Node& node, const Loc& loc) const {
@@ -162,7 +188,7 @@ std::vector<YamlReader::Entry> YamlReader::mapping(
     }
     // A null value's mark points past the key (often to the next line): report the key's line.
     const int value_line = it->second.IsNull() ? key_line : line_of(it->second, key_line);
-    entries.push_back({name, it->second, {value_line, key_loc.path}});
+    entries.push_back({name, it->second, {value_line, key_loc.path}, key_line});
   }
   return entries;
 }
@@ -173,7 +199,7 @@ std::vector<YamlReader::Entry> YamlReader::list(const YAML::Node& node, const Lo
   if (!node.IsSequence()) expected(node, loc, "a list");
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
-    items.push_back({std::string(), item, loc.index(i, line_of(item, loc.line))});
+    items.push_back({std::string(), item, loc.index(i, line_of(item, loc.line)), 0});
   }
   return items;
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -47,9 +48,14 @@ class YamlReader {
   double number(const YAML::Node& node, const Loc& loc) const;
   /// A number in [min, max].
   double number_in(const YAML::Node& node, const Loc& loc, double min, double max) const;
+  /// The same, but every refusal (not a number, not finite, out of range) names the range.
+  double number_within(const YAML::Node& node, const Loc& loc, double min, double max) const;
   /// An integer written in decimal or 0x hex, in [min, max].
   std::int64_t integer(const YAML::Node& node, const Loc& loc, std::int64_t min,
                        std::int64_t max) const;
+  /// An unsigned integer in [min, max] (up to 2^64 - 1, e.g. a seed).
+  std::uint64_t unsigned_integer(const YAML::Node& node, const Loc& loc, std::uint64_t min,
+                                 std::uint64_t max) const;
   bool boolean(const YAML::Node& node, const Loc& loc) const;
   std::string string(const YAML::Node& node, const Loc& loc) const;
   /// One of `choices`.
@@ -60,7 +66,8 @@ class YamlReader {
   struct Entry {
     std::string key;
     YAML::Node value;
-    Loc loc;  ///< of the value (the key's line when the value is null)
+    Loc loc;           ///< of the value (the key's line when the value is null)
+    int key_line = 0;  ///< of the key (mappings only)
   };
 
   /// Entries of a mapping, rejecting unknown, duplicate and non-scalar keys. Null = empty.
@@ -72,6 +79,15 @@ class YamlReader {
   const std::string& source() const { return source_; }
 
  private:
+  /// The value of a plain (unquoted) scalar number, or nothing.
+  static std::optional<double> parse_number(const YAML::Node& node);
+  /// Sign and magnitude of a plain scalar integer (decimal or 0x hex), or nothing.
+  struct SignedMagnitude {
+    bool negative = false;
+    std::uint64_t magnitude = 0;
+  };
+  static std::optional<SignedMagnitude> parse_integer(const YAML::Node& node);
+
   std::string source_;
 };
 
