@@ -3,21 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
 
 #include "controller/kinematics/conventions.hpp"
 
 namespace zenith::ctl::acu_yaml {
-
-bool Range::contains(double v) const noexcept {
-  const bool above_min = min_open ? v > min : v >= min;
-  const bool below_max = max_open ? v < max : v <= max;
-  return above_min && below_max;
-}
-
-std::string Range::text() const {
-  if (std::isinf(max)) return fmt::format("{} {}", min_open ? ">" : ">=", min);
-  return fmt::format("in {}{}, {}{}", min_open ? '(' : '[', min, max, max_open ? ')' : ']');
-}
 
 std::vector<Entry> Fields::read(const Entry& section, const std::vector<Field>& fields) const {
   std::vector<std::string_view> keys;

@@ -7,10 +7,14 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
+#include "controller/control/param_table.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl::acu_yaml {
@@ -19,28 +23,11 @@ using config::Loc;
 using config::YamlReader;
 using Entry = YamlReader::Entry;
 
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Cap of every duration: a typo in the unit must not pass as a plausible value (or overflow).
-inline constexpr double kMaxDurationMs = 3'600'000.0;
-inline constexpr double kMaxDurationS = kMaxDurationMs / 1000.0;
-/// Cap of every count of cycles (2.8 h at 10 ms).
-inline constexpr std::int64_t kMaxCycles = 1'000'000;
-
-/// An interval of accepted numbers, in the unit written in the file.
-struct Range {
-  double min = -kInf;
-  double max = kInf;
-  bool min_open = false;
-  bool max_open = false;
-
-  static constexpr Range above(double lo, double hi = kInf) { return {lo, hi, true, false}; }
-  static constexpr Range at_least(double lo, double hi = kInf) { return {lo, hi, false, false}; }
-  static constexpr Range half_open(double lo, double hi) { return {lo, hi, false, true}; }
-
-  bool contains(double v) const noexcept;
-  /// "> 0", ">= 0", "in [0, 1)".
-  std::string text() const;
-};
+using params::kInf;
+using params::kMaxCycles;
+using params::kMaxDurationMs;
+using params::kMaxDurationS;
+using params::Range;
 
 /// Reads the fields of one YAML mapping into a configuration.
 class Fields {
@@ -75,12 +62,38 @@ class Fields {
     return {key, [this, read_section, &out](const Entry& e) { read_section(*this, e, out); }};
   }
   static Field custom(std::string_view key, Read read) { return {key, std::move(read)}; }
+  /// The fields of a parameter table (controller/control/param_table.hpp), read into `out`.
+  template <class S>
+  std::vector<Field> params(std::span<const params::Param<S>> table, S& out) const {
+    std::vector<Field> fields;
+    for (const params::Param<S>& p : table) {
+      fields.push_back(std::visit([&](auto m) { return param(p, out.*m); }, p.member));
+    }
+    return fields;
+  }
 
   /// A number in `range` (in its own unit), else an error naming the range.
   double number_in(const Entry& e, Range range) const;
   const YamlReader& reader() const noexcept { return r_; }
 
  private:
+  template <class S, class V>
+  Field param(const params::Param<S>& p, V& out) const {
+    using params::Unit;
+    if constexpr (std::is_same_v<V, double>) {
+      const bool angle =
+          p.unit == Unit::kDegree || p.unit == Unit::kDegreePerS || p.unit == Unit::kDegreePerS2;
+      return angle ? degrees(p.key, out, p.range) : number(p.key, out, p.range);
+    } else if constexpr (std::is_same_v<V, std::int64_t>) {
+      if (p.unit == Unit::kMsAsNs) return ms_as_ns(p.key, out, p.range);
+      if (p.unit == Unit::kSAsNs) return s_as_ns(p.key, out, p.range);
+      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
+                     static_cast<std::int64_t>(p.range.max));
+    } else {
+      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
+                     static_cast<std::int64_t>(p.range.max));
+    }
+  }
   std::int64_t scaled_ns(const Entry& e, Range range, double ns_per_unit) const;
 
   const YamlReader& r_;

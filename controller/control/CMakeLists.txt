@@ -6,8 +6,10 @@ zenith_controller_library(zenith_controller_control MUTATION_POINTS
     beta_samples.cpp
     command_validation.cpp
     control_config.cpp
+    control_params.cpp
     control_law.cpp
     joint_target_limiter.cpp
+    param_table.cpp
     program_track.cpp
     reference_sample.cpp
     simple_mount_model.cpp

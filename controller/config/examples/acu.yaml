@@ -31,13 +31,28 @@ canopen:
   shutdown: {standstill_velocity_pu_s: 1024, standstill_timeout_ms: 2000, disable_timeout_ms: 1500}
   node_fault_reaction: quick_stop_drives   # or report_only
 
+# generated from the parameter tables: control
 control:
-  mode: workspace                       # or joint
-  geometry: {hinge_radius_m: 0.100, link_length_m: 0.300, platform_separation_m: 0.330}
-  alignment: {heading_deg: 0, tilt_about_x_deg: 0, tilt_about_y_deg: 0}
-  joints: {min_deg: 5, max_deg: 65, max_rate_deg_s: 10, max_accel_deg_s2: 20}
-  slew: {max_rate_deg_s: 5, max_accel_deg_s2: 5}
-  track: {max_rate_deg_s: 8, max_accel_deg_s2: 8}
+  mode: workspace
+  geometry:
+    hinge_radius_m: 0.1
+    link_length_m: 0.3
+    platform_separation_m: 0.33
+  alignment:
+    heading_deg: 0
+    tilt_about_x_deg: 0
+    tilt_about_y_deg: 0
+  joints:
+    min_deg: 5
+    max_deg: 65
+    max_rate_deg_s: 10
+    max_accel_deg_s2: 20
+  slew:
+    max_rate_deg_s: 5
+    max_accel_deg_s2: 5
+  track:
+    max_rate_deg_s: 8
+    max_accel_deg_s2: 8
   gains:
     kp: 0
     ki_1_s: 10
@@ -48,19 +63,22 @@ control:
     integrator_leak_1_s: 0
     velocity_feedforward_s: 0
     accel_feedforward_s2: 0
-  stow: {az_deg: 0, el_deg: 90}         # mount frame
+  stow:
+    az_deg: 0
+    el_deg: 90
   workspace:
     min_elevation_deg: 10
     min_leg_transmission: 0.25
-    min_middle_radius_m: 0.050
+    min_middle_radius_m: 0.05
     max_condition: 12
     min_forward_rcond: 0.009
   target_lead_ms: 20
   beta_latency_ms: 0.6
   max_beta_age_ms: 30
   max_plausible_error_deg: 2
-  mode_transfer_time_s: 1.0
+  mode_transfer_time_s: 1
   max_track_points: 100000
+# end of the generated control
 
 supervision:
   encoder_missing_hold_cycles: 3

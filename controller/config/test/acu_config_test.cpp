@@ -474,7 +474,7 @@ TEST(AcuConfigValidate, PrefixesEachSection) {
   EXPECT_EQ(validate(c), "canopen: startup.sdo.retries: must be 0..10");
   c = default_acu_config();
   c.control.joints.max_rate_rad_s = 0.0;
-  EXPECT_EQ(validate(c), "control: joints.max_rate_rad_s: expected > 0, got 0");
+  EXPECT_EQ(validate(c), "control: joints.max_rate_deg_s: expected a number in (0, 360], got 0");
   c = default_acu_config();
   c.supervision.encoder_missing_hold_cycles = 0;
   EXPECT_EQ(validate(c), "supervision: encoder_missing_hold_cycles must be >= 1");

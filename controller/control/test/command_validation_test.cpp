@@ -226,7 +226,8 @@ TEST(ControlConfig, ValidateNamesTheField) {
   EXPECT_NE(validate(c).find("gains.ki_1_s"), std::string::npos);
   c = {};
   c.joints.max_rate_rad_s = kNan;
-  EXPECT_NE(validate(c).find("joints.max_rate_rad_s: expected > 0"), std::string::npos);
+  EXPECT_NE(validate(c).find("joints.max_rate_deg_s: expected a number in (0, 360], got 0"),
+            std::string::npos);
   c = {};
   c.joints.min_rad = 1.0;
   c.joints.max_rad = 0.5;

@@ -1,0 +1,88 @@
+// The docs table and the example file are what the parameter tables give: a key, range or
+// default changed in a table and not regenerated (zenith-acu-config-docs) fails here.
+#include "controller/config/config_docs.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "controller/config/acu_config.hpp"
+
+namespace zenith::ctl {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string read(const char* path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The first line where `actual` differs from `wanted`, or empty.
+std::string first_difference(const std::string& wanted, const std::string& actual) {
+  std::istringstream w(wanted);
+  std::istringstream a(actual);
+  std::string wl;
+  std::string al;
+  for (int line = 1;; ++line) {
+    const bool more_w = static_cast<bool>(std::getline(w, wl));
+    const bool more_a = static_cast<bool>(std::getline(a, al));
+    if (!more_w && !more_a) return {};
+    if (more_w != more_a || wl != al) {
+      return "line " + std::to_string(line) + ": the tables give \"" + wl + "\", the file has \"" +
+             al + "\"";
+    }
+  }
+}
+
+TEST(ConfigDocs, DocsTableIsTheTables) {
+  const std::string docs = read(ZENITH_ACU_DOCS);
+  ASSERT_FALSE(docs.empty());
+  EXPECT_EQ(first_difference(generated_docs(docs), docs), "")
+      << "docs/acu-config.md differs from the parameter tables: run zenith-acu-config-docs";
+}
+
+TEST(ConfigDocs, ExampleIsTheTables) {
+  const std::string example = read(ZENITH_ACU_EXAMPLE);
+  ASSERT_FALSE(example.empty());
+  EXPECT_EQ(first_difference(generated_example(example), example), "")
+      << "examples/acu.yaml differs from the parameter tables: run zenith-acu-config-docs";
+}
+
+TEST(ConfigDocs, TableRowsComeFromOneDeclaration) {
+  const std::string table = control_docs_table();
+  EXPECT_THAT(table, HasSubstr("| `gains.rest_deadzone_deg` | 0..10 ° | 0.016 |"));
+  EXPECT_THAT(table, HasSubstr("| `target_lead_ms` | 0..3600000 ms | 20 |"));
+  EXPECT_THAT(table, HasSubstr("| `gains.kp` | [0, 1) | 0 |"));
+  EXPECT_THAT(control_example_yaml(), HasSubstr("  gains:\n    kp: 0\n"));
+}
+
+// The generated example reads back to the defaults exactly, not within a tolerance.
+TEST(ConfigDocs, GeneratedExampleReadsBackExactly) {
+  const AcuConfig c = parse_acu_config_string(control_example_yaml(), "example.yaml");
+  const ControlConfig d = default_acu_config().control;
+  EXPECT_EQ(c.control.gains.rest_deadzone_rad, d.gains.rest_deadzone_rad);
+  EXPECT_EQ(c.control.beta_latency_ns, d.beta_latency_ns);
+  EXPECT_EQ(c.control.workspace.min_forward_rcond, d.workspace.min_forward_rcond);
+  EXPECT_EQ(c.control.stow_mount.el_rad, d.stow_mount.el_rad);
+}
+
+TEST(ConfigDocs, AStaleRowIsReplacedAndMissingMarkersAreErrors) {
+  const std::string stale =
+      "intro\n" + markdown_begin("control") + "\n| old |\n" + markdown_end("control") + "\nafter\n";
+  const std::string fresh = generated_docs(stale);
+  EXPECT_NE(fresh, stale);
+  EXPECT_THAT(fresh, HasSubstr("intro\n" + markdown_begin("control") + "\n| key |"));
+  EXPECT_THAT(fresh, HasSubstr(markdown_end("control") + "\nafter\n"));
+  EXPECT_EQ(generated_docs(fresh), fresh);
+  EXPECT_THROW(generated_docs("no markers\n"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace zenith::ctl

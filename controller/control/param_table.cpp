@@ -1,0 +1,88 @@
+#include "controller/control/param_table.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "controller/kinematics/conventions.hpp"
+
+namespace zenith::ctl::params {
+
+std::string Range::text() const {
+  if (std::isinf(max)) return fmt::format("{} {}", min_open ? ">" : ">=", min);
+  return fmt::format("in {}{}, {}{}", min_open ? '(' : '[', min, max, max_open ? ')' : ']');
+}
+
+std::string_view unit_text(Unit unit) noexcept {
+  // In the order of Unit.
+  constexpr std::array<std::string_view, 11> kText = {"",    "m",    "/s", "s", "s²", "°",
+                                                      "°/s", "°/s²", "ms", "s", ""};
+  const auto i = static_cast<std::size_t>(unit);
+  return i < kText.size() ? kText[i] : "";
+}
+
+double ns_per_unit(Unit unit) noexcept {
+  if (unit == Unit::kMsAsNs) return 1e6;
+  if (unit == Unit::kSAsNs) return 1e9;
+  return 0.0;
+}
+
+namespace {
+bool is_angle(Unit unit) noexcept {
+  return unit == Unit::kDegree || unit == Unit::kDegreePerS || unit == Unit::kDegreePerS2;
+}
+}  // namespace
+
+double to_stored(Unit unit, double written) noexcept {
+  if (is_angle(unit)) return deg_to_rad(written);
+  if (const double k = ns_per_unit(unit); k > 0.0) return std::round(written * k);
+  return written;
+}
+
+double to_written(Unit unit, double stored) noexcept {
+  if (is_angle(unit)) return rad_to_deg(stored);
+  if (const double k = ns_per_unit(unit); k > 0.0) return stored / k;
+  return stored;
+}
+
+std::string range_problem(std::string_view prefix, std::string_view key, Unit unit,
+                          const Range& range, double stored) {
+  // Angles are compared in radians with the bounds converted as the reader converts values, so
+  // that a bound written in the file passes; durations as the reader checks them.
+  const bool in = is_angle(unit) ? Range{deg_to_rad(range.min), deg_to_rad(range.max),
+                                         range.min_open, range.max_open}
+                                       .contains(stored)
+                                 : range.contains(to_written(unit, stored));
+  if (in) return {};
+  return fmt::format("{}{}: expected a number {}, got {}", prefix, key, range.text(),
+                     to_written(unit, stored));
+}
+
+std::string unit_range_text(Unit unit, const Range& range) {
+  const std::string_view u = unit_text(unit);
+  std::string text;
+  if (std::isinf(range.max)) {
+    text = fmt::format("{} {}", range.min_open ? ">" : "≥", range.min);
+  } else if (!range.min_open && !range.max_open) {
+    text = fmt::format("{}..{}", range.min, range.max);
+  } else {
+    text = fmt::format("{}{}, {}{}", range.min_open ? '(' : '[', range.min, range.max,
+                       range.max_open ? ')' : ']');
+  }
+  return u.empty() ? text : fmt::format("{} {}", text, u);
+}
+
+std::string written_text(Unit unit, double stored) {
+  if (unit == Unit::kCount) return fmt::format("{}", static_cast<std::int64_t>(stored));
+  const double written = to_written(unit, stored);
+  for (int digits = 1; digits < 17; ++digits) {
+    // Rounded to `digits`, then written as the shortest form of that double ("10", not "1e+01").
+    const double rounded = std::stod(fmt::format("{:.{}g}", written, digits));
+    if (to_stored(unit, rounded) == stored) return fmt::format("{}", rounded);
+  }
+  return fmt::format("{}", written);
+}
+
+}  // namespace zenith::ctl::params

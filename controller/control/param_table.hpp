@@ -1,0 +1,124 @@
+// A configuration parameter declared once: its key in the YAML file, the unit it is written in,
+// the range it must lie in, a one-line meaning and the struct field it sets. The file reader
+// (controller/config), the range checks of validate(), the docs table (docs/acu-config.md) and
+// the example file (controller/config/examples/acu.yaml) all come from such tables, as the CAN
+// frames come from can_frames/frames/frame_table.hpp.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace zenith::ctl::params {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Cap of every duration: a typo in the unit must not pass as a plausible value (or overflow).
+inline constexpr double kMaxDurationMs = 3'600'000.0;
+inline constexpr double kMaxDurationS = kMaxDurationMs / 1000.0;
+/// Cap of every count of cycles (2.8 h at 10 ms).
+inline constexpr std::int64_t kMaxCycles = 1'000'000;
+
+/// An interval of accepted numbers, in the unit written in the file.
+struct Range {
+  double min = -kInf;
+  double max = kInf;
+  bool min_open = false;
+  bool max_open = false;
+
+  static constexpr Range above(double lo, double hi = kInf) { return {lo, hi, true, false}; }
+  static constexpr Range at_least(double lo, double hi = kInf) { return {lo, hi, false, false}; }
+  static constexpr Range half_open(double lo, double hi) { return {lo, hi, false, true}; }
+
+  constexpr bool contains(double v) const noexcept {
+    const bool above_min = min_open ? v > min : v >= min;
+    const bool below_max = max_open ? v < max : v <= max;
+    return above_min && below_max;
+  }
+  /// "> 0", ">= 0", "in [0, 1)".
+  std::string text() const;
+};
+
+/// How a value is written in the file and stored in the struct.
+enum class Unit {
+  kNone,         ///< a plain number, stored as written
+  kMetre,        ///< m
+  kPerSecond,    ///< 1/s
+  kSecond,       ///< s, stored in seconds
+  kSecond2,      ///< s²
+  kDegree,       ///< °, stored in radians
+  kDegreePerS,   ///< °/s, stored in rad/s
+  kDegreePerS2,  ///< °/s², stored in rad/s²
+  kMsAsNs,       ///< ms, stored in whole nanoseconds
+  kSAsNs,        ///< s, stored in whole nanoseconds
+  kCount,        ///< a whole number
+};
+
+/// The unit as the docs write it ("°/s"), empty for kNone and kCount.
+std::string_view unit_text(Unit unit) noexcept;
+/// Nanoseconds per written unit for kMsAsNs and kSAsNs, else 0.
+double ns_per_unit(Unit unit) noexcept;
+/// A written value as stored (degrees to radians; durations are rounded by the reader).
+double to_stored(Unit unit, double written) noexcept;
+/// A stored value as written (radians to degrees, nanoseconds to ms or s).
+double to_written(Unit unit, double stored) noexcept;
+
+/// One key of a section of struct S.
+template <class S>
+struct Param {
+  std::string_view key;
+  Unit unit;
+  Range range;  ///< in the written unit
+  std::string_view meaning;
+  std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*> member;
+
+  /// The field's value as a double, in the stored unit.
+  double stored(const S& s) const {
+    return std::visit([&](auto m) { return static_cast<double>(s.*m); }, member);
+  }
+};
+
+/// Empty when `stored` (in the stored unit) is in `range` (in the written unit), else
+/// "<prefix><key>: expected a number <range>, got <value as written>".
+std::string range_problem(std::string_view prefix, std::string_view key, Unit unit,
+                          const Range& range, double stored);
+
+/// The problem of the first parameter of `table` whose value in `s` is out of its range; empty
+/// when all are in.
+template <class S>
+std::string check_ranges(std::span<const Param<S>> table, const S& s, std::string_view prefix) {
+  for (const Param<S>& p : table) {
+    if (std::string problem = range_problem(prefix, p.key, p.unit, p.range, p.stored(s));
+        !problem.empty()) {
+      return problem;
+    }
+  }
+  return {};
+}
+
+/// A row of the docs table and of the example file.
+struct DocRow {
+  std::string key;  ///< the YAML path below the section, e.g. "gains.kp"
+  std::string unit_range;
+  std::string default_text;  ///< as written in the file
+  std::string_view meaning;
+};
+
+/// "0..10 °", "> 0 m", "[0, 1)": the range in the docs' form with the unit.
+std::string unit_range_text(Unit unit, const Range& range);
+/// The shortest decimal that the reader turns back into `stored` exactly.
+std::string written_text(Unit unit, double stored);
+
+template <class S>
+void append_rows(std::vector<DocRow>& rows, std::span<const Param<S>> table, const S& s,
+                 std::string_view prefix) {
+  for (const Param<S>& p : table) {
+    rows.push_back({std::string(prefix) + std::string(p.key), unit_range_text(p.unit, p.range),
+                    written_text(p.unit, p.stored(s)), p.meaning});
+  }
+}
+
+}  // namespace zenith::ctl::params
