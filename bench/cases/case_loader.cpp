@@ -74,6 +74,18 @@ OverDraws over_draws_of(const YamlReader& r, const Entry& e) {
   return OverDraws::kMin;
 }
 
+// window, req and over_draws: the keys a criterion and a comparison share.
+template <class C>
+void read_shared_keys(const YamlReader& r, const Fields& f, double duration_s,
+                      double target_start_s, C& c) {
+  if (const Entry* w = f.find("window")) {
+    c.window = parse_window(r, *w, duration_s);
+    check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
+  }
+  if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
+  if (const Entry* o = f.find("over_draws")) c.over_draws = over_draws_of(r, *o);
+}
+
 Criterion parse_criterion(const YamlReader& r, const Entry& item, double duration_s,
                           double target_start_s) {
   const Fields f(r, item.value, item.loc,
@@ -103,12 +115,7 @@ Criterion parse_criterion(const YamlReader& r, const Entry& item, double duratio
     }
     c.max_ratio_to_os = positive(r, *ratio);
   }
-  if (const Entry* w = f.find("window")) {
-    c.window = parse_window(r, *w, duration_s);
-    check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
-  }
-  if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
-  if (const Entry* o = f.find("over_draws")) c.over_draws = over_draws_of(r, *o);
+  read_shared_keys(r, f, duration_s, target_start_s, c);
   return c;
 }
 
@@ -196,12 +203,7 @@ Comparison parse_comparison(const YamlReader& r, const Entry& item, double durat
   }
   c.bound = max != nullptr ? Criterion::Bound::kMax : Criterion::Bound::kMin;
   c.ratio = positive(r, max != nullptr ? *max : *min);
-  if (const Entry* w = f.find("window")) {
-    c.window = parse_window(r, *w, duration_s);
-    check_pointing_window(r, *w, c.metric, *c.window, target_start_s);
-  }
-  if (const Entry* q = f.find("req")) c.req = requirement_id(r, *q);
-  if (const Entry* o = f.find("over_draws")) c.over_draws = over_draws_of(r, *o);
+  read_shared_keys(r, f, duration_s, target_start_s, c);
   return c;
 }
 

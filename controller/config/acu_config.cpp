@@ -2,23 +2,14 @@
 
 #include <fmt/format.h>
 
+#include "controller/config/acu_params.hpp"
 #include "controller/config/acu_sections.hpp"
 
 namespace zenith::ctl {
 namespace acu_yaml {
 
 void read_supervision(const Fields& f, const Entry& section, SupervisionConfig& s) {
-  constexpr Range kAngle = Range::above(0.0, 180.0);
-  f.read(section,
-         {f.integer("encoder_missing_hold_cycles", s.encoder_missing_hold_cycles, 1, kMaxCycles),
-          f.integer("encoder_missing_quick_stop_cycles", s.encoder_missing_quick_stop_cycles, 0,
-                    kMaxCycles),
-          f.degrees("beta_alpha_threshold_deg", s.beta_alpha_threshold_rad, kAngle),
-          f.integer("beta_alpha_debounce_cycles", s.beta_alpha_debounce_cycles, 1, kMaxCycles),
-          f.degrees("following_error_threshold_deg", s.following_error_threshold_rad, kAngle),
-          f.integer("following_error_debounce_cycles", s.following_error_debounce_cycles, 1,
-                    kMaxCycles),
-          f.integer("command_limited_cycles", s.command_limited_cycles, 0, kMaxCycles)});
+  f.read(section, f.params(params::supervision_params(), s));
 }
 
 namespace {
@@ -44,14 +35,9 @@ void read_cpus(const Fields& f, const Entry& section, std::vector<int>& cpus) {
 void read_loop(const Fields& f, const Entry& section, LoopConfig& l,
                std::int64_t& control_cycle_ns) {
   const YamlReader& r = f.reader();
-  const auto given = f.read(
-      section,
-      {f.ms_as_ns("cycle_ms", l.cycle_ns, Range::above(0.0, 1000.0)),
-       f.ms_as_ns("input_window_ms", l.input_window_ns, Range::above(0.0, 1000.0)),
-       f.integer("rt_priority", l.rt_priority, 0, 99), f.section("cpus", read_cpus, l.cpus),
-       f.flag("lock_memory", l.lock_memory), f.flag("enable_on_start", l.enable_on_start),
-       f.s_as_ns("shutdown_timeout_s", l.shutdown_timeout_ns, Range::above(0.0, kMaxDurationS)),
-       f.integer("telemetry_ring_samples", l.telemetry_ring_samples, 1, 1 << 20)});
+  std::vector<Fields::Field> fields = f.params(params::loop_params(), l);
+  fields.insert(fields.begin() + params::kLoopCpusIndex, f.section("cpus", read_cpus, l.cpus));
+  const auto given = f.read(section, fields);
   control_cycle_ns = l.cycle_ns;
   // The window ends before the next SYNC, or the loop would compute after it.
   if (l.input_window_ns >= l.cycle_ns) {
@@ -134,7 +120,13 @@ std::string validate(const AcuConfig& c) {
   if (const std::string_view e = check(c.supervision); !e.empty()) {
     return fmt::format("supervision: {}", e);
   }
-  return validate_loop(c.loop, c.control.cycle_ns);
+  // The tables' ranges, as a file would be held to them.
+  if (const std::string e = params::check_ranges(params::supervision_params(), c.supervision, "");
+      !e.empty()) {
+    return "supervision: " + e;
+  }
+  if (std::string e = validate_loop(c.loop, c.control.cycle_ns); !e.empty()) return e;
+  return params::check_ranges(params::loop_params(), c.loop, "loop.");
 }
 
 AcuConfig load_acu_config(const std::filesystem::path& path) {

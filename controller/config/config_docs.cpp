@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <stdexcept>
 #include <vector>
 
 #include "controller/config/acu_config.hpp"
+#include "controller/config/acu_params.hpp"
 #include "controller/control/control_params.hpp"
 
 namespace zenith::ctl {
@@ -15,18 +17,51 @@ std::string_view mode_name(ControlMode mode) {
   return mode == ControlMode::kJoint ? "joint" : "workspace";
 }
 
-}  // namespace
+constexpr std::string_view kHeader =
+    "| key | unit / range | default | meaning |\n|---|---|---|---|\n";
 
-std::string control_docs_table() {
-  const AcuConfig defaults = default_acu_config();
-  std::string out = "| key | unit / range | default | meaning |\n|---|---|---|---|\n";
-  out += fmt::format("| `mode` | `joint` \\| `workspace` | `{}` | the loop's initial mode |\n",
-                     mode_name(defaults.loop.initial_mode));
-  for (const params::DocRow& row : params::control_rows(defaults.control)) {
+std::string table_rows(const std::vector<params::DocRow>& rows) {
+  std::string out;
+  for (const params::DocRow& row : rows) {
     out += fmt::format("| `{}` | {} | {} | {} |\n", row.key, row.unit_range, row.default_text,
                        row.meaning);
   }
   return out;
+}
+
+// A flat section: every key directly under `name`.
+std::string flat_example(std::string_view name, const std::vector<params::DocRow>& rows) {
+  std::string out = fmt::format("{}:\n", name);
+  for (const params::DocRow& row : rows)
+    out += fmt::format("  {}: {}\n", row.key, row.default_text);
+  return out;
+}
+
+}  // namespace
+
+std::string control_docs_table() {
+  const AcuConfig defaults = default_acu_config();
+  std::string out(kHeader);
+  out += fmt::format("| `mode` | `joint` \\| `workspace` | `{}` | the loop's initial mode |\n",
+                     mode_name(defaults.loop.initial_mode));
+  return out + table_rows(params::control_rows(defaults.control));
+}
+
+std::string supervision_docs_table() {
+  return std::string(kHeader) +
+         table_rows(params::supervision_rows(default_acu_config().supervision));
+}
+
+std::string loop_docs_table() {
+  return std::string(kHeader) + table_rows(params::loop_rows(default_acu_config().loop));
+}
+
+std::string supervision_example_yaml() {
+  return flat_example("supervision", params::supervision_rows(default_acu_config().supervision));
+}
+
+std::string loop_example_yaml() {
+  return flat_example("loop", params::loop_rows(default_acu_config().loop));
 }
 
 std::string control_example_yaml() {
@@ -74,14 +109,35 @@ std::string yaml_end(std::string_view name) {
   return fmt::format("# end of the generated {}", name);
 }
 
+namespace {
+
+struct Generated {
+  std::string_view name;
+  std::string (*table)();
+  std::string (*example)();
+};
+constexpr std::array<Generated, 3> kGenerated{{
+    {"control", control_docs_table, control_example_yaml},
+    {"supervision", supervision_docs_table, supervision_example_yaml},
+    {"loop", loop_docs_table, loop_example_yaml},
+}};
+
+}  // namespace
+
 std::string generated_docs(std::string_view docs_text) {
-  return replace_between(docs_text, markdown_begin("control"), markdown_end("control"),
-                         control_docs_table());
+  std::string text(docs_text);
+  for (const Generated& g : kGenerated) {
+    text = replace_between(text, markdown_begin(g.name), markdown_end(g.name), g.table());
+  }
+  return text;
 }
 
 std::string generated_example(std::string_view example_text) {
-  return replace_between(example_text, yaml_begin("control"), yaml_end("control"),
-                         control_example_yaml());
+  std::string text(example_text);
+  for (const Generated& g : kGenerated) {
+    text = replace_between(text, yaml_begin(g.name), yaml_end(g.name), g.example());
+  }
+  return text;
 }
 
 }  // namespace zenith::ctl

@@ -1,6 +1,6 @@
-// The docs table (docs/acu-config.md) and the example file (examples/acu.yaml) of the parameter
-// tables (controller/control/control_params.hpp): written by zenith-acu-config-docs and checked
-// by a test, so that neither can drift from the tables.
+// The docs tables (docs/acu-config.md) and the example file (examples/acu.yaml) of the parameter
+// tables (controller/control/control_params.hpp, acu_params.hpp): written by zenith-acu-config-docs
+// and checked by a test, so that neither can drift from the tables.
 #pragma once
 
 #include <string>
@@ -12,6 +12,11 @@ namespace zenith::ctl {
 std::string control_docs_table();
 /// The control: section of the example file, every key at its default.
 std::string control_example_yaml();
+/// The same for supervision: and loop:.
+std::string supervision_docs_table();
+std::string supervision_example_yaml();
+std::string loop_docs_table();
+std::string loop_example_yaml();
 
 /// `text` with the lines between the line `begin` and the line `end` replaced by `content`.
 /// Throws std::runtime_error when a marker is missing.

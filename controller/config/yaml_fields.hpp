@@ -89,6 +89,8 @@ class Fields {
       if (p.unit == Unit::kSAsNs) return s_as_ns(p.key, out, p.range);
       return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
                      static_cast<std::int64_t>(p.range.max));
+    } else if constexpr (std::is_same_v<V, bool>) {
+      return flag(p.key, out);
     } else {
       return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
                      static_cast<std::int64_t>(p.range.max));

@@ -17,8 +17,8 @@ std::string Range::text() const {
 
 std::string_view unit_text(Unit unit) noexcept {
   // In the order of Unit.
-  constexpr std::array<std::string_view, 11> kText = {"",    "m",    "/s", "s", "s²", "°",
-                                                      "°/s", "°/s²", "ms", "s", ""};
+  constexpr std::array<std::string_view, 12> kText = {"",    "m",    "/s", "s", "s²", "°",
+                                                      "°/s", "°/s²", "ms", "s", "",   ""};
   const auto i = static_cast<std::size_t>(unit);
   return i < kText.size() ? kText[i] : "";
 }
@@ -49,6 +49,7 @@ double to_written(Unit unit, double stored) noexcept {
 
 std::string range_problem(std::string_view prefix, std::string_view key, Unit unit,
                           const Range& range, double stored) {
+  if (unit == Unit::kFlag) return {};
   // Angles are compared in radians with the bounds converted as the reader converts values, so
   // that a bound written in the file passes; durations as the reader checks them.
   const bool in = is_angle(unit) ? Range{deg_to_rad(range.min), deg_to_rad(range.max),
@@ -61,6 +62,7 @@ std::string range_problem(std::string_view prefix, std::string_view key, Unit un
 }
 
 std::string unit_range_text(Unit unit, const Range& range) {
+  if (unit == Unit::kFlag) return "`true` \\| `false`";
   const std::string_view u = unit_text(unit);
   std::string text;
   if (std::isinf(range.max)) {
@@ -75,6 +77,7 @@ std::string unit_range_text(Unit unit, const Range& range) {
 }
 
 std::string written_text(Unit unit, double stored) {
+  if (unit == Unit::kFlag) return stored != 0.0 ? "true" : "false";
   if (unit == Unit::kCount) return fmt::format("{}", static_cast<std::int64_t>(stored));
   const double written = to_written(unit, stored);
   for (int digits = 1; digits < 17; ++digits) {

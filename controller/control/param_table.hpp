@@ -55,9 +55,10 @@ enum class Unit {
   kMsAsNs,       ///< ms, stored in whole nanoseconds
   kSAsNs,        ///< s, stored in whole nanoseconds
   kCount,        ///< a whole number
+  kFlag,         ///< true or false
 };
 
-/// The unit as the docs write it ("°/s"), empty for kNone and kCount.
+/// The unit as the docs write it ("°/s"), empty for kNone, kCount and kFlag.
 std::string_view unit_text(Unit unit) noexcept;
 /// Nanoseconds per written unit for kMsAsNs and kSAsNs, else 0.
 double ns_per_unit(Unit unit) noexcept;
@@ -73,7 +74,7 @@ struct Param {
   Unit unit;
   Range range;  ///< in the written unit
   std::string_view meaning;
-  std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*> member;
+  std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*, bool S::*> member;
 
   /// The field's value as a double, in the stored unit.
   double stored(const S& s) const {

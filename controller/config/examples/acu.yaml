@@ -80,21 +80,25 @@ control:
   max_track_points: 100000
 # end of the generated control
 
+# generated from the parameter tables: supervision
 supervision:
   encoder_missing_hold_cycles: 3
   encoder_missing_quick_stop_cycles: 5
   beta_alpha_threshold_deg: 0.5
   beta_alpha_debounce_cycles: 3
-  following_error_threshold_deg: 1.1459155902616465   # 0.02 rad
+  following_error_threshold_deg: 1.1459155902616465
   following_error_debounce_cycles: 2
   command_limited_cycles: 100
+# end of the generated supervision
 
+# generated from the parameter tables: loop
 loop:
-  cycle_ms: 10                          # also the control law's cycle
+  cycle_ms: 10
   input_window_ms: 3
-  rt_priority: 0                        # 1..99: SCHED_FIFO; 0: normal policy
-  cpus: []                              # empty: any
+  rt_priority: 0
+  cpus: []
   lock_memory: true
   enable_on_start: true
   shutdown_timeout_s: 5
   telemetry_ring_samples: 4096
+# end of the generated loop

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "controller/config/acu_config.hpp"
+#include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -61,6 +62,34 @@ TEST(ConfigDocs, TableRowsComeFromOneDeclaration) {
   EXPECT_THAT(table, HasSubstr("| `target_lead_ms` | 0..3600000 ms | 20 |"));
   EXPECT_THAT(table, HasSubstr("| `gains.kp` | [0, 1) | 0 |"));
   EXPECT_THAT(control_example_yaml(), HasSubstr("  gains:\n    kp: 0\n"));
+  EXPECT_THAT(loop_docs_table(), HasSubstr("| `lock_memory` | `true` \\| `false` | true |"));
+  EXPECT_THAT(loop_example_yaml(),
+              HasSubstr("  rt_priority: 0\n  cpus: []\n  lock_memory: true\n"));
+  EXPECT_THAT(supervision_docs_table(),
+              HasSubstr("| `encoder_missing_hold_cycles` | 1..1000000 | 3 |"));
+}
+
+// A struct built in code is held to the range a file is: there is one range per key.
+TEST(ConfigDocs, OneRangeForTheFileAndForCode) {
+  AcuConfig c = default_acu_config();
+  c.control.gains.rest_deadzone_rad = deg_to_rad(11.0);
+  EXPECT_THAT(validate(c),
+              HasSubstr("control: gains.rest_deadzone_deg: expected a number in [0, 10], got 11"));
+  try {
+    (void)parse_acu_config_string("control: {gains: {rest_deadzone_deg: 11}}\n", "acu.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("acu.yaml:1: control.gains.rest_deadzone_deg: expected a "
+                                    "number in [0, 10], got \"11\""));
+  }
+  c = default_acu_config();
+  c.supervision.beta_alpha_threshold_rad = deg_to_rad(200.0);
+  EXPECT_THAT(validate(c), HasSubstr("supervision: beta_alpha_threshold_deg: expected a number in "
+                                     "(0, 180], got 200"));
+  c = default_acu_config();
+  c.loop.telemetry_ring_samples = 1u << 21;
+  EXPECT_EQ(validate(c),
+            "loop.telemetry_ring_samples: expected a number in [1, 1048576], got 2097152");
 }
 
 // The generated example reads back to the defaults exactly, not within a tolerance.
@@ -76,11 +105,15 @@ TEST(ConfigDocs, GeneratedExampleReadsBackExactly) {
 TEST(ConfigDocs, AStaleRowIsReplacedAndMissingMarkersAreErrors) {
   const std::string stale =
       "intro\n" + markdown_begin("control") + "\n| old |\n" + markdown_end("control") + "\nafter\n";
-  const std::string fresh = generated_docs(stale);
+  const auto regenerate = [](const std::string& text) {
+    return replace_between(text, markdown_begin("control"), markdown_end("control"),
+                           control_docs_table());
+  };
+  const std::string fresh = regenerate(stale);
   EXPECT_NE(fresh, stale);
   EXPECT_THAT(fresh, HasSubstr("intro\n" + markdown_begin("control") + "\n| key |"));
   EXPECT_THAT(fresh, HasSubstr(markdown_end("control") + "\nafter\n"));
-  EXPECT_EQ(generated_docs(fresh), fresh);
+  EXPECT_EQ(regenerate(fresh), fresh);
   EXPECT_THROW(generated_docs("no markers\n"), std::runtime_error);
 }
 

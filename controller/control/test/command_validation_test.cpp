@@ -226,7 +226,7 @@ TEST(ControlConfig, ValidateNamesTheField) {
   EXPECT_NE(validate(c).find("gains.ki_1_s"), std::string::npos);
   c = {};
   c.joints.max_rate_rad_s = kNan;
-  EXPECT_NE(validate(c).find("joints.max_rate_deg_s: expected a number in (0, 360], got 0"),
+  EXPECT_NE(validate(c).find("joints.max_rate_deg_s: expected a number in (0, 360], got nan"),
             std::string::npos);
   c = {};
   c.joints.min_rad = 1.0;
