@@ -1,14 +1,5 @@
-# zenith-bench: cases, the oracle, the command, the runner, the replay. The cross-checks play
-# one implementation against another written apart: the controller's closed-form kinematics
-# against the plant's general solver, the controller's pass model against the bench's oracle.
-zenith_add_test(zenith_kinematics_crosscheck_test
-  SOURCES crosscheck/kinematics_crosscheck_test.cpp
-  LIBS zenith_controller_kinematics zenith_plant_kinematics
-  LABELS crosscheck)
-zenith_add_test(zenith_oracle_pass_crosscheck_test
-  SOURCES crosscheck/oracle_pass_crosscheck_test.cpp
-  LIBS zenith_bench_oracle zenith_controller_control_sim
-  LABELS crosscheck)
+# zenith-bench: cases, the oracle, the command, the runner, the replay. (The cross-checks of the
+# bench's oracle against the controller's pass model are in tools/crosscheck/.)
 add_subdirectory(cases)
 add_subdirectory(oracle)
 add_subdirectory(app)

@@ -1,4 +1,3 @@
-add_subdirectory(interface)
 add_subdirectory(mutation)
 add_subdirectory(kinematics)
 add_subdirectory(control)

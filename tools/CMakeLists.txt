@@ -8,6 +8,7 @@ add_library(zenith_workspace_analysis zenith_kin/workspace_analysis.cpp)
 target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinematics PRIVATE zenith_warnings)
 
 add_subdirectory(config)
+add_subdirectory(crosscheck)
 add_subdirectory(dds)
 add_subdirectory(process)
 add_subdirectory(report)

@@ -31,7 +31,7 @@ add_library(zenith_bench_replay_run replay_session.cpp log_import.cpp)
 target_include_directories(zenith_bench_replay_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_replay_run
   PUBLIC zenith_bench_replay zenith_bench_run
-  PRIVATE zenith_acu_interface zenith_plant_kinematics zenith_can_sim zenith_dds
+  PRIVATE zenith_dds_contract zenith_plant_kinematics zenith_can_sim zenith_dds
           fmt::fmt zenith_warnings)
 
 zenith_add_test(zenith_bench_replay_run_test

@@ -16,7 +16,7 @@
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
-#include "controller/interface/acu_topics.hpp"
+#include "tools/dds/contract/topics.hpp"
 #include "tools/dds/domain_lease.hpp"
 #include "tools/dds/entity.hpp"
 #include "tools/dds/participant.hpp"
@@ -101,11 +101,8 @@ ReplayRun run_replay(const RecordedLog& log, const ReplayOptions& o) {
   dds::Participant participant(lease.id());
   CommandSender commands(participant);
   // The controller joins once readers of all its topics have matched.
-  dds::Reader<zenith_acu_AcuTelemetry> telemetry(participant, zenith_acu_AcuTelemetry_desc,
-                                                 ctl::kAcuTelemetryTopic,
-                                                 dds::reliable_stream_qos().get());
-  dds::Reader<zenith_acu_AcuStatus> status(participant, zenith_acu_AcuStatus_desc,
-                                           ctl::kAcuStatusTopic, dds::latest_state_qos().get());
+  auto telemetry = dds::contract::make_typed_reader(participant, dds::contract::kAcuTelemetry);
+  auto status = dds::contract::make_typed_reader(participant, dds::contract::kAcuStatus);
   can::sim::DaemonProcess daemon(o.canbus_path, true);
   can::sim::SimBusControl control(daemon.socket_path());
   can::BusOptions bo;

@@ -15,8 +15,7 @@
 #include "bench/run/placement.hpp"
 #include "can_frames/bus/real_time_clock.hpp"
 #include "can_frames/sim/frame_timing.hpp"
-#include "controller/interface/acu_topics.hpp"
-#include "plant/truth/truth_publisher.hpp"
+#include "tools/dds/contract/topics.hpp"
 
 namespace zenith::bench {
 namespace {
@@ -70,14 +69,10 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       virtual_(o.time == TimeMode::kVirtual),
       participant_(o.dds_domain),
       commands_(participant_),
-      telemetry_(participant_, zenith_acu_AcuTelemetry_desc, ctl::kAcuTelemetryTopic,
-                 dds::reliable_stream_qos().get()),
-      truth_(participant_, zenith_plant_PlantTruth_desc, plant::kTruthTopic,
-             dds::reliable_stream_qos().get()),
-      status_(participant_, zenith_acu_AcuStatus_desc, ctl::kAcuStatusTopic,
-              dds::latest_state_qos().get()),
-      events_(participant_, zenith_plant_PlantEvent_desc, plant::kEventTopic,
-              dds::reliable_stream_qos().get()) {
+      telemetry_(dds::contract::make_typed_reader(participant_, dds::contract::kAcuTelemetry)),
+      truth_(dds::contract::make_typed_reader(participant_, dds::contract::kPlantTruth)),
+      status_(dds::contract::make_typed_reader(participant_, dds::contract::kAcuStatus)),
+      events_(dds::contract::make_typed_reader(participant_, dds::contract::kPlantEvent)) {
   if (o.bus == "sim") {
     // Real time: the bus daemon locks its memory as the controller does (placement.lock_memory):
     // under memory pressure a page fault stalled it for 20 ms.

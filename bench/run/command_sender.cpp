@@ -7,16 +7,13 @@
 #include <thread>
 
 #include "bench/run/interrupt.hpp"
-#include "controller/interface/acu_topics.hpp"
-#include "tools/dds/qos.hpp"
+#include "tools/dds/contract/topics.hpp"
 
 namespace zenith::bench {
 
 CommandSender::CommandSender(dds::Participant& participant)
-    : writer_(dds::make_writer(participant, zenith_acu_AcuCommand_desc, ctl::kAcuCommandTopic,
-                               dds::reliable_stream_qos().get())),
-      acks_(participant, zenith_acu_AcuCommandAck_desc, ctl::kAcuAckTopic,
-            dds::reliable_stream_qos().get()) {}
+    : writer_(dds::contract::make_writer(participant, dds::contract::kAcuCommand)),
+      acks_(dds::contract::make_typed_reader(participant, dds::contract::kAcuAck)) {}
 
 CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_ns) {
   const auto match_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
@@ -38,7 +35,7 @@ CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_
   s.at_ns = c.at_ns + offset_ns;
   s.az_deg = c.az_deg;
   s.el_deg = c.el_deg;
-  s.mode = 1;
+  s.mode = zenith_acu_kModeWorkspace;  // read only by a mode command, which cases send none of
   std::vector<zenith_acu_TrackPoint> points = c.points;
   for (auto& p : points) p.t_ns += offset_ns;
   s.points._buffer = points.data();

@@ -1,26 +1,24 @@
 #!/usr/bin/env bash
-# The bench judges the controller with none of its code: outside bench/crosscheck/ (tests that
-# play the two against each other on purpose) no bench source includes controller/ other than
-# the DDS contract (controller/interface/), no bench target links a controller library, and
-# zenith-bench's binary holds none of the controller's symbols.
+# The bench judges the controller with none of its code: no bench source includes controller/
+# (the DDS contract is tools/dds/contract/; the tests that play the two against each other on
+# purpose are tools/crosscheck/), no bench target links a controller library, and zenith-bench's
+# binary holds none of the controller's symbols.
 # Usage: controller_independence_test.sh SOURCE_DIR ZENITH_BENCH
 set -euo pipefail
 src=$1
 bench_binary=$2
 status=0
 
-includes=$(grep -rn --include='*.cpp' --include='*.hpp' '#include "controller/' "$src/bench" |
-  grep -v "^$src/bench/crosscheck/" | grep -v '#include "controller/interface/' || true)
+includes=$(grep -rn --include='*.cpp' --include='*.hpp' '#include "controller/' "$src/bench" || true)
 if [ -n "$includes" ]; then
   echo "bench sources include the controller's code:"
   echo "$includes"
   status=1
 fi
 
-# Controller libraries are zenith_controller_*, zenith_acu and zenith_acu_* but the contract.
+# Controller libraries are zenith_controller_*, zenith_acu and zenith_acu_*.
 links=$(grep -rn --include=CMakeLists.txt -E 'zenith_(controller_[a-z_]+|acu(_[a-z_]+)?)\b' \
-  "$src/bench" | grep -v "^$src/bench/CMakeLists.txt:" |
-  grep -vE 'zenith_acu_interface' || true)
+  "$src/bench" || true)
 if [ -n "$links" ]; then
   echo "bench targets link controller libraries:"
   echo "$links"

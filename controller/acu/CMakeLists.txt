@@ -1,6 +1,6 @@
 # zenith-acu: the antenna control unit process. The cycle logic (core) is I/O-free; the loop
 # runs it over a bus; the DDS side carries commands, acknowledgements, telemetry and status.
-# DDS types and topic names: the contract library zenith_acu_interface (controller/interface/).
+# DDS types, topic names and QoS: the contract library zenith_dds_contract (tools/dds/contract/).
 zenith_controller_library(zenith_acu MUTATION_POINTS
   SOURCES
     acu_core.cpp
@@ -15,7 +15,7 @@ zenith_controller_library(zenith_acu MUTATION_POINTS
     tx_queue.cpp
   PUBLIC zenith_acu_config zenith_controller_canopen zenith_controller_control
          zenith_controller_supervision_canopen zenith_controller_realtime zenith_can_bus
-         zenith_dds zenith_acu_interface
+         zenith_dds zenith_dds_contract
   PRIVATE fmt::fmt)
 
 add_executable(zenith-acu zenith_acu_main.cpp)

@@ -18,14 +18,23 @@
 
 #include "controller/acu/command_decode.hpp"
 #include "controller/acu/loop_command.hpp"
-#include "controller/interface/acu_topics.hpp"
 #include "tools/dds/async_writer.hpp"
 #include "tools/dds/bounded_string.hpp"
+#include "tools/dds/contract/topics.hpp"
 #include "tools/dds/entity.hpp"
 
 namespace zenith::ctl {
 
-// Topic names and sample types: controller/interface/acu_topics.hpp.
+// The DDS contract's sample types and topic names (tools/dds/contract/topics.hpp), as the ACU's
+// code and tests name them.
+using dds::contract::AcuAckSample;
+using dds::contract::AcuCommandSample;
+using dds::contract::AcuStatusSample;
+using dds::contract::AcuTelemetrySample;
+inline constexpr const char* kAcuCommandTopic = dds::contract::kAcuCommand.name;
+inline constexpr const char* kAcuAckTopic = dds::contract::kAcuAck.name;
+inline constexpr const char* kAcuTelemetryTopic = dds::contract::kAcuTelemetry.name;
+inline constexpr const char* kAcuStatusTopic = dds::contract::kAcuStatus.name;
 
 inline constexpr std::size_t kCommandRingSize = 64;
 using AcuCommandRing = CommandRing<kCommandRingSize>;

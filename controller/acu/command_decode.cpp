@@ -72,9 +72,10 @@ DecodedCommand decode_command(const zenith_acu_AcuCommand& s, const CommandConte
       law_command = StowCommand{};
       break;
     case zenith_acu_kCommandMode:
-      if (s.mode > 1)
+      if (s.mode != zenith_acu_kModeJoint && s.mode != zenith_acu_kModeWorkspace)
         return reject(fmt::format("mode: {} is neither 0 (joint) nor 1 (workspace)", s.mode));
-      law_command = ModeCommand{s.mode == 0 ? ControlMode::kJoint : ControlMode::kWorkspace};
+      law_command = ModeCommand{s.mode == zenith_acu_kModeJoint ? ControlMode::kJoint
+                                                                : ControlMode::kWorkspace};
       break;
     case zenith_acu_kCommandProgramTrack: {
       ProgramTrackCommand track;

@@ -9,25 +9,17 @@
 namespace zenith::ctl {
 namespace {
 
-// The codes documented for readers in controller/interface/acu_topics.hpp.
-using canopen::DriveState;
-static_assert(static_cast<int>(DriveState::kUnknown) == 0 &&
-              static_cast<int>(DriveState::kNotReadyToSwitchOn) == 1 &&
-              static_cast<int>(DriveState::kSwitchOnDisabled) == 2 &&
-              static_cast<int>(DriveState::kReadyToSwitchOn) == 3 &&
-              static_cast<int>(DriveState::kSwitchedOn) == 4 &&
-              static_cast<int>(DriveState::kOperationEnabled) == 5 &&
-              static_cast<int>(DriveState::kQuickStopActive) == 6 &&
-              static_cast<int>(DriveState::kFaultReactionActive) == 7 &&
-              static_cast<int>(DriveState::kFault) == 8 &&
-              static_cast<int>(DriveState::kInvalid) == 9);
-static_assert(static_cast<int>(Reaction::kNone) == 0 && static_cast<int>(Reaction::kHold) == 1 &&
-              static_cast<int>(Reaction::kQuickStop) == 2 &&
-              static_cast<int>(Reaction::kDisable) == 3);
-static_assert(static_cast<int>(TrajectoryKind::kHold) == 0 &&
-              static_cast<int>(TrajectoryKind::kPointTo) == 1 &&
-              static_cast<int>(TrajectoryKind::kStow) == 2 &&
-              static_cast<int>(TrajectoryKind::kProgramTrack) == 3);
+// The controller's enums carried as numbers are the contract's codes (tools/dds/contract/acu.idl;
+// the CiA 402 state is the contract's own enumeration).
+static_assert(static_cast<int>(Reaction::kNone) == zenith_acu_kReactionNone &&
+              static_cast<int>(Reaction::kHold) == zenith_acu_kReactionHold &&
+              static_cast<int>(Reaction::kQuickStop) == zenith_acu_kReactionQuickStop &&
+              static_cast<int>(Reaction::kDisable) == zenith_acu_kReactionDisable);
+static_assert(static_cast<int>(TrajectoryKind::kHold) == zenith_acu_kTrajectoryHold &&
+              static_cast<int>(TrajectoryKind::kPointTo) == zenith_acu_kTrajectoryPointTo &&
+              static_cast<int>(TrajectoryKind::kStow) == zenith_acu_kTrajectoryStow &&
+              static_cast<int>(TrajectoryKind::kProgramTrack) ==
+                  zenith_acu_kTrajectoryProgramTrack);
 static_assert(kFaultStartupFailed == 1u << 8 && kFaultDriveNotEnabled == 1u << 9 &&
               kFaultForeignRpdo == 1u << 10 && kFaultCount == 8);
 
@@ -70,7 +62,7 @@ void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopC
   t.cycle = counters.cycle;
   t.t_ns = core.sync_ns();
   t.state = phase_code(core.phase());
-  t.mode = core.mode() == ControlMode::kJoint ? 0 : 1;
+  t.mode = core.mode() == ControlMode::kJoint ? zenith_acu_kModeJoint : zenith_acu_kModeWorkspace;
   t.trajectory = static_cast<std::uint8_t>(o.trajectory);
   put3(t.commanded_boresight, o.commanded.boresight);
   const SitePointing site =
@@ -142,7 +134,7 @@ void fill_status(const AcuCore& core, const LoopCounters& counters, AcuStatusSam
   s.sync_late = counters.sync_late;
   s.foreign_rpdo_cob_id = core.master().foreign_rpdos().last_cob_id;
   s.state = phase_code(core.phase());
-  s.mode = core.mode() == ControlMode::kJoint ? 0 : 1;
+  s.mode = core.mode() == ControlMode::kJoint ? zenith_acu_kModeJoint : zenith_acu_kModeWorkspace;
   s.faults = core.faults();
   s.reaction = static_cast<std::uint8_t>(core.reaction());
   char names[sizeof(s.detail) - 16];

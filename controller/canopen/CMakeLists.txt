@@ -5,7 +5,6 @@
 zenith_controller_library(zenith_controller_canopen
   SOURCES
     canopen_master.cpp
-    cia402.cpp
     config_step.cpp
     drive_commander.cpp
     emcy_monitor.cpp
@@ -20,7 +19,7 @@ zenith_controller_library(zenith_controller_canopen
     sdo_client.cpp
     shutdown_sequence.cpp
     startup_plan.cpp
-  PUBLIC zenith_can_frames)
+  PUBLIC zenith_can_frames zenith_dds_contract_codes)
 
 zenith_add_test(zenith_controller_canopen_test
   SOURCES

@@ -1,28 +1,21 @@
 // CiA 402 device control as the master sees it: the drive state read from the statusword (all
 // eight states, plus patterns the profile does not define) and the controlwords it sends. The
-// controller keeps its own copy of these facts rather than the plant's, so that a mistake on one
-// side is caught by the other.
+// controller keeps its own copy of the statusword and controlword coding rather than the plant's,
+// so that a mistake on one side is caught by the other; the states' names and numbers are the DDS
+// contract's (tools/dds/contract/cia402_state.hpp), shared by both.
 #pragma once
 
 #include <cstdint>
 #include <string_view>
 
+#include "tools/dds/contract/cia402_state.hpp"
+
 namespace zenith::ctl::canopen {
 
-enum class DriveState : std::uint8_t {
-  kUnknown,  ///< no statusword yet
-  kNotReadyToSwitchOn,
-  kSwitchOnDisabled,
-  kReadyToSwitchOn,
-  kSwitchedOn,
-  kOperationEnabled,
-  kQuickStopActive,
-  kFaultReactionActive,
-  kFault,
-  kInvalid,  ///< bits 0..3, 5, 6 form no CiA 402 state
-};
-
-std::string_view to_string(DriveState state) noexcept;
+/// The drive state, the DDS contract's one enumeration (kUnknown before any statusword, kInvalid
+/// for a pattern that is none), so that AcuTelemetry.drive_state means what PlantTruth says.
+using DriveState = dds::contract::Cia402State;
+using dds::contract::to_string;
 
 /// CiA 402 statusword coding (bits 6, 5, 3..0; x = don't care):
 ///   x0xx 0000 not ready to switch on     x01x 0111 operation enabled

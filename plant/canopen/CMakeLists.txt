@@ -10,7 +10,8 @@ add_library(zenith_plant_canopen
   sdo_server.cpp
   slave_node.cpp)
 target_include_directories(zenith_plant_canopen PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(zenith_plant_canopen PUBLIC zenith_can_frames PRIVATE zenith_warnings)
+target_link_libraries(zenith_plant_canopen PUBLIC zenith_can_frames zenith_dds_contract_codes
+                                           PRIVATE zenith_warnings)
 
 zenith_add_test(zenith_plant_canopen_test
   SOURCES

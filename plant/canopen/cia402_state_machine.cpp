@@ -7,28 +7,6 @@ bool quick_stop_holds(std::int16_t option) noexcept { return option >= 5 && opti
 
 }  // namespace
 
-std::string_view to_string(DriveState state) noexcept {
-  switch (state) {
-    case DriveState::kNotReadyToSwitchOn:
-      return "not_ready_to_switch_on";
-    case DriveState::kSwitchOnDisabled:
-      return "switch_on_disabled";
-    case DriveState::kReadyToSwitchOn:
-      return "ready_to_switch_on";
-    case DriveState::kSwitchedOn:
-      return "switched_on";
-    case DriveState::kOperationEnabled:
-      return "operation_enabled";
-    case DriveState::kQuickStopActive:
-      return "quick_stop_active";
-    case DriveState::kFaultReactionActive:
-      return "fault_reaction_active";
-    case DriveState::kFault:
-      return "fault";
-  }
-  return "unknown";
-}
-
 ControlCommand decode_controlword(std::uint16_t cw) noexcept {
   if ((cw & kCwFaultReset) != 0) return ControlCommand::kNone;
   if ((cw & kCwEnableVoltage) == 0) return ControlCommand::kDisableVoltage;  // has priority
@@ -56,6 +34,9 @@ std::uint16_t state_bits(DriveState state) noexcept {
       return kSwFault | kSwOperationEnabled | kSwSwitchedOn | kSwReadyToSwitchOn;
     case DriveState::kFault:
       return kSwFault;
+    case DriveState::kUnknown:  // not states of the model
+    case DriveState::kInvalid:
+      break;
   }
   return 0;
 }
@@ -140,6 +121,8 @@ bool Cia402StateMachine::apply_controlword(std::uint16_t cw,
     case DriveState::kNotReadyToSwitchOn:
     case DriveState::kFaultReactionActive:
     case DriveState::kFault:
+    case DriveState::kUnknown:  // not states of the model
+    case DriveState::kInvalid:
       break;
   }
   return false;

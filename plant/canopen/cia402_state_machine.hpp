@@ -1,25 +1,21 @@
 // The CiA 402 device control state machine: controlword commands, the eight states, their
 // statusword bits, and the transitions the drive makes on its own (quick stop completed, fault
-// reaction completed). No time and no I/O: DriveNode feeds it.
+// reaction completed). No time and no I/O: DriveNode feeds it. The states' names and numbers are
+// the DDS contract's (tools/dds/contract/cia402_state.hpp); their statusword coding is the
+// plant's own, written apart from the controller's.
 #pragma once
 
 #include <cstdint>
 #include <string_view>
 
+#include "tools/dds/contract/cia402_state.hpp"
+
 namespace zenith::plant::canopen {
 
-enum class DriveState : std::uint8_t {
-  kNotReadyToSwitchOn,
-  kSwitchOnDisabled,
-  kReadyToSwitchOn,
-  kSwitchedOn,
-  kOperationEnabled,
-  kQuickStopActive,
-  kFaultReactionActive,
-  kFault,
-};
-
-std::string_view to_string(DriveState state) noexcept;
+/// The drive state, the DDS contract's one enumeration (PlantTruth.drives[].cia402_state). The
+/// model takes the eight states of the profile, never kUnknown or kInvalid (the master's views).
+using DriveState = dds::contract::Cia402State;
+using dds::contract::to_string;
 
 /// Controlword bits (0x6040).
 inline constexpr std::uint16_t kCwSwitchOn = 1u << 0;

@@ -4,12 +4,9 @@ namespace zenith::plant {
 
 TruthPublisher::TruthPublisher(dds_domainid_t domain, std::size_t ring_samples, std::size_t batch)
     : participant_(domain),
-      truth_writer_(dds::make_writer(participant_, zenith_plant_PlantTruth_desc, kTruthTopic,
-                                     dds::reliable_stream_qos().get())),
-      event_writer_(dds::make_writer(participant_, zenith_plant_PlantEvent_desc, kEventTopic,
-                                     dds::reliable_stream_qos().get())),
-      commands_(participant_, zenith_plant_PlantFaultCommand_desc, kFaultCommandTopic,
-                dds::reliable_stream_qos().get()),
+      truth_writer_(dds::contract::make_writer(participant_, dds::contract::kPlantTruth)),
+      event_writer_(dds::contract::make_writer(participant_, dds::contract::kPlantEvent)),
+      commands_(dds::contract::make_typed_reader(participant_, dds::contract::kPlantFaultCommand)),
       truth_(std::make_unique<dds::AsyncWriter<TruthSample>>(truth_writer_.get(), ring_samples,
                                                              dds::DrainMode::kThread, batch)),
       events_(std::make_unique<dds::AsyncWriter<TruthEvent>>(event_writer_.get(), 1024)) {}

@@ -13,6 +13,9 @@ target_compile_options(zenith_loopback_preload PRIVATE -fno-sanitize=all)
 target_link_options(zenith_loopback_preload PRIVATE -fno-sanitize=all)
 target_link_libraries(zenith_loopback_preload PRIVATE ${CMAKE_DL_LIBS})
 
+# The topics, types, QoS and codes the processes share (contract/README.md).
+add_subdirectory(contract)
+
 if(ZENITH_BUILD_TESTS)
   zenith_add_idl(zenith_dds_test_types FILES test/dds_test_types.idl)
   add_executable(zenith-dds-test-publisher test/dds_test_publisher.cpp)

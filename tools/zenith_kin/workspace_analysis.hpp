@@ -1,6 +1,6 @@
 // Workspace analysis of a mount geometry: the map of margins over azimuth and elevation, and the
 // design scan that chose the default geometry (docs/geometry.md). Built on the controller's
-// kinematics; the plant's general solver cross-checks it in bench/crosscheck.
+// kinematics; the plant's general solver cross-checks it in tools/crosscheck.
 #pragma once
 
 #include <vector>

@@ -4,11 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <string>
 
+#include "tools/dds/contract/cia402_state.hpp"
+
 namespace zenith::bench {
 namespace {
+
+using dds::contract::Cia402State;
 
 constexpr std::int64_t kMs = 1'000'000;
 constexpr double kDegToRad = M_PI / 180.0;
@@ -43,7 +48,7 @@ Collected run(int cycles, double error_deg, std::int64_t truth_offset_ns = 0) {
     tel.commanded_el_deg = 90.0;
     tel.beta_estimate[2] = 1.0;
     tel.beta_estimate_valid = true;
-    for (auto& state : tel.drive_state) state = 5;  // operation enabled
+    for (auto& state : tel.drive_state) state = std::uint8_t(Cia402State::kOperationEnabled);
     d.telemetry.push_back(tel);
     zenith_plant_PlantTruth tr{};
     tr.seq = static_cast<std::uint64_t>(i);
@@ -308,7 +313,7 @@ TEST(CaseMetrics, FaultDetectionFromTheTelemetrySafeStateFromTheTruth) {
   moving.fault_ns = {500 * kMs};
   for (std::size_t i = 53; i < moving.telemetry.size(); ++i) {
     moving.telemetry[i].faults = 1;
-    moving.telemetry[i].reaction = 1;  // "hold"
+    moving.telemetry[i].reaction = zenith_acu_kReactionHold;
   }
   m = metrics(moving, 0, 1000 * kMs);
   EXPECT_NEAR(m.at("fault_detect_ms"), 30.0, 1e-9);

@@ -1,6 +1,8 @@
 // The statusword decoding, against the CiA 402 table and against the plant's own encoding.
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include "controller/canopen/cia402.hpp"
 #include "plant/canopen/cia402_state_machine.hpp"
 
@@ -50,20 +52,13 @@ TEST(Cia402, PatternsOutsideTheTableAreInvalid) {
 }
 
 TEST(Cia402, AgreesWithThePlantForEveryState) {
-  using P = plant::canopen::DriveState;
-  const std::pair<P, DriveState> states[] = {
-      {P::kNotReadyToSwitchOn, DriveState::kNotReadyToSwitchOn},
-      {P::kSwitchOnDisabled, DriveState::kSwitchOnDisabled},
-      {P::kReadyToSwitchOn, DriveState::kReadyToSwitchOn},
-      {P::kSwitchedOn, DriveState::kSwitchedOn},
-      {P::kOperationEnabled, DriveState::kOperationEnabled},
-      {P::kQuickStopActive, DriveState::kQuickStopActive},
-      {P::kFaultReactionActive, DriveState::kFaultReactionActive},
-      {P::kFault, DriveState::kFault},
-  };
-  for (const auto& [plant_state, ours] : states) {
-    EXPECT_EQ(decode_drive_state(plant::canopen::state_bits(plant_state)), ours)
-        << plant::canopen::to_string(plant_state);
+  // One enumeration on both sides (the DDS contract's); the statusword coding is written apart.
+  static_assert(std::is_same_v<DriveState, plant::canopen::DriveState>);
+  for (const DriveState state :
+       {DriveState::kNotReadyToSwitchOn, DriveState::kSwitchOnDisabled,
+        DriveState::kReadyToSwitchOn, DriveState::kSwitchedOn, DriveState::kOperationEnabled,
+        DriveState::kQuickStopActive, DriveState::kFaultReactionActive, DriveState::kFault}) {
+    EXPECT_EQ(decode_drive_state(plant::canopen::state_bits(state)), state) << to_string(state);
   }
   EXPECT_EQ(to_string(DriveState::kQuickStopActive), "quick_stop_active");
 }

@@ -14,7 +14,7 @@ namespace {
 constexpr MountGeometry kGeometry = kDefaultMountGeometry;
 
 // In ideal motion β = α, so IK followed by the estimator must give the command back. (The
-// independent check against the plant's general forward solver is in bench/crosscheck.)
+// independent check against the plant's general forward solver is in tools/crosscheck.)
 TEST(Estimator, InvertsTheIdealInverseKinematics) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> az(0.0, kTwoPi), el(deg_to_rad(10.0), kPi / 2);

@@ -34,11 +34,8 @@ struct TruthRun {
 TruthRun run_plant(dds_domainid_t domain, const std::string& config) {
   TruthRun run;
   dds::Participant participant(domain);
-  const auto qos = dds::reliable_stream_qos();
-  dds::Reader<plant::TruthSample> truth(participant, zenith_plant_PlantTruth_desc,
-                                        plant::kTruthTopic, qos.get());
-  dds::Reader<plant::TruthEvent> events(participant, zenith_plant_PlantEvent_desc,
-                                        plant::kEventTopic, qos.get());
+  auto truth = dds::contract::make_typed_reader(participant, dds::contract::kPlantTruth);
+  auto events = dds::contract::make_typed_reader(participant, dds::contract::kPlantEvent);
   can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
   can::sim::SimBusControl control(daemon.socket_path());
   auto master = std::make_unique<ScriptedMaster>(daemon.socket_path());

@@ -1,0 +1,114 @@
+// The published names, QoS and codes are a contract between the controller, the plant and the
+// bench, and with recorded campaigns: a change here breaks a reader, so each is pinned.
+#include <gtest/gtest.h>
+
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include "tools/dds/contract/cia402_state.hpp"
+#include "tools/dds/contract/topics.hpp"
+
+namespace zenith::dds::contract {
+namespace {
+
+TEST(DdsContract, TopicNames) {
+  EXPECT_EQ(std::string_view(kAcuCommand.name), "zenith/acu/command");
+  EXPECT_EQ(std::string_view(kAcuAck.name), "zenith/acu/ack");
+  EXPECT_EQ(std::string_view(kAcuTelemetry.name), "zenith/acu/telemetry");
+  EXPECT_EQ(std::string_view(kAcuStatus.name), "zenith/acu/status");
+  EXPECT_EQ(std::string_view(kPlantTruth.name), "zenith/plant/truth");
+  EXPECT_EQ(std::string_view(kPlantEvent.name), "zenith/plant/event");
+  EXPECT_EQ(std::string_view(kPlantFaultCommand.name), "zenith/plant/fault_command");
+}
+
+TEST(DdsContract, SampleTypesAreTheIdlTypes) {
+  EXPECT_TRUE((std::is_same_v<AcuCommandSample, zenith_acu_AcuCommand>));
+  EXPECT_TRUE((std::is_same_v<AcuAckSample, zenith_acu_AcuCommandAck>));
+  EXPECT_TRUE((std::is_same_v<AcuTelemetrySample, zenith_acu_AcuTelemetry>));
+  EXPECT_TRUE((std::is_same_v<AcuStatusSample, zenith_acu_AcuStatus>));
+  EXPECT_TRUE((std::is_same_v<PlantTruthSample, zenith_plant_PlantTruth>));
+  // The type descriptors the topics are created with.
+  EXPECT_STREQ(kAcuCommand.type->m_typename, "zenith::acu::AcuCommand");
+  EXPECT_STREQ(kAcuAck.type->m_typename, "zenith::acu::AcuCommandAck");
+  EXPECT_STREQ(kAcuTelemetry.type->m_typename, "zenith::acu::AcuTelemetry");
+  EXPECT_STREQ(kAcuStatus.type->m_typename, "zenith::acu::AcuStatus");
+  EXPECT_STREQ(kPlantTruth.type->m_typename, "zenith::plant::PlantTruth");
+  EXPECT_STREQ(kPlantEvent.type->m_typename, "zenith::plant::PlantEvent");
+  EXPECT_STREQ(kPlantFaultCommand.type->m_typename, "zenith::plant::PlantFaultCommand");
+}
+
+TEST(DdsContract, OnlyTheStatusIsALatestState) {
+  EXPECT_EQ(kAcuStatus.qos, TopicQos::kLatestState);
+  for (const TopicQos stream : {kAcuCommand.qos, kAcuAck.qos, kAcuTelemetry.qos, kPlantTruth.qos,
+                                kPlantEvent.qos, kPlantFaultCommand.qos}) {
+    EXPECT_EQ(stream, TopicQos::kReliableStream);
+  }
+}
+
+TEST(DdsContract, QosOfEachKind) {
+  const QosPtr latest = make_qos(TopicQos::kLatestState);
+  const QosPtr stream = make_qos(TopicQos::kReliableStream);
+  dds_history_kind_t history{};
+  std::int32_t depth = 0;
+  ASSERT_TRUE(dds_qget_history(latest.get(), &history, &depth));
+  EXPECT_EQ(history, DDS_HISTORY_KEEP_LAST);
+  EXPECT_EQ(depth, 1);
+  dds_durability_kind_t durability{};
+  ASSERT_TRUE(dds_qget_durability(latest.get(), &durability));
+  EXPECT_EQ(durability, DDS_DURABILITY_TRANSIENT_LOCAL);
+  ASSERT_TRUE(dds_qget_history(stream.get(), &history, &depth));
+  EXPECT_EQ(history, DDS_HISTORY_KEEP_ALL);
+  ASSERT_TRUE(dds_qget_durability(stream.get(), &durability));
+  EXPECT_EQ(durability, DDS_DURABILITY_VOLATILE);
+}
+
+TEST(DdsContract, AcuCodes) {
+  EXPECT_EQ(zenith_acu_kStateInit, 0);
+  EXPECT_EQ(zenith_acu_kStateStandby, 1);
+  EXPECT_EQ(zenith_acu_kStateTracking, 2);
+  EXPECT_EQ(zenith_acu_kStateHolding, 3);
+  EXPECT_EQ(zenith_acu_kStateFault, 4);
+  EXPECT_EQ(zenith_acu_kStateStopped, 5);
+  EXPECT_EQ(zenith_acu_kAckAccepted, 0);
+  EXPECT_EQ(zenith_acu_kAckRejected, 1);
+  EXPECT_EQ(zenith_acu_kAckApplied, 2);
+  EXPECT_EQ(zenith_acu_kAckRefused, 3);
+  EXPECT_EQ(zenith_acu_kCommandHold, 0);
+  EXPECT_EQ(zenith_acu_kCommandFaultReset, 7);
+  EXPECT_EQ(zenith_acu_kModeJoint, 0);
+  EXPECT_EQ(zenith_acu_kModeWorkspace, 1);
+  EXPECT_EQ(zenith_acu_kReactionNone, 0);
+  EXPECT_EQ(zenith_acu_kReactionHold, 1);
+  EXPECT_EQ(zenith_acu_kReactionQuickStop, 2);
+  EXPECT_EQ(zenith_acu_kReactionDisable, 3);
+  EXPECT_EQ(zenith_acu_kTrajectoryHold, 0);
+  EXPECT_EQ(zenith_acu_kTrajectoryPointTo, 1);
+  EXPECT_EQ(zenith_acu_kTrajectoryStow, 2);
+  EXPECT_EQ(zenith_acu_kTrajectoryProgramTrack, 3);
+}
+
+TEST(DdsContract, Cia402StateNumbersAndNames) {
+  using S = Cia402State;
+  const std::pair<S, std::string_view> states[] = {
+      {S::kUnknown, "unknown"},
+      {S::kNotReadyToSwitchOn, "not_ready_to_switch_on"},
+      {S::kSwitchOnDisabled, "switch_on_disabled"},
+      {S::kReadyToSwitchOn, "ready_to_switch_on"},
+      {S::kSwitchedOn, "switched_on"},
+      {S::kOperationEnabled, "operation_enabled"},
+      {S::kQuickStopActive, "quick_stop_active"},
+      {S::kFaultReactionActive, "fault_reaction_active"},
+      {S::kFault, "fault"},
+      {S::kInvalid, "invalid"},
+  };
+  int number = 0;
+  for (const auto& [state, name] : states) {
+    EXPECT_EQ(static_cast<int>(state), number++) << name;
+    EXPECT_EQ(to_string(state), name);
+  }
+  EXPECT_EQ(to_string(static_cast<S>(42)), "unknown");
+}
+
+}  // namespace
+}  // namespace zenith::dds::contract
