@@ -1,4 +1,4 @@
-// What a case's trajectory becomes on the controller's command topic (controller/acu/acu.idl):
+// What a case's trajectory becomes on the controller's command topic (tools/dds/contract/acu.idl):
 // point-to commands for fixed directions, steps and dwell points; one program track (0.5 s
 // table) for everything that moves, an ephemeris's rows as they are. Times are case time (ns
 // from case start). Nothing is left out: rows the mount cannot reach are the controller's to

@@ -1,4 +1,4 @@
-// The bench's side of the controller's command topic (controller/acu/acu.idl): writes commands
+// The bench's side of the controller's command topic (tools/dds/contract/acu.idl): writes commands
 // with their times moved onto the bus clock and waits for each one's first acknowledgement
 // (accepted or rejected at once by the controller's command thread).
 #pragma once
