@@ -56,6 +56,15 @@ std::int64_t send_time(const Command& c, std::int64_t now, bool virtual_time) {
   return virtual_time ? t - t % kCycleNs + kCycleNs / 2 : t;
 }
 
+/// When the bench kills the controller for a crash at `at_ns`: in virtual time at the middle of
+/// the cycle before the first cycle at or after `at_ns`, while the controller waits for its
+/// deadline, so that the same cycles run every time (the cycles from `at_ns` on do not).
+std::int64_t crash_time(std::int64_t at_ns, std::int64_t now, bool virtual_time) {
+  if (!virtual_time) return at_ns;
+  const std::int64_t first_lost_cycle = (at_ns + kCycleNs - 1) / kCycleNs * kCycleNs;
+  return std::max(now, first_lost_cycle - kCycleNs / 2);
+}
+
 /// Drives the session through the case: commands at their times, the controller crashes and
 /// restarts of the fault timeline, then the rest of the duration.
 void play(const TestCase& c, CaseSession& s, bool virtual_time, std::vector<std::string>& notes) {
@@ -85,7 +94,7 @@ void play(const TestCase& c, CaseSession& s, bool virtual_time, std::vector<std:
     }
     const Fault& crash = *crashes[next_crash++];
     if (!controller_up) continue;
-    s.run_until(t_crash);
+    s.run_until(crash_time(t_crash, s.now(), virtual_time));
     s.crash_controller();
     notes.push_back(fmt::format("controller killed (SIGKILL) at {:.3f} s",
                                 static_cast<double>(s.now()) * 1e-9));
