@@ -3,7 +3,7 @@ add_library(zenith_bench_app process_configs.cpp campaign.cpp)
 target_include_directories(zenith_bench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases
-  PRIVATE zenith_bench_run zenith_plant_app zenith_yaml_reader fmt::fmt zenith_warnings)
+  PRIVATE zenith_bench_run zenith_plant_core zenith_yaml_reader fmt::fmt zenith_warnings)
 
 add_executable(zenith-bench zenith_bench_main.cpp replay_command.cpp
                             import_command.cpp report_tool.cpp)

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "bench/run/child_process.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {

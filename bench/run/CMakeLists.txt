@@ -10,7 +10,7 @@ target_compile_definitions(zenith_bench_run PRIVATE
 add_dependencies(zenith_bench_run zenith_loopback_preload)
 target_link_libraries(zenith_bench_run
   PUBLIC zenith_bench_cases zenith_bench_oracle zenith_acu_interface zenith_plant_truth zenith_can_sim zenith_dds
-  PRIVATE zenith_bench_app zenith_plant_app zenith_can_log nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE zenith_bench_app zenith_plant_core zenith_can_log nlohmann_json::nlohmann_json fmt::fmt
           zenith_warnings)
 
 zenith_add_test(zenith_bench_run_test

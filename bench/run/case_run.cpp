@@ -14,7 +14,7 @@
 #include "bench/run/case_session.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/record_coverage.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 #include "tools/dds/domain_lease.hpp"
 
 namespace zenith::bench {

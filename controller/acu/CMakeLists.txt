@@ -59,16 +59,15 @@ if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_core_test
     SOURCES test/acu_core_test.cpp test/bus_transmitter_test.cpp test/command_decode_test.cpp
             test/fault_log_test.cpp
-    LIBS zenith_acu zenith_plant_canopen zenith_plant_physics zenith_plant_app zenith_allocation_counter
+    LIBS zenith_acu zenith_plant_core zenith_allocation_counter
     LABELS unit)
 endif()
 
 if(ZENITH_BUILD_TESTS)
-  # The overhead pass of zenith_acu_process_test in one process, against the real plant's nodes
-  # and physics (test/in_process_plant.hpp): figures and bursts for tuning (docs/control-tuning.md).
+  # The overhead pass of zenith_acu_process_test in one process, against the plant core
+  # (test/in_process_plant.hpp): figures and bursts for tuning (docs/control-tuning.md).
   add_executable(zenith-acu-pass-tuning tools/pass_tuning_main.cpp)
-  target_link_libraries(zenith-acu-pass-tuning PRIVATE zenith_acu zenith_plant_canopen
-    zenith_plant_physics zenith_plant_app zenith_allocation_counter
+  target_link_libraries(zenith-acu-pass-tuning PRIVATE zenith_acu zenith_plant_core zenith_allocation_counter
     zenith_controller_control_sim fmt::fmt zenith_warnings)
 endif()
 

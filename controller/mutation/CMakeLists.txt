@@ -16,6 +16,6 @@ zenith_add_test(zenith_controller_mutant_test
     test/kinematics_mutants_test.cpp
     test/mutant_catalogue_test.cpp
     test/supervision_mutants_test.cpp
-  LIBS zenith_acu_mutant zenith_plant_canopen zenith_plant_physics zenith_plant_app
+  LIBS zenith_acu_mutant zenith_plant_core
     zenith_allocation_counter
   LABELS unit)

@@ -1,10 +1,9 @@
-# The zenith-plant process: configuration, the loop wiring the CANopen slaves to the plant
-# model, and the executable.
-add_library(zenith_plant_app plant_setup.cpp plant_runner.cpp)
+# The zenith-plant process: the plant core (plant/core) run over a bus, with its truth on DDS
+# and the signals; and the executable.
+add_library(zenith_plant_app plant_runner.cpp)
 target_include_directories(zenith_plant_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_app
-  PUBLIC zenith_plant_canopen zenith_plant_physics zenith_plant_faults zenith_plant_truth
-         zenith_can_bus zenith_can_sim
+  PUBLIC zenith_plant_core zenith_plant_truth zenith_can_bus zenith_can_sim
   PRIVATE zenith_process fmt::fmt zenith_warnings)
 
 add_executable(zenith-plant zenith_plant_main.cpp)

@@ -1,27 +1,17 @@
-// The plant emulator's loop: six CANopen slaves wired to the plant model, on a bus, with the
-// fault timeline and the ground-truth output.
+// The plant emulator's process loop: the plant core (plant/core/plant_core.hpp) on a bus, its
+// truth on DDS, bus faults handed to the built-in bus, and the stop signal.
 //
 // All waiting goes through the bus (receive with a deadline), so the same loop runs in real time
-// and in the built-in bus's virtual time. The physics is stepped lazily: whenever a frame or a
-// node deadline comes due, the model first advances to that instant (1 ms steps), publishing
-// truth at every truth instant on the way. The plant therefore wakes only for bus events (SYNC,
-// NMT, SDO requests and its own encoders' timers), not once per physics step. On a SYNC the
-// drives' feedback is taken from the physics first, then the nodes answer, then their new
-// demands go to the physics.
+// and in the built-in bus's virtual time. The plant wakes only for bus events (SYNC, NMT, SDO
+// requests and its own encoders' timers) and the core's deadlines, not once per physics step.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
-#include <string>
 
 #include "can_frames/bus/bus.hpp"
-#include "plant/app/plant_setup.hpp"
-#include "plant/canopen/drive_node.hpp"
-#include "plant/canopen/encoder_node.hpp"
-#include "plant/canopen/frame_sink.hpp"
-#include "plant/faults/fault_timeline.hpp"
-#include "plant/physics/plant_model.hpp"
+#include "plant/core/plant_core.hpp"
+#include "plant/core/plant_setup.hpp"
 
 namespace zenith::can::sim {
 class SimBusControl;
@@ -42,13 +32,9 @@ const char* to_string(RunEnd end) noexcept;
 struct PlantRunStats {
   std::uint64_t frames_received = 0;
   std::uint64_t frames_sent = 0;
-  std::uint64_t send_failures = 0;   ///< bus refused a frame (counted, never silent)
-  std::uint64_t sink_overflows = 0;  ///< frames the nodes emitted beyond the sink's capacity
+  std::uint64_t send_failures = 0;  ///< bus refused a frame (counted, never silent)
   std::uint64_t wakeups = 0;
-  std::uint64_t physics_steps = 0;
-  std::uint64_t truth_samples = 0;
-  std::uint64_t truth_dropped = 0;  ///< truth or event refused by a full DDS ring
-  std::uint64_t fault_transitions = 0;
+  PlantCoreStats core;  ///< truth_dropped: refused by a full DDS ring
 };
 
 class PlantRunner {
@@ -63,48 +49,28 @@ class PlantRunner {
   /// request, the bus closing, or end_ns (relative to the start; kNever: no end).
   RunEnd run(std::int64_t end_after_ns = kNever);
 
-  const PlantRunStats& stats() const noexcept { return stats_; }
-  const PlantModel& model() const noexcept { return *model_; }
-  std::int64_t start_ns() const noexcept { return t0_ns_; }
-  const canopen::DriveNode& drive(int leg) const noexcept { return *drives_[leg]; }
-  const canopen::EncoderNode& encoder(int leg) const noexcept { return *encoders_[leg]; }
+  PlantRunStats stats() const noexcept;
+  const PlantModel& model() const noexcept { return core_.model(); }
+  std::int64_t start_ns() const noexcept { return core_.start_ns(); }
+  const canopen::DriveNode& drive(int leg) const noexcept { return core_.drive(leg); }
+  const canopen::EncoderNode& encoder(int leg) const noexcept { return core_.encoder(leg); }
 
  private:
-  class EncoderAdapter;
+  class BusOutput;
+  class DdsTruth;
 
-  void power_on(std::int64_t now_ns);
-  void handle_frame(const can::TimedFrame& frame);
-  void handle_deadline(std::int64_t now_ns);
-  void advance_model(std::int64_t t_ns);
-  void feedback_to_nodes();
-  void demands_to_physics();
-  void apply_due_faults(std::int64_t now_ns);
-  void apply_fault(const FaultTransition& transition);
   void install_bus_faults();
   void poll_fault_commands(std::int64_t now_ns);
-  void publish_truth();
-  void publish_model_events();
-  void event(std::int64_t t_ns, const char* kind, const std::string& target, const char* fault,
-             const std::string& detail, double value);
-  void send_emitted();
   std::int64_t next_deadline() const noexcept;
 
-  PlantSetup setup_;
   can::Bus& bus_;
   TruthPublisher* truth_;
   can::sim::SimBusControl* bus_control_;
-  std::unique_ptr<PlantModel> model_;
-  std::array<std::unique_ptr<EncoderAdapter>, 3> sources_;
-  std::array<std::unique_ptr<canopen::EncoderNode>, 3> encoders_;
-  std::array<std::unique_ptr<canopen::DriveNode>, 3> drives_;
-  canopen::ArrayFrameSink<64> sink_;
-  FaultTimeline faults_;
-  std::int64_t t0_ns_ = 0;
-  std::int64_t truth_period_ns_ = 10'000'000;
-  std::int64_t next_truth_ns_ = 0;
+  PlantRunStats stats_;  ///< the bus's side; the core's counts are merged in stats()
+  std::unique_ptr<BusOutput> output_;
+  std::unique_ptr<DdsTruth> dds_truth_;
+  PlantCore core_;
   std::int64_t next_command_poll_ns_ = 0;
-  std::array<std::uint32_t, 3> encoder_frames_{};
-  PlantRunStats stats_;
 };
 
 }  // namespace zenith::plant

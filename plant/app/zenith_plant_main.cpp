@@ -17,7 +17,7 @@
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/sim_bus.hpp"
 #include "plant/app/plant_runner.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 #include "plant/physics/ideal_mount.hpp"
 #include "plant/physics/mount_summary.hpp"
 #include "plant/physics/site_draw.hpp"
@@ -160,10 +160,10 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(st.frames_received),
                    static_cast<unsigned long long>(st.frames_sent),
                    static_cast<unsigned long long>(st.send_failures),
-                   static_cast<unsigned long long>(st.physics_steps),
+                   static_cast<unsigned long long>(st.core.physics_steps),
                    static_cast<unsigned long long>(st.wakeups),
-                   static_cast<unsigned long long>(st.truth_samples),
-                   static_cast<unsigned long long>(st.truth_dropped),
+                   static_cast<unsigned long long>(st.core.truth_samples),
+                   static_cast<unsigned long long>(st.core.truth_dropped),
                    flushed ? "" : ", not all acknowledged");
     }
     return end == plant::RunEnd::kBusError ? 1 : 0;

@@ -20,7 +20,7 @@
 #include "controller/acu/test/in_process_plant.hpp"
 #include "controller/config/acu_config.hpp"
 #include "controller/control/site_frame.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
 namespace zenith::ctl {
@@ -158,7 +158,7 @@ TEST(AcuCoreBoot, InitStandbyHoldingWithinOneSecondAndHoldingStaysPut) {
   }
   EXPECT_LT(worst_deg, 0.005);
   EXPECT_EQ(b.plant.link_overflow, 0);
-  EXPECT_EQ(b.plant.sink_overflow, 0);
+  EXPECT_EQ(b.plant.sink_overflow(), 0);
 }
 
 // The typical plant (drifting encoder clocks, noise, backlash, wind): the same start-up, and

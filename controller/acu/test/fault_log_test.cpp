@@ -13,7 +13,7 @@
 #include "controller/acu/fault_events.hpp"
 #include "controller/acu/test/in_process_plant.hpp"
 #include "controller/config/acu_config.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
 namespace zenith::ctl {

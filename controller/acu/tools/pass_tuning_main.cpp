@@ -1,6 +1,6 @@
 // The overhead pass of zenith_acu_process_test (OverheadPassThroughZenith) in one process, in
-// virtual time, deterministic: the ACU core against the real plant (its CANopen nodes and
-// physics, controller/acu/test/in_process_plant.hpp), typical drive side, ideal geometry
+// virtual time, deterministic: the ACU core against the plant core (plant/core/, over
+// controller/acu/test/in_process_plant.hpp's link), typical drive side, ideal geometry
 // (the process test's plant.yaml), seed 1. Prints the pointing error over culmination ± 20 s
 // (true boresight at each SYNC against the commanded one), the bursts above a threshold, and on
 // request where the squared error comes from, when each leg's target, joint and gear flank
@@ -35,7 +35,7 @@
 #include "controller/control/beta_samples.hpp"
 #include "controller/control/overhead_pass.hpp"
 #include "controller/control/site_frame.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 
 using namespace zenith;
 using namespace zenith::ctl;

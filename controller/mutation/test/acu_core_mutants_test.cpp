@@ -9,7 +9,7 @@
 #include "controller/config/acu_config.hpp"
 #include "controller/control/site_frame.hpp"
 #include "controller/mutation/mutant.hpp"
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 
 namespace zenith::ctl {
 namespace {

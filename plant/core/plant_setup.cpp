@@ -1,4 +1,4 @@
-#include "plant/app/plant_setup.hpp"
+#include "plant/core/plant_setup.hpp"
 
 #include <fmt/format.h>
 

@@ -1,0 +1,61 @@
+#include "plant/core/truth_sample.hpp"
+
+#include <Eigen/Geometry>
+
+#include "plant/core/plant_core.hpp"
+
+namespace zenith::plant {
+
+TruthSample truth_sample(const PlantCore& core) {
+  const PlantModel& model = core.model();
+  const PlantPhysics& physics = model.physics();
+  const MechanismTruth mt = physics.truth();
+  TruthSample t{};
+  t.t_ns = core.start_ns() + mt.time_ns;
+  for (std::size_t i = 0; i < 3; ++i) {
+    t.alpha_rad[i] = mt.alpha_rad[i];
+    t.beta_rad[i] = mt.beta_rad[i];
+    t.platform_position_m[i] = mt.pose.position_m[static_cast<Eigen::Index>(i)];
+    t.boresight_base[i] = mt.boresight.direction_base[static_cast<Eigen::Index>(i)];
+  }
+  const Eigen::Quaterniond q(mt.pose.rotation);
+  t.platform_quat_wxyz[0] = q.w();
+  t.platform_quat_wxyz[1] = q.x();
+  t.platform_quat_wxyz[2] = q.y();
+  t.platform_quat_wxyz[3] = q.z();
+  t.boresight_az_deg = mt.boresight.azimuth_deg;
+  t.boresight_el_deg = mt.boresight.elevation_deg;
+  // On the sky: through the true heading and levelling (the site draw included).
+  const SitePointing sky = model.site().pointing(mt.boresight.direction_base);
+  for (std::size_t i = 0; i < 3; ++i) {
+    t.boresight_site[i] = sky.direction_site[static_cast<Eigen::Index>(i)];
+  }
+  t.site_az_deg = sky.azimuth_deg;
+  t.site_el_deg = sky.elevation_deg;
+  for (int leg = 0; leg < 3; ++leg) {
+    const auto i = static_cast<std::size_t>(leg);
+    const DriveTruth dt = physics.drive_truth(leg);
+    const DriveFeedback fb = physics.feedback(leg);
+    const canopen::DriveNode& drive = core.drive(leg);
+    auto& d = t.drives[i];
+    d.nmt_state = static_cast<std::uint8_t>(drive.nmt_state());
+    d.cia402_state = static_cast<std::uint8_t>(drive.drive_state());
+    d.statusword = drive.statusword();
+    d.target_joint_rad = dt.target_joint_rad;
+    d.motor_joint_rad = dt.motor_joint_rad;
+    d.joint_velocity_rad_s = dt.joint_velocity_rad_s;
+    d.motor_torque_Nm = dt.motor_torque_Nm;
+    d.following_error_rad = fb.following_error_rad;
+    d.at_limit = fb.at_limit;
+    auto& e = t.encoders[i];
+    e.nmt_state = static_cast<std::uint8_t>(core.encoder(leg).nmt_state());
+    e.last_counts = model.encoder(leg).last_reading().counts;
+    e.frames_sent = core.encoder_frames()[i];
+  }
+  t.active_faults = core.faults().active_mask();
+  t.solver_status = static_cast<std::uint8_t>(mt.solver_status);
+  t.solver_rcond = mt.solver_rcond;
+  return t;
+}
+
+}  // namespace zenith::plant
