@@ -9,7 +9,8 @@ target_compile_definitions(zenith_bench_run PRIVATE
   ZENITH_LOOPBACK_PRELOAD="$<TARGET_FILE:zenith_loopback_preload>")
 add_dependencies(zenith_bench_run zenith_loopback_preload)
 target_link_libraries(zenith_bench_run
-  PUBLIC zenith_bench_cases zenith_bench_oracle zenith_acu_interface zenith_plant_truth zenith_can_sim zenith_dds
+  PUBLIC zenith_bench_cases zenith_bench_oracle zenith_acu_interface zenith_plant_truth zenith_can_bus
+         zenith_can_sim zenith_dds
   PRIVATE zenith_bench_app zenith_plant_core zenith_can_log nlohmann_json::nlohmann_json fmt::fmt
           zenith_warnings)
 
