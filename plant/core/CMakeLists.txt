@@ -7,3 +7,6 @@ target_link_libraries(zenith_plant_core
   PUBLIC zenith_plant_canopen zenith_plant_physics zenith_plant_faults zenith_plant_truth_types
          zenith_can_frames
   PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
+
+zenith_add_test(zenith_plant_core_test SOURCES test/plant_core_test.cpp LIBS zenith_plant_core
+                LABELS unit)
