@@ -4,7 +4,7 @@
 add_library(zenith_plant_core plant_setup.cpp plant_core.cpp truth_sample.cpp)
 target_include_directories(zenith_plant_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_core
-  PUBLIC zenith_plant_canopen zenith_plant_physics zenith_plant_faults zenith_plant_truth_types
+  PUBLIC zenith_plant_canopen zenith_plant_physics zenith_plant_faults zenith_dds_contract_types
          zenith_can_frames
   PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
 

@@ -1,6 +1,6 @@
 // What the plant core gives out, as seams: the frames its nodes emit, and the ground truth with
 // its events. zenith-plant puts them on the bus and on DDS; in-process harnesses take them
-// directly. The truth types are the IDL's (plant/truth/plant_truth.idl), so a sample is filled
+// directly. The truth types are the IDL's (tools/dds/contract/plant_truth.idl), so a sample is filled
 // once, in the form the bench reads.
 #pragma once
 
