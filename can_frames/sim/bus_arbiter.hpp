@@ -47,7 +47,7 @@ struct BusDecision {
     kHold,      ///< a delay rule holds `transmission.frame` back until `hold_until_ns`
   };
   Outcome outcome = Outcome::kIdle;
-  bool babble = false;  ///< the winner is the babbling node, not the leading offer
+  bool babble = false;  ///< the winner is the babbling node, not the best offer
   BusTransmission transmission;
   std::int64_t hold_until_ns = 0;
 };

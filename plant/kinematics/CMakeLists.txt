@@ -16,6 +16,7 @@ zenith_add_test(zenith_plant_kinematics_test
   SOURCES
     test/mechanism_geometry_test.cpp
     test/forward_solver_test.cpp
+    test/forward_solver_errors_test.cpp
     test/boresight_test.cpp
     test/site_frame_test.cpp
     test/geometry_file_test.cpp
