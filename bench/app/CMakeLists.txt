@@ -1,5 +1,5 @@
 # zenith-bench, the command: validate, list and run test cases.
-add_library(zenith_bench_app process_configs.cpp campaign.cpp)
+add_library(zenith_bench_app process_configs.cpp campaign.cpp campaign_run.cpp)
 target_include_directories(zenith_bench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases

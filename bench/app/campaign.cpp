@@ -1,33 +1,20 @@
 #include "bench/app/campaign.hpp"
 
-#include <fmt/chrono.h>
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
-#include <thread>
 
 #include "bench/app/process_configs.hpp"
 #include "bench/cases/case_loader.hpp"
 #include "bench/run/atomic_file.hpp"
-#include "bench/run/bus_choice.hpp"
 #include "bench/run/comparisons.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
-#include "bench/run/monte_carlo.hpp"
 #include "bench/run/summary_json.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {
-namespace {
-
-const char* time_name(TimeMode m) { return m == TimeMode::kVirtual ? "virtual" : "realtime"; }
-
-}  // namespace
 
 void add_compared_cases(std::vector<TestCase>& cases, const std::string& controller_path) {
   for (;;) {
@@ -64,191 +51,10 @@ void add_compared_cases(std::vector<TestCase>& cases, const std::string& control
   }
 }
 
-namespace {
-
-std::string utc_now() {
-  const auto now = std::chrono::system_clock::now();
-  const auto ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  return fmt::format("{:%Y-%m-%dT%H:%M:%S}.{:03d}Z",
-                     fmt::gmtime(std::chrono::system_clock::to_time_t(now)), ms);
-}
-
-// A run's outcome as its case expects it (an xfail case's failure is `xfail`); a Monte Carlo
-// draw has no expectation of its own.
-CaseOutcome as_expected(const TestCase& c, CaseOutcome r) {
-  apply_expected_failure(c, r);
-  return r;
-}
-}  // namespace
-
 std::string stalled_floor(const CaseOutcome& r) {
   if (!r.os_floor || !(r.os_floor->max_us > kCleanFloorMaxUs)) return {};
   return fmt::format("cyclictest max {:.1f} ms on the controller's CPUs, beyond TIM-1's 1 ms",
                      r.os_floor->max_us * 1e-3);
-}
-
-std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
-                                      const CampaignOptions& options) {
-  // Monte Carlo cases run as their draws, each like a case; their outcomes fold back at the end.
-  const ExpandedCampaign expanded = expand_draws(all_cases, options.max_draws);
-  const std::vector<TestCase>& cases = expanded.runs;
-  std::vector<CaseOutcome> outcomes(cases.size());
-  const auto windows = comparison_windows(cases);
-  std::mutex console;
-  create_out_dir(options.out_dir);
-  // On disk as each case finishes: its result.json, and a summary.json of the finished ones
-  // that says the campaign is not complete (what a killed bench leaves).
-  std::vector<bool> finished(cases.size(), false);
-  const auto record = [&](std::size_t i) {
-    const std::lock_guard<std::mutex> lock(console);
-    finished[i] = true;
-    try {
-      create_out_dir(options.out_dir / cases[i].name);
-      write_case_result_json(options.out_dir / cases[i].name / "result.json",
-                             as_expected(cases[i], outcomes[i]));
-    } catch (const WriteError& e) {
-      outcomes[i].verdict = Verdict::kError;
-      outcomes[i].error = e.what();
-    }
-    std::vector<CaseOutcome> done;
-    CampaignProgress progress;
-    progress.complete = false;
-    progress.interrupted = interrupted();
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      if (finished[k]) {
-        done.push_back(as_expected(cases[k], outcomes[k]));
-      } else {
-        progress.not_run.push_back(cases[k].name);
-      }
-    }
-    try {
-      write_summary_json(options.out_dir / "summary.json", done, options.requirements, progress);
-    } catch (const WriteError& e) {
-      fmt::print(stderr, "zenith-bench: {}\n", e.what());
-    }
-  };
-  const auto run_one = [&](std::size_t i) {
-    const TestCase& c = cases[i];
-    if (interrupted()) {  // not started: the campaign was cut short before it
-      CaseOutcome& r = outcomes[i];
-      r.name = c.name;
-      r.verdict = Verdict::kInterrupted;
-      r.error = "not run: the campaign was interrupted";
-      return;
-    }
-    RunOptions o = options.run;
-    o.out_dir = options.out_dir / c.name;
-    o.extra_windows = windows[i];
-    const TimeMode time = o.time.value_or(c.time);
-    if (time == TimeMode::kVirtual) {
-      if (const std::string why = needs_real_time(c); !why.empty()) {
-        CaseOutcome& r = outcomes[i];
-        r.name = c.name;
-        r.verdict = Verdict::kSkipped;
-        r.time = time_name(time);
-        r.skip_reason = fmt::format("needs real time: {}", why);
-        r.started_utc = r.ended_utc = utc_now();
-        const std::lock_guard<std::mutex> lock(console);
-        fmt::print(stderr, "zenith-bench: [{}/{}] {}: skipped, {}\n", i + 1, cases.size(), c.name,
-                   r.skip_reason);
-        return;
-      }
-    }
-    std::string bus_reason;
-    try {
-      const BusChoice choice = choose_bus(options.bus, time);
-      o.bus = choice.bus;
-      bus_reason = choice.reason;
-    } catch (const std::exception& e) {
-      outcomes[i].name = c.name;
-      outcomes[i].error = e.what();
-      outcomes[i].started_utc = outcomes[i].ended_utc = utc_now();
-      return;
-    }
-    {
-      const std::lock_guard<std::mutex> lock(console);
-      fmt::print(stderr, "zenith-bench: [{}/{}] {} ({:.0f} s {}, bus {}: {}) ...\n", i + 1,
-                 cases.size(), c.name, c.duration_s, time_name(time), o.bus, bus_reason);
-    }
-    const std::string started = utc_now();
-    std::vector<std::string> discarded;
-    for (int attempt = 1;; ++attempt) {
-      outcomes[i] = run_case(c, o);
-      const std::string stall = stalled_floor(outcomes[i]);
-      if (time != TimeMode::kRealtime || outcomes[i].verdict != Verdict::kFail || stall.empty() ||
-          attempt >= options.realtime_attempts) {
-        if (!stall.empty() && outcomes[i].verdict == Verdict::kFail) {
-          outcomes[i].notes.push_back(
-              fmt::format("the OS floor stalled in this run too ({}): its failure may be the "
-                          "machine's",
-                          stall));
-        }
-        outcomes[i].attempts = attempt;
-        break;
-      }
-      std::string failing;
-      for (const auto& cr : outcomes[i].criteria) {
-        if (!cr.passed) failing += (failing.empty() ? "" : ", ") + cr.metric;
-      }
-      discarded.push_back(
-          fmt::format("run {} did not count: it failed ({}) while {}", attempt, failing, stall));
-      const std::lock_guard<std::mutex> lock(console);
-      fmt::print(stderr, "zenith-bench: [{}/{}] {}: {}; running it again\n", i + 1, cases.size(),
-                 c.name, discarded.back());
-    }
-    outcomes[i].notes.insert(outcomes[i].notes.begin(), discarded.begin(), discarded.end());
-    outcomes[i].started_utc = started;
-    outcomes[i].ended_utc = utc_now();
-    const auto& r = outcomes[i];
-    const std::lock_guard<std::mutex> lock(console);
-    const std::string speed =
-        r.run_wall_s > 0
-            ? fmt::format(" ({:.0f} s of case time at {:.0f}x after {:.1f} s of start-up)",
-                          c.duration_s, c.duration_s / r.run_wall_s, r.start_wall_s)
-            : "";
-    fmt::print(stderr, "zenith-bench: [{}/{}] {}: {} in {:.1f} s{}{}{}\n", i + 1, cases.size(),
-               c.name, to_string(as_expected(c, r).verdict), r.wall_s, speed,
-               r.error.empty() ? "" : ": ", r.error);
-  };
-  const auto run_and_record = [&](std::size_t i) {
-    run_one(i);
-    record(i);
-  };
-  // Virtual-time cases share the machine, --jobs at a time; real-time cases then run one at a
-  // time with nothing else of the bench beside them (their timing is theirs alone).
-  std::vector<std::size_t> virtual_cases, realtime_cases;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const bool realtime = options.run.time.value_or(cases[i].time) == TimeMode::kRealtime;
-    (realtime ? realtime_cases : virtual_cases).push_back(i);
-  }
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t k = next++; k < virtual_cases.size(); k = next++) {
-      run_and_record(virtual_cases[k]);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(options.jobs, static_cast<int>(virtual_cases.size())); ++j) {
-    pool.emplace_back(worker);
-  }
-  for (auto& t : pool) t.join();
-  for (const std::size_t i : realtime_cases) run_and_record(i);  // an interrupted one says so
-  apply_comparisons(cases, outcomes);
-  std::vector<CaseOutcome> folded = fold_campaign(all_cases, expanded, std::move(outcomes));
-  for (std::size_t i = 0; i < all_cases.size(); ++i) {
-    apply_expected_failure(all_cases[i], folded[i]);
-    // The comparisons may have changed a case's verdict since its result.json was written.
-    const auto dir = options.out_dir / folded[i].name;
-    if (folded[i].monte_carlo_draws > 0 || !std::filesystem::is_directory(dir)) continue;
-    try {
-      write_case_result_json(dir / "result.json", folded[i]);
-    } catch (const WriteError& e) {
-      folded[i].verdict = Verdict::kError;
-      folded[i].error = e.what();
-    }
-  }
-  return folded;
 }
 
 void print_table(const std::vector<CaseOutcome>& outcomes) {

@@ -20,48 +20,58 @@
 
 namespace zenith::bench {
 
-int replay_command(const ReplayCommandOptions& o) {
+namespace {
+
+// What the replay reads before it starts: the log (its interfaces renamed, one kept), the
+// comparison's tolerances, and the case that made the log when it is known.
+struct ReplayInputs {
   replay::RecordedLog log;
-  // A candump log stamps frames to the microsecond: replayed frames end up to 0.5 µs off their
-  // original times, and a controller that extrapolates its samples to the SYNC may round a
-  // target 1 pu the other way now and then. That much is the log's resolution, not a change.
   replay::Tolerances tolerances;
-  tolerances.target_pu = 1;
   std::optional<TestCase> test_case;
-  try {
-    can::InterfaceMap map;
-    for (const auto& spec : o.interface_maps) {
-      std::string why;
-      if (!map.add_spec(spec, &why))
-        throw std::invalid_argument("--map-interface " + spec + ": " + why);
-    }
-    log = replay::load_log(o.log, map);
-    if (!o.interface.empty()) replay::keep_interface(log, o.interface);
-    for (const auto& t : o.tolerances) tolerances = replay::parse_tolerance(t, tolerances);
-    // The case that made the log: given, or named by the bench's run folder beside the log.
-    std::optional<std::string> case_file = o.case_file;
-    const auto beside = std::filesystem::path(o.log).parent_path() / "case_file";
-    if (!case_file && std::filesystem::exists(beside)) {
-      // Refused unless a regular file (a FIFO there would hang the replay), and short.
-      const std::string text = read_input_file(beside, "the case that made the log", 4096);
-      const std::string line = text.substr(0, text.find('\n'));
-      if (!line.empty()) case_file = line;
-    }
-    if (case_file) {
-      test_case = load_case(*case_file);
-      check_process_configs(*test_case, o.controller_path);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
-    return 2;
+};
+
+can::InterfaceMap interface_map(const std::vector<std::string>& specs) {
+  can::InterfaceMap map;
+  for (const auto& spec : specs) {
+    std::string why;
+    if (!map.add_spec(spec, &why))
+      throw std::invalid_argument("--map-interface " + spec + ": " + why);
   }
+  return map;
+}
+
+// The case that made the log: given, or named by the bench's run folder beside the log.
+std::optional<std::string> case_file_of(const ReplayCommandOptions& o) {
+  std::optional<std::string> case_file = o.case_file;
+  const auto beside = std::filesystem::path(o.log).parent_path() / "case_file";
+  if (!case_file && std::filesystem::exists(beside)) {
+    // Refused unless a regular file (a FIFO there would hang the replay), and short.
+    const std::string text = read_input_file(beside, "the case that made the log", 4096);
+    const std::string line = text.substr(0, text.find('\n'));
+    if (!line.empty()) case_file = line;
+  }
+  return case_file;
+}
+
+/// Throws what makes an input unreadable or invalid.
+void read_inputs(const ReplayCommandOptions& o, ReplayInputs& in) {
+  in.log = replay::load_log(o.log, interface_map(o.interface_maps));
+  if (!o.interface.empty()) replay::keep_interface(in.log, o.interface);
+  for (const auto& t : o.tolerances) in.tolerances = replay::parse_tolerance(t, in.tolerances);
+  if (const std::optional<std::string> case_file = case_file_of(o)) {
+    in.test_case = load_case(*case_file);
+    check_process_configs(*in.test_case, o.controller_path);
+  }
+}
+
+void print_log_summary(const std::string& path, const replay::RecordedLog& log) {
   std::fprintf(stderr,
                "zenith-bench replay: %s: %zu frames (%zu plant, %zu controller, %zu unknown), %zu "
                "malformed lines\n",
-               o.log.c_str(), log.frames.size(), log.plant_frames, log.controller_frames,
+               path.c_str(), log.frames.size(), log.plant_frames, log.controller_frames,
                log.unknown_frames, log.malformed_lines);
   for (const auto& e : log.errors) {
-    std::fprintf(stderr, "zenith-bench replay: %s:%zu: %s\n", o.log.c_str(), e.line_number,
+    std::fprintf(stderr, "zenith-bench replay: %s:%zu: %s\n", path.c_str(), e.line_number,
                  e.message.c_str());
   }
   for (const auto& [id, n] : log.unknown_ids) {
@@ -69,11 +79,13 @@ int replay_command(const ReplayCommandOptions& o) {
                  "zenith-bench replay: unknown identifier 0x%03X: %zu frames kept, not replayed\n",
                  id, n);
   }
-  std::string out_dir = o.out_dir;
-  if (out_dir.empty()) {
-    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    out_dir = fmt::format("out/replay-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
-  }
+}
+
+/// The replay's processes' options: the case's commands, mode and controller config (written to
+/// the results folder), unless the command line says otherwise. Throws WriteError.
+replay::ReplayOptions replay_options(const ReplayCommandOptions& o,
+                                     const std::optional<TestCase>& test_case,
+                                     const std::string& out_dir) {
   replay::ReplayOptions ro;
   ro.controller_path = o.controller_path;
   ro.canbus_path = o.canbus_path;
@@ -83,13 +95,8 @@ int replay_command(const ReplayCommandOptions& o) {
     ro.mode = test_case->controller_mode == ControllerMode::kJoint ? "joint" : "workspace";
     const std::string acu_yaml = controller_config_yaml(*test_case);
     if (!acu_yaml.empty()) {
-      try {
-        create_out_dir(out_dir);
-        write_file_atomically(std::filesystem::path(out_dir) / "acu.yaml", acu_yaml);
-      } catch (const WriteError& e) {
-        std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
-        return 2;
-      }
+      create_out_dir(out_dir);
+      write_file_atomically(std::filesystem::path(out_dir) / "acu.yaml", acu_yaml);
       ro.controller_config = std::filesystem::path(out_dir) / "acu.yaml";
     }
     std::fprintf(stderr, "zenith-bench replay: commands of %s (%zu)\n", test_case->source.c_str(),
@@ -102,32 +109,70 @@ int replay_command(const ReplayCommandOptions& o) {
   if (o.controller_config) ro.controller_config = *o.controller_config;
   ro.answer_sdo = o.answer_sdo;
   if (o.mode) ro.mode = *o.mode;
+  return ro;
+}
 
+/// replay.log (what the replayed controller sent) and summary.json. Throws WriteError.
+void write_results(const std::string& out_dir, const std::string& log_path,
+                   const replay::RecordedLog& log, const replay::ReplayRun& run,
+                   const replay::Comparison& cmp) {
+  AtomicFile file(std::filesystem::path(out_dir) / "replay.log");
+  {
+    can::LogWriter out(file.file());
+    for (const auto& f : run.controller_frames) out.write(f.t_ns, "zenith0", f.frame);
+  }
+  file.commit();
+  write_file_atomically(
+      std::filesystem::path(out_dir) / "summary.json",
+      fmt::format("{{\"replay\": {{\"log\": \"{}\", \"frames\": {}, \"plant_frames_sent\": {}, "
+                  "\"sdo_answered\": {}, \"sdo_unanswered\": {}, \"malformed_lines\": {}, "
+                  "\"comparison\": {}}}}}\n",
+                  log_path, log.frames.size(), run.plant_frames_sent, run.sdo_answered,
+                  run.sdo_unanswered, log.malformed_lines, replay::to_json(cmp)));
+}
+
+int print_error(const char* what) {
+  std::fprintf(stderr, "zenith-bench replay: %s\n", what);
+  return 2;
+}
+
+}  // namespace
+
+int replay_command(const ReplayCommandOptions& o) {
+  ReplayInputs in;
+  // A candump log stamps frames to the microsecond: replayed frames end up to 0.5 µs off their
+  // original times, and a controller that extrapolates its samples to the SYNC may round a
+  // target 1 pu the other way now and then. That much is the log's resolution, not a change.
+  in.tolerances.target_pu = 1;
+  try {
+    read_inputs(o, in);
+  } catch (const std::exception& e) {
+    return print_error(e.what());
+  }
+  print_log_summary(o.log, in.log);
+  std::string out_dir = o.out_dir;
+  if (out_dir.empty()) {
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    out_dir = fmt::format("out/replay-{:%Y%m%d-%H%M%S}", fmt::localtime(now));
+  }
+  replay::ReplayOptions ro;
+  try {
+    ro = replay_options(o, in.test_case, out_dir);
+  } catch (const WriteError& e) {
+    return print_error(e.what());
+  }
   replay::ReplayRun run;
   try {
     create_out_dir(out_dir);
-    run = replay::run_replay(log, ro);
+    run = replay::run_replay(in.log, ro);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "zenith-bench replay: %s\n", e.what());
-    return 2;
+    return print_error(e.what());
   }
-  const auto recorded = replay::controller_cycles(log.frames, can::kDefaultNodeMap);
+  const auto recorded = replay::controller_cycles(in.log.frames, can::kDefaultNodeMap);
   const auto replayed = replay::controller_cycles(run.controller_frames, can::kDefaultNodeMap);
-  const replay::Comparison cmp = replay::compare(recorded.cycles, replayed.cycles, tolerances);
+  const replay::Comparison cmp = replay::compare(recorded.cycles, replayed.cycles, in.tolerances);
   try {
-    AtomicFile file(std::filesystem::path(out_dir) / "replay.log");
-    {
-      can::LogWriter out(file.file());
-      for (const auto& f : run.controller_frames) out.write(f.t_ns, "zenith0", f.frame);
-    }
-    file.commit();
-    write_file_atomically(
-        std::filesystem::path(out_dir) / "summary.json",
-        fmt::format("{{\"replay\": {{\"log\": \"{}\", \"frames\": {}, \"plant_frames_sent\": {}, "
-                    "\"sdo_answered\": {}, \"sdo_unanswered\": {}, \"malformed_lines\": {}, "
-                    "\"comparison\": {}}}}}\n",
-                    o.log, log.frames.size(), run.plant_frames_sent, run.sdo_answered,
-                    run.sdo_unanswered, log.malformed_lines, replay::to_json(cmp)));
+    write_results(out_dir, o.log, in.log, run, cmp);
   } catch (const WriteError& e) {
     std::fprintf(stderr, "zenith-bench replay: %s: the replay's results are not on disk\n",
                  e.what());

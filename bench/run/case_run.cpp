@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
 
 #include "bench/app/process_configs.hpp"
 #include "bench/run/atomic_file.hpp"
 #include "bench/run/case_artifacts.hpp"
 #include "bench/run/case_session.hpp"
+#include "bench/run/case_verdict.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/record_coverage.hpp"
 #include "plant/core/plant_setup.hpp"
@@ -23,11 +23,8 @@ namespace {
 constexpr std::int64_t kMs = 1'000'000;
 constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kCycleNs = 10 * kMs;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A command goes out this long before it applies; the controller acknowledges it at once.
 constexpr std::int64_t kCommandLeadNs = 95 * kMs;
-// A case's declared bus load counts as run when the bus carried at least this share of it.
-constexpr double kDeclaredLoadShare = 0.9;
 // A restarted controller configures the nodes and enables the drives before it takes commands.
 constexpr std::int64_t kRestartBootNs = 1 * kS;
 
@@ -151,44 +148,139 @@ void finish_os_floor(OsFloorRun& floor, CaseOutcome& out) {
   }
 }
 
-double value_of(const std::map<std::string, double>& m, std::string_view name) {
-  const auto it = m.find(std::string(name));
-  return it == m.end() ? kNaN : it->second;
+/// Why a run stopped short of the case's end (empty: it did not): then there is no verdict, but
+/// what was recorded is kept (the artefacts) for whoever looks into it.
+struct CutShort {
+  std::string why;
+  bool interrupted = false;  ///< by SIGINT or SIGTERM to the bench
+};
+
+CutShort play_to_end(const TestCase& c, CaseSession& s, bool virtual_time,
+                     std::vector<std::string>& notes) {
+  CutShort cut;
+  try {
+    play(c, s, virtual_time, notes);
+    cut.why = s.ended_children("before the case ended");
+  } catch (const Interrupted&) {
+    cut.interrupted = true;
+    cut.why =
+        fmt::format("interrupted at {:.3f} s of case time", static_cast<double>(s.now()) * 1e-9);
+  } catch (const std::exception& e) {
+    // A child that ended is the cause of what failed after it (an unanswered command).
+    cut.why = s.ended_children("while the case ran");
+    if (cut.why.empty()) cut.why = e.what();
+  }
+  return cut;
 }
 
-/// A criterion's results: its bound, and its ratio to the OS floor when it has one. The OS
-/// floor is measured over the whole case (`whole`), whatever the criterion's window.
-void check(const Criterion& cr, const std::map<std::string, double>& m,
-           const std::map<std::string, double>& whole, std::vector<CriterionResult>& out) {
-  const double value = value_of(m, cr.metric);
-  if (cr.bound != Criterion::Bound::kNone) {
-    CriterionResult r;
-    r.metric = cr.metric;
-    r.req = cr.req;
-    r.statistic = cr.over_draws;
-    r.bound = cr.bound == Criterion::Bound::kMax ? "max" : "min";
-    r.limit = cr.value;
-    r.value = value;
-    r.available = std::isfinite(r.value);
-    r.passed = r.available &&
-               (cr.bound == Criterion::Bound::kMax ? r.value <= cr.value : r.value >= cr.value);
-    out.push_back(r);
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+SessionOptions session_options(const RunOptions& o, TimeMode time, const dds::DomainLease& lease) {
+  SessionOptions so;
+  so.time = time;
+  so.bus = o.bus;
+  so.controller_path = o.controller_path;
+  so.plant_path = o.plant_path;
+  so.canbus_path = o.canbus_path;
+  so.dir = o.out_dir;
+  so.dds_domain = o.dds_domain != 0 ? o.dds_domain : lease.id();
+  return so;
+}
+
+/// The run folder with what the processes read: the plant's config, the controller's (when the
+/// case has one: then true), and the case's file.
+bool write_case_inputs(const TestCase& c, const std::filesystem::path& dir) {
+  create_out_dir(dir);
+  write_file_atomically(dir / "plant.yaml", plant_config_yaml(c));
+  // zenith-bench replay finds the case that made bus.log by this.
+  write_file_atomically(dir / "case_file", std::filesystem::absolute(c.source).string() + "\n");
+  const std::string acu_yaml = controller_config_yaml(c);
+  if (!acu_yaml.empty()) write_file_atomically(dir / "acu.yaml", acu_yaml);
+  return !acu_yaml.empty();
+}
+
+/// The bench's own target; "hold where it is" holds where the plant's truth says the antenna
+/// pointed when the trajectory began.
+TargetOracle case_target(const TestCase& c, const Collected& d, std::vector<std::string>& notes) {
+  TargetOracle target(c);
+  if (target.needs_initial_direction() && !set_initial_target(target, d.truth)) {
+    notes.push_back("no truth at the trajectory's start: the hold has no target");
   }
-  if (cr.max_ratio_to_os) {
-    CriterionResult r;
-    r.metric = cr.metric;
-    r.req = cr.req;
-    r.statistic = cr.over_draws;
-    r.against = "os";
-    r.bound = "max_ratio_to_os";
-    r.limit = *cr.max_ratio_to_os;
-    r.own_value = value;
-    r.other_value = value_of(whole, os_counterpart(cr.metric));
-    r.value = r.own_value / r.other_value;
-    r.available = std::isfinite(r.value);
-    r.passed = r.available && r.value <= r.limit;
-    out.push_back(r);
+  return target;
+}
+
+/// The metrics of a case that ran to its end: over the whole case, with the record's coverage
+/// and the OS floor, and over each of the extra windows. Returns why the record does not cover
+/// the case (empty: it does).
+std::vector<std::string> measure(const TestCase& c, const RunOptions& o, const Collected& d,
+                                 const RunFacts& facts, const TargetOracle& target,
+                                 bool controller_up_at_end, CaseOutcome& out) {
+  const std::int64_t end = to_ns(c.duration_s);
+  out.metrics = metrics_of(d, facts, target, 0, end);
+  const RecordCoverage coverage =
+      record_coverage(d, end, facts.truth_period_ns, controller_up_at_end);
+  out.metrics["truth_lost"] = coverage.truth_lost;
+  out.metrics["truth_gap_max_ms"] = coverage.truth_gap_max_ms;
+  if (coverage.telemetry_tail_lost > 0) {
+    out.metrics["telemetry_lost"] += coverage.telemetry_tail_lost;
+    out.notes.push_back(fmt::format(
+        "the controller's telemetry stopped {:.0f} cycles before the end: counted as lost",
+        coverage.telemetry_tail_lost));
   }
+  if (out.os_floor) {
+    out.metrics["os_latency_p50_us"] = out.os_floor->p50_us;
+    out.metrics["os_latency_p99_us"] = out.os_floor->p99_us;
+    out.metrics["os_latency_p999_us"] = out.os_floor->p999_us;
+    out.metrics["os_latency_max_us"] = out.os_floor->max_us;
+  }
+  for (const Window& w : o.extra_windows) {
+    out.windows.push_back({w, metrics_of(d, facts, target, to_ns(w.from_s), to_ns(w.to_s))});
+  }
+  return coverage.problems;
+}
+
+/// The case from its processes' start to its verdict; `t0` is when run_case began. Throws what
+/// keeps the case from starting.
+void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time,
+                 std::chrono::steady_clock::time_point t0, CaseOutcome& out) {
+  if (time == TimeMode::kVirtual && o.bus != "sim") {
+    throw std::runtime_error(
+        fmt::format("virtual time needs the built-in bus, not {} (use --bus sim, or "
+                    "--time realtime)",
+                    o.bus));
+  }
+  const RunFacts facts = plant_facts(c);
+  // A DDS domain no other run on this machine uses while this case runs.
+  const dds::DomainLease lease;
+  SessionOptions so = session_options(o, time, lease);
+  so.acu_config = write_case_inputs(c, o.out_dir);
+
+  CaseSession s(c, so);
+  const auto started = std::chrono::steady_clock::now();
+  out.start_wall_s = std::chrono::duration<double>(started - t0).count();
+  s.add_bus_faults(c.faults);
+  std::unique_ptr<OsFloorRun> floor;
+  if (time == TimeMode::kRealtime && c.os_floor) floor = start_os_floor(c, s, o, out.notes);
+  const CutShort cut = play_to_end(c, s, time == TimeMode::kVirtual, out.notes);
+  out.run_wall_s = seconds_since(started);
+  Collected& d = s.finish(cut.why.empty());
+  if (floor) finish_os_floor(*floor, out);
+  for (const auto& [who, m] : s.memory()) out.memory.push_back({who, m});
+  for (const Fault& f : c.faults) {
+    if (f.site != FaultSite::kController) d.fault_ns.push_back(to_ns(f.at_s));
+  }
+  const TargetOracle target = case_target(c, d, out.notes);
+  write_artifacts(o.out_dir, d, target);
+  out.notes.insert(out.notes.begin(), s.notes().begin(), s.notes().end());
+  if (!cut.why.empty()) {
+    out.verdict = cut.interrupted ? Verdict::kInterrupted : Verdict::kError;
+    out.error = cut.why;
+    return;
+  }
+  std::vector<std::string> unjudged = measure(c, o, d, facts, target, s.controller_meant_up(), out);
+  judge_case(c, d, facts, target, std::move(unjudged), out);
 }
 
 }  // namespace
@@ -228,161 +320,7 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
   out.time = time == TimeMode::kVirtual ? "virtual" : "realtime";
   out.bus = o.bus;
   try {
-    if (time == TimeMode::kVirtual && o.bus != "sim") {
-      throw std::runtime_error(
-          fmt::format("virtual time needs the built-in bus, not {} (use --bus sim, or "
-                      "--time realtime)",
-                      o.bus));
-    }
-    const RunFacts facts = plant_facts(c);
-    // A DDS domain no other run on this machine uses while this case runs.
-    const dds::DomainLease lease;
-    SessionOptions so;
-    so.time = time;
-    so.bus = o.bus;
-    so.controller_path = o.controller_path;
-    so.plant_path = o.plant_path;
-    so.canbus_path = o.canbus_path;
-    so.dir = o.out_dir;
-    so.dds_domain = o.dds_domain != 0 ? o.dds_domain : lease.id();
-    create_out_dir(o.out_dir);
-    write_file_atomically(o.out_dir / "plant.yaml", plant_config_yaml(c));
-    // zenith-bench replay finds the case that made bus.log by this.
-    write_file_atomically(o.out_dir / "case_file",
-                          std::filesystem::absolute(c.source).string() + "\n");
-    const std::string acu_yaml = controller_config_yaml(c);
-    so.acu_config = !acu_yaml.empty();
-    if (so.acu_config) write_file_atomically(o.out_dir / "acu.yaml", acu_yaml);
-
-    CaseSession s(c, so);
-    const auto started = std::chrono::steady_clock::now();
-    out.start_wall_s = std::chrono::duration<double>(started - t0).count();
-    s.add_bus_faults(c.faults);
-    std::unique_ptr<OsFloorRun> floor;
-    if (time == TimeMode::kRealtime && c.os_floor) floor = start_os_floor(c, s, o, out.notes);
-    // Why the run stopped short of the case's end: then there is no verdict, but what was
-    // recorded is kept (the artefacts) for whoever looks into it.
-    std::string cut_short;
-    bool was_interrupted = false;
-    try {
-      play(c, s, time == TimeMode::kVirtual, out.notes);
-      cut_short = s.ended_children("before the case ended");
-    } catch (const Interrupted&) {
-      was_interrupted = true;
-      cut_short =
-          fmt::format("interrupted at {:.3f} s of case time", static_cast<double>(s.now()) * 1e-9);
-    } catch (const std::exception& e) {
-      // A child that ended is the cause of what failed after it (an unanswered command).
-      cut_short = s.ended_children("while the case ran");
-      if (cut_short.empty()) cut_short = e.what();
-    }
-    out.run_wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    Collected& d = s.finish(cut_short.empty());
-    if (floor) finish_os_floor(*floor, out);
-    for (const auto& [who, m] : s.memory()) out.memory.push_back({who, m});
-    for (const Fault& f : c.faults) {
-      if (f.site != FaultSite::kController) d.fault_ns.push_back(to_ns(f.at_s));
-    }
-    // The bench's own target; "hold where it is" holds where the plant's truth says the antenna
-    // pointed when the trajectory began.
-    TargetOracle target(c);
-    if (target.needs_initial_direction() && !set_initial_target(target, d.truth)) {
-      out.notes.push_back("no truth at the trajectory's start: the hold has no target");
-    }
-    write_artifacts(o.out_dir, d, target);
-    out.notes.insert(out.notes.begin(), s.notes().begin(), s.notes().end());
-    if (!cut_short.empty()) {
-      out.verdict = was_interrupted ? Verdict::kInterrupted : Verdict::kError;
-      out.error = cut_short;
-      out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return out;
-    }
-    const std::int64_t end = to_ns(c.duration_s);
-    out.metrics = metrics_of(d, facts, target, 0, end);
-    const RecordCoverage coverage =
-        record_coverage(d, end, facts.truth_period_ns, s.controller_meant_up());
-    out.metrics["truth_lost"] = coverage.truth_lost;
-    out.metrics["truth_gap_max_ms"] = coverage.truth_gap_max_ms;
-    if (coverage.telemetry_tail_lost > 0) {
-      out.metrics["telemetry_lost"] += coverage.telemetry_tail_lost;
-      out.notes.push_back(fmt::format(
-          "the controller's telemetry stopped {:.0f} cycles before the end: counted as lost",
-          coverage.telemetry_tail_lost));
-    }
-    if (out.os_floor) {
-      out.metrics["os_latency_p50_us"] = out.os_floor->p50_us;
-      out.metrics["os_latency_p99_us"] = out.os_floor->p99_us;
-      out.metrics["os_latency_p999_us"] = out.os_floor->p999_us;
-      out.metrics["os_latency_max_us"] = out.os_floor->max_us;
-    }
-    for (const Window& w : o.extra_windows) {
-      out.windows.push_back({w, metrics_of(d, facts, target, to_ns(w.from_s), to_ns(w.to_s))});
-    }
-    std::vector<std::string> unjudged = coverage.problems;
-    bool pointing_judged = false;
-    for (const Criterion& cr : c.criteria) {
-      const auto m =
-          cr.window ? metrics_of(d, facts, target, to_ns(cr.window->from_s), to_ns(cr.window->to_s))
-                    : out.metrics;
-      check(cr, m, out.metrics, out.criteria);
-      // The console's pointing figures: the first pointing criterion's window (none: no figure,
-      // since a whole case's figure mixes in the slew from zenith).
-      if (!pointing_judged && cr.metric.starts_with("pointing_error_")) {
-        pointing_judged = true;
-        out.pointing_window = cr.window;
-        out.pointing_rms_deg = value_of(m, "pointing_error_rms_deg");
-        out.pointing_max_deg = value_of(m, "pointing_error_max_deg");
-      }
-      // Pointing judged on nothing is no verdict: the plant's truth did not cover the window.
-      if (is_sky_pointing_metric(cr.metric) && value_of(m, "targeted_samples") == 0) {
-        const Window w = cr.window.value_or(Window{0.0, c.duration_s});
-        unjudged.push_back(fmt::format("{} over [{}, {}] s: no truth sample with a target",
-                                       cr.metric, w.from_s, w.to_s));
-      }
-    }
-    // A controller that refuses the case's commands fails it, unless the case expects refusals.
-    const bool refusals_judged =
-        std::any_of(c.criteria.begin(), c.criteria.end(),
-                    [](const Criterion& cr) { return cr.metric == "commands_refused"; });
-    if (!refusals_judged) {
-      Criterion none_refused;
-      none_refused.metric = "commands_refused";
-      none_refused.value = 0;
-      none_refused.req = "OPS-1";
-      check(none_refused, out.metrics, out.metrics, out.criteria);
-    }
-    // Every case judges lost telemetry (TEL-1), stated or not: a controller that falls silent
-    // fails whatever else the case looks at.
-    const bool telemetry_judged =
-        std::any_of(c.criteria.begin(), c.criteria.end(),
-                    [](const Criterion& cr) { return cr.metric == "telemetry_lost"; });
-    if (!telemetry_judged) {
-      Criterion none_lost;
-      none_lost.metric = "telemetry_lost";
-      none_lost.value = 0;
-      none_lost.req = "TEL-1";
-      check(none_lost, out.metrics, out.metrics, out.criteria);
-    }
-    const bool all = std::all_of(out.criteria.begin(), out.criteria.end(),
-                                 [](const CriterionResult& r) { return r.passed; });
-    out.verdict = all ? Verdict::kPass : Verdict::kFail;
-    // The load a case declares is its premise, not a criterion of the controller: a flood that
-    // fell short makes the run no test of the case at all.
-    if (c.load.bus_load > 0.0) {
-      const double got = value_of(out.metrics, "bus_load");
-      if (!(got >= kDeclaredLoadShare * c.load.bus_load)) {
-        unjudged.push_back(fmt::format(
-            "the case's declared load did not run: bus load {:.3f} against the declared {:.2f} "
-            "(at least {:.0f} % of it needed)",
-            got, c.load.bus_load, kDeclaredLoadShare * 100));
-      }
-    }
-    if (!unjudged.empty()) {
-      out.verdict = Verdict::kError;
-      out.error = unjudged.front();
-      for (std::size_t i = 1; i < unjudged.size(); ++i) out.error += "; " + unjudged[i];
-    }
+    run_to_verdict(c, o, time, t0, out);
   } catch (const Interrupted&) {  // while the processes started
     out.verdict = Verdict::kInterrupted;
     out.error = "interrupted while the case started";
@@ -390,7 +328,7 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
     out.verdict = Verdict::kError;
     out.error = e.what();
   }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_s = seconds_since(t0);
   return out;
 }
 

@@ -1,6 +1,6 @@
 // Running one test case: its processes (case_session.hpp), the trajectory as commands, the
 // case's bus and controller faults, then the evidence (case_artifacts.hpp), the metrics
-// (case_metrics.hpp) and the verdict against the case's criteria.
+// (case_metrics.hpp) and the verdict against the case's criteria (case_verdict.hpp).
 #pragma once
 
 #include <cstdint>

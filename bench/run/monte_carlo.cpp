@@ -147,17 +147,10 @@ double over_draws(OverDraws s, bool max_bound, std::vector<double> v) {
   return kNaN;
 }
 
-CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
-  CaseOutcome out;
-  out.name = c.name;
-  out.monte_carlo_draws = c.monte_carlo ? c.monte_carlo->draws : 0;
-  out.monte_carlo_seed = c.monte_carlo ? c.monte_carlo->seed : 0;
-  out.verdict = Verdict::kPass;
-  if (draws.empty()) {
-    out.verdict = Verdict::kError;
-    out.error = "no draw ran";
-    return out;
-  }
+namespace {
+
+// Each draw's outcome named and placed as the summaries show it.
+void label_draws(const TestCase& c, std::vector<CaseOutcome>& draws) {
   for (std::size_t j = 0; j < draws.size(); ++j) {
     CaseOutcome& d = draws[j];
     d.draw = static_cast<int>(j);
@@ -165,68 +158,79 @@ CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
     d.folder = draw_folder(d.draw, c.monte_carlo->draws);
     d.name = fmt::format("{} draw {}", c.name, j);
   }
-  out.time = draws.front().time;
-  out.bus = draws.front().bus;
-  out.started_utc = draws.front().started_utc;
-  out.ended_utc = draws.front().ended_utc;
-  if (std::all_of(draws.begin(), draws.end(),
-                  [](const CaseOutcome& d) { return d.verdict == Verdict::kSkipped; })) {
-    out.verdict = Verdict::kSkipped;
-    out.skip_reason = draws.front().skip_reason;
-    out.draws = std::move(draws);
-    return out;
-  }
-  int failed = 0;
-  std::vector<std::string> errors;
+}
+
+// The larger of two figures where either is NaN (none): the other one.
+double worst_finite(double folded, double draw) {
+  if (!std::isfinite(draw)) return folded;
+  return std::isfinite(folded) ? std::max(folded, draw) : draw;
+}
+
+// The draws' wall times summed, the span of their start and end, and the worst pointing figures.
+void fold_run_facts(const std::vector<CaseOutcome>& draws, CaseOutcome& out) {
   for (const CaseOutcome& d : draws) {
     out.wall_s += d.wall_s;
     out.start_wall_s += d.start_wall_s;
     out.run_wall_s += d.run_wall_s;
     out.started_utc = std::min(out.started_utc, d.started_utc);
     out.ended_utc = std::max(out.ended_utc, d.ended_utc);
-    if (d.verdict == Verdict::kFail) ++failed;
-    if (d.verdict == Verdict::kError) {
-      errors.push_back(fmt::format("draw {} (plant seed {}): {}", d.draw, d.plant_seed, d.error));
-    }
-    if (std::isfinite(d.pointing_rms_deg)) {
-      out.pointing_rms_deg = std::isfinite(out.pointing_rms_deg)
-                                 ? std::max(out.pointing_rms_deg, d.pointing_rms_deg)
-                                 : d.pointing_rms_deg;
-    }
-    if (std::isfinite(d.pointing_max_deg)) {
-      out.pointing_max_deg = std::isfinite(out.pointing_max_deg)
-                                 ? std::max(out.pointing_max_deg, d.pointing_max_deg)
-                                 : d.pointing_max_deg;
-    }
+    out.pointing_rms_deg = worst_finite(out.pointing_rms_deg, d.pointing_rms_deg);
+    out.pointing_max_deg = worst_finite(out.pointing_max_deg, d.pointing_max_deg);
     out.pointing_window = d.pointing_window;
   }
-  // Every draw judged the same criteria in the same order; a draw that could not run has fewer,
-  // and its values are missing (NaN) in the statistic.
+}
+
+// Criterion k of `ref` over the draws: the statistic of each draw's value (NaN for a draw that
+// has no such criterion k), judged on the criterion's bound.
+CriterionResult fold_criterion(const std::vector<CaseOutcome>& draws, const CaseOutcome& ref,
+                               std::size_t k) {
+  CriterionResult r = ref.criteria[k];
+  const bool max_bound = max_type(r.bound);
+  std::vector<double> values, own, other;
+  for (const CaseOutcome& d : draws) {
+    const bool has = k < d.criteria.size() && d.criteria[k].metric == r.metric &&
+                     d.criteria[k].bound == r.bound &&
+                     against_case(d.criteria[k].against) == against_case(r.against);
+    values.push_back(has ? d.criteria[k].value : kNaN);
+    own.push_back(has ? d.criteria[k].own_value : kNaN);
+    other.push_back(has ? d.criteria[k].other_value : kNaN);
+  }
+  r.over_draws = to_string(r.statistic, max_bound);
+  r.value = over_draws(r.statistic, max_bound, values);
+  r.own_value = over_draws(r.statistic, max_bound, own);
+  r.other_value = over_draws(r.statistic, max_bound, other);
+  r.against = std::string(against_case(r.against));
+  r.draw_values = std::move(values);
+  r.available = std::isfinite(r.value);
+  r.passed = within(r);
+  return r;
+}
+
+// Every draw judged the same criteria in the same order; a draw that could not run has fewer,
+// and its values are missing (NaN) in the statistic.
+void fold_criteria(const std::vector<CaseOutcome>& draws, CaseOutcome& out) {
   const auto ref = std::max_element(draws.begin(), draws.end(), [](const auto& a, const auto& b) {
     return a.criteria.size() < b.criteria.size();
   });
   for (std::size_t k = 0; k < ref->criteria.size(); ++k) {
-    CriterionResult r = ref->criteria[k];
-    const bool max_bound = max_type(r.bound);
-    std::vector<double> values, own, other;
-    for (const CaseOutcome& d : draws) {
-      const bool has = k < d.criteria.size() && d.criteria[k].metric == r.metric &&
-                       d.criteria[k].bound == r.bound &&
-                       against_case(d.criteria[k].against) == against_case(r.against);
-      values.push_back(has ? d.criteria[k].value : kNaN);
-      own.push_back(has ? d.criteria[k].own_value : kNaN);
-      other.push_back(has ? d.criteria[k].other_value : kNaN);
-    }
-    r.over_draws = to_string(r.statistic, max_bound);
-    r.value = over_draws(r.statistic, max_bound, values);
-    r.own_value = over_draws(r.statistic, max_bound, own);
-    r.other_value = over_draws(r.statistic, max_bound, other);
-    r.against = std::string(against_case(r.against));
-    r.draw_values = std::move(values);
-    r.available = std::isfinite(r.value);
-    r.passed = within(r);
+    CriterionResult r = fold_criterion(draws, *ref, k);
     if (!r.passed) out.verdict = Verdict::kFail;
     out.criteria.push_back(std::move(r));
+  }
+}
+
+// What the draws' own verdicts say: the count that failed, and the errors, which leave the case
+// without a verdict, as does a draw cut short (the statistic is then over fewer draws than the
+// case asks).
+void fold_draw_verdicts(const TestCase& c, const std::vector<CaseOutcome>& draws,
+                        CaseOutcome& out) {
+  int failed = 0;
+  std::vector<std::string> errors;
+  for (const CaseOutcome& d : draws) {
+    if (d.verdict == Verdict::kFail) ++failed;
+    if (d.verdict == Verdict::kError) {
+      errors.push_back(fmt::format("draw {} (plant seed {}): {}", d.draw, d.plant_seed, d.error));
+    }
   }
   out.notes.push_back(fmt::format("{} of {} draws run, {} failed their own criteria", draws.size(),
                                   c.monte_carlo->draws, failed));
@@ -239,7 +243,6 @@ CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
     out.error = errors.front();
     for (std::size_t i = 1; i < errors.size(); ++i) out.error += "; " + errors[i];
   }
-  // A draw cut short leaves the statistic over fewer draws than the case asks: no verdict.
   const auto cut = std::find_if(draws.begin(), draws.end(), [](const CaseOutcome& d) {
     return d.verdict == Verdict::kInterrupted;
   });
@@ -247,6 +250,36 @@ CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
     out.verdict = Verdict::kInterrupted;
     out.error = fmt::format("draw {}: {}", cut->draw, cut->error);
   }
+}
+
+}  // namespace
+
+CaseOutcome fold_draws(const TestCase& c, std::vector<CaseOutcome> draws) {
+  CaseOutcome out;
+  out.name = c.name;
+  out.monte_carlo_draws = c.monte_carlo ? c.monte_carlo->draws : 0;
+  out.monte_carlo_seed = c.monte_carlo ? c.monte_carlo->seed : 0;
+  out.verdict = Verdict::kPass;
+  if (draws.empty()) {
+    out.verdict = Verdict::kError;
+    out.error = "no draw ran";
+    return out;
+  }
+  label_draws(c, draws);
+  out.time = draws.front().time;
+  out.bus = draws.front().bus;
+  out.started_utc = draws.front().started_utc;
+  out.ended_utc = draws.front().ended_utc;
+  if (std::all_of(draws.begin(), draws.end(),
+                  [](const CaseOutcome& d) { return d.verdict == Verdict::kSkipped; })) {
+    out.verdict = Verdict::kSkipped;
+    out.skip_reason = draws.front().skip_reason;
+    out.draws = std::move(draws);
+    return out;
+  }
+  fold_run_facts(draws, out);
+  fold_criteria(draws, out);
+  fold_draw_verdicts(c, draws, out);
   out.draws = std::move(draws);
   return out;
 }

@@ -1,0 +1,255 @@
+// run_campaign (campaign.hpp): the cases' runs on the workers, each recorded on disk as it
+// finishes, then the comparisons between cases and the Monte Carlo draws folded into their cases.
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "bench/app/campaign.hpp"
+#include "bench/run/atomic_file.hpp"
+#include "bench/run/bus_choice.hpp"
+#include "bench/run/comparisons.hpp"
+#include "bench/run/interrupt.hpp"
+#include "bench/run/monte_carlo.hpp"
+#include "bench/run/summary_json.hpp"
+
+namespace zenith::bench {
+namespace {
+
+const char* time_name(TimeMode m) { return m == TimeMode::kVirtual ? "virtual" : "realtime"; }
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  return fmt::format("{:%Y-%m-%dT%H:%M:%S}.{:03d}Z",
+                     fmt::gmtime(std::chrono::system_clock::to_time_t(now)), ms);
+}
+
+// A run's outcome as its case expects it (an xfail case's failure is `xfail`); a Monte Carlo
+// draw has no expectation of its own.
+CaseOutcome as_expected(const TestCase& c, CaseOutcome r) {
+  apply_expected_failure(c, r);
+  return r;
+}
+
+// The metrics of the criteria a run failed, "a, b".
+std::string failed_metrics(const CaseOutcome& r) {
+  std::string failing;
+  for (const auto& cr : r.criteria) {
+    if (!cr.passed) failing += (failing.empty() ? "" : ", ") + cr.metric;
+  }
+  return failing;
+}
+
+// The runs of a campaign (one per case, a Monte Carlo case's draws each a run) and their
+// outcomes, which the workers fill and record on disk.
+class CampaignRuns {
+ public:
+  CampaignRuns(const std::vector<TestCase>& cases, const CampaignOptions& options)
+      : cases_(cases),
+        options_(options),
+        outcomes_(cases.size()),
+        windows_(comparison_windows(cases)),
+        finished_(cases.size(), false) {
+    create_out_dir(options.out_dir);
+  }
+
+  void run_and_record(std::size_t i) {
+    run(i);
+    record(i);
+  }
+
+  std::vector<CaseOutcome>& outcomes() { return outcomes_; }
+
+ private:
+  void run(std::size_t i);
+  CaseOutcome run_attempts(std::size_t i, const RunOptions& o, TimeMode time);
+  void record(std::size_t i);
+  void write_progress();
+  void say(std::size_t i, const std::string& what);
+
+  const std::vector<TestCase>& cases_;
+  const CampaignOptions& options_;
+  std::vector<CaseOutcome> outcomes_;
+  const std::vector<std::vector<Window>> windows_;
+  std::mutex console_;  ///< the console, and the record of which runs finished
+  std::vector<bool> finished_;
+};
+
+// A progress line of run i: "zenith-bench: [3/12] home-hold" and `what`.
+void CampaignRuns::say(std::size_t i, const std::string& what) {
+  const std::lock_guard<std::mutex> lock(console_);
+  fmt::print(stderr, "zenith-bench: [{}/{}] {}{}\n", i + 1, cases_.size(), cases_[i].name, what);
+}
+
+void CampaignRuns::run(std::size_t i) {
+  const TestCase& c = cases_[i];
+  CaseOutcome& r = outcomes_[i];
+  if (interrupted()) {  // not started: the campaign was cut short before it
+    r.name = c.name;
+    r.verdict = Verdict::kInterrupted;
+    r.error = "not run: the campaign was interrupted";
+    return;
+  }
+  RunOptions o = options_.run;
+  o.out_dir = options_.out_dir / c.name;
+  o.extra_windows = windows_[i];
+  const TimeMode time = o.time.value_or(c.time);
+  if (time == TimeMode::kVirtual) {
+    if (const std::string why = needs_real_time(c); !why.empty()) {
+      r.name = c.name;
+      r.verdict = Verdict::kSkipped;
+      r.time = time_name(time);
+      r.skip_reason = fmt::format("needs real time: {}", why);
+      r.started_utc = r.ended_utc = utc_now();
+      say(i, fmt::format(": skipped, {}", r.skip_reason));
+      return;
+    }
+  }
+  std::string bus_reason;
+  try {
+    const BusChoice choice = choose_bus(options_.bus, time);
+    o.bus = choice.bus;
+    bus_reason = choice.reason;
+  } catch (const std::exception& e) {
+    r.name = c.name;
+    r.error = e.what();
+    r.started_utc = r.ended_utc = utc_now();
+    return;
+  }
+  say(i, fmt::format(" ({:.0f} s {}, bus {}: {}) ...", c.duration_s, time_name(time), o.bus,
+                     bus_reason));
+  const std::string started = utc_now();
+  r = run_attempts(i, o, time);
+  r.started_utc = started;
+  r.ended_utc = utc_now();
+  const std::string speed =
+      r.run_wall_s > 0
+          ? fmt::format(" ({:.0f} s of case time at {:.0f}x after {:.1f} s of start-up)",
+                        c.duration_s, c.duration_s / r.run_wall_s, r.start_wall_s)
+          : "";
+  say(i, fmt::format(": {} in {:.1f} s{}{}{}", to_string(as_expected(c, r).verdict), r.wall_s,
+                     speed, r.error.empty() ? "" : ": ", r.error));
+}
+
+// The case's runs: in real time, a failed run while the OS floor stalled does not count and
+// the case runs again, up to the campaign's attempts; the notes say which runs were discarded.
+CaseOutcome CampaignRuns::run_attempts(std::size_t i, const RunOptions& o, TimeMode time) {
+  std::vector<std::string> discarded;
+  for (int attempt = 1;; ++attempt) {
+    CaseOutcome r = run_case(cases_[i], o);
+    const std::string stall = stalled_floor(r);
+    if (time != TimeMode::kRealtime || r.verdict != Verdict::kFail || stall.empty() ||
+        attempt >= options_.realtime_attempts) {
+      if (!stall.empty() && r.verdict == Verdict::kFail) {
+        r.notes.push_back(
+            fmt::format("the OS floor stalled in this run too ({}): its failure may be the "
+                        "machine's",
+                        stall));
+      }
+      r.attempts = attempt;
+      r.notes.insert(r.notes.begin(), discarded.begin(), discarded.end());
+      return r;
+    }
+    discarded.push_back(fmt::format("run {} did not count: it failed ({}) while {}", attempt,
+                                    failed_metrics(r), stall));
+    say(i, fmt::format(": {}; running it again", discarded.back()));
+  }
+}
+
+// On disk as each case finishes: its result.json, and a summary.json of the finished ones that
+// says the campaign is not complete (what a killed bench leaves).
+void CampaignRuns::record(std::size_t i) {
+  const std::lock_guard<std::mutex> lock(console_);
+  finished_[i] = true;
+  try {
+    create_out_dir(options_.out_dir / cases_[i].name);
+    write_case_result_json(options_.out_dir / cases_[i].name / "result.json",
+                           as_expected(cases_[i], outcomes_[i]));
+  } catch (const WriteError& e) {
+    outcomes_[i].verdict = Verdict::kError;
+    outcomes_[i].error = e.what();
+  }
+  write_progress();
+}
+
+// The summary of the finished runs (console_ held).
+void CampaignRuns::write_progress() {
+  std::vector<CaseOutcome> done;
+  CampaignProgress progress;
+  progress.complete = false;
+  progress.interrupted = interrupted();
+  for (std::size_t k = 0; k < cases_.size(); ++k) {
+    if (finished_[k]) {
+      done.push_back(as_expected(cases_[k], outcomes_[k]));
+    } else {
+      progress.not_run.push_back(cases_[k].name);
+    }
+  }
+  try {
+    write_summary_json(options_.out_dir / "summary.json", done, options_.requirements, progress);
+  } catch (const WriteError& e) {
+    fmt::print(stderr, "zenith-bench: {}\n", e.what());
+  }
+}
+
+// Virtual-time cases share the machine, --jobs at a time; real-time cases then run one at a
+// time with nothing else of the bench beside them (their timing is theirs alone).
+void run_all(const std::vector<TestCase>& cases, const CampaignOptions& options,
+             CampaignRuns& runs) {
+  std::vector<std::size_t> virtual_cases, realtime_cases;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const bool realtime = options.run.time.value_or(cases[i].time) == TimeMode::kRealtime;
+    (realtime ? realtime_cases : virtual_cases).push_back(i);
+  }
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t k = next++; k < virtual_cases.size(); k = next++) {
+      runs.run_and_record(virtual_cases[k]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(options.jobs, static_cast<int>(virtual_cases.size())); ++j) {
+    pool.emplace_back(worker);
+  }
+  for (auto& t : pool) t.join();
+  for (const std::size_t i : realtime_cases) runs.run_and_record(i);  // an interrupted one says so
+}
+
+// The outcomes as their cases expect them; a case's result.json again where the comparisons may
+// have changed its verdict since it was written.
+void settle_outcomes(const std::vector<TestCase>& cases, const CampaignOptions& options,
+                     std::vector<CaseOutcome>& folded) {
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    apply_expected_failure(cases[i], folded[i]);
+    const auto dir = options.out_dir / folded[i].name;
+    if (folded[i].monte_carlo_draws > 0 || !std::filesystem::is_directory(dir)) continue;
+    try {
+      write_case_result_json(dir / "result.json", folded[i]);
+    } catch (const WriteError& e) {
+      folded[i].verdict = Verdict::kError;
+      folded[i].error = e.what();
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<CaseOutcome> run_campaign(const std::vector<TestCase>& all_cases,
+                                      const CampaignOptions& options) {
+  // Monte Carlo cases run as their draws, each like a case; their outcomes fold back at the end.
+  const ExpandedCampaign expanded = expand_draws(all_cases, options.max_draws);
+  CampaignRuns runs(expanded.runs, options);
+  run_all(expanded.runs, options, runs);
+  apply_comparisons(expanded.runs, runs.outcomes());
+  std::vector<CaseOutcome> folded = fold_campaign(all_cases, expanded, std::move(runs.outcomes()));
+  settle_outcomes(all_cases, options, folded);
+  return folded;
+}
+
+}  // namespace zenith::bench
