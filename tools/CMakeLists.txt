@@ -30,7 +30,12 @@ if(ZENITH_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:zenith-kin>)
   add_test(NAME perf_report_usage
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_checks/perf_report_test.sh ${PROJECT_SOURCE_DIR})
-  set_tests_properties(readme_examples perf_report_usage PROPERTIES LABELS docs)
+  # No source over 600 lines, no C++ function over 100 (docs/ARCHITECTURE.md, "Sizes"); the
+  # checker tests itself first.
+  add_test(NAME source_sizes
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_checks/source_sizes.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(readme_examples perf_report_usage source_sizes PROPERTIES LABELS docs)
 endif()
 
 # tools/vcan-vm: boots the VM twice (about 15 s); skipped (77) where it cannot run.

@@ -56,6 +56,138 @@ std::uint64_t parse_seed(const std::string& text) {
   }
   return seed;
 }
+
+// The fault subcommand's options, as given.
+struct FaultOptions {
+  std::string action;
+  std::uint32_t id = 0, mask = 0x7FF;
+  double start_ms = 0, end_ms = -1, value = 0;
+  int byte = 0;
+  std::uint32_t count = 0;
+  std::string data_hex, probability_text, seed_text;
+  CLI::Option* probability = nullptr;
+  CLI::Option* seed = nullptr;
+};
+
+CLI::App* add_fault_command(CLI::App& app, FaultOptions& o) {
+  auto* fault = app.add_subcommand("fault", "inject a fault");
+  fault->add_option("ACTION", o.action, "drop, delay, corrupt, error-frame, bus-off, babble")
+      ->required()
+      ->check(CLI::IsMember({"drop", "delay", "corrupt", "error-frame", "bus-off", "babble"}));
+  fault->add_option("--id", o.id, "identifier to match (or the babbling node's identifier)");
+  fault->add_option("--mask", o.mask, "identifier mask (0 matches every frame)")
+      ->capture_default_str();
+  fault->add_option("--start-ms", o.start_ms, "bus time the fault begins, ms");
+  fault->add_option("--end-ms", o.end_ms, "bus time the fault ends, ms (default: never)");
+  fault->add_option("--value", o.value, "delay in ms, or the XOR mask for corrupt");
+  fault->add_option("--byte", o.byte, "data byte to corrupt (0..7)");
+  fault->add_option("--count", o.count, "affect at most this many frames (0: all)");
+  fault->add_option("--data", o.data_hex, "babble: data bytes in hex, e.g. AABB");
+  o.probability = fault->add_option(
+      "--probability", o.probability_text,
+      "drop, delay, corrupt: fraction of the matching frames affected, 0..1 (default 1)");
+  o.probability->type_name("FRACTION");
+  o.seed =
+      fault->add_option("--seed", o.seed_text,
+                        "seed of the rule's random stream (default 0): same seed, same frames");
+  o.seed->type_name("UINT64");
+  return fault;
+}
+
+// The babbling node's frame: --id with --data.
+zenith::can::CanFrame babble_frame(const FaultOptions& o) {
+  if (o.data_hex.size() % 2 != 0 || o.data_hex.size() > 16) {
+    throw std::invalid_argument("--data: expected up to 8 bytes as hex digits");
+  }
+  zenith::can::CanFrame frame{};
+  frame.id = o.id;
+  frame.len = static_cast<std::uint8_t>(o.data_hex.size() / 2);
+  for (std::size_t i = 0; i < o.data_hex.size() / 2; ++i) {
+    frame.data[i] = static_cast<std::uint8_t>(std::stoul(o.data_hex.substr(2 * i, 2), nullptr, 16));
+  }
+  if (!zenith::can::is_valid(frame)) {
+    throw std::invalid_argument("--id: not a valid 11-bit identifier");
+  }
+  return frame;
+}
+
+// The rule the fault options describe; throws std::invalid_argument for a bad option.
+zenith::can::sim::FaultRule fault_rule(const FaultOptions& o) {
+  using zenith::can::sim::FaultAction;
+  zenith::can::sim::FaultRule r{};
+  r.filter_id = o.id;
+  r.filter_mask = o.mask;
+  r.start_ns = ms_to_ns(o.start_ms);
+  r.end_ns = o.end_ms < 0 ? INT64_MAX : ms_to_ns(o.end_ms);
+  r.max_count = o.count;
+  const bool on_frames = o.action == "drop" || o.action == "delay" || o.action == "corrupt";
+  if (o.probability->count() > 0) {
+    if (!on_frames) {
+      throw std::invalid_argument(
+          fmt::format("--probability: applies to drop, delay and corrupt, not to {}", o.action));
+    }
+    r.probability_ppm = parse_probability_ppm(o.probability_text);
+  }
+  if (o.seed->count() > 0) {
+    if (!on_frames) {
+      throw std::invalid_argument(
+          fmt::format("--seed: applies to drop, delay and corrupt, not to {}", o.action));
+    }
+    r.seed = parse_seed(o.seed_text);
+  }
+  if (o.byte < 0 || o.byte > 7) throw std::invalid_argument("--byte: expected 0..7");
+  r.byte_index = static_cast<std::uint8_t>(o.byte);
+  if (o.action == "drop") r.action = FaultAction::kDrop;
+  if (o.action == "delay") {
+    r.action = FaultAction::kDelay;
+    r.value = ms_to_ns(o.value);
+  }
+  if (o.action == "corrupt") {
+    r.action = FaultAction::kCorrupt;
+    r.value = static_cast<std::int64_t>(o.value);
+  }
+  if (o.action == "error-frame") r.action = FaultAction::kErrorFrame;
+  if (o.action == "bus-off") r.action = FaultAction::kBusOff;
+  if (o.action == "babble") {
+    r.action = FaultAction::kBabble;
+    r.frame = babble_frame(o);
+  }
+  return r;
+}
+
+void print_statistics_json(const zenith::can::sim::SimBusStatistics& s) {
+  nlohmann::json ids = nlohmann::json::array(), clients = nlohmann::json::array();
+  for (const auto& i : s.ids) {
+    ids.push_back({{"id", i.id}, {"frames", i.frames}, {"bits", i.bits}, {"dropped", i.dropped}});
+  }
+  for (const auto& c : s.clients) {
+    clients.push_back({{"name", c.name},
+                       {"sent", c.sent},
+                       {"received", c.received},
+                       {"dropped", c.dropped},
+                       {"overruns", c.overruns}});
+  }
+  std::puts(nlohmann::json{{"now_ns", s.now_ns},
+                           {"load", s.load()},
+                           {"busy_ns", s.busy_ns},
+                           {"elapsed_ns", s.elapsed_ns},
+                           {"dropped", s.dropped},
+                           {"ids", ids},
+                           {"clients", clients}}
+                .dump()
+                .c_str());
+}
+
+void print_statistics_text(const zenith::can::sim::SimBusStatistics& s) {
+  fmt::print("bus time {:.6f} s, load {:.1f}%, {} frames lost\n",
+             static_cast<double>(s.now_ns) / 1e9, 100 * s.load(), s.dropped);
+  for (const auto& i : s.ids)
+    fmt::print("  id {:03X}: {} frames, {} bits, {} lost\n", i.id, i.frames, i.bits, i.dropped);
+  for (const auto& c : s.clients) {
+    fmt::print("  client {}: sent {}, received {}, refused {}, overruns {}\n", c.name, c.sent,
+               c.received, c.dropped, c.overruns);
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,33 +206,8 @@ int main(int argc, char** argv) {
   auto* stats = app.add_subcommand("stats", "statistics");
   stats->add_flag("--json", as_json, "one JSON object");
 
-  std::string action;
-  std::uint32_t id = 0, mask = 0x7FF;
-  double start_ms = 0, end_ms = -1, value = 0;
-  int byte = 0;
-  std::uint32_t count = 0;
-  std::string data_hex, probability_text, seed_text;
-  auto* fault = app.add_subcommand("fault", "inject a fault");
-  fault->add_option("ACTION", action, "drop, delay, corrupt, error-frame, bus-off, babble")
-      ->required()
-      ->check(CLI::IsMember({"drop", "delay", "corrupt", "error-frame", "bus-off", "babble"}));
-  fault->add_option("--id", id, "identifier to match (or the babbling node's identifier)");
-  fault->add_option("--mask", mask, "identifier mask (0 matches every frame)")
-      ->capture_default_str();
-  fault->add_option("--start-ms", start_ms, "bus time the fault begins, ms");
-  fault->add_option("--end-ms", end_ms, "bus time the fault ends, ms (default: never)");
-  fault->add_option("--value", value, "delay in ms, or the XOR mask for corrupt");
-  fault->add_option("--byte", byte, "data byte to corrupt (0..7)");
-  fault->add_option("--count", count, "affect at most this many frames (0: all)");
-  fault->add_option("--data", data_hex, "babble: data bytes in hex, e.g. AABB");
-  auto* probability_opt = fault->add_option(
-      "--probability", probability_text,
-      "drop, delay, corrupt: fraction of the matching frames affected, 0..1 (default 1)");
-  probability_opt->type_name("FRACTION");
-  auto* seed_opt = fault->add_option(
-      "--seed", seed_text, "seed of the rule's random stream (default 0): same seed, same frames");
-  seed_opt->type_name("UINT64");
-
+  FaultOptions fault_options;
+  auto* fault = add_fault_command(app, fault_options);
   auto* clear = app.add_subcommand("clear-faults", "remove every fault rule");
   auto* shutdown = app.add_subcommand("shutdown", "end the daemon");
   try {
@@ -113,55 +220,7 @@ int main(int argc, char** argv) {
   }
   try {
     // The rule first: a bad option is reported before (and without) connecting.
-    FaultRule r{};
-    if (*fault) {
-      r.filter_id = id;
-      r.filter_mask = mask;
-      r.start_ns = ms_to_ns(start_ms);
-      r.end_ns = end_ms < 0 ? INT64_MAX : ms_to_ns(end_ms);
-      r.max_count = count;
-      const bool on_frames = action == "drop" || action == "delay" || action == "corrupt";
-      if (probability_opt->count() > 0) {
-        if (!on_frames) {
-          throw std::invalid_argument(
-              fmt::format("--probability: applies to drop, delay and corrupt, not to {}", action));
-        }
-        r.probability_ppm = parse_probability_ppm(probability_text);
-      }
-      if (seed_opt->count() > 0) {
-        if (!on_frames) {
-          throw std::invalid_argument(
-              fmt::format("--seed: applies to drop, delay and corrupt, not to {}", action));
-        }
-        r.seed = parse_seed(seed_text);
-      }
-      if (byte < 0 || byte > 7) throw std::invalid_argument("--byte: expected 0..7");
-      r.byte_index = static_cast<std::uint8_t>(byte);
-      if (action == "drop") r.action = FaultAction::kDrop;
-      if (action == "delay") {
-        r.action = FaultAction::kDelay;
-        r.value = ms_to_ns(value);
-      }
-      if (action == "corrupt") {
-        r.action = FaultAction::kCorrupt;
-        r.value = static_cast<std::int64_t>(value);
-      }
-      if (action == "error-frame") r.action = FaultAction::kErrorFrame;
-      if (action == "bus-off") r.action = FaultAction::kBusOff;
-      if (action == "babble") {
-        r.action = FaultAction::kBabble;
-        if (data_hex.size() % 2 != 0 || data_hex.size() > 16) {
-          throw std::invalid_argument("--data: expected up to 8 bytes as hex digits");
-        }
-        r.frame.id = id;
-        r.frame.len = static_cast<std::uint8_t>(data_hex.size() / 2);
-        for (std::size_t i = 0; i < data_hex.size() / 2; ++i) {
-          r.frame.data[i] =
-              static_cast<std::uint8_t>(std::stoul(data_hex.substr(2 * i, 2), nullptr, 16));
-        }
-        if (!is_valid(r.frame)) throw std::invalid_argument("--id: not a valid 11-bit identifier");
-      }
-    }
+    const FaultRule r = *fault ? fault_rule(fault_options) : FaultRule{};
     SimBusControl control(socket);
     if (*start) control.start(expected);
     if (*clear) control.clear_faults();
@@ -170,37 +229,9 @@ int main(int argc, char** argv) {
     if (*stats) {
       const SimBusStatistics s = control.statistics();
       if (as_json) {
-        nlohmann::json ids = nlohmann::json::array(), clients = nlohmann::json::array();
-        for (const auto& i : s.ids) {
-          ids.push_back(
-              {{"id", i.id}, {"frames", i.frames}, {"bits", i.bits}, {"dropped", i.dropped}});
-        }
-        for (const auto& c : s.clients) {
-          clients.push_back({{"name", c.name},
-                             {"sent", c.sent},
-                             {"received", c.received},
-                             {"dropped", c.dropped},
-                             {"overruns", c.overruns}});
-        }
-        std::puts(nlohmann::json{{"now_ns", s.now_ns},
-                                 {"load", s.load()},
-                                 {"busy_ns", s.busy_ns},
-                                 {"elapsed_ns", s.elapsed_ns},
-                                 {"dropped", s.dropped},
-                                 {"ids", ids},
-                                 {"clients", clients}}
-                      .dump()
-                      .c_str());
+        print_statistics_json(s);
       } else {
-        fmt::print("bus time {:.6f} s, load {:.1f}%, {} frames lost\n",
-                   static_cast<double>(s.now_ns) / 1e9, 100 * s.load(), s.dropped);
-        for (const auto& i : s.ids)
-          fmt::print("  id {:03X}: {} frames, {} bits, {} lost\n", i.id, i.frames, i.bits,
-                     i.dropped);
-        for (const auto& c : s.clients) {
-          fmt::print("  client {}: sent {}, received {}, refused {}, overruns {}\n", c.name, c.sent,
-                     c.received, c.dropped, c.overruns);
-        }
+        print_statistics_text(s);
       }
     }
   } catch (const std::exception& e) {

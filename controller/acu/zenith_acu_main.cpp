@@ -137,6 +137,180 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
   }
 }
 
+struct AcuOptions {
+  std::string uri, config_path, mode;
+  int dds_domain = 0, wait_readers = 0;
+  bool no_dds = false, check_only = false, quiet = false, no_lock = false, no_tx_abort = false;
+  std::optional<int> rt_priority;
+  std::optional<std::vector<int>> cpus;
+  double duration_s = 0.0;
+  std::size_t dds_batch = 1;
+  std::size_t tx_window = 1;
+#if ZENITH_MUTANTS
+  std::string mutant_name = "none";
+#endif
+};
+
+void add_options(CLI::App& app, AcuOptions& o) {
+  app.add_option("--bus", o.uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
+  app.add_option("--config", o.config_path, "ACU configuration (YAML, docs/acu-config.md)");
+  app.add_option("--dds-domain", o.dds_domain, "DDS domain of commands and telemetry (0..232)")
+      ->check(CLI::Range(0, 232));
+  app.add_flag("--no-dds", o.no_dds, "no commands, no telemetry (holds where it starts)");
+  app.add_option("--dds-batch", o.dds_batch,
+                 "telemetry samples handed to DDS together (default 1: each at once; the bench "
+                 "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--tx-window", o.tx_window,
+                 "frames the ACU leaves unconfirmed by their echo on a bus that cannot withdraw "
+                 "them (SocketCAN; default 1: a SYNC waits behind at most one frame); 0: every "
+                 "frame to the bus at once, in the order sent, a FIFO")
+      ->check(CLI::Range(0, static_cast<int>(ctl::BusTransmitter::kMaxWindow)));
+  app.add_flag("--no-tx-abort", o.no_tx_abort,
+               "never withdraw a frame from the bus for a SYNC, even where the bus can (the "
+               "built-in bus): what SocketCAN does");
+  app.add_option("--wait-for-readers", o.wait_readers,
+                 "before starting, wait up to 20 s for this many telemetry readers")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority of the loop (1..99, 0: off)")
+      ->check(CLI::Range(0, 99));
+  app.add_option("--cpus", o.cpus, "CPU affinity of the loop, e.g. --cpus 1")->delimiter(',');
+  app.add_flag("--no-lock-memory", o.no_lock, "do not mlockall and prefault");
+  app.add_option("--mode", o.mode, "initial control mode")
+      ->check(CLI::IsMember({"joint", "workspace"}));
+  app.add_option("--duration-s", o.duration_s, "shut down after this long on the bus clock")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--check-config", o.check_only, "validate the configuration, print it and exit");
+  app.add_flag("--quiet", o.quiet, "no start and end summaries on stderr");
+#if ZENITH_MUTANTS
+  app.add_option("--mutant", o.mutant_name, "test-only defect to inject (list: the names)")
+      ->check(CLI::Validator(
+          [](std::string& name) -> std::string {
+            return ctl::find_mutant(name)
+                       ? std::string()
+                       : "unknown mutant '" + name + "'; known:\n" + mutant_list();
+          },
+          "NAME"));
+#endif
+}
+
+// The configuration file (or the default) with the command line's overrides, validated; throws
+// with the file, line and field of a problem.
+ctl::AcuConfig load_config(const AcuOptions& o) {
+  ctl::AcuConfig config =
+      o.config_path.empty() ? ctl::default_acu_config() : ctl::load_acu_config(o.config_path);
+  if (o.rt_priority) config.loop.rt_priority = *o.rt_priority;
+  if (o.cpus) config.loop.cpus = *o.cpus;
+  if (o.no_lock) config.loop.lock_memory = false;
+  if (!o.mode.empty()) {
+    config.loop.initial_mode =
+        o.mode == "joint" ? ctl::ControlMode::kJoint : ctl::ControlMode::kWorkspace;
+  }
+  if (const std::string problem = ctl::validate(config); !problem.empty()) {
+    throw std::invalid_argument(config.source + ": " + problem);
+  }
+  return config;
+}
+
+// On the built-in bus: wake on the input window's frames, and on the loop's own echoes while
+// they are awaited.
+void set_up_echo_wake(can::Bus& bus, const can::NodeMap& nodes, EchoWake& echo_wake) {
+  auto* sim = dynamic_cast<can::sim::SimBus*>(&bus);
+  if (sim == nullptr) return;
+  echo_wake.bus = sim;
+  echo_wake.quiet = wake_filters(nodes);
+  echo_wake.with_echoes = echo_wake.quiet;
+  for (const auto& f : own_frame_filters(nodes)) echo_wake.with_echoes.push_back(f);
+  sim->set_wake_filters(echo_wake.quiet);
+}
+
+// The loop thread's real-time policy, from the calling thread (which becomes the loop thread).
+void apply_loop_realtime(const ctl::AcuConfig& config, bool quiet) {
+  ctl::RealtimeRequest rt;
+  rt.rt_priority = config.loop.rt_priority;
+  rt.cpus = config.loop.cpus;
+  rt.lock_memory = config.loop.lock_memory;
+  // Mutant normal-priority: the loop thread keeps SCHED_OTHER. Mutant page-per-cycle: memory
+  // not locked (so that the loop's fresh page each cycle can fault; acu_loop.cpp).
+  if (ctl::mutant_active(ctl::Mutant::kNormalPriority)) rt.rt_priority = 0;
+  if (ctl::mutant_active(ctl::Mutant::kPagePerCycle)) rt.lock_memory = false;
+  const ctl::RealtimeReport report = ctl::apply_realtime(rt);
+  for (const auto& w : report.warnings)
+    std::fprintf(stderr, "zenith-acu: warning: %s\n", w.c_str());
+  if (!quiet) std::fprintf(stderr, "zenith-acu: loop thread: %s\n", report.summary().c_str());
+}
+
+int exit_status(ctl::LoopEnd end) {
+  switch (end) {
+    case ctl::LoopEnd::kShutDown:
+    case ctl::LoopEnd::kEndTime:
+    case ctl::LoopEnd::kBusClosed:
+      return 0;
+    default:
+      return 1;
+  }
+}
+
+// Opens the bus and DDS and runs the loop until it ends; the exit status.
+int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> domain) {
+  try {
+    process::install_stop_handlers();
+    ctl::AcuCore core(config);
+    can::BusOptions options;
+    options.client_name = "acu";
+    options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
+    const std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
+    EchoWake echo_wake;
+    set_up_echo_wake(*bus, config.canopen.can.nodes, echo_wake);
+    // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
+    ctl::FaultEventRing fault_events;
+    ctl::FaultLog fault_log(fault_events, stderr);
+
+    ctl::AcuCommandRing commands;
+    ctl::LoopSnapshot snapshot;
+    std::unique_ptr<ctl::AcuDds> dds;
+    if (domain) {
+      // Batches cross in one DDS message each (the writers flush after each batch).
+      if (o.dds_batch > 1) dds::set_write_batching(true);
+      dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
+                                          config.loop.telemetry_ring_samples, o.dds_batch);
+      if (o.wait_readers > 0 && !dds->wait_for_readers(o.wait_readers, std::chrono::seconds(20))) {
+        std::fprintf(stderr, "zenith-acu: %d telemetry reader(s) did not appear within 20 s\n",
+                     o.wait_readers);
+        return 1;
+      }
+    }
+
+    // After the DDS threads exist, so that only the loop thread gets the real-time policy.
+    apply_loop_realtime(config, o.quiet);
+
+    ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
+                      &stop_requested, &fault_events);
+    loop.set_own_frame_echo(options.receive_own_frames, o.tx_window, !o.no_tx_abort);
+    if (echo_wake.bus != nullptr && echo_wake.bus->virtual_time()) {
+      loop.set_echo_wake(&set_echo_wake, &echo_wake);
+    }
+    if (const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
+        sim != nullptr && sim->virtual_time()) {
+      loop.set_compute_clock(ctl::AcuLoop::ComputeClock::kThreadCpu);
+    }
+    const ctl::LoopEnd end = loop.run(
+        o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : ctl::AcuLoop::kNever);
+    if (dds && !dds->flush(std::chrono::seconds(2)) && !o.quiet) {
+      std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
+    }
+    fault_log.stop();  // its last lines before the summary
+    if (!o.quiet) print_summary(loop, core, end, dds.get());
+    return exit_status(end);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -148,55 +322,8 @@ int main(int argc, char** argv) {
   }
 #endif
   CLI::App app{"zenith-acu: the antenna control unit (CANopen master, 10 ms workspace loop)"};
-  std::string uri, config_path, mode;
-  int dds_domain = 0, wait_readers = 0;
-  bool no_dds = false, check_only = false, quiet = false, no_lock = false, no_tx_abort = false;
-  std::optional<int> rt_priority;
-  std::optional<std::vector<int>> cpus;
-  double duration_s = 0.0;
-  std::size_t dds_batch = 1;
-  std::size_t tx_window = 1;
-  app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
-  app.add_option("--config", config_path, "ACU configuration (YAML, docs/acu-config.md)");
-  app.add_option("--dds-domain", dds_domain, "DDS domain of commands and telemetry (0..232)")
-      ->check(CLI::Range(0, 232));
-  app.add_flag("--no-dds", no_dds, "no commands, no telemetry (holds where it starts)");
-  app.add_option("--dds-batch", dds_batch,
-                 "telemetry samples handed to DDS together (default 1: each at once; the bench "
-                 "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
-      ->check(CLI::Range(1, 1000));
-  app.add_option("--tx-window", tx_window,
-                 "frames the ACU leaves unconfirmed by their echo on a bus that cannot withdraw "
-                 "them (SocketCAN; default 1: a SYNC waits behind at most one frame); 0: every "
-                 "frame to the bus at once, in the order sent, a FIFO")
-      ->check(CLI::Range(0, static_cast<int>(ctl::BusTransmitter::kMaxWindow)));
-  app.add_flag("--no-tx-abort", no_tx_abort,
-               "never withdraw a frame from the bus for a SYNC, even where the bus can (the "
-               "built-in bus): what SocketCAN does");
-  app.add_option("--wait-for-readers", wait_readers,
-                 "before starting, wait up to 20 s for this many telemetry readers")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--rt-priority", rt_priority, "SCHED_FIFO priority of the loop (1..99, 0: off)")
-      ->check(CLI::Range(0, 99));
-  app.add_option("--cpus", cpus, "CPU affinity of the loop, e.g. --cpus 1")->delimiter(',');
-  app.add_flag("--no-lock-memory", no_lock, "do not mlockall and prefault");
-  app.add_option("--mode", mode, "initial control mode")
-      ->check(CLI::IsMember({"joint", "workspace"}));
-  app.add_option("--duration-s", duration_s, "shut down after this long on the bus clock")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
-  app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
-#if ZENITH_MUTANTS
-  std::string mutant_name = "none";
-  app.add_option("--mutant", mutant_name, "test-only defect to inject (list: the names)")
-      ->check(CLI::Validator(
-          [](std::string& name) -> std::string {
-            return ctl::find_mutant(name)
-                       ? std::string()
-                       : "unknown mutant '" + name + "'; known:\n" + mutant_list();
-          },
-          "NAME"));
-#endif
+  AcuOptions o;
+  add_options(app, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -208,109 +335,19 @@ int main(int argc, char** argv) {
 
   ctl::AcuConfig config;
   try {
-    config = config_path.empty() ? ctl::default_acu_config() : ctl::load_acu_config(config_path);
-    if (rt_priority) config.loop.rt_priority = *rt_priority;
-    if (cpus) config.loop.cpus = *cpus;
-    if (no_lock) config.loop.lock_memory = false;
-    if (!mode.empty()) {
-      config.loop.initial_mode =
-          mode == "joint" ? ctl::ControlMode::kJoint : ctl::ControlMode::kWorkspace;
-    }
-    if (const std::string problem = ctl::validate(config); !problem.empty()) {
-      throw std::invalid_argument(config.source + ": " + problem);
-    }
+    config = load_config(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "zenith-acu: %s\n", e.what());
     return 2;
   }
-  const std::optional<int> domain = no_dds ? std::nullopt : std::optional<int>(dds_domain);
-  if (!quiet || check_only) print_setup(config, uri, domain);
+  const std::optional<int> domain = o.no_dds ? std::nullopt : std::optional<int>(o.dds_domain);
+  if (!o.quiet || o.check_only) print_setup(config, o.uri, domain);
 #if ZENITH_MUTANTS
-  ctl::set_active_mutant(*ctl::find_mutant(mutant_name));  // before any controller thread
-  if (!quiet || check_only) std::fprintf(stderr, "zenith-acu: mutant %s\n", mutant_name.c_str());
-#endif
-  if (check_only) return 0;
-
-  try {
-    process::install_stop_handlers();
-    ctl::AcuCore core(config);
-    can::BusOptions options;
-    options.client_name = "acu";
-    options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
-    const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
-    EchoWake echo_wake;
-    if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
-      echo_wake.bus = sim;
-      echo_wake.quiet = wake_filters(config.canopen.can.nodes);
-      echo_wake.with_echoes = echo_wake.quiet;
-      for (const auto& f : own_frame_filters(config.canopen.can.nodes)) {
-        echo_wake.with_echoes.push_back(f);
-      }
-      sim->set_wake_filters(echo_wake.quiet);
-    }
-    // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
-    ctl::FaultEventRing fault_events;
-    ctl::FaultLog fault_log(fault_events, stderr);
-
-    ctl::AcuCommandRing commands;
-    ctl::LoopSnapshot snapshot;
-    std::unique_ptr<ctl::AcuDds> dds;
-    if (domain) {
-      // Batches cross in one DDS message each (the writers flush after each batch).
-      if (dds_batch > 1) dds::set_write_batching(true);
-      dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
-                                          config.loop.telemetry_ring_samples, dds_batch);
-      if (wait_readers > 0 && !dds->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
-        std::fprintf(stderr, "zenith-acu: %d telemetry reader(s) did not appear within 20 s\n",
-                     wait_readers);
-        return 1;
-      }
-    }
-
-    // After the DDS threads exist, so that only the loop thread gets the real-time policy.
-    ctl::RealtimeRequest rt;
-    rt.rt_priority = config.loop.rt_priority;
-    rt.cpus = config.loop.cpus;
-    rt.lock_memory = config.loop.lock_memory;
-    // Mutant normal-priority: the loop thread keeps SCHED_OTHER. Mutant page-per-cycle: memory
-    // not locked (so that the loop's fresh page each cycle can fault; acu_loop.cpp).
-    if (ctl::mutant_active(ctl::Mutant::kNormalPriority)) rt.rt_priority = 0;
-    if (ctl::mutant_active(ctl::Mutant::kPagePerCycle)) rt.lock_memory = false;
-    const ctl::RealtimeReport report = ctl::apply_realtime(rt);
-    for (const auto& w : report.warnings)
-      std::fprintf(stderr, "zenith-acu: warning: %s\n", w.c_str());
-    if (!quiet) std::fprintf(stderr, "zenith-acu: loop thread: %s\n", report.summary().c_str());
-
-    ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
-                      &stop_requested, &fault_events);
-    loop.set_own_frame_echo(options.receive_own_frames, tx_window, !no_tx_abort);
-    if (echo_wake.bus != nullptr && echo_wake.bus->virtual_time()) {
-      loop.set_echo_wake(&set_echo_wake, &echo_wake);
-    }
-    if (const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
-        sim != nullptr && sim->virtual_time()) {
-      loop.set_compute_clock(ctl::AcuLoop::ComputeClock::kThreadCpu);
-    }
-    const ctl::LoopEnd end = loop.run(duration_s > 0 ? static_cast<std::int64_t>(duration_s * 1e9)
-                                                     : ctl::AcuLoop::kNever);
-    if (dds && !dds->flush(std::chrono::seconds(2)) && !quiet) {
-      std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
-    }
-    fault_log.stop();  // its last lines before the summary
-    if (!quiet) print_summary(loop, core, end, dds.get());
-    switch (end) {
-      case ctl::LoopEnd::kShutDown:
-      case ctl::LoopEnd::kEndTime:
-      case ctl::LoopEnd::kBusClosed:
-        return 0;
-      default:
-        return 1;
-    }
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
-    return 1;
+  ctl::set_active_mutant(*ctl::find_mutant(o.mutant_name));  // before any controller thread
+  if (!o.quiet || o.check_only) {
+    std::fprintf(stderr, "zenith-acu: mutant %s\n", o.mutant_name.c_str());
   }
+#endif
+  if (o.check_only) return 0;
+  return run(config, o, domain);
 }

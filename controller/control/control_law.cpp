@@ -136,8 +136,6 @@ ValidationResult ControlLaw::apply(PreparedCommand&& prepared, std::int64_t now_
 }
 
 void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
-  const MountGeometry& g = config_.geometry;
-  const LoopGains& k = config_.gains;
   out = ControlOutputs{};
   // The measured period drives the integrator and the rate estimate; a missed or doubled cycle
   // is bounded so that one bad timestamp cannot kick the loop.
@@ -145,19 +143,45 @@ void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
       started_ ? std::clamp(seconds(in.sync_ns - last_sync_ns_), 0.5 * cycle_s_, 2.0 * cycle_s_)
                : cycle_s_;
 
-  // Joint rates for the β age compensation: the drives' position actual, else what was commanded.
-  JointAngles rate_rad_s = limiter_.velocity_rad_s();
-  if (in.alpha_actual_valid && last_alpha_valid_) {
-    for (int j = 0; j < 3; ++j)
-      rate_rad_s[j] = (in.alpha_actual_rad[j] - last_alpha_rad_[j]) / dt_s;
-  }
-
   const ReferenceSample now = trajectory_.evaluate(in.sync_ns);
   const ReferenceSample ahead = trajectory_.evaluate(in.sync_ns + config_.target_lead_ns);
   out.commanded = now;
   out.commanded_mount = pointing_from_boresight(now.boresight);
   out.trajectory = trajectory_.kind();
 
+  const MeasuredError measured = measure(in, now, joint_rates_rad_s(in, dt_s), out);
+  switch_mode(in.sync_ns, measured);
+  out.mode = mode_;
+
+  const LoopCorrection loop = loop_correction(in.sync_ns, now, measured, dt_s, out);
+  command_joints(ahead, loop.correction_rad, out);
+
+  // Conditional integration: a cycle whose targets were held back does not feed the integrator.
+  if (loop.integrate) pi_.commit(loop.pi_update, !out.flags.target_limited());
+  out.integrator_rad = pi_.integrator_rad();
+  out.correction_rad = loop.correction_rad;
+  last_correction_rad_ = loop.correction_rad;
+
+  last_alpha_rad_ = in.alpha_actual_rad;
+  last_alpha_valid_ = in.alpha_actual_valid;
+  last_sync_ns_ = in.sync_ns;
+  started_ = true;
+}
+
+JointAngles ControlLaw::joint_rates_rad_s(const ControlInputs& in, double dt_s) const noexcept {
+  // The drives' position actual, else what was commanded.
+  JointAngles rate_rad_s = limiter_.velocity_rad_s();
+  if (in.alpha_actual_valid && last_alpha_valid_) {
+    for (int j = 0; j < 3; ++j)
+      rate_rad_s[j] = (in.alpha_actual_rad[j] - last_alpha_rad_[j]) / dt_s;
+  }
+  return rate_rad_s;
+}
+
+ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const ReferenceSample& now,
+                                              const JointAngles& rate_rad_s,
+                                              ControlOutputs& out) const noexcept {
+  const MountGeometry& g = config_.geometry;
   PointingEstimate alpha_estimate;
   out.alpha_estimate_valid =
       in.alpha_actual_valid &&
@@ -168,54 +192,67 @@ void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
       in.beta, rate_rad_s, in.sync_ns, config_.beta_latency_ns, config_.max_beta_age_ns);
   out.beta_age_ns = beta.oldest_age_ns;
   PointingEstimate beta_estimate;
-  bool estimate_ok =
+  MeasuredError measured;
+  measured.valid =
       beta.valid && estimate_pointing(g, beta.beta_rad, beta_estimate) == KinStatus::kOk;
-  Vec2 error = Vec2::Zero();
-  if (estimate_ok) {
-    error = pointing_error_rad(now.boresight, beta_estimate.boresight);
+  if (measured.valid) {
+    measured.error_rad = pointing_error_rad(now.boresight, beta_estimate.boresight);
     out.beta_estimate = beta_estimate.boresight;
-    if (!(error.norm() <= config_.max_plausible_error_rad)) estimate_ok = false;
+    if (!(measured.error_rad.norm() <= config_.max_plausible_error_rad)) measured.valid = false;
   }
-  out.flags.estimate_invalid = !estimate_ok;
-  if (estimate_ok) out.pointing_error_rad = error;
+  out.flags.estimate_invalid = !measured.valid;
+  if (measured.valid) out.pointing_error_rad = measured.error_rad;
+  return measured;
+}
 
+void ControlLaw::switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept {
   // Bumpless switching: the correction carries over, whichever way.
-  if (requested_mode_ != mode_) {
-    if (requested_mode_ == ControlMode::kWorkspace) {
-      pi_.initialise(last_correction_rad_, estimate_ok ? error : Vec2(Vec2::Zero()));
-    } else {
-      transfer_correction_rad_ = last_correction_rad_;
-    }
-    transfer_start_ns_ = in.sync_ns;
-    mode_ = requested_mode_;
+  if (requested_mode_ == mode_) return;
+  if (requested_mode_ == ControlMode::kWorkspace) {
+    pi_.initialise(last_correction_rad_, measured.valid ? measured.error_rad : Vec2(Vec2::Zero()));
+  } else {
+    transfer_correction_rad_ = last_correction_rad_;
   }
-  out.mode = mode_;
+  transfer_start_ns_ = sync_ns;
+  mode_ = requested_mode_;
+}
 
-  Vec2 correction = Vec2::Zero();
-  TangentPi::Update pi_update;
+ControlLaw::LoopCorrection ControlLaw::loop_correction(std::int64_t sync_ns,
+                                                       const ReferenceSample& now,
+                                                       const MeasuredError& measured, double dt_s,
+                                                       ControlOutputs& out) noexcept {
+  const LoopGains& k = config_.gains;
+  LoopCorrection loop;
   bool workspace_loop = mode_ == ControlMode::kWorkspace;
   if (mutant_active(Mutant::kJointLoop)) workspace_loop = false;  // out.mode still says workspace
-  const bool integrate = workspace_loop && estimate_ok;
+  loop.integrate = workspace_loop && measured.valid;
   if (workspace_loop) {
-    if (integrate) {
+    if (loop.integrate) {
       // Dead zone and input filter at rest, both fading out with the reference's rate.
       const double at_rest =
           1.0 - std::min(1.0, now.velocity_rad_s.norm() / k.deadzone_fade_rate_rad_s);
       // The integral action fades in after a switch from joint mode.
-      pi_update = pi_.update(error, dt_s * (1.0 - transfer_weight(in.sync_ns)),
-                             at_rest * k.rest_deadzone_rad, at_rest * k.rest_filter_s);
-      correction = pi_update.correction_rad;
-      out.flags.integrator_clamped = pi_update.clamped;
+      loop.pi_update = pi_.update(measured.error_rad, dt_s * (1.0 - transfer_weight(sync_ns)),
+                                  at_rest * k.rest_deadzone_rad, at_rest * k.rest_filter_s);
+      loop.correction_rad = loop.pi_update.correction_rad;
+      out.flags.integrator_clamped = loop.pi_update.clamped;
     } else {
-      correction = pi_.held_correction_rad();  // no fresh error: hold, no proportional kick
+      loop.correction_rad =
+          pi_.held_correction_rad();  // no fresh error: hold, no proportional kick
     }
   } else {
-    correction = transfer_weight(in.sync_ns) * transfer_correction_rad_;
+    loop.correction_rad = transfer_weight(sync_ns) * transfer_correction_rad_;
   }
+  return loop;
+}
 
+void ControlLaw::command_joints(const ReferenceSample& ahead, const Vec2& correction_rad,
+                                ControlOutputs& out) noexcept {
+  const MountGeometry& g = config_.geometry;
+  const LoopGains& k = config_.gains;
   const Vec2 feedforward =
       k.velocity_feedforward_s * ahead.velocity_rad_s + k.accel_feedforward_s2 * ahead.accel_rad_s2;
-  out.target_boresight = offset_boresight(ahead.boresight, feedforward + correction);
+  out.target_boresight = offset_boresight(ahead.boresight, feedforward + correction_rad);
 
   JointAngles wanted{};
   JointAngles wanted_velocity{};
@@ -236,17 +273,6 @@ void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
   out.flags.rate_limited = limited.rate_limited;
   out.flags.accel_limited = limited.accel_limited;
   out.flags.joint_limited = limited.position_limited;
-
-  // Conditional integration: a cycle whose targets were held back does not feed the integrator.
-  if (integrate) pi_.commit(pi_update, !out.flags.target_limited());
-  out.integrator_rad = pi_.integrator_rad();
-  out.correction_rad = correction;
-  last_correction_rad_ = correction;
-
-  last_alpha_rad_ = in.alpha_actual_rad;
-  last_alpha_valid_ = in.alpha_actual_valid;
-  last_sync_ns_ = in.sync_ns;
-  started_ = true;
 }
 
 }  // namespace zenith::ctl

@@ -108,6 +108,31 @@ class ControlLaw {
   const ControlConfig& config() const noexcept { return config_; }
 
  private:
+  // step()'s parts, in the order it runs them; none allocates or throws.
+  struct MeasuredError {
+    bool valid = false;             ///< a plausible β estimate this cycle
+    Vec2 error_rad = Vec2::Zero();  ///< e, tangent plane at r(t_sync)
+  };
+  struct LoopCorrection {
+    Vec2 correction_rad = Vec2::Zero();  ///< u
+    TangentPi::Update pi_update;         ///< the integrator update to commit if integrate
+    bool integrate = false;
+  };
+  /// Joint rates for the β age compensation.
+  JointAngles joint_rates_rad_s(const ControlInputs& in, double dt_s) const noexcept;
+  /// The α and β estimates and the error (steps 2 and 3), into out.
+  MeasuredError measure(const ControlInputs& in, const ReferenceSample& now,
+                        const JointAngles& rate_rad_s, ControlOutputs& out) const noexcept;
+  /// Takes a requested mode change, bumplessly.
+  void switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept;
+  /// Step 4; the integrator update is committed by step() once the limiter has run.
+  LoopCorrection loop_correction(std::int64_t sync_ns, const ReferenceSample& now,
+                                 const MeasuredError& measured, double dt_s,
+                                 ControlOutputs& out) noexcept;
+  /// Steps 5 and 6: the drive targets, into out.
+  void command_joints(const ReferenceSample& ahead, const Vec2& correction_rad,
+                      ControlOutputs& out) noexcept;
+
   ControlConfig config_;
   double cycle_s_;
   Trajectory trajectory_;

@@ -68,11 +68,7 @@ void print_setup(const plant::PlantSetup& s, const std::string& uri, std::option
                plant::describe_site(built.site, plant::draw_site(built)).c_str());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
-  CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
+struct PlantOptions {
   std::string uri, config_path;
   std::optional<std::uint64_t> seed;
   int dds_domain = 0;
@@ -80,25 +76,95 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   int wait_readers = 0;
   std::size_t dds_batch = 1;
-  app.add_option("--bus", uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
-  app.add_option("--config", config_path, "plant configuration (YAML); default: typical profile");
-  app.add_option("--seed", seed, "seed of every random draw (overrides physics.seed)");
-  app.add_option("--dds-domain", dds_domain, "DDS domain of the ground truth (0..232)")
+};
+
+void add_options(CLI::App& app, PlantOptions& o) {
+  app.add_option("--bus", o.uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
+  app.add_option("--config", o.config_path, "plant configuration (YAML); default: typical profile");
+  app.add_option("--seed", o.seed, "seed of every random draw (overrides physics.seed)");
+  app.add_option("--dds-domain", o.dds_domain, "DDS domain of the ground truth (0..232)")
       ->check(CLI::Range(0, 232));
-  app.add_flag("--no-dds", no_dds, "publish no ground truth");
-  app.add_option("--dds-batch", dds_batch,
+  app.add_flag("--no-dds", o.no_dds, "publish no ground truth");
+  app.add_option("--dds-batch", o.dds_batch,
                  "truth samples handed to DDS together (default 1: each at once; the bench "
                  "uses 10 in virtual time, where a wake-up per sample costs more than the cycle)")
       ->check(CLI::Range(1, 1000));
-  app.add_option("--duration-s", duration_s, "stop after this long on the bus clock")
+  app.add_option("--duration-s", o.duration_s, "stop after this long on the bus clock")
       ->check(CLI::PositiveNumber);
-  app.add_option("--wait-for-truth-readers", wait_readers,
+  app.add_option("--wait-for-truth-readers", o.wait_readers,
                  "before powering on, wait up to 20 s for this many truth readers")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--check-config", check_only, "validate the configuration, print it and exit");
-  app.add_flag("--quiet", quiet, "no start and end summaries on stderr");
-  app.add_flag("--lock-memory", lock_memory,
+  app.add_flag("--check-config", o.check_only, "validate the configuration, print it and exit");
+  app.add_flag("--quiet", o.quiet, "no start and end summaries on stderr");
+  app.add_flag("--lock-memory", o.lock_memory,
                "mlockall: no page faults under memory pressure (a refusal is a warning)");
+}
+
+void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& st, bool flushed) {
+  std::fprintf(stderr,
+               "zenith-plant: %s after %.3f s: %llu frames in, %llu out, %llu send failures, "
+               "%llu physics steps, %llu wake-ups, %llu truth samples (%llu dropped%s)\n",
+               plant::to_string(end), elapsed_s,
+               static_cast<unsigned long long>(st.frames_received),
+               static_cast<unsigned long long>(st.frames_sent),
+               static_cast<unsigned long long>(st.send_failures),
+               static_cast<unsigned long long>(st.core.physics_steps),
+               static_cast<unsigned long long>(st.wakeups),
+               static_cast<unsigned long long>(st.core.truth_samples),
+               static_cast<unsigned long long>(st.core.truth_dropped),
+               flushed ? "" : ", not all acknowledged");
+}
+
+// Opens the bus and the truth publisher and runs the plant until it ends; the exit status.
+int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int> domain) {
+  try {
+    process::install_stop_handlers();
+    can::BusOptions options;
+    options.client_name = "plant";
+    options.filters = receive_filters(setup.nodes);
+    const std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
+    std::unique_ptr<can::sim::SimBusControl> control;
+    if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
+      const auto wake = wake_filters(setup.nodes);
+      sim->set_wake_filters(wake);
+      control = std::make_unique<can::sim::SimBusControl>(o.uri.substr(4));
+    }
+    std::unique_ptr<plant::TruthPublisher> truth;
+    // Batches cross in one DDS message each (the writers flush after each batch).
+    if (o.dds_batch > 1) dds::set_write_batching(true);
+    if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain, 8192, o.dds_batch);
+    if (truth && o.wait_readers > 0 &&
+        !truth->wait_for_readers(o.wait_readers, std::chrono::seconds(20))) {
+      std::fprintf(stderr, "zenith-plant: %d truth reader(s) did not appear within 20 s\n",
+                   o.wait_readers);
+      return 1;
+    }
+    plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
+    const plant::RunEnd end = runner.run(
+        o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : plant::kNever);
+    bool flushed = true;
+    if (truth) flushed = truth->flush(std::chrono::seconds(2));
+    if (!o.quiet) {
+      print_end(end, static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
+                runner.stats(), flushed);
+    }
+    return end == plant::RunEnd::kBusError ? 1 : 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
+  CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
+  PlantOptions o;
+  add_options(app, o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -110,68 +176,18 @@ int main(int argc, char** argv) {
 
   plant::PlantSetup setup;
   try {
-    setup =
-        config_path.empty() ? plant::default_plant_setup() : plant::load_plant_setup(config_path);
-    if (seed) setup.params.physics.seed = *seed;
+    setup = o.config_path.empty() ? plant::default_plant_setup()
+                                  : plant::load_plant_setup(o.config_path);
+    if (o.seed) setup.params.physics.seed = *o.seed;
     plant::validate(setup.params);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "zenith-plant: %s\n", e.what());
     return 2;
   }
-  const std::optional<int> domain = no_dds ? std::nullopt : std::optional<int>(dds_domain);
-  if (!quiet || check_only) print_setup(setup, uri, domain);
-  if (check_only) return 0;
+  const std::optional<int> domain = o.no_dds ? std::nullopt : std::optional<int>(o.dds_domain);
+  if (!o.quiet || o.check_only) print_setup(setup, o.uri, domain);
+  if (o.check_only) return 0;
 
-  if (lock_memory) (void)process::lock_process_memory_or_warn("zenith-plant", quiet);
-  try {
-    process::install_stop_handlers();
-    can::BusOptions options;
-    options.client_name = "plant";
-    options.filters = receive_filters(setup.nodes);
-    const std::unique_ptr<can::Bus> bus = can::open_bus(uri, options);
-    std::unique_ptr<can::sim::SimBusControl> control;
-    if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
-      const auto wake = wake_filters(setup.nodes);
-      sim->set_wake_filters(wake);
-      control = std::make_unique<can::sim::SimBusControl>(uri.substr(4));
-    }
-    std::unique_ptr<plant::TruthPublisher> truth;
-    // Batches cross in one DDS message each (the writers flush after each batch).
-    if (dds_batch > 1) dds::set_write_batching(true);
-    if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain, 8192, dds_batch);
-    if (truth && wait_readers > 0 &&
-        !truth->wait_for_readers(wait_readers, std::chrono::seconds(20))) {
-      std::fprintf(stderr, "zenith-plant: %d truth reader(s) did not appear within 20 s\n",
-                   wait_readers);
-      return 1;
-    }
-    plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
-    const plant::RunEnd end =
-        runner.run(duration_s > 0 ? static_cast<std::int64_t>(duration_s * 1e9) : plant::kNever);
-    bool flushed = true;
-    if (truth) flushed = truth->flush(std::chrono::seconds(2));
-    const auto& st = runner.stats();
-    if (!quiet) {
-      std::fprintf(stderr,
-                   "zenith-plant: %s after %.3f s: %llu frames in, %llu out, %llu send failures, "
-                   "%llu physics steps, %llu wake-ups, %llu truth samples (%llu dropped%s)\n",
-                   plant::to_string(end),
-                   static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
-                   static_cast<unsigned long long>(st.frames_received),
-                   static_cast<unsigned long long>(st.frames_sent),
-                   static_cast<unsigned long long>(st.send_failures),
-                   static_cast<unsigned long long>(st.core.physics_steps),
-                   static_cast<unsigned long long>(st.wakeups),
-                   static_cast<unsigned long long>(st.core.truth_samples),
-                   static_cast<unsigned long long>(st.core.truth_dropped),
-                   flushed ? "" : ", not all acknowledged");
-    }
-    return end == plant::RunEnd::kBusError ? 1 : 0;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
-    return 1;
-  }
+  if (o.lock_memory) (void)process::lock_process_memory_or_warn("zenith-plant", o.quiet);
+  return run(setup, o, domain);
 }

@@ -36,6 +36,31 @@ std::pair<double, double> conditioning(const Matrix6d& jacobian, double scale_m)
   return {sigma_min / std::sqrt(lambda_max), sigma_min};
 }
 
+// The continuation's straight path from (alpha, offsets) to the solve's target, s in [0, 1]; the
+// last step lands on the target exactly.
+struct WalkPath {
+  JointAngles from_alpha;
+  LinkEndOffsets from_offsets;
+  const JointAngles& to_alpha;
+  const LinkEndOffsets& to_offsets;
+
+  // Largest |dalpha_i| over the path, rad.
+  double span_rad() const noexcept {
+    double span = 0.0;
+    for (std::size_t k = 0; k < from_alpha.size(); ++k) {
+      span = std::max(span, std::abs(to_alpha[k] - from_alpha[k]));
+    }
+    return span;
+  }
+
+  void at(double s, bool last, JointAngles& alpha, LinkEndOffsets& offsets) const noexcept {
+    for (std::size_t j = 0; j < from_alpha.size(); ++j) {
+      alpha[j] = last ? to_alpha[j] : from_alpha[j] + s * (to_alpha[j] - from_alpha[j]);
+      offsets[j] = last ? to_offsets[j] : from_offsets[j] + s * (to_offsets[j] - from_offsets[j]);
+    }
+  }
+};
+
 }  // namespace
 
 JointAngles nominal_joint_angles(double zenith_rad, double azimuth_rad) noexcept {
@@ -277,41 +302,62 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad) noexcept {
 ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad,
                                    const LinkEndOffsets& offsets_m) noexcept {
   // Every failure leaves the geometry with the last good solution's offsets.
-  const auto fail = [this](SolveStatus status, const StepOutcome* attempt, int iterations,
-                           int steps, int rejected, double min_path_rcond) noexcept {
+  const auto fail = [this](SolveStatus status, const StepOutcome* attempt,
+                           const WalkTally& tally) noexcept {
     geometry_.set_link_end_offsets(last_point_.offsets);
-    return failure(status, attempt, iterations, steps, rejected, min_path_rcond);
+    return failure(status, attempt, tally.iterations, tally.steps, tally.rejected,
+                   tally.min_path_rcond);
   };
-  if (!valid_angles(alpha_rad)) return fail(SolveStatus::invalid_input, nullptr, 0, 0, 0, 0.0);
+  WalkTally tally;
+  if (!valid_angles(alpha_rad)) {
+    tally.min_path_rcond = 0.0;
+    return fail(SolveStatus::invalid_input, nullptr, tally);
+  }
 
   Point current = last_point_;
-  int iterations = 0;
-  int steps = 0;
-  int rejected = 0;
   StepOutcome outcome;
-  double min_path_rcond = std::numeric_limits<double>::infinity();
-
   if (!last_good_.has_solution) {
     // Cold start: converge at the home joint angles from the home pose first.
     current.alpha.fill(home_alpha_rad_);
     current.pose = home_pose(config_.platform_separation_m);
     geometry_.set_link_end_offsets(current.offsets);
     outcome = newton(current);
-    iterations += outcome.iterations;
-    if (outcome.status != SolveStatus::ok) {
-      return fail(outcome.status, &outcome, iterations, steps, rejected, outcome.rcond);
-    }
-    min_path_rcond = outcome.rcond;
+    tally.iterations += outcome.iterations;
+    tally.min_path_rcond = outcome.rcond;
+    if (outcome.status != SolveStatus::ok) return fail(outcome.status, &outcome, tally);
   }
 
-  // Predictor-corrector walk from (current.alpha, current.offsets) to (alpha_rad, offsets_m),
-  // s in [0, 1].
-  const JointAngles from = current.alpha;
-  const LinkEndOffsets from_offsets = current.offsets;
-  double span_rad = 0.0;
-  for (std::size_t k = 0; k < from.size(); ++k) {
-    span_rad = std::max(span_rad, std::abs(alpha_rad[k] - from[k]));
+  const SolveStatus walked = walk(current, alpha_rad, offsets_m, outcome, tally);
+  if (walked != SolveStatus::ok) return fail(walked, &outcome, tally);
+  if (!(outcome.rcond >= config_.min_rcond)) {
+    return fail(SolveStatus::near_singular, &outcome, tally);
   }
+  geometry_.set_link_end_offsets(current.offsets);
+
+  ForwardResult r;
+  r.status = SolveStatus::ok;
+  r.has_solution = true;
+  r.pose = current.pose;
+  r.beta_rad = current.beta;
+  r.solved_alpha_rad = alpha_rad;
+  r.iterations = tally.iterations;
+  r.continuation_steps = tally.steps;
+  r.rejected_steps = tally.rejected;
+  r.residual_norm_m = outcome.residual_norm_m;
+  r.rcond = outcome.rcond;
+  r.sigma_min = outcome.sigma_min;
+  r.branch_ok = outcome.branch_ok;
+  r.min_path_rcond = tally.min_path_rcond;
+  last_good_ = r;
+  last_point_ = current;
+  return r;
+}
+
+SolveStatus ForwardSolver::walk(Point& current, const JointAngles& alpha_rad,
+                                const LinkEndOffsets& offsets_m, StepOutcome& outcome,
+                                WalkTally& tally) noexcept {
+  const WalkPath path{current.alpha, current.offsets, alpha_rad, offsets_m};
+  const double span_rad = path.span_rad();
   const double ds_max =
       span_rad > config_.continuation_step_rad ? config_.continuation_step_rad / span_rad : 1.0;
   const double ds_min = span_rad > 0.0 ? config_.min_continuation_step_rad / span_rad : 1.0;
@@ -324,34 +370,11 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad,
     const bool last = s + ds >= 1.0;
     const double s_next = last ? 1.0 : s + ds;
     Point trial = current;
-    Eigen::Vector3d dalpha;
-    for (std::size_t j = 0; j < from.size(); ++j) {
-      trial.alpha[j] = last ? alpha_rad[j] : from[j] + s_next * (alpha_rad[j] - from[j]);
-      trial.offsets[j] =
-          last ? offsets_m[j] : from_offsets[j] + s_next * (offsets_m[j] - from_offsets[j]);
-      dalpha[static_cast<Eigen::Index>(j)] = trial.alpha[j] - current.alpha[j];
-    }
-    // First-order predictor along the solution curve: J dx + (df/dalpha) dalpha
-    // + sum_i (df/dG_i) dG_i = 0, dG_i the move of middle joint i by its offset's change.
-    Vector6d rhs = current.dfda * dalpha;
-    for (int i = 0; i < kNumLegs; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Eigen::Vector3d d_offset = trial.offsets[k] - current.offsets[k];
-      if (d_offset.isZero(0.0)) continue;
-      const Eigen::Vector3d dg = geometry_.lower_link_frame_to_base(i, current.alpha[k], d_offset);
-      rhs[2 * i] -= current.dfdg.row(2 * i).dot(dg);
-      rhs[2 * i + 1] -= current.dfdg.row(2 * i + 1).dot(dg);
-    }
-    geometry_.set_link_end_offsets(trial.offsets);
-    double predicted_m = 0.0;
-    const Vector6d predicted = -current.lu.solve(rhs);
-    if (predicted.allFinite()) {
-      apply_pose_increment(trial.pose, predicted);
-      predicted_m = move_m(predicted);
-    }
+    path.at(s_next, last, trial.alpha, trial.offsets);
+    const double predicted_m = predict(current, trial);
     ++attempts;
     outcome = newton(trial);
-    iterations += outcome.iterations;
+    tally.iterations += outcome.iterations;
     bool accepted =
         outcome.status == SolveStatus::ok &&
         outcome.correction_m <= config_.corrector_ratio * predicted_m + config_.corrector_floor_m;
@@ -365,7 +388,7 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad,
         // Crossed, but landed next to the singular surface: redo the step with the crossing
         // (linear estimate) mid-step.
         ++crossing_retries;
-        ++rejected;
+        ++tally.rejected;
         const double fraction = d_from / (d_from - d_to);
         ds = std::max(2.0 * fraction * ds, ds_min);
         continue;
@@ -373,54 +396,49 @@ ForwardResult ForwardSolver::solve(const JointAngles& alpha_rad,
       accepted = guard_ok;
     }
     if (accepted) {
-      ++steps;
+      ++tally.steps;
       crossing_retries = 0;
-      min_path_rcond = std::min(min_path_rcond, outcome.rcond);
+      tally.min_path_rcond = std::min(tally.min_path_rcond, outcome.rcond);
       current = trial;
       s = s_next;
-      if (last) break;
+      if (last) return SolveStatus::ok;
       ds = std::min(2.0 * ds, ds_max);
     } else {
-      ++rejected;
+      ++tally.rejected;
       ds *= 0.5;
       if (ds < ds_min || attempts >= config_.max_continuation_attempts) {
         // Could not follow the branch any further: the legs cannot close on it (fold), or it is
         // singular, or it flips; keep the last good solution.
         // A converged step that the guard or the corrector check rejected: near a singularity.
-        const SolveStatus status =
-            outcome.status == SolveStatus::ok ? SolveStatus::near_singular : outcome.status;
-        return fail(status, &outcome, iterations, steps, rejected,
-                    std::min(min_path_rcond, outcome.rcond));
+        tally.min_path_rcond = std::min(tally.min_path_rcond, outcome.rcond);
+        return outcome.status == SolveStatus::ok ? SolveStatus::near_singular : outcome.status;
       }
     }
-    if (attempts >= config_.max_continuation_attempts) {
-      return fail(SolveStatus::not_converged, &outcome, iterations, steps, rejected,
-                  min_path_rcond);
-    }
+    if (attempts >= config_.max_continuation_attempts) return SolveStatus::not_converged;
   }
+}
 
-  if (!(outcome.rcond >= config_.min_rcond)) {
-    return fail(SolveStatus::near_singular, &outcome, iterations, steps, rejected, min_path_rcond);
+double ForwardSolver::predict(const Point& current, Point& trial) noexcept {
+  // First-order predictor along the solution curve: J dx + (df/dalpha) dalpha
+  // + sum_i (df/dG_i) dG_i = 0, dG_i the move of middle joint i by its offset's change.
+  Eigen::Vector3d dalpha;
+  for (std::size_t j = 0; j < trial.alpha.size(); ++j) {
+    dalpha[static_cast<Eigen::Index>(j)] = trial.alpha[j] - current.alpha[j];
   }
-  geometry_.set_link_end_offsets(current.offsets);
-
-  ForwardResult r;
-  r.status = SolveStatus::ok;
-  r.has_solution = true;
-  r.pose = current.pose;
-  r.beta_rad = current.beta;
-  r.solved_alpha_rad = alpha_rad;
-  r.iterations = iterations;
-  r.continuation_steps = steps;
-  r.rejected_steps = rejected;
-  r.residual_norm_m = outcome.residual_norm_m;
-  r.rcond = outcome.rcond;
-  r.sigma_min = outcome.sigma_min;
-  r.branch_ok = outcome.branch_ok;
-  r.min_path_rcond = min_path_rcond;
-  last_good_ = r;
-  last_point_ = current;
-  return r;
+  Vector6d rhs = current.dfda * dalpha;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Eigen::Vector3d d_offset = trial.offsets[k] - current.offsets[k];
+    if (d_offset.isZero(0.0)) continue;
+    const Eigen::Vector3d dg = geometry_.lower_link_frame_to_base(i, current.alpha[k], d_offset);
+    rhs[2 * i] -= current.dfdg.row(2 * i).dot(dg);
+    rhs[2 * i + 1] -= current.dfdg.row(2 * i + 1).dot(dg);
+  }
+  geometry_.set_link_end_offsets(trial.offsets);
+  const Vector6d predicted = -current.lu.solve(rhs);
+  if (!predicted.allFinite()) return 0.0;
+  apply_pose_increment(trial.pose, predicted);
+  return move_m(predicted);
 }
 
 }  // namespace zenith::plant

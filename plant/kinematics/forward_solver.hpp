@@ -67,6 +67,7 @@
 #include <Eigen/LU>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "plant/kinematics/mechanism_geometry.hpp"
@@ -210,9 +211,23 @@ class ForwardSolver {
     double sigma_min = 0.0;
     bool branch_ok = false;
   };
+  // What a solve spent and met on its way, for its result.
+  struct WalkTally {
+    int iterations = 0;
+    int steps = 0;
+    int rejected = 0;
+    double min_path_rcond = std::numeric_limits<double>::infinity();
+  };
   // Newton at point.alpha from point.pose (updated in place); on convergence fills lu, dfda, beta
   // and the conditioning. Never reports near_singular (the caller decides).
   StepOutcome newton(Point& point) const noexcept;
+  // The predictor-corrector walk from current (updated to each accepted point) to (alpha_rad,
+  // offsets_m); outcome is the last corrector's. Returns ok, or why the walk stopped.
+  SolveStatus walk(Point& current, const JointAngles& alpha_rad, const LinkEndOffsets& offsets_m,
+                   StepOutcome& outcome, WalkTally& tally) noexcept;
+  // Moves trial.pose by the first-order predictor from current to trial's (alpha, offsets) and
+  // sets the geometry's offsets to trial's; returns the predicted move, m (0 if none).
+  double predict(const Point& current, Point& trial) noexcept;
   double move_m(const Vector6d& increment) const noexcept;
   ForwardResult failure(SolveStatus status, const StepOutcome* attempt, int iterations, int steps,
                         int rejected, double min_path_rcond) const noexcept;

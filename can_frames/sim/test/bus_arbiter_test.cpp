@@ -80,6 +80,7 @@ const CanFrame kExtended100 = frame(0x100u << 18 | 5, 0, true);
 // A case names only what it sets; the rest keeps its default.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+// size: table
 const std::vector<Case>& cases() {
   using enum FaultAction;
   static const std::vector<Case> table = {

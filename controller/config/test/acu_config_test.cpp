@@ -30,14 +30,13 @@ std::string error_of(const std::string& text) {
 
 double deg(double d) { return deg_to_rad(d); }
 
-// Every field, doubles to a relative 1e-12 (degrees written in the file round-trip to radians
-// within an ulp or two).
-void expect_same(const AcuConfig& a, const AcuConfig& b) {
-  const auto near = [](double x, double y, const char* what) {
-    EXPECT_NEAR(x, y, kTol * std::max(1.0, std::abs(y))) << what;
-  };
-  const auto& ca = a.canopen;
-  const auto& cb = b.canopen;
+// Doubles to a relative 1e-12 (degrees written in the file round-trip to radians within an ulp
+// or two).
+void expect_near(double x, double y, const char* what) {
+  EXPECT_NEAR(x, y, kTol * std::max(1.0, std::abs(y))) << what;
+}
+
+void expect_same_canopen(const canopen::MasterConfig& ca, const canopen::MasterConfig& cb) {
   EXPECT_EQ(ca.can.nodes.drive_nodes, cb.can.nodes.drive_nodes);
   EXPECT_EQ(ca.can.nodes.encoder_nodes, cb.can.nodes.encoder_nodes);
   for (int i = 0; i < can::kLegCount; ++i) {
@@ -74,59 +73,60 @@ void expect_same(const AcuConfig& a, const AcuConfig& b) {
   EXPECT_EQ(ca.shutdown.standstill_timeout_ns, cb.shutdown.standstill_timeout_ns);
   EXPECT_EQ(ca.shutdown.disable_timeout_ns, cb.shutdown.disable_timeout_ns);
   EXPECT_EQ(ca.node_fault_reaction, cb.node_fault_reaction);
+}
 
-  const auto& ka = a.control;
-  const auto& kb = b.control;
-  near(ka.geometry.hinge_radius_m, kb.geometry.hinge_radius_m, "geometry.hinge_radius_m");
-  near(ka.geometry.link_length_m, kb.geometry.link_length_m, "geometry.link_length_m");
-  near(ka.geometry.platform_separation_m, kb.geometry.platform_separation_m, "geometry.H");
-  near(ka.workspace.min_elevation_rad, kb.workspace.min_elevation_rad, "min_elevation");
-  near(ka.workspace.min_leg_transmission, kb.workspace.min_leg_transmission, "transmission");
-  near(ka.workspace.min_middle_radius_m, kb.workspace.min_middle_radius_m, "middle_radius");
-  near(ka.workspace.max_condition, kb.workspace.max_condition, "max_condition");
-  near(ka.workspace.min_forward_rcond, kb.workspace.min_forward_rcond, "forward_rcond");
-  near(ka.alignment.heading_rad, kb.alignment.heading_rad, "heading");
-  near(ka.alignment.tilt_about_x_rad, kb.alignment.tilt_about_x_rad, "tilt_x");
-  near(ka.alignment.tilt_about_y_rad, kb.alignment.tilt_about_y_rad, "tilt_y");
-  near(ka.joints.min_rad, kb.joints.min_rad, "joints.min");
-  near(ka.joints.max_rad, kb.joints.max_rad, "joints.max");
-  near(ka.joints.max_rate_rad_s, kb.joints.max_rate_rad_s, "joints.rate");
-  near(ka.joints.max_accel_rad_s2, kb.joints.max_accel_rad_s2, "joints.accel");
-  near(ka.slew.max_rate_rad_s, kb.slew.max_rate_rad_s, "slew.rate");
-  near(ka.slew.max_accel_rad_s2, kb.slew.max_accel_rad_s2, "slew.accel");
-  near(ka.track.max_rate_rad_s, kb.track.max_rate_rad_s, "track.rate");
-  near(ka.track.max_accel_rad_s2, kb.track.max_accel_rad_s2, "track.accel");
-  near(ka.gains.kp, kb.gains.kp, "kp");
-  near(ka.gains.ki_1_s, kb.gains.ki_1_s, "ki");
-  near(ka.gains.rest_deadzone_rad, kb.gains.rest_deadzone_rad, "deadzone");
-  near(ka.gains.deadzone_fade_rate_rad_s, kb.gains.deadzone_fade_rate_rad_s, "fade");
-  near(ka.gains.rest_filter_s, kb.gains.rest_filter_s, "rest_filter");
-  near(ka.gains.integrator_limit_rad, kb.gains.integrator_limit_rad, "integrator_limit");
-  near(ka.gains.integrator_leak_1_s, kb.gains.integrator_leak_1_s, "leak");
-  near(ka.gains.velocity_feedforward_s, kb.gains.velocity_feedforward_s, "vff");
-  near(ka.gains.accel_feedforward_s2, kb.gains.accel_feedforward_s2, "aff");
-  near(ka.stow_mount.az_rad, kb.stow_mount.az_rad, "stow.az");
-  near(ka.stow_mount.el_rad, kb.stow_mount.el_rad, "stow.el");
+void expect_same_control(const ControlConfig& ka, const ControlConfig& kb) {
+  expect_near(ka.geometry.hinge_radius_m, kb.geometry.hinge_radius_m, "geometry.hinge_radius_m");
+  expect_near(ka.geometry.link_length_m, kb.geometry.link_length_m, "geometry.link_length_m");
+  expect_near(ka.geometry.platform_separation_m, kb.geometry.platform_separation_m, "geometry.H");
+  expect_near(ka.workspace.min_elevation_rad, kb.workspace.min_elevation_rad, "min_elevation");
+  expect_near(ka.workspace.min_leg_transmission, kb.workspace.min_leg_transmission, "transmission");
+  expect_near(ka.workspace.min_middle_radius_m, kb.workspace.min_middle_radius_m, "middle_radius");
+  expect_near(ka.workspace.max_condition, kb.workspace.max_condition, "max_condition");
+  expect_near(ka.workspace.min_forward_rcond, kb.workspace.min_forward_rcond, "forward_rcond");
+  expect_near(ka.alignment.heading_rad, kb.alignment.heading_rad, "heading");
+  expect_near(ka.alignment.tilt_about_x_rad, kb.alignment.tilt_about_x_rad, "tilt_x");
+  expect_near(ka.alignment.tilt_about_y_rad, kb.alignment.tilt_about_y_rad, "tilt_y");
+  expect_near(ka.joints.min_rad, kb.joints.min_rad, "joints.min");
+  expect_near(ka.joints.max_rad, kb.joints.max_rad, "joints.max");
+  expect_near(ka.joints.max_rate_rad_s, kb.joints.max_rate_rad_s, "joints.rate");
+  expect_near(ka.joints.max_accel_rad_s2, kb.joints.max_accel_rad_s2, "joints.accel");
+  expect_near(ka.slew.max_rate_rad_s, kb.slew.max_rate_rad_s, "slew.rate");
+  expect_near(ka.slew.max_accel_rad_s2, kb.slew.max_accel_rad_s2, "slew.accel");
+  expect_near(ka.track.max_rate_rad_s, kb.track.max_rate_rad_s, "track.rate");
+  expect_near(ka.track.max_accel_rad_s2, kb.track.max_accel_rad_s2, "track.accel");
+  expect_near(ka.gains.kp, kb.gains.kp, "kp");
+  expect_near(ka.gains.ki_1_s, kb.gains.ki_1_s, "ki");
+  expect_near(ka.gains.rest_deadzone_rad, kb.gains.rest_deadzone_rad, "deadzone");
+  expect_near(ka.gains.deadzone_fade_rate_rad_s, kb.gains.deadzone_fade_rate_rad_s, "fade");
+  expect_near(ka.gains.rest_filter_s, kb.gains.rest_filter_s, "rest_filter");
+  expect_near(ka.gains.integrator_limit_rad, kb.gains.integrator_limit_rad, "integrator_limit");
+  expect_near(ka.gains.integrator_leak_1_s, kb.gains.integrator_leak_1_s, "leak");
+  expect_near(ka.gains.velocity_feedforward_s, kb.gains.velocity_feedforward_s, "vff");
+  expect_near(ka.gains.accel_feedforward_s2, kb.gains.accel_feedforward_s2, "aff");
+  expect_near(ka.stow_mount.az_rad, kb.stow_mount.az_rad, "stow.az");
+  expect_near(ka.stow_mount.el_rad, kb.stow_mount.el_rad, "stow.el");
   EXPECT_EQ(ka.cycle_ns, kb.cycle_ns);
   EXPECT_EQ(ka.target_lead_ns, kb.target_lead_ns);
   EXPECT_EQ(ka.beta_latency_ns, kb.beta_latency_ns);
   EXPECT_EQ(ka.max_beta_age_ns, kb.max_beta_age_ns);
-  near(ka.max_plausible_error_rad, kb.max_plausible_error_rad, "max_plausible_error");
-  near(ka.mode_transfer_time_s, kb.mode_transfer_time_s, "mode_transfer_time");
+  expect_near(ka.max_plausible_error_rad, kb.max_plausible_error_rad, "max_plausible_error");
+  expect_near(ka.mode_transfer_time_s, kb.mode_transfer_time_s, "mode_transfer_time");
   EXPECT_EQ(ka.max_track_points, kb.max_track_points);
+}
 
-  const auto& va = a.supervision;
-  const auto& vb = b.supervision;
+void expect_same_supervision(const SupervisionConfig& va, const SupervisionConfig& vb) {
   EXPECT_EQ(va.encoder_missing_hold_cycles, vb.encoder_missing_hold_cycles);
   EXPECT_EQ(va.encoder_missing_quick_stop_cycles, vb.encoder_missing_quick_stop_cycles);
-  near(va.beta_alpha_threshold_rad, vb.beta_alpha_threshold_rad, "beta_alpha_threshold");
+  expect_near(va.beta_alpha_threshold_rad, vb.beta_alpha_threshold_rad, "beta_alpha_threshold");
   EXPECT_EQ(va.beta_alpha_debounce_cycles, vb.beta_alpha_debounce_cycles);
-  near(va.following_error_threshold_rad, vb.following_error_threshold_rad, "following_error");
+  expect_near(va.following_error_threshold_rad, vb.following_error_threshold_rad,
+              "following_error");
   EXPECT_EQ(va.following_error_debounce_cycles, vb.following_error_debounce_cycles);
   EXPECT_EQ(va.command_limited_cycles, vb.command_limited_cycles);
+}
 
-  const auto& la = a.loop;
-  const auto& lb = b.loop;
+void expect_same_loop(const LoopConfig& la, const LoopConfig& lb) {
   EXPECT_EQ(la.cycle_ns, lb.cycle_ns);
   EXPECT_EQ(la.input_window_ns, lb.input_window_ns);
   EXPECT_EQ(la.rt_priority, lb.rt_priority);
@@ -136,6 +136,14 @@ void expect_same(const AcuConfig& a, const AcuConfig& b) {
   EXPECT_EQ(la.initial_mode, lb.initial_mode);
   EXPECT_EQ(la.shutdown_timeout_ns, lb.shutdown_timeout_ns);
   EXPECT_EQ(la.telemetry_ring_samples, lb.telemetry_ring_samples);
+}
+
+// Every field, section by section.
+void expect_same(const AcuConfig& a, const AcuConfig& b) {
+  expect_same_canopen(a.canopen, b.canopen);
+  expect_same_control(a.control, b.control);
+  expect_same_supervision(a.supervision, b.supervision);
+  expect_same_loop(a.loop, b.loop);
 }
 
 // ---- defaults and the example ----

@@ -37,6 +37,7 @@ struct Case {
   double current_el_deg = 80.0;  ///< where the antenna is commanded now (mount az 0)
 };
 
+// size: table
 std::vector<Case> cases() {
   const ProgramTrackCommand track = good_track();
   std::vector<Case> out = {
