@@ -1,7 +1,16 @@
+# What a session with the plant and a controller is made of, apart from any case: child
+# processes, the command writer and its acknowledgements, the bus flood. The controller's
+# process tests build their bench on it too (controller/acu/test/acu_bench.hpp).
+add_library(zenith_bench_session child_process.cpp command_sender.cpp bus_flood.cpp)
+target_include_directories(zenith_bench_session PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zenith_bench_session
+  PUBLIC zenith_dds_contract zenith_can_bus zenith_can_sim zenith_dds
+  PRIVATE fmt::fmt zenith_warnings)
+
 # Running a case: processes, the clock, DDS, metrics and the verdict.
 add_library(zenith_bench_run
   case_run.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
-  child_process.cpp command_sender.cpp comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp bus_flood.cpp
+  comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp
   os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp
   atomic_file.cpp process_memory.cpp record_coverage.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
@@ -9,7 +18,7 @@ target_compile_definitions(zenith_bench_run PRIVATE
   ZENITH_LOOPBACK_PRELOAD="$<TARGET_FILE:zenith_loopback_preload>")
 add_dependencies(zenith_bench_run zenith_loopback_preload)
 target_link_libraries(zenith_bench_run
-  PUBLIC zenith_bench_cases zenith_bench_oracle zenith_dds_contract zenith_can_bus zenith_can_sim
+  PUBLIC zenith_bench_session zenith_bench_cases zenith_bench_oracle zenith_dds_contract zenith_can_bus zenith_can_sim
          zenith_dds
   PRIVATE zenith_bench_app zenith_plant_core zenith_can_log nlohmann_json::nlohmann_json fmt::fmt
           zenith_warnings)

@@ -6,13 +6,25 @@
 #include "can_frames/sim/frame_timing.hpp"
 
 namespace zenith::bench {
-namespace {
 
-constexpr std::int64_t kStepNs = 1'000'000;
-// Frames per step at most: a burst after a stall would otherwise monopolise the bus.
-constexpr int kMaxBurst = 12;
+FloodTopUp::FloodTopUp(double fraction, std::uint32_t id, std::int64_t bitrate_bps)
+    : fraction_(fraction), bitrate_bps_(bitrate_bps) {
+  frame_.id = id;
+  frame_.len = 8;
+  frame_bits_ = can::sim::frame_bits(frame_);
+}
 
-}  // namespace
+int FloodTopUp::due(std::int64_t elapsed_ns, std::int64_t bus_bits) const {
+  const double wanted_bits =
+      fraction_ * static_cast<double>(bitrate_bps_) * static_cast<double>(elapsed_ns) * 1e-9;
+  const double deficit = wanted_bits - static_cast<double>(bus_bits);
+  return std::clamp(static_cast<int>(deficit / frame_bits_), 0, kMaxBurst);
+}
+
+const can::CanFrame& FloodTopUp::next() {
+  frame_.data[0] = counter_++;
+  return frame_;
+}
 
 BusFlood::BusFlood(const std::string& uri, double fraction, std::uint32_t id,
                    std::int64_t bitrate_bps, const std::atomic<std::int64_t>& bus_bits)
@@ -30,22 +42,14 @@ BusFlood::~BusFlood() {
 
 void BusFlood::run() {
   can::RealTimeClock clock;
-  can::CanFrame frame{};
-  frame.id = id_;
-  frame.len = 8;
-  const int bits = can::sim::frame_bits(frame);
+  FloodTopUp flood(fraction_, id_, bitrate_bps_);
   const std::int64_t t0 = clock.now_ns();
   const std::int64_t bits0 = bus_bits_.load();
-  std::uint8_t counter = 0;
-  for (std::int64_t next = t0 + kStepNs; !stop_.load(); next += kStepNs) {
+  for (std::int64_t next = t0 + FloodTopUp::kStepNs; !stop_.load(); next += FloodTopUp::kStepNs) {
     clock.sleep_until(next);
-    const double elapsed_s = static_cast<double>(clock.now_ns() - t0) * 1e-9;
-    const double wanted_bits = fraction_ * static_cast<double>(bitrate_bps_) * elapsed_s;
-    const double deficit = wanted_bits - static_cast<double>(bus_bits_.load() - bits0);
-    const int n = std::clamp(static_cast<int>(deficit / bits), 0, kMaxBurst);
+    const int n = flood.due(clock.now_ns() - t0, bus_bits_.load() - bits0);
     for (int i = 0; i < n; ++i) {
-      frame.data[0] = counter++;
-      if (bus_->send(frame) == can::BusStatus::kOk) {
+      if (bus_->send(flood.next()) == can::BusStatus::kOk) {
         sent_.fetch_add(1);
       } else {
         refused_.fetch_add(1);

@@ -8,17 +8,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "acu.h"
 #include "bench/cases/test_case.hpp"
+#include "bench/run/command.hpp"
 
 namespace zenith::bench {
-
-struct Command {
-  std::uint8_t kind = 0;  ///< zenith_acu_kCommand*
-  std::int64_t at_ns = 0;
-  double az_deg = 0, el_deg = 0;
-  std::vector<zenith_acu_TrackPoint> points;  ///< program track, t_ns in case time
-};
 
 std::vector<Command> commands_for(const TestCase& test_case);
 

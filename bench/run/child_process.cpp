@@ -70,7 +70,7 @@ ChildProcess::ChildProcess(const std::string& path, const std::vector<std::strin
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(127);  // the bench died before the signal was armed
     const int flags = O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC);
-    const int fd = ::open(stderr_log.c_str(), flags, 0644);
+    const int fd = stderr_log.empty() ? -1 : ::open(stderr_log.c_str(), flags, 0644);
     if (fd >= 0) {
       dup2(fd, 2);
       close(fd);
@@ -99,21 +99,24 @@ void ChildProcess::signal(int sig) const {
   if (pid_ > 0) kill(pid_, sig);
 }
 
+bool ChildProcess::wait_exited(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!exited()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
 void ChildProcess::stop(std::chrono::milliseconds grace) {
   if (exited()) return;
   kill(pid_, SIGTERM);
-  const auto deadline = std::chrono::steady_clock::now() + grace;
-  while (!exited()) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid_, SIGKILL);
-      int st = 0;
-      waitpid(pid_, &st, 0);
-      pid_ = -1;
-      status_ = st;
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  if (wait_exited(grace)) return;
+  kill(pid_, SIGKILL);
+  int st = 0;
+  waitpid(pid_, &st, 0);
+  pid_ = -1;
+  status_ = st;
 }
 
 }  // namespace zenith::bench

@@ -22,7 +22,8 @@ std::string log_tail(const std::filesystem::path& path, int lines = 5, std::size
 class ChildProcess {
  public:
   /// Throws std::runtime_error when fork fails; an exec failure shows as exit status 127.
-  /// `env`: NAME=VALUE entries added to the bench's environment.
+  /// `stderr_log` empty: the child writes to the bench's stderr. `env`: NAME=VALUE entries
+  /// added to the bench's environment.
   ChildProcess(const std::string& path, const std::vector<std::string>& args,
                const std::filesystem::path& stderr_log, bool append_log = false,
                const std::vector<std::string>& env = {});
@@ -32,6 +33,8 @@ class ChildProcess {
 
   /// True once the process has exited (reaped).
   bool exited();
+  /// Waits (wall time, at most `timeout`) until it has exited; true when it has.
+  bool wait_exited(std::chrono::milliseconds timeout);
   /// The wait status once exited(), else -1.
   int wait_status() const { return status_; }
   void signal(int sig) const;

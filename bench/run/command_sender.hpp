@@ -1,6 +1,7 @@
 // The bench's side of the controller's command topic (tools/dds/contract/acu.idl): writes commands
 // with their times moved onto the bus clock and waits for each one's first acknowledgement
-// (accepted or rejected at once by the controller's command thread).
+// (accepted or rejected at once by the controller's command thread), or for its final one
+// (applied or refused when its time came).
 #pragma once
 
 #include <chrono>
@@ -9,7 +10,7 @@
 #include <vector>
 
 #include "acu.h"
-#include "bench/run/case_commands.hpp"
+#include "bench/run/command.hpp"
 #include "tools/dds/entity.hpp"
 #include "tools/dds/participant.hpp"
 
@@ -30,6 +31,13 @@ class CommandSender {
   /// std::runtime_error when the controller reads no commands or does not acknowledge it within
   /// 10 s, and Interrupted when the bench is interrupted.
   Answer send(const Command& command, std::int64_t offset_ns);
+
+  /// Writes `sample` as it is, under the next sequence number (which it returns), once a
+  /// controller reads commands. Throws as send.
+  std::uint64_t write(zenith_acu_AcuCommand sample);
+  /// The first acknowledgement of command `seq`, whatever it says, or with `final` the applied
+  /// or refused one (a rejection is final too). Throws as send.
+  zenith_acu_AcuCommandAck wait_ack(std::uint64_t seq, bool final = false);
 
   /// A controller (re)starts: the next command waits until the reader of this new one has
   /// matched. The dead one's reader stays matched until its DDS lease runs out, and a command

@@ -32,7 +32,7 @@ if(ZENITH_BUILD_TESTS)
   # mutant, and a mutant reached through --mutant.
   zenith_add_test(zenith_acu_mutant_process_test
     SOURCES test/acu_mutant_process_test.cpp
-    LIBS zenith_acu zenith_plant_truth zenith_can_sim
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_bench_session
     LABELS integration)
   target_compile_definitions(zenith_acu_mutant_process_test PRIVATE
     ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
@@ -46,7 +46,7 @@ endif()
 if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_process_test
     SOURCES test/acu_process_test.cpp
-    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_controller_control_sim
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_controller_control_sim zenith_bench_session
     LABELS integration)
   target_compile_definitions(zenith_acu_process_test PRIVATE
     ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
@@ -74,7 +74,7 @@ endif()
 if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_loop_alloc_test
     SOURCES test/acu_loop_alloc_test.cpp
-    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_allocation_counter
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_allocation_counter zenith_bench_session
     LABELS integration)
   target_compile_definitions(zenith_acu_loop_alloc_test PRIVATE
     ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
@@ -87,7 +87,7 @@ if(ZENITH_BUILD_TESTS)
   # Another node on the bus: a flood below the drives' RPDOs, a second master on their COB-IDs.
   zenith_add_test(zenith_acu_foreign_traffic_test
     SOURCES test/acu_foreign_traffic_test.cpp
-    LIBS zenith_acu zenith_plant_truth zenith_can_sim
+    LIBS zenith_acu zenith_plant_truth zenith_can_sim zenith_bench_session
     LABELS integration)
   target_compile_definitions(zenith_acu_foreign_traffic_test PRIVATE
     ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"

@@ -5,99 +5,44 @@
 // DDS latency, and runs are repeatable.
 #pragma once
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "acu.h"
+#include "bench/run/bus_flood.hpp"
+#include "bench/run/child_process.hpp"
+#include "bench/run/command_sender.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 #include "can_frames/sim/sim_bus.hpp"
-#include "controller/acu/acu_dds.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/dds/contract/topics.hpp"
 #include "tools/dds/domain_lease.hpp"
 #include "tools/dds/entity.hpp"
-
-extern char** environ;
 
 namespace zenith::acu_test {
 
 inline constexpr std::int64_t kMs = 1'000'000;
 inline constexpr std::int64_t kS = 1'000'000'000;
 
-/// A child process; SIGTERM, then SIGKILL, when the object goes.
-class Child {
- public:
-  /// `stderr_path`: where its stderr goes (appended); empty: this process's.
-  Child(const std::string& path, std::vector<std::string> args,
-        const std::string& stderr_path = {}) {
-    args.insert(args.begin(), path);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    // Only stdio goes along: inherited DDS sockets of this process would be shared with the
-    // child and could swallow discovery traffic meant for the test.
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addclosefrom_np(&actions, 3);
-    if (!stderr_path.empty()) {
-      posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(),
-                                       O_WRONLY | O_CREAT | O_APPEND, 0644);
-    }
-    const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) throw std::runtime_error("cannot start " + path);
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      if (wait_exit(std::chrono::seconds(5)) == -2) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-      }
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
+using bench::ChildProcess;
 
-  void signal(int sig) const {
-    if (pid_ > 0) kill(pid_, sig);
-  }
-  bool running() const { return pid_ > 0; }
-  /// Exit status (128 + signal when killed), or -2 on timeout.
-  int wait_exit(std::chrono::milliseconds timeout) {
-    if (pid_ <= 0) return status_;
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    for (;;) {
-      int st = 0;
-      if (waitpid(pid_, &st, WNOHANG) == pid_) {
-        pid_ = -1;
-        status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-        return status_;
-      }
-      if (std::chrono::steady_clock::now() >= deadline) return -2;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
-  int status_ = -1;
-};
+/// A child's exit status as a shell gives it (128 + signal when killed), or -2 while it runs.
+inline int exit_status(ChildProcess& child) {
+  if (!child.exited()) return -2;
+  const int st = child.wait_status();
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
 
 struct BenchOptions {
   const char* acu_path = ZENITH_ACU_PATH;  ///< the controller binary
@@ -107,6 +52,9 @@ struct BenchOptions {
   bool capture_acu_stderr = false;    ///< into a file (acu_stderr()) instead of the console
 };
 
+/// The bench's session pieces (bench/run: ChildProcess, CommandSender, FloodTopUp) with what
+/// these tests need beyond a case: frames from the test's own node, a flood in virtual time,
+/// plant faults over DDS, any signal to the ACU, its stderr captured.
 class AcuBench {
  public:
   explicit AcuBench(const BenchOptions& options = {})
@@ -114,28 +62,22 @@ class AcuBench {
         participant_(domain_),
         daemon_(ZENITH_CANBUS_PATH, true),
         control_(daemon_.socket_path()),
-        command_writer_(dds::make_writer(participant_, zenith_acu_AcuCommand_desc,
-                                         ctl::kAcuCommandTopic, dds::reliable_stream_qos().get())),
-        telemetry_(participant_, zenith_acu_AcuTelemetry_desc, ctl::kAcuTelemetryTopic,
-                   dds::reliable_stream_qos().get()),
-        acks_(participant_, zenith_acu_AcuCommandAck_desc, ctl::kAcuAckTopic,
-              dds::reliable_stream_qos().get()),
-        status_(participant_, zenith_acu_AcuStatus_desc, ctl::kAcuStatusTopic,
-                dds::latest_state_qos().get()),
-        truth_(participant_, zenith_plant_PlantTruth_desc, plant::kTruthTopic,
-               dds::reliable_stream_qos().get()),
-        events_(participant_, zenith_plant_PlantEvent_desc, plant::kEventTopic,
-                dds::reliable_stream_qos().get()),
+        commands_(participant_),
+        telemetry_(dds::contract::make_typed_reader(participant_, dds::contract::kAcuTelemetry)),
+        status_(dds::contract::make_typed_reader(participant_, dds::contract::kAcuStatus)),
+        truth_(dds::contract::make_typed_reader(participant_, dds::contract::kPlantTruth)),
+        events_(dds::contract::make_typed_reader(participant_, dds::contract::kPlantEvent)),
         options_(options) {
     dir_ = daemon_.socket_path().substr(0, daemon_.socket_path().rfind('/'));
     write_file(dir_ + "/plant.yaml", options.plant_yaml);
     if (!options.acu_yaml.empty()) write_file(dir_ + "/acu.yaml", options.acu_yaml);
     keeper_ = std::make_unique<can::sim::SimBus>(daemon_.socket_path(), keeper_options());
-    plant_ = std::make_unique<Child>(
+    plant_ = std::make_unique<ChildProcess>(
         ZENITH_PLANT_PATH,
         std::vector<std::string>{"--bus", daemon_.uri(), "--config", dir_ + "/plant.yaml",
                                  "--dds-domain", std::to_string(domain_),
-                                 "--wait-for-truth-readers", "1", "--quiet"});
+                                 "--wait-for-truth-readers", "1", "--quiet"},
+        "");
     start_acu();
     control_.start(3);
     wait_for_clients(3);
@@ -144,7 +86,7 @@ class AcuBench {
   ~AcuBench() {
     // Let the ACU shut down in virtual time, then the plant (it stops at its next wake-up,
     // which needs the clock to run: the keeper leaves the bus).
-    if (acu_ && acu_->running()) stop_acu(SIGTERM);
+    if (acu_ && !acu_->exited()) stop_acu(SIGTERM);
     keeper_.reset();
     plant_.reset();
   }
@@ -159,8 +101,11 @@ class AcuBench {
       args.push_back(dir_ + "/acu.yaml");
     }
     for (const auto& a : options_.acu_args) args.push_back(a);
-    acu_ = std::make_unique<Child>(options_.acu_path, args,
-                                   options_.capture_acu_stderr ? dir_ + "/acu.stderr" : "");
+    // Commands go to the new one's reader, not to a killed one's still matched.
+    if (acu_) commands_.expect_new_reader();
+    acu_ = std::make_unique<ChildProcess>(
+        options_.acu_path, args, options_.capture_acu_stderr ? dir_ + "/acu.stderr" : "", true);
+    acu_stopped_ = false;
   }
 
   /// What the ACU wrote to stderr so far (BenchOptions::capture_acu_stderr).
@@ -172,11 +117,14 @@ class AcuBench {
   /// Signals the ACU and keeps the clock running until it exits; its exit status.
   int stop_acu(int sig, std::int64_t max_virtual_ns = 10 * kS) {
     acu_->signal(sig);
+    acu_stopped_ = true;
     const std::int64_t until = now() + max_virtual_ns;
     for (;;) {
-      const int st = acu_->wait_exit(std::chrono::milliseconds(0));
-      if (st != -2) return st;
-      if (now() >= until) return acu_->wait_exit(std::chrono::seconds(5));
+      if (acu_->exited()) return exit_status(*acu_);
+      if (now() >= until) {
+        acu_->wait_exited(std::chrono::seconds(5));
+        return exit_status(*acu_);
+      }
       run_for(10 * kMs);
     }
   }
@@ -191,10 +139,8 @@ class AcuBench {
         participants += (c.name == "plant" || c.name == "acu" || c.name == "test") ? 1 : 0;
       }
       if (participants == expected) return;
-      if (plant_->running() && plant_->wait_exit(std::chrono::milliseconds(0)) != -2) {
-        throw std::runtime_error("zenith-plant exited before joining the bus");
-      }
-      if (acu_->running() && acu_->wait_exit(std::chrono::milliseconds(0)) != -2) {
+      if (plant_->exited()) throw std::runtime_error("zenith-plant exited before joining the bus");
+      if (!acu_stopped_ && acu_->exited()) {
         throw std::runtime_error("zenith-acu exited before joining the bus");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -206,18 +152,7 @@ class AcuBench {
   std::int64_t now() { return keeper_->clock().now_ns(); }
 
   /// Lets virtual time run to t_ns, logging every frame on the bus.
-  void run_until(std::int64_t t_ns) {
-    can::TimedFrame f;
-    for (;;) {
-      const can::BusStatus st = keeper_->receive(f, t_ns);
-      if (st == can::BusStatus::kOk) {
-        frames_.push_back(f);
-        continue;
-      }
-      if (st == can::BusStatus::kTimeout) return;
-      throw std::runtime_error("bus ended");
-    }
-  }
+  void run_until(std::int64_t t_ns) { record_until(t_ns, nullptr, 0); }
   void run_for(std::int64_t dt_ns) { run_until(now() + dt_ns); }
 
   /// Sends a frame from the test's own node (another node on the bus), now.
@@ -226,34 +161,17 @@ class AcuBench {
   }
 
   /// Lets virtual time run to t_ns while the test's node floods the bus, as the bench's
-  /// BusFlood does: every millisecond it tops the bus up to `fraction` of its 1 Mbit/s (every
-  /// frame on the bus counted since the flood began) with 8-byte frames of identifier `id`, at
-  /// most 12 at once.
+  /// BusFlood does (FloodTopUp of 1 Mbit/s, stepped on the bus clock): `fraction` of the bus
+  /// with frames of identifier `id`.
   void flood_until(std::int64_t t_ns, std::uint32_t id, double fraction) {
-    constexpr std::int64_t kStepNs = kMs;
-    constexpr int kMaxBurst = 12;
-    can::CanFrame flood{};
-    flood.id = id;
-    flood.len = 8;
-    const int flood_bits = can::sim::frame_bits(flood);
+    bench::FloodTopUp flood(fraction, id, 1'000'000);
     const std::int64_t t0 = now();
     std::int64_t bits = 0;
-    std::uint8_t counter = 0;
-    for (std::int64_t step = t0; step < t_ns; step += kStepNs) {
-      can::TimedFrame f;
-      for (;;) {
-        const can::BusStatus st = keeper_->receive(f, step);
-        if (st == can::BusStatus::kTimeout) break;
-        if (st != can::BusStatus::kOk) throw std::runtime_error("bus ended");
-        frames_.push_back(f);
-        if (f.t_ns >= t0) bits += can::sim::frame_bits(f.frame);
-      }
-      const double wanted = fraction * 1e6 * static_cast<double>(step - t0) * 1e-9;
-      const int n = std::clamp(static_cast<int>((wanted - static_cast<double>(bits)) / flood_bits),
-                               0, kMaxBurst);
+    for (std::int64_t step = t0; step < t_ns; step += bench::FloodTopUp::kStepNs) {
+      record_until(step, &bits, t0);
+      const int n = flood.due(step - t0, bits);
       for (int i = 0; i < n; ++i) {
-        flood.data[0] = counter++;
-        if (keeper_->send(flood) == can::BusStatus::kOk) bits += flood_bits;
+        if (keeper_->send(flood.next()) == can::BusStatus::kOk) bits += flood.frame_bits();
       }
     }
     run_until(t_ns);
@@ -263,11 +181,7 @@ class AcuBench {
   zenith_acu_AcuCommandAck command(std::uint8_t kind, std::int64_t at_ns, double az_deg = 0,
                                    double el_deg = 0, std::uint8_t mode = 1,
                                    std::vector<zenith_acu_TrackPoint> points = {}) {
-    if (!dds::wait_for_matches(command_writer_.get(), 1, std::chrono::seconds(10))) {
-      throw std::runtime_error("no command reader");
-    }
     zenith_acu_AcuCommand c{};
-    c.seq = ++command_seq_;
     c.kind = kind;
     c.at_ns = at_ns;
     c.az_deg = az_deg;
@@ -277,28 +191,12 @@ class AcuBench {
     c.points._length = static_cast<std::uint32_t>(points.size());
     c.points._maximum = c.points._length;
     c.points._release = false;
-    if (dds_write(command_writer_.get(), &c) != DDS_RETCODE_OK) {
-      throw std::runtime_error("command write failed");
-    }
-    return wait_ack(c.seq, false);
+    return commands_.wait_ack(commands_.write(c));
   }
 
   /// The first ack (accepted/rejected) or, with final, the applied/refused one.
   zenith_acu_AcuCommandAck wait_ack(std::uint64_t command_seq, bool final) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    for (;;) {
-      acks_.take(ack_log_);
-      for (const auto& a : ack_log_) {
-        const bool is_final =
-            a.result == zenith_acu_kAckApplied || a.result == zenith_acu_kAckRefused;
-        if (a.command_seq == command_seq &&
-            (is_final == final || a.result == zenith_acu_kAckRejected)) {
-          return a;
-        }
-      }
-      if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error("no ack");
-      acks_.wait(std::chrono::milliseconds(50));
-    }
+    return commands_.wait_ack(command_seq, final);
   }
 
   /// Telemetry received so far, after waiting (real time) until it covers the bus clock.
@@ -308,7 +206,7 @@ class AcuBench {
     for (;;) {
       telemetry_.take(telemetry_log_, 100000);
       if (!telemetry_log_.empty() && telemetry_log_.back().t_ns + 10 * kMs > t - 10 * kMs) break;
-      if (!acu_->running()) break;  // killed: nothing more will come
+      if (acu_stopped_ && acu_->exited()) break;  // stopped: nothing more will come
       if (std::chrono::steady_clock::now() > deadline) break;
       telemetry_.wait(std::chrono::milliseconds(20));
     }
@@ -321,7 +219,7 @@ class AcuBench {
       truth_.take(truth_log_, 100000);
       // With the ACU's SYNC the plant publishes every cycle; without it, it wakes (and
       // publishes) only every 100 ms.
-      const std::int64_t lag = acu_ && acu_->running() ? 20 * kMs : 110 * kMs;
+      const std::int64_t lag = acu_stopped_ ? 110 * kMs : 20 * kMs;
       if (!truth_log_.empty() && truth_log_.back().t_ns + lag >= t) break;
       if (std::chrono::steady_clock::now() > deadline) break;
       truth_.wait(std::chrono::milliseconds(20));
@@ -349,8 +247,7 @@ class AcuBench {
   void plant_fault(const std::string& target, const std::string& kind, std::int64_t at_ns,
                    std::int64_t duration_ns, double value = 0, std::uint32_t code = 0) {
     if (!fault_writer_.get()) {
-      fault_writer_ = dds::make_writer(participant_, zenith_plant_PlantFaultCommand_desc,
-                                       plant::kFaultCommandTopic, dds::reliable_stream_qos().get());
+      fault_writer_ = dds::contract::make_writer(participant_, dds::contract::kPlantFaultCommand);
       if (!dds::wait_for_matches(fault_writer_.get(), 1, std::chrono::seconds(10))) {
         throw std::runtime_error("no fault command reader");
       }
@@ -370,8 +267,8 @@ class AcuBench {
   }
 
   const std::vector<can::TimedFrame>& frames() const { return frames_; }
-  Child& acu() { return *acu_; }
-  Child& plant_process() { return *plant_; }
+  ChildProcess& acu() { return *acu_; }
+  ChildProcess& plant_process() { return *plant_; }
   can::sim::SimBusControl& control() { return control_; }
 
  private:
@@ -385,28 +282,41 @@ class AcuBench {
     out << text;
   }
 
+  /// Lets virtual time run to t_ns, logging every frame on the bus; with `bits`, adds the bits
+  /// of those from since_ns on.
+  void record_until(std::int64_t t_ns, std::int64_t* bits, std::int64_t since_ns) {
+    can::TimedFrame f;
+    for (;;) {
+      const can::BusStatus st = keeper_->receive(f, t_ns);
+      if (st == can::BusStatus::kTimeout) return;
+      if (st != can::BusStatus::kOk) throw std::runtime_error("bus ended");
+      frames_.push_back(f);
+      if (bits != nullptr && f.t_ns >= since_ns) *bits += can::sim::frame_bits(f.frame);
+    }
+  }
+
   dds::DomainLease lease_;  // first: the domain is ours while the bench lives
   dds_domainid_t domain_;
   dds::Participant participant_;
   can::sim::DaemonProcess daemon_;
   can::sim::SimBusControl control_;
-  dds::Entity command_writer_, fault_writer_;
+  bench::CommandSender commands_;
+  dds::Entity fault_writer_;
   dds::Reader<zenith_acu_AcuTelemetry> telemetry_;
-  dds::Reader<zenith_acu_AcuCommandAck> acks_;
   dds::Reader<zenith_acu_AcuStatus> status_;
   dds::Reader<plant::TruthSample> truth_;
   dds::Reader<plant::TruthEvent> events_;
   BenchOptions options_;
   std::string dir_;
   std::unique_ptr<can::sim::SimBus> keeper_;
-  std::unique_ptr<Child> plant_, acu_;
+  std::unique_ptr<ChildProcess> plant_, acu_;
+  bool acu_stopped_ = false;  ///< stop_acu signalled it: it is meant to go
   std::vector<can::TimedFrame> frames_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_log_;
-  std::vector<zenith_acu_AcuCommandAck> ack_log_;
   std::vector<zenith_acu_AcuStatus> status_log_;
   std::vector<plant::TruthSample> truth_log_;
   std::vector<plant::TruthEvent> event_log_;
-  std::uint64_t command_seq_ = 0, fault_seq_ = 0;
+  std::uint64_t fault_seq_ = 0;
 };
 
 }  // namespace zenith::acu_test

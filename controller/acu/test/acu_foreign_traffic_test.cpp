@@ -171,7 +171,7 @@ TEST(AcuSecondMaster, ForeignRpdosLatchAFaultAndTheDrivesStop) {
                      "another node on a drive's RPDO), reaction disable"),
             std::string::npos)
       << log;
-  EXPECT_TRUE(bench.acu().running());
+  EXPECT_FALSE(bench.acu().exited());
 
   // Latched in the cycle after the first frame, named, with the disable reaction.
   const zenith_acu_AcuTelemetry* detected = nullptr;

@@ -4,14 +4,13 @@
 // apart. (Cyclone DDS is C and allocates with malloc on its own threads, not through new.)
 #include <gtest/gtest.h>
 
+#include "bench/run/child_process.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
 #include "controller/acu/acu_loop.hpp"
 #include "controller/acu/fault_events.hpp"
 #include "tools/dds/domain_lease.hpp"
 #include "tools/testing/allocation_counter.hpp"
-
-#include "acu_bench.hpp"
 
 using namespace zenith;
 
@@ -47,7 +46,7 @@ TEST(AcuLoopAllocation, TheLoopAllocatesNothingAfterStartUp) {
   can::sim::SimBusControl control(daemon.socket_path());
   const dds::DomainLease lease;
   const dds_domainid_t domain = lease.id();
-  acu_test::Child plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"});
+  bench::ChildProcess plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"}, "");
 
   ctl::AcuConfig config = ctl::default_acu_config();
   ctl::AcuCore core(config);
@@ -79,7 +78,7 @@ TEST(AcuLoopAllocation, WithOwnFrameEchoesTheTransmitQueueAllocatesNothing) {
   can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
   can::sim::SimBusControl control(daemon.socket_path());
   const dds::DomainLease lease;
-  acu_test::Child plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"});
+  bench::ChildProcess plant(ZENITH_PLANT_PATH, {"--bus", daemon.uri(), "--no-dds", "--quiet"}, "");
 
   ctl::AcuCore core(ctl::default_acu_config());
   ctl::AcuCommandRing commands;
