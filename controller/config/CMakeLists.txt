@@ -1,7 +1,7 @@
 # zenith-acu's configuration: one YAML file onto the master, control, supervision and loop
 # structs (docs/acu-config.md).
 zenith_controller_library(zenith_acu_config
-  SOURCES acu_config.cpp acu_params.cpp canopen_section.cpp config_docs.cpp control_section.cpp yaml_fields.cpp
+  SOURCES acu_config.cpp acu_params.cpp canopen_params.cpp canopen_section.cpp config_docs.cpp control_section.cpp yaml_fields.cpp
   PUBLIC zenith_controller_canopen zenith_controller_control zenith_controller_supervision
   PRIVATE zenith_yaml_reader fmt::fmt)
 

@@ -4,6 +4,7 @@
 
 #include "controller/config/acu_params.hpp"
 #include "controller/config/acu_sections.hpp"
+#include "controller/config/canopen_params.hpp"
 
 namespace zenith::ctl {
 namespace acu_yaml {
@@ -116,6 +117,9 @@ AcuConfig default_acu_config() { return AcuConfig{}; }
 
 std::string validate(const AcuConfig& c) {
   if (const std::string e = canopen::validate(c.canopen); !e.empty()) return "canopen: " + e;
+  if (const std::string e = params::check_canopen_ranges(c.canopen); !e.empty()) {
+    return "canopen: " + e;
+  }
   if (const std::string e = validate(c.control); !e.empty()) return "control: " + e;
   if (const std::string_view e = check(c.supervision); !e.empty()) {
     return fmt::format("supervision: {}", e);

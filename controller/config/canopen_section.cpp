@@ -1,18 +1,16 @@
-// canopen: the master's installation, start-up values, cycle, drive commander and shutdown.
+// canopen: the master's installation, start-up values, cycle, drive commander and shutdown. The
+// keys, units and ranges are the tables of canopen_params.hpp; here are the lists, the choices and
+// the checks across keys.
 #include <fmt/format.h>
 
 #include <array>
 #include <optional>
 
 #include "controller/config/acu_sections.hpp"
+#include "controller/config/canopen_params.hpp"
 
 namespace zenith::ctl::acu_yaml {
 namespace {
-
-constexpr Range kTimeout = Range::above(0.0, kMaxDurationMs);
-constexpr Range kWait = Range::at_least(0.0, kMaxDurationMs);
-constexpr std::int64_t kU16 = 0xFFFF;
-constexpr std::int64_t kU32 = 0xFFFFFFFF;
 
 using Ids = std::array<std::uint8_t, can::kLegCount>;
 using IdLocs = std::array<std::optional<Loc>, can::kLegCount>;
@@ -21,7 +19,8 @@ void read_ids(const YamlReader& r, const Entry& e, Ids& ids, IdLocs& locs) {
   const auto items = r.list(e.value, e.loc);
   if (items.size() != ids.size()) r.expected(e.value, e.loc, "a list of 3 node ids (legs 1..3)");
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    ids[i] = static_cast<std::uint8_t>(r.integer(items[i].value, items[i].loc, 1, 127));
+    ids[i] = static_cast<std::uint8_t>(
+        r.integer(items[i].value, items[i].loc, params::kMinNodeId, params::kMaxNodeId));
     locs[i] = items[i].loc;
   }
 }
@@ -66,16 +65,13 @@ void read_nodes(const Fields& f, const Entry& section, can::NodeMap& nodes) {
 
 void read_encoder(const Fields& f, const Entry& section, can::EncoderScaling& s) {
   const YamlReader& r = f.reader();
-  const auto given = f.read(
-      section,
-      {f.integer("counts_per_rev", s.counts_per_rev, can::kMinEncoderCountsPerRev,
-                 can::kMaxEncoderCountsPerRev),
-       f.integer("zero_offset_counts", s.zero_offset_counts, 0, can::kMaxEncoderCountsPerRev - 1),
-       Fields::custom("range", [&](const Entry& e) {
-         s.range = r.choice(e.value, e.loc, {"plus_minus_pi", "zero_to_two_pi"}) == "plus_minus_pi"
-                       ? can::AngleRange::kPlusMinusPi
-                       : can::AngleRange::kZeroToTwoPi;
-       })});
+  std::vector<Fields::Field> fields = f.params(params::encoder_params(), s);
+  fields.push_back(Fields::custom("range", [&](const Entry& e) {
+    s.range = r.choice(e.value, e.loc, {"plus_minus_pi", "zero_to_two_pi"}) == "plus_minus_pi"
+                  ? can::AngleRange::kPlusMinusPi
+                  : can::AngleRange::kZeroToTwoPi;
+  }));
+  const auto given = f.read(section, fields);
   if (s.zero_offset_counts >= s.counts_per_rev) {
     r.fail(loc_of(given, {"zero_offset_counts", "counts_per_rev"}, section.loc),
            fmt::format("zero_offset_counts ({}) must be below counts_per_rev ({})",
@@ -105,63 +101,31 @@ void read_encoders(const Fields& f, const Entry& section,
 }
 
 void read_sdo(const Fields& f, const Entry& section, canopen::SdoTiming& s) {
-  f.read(section, {f.ms_as_ns("response_timeout_ms", s.response_timeout_ns, kTimeout),
-                   f.integer("retries", s.retries, 0, 10)});
+  f.read(section, f.params(params::sdo_params(), s));
 }
 
 void read_startup(const Fields& f, const Entry& section, canopen::StartupConfig& s) {
-  const YamlReader& r = f.reader();
-  f.read(section, {f.section("sdo", read_sdo, s.sdo),
-                   f.ms_as_ns("boot_timeout_ms", s.boot_timeout_ns, kTimeout),
-                   f.ms_as_ns("operational_timeout_ms", s.operational_timeout_ns, kTimeout),
-                   f.integer("max_boot_ups_per_node", s.max_boot_ups_per_node, 1, 100),
-                   f.integer("heartbeat_producer_ms", s.heartbeat_producer_ms, 1, kU16),
-                   f.integer("heartbeat_timeout_factor", s.heartbeat_timeout_factor, 2, 100),
-                   f.integer("encoder_cyclic_timer_ms", s.encoder_cyclic_timer_ms, 1, kU16),
-                   Fields::custom("encoder_transmission_type",
-                                  [&](const Entry& e) {
-                                    // CiA 301: 241..251 reserved, 252/253 RTR-only (nothing sent
-                                    // here).
-                                    const auto t = r.integer(e.value, e.loc, 1, 255);
-                                    if (t > 240 && t < 254) {
-                                      r.expected(
-                                          e.value, e.loc,
-                                          "1..240 (every n SYNCs) or 254/255 (on the encoder's "
-                                          "timer)");
-                                    }
-                                    s.encoder_transmission_type = static_cast<std::uint8_t>(t);
-                                  }),
-                   f.integer("following_error_window_pu", s.following_error_window_pu, 0, kU32),
-                   f.integer("following_error_timeout_ms", s.following_error_timeout_ms, 0, kU16),
-                   f.integer("rpdo_timeout_ms", s.rpdo_timeout_ms, 1, kU16),
-                   f.integer("mode_display_reads", s.mode_display_reads, 1, 255),
-                   f.ms_as_ns("mode_display_reread_ms", s.mode_display_reread_ns, kWait)});
+  std::vector<Fields::Field> fields = {f.section("sdo", read_sdo, s.sdo)};
+  for (Fields::Field& scalar : f.params(params::startup_params(), s)) {
+    fields.push_back(std::move(scalar));
+  }
+  f.read(section, fields);
 }
 
 void read_cycle(const Fields& f, const Entry& section, canopen::CycleConfig& c) {
-  const YamlReader& r = f.reader();
-  f.read(section,
-         {Fields::custom("sync_counter_overflow",
-                         [&](const Entry& e) {
-                           const auto v = r.integer(e.value, e.loc, 0, 240);
-                           if (v == 1) r.expected(e.value, e.loc, "0 or 2..240");
-                           c.sync_counter_overflow = static_cast<std::uint8_t>(v);
-                         }),
-          f.integer("pdo_missing_limit_cycles", c.pdo_missing_limit_cycles, 0, kMaxCycles)});
+  f.read(section, f.params(params::cycle_params(), c));
+}
+
+void read_drive(const Fields& f, const Entry& section, can::DriveScaling& d) {
+  f.read(section, f.params(params::drive_scaling_params(), d));
 }
 
 void read_drive_commander(const Fields& f, const Entry& section, canopen::DriveCommanderConfig& d) {
-  f.read(section, {f.ms_as_ns("state_timeout_ms", d.state_timeout_ns, kTimeout),
-                   f.ms_as_ns("quick_stop_wait_ms", d.quick_stop_wait_ns, kWait),
-                   f.ms_as_ns("disable_timeout_ms", d.disable_timeout_ns, kTimeout),
-                   f.integer("fault_reset_attempts", d.fault_reset_attempts, 1, 100),
-                   f.integer("max_target_step_pu", d.max_target_step_pu, 0, kU32)});
+  f.read(section, f.params(params::drive_commander_params(), d));
 }
 
 void read_shutdown(const Fields& f, const Entry& section, canopen::ShutdownConfig& s) {
-  f.read(section, {f.integer("standstill_velocity_pu_s", s.standstill_velocity_pu_s, 0, 0x7FFFFFFF),
-                   f.ms_as_ns("standstill_timeout_ms", s.standstill_timeout_ns, kWait),
-                   f.ms_as_ns("disable_timeout_ms", s.disable_timeout_ns, kTimeout)});
+  f.read(section, f.params(params::shutdown_params(), s));
 }
 
 }  // namespace
@@ -171,11 +135,7 @@ void read_canopen(const Fields& f, const Entry& section, canopen::MasterConfig& 
   f.read(section,
          {f.section("nodes", read_nodes, m.can.nodes),
           f.section("encoders", read_encoders, m.can.encoders),
-          Fields::custom("drive",
-                         [&](const Entry& e) {
-                           f.read(e, {f.integer("pu_per_rev", m.can.drive.pu_per_rev, 1,
-                                                can::kMaxDrivePuPerRev)});
-                         }),
+          f.section("drive", read_drive, m.can.drive),
           f.section("startup", read_startup, m.startup), f.section("cycle", read_cycle, m.cycle),
           f.section("drive_commander", read_drive_commander, m.drive),
           f.section("shutdown", read_shutdown, m.shutdown),

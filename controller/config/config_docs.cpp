@@ -8,6 +8,7 @@
 
 #include "controller/config/acu_config.hpp"
 #include "controller/config/acu_params.hpp"
+#include "controller/config/canopen_params.hpp"
 #include "controller/control/control_params.hpp"
 
 namespace zenith::ctl {
@@ -29,11 +30,30 @@ std::string table_rows(const std::vector<params::DocRow>& rows) {
   return out;
 }
 
-// A flat section: every key directly under `name`.
-std::string flat_example(std::string_view name, const std::vector<params::DocRow>& rows) {
+// The rows of section `name` as a YAML block: "gains.kp" goes under "gains:". Rows without a
+// default (a key that is only a heading in the docs) are left out.
+std::string nested_example(std::string_view name, const std::vector<params::DocRow>& rows) {
   std::string out = fmt::format("{}:\n", name);
-  for (const params::DocRow& row : rows)
-    out += fmt::format("  {}: {}\n", row.key, row.default_text);
+  std::vector<std::string> open;  // the sub-mappings being written, outermost first
+  for (const params::DocRow& row : rows) {
+    if (row.default_text.empty()) continue;
+    std::vector<std::string> path;
+    for (std::size_t from = 0;;) {
+      const std::size_t dot = row.key.find('.', from);
+      path.push_back(row.key.substr(from, dot - from));
+      if (dot == std::string::npos) break;
+      from = dot + 1;
+    }
+    std::size_t common = 0;
+    while (common < open.size() && common + 1 < path.size() && open[common] == path[common]) {
+      ++common;
+    }
+    open.resize(common);
+    for (; open.size() + 1 < path.size(); open.push_back(path[open.size()])) {
+      out += fmt::format("{:{}}{}:\n", "", 2 * (open.size() + 1), path[open.size()]);
+    }
+    out += fmt::format("{:{}}{}: {}\n", "", 2 * path.size(), path.back(), row.default_text);
+  }
   return out;
 }
 
@@ -56,27 +76,28 @@ std::string loop_docs_table() {
   return std::string(kHeader) + table_rows(params::loop_rows(default_acu_config().loop));
 }
 
+std::string canopen_docs_table() {
+  return std::string(kHeader) + table_rows(params::canopen_rows(default_acu_config().canopen));
+}
+
+std::string canopen_example_yaml() {
+  return nested_example("canopen", params::canopen_rows(default_acu_config().canopen));
+}
+
 std::string supervision_example_yaml() {
-  return flat_example("supervision", params::supervision_rows(default_acu_config().supervision));
+  return nested_example("supervision", params::supervision_rows(default_acu_config().supervision));
 }
 
 std::string loop_example_yaml() {
-  return flat_example("loop", params::loop_rows(default_acu_config().loop));
+  return nested_example("loop", params::loop_rows(default_acu_config().loop));
 }
 
 std::string control_example_yaml() {
   const AcuConfig defaults = default_acu_config();
-  std::string out = fmt::format("control:\n  mode: {}\n", mode_name(defaults.loop.initial_mode));
-  std::string group;  // the sub-mapping being written ("gains"), empty at the section's level
-  for (const params::DocRow& row : params::control_rows(defaults.control)) {
-    const std::size_t dot = row.key.find('.');
-    const std::string row_group = dot == std::string::npos ? "" : row.key.substr(0, dot);
-    if (row_group != group && !row_group.empty()) out += fmt::format("  {}:\n", row_group);
-    group = row_group;
-    const std::string key = group.empty() ? row.key : row.key.substr(dot + 1);
-    out += fmt::format("{}{}: {}\n", group.empty() ? "  " : "    ", key, row.default_text);
-  }
-  return out;
+  std::vector<params::DocRow> rows = {
+      {"mode", "", std::string(mode_name(defaults.loop.initial_mode)), ""}};
+  for (params::DocRow& row : params::control_rows(defaults.control)) rows.push_back(std::move(row));
+  return nested_example("control", rows);
 }
 
 std::string replace_between(std::string_view text, std::string_view begin, std::string_view end,
@@ -116,7 +137,8 @@ struct Generated {
   std::string (*table)();
   std::string (*example)();
 };
-constexpr std::array<Generated, 3> kGenerated{{
+constexpr std::array<Generated, 4> kGenerated{{
+    {"canopen", canopen_docs_table, canopen_example_yaml},
     {"control", control_docs_table, control_example_yaml},
     {"supervision", supervision_docs_table, supervision_example_yaml},
     {"loop", loop_docs_table, loop_example_yaml},

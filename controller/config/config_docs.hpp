@@ -1,6 +1,6 @@
 // The docs tables (docs/acu-config.md) and the example file (examples/acu.yaml) of the parameter
-// tables (controller/control/control_params.hpp, acu_params.hpp): written by zenith-acu-config-docs
-// and checked by a test, so that neither can drift from the tables.
+// tables (controller/control/control_params.hpp, acu_params.hpp, canopen_params.hpp): written by
+// zenith-acu-config-docs and checked by a test, so that neither can drift from the tables.
 #pragma once
 
 #include <string>
@@ -8,6 +8,9 @@
 
 namespace zenith::ctl {
 
+/// The Markdown table of the canopen: section and its block of the example file.
+std::string canopen_docs_table();
+std::string canopen_example_yaml();
 /// The Markdown table of the control: section, with the defaults of default_acu_config().
 std::string control_docs_table();
 /// The control: section of the example file, every key at its default.

@@ -55,6 +55,17 @@ class Fields {
               out = static_cast<T>(r_.integer(e.value, e.loc, min, max));
             }};
   }
+  /// An integer in `range`, its gap included (Range::with_gap).
+  template <typename T>
+  Field whole(std::string_view key, T& out, Range range) const {
+    return {key, [this, &out, range](const Entry& e) {
+              const std::int64_t v =
+                  r_.integer(e.value, e.loc, static_cast<std::int64_t>(range.min),
+                             static_cast<std::int64_t>(range.max));
+              if (range.in_gap(static_cast<double>(v))) r_.expected(e.value, e.loc, range.gap_text);
+              out = static_cast<T>(v);
+            }};
+  }
   /// A nested mapping, read by `read_section` into `out`.
   template <typename T>
   Field section(std::string_view key, void (*read_section)(const Fields&, const Entry&, T&),
@@ -87,13 +98,11 @@ class Fields {
     } else if constexpr (std::is_same_v<V, std::int64_t>) {
       if (p.unit == Unit::kMsAsNs) return ms_as_ns(p.key, out, p.range);
       if (p.unit == Unit::kSAsNs) return s_as_ns(p.key, out, p.range);
-      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
-                     static_cast<std::int64_t>(p.range.max));
+      return whole(p.key, out, p.range);
     } else if constexpr (std::is_same_v<V, bool>) {
       return flag(p.key, out);
     } else {
-      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
-                     static_cast<std::int64_t>(p.range.max));
+      return whole(p.key, out, p.range);
     }
   }
   std::int64_t scaled_ns(const Entry& e, Range range, double ns_per_unit) const;

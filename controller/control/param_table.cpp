@@ -11,16 +11,21 @@
 namespace zenith::ctl::params {
 
 std::string Range::text() const {
+  if (!gap_text.empty()) return std::string(gap_text);
   if (std::isinf(max)) return fmt::format("{} {}", min_open ? ">" : ">=", min);
   return fmt::format("in {}{}, {}{}", min_open ? '(' : '[', min, max, max_open ? ')' : ']');
 }
 
 std::string_view unit_text(Unit unit) noexcept {
   // In the order of Unit.
-  constexpr std::array<std::string_view, 12> kText = {"",    "m",    "/s", "s", "s²", "°",
-                                                      "°/s", "°/s²", "ms", "s", "",   ""};
+  constexpr std::array<std::string_view, 14> kText = {"",     "m",  "/s", "s", "s²", "°",  "°/s",
+                                                      "°/s²", "ms", "s",  "",  "",   "ms", "pu/s"};
   const auto i = static_cast<std::size_t>(unit);
   return i < kText.size() ? kText[i] : "";
+}
+
+bool is_whole(Unit unit) noexcept {
+  return unit == Unit::kCount || unit == Unit::kWholeMs || unit == Unit::kPuPerS;
 }
 
 double ns_per_unit(Unit unit) noexcept {
@@ -52,11 +57,19 @@ std::string range_problem(std::string_view prefix, std::string_view key, Unit un
   if (unit == Unit::kFlag) return {};
   // Angles are compared in radians with the bounds converted as the reader converts values, so
   // that a bound written in the file passes; durations as the reader checks them.
-  const bool in = is_angle(unit) ? Range{deg_to_rad(range.min), deg_to_rad(range.max),
-                                         range.min_open, range.max_open}
+  const bool in = is_angle(unit) ? Range{deg_to_rad(range.min),
+                                         deg_to_rad(range.max),
+                                         range.min_open,
+                                         range.max_open,
+                                         kInf,
+                                         -kInf,
+                                         {}}
                                        .contains(stored)
                                  : range.contains(to_written(unit, stored));
   if (in) return {};
+  if (!range.gap_text.empty()) {
+    return fmt::format("{}{}: expected {}, got {}", prefix, key, range.text(), stored);
+  }
   return fmt::format("{}{}: expected a number {}, got {}", prefix, key, range.text(),
                      to_written(unit, stored));
 }
@@ -65,7 +78,14 @@ std::string unit_range_text(Unit unit, const Range& range) {
   if (unit == Unit::kFlag) return "`true` \\| `false`";
   const std::string_view u = unit_text(unit);
   std::string text;
-  if (std::isinf(range.max)) {
+  if (range.gap_min <= range.gap_max) {
+    // Whole numbers only: the two pieces either side of the gap.
+    const auto piece = [](double lo, double hi) {
+      return lo == hi ? fmt::format("{}", lo) : fmt::format("{}..{}", lo, hi);
+    };
+    text = fmt::format("{}, {}", piece(range.min, range.gap_min - 1.0),
+                       piece(range.gap_max + 1.0, range.max));
+  } else if (std::isinf(range.max)) {
     text = fmt::format("{} {}", range.min_open ? ">" : "≥", range.min);
   } else if (!range.min_open && !range.max_open) {
     text = fmt::format("{}..{}", range.min, range.max);
@@ -78,7 +98,7 @@ std::string unit_range_text(Unit unit, const Range& range) {
 
 std::string written_text(Unit unit, double stored) {
   if (unit == Unit::kFlag) return stored != 0.0 ? "true" : "false";
-  if (unit == Unit::kCount) return fmt::format("{}", static_cast<std::int64_t>(stored));
+  if (is_whole(unit)) return fmt::format("{}", static_cast<std::int64_t>(stored));
   const double written = to_written(unit, stored);
   for (int digits = 1; digits < 17; ++digits) {
     // Rounded to `digits`, then written as the shortest form of that double ("10", not "1e+01").

@@ -22,23 +22,39 @@ inline constexpr double kMaxDurationS = kMaxDurationMs / 1000.0;
 /// Cap of every count of cycles (2.8 h at 10 ms).
 inline constexpr std::int64_t kMaxCycles = 1'000'000;
 
-/// An interval of accepted numbers, in the unit written in the file.
+/// An interval of accepted numbers, in the unit written in the file, optionally with a hole of
+/// whole numbers (CiA 301's reserved values).
 struct Range {
   double min = -kInf;
   double max = kInf;
   bool min_open = false;
   bool max_open = false;
+  double gap_min = kInf;  ///< gap_min..gap_max (both included) is refused; none by default
+  double gap_max = -kInf;
+  std::string_view gap_text;  ///< what is accepted, said in the file's terms ("0 or 2..240")
 
-  static constexpr Range above(double lo, double hi = kInf) { return {lo, hi, true, false}; }
-  static constexpr Range at_least(double lo, double hi = kInf) { return {lo, hi, false, false}; }
-  static constexpr Range half_open(double lo, double hi) { return {lo, hi, false, true}; }
+  static constexpr Range above(double lo, double hi = kInf) {
+    return {lo, hi, true, false, kInf, -kInf, {}};
+  }
+  static constexpr Range at_least(double lo, double hi = kInf) {
+    return {lo, hi, false, false, kInf, -kInf, {}};
+  }
+  static constexpr Range half_open(double lo, double hi) {
+    return {lo, hi, false, true, kInf, -kInf, {}};
+  }
+  /// lo..hi without gap_lo..gap_hi, `text` saying what is left.
+  static constexpr Range with_gap(double lo, double hi, double gap_lo, double gap_hi,
+                                  std::string_view text) {
+    return {lo, hi, false, false, gap_lo, gap_hi, text};
+  }
 
+  constexpr bool in_gap(double v) const noexcept { return v >= gap_min && v <= gap_max; }
   constexpr bool contains(double v) const noexcept {
     const bool above_min = min_open ? v > min : v >= min;
     const bool below_max = max_open ? v < max : v <= max;
-    return above_min && below_max;
+    return above_min && below_max && !in_gap(v);
   }
-  /// "> 0", ">= 0", "in [0, 1)".
+  /// "> 0", ">= 0", "in [0, 1)"; gap_text when there is a gap.
   std::string text() const;
 };
 
@@ -56,7 +72,12 @@ enum class Unit {
   kSAsNs,        ///< s, stored in whole nanoseconds
   kCount,        ///< a whole number
   kFlag,         ///< true or false
+  kWholeMs,      ///< a whole number of ms, stored as written (a value sent to a node)
+  kPuPerS,       ///< drive position units per second, a whole number
 };
+
+/// Whether values of `unit` are whole numbers.
+bool is_whole(Unit unit) noexcept;
 
 /// The unit as the docs write it ("°/s"), empty for kNone, kCount and kFlag.
 std::string_view unit_text(Unit unit) noexcept;
@@ -74,7 +95,9 @@ struct Param {
   Unit unit;
   Range range;  ///< in the written unit
   std::string_view meaning;
-  std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*, bool S::*> member;
+  std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*, bool S::*,
+               std::uint8_t S::*, std::uint16_t S::*, std::uint32_t S::*>
+      member;
 
   /// The field's value as a double, in the stored unit.
   double stored(const S& s) const {

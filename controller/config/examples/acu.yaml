@@ -2,34 +2,48 @@
 # keep their defaults, so a real file names only what differs. Angles in degrees, times in the
 # unit of their suffix.
 
+# generated from the parameter tables: canopen
 canopen:
-  nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}   # legs 1..3
-  # One mapping for all three encoders, or a list of three (legs 1..3).
-  encoders: {counts_per_rev: 65536, zero_offset_counts: 0, range: plus_minus_pi}
-  drive: {pu_per_rev: 1048576}          # position units per joint revolution
+  nodes:
+    drives: [1, 2, 3]
+    encoders: [0x11, 0x12, 0x13]
+  encoders:
+    counts_per_rev: 65536
+    zero_offset_counts: 0
+    range: plus_minus_pi
+  drive:
+    pu_per_rev: 1048576
   startup:
-    sdo: {response_timeout_ms: 200, retries: 2}
+    sdo:
+      response_timeout_ms: 200
+      retries: 2
     boot_timeout_ms: 2000
     operational_timeout_ms: 1000
     max_boot_ups_per_node: 3
-    heartbeat_producer_ms: 100          # 0x1017 on every node
-    heartbeat_timeout_factor: 3         # the master's consumer timeout: 3 x 100 ms
-    encoder_cyclic_timer_ms: 10         # 0x6200
-    encoder_transmission_type: 254      # 0x1800:02; 1..240: every n SYNCs
-    following_error_window_pu: 8192     # 0x6065
-    following_error_timeout_ms: 50      # 0x6066
-    rpdo_timeout_ms: 100                # 0x1400:05
+    heartbeat_producer_ms: 100
+    heartbeat_timeout_factor: 3
+    encoder_cyclic_timer_ms: 10
+    encoder_transmission_type: 254
+    following_error_window_pu: 8192
+    following_error_timeout_ms: 50
+    rpdo_timeout_ms: 100
     mode_display_reads: 5
     mode_display_reread_ms: 10
-  cycle: {sync_counter_overflow: 240, pdo_missing_limit_cycles: 3}
+  cycle:
+    sync_counter_overflow: 240
+    pdo_missing_limit_cycles: 3
   drive_commander:
     state_timeout_ms: 500
     quick_stop_wait_ms: 2000
     disable_timeout_ms: 1000
     fault_reset_attempts: 3
-    max_target_step_pu: 0               # 0: no limit
-  shutdown: {standstill_velocity_pu_s: 1024, standstill_timeout_ms: 2000, disable_timeout_ms: 1500}
-  node_fault_reaction: quick_stop_drives   # or report_only
+    max_target_step_pu: 0
+  shutdown:
+    standstill_velocity_pu_s: 1024
+    standstill_timeout_ms: 2000
+    disable_timeout_ms: 1500
+  node_fault_reaction: quick_stop_drives
+# end of the generated canopen
 
 # generated from the parameter tables: control
 control:

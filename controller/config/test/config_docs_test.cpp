@@ -92,6 +92,41 @@ TEST(ConfigDocs, OneRangeForTheFileAndForCode) {
             "loop.telemetry_ring_samples: expected a number in [1, 1048576], got 2097152");
 }
 
+TEST(ConfigDocs, CanopenRowsComeFromItsTables) {
+  const std::string table = canopen_docs_table();
+  EXPECT_THAT(table, HasSubstr("| `startup.sdo.retries` | 0..10 | 2 | attempts = retries + 1 |"));
+  EXPECT_THAT(table, HasSubstr("| `startup.heartbeat_producer_ms` | 1..65535 ms | 100 |"));
+  EXPECT_THAT(table, HasSubstr("| `cycle.sync_counter_overflow` | 0, 2..240 | 240 |"));
+  EXPECT_THAT(table, HasSubstr("| `nodes.encoders` | 3 node ids, 1..127 | [0x11, 0x12, 0x13] |"));
+  EXPECT_THAT(canopen_example_yaml(),
+              HasSubstr("  startup:\n    sdo:\n      response_timeout_ms: 200\n      retries: 2\n"
+                        "    boot_timeout_ms: 2000\n"));
+  const AcuConfig c = parse_acu_config_string(canopen_example_yaml(), "example.yaml");
+  EXPECT_EQ(c.canopen.can.nodes.encoder_nodes,
+            default_acu_config().canopen.can.nodes.encoder_nodes);
+  EXPECT_EQ(c.canopen.startup.mode_display_reread_ns,
+            default_acu_config().canopen.startup.mode_display_reread_ns);
+}
+
+// canopen::validate's own checks come first; what they let through is held to the table.
+TEST(ConfigDocs, CanopenRangesHoldForCode) {
+  AcuConfig c = default_acu_config();
+  c.canopen.startup.heartbeat_timeout_factor = 101;
+  EXPECT_EQ(validate(c),
+            "canopen: startup.heartbeat_timeout_factor: expected a number in [2, 100], got 101");
+  c = default_acu_config();
+  c.canopen.startup.encoder_transmission_type = 245;
+  EXPECT_EQ(
+      validate(c),
+      "canopen: startup.encoder_transmission_type: expected 1..240 (every n SYNCs) or 254/255 "
+      "(on the encoder's timer), got 245");
+  c = default_acu_config();
+  c.canopen.drive.fault_reset_attempts = 101;
+  EXPECT_EQ(
+      validate(c),
+      "canopen: drive_commander.fault_reset_attempts: expected a number in [1, 100], got 101");
+}
+
 // The generated example reads back to the defaults exactly, not within a tolerance.
 TEST(ConfigDocs, GeneratedExampleReadsBackExactly) {
   const AcuConfig c = parse_acu_config_string(control_example_yaml(), "example.yaml");
