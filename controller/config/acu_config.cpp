@@ -121,14 +121,7 @@ std::string validate(const AcuConfig& c) {
     return "canopen: " + e;
   }
   if (const std::string e = validate(c.control); !e.empty()) return "control: " + e;
-  if (const std::string_view e = check(c.supervision); !e.empty()) {
-    return fmt::format("supervision: {}", e);
-  }
-  // The tables' ranges, as a file would be held to them.
-  if (const std::string e = params::check_ranges(params::supervision_params(), c.supervision, "");
-      !e.empty()) {
-    return "supervision: " + e;
-  }
+  if (const std::string e = check(c.supervision); !e.empty()) return "supervision: " + e;
   if (std::string e = validate_loop(c.loop, c.control.cycle_ns); !e.empty()) return e;
   return params::check_ranges(params::loop_params(), c.loop, "loop.");
 }

@@ -1,5 +1,5 @@
 // The parameters of the canopen: section of zenith-acu's file, declared once
-// (controller/control/param_table.hpp): the reader, validate(AcuConfig), the docs table and the
+// (tools/config/param_table.hpp): the reader, validate(AcuConfig), the docs table and the
 // example file come from these tables. The keys that are lists or choices (node ids, the encoders'
 // list or mapping, the angle range, the node fault reaction) are read by canopen_section.cpp;
 // their docs rows are here too. Private to zenith_acu_config.
@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "controller/canopen/master_config.hpp"
-#include "controller/control/param_table.hpp"
+#include "tools/config/param_table.hpp"
 
 namespace zenith::ctl::params {
+
+using namespace config::params;  // the table mechanism
 
 /// Node ids of the drives and encoders.
 inline constexpr std::int64_t kMinNodeId = 1;

@@ -10,6 +10,7 @@
 #include "controller/config/acu_params.hpp"
 #include "controller/config/canopen_params.hpp"
 #include "controller/control/control_params.hpp"
+#include "tools/config/param_docs.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -18,17 +19,12 @@ std::string_view mode_name(ControlMode mode) {
   return mode == ControlMode::kJoint ? "joint" : "workspace";
 }
 
-constexpr std::string_view kHeader =
-    "| key | unit / range | default | meaning |\n|---|---|---|---|\n";
-
-std::string table_rows(const std::vector<params::DocRow>& rows) {
-  std::string out;
-  for (const params::DocRow& row : rows) {
-    out += fmt::format("| `{}` | {} | {} | {} |\n", row.key, row.unit_range, row.default_text,
-                       row.meaning);
-  }
-  return out;
-}
+using params::docs_table;
+using params::markdown_begin;
+using params::markdown_end;
+using params::replace_between;
+using params::yaml_begin;
+using params::yaml_end;
 
 // The rows of section `name` as a YAML block: "gains.kp" goes under "gains:". Rows without a
 // default (a key that is only a heading in the docs) are left out.
@@ -61,23 +57,21 @@ std::string nested_example(std::string_view name, const std::vector<params::DocR
 
 std::string control_docs_table() {
   const AcuConfig defaults = default_acu_config();
-  std::string out(kHeader);
-  out += fmt::format("| `mode` | `joint` \\| `workspace` | `{}` | the loop's initial mode |\n",
-                     mode_name(defaults.loop.initial_mode));
-  return out + table_rows(params::control_rows(defaults.control));
+  std::vector<params::DocRow> rows = {{"mode", "`joint` \\| `workspace`",
+                                       fmt::format("`{}`", mode_name(defaults.loop.initial_mode)),
+                                       "the loop's initial mode"}};
+  for (params::DocRow& row : params::control_rows(defaults.control)) rows.push_back(std::move(row));
+  return docs_table(rows);
 }
 
 std::string supervision_docs_table() {
-  return std::string(kHeader) +
-         table_rows(params::supervision_rows(default_acu_config().supervision));
+  return docs_table(params::supervision_rows(default_acu_config().supervision));
 }
 
-std::string loop_docs_table() {
-  return std::string(kHeader) + table_rows(params::loop_rows(default_acu_config().loop));
-}
+std::string loop_docs_table() { return docs_table(params::loop_rows(default_acu_config().loop)); }
 
 std::string canopen_docs_table() {
-  return std::string(kHeader) + table_rows(params::canopen_rows(default_acu_config().canopen));
+  return docs_table(params::canopen_rows(default_acu_config().canopen));
 }
 
 std::string canopen_example_yaml() {
@@ -98,36 +92,6 @@ std::string control_example_yaml() {
       {"mode", "", std::string(mode_name(defaults.loop.initial_mode)), ""}};
   for (params::DocRow& row : params::control_rows(defaults.control)) rows.push_back(std::move(row));
   return nested_example("control", rows);
-}
-
-std::string replace_between(std::string_view text, std::string_view begin, std::string_view end,
-                            std::string_view content) {
-  const auto line_at = [&](std::string_view marker, std::size_t from) {
-    std::size_t at = from;
-    while ((at = text.find(marker, at)) != std::string_view::npos) {
-      const bool starts = at == 0 || text[at - 1] == '\n';
-      const std::size_t after = at + marker.size();
-      if (starts && (after == text.size() || text[after] == '\n')) return at;
-      at = after;
-    }
-    throw std::runtime_error(fmt::format("no line {:?}", marker));
-  };
-  const std::size_t b = line_at(begin, 0) + begin.size() + 1;
-  const std::size_t e = line_at(end, b);
-  return fmt::format("{}{}{}", text.substr(0, b), content, text.substr(e));
-}
-
-std::string markdown_begin(std::string_view name) {
-  return fmt::format("<!-- generated from the parameter tables: {} -->", name);
-}
-std::string markdown_end(std::string_view name) {
-  return fmt::format("<!-- end of the generated {} -->", name);
-}
-std::string yaml_begin(std::string_view name) {
-  return fmt::format("# generated from the parameter tables: {}", name);
-}
-std::string yaml_end(std::string_view name) {
-  return fmt::format("# end of the generated {}", name);
 }
 
 namespace {

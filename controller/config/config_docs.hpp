@@ -21,17 +21,6 @@ std::string supervision_example_yaml();
 std::string loop_docs_table();
 std::string loop_example_yaml();
 
-/// `text` with the lines between the line `begin` and the line `end` replaced by `content`.
-/// Throws std::runtime_error when a marker is missing.
-std::string replace_between(std::string_view text, std::string_view begin, std::string_view end,
-                            std::string_view content);
-
-/// The markers around the generated part named `name` in Markdown and in YAML.
-std::string markdown_begin(std::string_view name);
-std::string markdown_end(std::string_view name);
-std::string yaml_begin(std::string_view name);
-std::string yaml_end(std::string_view name);
-
 /// The docs page and the example file as the tables give them.
 std::string generated_docs(std::string_view docs_text);
 std::string generated_example(std::string_view example_text);

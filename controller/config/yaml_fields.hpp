@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include "controller/control/param_table.hpp"
+#include "tools/config/param_table.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl::acu_yaml {
@@ -23,11 +23,11 @@ using config::Loc;
 using config::YamlReader;
 using Entry = YamlReader::Entry;
 
-using params::kInf;
-using params::kMaxCycles;
-using params::kMaxDurationMs;
-using params::kMaxDurationS;
-using params::Range;
+using config::params::kInf;
+using config::params::kMaxCycles;
+using config::params::kMaxDurationMs;
+using config::params::kMaxDurationS;
+using config::params::Range;
 
 /// Reads the fields of one YAML mapping into a configuration.
 class Fields {
@@ -73,11 +73,11 @@ class Fields {
     return {key, [this, read_section, &out](const Entry& e) { read_section(*this, e, out); }};
   }
   static Field custom(std::string_view key, Read read) { return {key, std::move(read)}; }
-  /// The fields of a parameter table (controller/control/param_table.hpp), read into `out`.
+  /// The fields of a parameter table (tools/config/param_table.hpp), read into `out`.
   template <class S>
-  std::vector<Field> params(std::span<const params::Param<S>> table, S& out) const {
+  std::vector<Field> params(std::span<const config::params::Param<S>> table, S& out) const {
     std::vector<Field> fields;
-    for (const params::Param<S>& p : table) {
+    for (const config::params::Param<S>& p : table) {
       fields.push_back(std::visit([&](auto m) { return param(p, out.*m); }, p.member));
     }
     return fields;
@@ -89,8 +89,8 @@ class Fields {
 
  private:
   template <class S, class V>
-  Field param(const params::Param<S>& p, V& out) const {
-    using params::Unit;
+  Field param(const config::params::Param<S>& p, V& out) const {
+    using config::params::Unit;
     if constexpr (std::is_same_v<V, double>) {
       const bool angle =
           p.unit == Unit::kDegree || p.unit == Unit::kDegreePerS || p.unit == Unit::kDegreePerS2;

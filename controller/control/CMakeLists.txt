@@ -9,7 +9,6 @@ zenith_controller_library(zenith_controller_control MUTATION_POINTS
     control_params.cpp
     control_law.cpp
     joint_target_limiter.cpp
-    param_table.cpp
     program_track.cpp
     reference_sample.cpp
     simple_mount_model.cpp
@@ -17,7 +16,7 @@ zenith_controller_library(zenith_controller_control MUTATION_POINTS
     slew_profile.cpp
     tangent_pi.cpp
     trajectory.cpp
-  PUBLIC zenith_controller_kinematics Eigen3::Eigen
+  PUBLIC zenith_controller_kinematics zenith_param_table Eigen3::Eigen
   PRIVATE fmt::fmt)
 
 # The control law closed around the simple model, and satellite passes: tests, tuning, benchmark.

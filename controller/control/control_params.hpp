@@ -6,9 +6,11 @@
 #include <span>
 
 #include "controller/control/control_config.hpp"
-#include "controller/control/param_table.hpp"
+#include "tools/config/param_table.hpp"
 
 namespace zenith::ctl::params {
+
+using namespace config::params;  // the table mechanism
 
 std::span<const Param<MountGeometry>> geometry_params();
 std::span<const Param<MountAlignment>> alignment_params();

@@ -1,6 +1,8 @@
 # The ACU's safety supervision: faults, latching, reactions and fault reset. Pure logic, no I/O;
 # step() and fault_reset() never allocate or throw.
-zenith_controller_library(zenith_controller_supervision MUTATION_POINTS SOURCES supervisor.cpp)
+zenith_controller_library(zenith_controller_supervision MUTATION_POINTS
+  SOURCES supervision_params.cpp supervisor.cpp
+  PUBLIC zenith_param_table)
 
 zenith_add_test(zenith_controller_supervision_test
   SOURCES test/supervisor_test.cpp

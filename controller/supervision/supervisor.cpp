@@ -1,5 +1,7 @@
 #include "controller/supervision/supervisor.hpp"
 
+#include "controller/supervision/supervision_params.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -90,17 +92,8 @@ FaultNames fault_names(std::uint32_t mask) noexcept {
   return out;
 }
 
-std::string_view check(const SupervisionConfig& c) noexcept {
-  if (c.encoder_missing_hold_cycles < 1) return "encoder_missing_hold_cycles must be >= 1";
-  if (c.encoder_missing_quick_stop_cycles < 0) return "encoder_missing_quick_stop_cycles < 0";
-  if (!(c.beta_alpha_threshold_rad > 0.0) || !std::isfinite(c.beta_alpha_threshold_rad))
-    return "beta_alpha_threshold_rad must be finite and > 0";
-  if (c.beta_alpha_debounce_cycles < 1) return "beta_alpha_debounce_cycles must be >= 1";
-  if (!(c.following_error_threshold_rad > 0.0) || !std::isfinite(c.following_error_threshold_rad))
-    return "following_error_threshold_rad must be finite and > 0";
-  if (c.following_error_debounce_cycles < 1) return "following_error_debounce_cycles must be >= 1";
-  if (c.command_limited_cycles < 0) return "command_limited_cycles must be >= 0";
-  return {};
+std::string check(const SupervisionConfig& c) {
+  return params::check_ranges(params::supervision_params(), c, "");
 }
 
 Supervisor::Supervisor(const SupervisionConfig& config) : config_(config) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace zenith::ctl {
@@ -48,8 +49,9 @@ struct SupervisionConfig {
   int command_limited_cycles = 100;  ///< K: fault when held for more than K consecutive cycles
 };
 
-/// Empty when the configuration is usable, otherwise what is wrong with it.
-std::string_view check(const SupervisionConfig& config) noexcept;
+/// Empty when every field is in its range (supervision_params.hpp, the ranges a file is held
+/// to), otherwise the first that is not ("beta_alpha_threshold_deg: expected a number ...").
+std::string check(const SupervisionConfig& config);
 
 /// One cycle's view of the ACU, all plain values.
 struct SupervisionInputs {

@@ -1,14 +1,13 @@
-#include "controller/control/param_table.hpp"
+#include "tools/config/param_table.hpp"
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
-#include "controller/kinematics/conventions.hpp"
-
-namespace zenith::ctl::params {
+namespace zenith::config::params {
 
 std::string Range::text() const {
   if (!gap_text.empty()) return std::string(gap_text);
@@ -35,6 +34,11 @@ double ns_per_unit(Unit unit) noexcept {
 }
 
 namespace {
+// As controller/kinematics/conventions.hpp converts, so that a value read here is bit for bit the
+// one the controller computes.
+constexpr double deg_to_rad(double deg) noexcept { return deg * (std::numbers::pi / 180.0); }
+constexpr double rad_to_deg(double rad) noexcept { return rad * (180.0 / std::numbers::pi); }
+
 bool is_angle(Unit unit) noexcept {
   return unit == Unit::kDegree || unit == Unit::kDegreePerS || unit == Unit::kDegreePerS2;
 }
@@ -74,9 +78,9 @@ std::string range_problem(std::string_view prefix, std::string_view key, Unit un
                      to_written(unit, stored));
 }
 
-std::string unit_range_text(Unit unit, const Range& range) {
+std::string unit_range_text(Unit unit, const Range& range, std::string_view label) {
   if (unit == Unit::kFlag) return "`true` \\| `false`";
-  const std::string_view u = unit_text(unit);
+  const std::string_view u = label.empty() ? unit_text(unit) : label;
   std::string text;
   if (range.gap_min <= range.gap_max) {
     // Whole numbers only: the two pieces either side of the gap.
@@ -108,4 +112,4 @@ std::string written_text(Unit unit, double stored) {
   return fmt::format("{}", written);
 }
 
-}  // namespace zenith::ctl::params
+}  // namespace zenith::config::params

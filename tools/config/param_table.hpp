@@ -1,8 +1,9 @@
 // A configuration parameter declared once: its key in the YAML file, the unit it is written in,
-// the range it must lie in, a one-line meaning and the struct field it sets. The file reader
-// (controller/config), the range checks of validate(), the docs table (docs/acu-config.md) and
-// the example file (controller/config/examples/acu.yaml) all come from such tables, as the CAN
-// frames come from can_frames/frames/frame_table.hpp.
+// the range it must lie in, a one-line meaning and the struct field it sets. The file readers, the
+// range checks of the validate() functions, the docs tables (docs/acu-config.md, docs/plant.md)
+// and the example file (controller/config/examples/acu.yaml) all come from such tables, as the
+// CAN frames come from can_frames/frames/frame_table.hpp. Used by the controller and the plant,
+// so it depends on neither.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-namespace zenith::ctl::params {
+namespace zenith::config::params {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Cap of every duration: a typo in the unit must not pass as a plausible value (or overflow).
@@ -98,6 +99,9 @@ struct Param {
   std::variant<double S::*, std::int64_t S::*, std::size_t S::*, int S::*, bool S::*,
                std::uint8_t S::*, std::uint16_t S::*, std::uint32_t S::*>
       member;
+  /// The unit as the docs write it where `unit` names none (the plant's SI units, stored as
+  /// written).
+  std::string_view label = {};
 
   /// The field's value as a double, in the stored unit.
   double stored(const S& s) const {
@@ -131,8 +135,9 @@ struct DocRow {
   std::string_view meaning;
 };
 
-/// "0..10 °", "> 0 m", "[0, 1)": the range in the docs' form with the unit.
-std::string unit_range_text(Unit unit, const Range& range);
+/// "0..10 °", "> 0 m", "[0, 1)": the range in the docs' form with the unit (`label` where the
+/// unit names none).
+std::string unit_range_text(Unit unit, const Range& range, std::string_view label = {});
 /// The shortest decimal that the reader turns back into `stored` exactly.
 std::string written_text(Unit unit, double stored);
 
@@ -140,9 +145,10 @@ template <class S>
 void append_rows(std::vector<DocRow>& rows, std::span<const Param<S>> table, const S& s,
                  std::string_view prefix) {
   for (const Param<S>& p : table) {
-    rows.push_back({std::string(prefix) + std::string(p.key), unit_range_text(p.unit, p.range),
-                    written_text(p.unit, p.stored(s)), p.meaning});
+    rows.push_back({std::string(prefix) + std::string(p.key),
+                    unit_range_text(p.unit, p.range, p.label), written_text(p.unit, p.stored(s)),
+                    p.meaning});
   }
 }
 
-}  // namespace zenith::ctl::params
+}  // namespace zenith::config::params

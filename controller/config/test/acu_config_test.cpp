@@ -477,7 +477,8 @@ TEST(AcuConfigValidate, PrefixesEachSection) {
   EXPECT_EQ(validate(c), "control: joints.max_rate_deg_s: expected a number in (0, 360], got 0");
   c = default_acu_config();
   c.supervision.encoder_missing_hold_cycles = 0;
-  EXPECT_EQ(validate(c), "supervision: encoder_missing_hold_cycles must be >= 1");
+  EXPECT_EQ(validate(c),
+            "supervision: encoder_missing_hold_cycles: expected a number in [1, 1000000], got 0");
 }
 
 TEST(AcuConfigValidate, LoopChecks) {

@@ -5,25 +5,22 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "controller/config/acu_config.hpp"
+#include "tools/config/param_docs.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl {
 namespace {
 
-using ::testing::HasSubstr;
+using config::params::markdown_begin;
+using config::params::markdown_end;
+using config::params::replace_between;
 
-std::string read(const char* path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ::testing::HasSubstr;
 
 // The first line where `actual` differs from `wanted`, or empty.
 std::string first_difference(const std::string& wanted, const std::string& actual) {
@@ -43,14 +40,14 @@ std::string first_difference(const std::string& wanted, const std::string& actua
 }
 
 TEST(ConfigDocs, DocsTableIsTheTables) {
-  const std::string docs = read(ZENITH_ACU_DOCS);
+  const std::string docs = config::params::read_text(ZENITH_ACU_DOCS);
   ASSERT_FALSE(docs.empty());
   EXPECT_EQ(first_difference(generated_docs(docs), docs), "")
       << "docs/acu-config.md differs from the parameter tables: run zenith-acu-config-docs";
 }
 
 TEST(ConfigDocs, ExampleIsTheTables) {
-  const std::string example = read(ZENITH_ACU_EXAMPLE);
+  const std::string example = config::params::read_text(ZENITH_ACU_EXAMPLE);
   ASSERT_FALSE(example.empty());
   EXPECT_EQ(first_difference(generated_example(example), example), "")
       << "examples/acu.yaml differs from the parameter tables: run zenith-acu-config-docs";

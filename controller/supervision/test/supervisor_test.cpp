@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "tools/testing/allocation_counter.hpp"
@@ -231,6 +232,18 @@ TEST(Supervisor, BadConfigThrows) {
   config = {};
   config.beta_alpha_threshold_rad = std::nan("");
   EXPECT_FALSE(check(config).empty());
+}
+
+// The ranges are those a file is held to (supervision_params.cpp), not weaker ones.
+TEST(Supervisor, ConfigRangesAreTheFilesRanges) {
+  SupervisionConfig config;
+  config.beta_alpha_threshold_rad = 200.0 * (std::numbers::pi / 180.0);
+  EXPECT_EQ(check(config), "beta_alpha_threshold_deg: expected a number in (0, 180], got 200");
+  config = {};
+  config.command_limited_cycles = 2'000'000;
+  EXPECT_EQ(check(config),
+            "command_limited_cycles: expected a number in [0, 1000000], got 2000000");
+  EXPECT_THROW(Supervisor{config}, std::invalid_argument);
 }
 
 TEST(Supervisor, CycleAndResetNeitherAllocateNorThrow) {
