@@ -20,11 +20,18 @@ add_library(zenith_plant_physics
   plant_physics.cpp
   plant_profiles.cpp
   plant_model.cpp
-  plant_config.cpp)
+  plant_param_tables.cpp
+  plant_config.cpp
+  plant_config_docs.cpp)
 target_include_directories(zenith_plant_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_physics
-  PUBLIC zenith_plant_kinematics zenith_plant_sensors Eigen3::Eigen yaml-cpp
+  PUBLIC zenith_plant_kinematics zenith_plant_sensors zenith_param_table Eigen3::Eigen yaml-cpp
   PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
+
+# Writes docs/plant.md's parameter tables from the plant's parameter tables.
+add_executable(zenith-plant-config-docs plant_config_docs_main.cpp)
+target_link_libraries(zenith-plant-config-docs PRIVATE zenith_plant_physics zenith_param_table
+                      fmt::fmt zenith_warnings)
 
 zenith_add_test(zenith_plant_physics_test
   SOURCES
@@ -34,12 +41,20 @@ zenith_add_test(zenith_plant_physics_test
     test/wind_model_test.cpp
     test/plant_physics_test.cpp
     test/plant_config_test.cpp
+    test/plant_config_docs_test.cpp
     test/site_config_test.cpp
     test/site_draw_test.cpp
     test/ideal_mount_test.cpp
     test/mount_error_model_test.cpp
   LIBS zenith_plant_physics zenith_allocation_counter
   LABELS unit)
+if(TARGET zenith_plant_physics_test)
+  target_compile_definitions(zenith_plant_physics_test PRIVATE
+    ZENITH_PLANT_DOCS="${PROJECT_SOURCE_DIR}/docs/plant.md")
+  add_test(NAME plant_config_docs_check
+           COMMAND zenith-plant-config-docs --check ${PROJECT_SOURCE_DIR}/docs/plant.md)
+  set_tests_properties(plant_config_docs_check PROPERTIES LABELS unit)
+endif()
 
 zenith_add_benchmark(zenith_plant_physics_bench
   SOURCES bench/plant_physics_bench.cpp

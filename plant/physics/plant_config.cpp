@@ -2,6 +2,7 @@
 // file:line:field messages (see the header).
 #include "plant/physics/plant_config.hpp"
 
+#include "plant/physics/plant_param_tables.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 #include <fmt/format.h>
@@ -10,9 +11,12 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace zenith::plant {
@@ -30,15 +34,6 @@ struct Field {
 
 template <class T>
 Field<T> num(std::string_view key, double T::*member, double lo, double hi) {
-  return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
-            t.*member = r.number_within(n, l, lo, hi);
-          }};
-}
-
-// A number that may be absent (std::nullopt unless given).
-template <class T>
-Field<T> optional_num(std::string_view key, std::optional<double> T::*member, double lo,
-                      double hi) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
             t.*member = r.number_within(n, l, lo, hi);
           }};
@@ -76,8 +71,8 @@ Field<T> draw(std::string_view key, ToleranceDraw T::*member) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
             ToleranceDraw d = t.*member;
             for (const auto& e : r.mapping(n, l, {"min_fraction", "max_fraction"})) {
-              (e.key == "min_fraction" ? d.min_fraction : d.max_fraction) =
-                  r.number_within(e.value, e.loc, 0.0, 10.0);
+              (e.key == "min_fraction" ? d.min_fraction : d.max_fraction) = r.number_within(
+                  e.value, e.loc, params::kDrawFraction.min, params::kDrawFraction.max);
             }
             if (d.min_fraction > d.max_fraction) {
               r.fail(l, fmt::format("expected min_fraction <= max_fraction, got {} > {}",
@@ -92,6 +87,43 @@ Field<T> flag(std::string_view key, bool T::*member) {
   return {key, [=](const Reader& r, const YAML::Node& n, const Loc& l, T& t) {
             t.*member = r.boolean(n, l);
           }};
+}
+
+// The fields of a parameter table (plant_param_tables.hpp), each read within its range.
+template <class T>
+std::vector<Field<T>> from_table(std::span<const params::Param<T>> table) {
+  std::vector<Field<T>> fields;
+  for (const params::Param<T>& p : table) {
+    std::visit(
+        [&](auto member) {
+          using V = std::remove_reference_t<decltype(std::declval<T&>().*member)>;
+          if constexpr (std::is_same_v<V, double>) {
+            fields.push_back(num(p.key, member, p.range.min, p.range.max));
+          } else if constexpr (std::is_same_v<V, bool>) {
+            fields.push_back(flag(p.key, member));
+          } else {
+            fields.push_back(integer<T, V>(p.key, member, static_cast<V>(p.range.min),
+                                           static_cast<V>(p.range.max)));
+          }
+        },
+        p.member);
+  }
+  return fields;
+}
+
+// `fields` with `more` inserted before the field `before` (the file's order of keys).
+template <class T>
+std::vector<Field<T>> with(std::vector<Field<T>> fields, std::string_view before,
+                           std::vector<Field<T>> more) {
+  auto at = fields.begin();
+  while (at != fields.end() && at->key != before) ++at;
+  fields.insert(at, more.begin(), more.end());
+  return fields;
+}
+
+template <class T, class V, int N>
+Field<T> list(const params::ListParam& p, V T::*member) {
+  return list<T, V, N>(p.key, member, p.range.min, p.range.max);
 }
 
 template <class T>
@@ -116,228 +148,139 @@ Field<T> section(std::string_view key, S T::*member, const std::vector<Field<S>>
           }};
 }
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kBig = 1e12;
-
 const std::vector<Field<DriveParams>>& drive_fields() {
   using D = DriveParams;
-  static const std::vector<Field<D>> fields = {
-      num("gear_ratio", &D::gear_ratio, 1.0, 10000.0),
-      num("motor_inertia_kg_m2", &D::motor_inertia_kg_m2, 1e-9, 1.0),
-      num("joint_inertia_kg_m2", &D::joint_inertia_kg_m2, 0.0, 1e4),
-      num("motor_viscous_Nm_s_rad", &D::motor_viscous_Nm_s_rad, 0.0, 1.0),
-      num("motor_coulomb_Nm", &D::motor_coulomb_Nm, 0.0, 100.0),
-      num("joint_viscous_Nm_s_rad", &D::joint_viscous_Nm_s_rad, 0.0, 1e4),
-      num("joint_coulomb_Nm", &D::joint_coulomb_Nm, 0.0, 1e4),
-      num("backlash_arcmin", &D::backlash_arcmin, 0.0, 120.0),
-      num("stiffness_Nm_rad", &D::stiffness_Nm_rad, 0.0, 1e9),
-      num("damping_Nm_s_rad", &D::damping_Nm_s_rad, 0.0, 1e6),
-      list<D, std::array<double, 2>, 2>("transmission_error_arcsec", &D::transmission_error_arcsec,
-                                        0.0, 3600.0),
-      list<D, std::array<double, 2>, 2>("transmission_error_phase_rad",
-                                        &D::transmission_error_phase_rad, -10.0, 10.0),
-      num("max_motor_speed_rad_s", &D::max_motor_speed_rad_s, 1e-3, 1e4),
-      num("max_acceleration_rad_s2", &D::max_acceleration_rad_s2, 1e-3, 1e5),
-      num("max_motor_torque_Nm", &D::max_motor_torque_Nm, 1e-4, 1e4),
-      num("quick_stop_decel_rad_s2", &D::quick_stop_decel_rad_s2, 1e-3, 1e5),
-      num("min_joint_rad", &D::min_joint_rad, -3.2, 3.2),
-      num("max_joint_rad", &D::max_joint_rad, -3.2, 3.2),
-      num("stop_stiffness_Nm_rad", &D::stop_stiffness_Nm_rad, 1.0, 1e10),
-      num("stop_damping_Nm_s_rad", &D::stop_damping_Nm_s_rad, 0.0, 1e8),
-      num("brake_torque_Nm", &D::brake_torque_Nm, 0.0, 1e4),
-      num("position_bandwidth_hz", &D::position_bandwidth_hz, 0.01, 1000.0),
-      num("velocity_bandwidth_hz", &D::velocity_bandwidth_hz, 0.02, 5000.0),
-      num("velocity_integral_ratio", &D::velocity_integral_ratio, 0.0, 1.0),
-      num("velocity_filter_hz", &D::velocity_filter_hz, 1.0, 1e5),
-      num("velocity_feedforward", &D::velocity_feedforward, 0.0, 1.5),
-      num("torque_feedforward", &D::torque_feedforward, 0.0, 1.5),
-      integer<D, std::int64_t>("nominal_sync_period_ns", &D::nominal_sync_period_ns, 1000,
-                               10'000'000'000),
-      num("standstill_velocity_rad_s", &D::standstill_velocity_rad_s, 1e-9, 100.0),
-      integer<D, std::int64_t>("standstill_window_ns", &D::standstill_window_ns, 0, 10'000'000'000),
-  };
+  static const std::vector<Field<D>> fields =
+      with(from_table(params::drive_params()), "max_motor_speed_rad_s",
+           {list<D, std::array<double, 2>, 2>(params::kTransmissionErrorArcsec,
+                                              &D::transmission_error_arcsec),
+            list<D, std::array<double, 2>, 2>(params::kTransmissionErrorPhase,
+                                              &D::transmission_error_phase_rad)});
   return fields;
 }
 
 const std::vector<Field<UpperEncoderParams>>& upper_encoder_fields() {
-  using U = UpperEncoderParams;
-  static const std::vector<Field<U>> fields = {
-      integer<U, int>("resolution_bits", &U::resolution_bits, 12, 19),
-      num("zero_offset_rad", &U::zero_offset_rad, -7.0, 7.0),
-      num("noise_sigma_rad", &U::noise_sigma_rad, 0.0, 0.1),
-      num("eccentricity_rad", &U::eccentricity_rad, 0.0, 0.1),
-      num("eccentricity_phase_rad", &U::eccentricity_phase_rad, -10.0, 10.0),
-      num("second_harmonic_rad", &U::second_harmonic_rad, 0.0, 0.1),
-      num("second_harmonic_phase_rad", &U::second_harmonic_phase_rad, -10.0, 10.0),
-      num("mounting_offset_m", &U::mounting_offset_m, 0.0, 1e-3),
-      num("mounting_offset_phase_rad", &U::mounting_offset_phase_rad, -10.0, 10.0),
-      num("mounting_tilt_rad", &U::mounting_tilt_rad, 0.0, 0.1),
-      num("mounting_tilt_phase_rad", &U::mounting_tilt_phase_rad, -10.0, 10.0),
-      num("coupling_radius_m", &U::coupling_radius_m, 1e-3, 1.0),
-      integer<U, std::int64_t>("latency_ns", &U::latency_ns, 0, 1'000'000'000),
-      integer<U, std::int64_t>("latency_jitter_ns", &U::latency_jitter_ns, 0, 1'000'000'000),
-      num("clock_drift_ppm", &U::clock_drift_ppm, -10000.0, 10000.0),
-  };
+  static const auto fields = from_table(params::upper_encoder_params());
   return fields;
 }
 
 const std::vector<Field<MotorEncoderParams>>& motor_encoder_fields() {
-  using M = MotorEncoderParams;
-  static const std::vector<Field<M>> fields = {
-      integer<M, std::uint32_t>("counts_per_rev", &M::counts_per_rev, 4, 1u << 30),
-      num("zero_offset_motor_rad", &M::zero_offset_motor_rad, -1e6, 1e6),
-  };
+  static const auto fields = from_table(params::motor_encoder_params());
   return fields;
 }
 
 const std::vector<Field<GeometryTolerances>>& tolerance_fields() {
-  using G = GeometryTolerances;
-  static const std::vector<Field<G>> fields = {
-      num("hinge_position_m", &G::hinge_position_m, 0.0, 0.01),
-      num("hinge_radius_m", &G::hinge_radius_m, 0.0, 0.01),
-      num("axis_tilt_rad", &G::axis_tilt_rad, 0.0, 0.05),
-      num("link_length_m", &G::link_length_m, 0.0, 0.01),
-      num("boresight_offset_rad", &G::boresight_offset_rad, 0.0, 0.1),
-  };
+  static const auto fields = from_table(params::tolerance_params());
   return fields;
 }
 
 const std::vector<Field<JointClearanceParams>>& clearance_fields() {
   using C = JointClearanceParams;
-  static const std::vector<Field<C>> fields = {
-      list<C, std::array<double, 3>, 3>("radial_m", &C::radial_m, 0.0, 1e-3),
-      num("tolerance_m", &C::tolerance_m, 0.0, 1e-3),
-      draw("draw", &C::draw),
-      num("contact_force_N", &C::contact_force_N, 1e-3, 1e3),
-  };
+  static const std::vector<Field<C>> fields =
+      with(with(from_table(params::clearance_params()), "tolerance_m",
+                {list<C, std::array<double, 3>, 3>(params::kClearanceRadial, &C::radial_m)}),
+           "contact_force_N", {draw("draw", &C::draw)});
   return fields;
 }
 
 const std::vector<Field<ComplianceParams>>& compliance_fields() {
-  using C = ComplianceParams;
-  static const std::vector<Field<C>> fields = {
-      num("link_bending_m_per_N", &C::link_bending_m_per_N, 0.0, 1e-3),
-      num("link_axial_m_per_N", &C::link_axial_m_per_N, 0.0, 1e-3),
-      num("reflector_rad_per_Nm", &C::reflector_rad_per_Nm, 0.0, 1e-2),
-  };
+  static const auto fields = from_table(params::compliance_params());
   return fields;
 }
 
 const std::vector<Field<PhysicsParams>>& physics_fields() {
   using P = PhysicsParams;
-  static const std::vector<Field<P>> fields = {
-      integer<P, std::uint64_t>("seed", &P::seed, 0, std::numeric_limits<std::uint64_t>::max()),
-      integer<P, std::int64_t>("step_ns", &P::step_ns, 1000, 100'000'000),
-      integer<P, int>("substeps", &P::substeps, 1, 64),
-      integer<P, int>("kinematics_every_steps", &P::kinematics_every_steps, 1, 1000),
-      num("linearisation_limit_rad", &P::linearisation_limit_rad, 1e-9, 0.1),
-      num("initial_joint_rad", &P::initial_joint_rad, -3.1, 3.1),
-      {"geometry_tolerance",
-       [](const Reader& r, const YAML::Node& n, const Loc& l, P& p) {
-         const auto& tolerances = tolerance_fields();
-         for (const auto& e : r.mapping(n, l, keys_of(tolerances))) {
-           for (const auto& f : tolerances) {
-             if (f.key == e.key) f.read(r, e.value, e.loc, p.geometry_tolerance);
-           }
-         }
-       }},
-      draw("geometry_draw", &P::geometry_draw),
-      section("joint_clearance", &P::joint_clearance, &clearance_fields),
-      section("compliance", &P::compliance, &compliance_fields),
-  };
-  return fields;
+  static const std::vector<Field<P>> fields = with(
+      from_table(params::physics_params()), "step_ns",
+      {integer<P, std::uint64_t>("seed", &P::seed, 0, std::numeric_limits<std::uint64_t>::max())});
+  static const std::vector<Field<P>> all = [] {
+    std::vector<Field<P>> out = fields;
+    out.push_back(section("geometry_tolerance", &P::geometry_tolerance, &tolerance_fields));
+    out.push_back(draw("geometry_draw", &P::geometry_draw));
+    out.push_back(section("joint_clearance", &P::joint_clearance, &clearance_fields));
+    out.push_back(section("compliance", &P::compliance, &compliance_fields));
+    return out;
+  }();
+  return all;
 }
 
 const std::vector<Field<PayloadParams>>& payload_fields() {
   using P = PayloadParams;
-  static const std::vector<Field<P>> fields = {
-      num("mass_kg", &P::mass_kg, 0.0, 1e4),
-      list<P, Eigen::Vector3d, 3>("com_upper_m", &P::com_upper_m, -10.0, 10.0),
-      list<P, Eigen::Vector3d, 3>("inertia_com_kg_m2", &P::inertia_com_kg_m2, 0.0, 1e4),
-      num("gravity_m_s2", &P::gravity_m_s2, 0.0, 100.0),
-  };
+  static const std::vector<Field<P>> fields =
+      with(from_table(params::payload_params()), "gravity_m_s2",
+           {list<P, Eigen::Vector3d, 3>(params::kComUpper, &P::com_upper_m),
+            list<P, Eigen::Vector3d, 3>(params::kInertiaCom, &P::inertia_com_kg_m2)});
   return fields;
 }
 
 const std::vector<Field<WindParams>>& wind_fields() {
   using W = WindParams;
-  static const std::vector<Field<W>> fields = {
-      num("mean_speed_m_s", &W::mean_speed_m_s, 0.0, 60.0),
-      num("direction_rad", &W::direction_rad, -10.0, 10.0),
-      num("surface_drag_coefficient", &W::surface_drag_coefficient, 0.0, 0.1),
-      num("length_scale_m", &W::length_scale_m, 1.0, 1e5),
-      num("air_density_kg_m3", &W::air_density_kg_m3, 0.0, 10.0),
-      num("force_coefficient", &W::force_coefficient, 0.0, 10.0),
-      num("area_m2", &W::area_m2, 0.0, 1000.0),
-      list<W, Eigen::Vector3d, 3>("centre_of_pressure_upper_m", &W::centre_of_pressure_upper_m,
-                                  -10.0, 10.0),
-  };
+  static const std::vector<Field<W>> fields = [] {
+    std::vector<Field<W>> out = from_table(params::wind_params());
+    out.push_back(
+        list<W, Eigen::Vector3d, 3>(params::kCentreOfPressure, &W::centre_of_pressure_upper_m));
+    return out;
+  }();
   return fields;
 }
 
 const std::vector<Field<ThermalPoint>>& thermal_point_fields() {
-  using T = ThermalPoint;
-  const ThermalLimits& l = kThermalLimits;
-  static const std::vector<Field<T>> fields = {
-      num("at_s", &T::at_s, 0.0, 1e7),
-      num("uniform_c", &T::uniform_c, l.min_c, l.max_c),
-      num("gradient_c", &T::gradient_c, 0.0, l.max_gradient_c),
-      num("gradient_azimuth_deg", &T::gradient_azimuth_deg, -360.0, 360.0),
-  };
+  static const auto fields = from_table(params::thermal_point_params());
   return fields;
 }
 
 const std::vector<Field<ThermalParams>>& thermal_fields() {
   using T = ThermalParams;
-  const ThermalLimits& l = kThermalLimits;
-  static const std::vector<Field<T>> fields = {
-      num("reference_c", &T::reference_c, l.min_c, l.max_c),
-      num("link_expansion_per_k", &T::link_expansion_per_k, 0.0, l.max_expansion_per_k),
-      num("platform_expansion_per_k", &T::platform_expansion_per_k, 0.0, l.max_expansion_per_k),
-      integer<T, std::int64_t>("update_period_ns", &T::update_period_ns, l.min_update_period_ns,
-                               l.max_update_period_ns),
-      // The points replace the profile's; each needs at_s, in order.
-      {"timeline",
-       [](const Reader& r, const YAML::Node& n, const Loc& lc, T& t) {
-         if (!n.IsSequence() || n.size() > kThermalLimits.max_points) {
-           r.expected(n, lc, fmt::format("a list of at most {} points", kThermalLimits.max_points));
-         }
-         t.timeline.clear();
-         for (std::size_t k = 0; k < n.size(); ++k) {
-           const YAML::Node item = n[k];
-           const Loc at = lc.index(k, Reader::line_of(item, lc.line));
-           if (!item.IsMap() || !item["at_s"]) r.expected(item, at, "a mapping with at_s");
-           ThermalPoint point;
-           for (const auto& e : r.mapping(item, at, keys_of(thermal_point_fields()))) {
-             for (const auto& f : thermal_point_fields()) {
-               if (f.key == e.key) f.read(r, e.value, e.loc, point);
+  static const std::vector<Field<T>> fields = [] {
+    std::vector<Field<T>> out = from_table(params::thermal_params());
+    out.push_back(
+        // The points replace the profile's; each needs at_s, in order.
+        {"timeline", [](const Reader& r, const YAML::Node& n, const Loc& lc, T& t) {
+           if (!n.IsSequence() || n.size() > kThermalLimits.max_points) {
+             r.expected(n, lc,
+                        fmt::format("a list of at most {} points", kThermalLimits.max_points));
+           }
+           t.timeline.clear();
+           for (std::size_t k = 0; k < n.size(); ++k) {
+             const YAML::Node item = n[k];
+             const Loc at = lc.index(k, Reader::line_of(item, lc.line));
+             if (!item.IsMap() || !item["at_s"]) r.expected(item, at, "a mapping with at_s");
+             ThermalPoint point;
+             for (const auto& e : r.mapping(item, at, keys_of(thermal_point_fields()))) {
+               for (const auto& f : thermal_point_fields()) {
+                 if (f.key == e.key) f.read(r, e.value, e.loc, point);
+               }
              }
+             if (!t.timeline.empty() && point.at_s < t.timeline.back().at_s) {
+               r.fail(at, fmt::format("expected at_s >= {} (the point before), got {}",
+                                      t.timeline.back().at_s, point.at_s));
+             }
+             t.timeline.push_back(point);
            }
-           if (!t.timeline.empty() && point.at_s < t.timeline.back().at_s) {
-             r.fail(at, fmt::format("expected at_s >= {} (the point before), got {}",
-                                    t.timeline.back().at_s, point.at_s));
-           }
-           t.timeline.push_back(point);
-         }
-       }},
-  };
+         }});
+    return out;
+  }();
   return fields;
+}
+
+// A number that may be absent (std::nullopt unless given).
+Field<SiteParams> optional_num(const params::ListParam& p,
+                               std::optional<double> SiteParams::*member) {
+  return {p.key, [=](const Reader& r, const YAML::Node& n, const Loc& l, SiteParams& t) {
+            t.*member = r.number_within(n, l, p.range.min, p.range.max);
+          }};
 }
 
 const std::vector<Field<SiteParams>>& site_fields() {
   using S = SiteParams;
-  const SiteLimits& l = kSiteLimits;
-  static const std::vector<Field<S>> fields = {
-      num("heading_deg", &S::heading_deg, -l.heading_deg, l.heading_deg),
-      num("tilt_about_x_deg", &S::tilt_about_x_deg, -l.tilt_deg, l.tilt_deg),
-      num("tilt_about_y_deg", &S::tilt_about_y_deg, -l.tilt_deg, l.tilt_deg),
-      optional_num("latitude_deg", &S::latitude_deg, -90.0, 90.0),
-      optional_num("longitude_deg", &S::longitude_deg, -180.0, 180.0),
-      optional_num("height_m", &S::height_m, l.min_height_m, l.max_height_m),
-      num("heading_tolerance_deg", &S::heading_tolerance_deg, 0.0, l.heading_tolerance_deg),
-      num("levelling_tolerance_deg", &S::levelling_tolerance_deg, 0.0, l.levelling_tolerance_deg),
-      draw("site_draw", &S::site_draw),
-  };
+  static const std::vector<Field<S>> fields = [] {
+    std::vector<Field<S>> out = with(from_table(params::site_params()), "heading_tolerance_deg",
+                                     {optional_num(params::kLatitude, &S::latitude_deg),
+                                      optional_num(params::kLongitude, &S::longitude_deg),
+                                      optional_num(params::kHeight, &S::height_m)});
+    out.push_back(draw("site_draw", &S::site_draw));
+    return out;
+  }();
   return fields;
 }
 

@@ -1,0 +1,26 @@
+// zenith-plant-config-docs DOCS.md: rewrites the generated parameter tables of docs/plant.md from
+// the plant's parameter tables (plant_config_docs.hpp); --check only says whether they differ
+// (exit 1).
+#include <fmt/format.h>
+
+#include <cstring>
+#include <exception>
+
+#include "plant/physics/plant_config_docs.hpp"
+#include "tools/config/param_docs.hpp"
+
+int main(int argc, char** argv) {
+  const bool check = argc == 3 && std::strcmp(argv[1], "--check") == 0;
+  if (argc != 2 && !check) {
+    fmt::print(stderr, "usage: zenith-plant-config-docs [--check] DOCS.md\n");
+    return 2;
+  }
+  try {
+    const bool same = zenith::config::params::update_generated(
+        argv[check ? 2 : 1], zenith::plant::generated_plant_docs, check);
+    return check && !same ? 1 : 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "zenith-plant-config-docs: {}\n", e.what());
+    return 2;
+  }
+}
