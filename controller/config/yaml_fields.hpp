@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include "controller/control/param_table.hpp"
+#include "tools/config/param_table.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl::acu_yaml {
@@ -23,11 +23,11 @@ using config::Loc;
 using config::YamlReader;
 using Entry = YamlReader::Entry;
 
-using params::kInf;
-using params::kMaxCycles;
-using params::kMaxDurationMs;
-using params::kMaxDurationS;
-using params::Range;
+using config::params::kInf;
+using config::params::kMaxCycles;
+using config::params::kMaxDurationMs;
+using config::params::kMaxDurationS;
+using config::params::Range;
 
 /// Reads the fields of one YAML mapping into a configuration.
 class Fields {
@@ -55,6 +55,17 @@ class Fields {
               out = static_cast<T>(r_.integer(e.value, e.loc, min, max));
             }};
   }
+  /// An integer in `range`, its gap included (Range::with_gap).
+  template <typename T>
+  Field whole(std::string_view key, T& out, Range range) const {
+    return {key, [this, &out, range](const Entry& e) {
+              const std::int64_t v =
+                  r_.integer(e.value, e.loc, static_cast<std::int64_t>(range.min),
+                             static_cast<std::int64_t>(range.max));
+              if (range.in_gap(static_cast<double>(v))) r_.expected(e.value, e.loc, range.gap_text);
+              out = static_cast<T>(v);
+            }};
+  }
   /// A nested mapping, read by `read_section` into `out`.
   template <typename T>
   Field section(std::string_view key, void (*read_section)(const Fields&, const Entry&, T&),
@@ -62,11 +73,11 @@ class Fields {
     return {key, [this, read_section, &out](const Entry& e) { read_section(*this, e, out); }};
   }
   static Field custom(std::string_view key, Read read) { return {key, std::move(read)}; }
-  /// The fields of a parameter table (controller/control/param_table.hpp), read into `out`.
+  /// The fields of a parameter table (tools/config/param_table.hpp), read into `out`.
   template <class S>
-  std::vector<Field> params(std::span<const params::Param<S>> table, S& out) const {
+  std::vector<Field> params(std::span<const config::params::Param<S>> table, S& out) const {
     std::vector<Field> fields;
-    for (const params::Param<S>& p : table) {
+    for (const config::params::Param<S>& p : table) {
       fields.push_back(std::visit([&](auto m) { return param(p, out.*m); }, p.member));
     }
     return fields;
@@ -78,8 +89,8 @@ class Fields {
 
  private:
   template <class S, class V>
-  Field param(const params::Param<S>& p, V& out) const {
-    using params::Unit;
+  Field param(const config::params::Param<S>& p, V& out) const {
+    using config::params::Unit;
     if constexpr (std::is_same_v<V, double>) {
       const bool angle =
           p.unit == Unit::kDegree || p.unit == Unit::kDegreePerS || p.unit == Unit::kDegreePerS2;
@@ -87,13 +98,11 @@ class Fields {
     } else if constexpr (std::is_same_v<V, std::int64_t>) {
       if (p.unit == Unit::kMsAsNs) return ms_as_ns(p.key, out, p.range);
       if (p.unit == Unit::kSAsNs) return s_as_ns(p.key, out, p.range);
-      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
-                     static_cast<std::int64_t>(p.range.max));
+      return whole(p.key, out, p.range);
     } else if constexpr (std::is_same_v<V, bool>) {
       return flag(p.key, out);
     } else {
-      return integer(p.key, out, static_cast<std::int64_t>(p.range.min),
-                     static_cast<std::int64_t>(p.range.max));
+      return whole(p.key, out, p.range);
     }
   }
   std::int64_t scaled_ns(const Entry& e, Range range, double ns_per_unit) const;
