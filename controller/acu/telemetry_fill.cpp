@@ -20,8 +20,18 @@ static_assert(static_cast<int>(TrajectoryKind::kHold) == zenith_acu_kTrajectoryH
               static_cast<int>(TrajectoryKind::kStow) == zenith_acu_kTrajectoryStow &&
               static_cast<int>(TrajectoryKind::kProgramTrack) ==
                   zenith_acu_kTrajectoryProgramTrack);
-static_assert(kFaultStartupFailed == 1u << 8 && kFaultDriveNotEnabled == 1u << 9 &&
-              kFaultForeignRpdo == 1u << 10 && kFaultCount == 8);
+static_assert(
+    fault_bit(FaultCode::kEncoderFramesMissing) == zenith_acu_kFaultEncoderFramesMissing &&
+    fault_bit(FaultCode::kEncoderLost) == zenith_acu_kFaultEncoderLost &&
+    fault_bit(FaultCode::kHeartbeatLost) == zenith_acu_kFaultHeartbeatLost &&
+    fault_bit(FaultCode::kDriveFault) == zenith_acu_kFaultDriveFault &&
+    fault_bit(FaultCode::kEmcyError) == zenith_acu_kFaultEmcyError &&
+    fault_bit(FaultCode::kBetaAlphaInconsistent) == zenith_acu_kFaultBetaAlphaInconsistent &&
+    fault_bit(FaultCode::kFollowingError) == zenith_acu_kFaultFollowingError &&
+    fault_bit(FaultCode::kCommandLimited) == zenith_acu_kFaultCommandLimited && kFaultCount == 8);
+static_assert(kFaultStartupFailed == zenith_acu_kFaultStartupFailed &&
+              kFaultDriveNotEnabled == zenith_acu_kFaultDriveNotEnabled &&
+              kFaultForeignRpdo == zenith_acu_kFaultForeignRpdo);
 
 void put3(double (&dst)[3], const Vec3& v) noexcept {
   for (int i = 0; i < 3; ++i) dst[i] = v[i];

@@ -2,9 +2,37 @@
 
 #include <Eigen/Geometry>
 
+#include "can_frames/frames/canopen_values.hpp"
 #include "plant/core/plant_core.hpp"
+#include "plant/faults/fault_kind.hpp"
 
 namespace zenith::plant {
+namespace {
+
+// The numbers the truth carries are the contract's (tools/dds/contract/plant_truth.idl).
+using can::NmtState;
+static_assert(static_cast<int>(NmtState::kBootUp) == zenith_plant_kNmtBootUp &&
+              static_cast<int>(NmtState::kStopped) == zenith_plant_kNmtStopped &&
+              static_cast<int>(NmtState::kOperational) == zenith_plant_kNmtOperational &&
+              static_cast<int>(NmtState::kPreOperational) == zenith_plant_kNmtPreOperational);
+constexpr std::uint32_t bit(FaultKind k) { return std::uint32_t{1} << static_cast<unsigned>(k); }
+static_assert(bit(FaultKind::kStuck) == zenith_plant_kActiveFaultStuck &&
+              bit(FaultKind::kDropout) == zenith_plant_kActiveFaultDropout &&
+              bit(FaultKind::kNoiseBurst) == zenith_plant_kActiveFaultNoiseBurst &&
+              bit(FaultKind::kJump) == zenith_plant_kActiveFaultJump &&
+              bit(FaultKind::kAddedLatency) == zenith_plant_kActiveFaultAddedLatency &&
+              bit(FaultKind::kHeartbeatStop) == zenith_plant_kActiveFaultHeartbeatStop &&
+              bit(FaultKind::kDriveFault) == zenith_plant_kActiveFaultDriveFault &&
+              bit(FaultKind::kStall) == zenith_plant_kActiveFaultStall &&
+              bit(FaultKind::kFollowingError) == zenith_plant_kActiveFaultFollowingError &&
+              bit(FaultKind::kJam) == zenith_plant_kActiveFaultJam &&
+              bit(FaultKind::kWindGust) == zenith_plant_kActiveFaultWindGust &&
+              bit(FaultKind::kBusDrop) == zenith_plant_kActiveFaultBusDrop &&
+              bit(FaultKind::kBusDelay) == zenith_plant_kActiveFaultBusDelay &&
+              bit(FaultKind::kBusCorrupt) == zenith_plant_kActiveFaultBusCorrupt &&
+              kFaultKindCount == 14);
+
+}  // namespace
 
 TruthSample truth_sample(const PlantCore& core) {
   const PlantModel& model = core.model();

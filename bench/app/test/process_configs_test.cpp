@@ -13,12 +13,21 @@ using namespace zenith;
 
 namespace {
 
-std::filesystem::path write_case(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(::testing::TempDir()) /
-                    (name + "_" + std::to_string(getpid()) + ".yaml");
-  std::ofstream(path) << text;
-  return path;
-}
+// A case file in the test's temporary folder, removed when the object goes.
+struct CaseFile {
+  std::filesystem::path path;
+  CaseFile(const std::string& name, const std::string& text)
+      : path(std::filesystem::path(::testing::TempDir()) /
+             (name + "_" + std::to_string(getpid()) + ".yaml")) {
+    std::ofstream(path) << text;
+  }
+  ~CaseFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  CaseFile(const CaseFile&) = delete;
+  CaseFile& operator=(const CaseFile&) = delete;
+};
 
 const char* kHead =
     "name: x\n"
@@ -27,9 +36,9 @@ const char* kHead =
     "trajectory: {kind: hold}\n";
 
 std::string error_of(const std::string& name, const std::string& text) {
-  const auto path = write_case(name, kHead + text);
+  const CaseFile file(name, kHead + text);
   try {
-    bench::check_process_configs(bench::load_case(path), ZENITH_ACU_PATH);
+    bench::check_process_configs(bench::load_case(file.path), ZENITH_ACU_PATH);
   } catch (const config::ConfigError& e) {
     return e.what();
   }
@@ -39,11 +48,11 @@ std::string error_of(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(ProcessConfigs, PlantSectionWithFaultsAndSeedBecomesThePlantsFile) {
-  const auto path = write_case("good", std::string(kHead) +
-                                           "plant: {profile: worn, seed: 7}\n"
-                                           "faults:\n"
-                                           "  - {at_s: 2, target: encoder_1, kind: dropout}\n");
-  const bench::TestCase c = bench::load_case(path);
+  const CaseFile file("good", std::string(kHead) +
+                                  "plant: {profile: worn, seed: 7}\n"
+                                  "faults:\n"
+                                  "  - {at_s: 2, target: encoder_1, kind: dropout}\n");
+  const bench::TestCase c = bench::load_case(file.path);
   EXPECT_NO_THROW(bench::check_process_configs(c, ZENITH_ACU_PATH));
   const YAML::Node plant = YAML::Load(bench::plant_config_yaml(c));
   EXPECT_EQ(plant["profile"].as<std::string>(), "worn");
@@ -83,10 +92,9 @@ TEST(ProcessConfigs, ControllerSyntaxErrorsNameTheCaseLine) {
 
 // The controller under test checks its own section: a binary that cannot run says so.
 TEST(ProcessConfigs, AControllerThatCannotRunIsNamed) {
-  const auto path =
-      write_case("no_acu", std::string(kHead) + "controller:\n  config:\n    loop: {}\n");
+  const CaseFile file("no_acu", std::string(kHead) + "controller:\n  config:\n    loop: {}\n");
   try {
-    bench::check_process_configs(bench::load_case(path), "/nonexistent/zenith-acu");
+    bench::check_process_configs(bench::load_case(file.path), "/nonexistent/zenith-acu");
     FAIL() << "no error";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot run /nonexistent/zenith-acu"), std::string::npos)

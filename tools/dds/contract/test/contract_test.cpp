@@ -2,6 +2,9 @@
 // bench, and with recorded campaigns: a change here breaks a reader, so each is pinned.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <iterator>
+
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -86,6 +89,41 @@ TEST(DdsContract, AcuCodes) {
   EXPECT_EQ(zenith_acu_kTrajectoryPointTo, 1);
   EXPECT_EQ(zenith_acu_kTrajectoryStow, 2);
   EXPECT_EQ(zenith_acu_kTrajectoryProgramTrack, 3);
+}
+
+// Recorded telemetry and truth (telemetry.csv's faults, truth.csv's active_faults) carry these
+// bits: renumbering one misreads every recorded campaign.
+TEST(DdsContract, FaultBitsAreDistinctAndPinned) {
+  const std::uint32_t acu[] = {zenith_acu_kFaultEncoderFramesMissing,
+                               zenith_acu_kFaultEncoderLost,
+                               zenith_acu_kFaultHeartbeatLost,
+                               zenith_acu_kFaultDriveFault,
+                               zenith_acu_kFaultEmcyError,
+                               zenith_acu_kFaultBetaAlphaInconsistent,
+                               zenith_acu_kFaultFollowingError,
+                               zenith_acu_kFaultCommandLimited,
+                               zenith_acu_kFaultStartupFailed,
+                               zenith_acu_kFaultDriveNotEnabled,
+                               zenith_acu_kFaultForeignRpdo};
+  for (std::size_t i = 0; i < std::size(acu); ++i) EXPECT_EQ(acu[i], 1u << i) << "ACU bit " << i;
+  const std::uint32_t plant[] = {
+      zenith_plant_kActiveFaultStuck,          zenith_plant_kActiveFaultDropout,
+      zenith_plant_kActiveFaultNoiseBurst,     zenith_plant_kActiveFaultJump,
+      zenith_plant_kActiveFaultAddedLatency,   zenith_plant_kActiveFaultHeartbeatStop,
+      zenith_plant_kActiveFaultDriveFault,     zenith_plant_kActiveFaultStall,
+      zenith_plant_kActiveFaultFollowingError, zenith_plant_kActiveFaultJam,
+      zenith_plant_kActiveFaultWindGust,       zenith_plant_kActiveFaultBusDrop,
+      zenith_plant_kActiveFaultBusDelay,       zenith_plant_kActiveFaultBusCorrupt};
+  for (std::size_t i = 0; i < std::size(plant); ++i) {
+    EXPECT_EQ(plant[i], 1u << i) << "plant bit " << i;
+  }
+}
+
+TEST(DdsContract, NmtStatesAreCia301s) {
+  EXPECT_EQ(zenith_plant_kNmtBootUp, 0);
+  EXPECT_EQ(zenith_plant_kNmtStopped, 4);
+  EXPECT_EQ(zenith_plant_kNmtOperational, 5);
+  EXPECT_EQ(zenith_plant_kNmtPreOperational, 127);
 }
 
 TEST(DdsContract, Cia402StateNumbersAndNames) {
