@@ -247,7 +247,9 @@ TEST(AcuProcess, SigtermDisablesTheDrivesBeforeExiting) {
   bench.run_until(1005 * kMs);
   ASSERT_EQ(bench.latest().state, zenith_acu_kStateHolding);
   EXPECT_EQ(bench.stop_acu(SIGTERM), 0);
-  bench.run_for(50 * kMs);
+  // Without SYNC the plant publishes its truth every 100 ms: after 250 ms the newest sample is
+  // from after the exit, however far virtual time ran while the ACU was exiting.
+  bench.run_for(250 * kMs);
   const auto& truth = bench.truth();
   ASSERT_FALSE(truth.empty());
   for (int leg = 0; leg < 3; ++leg) {
