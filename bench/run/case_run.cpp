@@ -244,7 +244,7 @@ std::vector<std::string> measure(const TestCase& c, const RunOptions& o, const C
 /// The case from its processes' start to its verdict; `t0` is when run_case began. Throws what
 /// keeps the case from starting.
 void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time,
-                 std::chrono::steady_clock::time_point t0, CaseOutcome& out) {
+                    std::chrono::steady_clock::time_point t0, CaseOutcome& out) {
   if (time == TimeMode::kVirtual && o.bus != "sim") {
     throw std::runtime_error(
         fmt::format("virtual time needs the built-in bus, not {} (use --bus sim, or "
