@@ -84,6 +84,14 @@ if(ZENITH_BUILD_TESTS)
 endif()
 
 if(ZENITH_BUILD_TESTS)
+  # The command thread's hand-over and acknowledgements, against the bench's command sender.
+  zenith_add_test(zenith_acu_dds_ack_order_test
+    SOURCES test/acu_dds_ack_order_test.cpp
+    LIBS zenith_acu zenith_bench_session
+    LABELS integration)
+endif()
+
+if(ZENITH_BUILD_TESTS)
   # Another node on the bus: a flood below the drives' RPDOs, a second master on their COB-IDs.
   zenith_add_test(zenith_acu_foreign_traffic_test
     SOURCES test/acu_foreign_traffic_test.cpp

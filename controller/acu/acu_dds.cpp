@@ -50,6 +50,7 @@ AcuDds::~AcuDds() {
 }
 
 bool AcuDds::publish_telemetry(AcuTelemetrySample& sample) noexcept {
+  release_held_acks();  // every cycle
   sample.seq = telemetry_seq_;
   if (!telemetry_->publish(sample)) return false;
   ++telemetry_seq_;
@@ -75,9 +76,29 @@ AcuAckSample AcuDds::make_ack(std::uint64_t command_seq, std::uint8_t kind, std:
   return a;
 }
 
-bool AcuDds::publish_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
-                         std::int64_t t_ns, std::string_view reason) noexcept {
+bool AcuDds::publish_ack(std::uint64_t arrival, std::uint64_t command_seq, std::uint8_t kind,
+                         std::uint8_t result, std::int64_t t_ns, const char* reason) noexcept {
+  release_held_acks();
+  if (arrival > accepted_through_.load(std::memory_order_acquire) && held_count_ < kHeldMax) {
+    held_[held_count_++] = {arrival, command_seq, kind, result, t_ns, reason};
+    return true;
+  }
   return acks_->publish(make_ack(command_seq, kind, result, t_ns, reason));
+}
+
+void AcuDds::release_held_acks() noexcept {
+  if (held_count_ == 0) return;
+  const std::uint64_t through = accepted_through_.load(std::memory_order_acquire);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < held_count_; ++i) {
+    const HeldAck& h = held_[i];
+    if (h.arrival <= through) {
+      acks_->publish(make_ack(h.command_seq, h.kind, h.result, h.t_ns, h.reason));
+    } else {
+      held_[kept++] = h;
+    }
+  }
+  held_count_ = kept;
 }
 
 void AcuDds::ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
@@ -97,12 +118,18 @@ void AcuDds::handle(const AcuCommandSample& sample) {
     ack_now(sample.seq, sample.kind, zenith_acu_kAckRejected, ctx.now_ns, d.reason);
     return;
   }
-  // Acknowledge before handing over, so that the "accepted" always precedes the loop's
-  // "applied" for the same command.
+  // Hand over, then acknowledge: a sender holding virtual time lets it run once "accepted"
+  // arrives, and the loop must have the command by then, or it may apply it a cycle late (or
+  // later, when this thread is descheduled in between). The loop holds the command's
+  // "applied" back until this "accepted" is out (publish_ack), so the order stays.
   // The acceptance carries what validation left out of a program track (rows out of reach).
-  ack_now(sample.seq, sample.kind, zenith_acu_kAckAccepted, ctx.now_ns,
-          d.command.prepared.result.note);
-  if (!commands_.push(std::move(d.command))) {
+  const std::string note = d.command.prepared.result.note;
+  const std::uint64_t arrival = ++arrivals_;
+  d.command.arrival = arrival;
+  const bool handed_over = commands_.push(std::move(d.command));
+  ack_now(sample.seq, sample.kind, zenith_acu_kAckAccepted, ctx.now_ns, note);
+  accepted_through_.store(arrival, std::memory_order_release);
+  if (!handed_over) {
     ring_full_.fetch_add(1);
     ack_now(sample.seq, sample.kind, zenith_acu_kAckRefused, ctx.now_ns,
             "queue: too many commands waiting for their time");

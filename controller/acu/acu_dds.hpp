@@ -9,10 +9,12 @@
 // command takes effect (applied, or refused if the state changed meanwhile).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <thread>
 
@@ -71,8 +73,12 @@ class AcuDds {
   // Loop thread: never block, never allocate.
   bool publish_telemetry(AcuTelemetrySample& sample) noexcept;  ///< sets seq
   bool publish_status(AcuStatusSample& sample) noexcept;        ///< sets seq
-  bool publish_ack(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result,
-                   std::int64_t t_ns, std::string_view reason) noexcept;
+  /// The applied or refused ack of the command handed over as `arrival`. Held back (and sent
+  /// by a later call or publish_telemetry) while the DDS thread has not yet sent that
+  /// command's "accepted": the DDS thread hands a command over before it acknowledges it, so
+  /// that a sender that lets time run on "accepted" finds the command in the loop's ring.
+  bool publish_ack(std::uint64_t arrival, std::uint64_t command_seq, std::uint8_t kind,
+                   std::uint8_t result, std::int64_t t_ns, const char* reason) noexcept;
 
   /// Waits until `count` readers matched telemetry, status and acks. False on timeout.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout);
@@ -88,6 +94,15 @@ class AcuDds {
                         std::int64_t t_ns, std::string_view reason) noexcept;
   void ack_now(std::uint64_t command_seq, std::uint8_t kind, std::uint8_t result, std::int64_t t_ns,
                std::string_view reason) noexcept;
+  /// Loop thread: sends the held-back acks whose "accepted" is out, in order.
+  void release_held_acks() noexcept;
+
+  struct HeldAck {
+    std::uint64_t arrival, command_seq;
+    std::uint8_t kind, result;
+    std::int64_t t_ns;
+    const char* reason;  // static text
+  };
 
   const ControlConfig& control_;
   AcuCommandRing& commands_;
@@ -100,6 +115,11 @@ class AcuDds {
   std::uint64_t telemetry_seq_ = 0, status_seq_ = 0;
   std::atomic<std::uint64_t> ack_seq_{0};
   std::atomic<std::uint64_t> received_{0}, rejected_{0}, ring_full_{0};
+  std::uint64_t arrivals_ = 0;                      // DDS thread: commands handed over
+  std::atomic<std::uint64_t> accepted_through_{0};  // the last arrival whose "accepted" is out
+  static constexpr std::size_t kHeldMax = 64;       // the loop's pending commands at most
+  std::array<HeldAck, kHeldMax> held_{};            // loop thread only
+  std::size_t held_count_ = 0;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -158,7 +158,7 @@ void AcuLoop::apply_due_commands() noexcept {
     const CommandResult r = core_.execute(c, t);
     if (dds_ != nullptr) {
       dds_->publish_ack(
-          c.seq, c.kind,
+          c.arrival, c.seq, c.kind,
           r.outcome == CommandOutcome::kApplied ? zenith_acu_kAckApplied : zenith_acu_kAckRefused,
           t, r.reason);
     }

@@ -22,9 +22,10 @@ enum class LoopAction : std::uint8_t {
 };
 
 struct LoopCommand {
-  std::uint64_t seq = 0;   ///< the sender's number (acks echo it)
-  std::uint8_t kind = 0;   ///< AcuCommand.kind, for the acks
-  std::int64_t at_ns = 0;  ///< applied at the first cycle whose SYNC is at or after it
+  std::uint64_t seq = 0;      ///< the sender's number (acks echo it)
+  std::uint64_t arrival = 0;  ///< the DDS thread's count of commands handed over, from 1
+  std::uint8_t kind = 0;      ///< AcuCommand.kind, for the acks
+  std::int64_t at_ns = 0;     ///< applied at the first cycle whose SYNC is at or after it
   LoopAction action = LoopAction::kLaw;
   PreparedCommand prepared;  ///< kLaw only
 };
