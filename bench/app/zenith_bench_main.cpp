@@ -36,6 +36,7 @@
 #include "bench/run/interrupt.hpp"
 #include "bench/run/junit_xml.hpp"
 #include "bench/run/summary_json.hpp"
+#include "tools/cli/parse_command_line.hpp"
 #include "tools/process/heap_retention.hpp"
 
 namespace {
@@ -318,13 +319,8 @@ int main(int argc, char** argv) {
   add_run(app, cl);
   add_replay(app, cl);
   add_import(app, cl);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-bench: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-bench")) {
+    return *exit;
   }
 
   if (cl.import->parsed()) return bench::import_command(cl.import_options);

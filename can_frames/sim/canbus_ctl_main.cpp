@@ -17,6 +17,7 @@
 #include <system_error>
 
 #include "can_frames/sim/sim_bus.hpp"
+#include "tools/cli/parse_command_line.hpp"
 
 namespace {
 std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(ms * 1e6); }
@@ -210,13 +211,8 @@ int main(int argc, char** argv) {
   auto* fault = add_fault_command(app, fault_options);
   auto* clear = app.add_subcommand("clear-faults", "remove every fault rule");
   auto* shutdown = app.add_subcommand("shutdown", "end the daemon");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-canbus-ctl: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-canbus-ctl")) {
+    return *exit;
   }
   try {
     // The rule first: a bad option is reported before (and without) connecting.

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "can_frames/sim/bus_daemon.hpp"
+#include "tools/cli/parse_command_line.hpp"
 #include "tools/process/memory_lock.hpp"
 
 namespace {
@@ -42,13 +43,8 @@ int main(int argc, char** argv) {
                  "real time: the daemon and the receivers wake this early before an end of "
                  "transmission and spin to it")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "zenith-canbus: " << e.what() << "\n";
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-canbus")) {
+    return *exit;
   }
   if (spin_us) options.spin_ns = *spin_us * 1000;
   options.timer_lead_ns = lead_us * 1000;

@@ -14,6 +14,7 @@
 #include "can_frames/frames/describe.hpp"
 #include "can_frames/log/log_line.hpp"
 #include "can_frames/log/log_writer.hpp"
+#include "tools/cli/parse_command_line.hpp"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -32,13 +33,8 @@ int main(int argc, char** argv) {
   app.add_option("--iface", iface, "interface name written in log lines (default: from BUS)");
   app.add_option("--count", count, "stop after this many frames");
   app.add_option("--duration-s", duration_s, "stop after this long on the bus clock");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-candump: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-candump")) {
+    return *exit;
   }
   if (iface.empty()) iface = uri.starts_with("socketcan:") ? uri.substr(10) : "sim0";
   std::unique_ptr<zenith::can::Bus> bus;

@@ -8,6 +8,7 @@
 
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/log/log_reader.hpp"
+#include "tools/cli/parse_command_line.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"zenith-canplayer: replay a candump -L log onto a bus"};
@@ -20,13 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--iface", only_iface, "replay only the frames of this (renamed) interface");
   app.add_option("--speed", speed, "replay speed factor (2 = twice as fast)")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-canplayer: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-canplayer")) {
+    return *exit;
   }
   if (!(speed > 0.0)) {
     std::fprintf(stderr, "zenith-canplayer: --speed must be positive\n");

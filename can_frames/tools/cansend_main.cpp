@@ -6,6 +6,7 @@
 
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/log/frame_text.hpp"
+#include "tools/cli/parse_command_line.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"zenith-cansend: send frames"};
@@ -13,13 +14,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> texts;
   app.add_option("BUS", uri, "socketcan:IFACE or sim:PATH")->required();
   app.add_option("FRAME", texts, "ID#DATA, e.g. 185#45230100")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-cansend: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-cansend")) {
+    return *exit;
   }
   std::vector<zenith::can::CanFrame> frames;
   for (std::size_t i = 0; i < texts.size(); ++i) {

@@ -31,6 +31,7 @@
 #include "controller/config/acu_config.hpp"
 #include "controller/mutation/mutant.hpp"
 #include "controller/realtime/realtime_setup.hpp"
+#include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
 #include "tools/process/stop_signal.hpp"
@@ -324,13 +325,8 @@ int main(int argc, char** argv) {
   CLI::App app{"zenith-acu: the antenna control unit (CANopen master, 10 ms workspace loop)"};
   AcuOptions o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-acu: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-acu")) {
+    return *exit;
   }
 
   ctl::AcuConfig config;

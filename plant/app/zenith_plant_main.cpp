@@ -22,6 +22,7 @@
 #include "plant/physics/mount_summary.hpp"
 #include "plant/physics/site_draw.hpp"
 #include "plant/truth/truth_publisher.hpp"
+#include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
 #include "tools/process/memory_lock.hpp"
@@ -165,13 +166,8 @@ int main(int argc, char** argv) {
   CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
   PlantOptions o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "zenith-plant: %s\n", e.what());
-    return 2;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-plant")) {
+    return *exit;
   }
 
   plant::PlantSetup setup;

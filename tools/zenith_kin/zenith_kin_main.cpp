@@ -18,6 +18,7 @@
 
 #include "controller/kinematics/estimator.hpp"
 #include "controller/kinematics/inverse_kinematics.hpp"
+#include "tools/cli/parse_command_line.hpp"
 #include "tools/zenith_kin/demo_command.hpp"
 #include "tools/zenith_kin/fk_command.hpp"
 #include "tools/zenith_kin/workspace_analysis.hpp"
@@ -239,13 +240,8 @@ int main(int argc, char** argv) {
     sub->add_flag("--json", as_json, "print exactly one JSON object on stdout");
   }
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "zenith-kin: " << e.what() << "\n";
-    return kExitBadInput;
+  if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-kin")) {
+    return *exit;
   }
 
   try {
