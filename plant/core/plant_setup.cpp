@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "plant/core/setup_param_tables.hpp"
 #include "plant/faults/fault_file.hpp"
 #include "plant/physics/plant_config.hpp"
 #include "tools/config/yaml_reader.hpp"
@@ -31,37 +34,43 @@ can::NodeMap parse_nodes(const YamlReader& r, const YAML::Node& node, const Loc&
   return nodes;
 }
 
-CanopenSettings parse_canopen(const YamlReader& r, const YAML::Node& node, const Loc& loc) {
-  CanopenSettings s;
-  for (const auto& e : r.mapping(node, loc,
-                                 {"heartbeat_ms", "drive_pu_per_rev", "rpdo_timeout_ms",
-                                  "following_error_window_pu", "following_error_timeout_ms",
-                                  "encoder_transmission_type", "encoder_cyclic_timer_ms"})) {
-    const auto u16 = [&] {
-      return static_cast<std::uint16_t>(r.integer(e.value, e.loc, 0, 65535));
-    };
-    if (e.key == "heartbeat_ms") {
-      s.heartbeat_ms = u16();
-    } else if (e.key == "drive_pu_per_rev") {
-      s.drive_pu_per_rev = static_cast<std::uint32_t>(r.integer(e.value, e.loc, 1, 1 << 30));
-    } else if (e.key == "rpdo_timeout_ms") {
-      s.rpdo_timeout_ms = u16();
-    } else if (e.key == "following_error_window_pu") {
-      s.following_error_window_pu =
-          static_cast<std::uint32_t>(r.integer(e.value, e.loc, 0, 0xFFFFFFFFLL));
-    } else if (e.key == "following_error_timeout_ms") {
-      s.following_error_timeout_ms = u16();
-    } else if (e.key == "encoder_transmission_type") {
-      const auto t = r.integer(e.value, e.loc, 1, 255);
-      if (t > 240 && t < 254) {
-        r.expected(e.value, e.loc, "1..240 (every n SYNCs) or 254/255 (cyclic on 0x6200)");
-      }
-      s.encoder_transmission_type = static_cast<std::uint8_t>(t);
-    } else {
-      s.encoder_cyclic_timer_ms = u16();
+// The keys of `table` in the file's order, for the reader's check of unknown keys.
+template <class S>
+std::vector<std::string_view> keys_of(std::span<const params::Param<S>> table) {
+  std::vector<std::string_view> keys;
+  for (const auto& p : table) keys.push_back(p.key);
+  return keys;
+}
+
+// Reads a mapping of whole numbers into `s`, each within its range of `table`.
+template <class S>
+void read_integers(const YamlReader& r, const YAML::Node& node, const Loc& loc,
+                   std::span<const params::Param<S>> table, S& s) {
+  for (const auto& e : r.mapping(node, loc, keys_of(table))) {
+    const auto& p =
+        *std::find_if(table.begin(), table.end(), [&](const auto& q) { return q.key == e.key; });
+    const std::int64_t v = r.integer(e.value, e.loc, static_cast<std::int64_t>(p.range.min),
+                                     static_cast<std::int64_t>(p.range.max));
+    if (p.range.in_gap(static_cast<double>(v))) r.expected(e.value, e.loc, p.range.gap_text);
+    std::visit([&](auto m) { s.*m = static_cast<std::remove_reference_t<decltype(s.*m)>>(v); },
+               p.member);
+  }
+}
+
+void read_truth(const YamlReader& r, const YAML::Node& node, const Loc& loc, PlantSetup& setup) {
+  const auto& rate = params::truth_params().front();
+  for (const auto& e : r.mapping(node, loc, keys_of(params::truth_params()))) {
+    setup.truth_rate_hz = r.number_in(e.value, e.loc, rate.range.min, rate.range.max);
+    // Truth is sampled at physics steps: the period must be a whole number of them.
+    const double period_ns = 1e9 / setup.truth_rate_hz;
+    const auto step_ns = static_cast<double>(setup.params.physics.step_ns);
+    const double steps = period_ns / step_ns;
+    if (std::abs(steps - std::round(steps)) > 1e-9 * steps || steps < 1.0) {
+      r.fail(e.loc, fmt::format("the truth period ({} ns) must be a whole number of physics "
+                                "steps ({} ns)",
+                                period_ns, step_ns));
     }
   }
-  return s;
 }
 
 }  // namespace
@@ -86,20 +95,9 @@ PlantSetup parse_plant_setup_string(const std::string& yaml_text, const std::str
     } else if (key == "nodes") {
       setup.nodes = parse_nodes(r, it->second, loc);
     } else if (key == "canopen") {
-      setup.canopen = parse_canopen(r, it->second, loc);
+      read_integers(r, it->second, loc, params::canopen_params(), setup.canopen);
     } else if (key == "truth") {
-      for (const auto& e : r.mapping(it->second, loc, {"rate_hz"})) {
-        setup.truth_rate_hz = r.number_in(e.value, e.loc, 1.0, 1000.0);
-        // Truth is sampled at physics steps: the period must be a whole number of them.
-        const double period_ns = 1e9 / setup.truth_rate_hz;
-        const auto step_ns = static_cast<double>(setup.params.physics.step_ns);
-        const double steps = period_ns / step_ns;
-        if (std::abs(steps - std::round(steps)) > 1e-9 * steps || steps < 1.0) {
-          r.fail(e.loc, fmt::format("the truth period ({} ns) must be a whole number of physics "
-                                    "steps ({} ns)",
-                                    period_ns, step_ns));
-        }
-      }
+      read_truth(r, it->second, loc, setup);
     } else if (key == "faults") {
       setup.faults = parse_faults_node(r, it->second, loc);
     }

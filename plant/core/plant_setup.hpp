@@ -6,15 +6,9 @@
 //   site:                                      where the mount stands (SiteParams, same parser)
 //   geometry:                                  the mechanism (plant/kinematics/geometry_file.hpp)
 //   nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}     CANopen node ids, legs 1..3
-//   canopen:                                   power-on values of the slaves' objects
-//     heartbeat_ms: 0                          0x1017 of every node (the master sets its own)
-//     drive_pu_per_rev: 1048576                drive position units per joint revolution
-//     rpdo_timeout_ms: 0                       0x1400:05 of the drives (0: off until set)
-//     following_error_window_pu: 8192          0x6065
-//     following_error_timeout_ms: 50           0x6066
-//     encoder_transmission_type: 254           0x1800:02 (254: cyclic on 0x6200; 1..240: SYNC)
-//     encoder_cyclic_timer_ms: 10              0x6200
-//   truth: {rate_hz: 100}                      ground truth over DDS, 1..1000 Hz
+//   canopen: {...}                             power-on values of the slaves' objects
+//   truth: {rate_hz: ...}                      ground truth over DDS
+//                    (their keys, ranges and defaults: setup_param_tables.cpp, docs/plant.md)
 //   faults: [...]                              the fault timeline (plant/faults/fault_file.hpp)
 //
 // Fault times are seconds from the plant's start on the bus clock. Errors name file, line and

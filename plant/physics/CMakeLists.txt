@@ -28,11 +28,6 @@ target_link_libraries(zenith_plant_physics
   PUBLIC zenith_plant_kinematics zenith_plant_sensors zenith_param_table Eigen3::Eigen yaml-cpp
   PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
 
-# Writes docs/plant.md's parameter tables from the plant's parameter tables.
-add_executable(zenith-plant-config-docs plant_config_docs_main.cpp)
-target_link_libraries(zenith-plant-config-docs PRIVATE zenith_plant_physics zenith_param_table
-                      fmt::fmt zenith_warnings)
-
 zenith_add_test(zenith_plant_physics_test
   SOURCES
     test/csp_interpolator_test.cpp
@@ -51,9 +46,6 @@ zenith_add_test(zenith_plant_physics_test
 if(TARGET zenith_plant_physics_test)
   target_compile_definitions(zenith_plant_physics_test PRIVATE
     ZENITH_PLANT_DOCS="${PROJECT_SOURCE_DIR}/docs/plant.md")
-  add_test(NAME plant_config_docs_check
-           COMMAND zenith-plant-config-docs --check ${PROJECT_SOURCE_DIR}/docs/plant.md)
-  set_tests_properties(plant_config_docs_check PROPERTIES LABELS unit)
 endif()
 
 zenith_add_benchmark(zenith_plant_physics_bench

@@ -1,12 +1,13 @@
 // zenith-plant-config-docs DOCS.md: rewrites the generated parameter tables of docs/plant.md from
-// the plant's parameter tables (plant_config_docs.hpp); --check only says whether they differ
+// the plant's parameter tables (the model's, plant_config_docs.hpp, and the process file's,
+// setup_param_tables.hpp); --check only says whether they differ
 // (exit 1).
 #include <fmt/format.h>
 
 #include <cstring>
 #include <exception>
 
-#include "plant/physics/plant_config_docs.hpp"
+#include "plant/core/setup_param_tables.hpp"
 #include "tools/config/param_docs.hpp"
 
 int main(int argc, char** argv) {
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
   }
   try {
     const bool same = zenith::config::params::update_generated(
-        argv[check ? 2 : 1], zenith::plant::generated_plant_docs, check);
+        argv[check ? 2 : 1], zenith::plant::params::generated_plant_page, check);
     return check && !same ? 1 : 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "zenith-plant-config-docs: {}\n", e.what());
