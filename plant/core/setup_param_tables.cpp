@@ -7,6 +7,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "plant/kinematics/geometry_param_tables.hpp"
 #include "plant/physics/plant_config_docs.hpp"
 #include "tools/config/param_docs.hpp"
 
@@ -53,6 +54,8 @@ std::vector<DocRow> setup_rows(std::string_view section, const PlantSetup& s) {
     append_rows(rows, canopen_params(), s.canopen, "");
   } else if (section == "truth") {
     append_rows(rows, truth_params(), s, "");
+  } else if (section == "geometry") {
+    rows = geometry_rows(s.geometry);
   } else {
     throw std::invalid_argument(fmt::format("no parameter table for plant section {:?}", section));
   }

@@ -1,7 +1,7 @@
 // The keys of the plant process file's own sections (plant_setup.hpp), declared once: key, unit,
 // range, meaning and field (tools/config/param_table.hpp). The reader takes its ranges from here
-// and docs/plant.md's canopen: and truth: tables are generated from here
-// (zenith-plant-config-docs).
+// and docs/plant.md's canopen: and truth: tables are generated from here, its geometry: table
+// from plant/kinematics/geometry_param_tables.hpp (zenith-plant-config-docs).
 #pragma once
 
 #include <array>
@@ -23,10 +23,10 @@ std::span<const Param<CanopenSettings>> canopen_params();
 std::span<const Param<PlantSetup>> truth_params();
 
 /// The sections of the process file with a generated table, in the page's order.
-inline constexpr std::array<std::string_view, 2> kSetupSections = {"canopen", "truth"};
+inline constexpr std::array<std::string_view, 3> kSetupSections = {"geometry", "canopen", "truth"};
 
-/// The rows of docs/plant.md's table of `section` (canopen, truth) with the values of `s`;
-/// throws std::invalid_argument for another name.
+/// The rows of docs/plant.md's table of `section` (geometry, canopen, truth) with the values of
+/// `s`; throws std::invalid_argument for another name.
 std::vector<DocRow> setup_rows(std::string_view section, const PlantSetup& s);
 
 /// The page with all its generated tables (the plant model's and the process file's) as the

@@ -6,10 +6,11 @@ add_library(zenith_plant_kinematics
   forward_solver.cpp
   boresight.cpp
   site_frame.cpp
-  geometry_file.cpp)
+  geometry_file.cpp
+  geometry_param_tables.cpp)
 target_include_directories(zenith_plant_kinematics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_kinematics
-  PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt
+  PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt zenith_param_table
   PRIVATE zenith_yaml_reader zenith_warnings)
 
 zenith_add_test(zenith_plant_kinematics_test

@@ -1,6 +1,7 @@
 // YAML reader of the plant geometry section, with file:line:field error messages.
 #include "plant/kinematics/geometry_file.hpp"
 
+#include "plant/kinematics/geometry_param_tables.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 #include <fmt/format.h>
@@ -16,9 +17,8 @@
 namespace zenith::plant {
 namespace {
 
-constexpr double kMaxErrorAngle_rad = 0.5;
-
 using config::Loc;
+using params::kMaxErrorAngle_rad;
 
 // The shared reader (tools/config), plus fixed-size Eigen vectors. Its errors come as
 // config::ConfigError; the public functions below turn them into GeometryFileError.
@@ -36,21 +36,6 @@ class Reader : public config::YamlReader {
 };
 
 void check_root(const Reader& reader, const YAML::Node& root);
-
-const std::vector<std::string_view> kGeometryKeys = {
-    "hinge_radius_m",
-    "link_length_m",
-    "platform_separation_m",
-    "lower_hinge_radius_error_m",
-    "upper_hinge_radius_error_m",
-    "boresight_offset_rad",
-    "legs",
-};
-
-const std::vector<std::string_view> kLegKeys = {
-    "lower_hinge_offset_m", "upper_hinge_offset_m", "lower_axis_tilt_rad",
-    "upper_axis_tilt_rad",  "lower_link_error_m",   "upper_link_error_m",
-};
 
 void check_angles(const Reader& r, const Eigen::Vector2d& v, const Loc& loc) {
   for (int k = 0; k < 2; ++k) {
@@ -70,7 +55,7 @@ struct Deferred {
 
 void parse_leg(const Reader& r, const YAML::Node& node, const Loc& loc, LegErrors& leg,
                std::optional<Loc>& lower_link_loc, std::optional<Loc>& upper_link_loc) {
-  for (const auto& e : r.mapping(node, loc, kLegKeys)) {
+  for (const auto& e : r.mapping(node, loc, params::leg_keys())) {
     if (e.key == "lower_hinge_offset_m") {
       leg.lower_hinge_offset_m = r.vector<3>(e.value, e.loc);
     } else if (e.key == "upper_hinge_offset_m") {
@@ -94,7 +79,7 @@ void parse_leg(const Reader& r, const YAML::Node& node, const Loc& loc, LegError
 GeometryConfig parse_section(const Reader& r, const YAML::Node& node, const Loc& loc) {
   GeometryConfig cfg;
   Deferred deferred;
-  for (const auto& e : r.mapping(node, loc, kGeometryKeys)) {
+  for (const auto& e : r.mapping(node, loc, params::geometry_keys())) {
     if (e.key == "hinge_radius_m") {
       cfg.hinge_radius_m = r.number(e.value, e.loc);
       deferred.hinge_radius = e.loc;
@@ -130,15 +115,23 @@ GeometryConfig parse_section(const Reader& r, const YAML::Node& node, const Loc&
   const auto at = [&](const std::optional<Loc>& l, std::string_view name) {
     return l ? *l : Loc{loc.line, fmt::format("{}.{}", loc.path, name)};
   };
-  if (!(cfg.hinge_radius_m > 0.0)) {
+  // The nominal dimensions' own bounds (> 0) are the table's.
+  const auto in_range = [](std::string_view key, double v) {
+    for (const auto& p : params::geometry_params()) {
+      if (p.key == key) return p.range.contains(v);
+    }
+    return false;
+  };
+  if (!in_range("hinge_radius_m", cfg.hinge_radius_m)) {
     r.fail(at(deferred.hinge_radius, "hinge_radius_m"),
            fmt::format("expected a positive radius, got {}", cfg.hinge_radius_m));
   }
-  if (!(cfg.link_length_m > 0.0)) {
+  if (!in_range("link_length_m", cfg.link_length_m)) {
     r.fail(at(deferred.link_length, "link_length_m"),
            fmt::format("expected a positive length, got {}", cfg.link_length_m));
   }
-  if (!(cfg.platform_separation_m > 0.0 && cfg.platform_separation_m < 2.0 * cfg.link_length_m)) {
+  if (!(in_range("platform_separation_m", cfg.platform_separation_m) &&
+        cfg.platform_separation_m < 2.0 * cfg.link_length_m)) {
     r.fail(at(deferred.separation, "platform_separation_m"),
            fmt::format("expected 0 < value < 2 * link_length_m = {}, got {}",
                        2.0 * cfg.link_length_m, cfg.platform_separation_m));

@@ -1,22 +1,10 @@
 // Reads the plant's mechanism geometry (nominal dimensions + errors) from YAML. The `geometry:`
 // mapping is self-contained so that the plant emulator's config can embed it as a section and
-// hand the node to parse_geometry_node(). Example with every field:
-// plant/config/geometry_example.yaml.
-//
-//   geometry:                          # all fields optional; absent = nominal / zero error
-//     hinge_radius_m: 0.100            # nominal R (> 0)
-//     link_length_m: 0.080             # nominal L (> 0)
-//     platform_separation_m: 0.030     # home-pose H, 0 < H < 2L
-//     lower_hinge_radius_error_m: 0.0  # R + this for the lower hinges (> -R)
-//     upper_hinge_radius_error_m: 0.0
-//     boresight_offset_rad: [0, 0]     # reflector offset about X, Y (|angle| <= 0.5)
-//     legs:                            # absent, or exactly 3 entries (legs[0] = leg 1 at 0°)
-//       - lower_hinge_offset_m: [dx, dy, dz]   # base frame
-//         upper_hinge_offset_m: [dx, dy, dz]   # upper frame
-//         lower_axis_tilt_rad: [a, b]          # about e_i, about z (|angle| <= 0.5)
-//         upper_axis_tilt_rad: [a, b]          # about E_i, about Z
-//         lower_link_error_m: 0.0              # L + this (> -L)
-//         upper_link_error_m: 0.0
+// hand the node to parse_geometry_node(). Its keys, units and bounds are declared once in
+// geometry_param_tables.hpp, the nominal values below (docs/plant.md's `geometry:` table is
+// generated from both); an example with every field: plant/config/geometry_example.yaml. All fields are
+// optional (absent = nominal / zero error); `legs:` is absent or exactly 3 mappings (legs[0] =
+// leg 1 at 0°).
 //
 // Unknown or duplicate keys, wrong types, quoted numbers, non-finite numbers, wrong list lengths
 // and out-of-range values are errors. Every message reads
