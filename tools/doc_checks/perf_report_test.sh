@@ -13,20 +13,23 @@ list=$("$report" --list) || fail "--list: exit status $?"
 names=$(echo "$list" | awk '{print $1}')
 [ "$(echo "$names" | wc -l)" -ge 10 ] || fail "--list names only: $names"
 documented=$(grep -o 'tools/perf-report [a-z][a-z-]*' "$src/docs/PERFORMANCE.md" | awk '{print $2}' | sort -u)
+# No `echo | grep -q` anywhere: under pipefail that pipeline fails on its own when grep exits
+# before echo has written (it failed once in the suite); a here-string or [[ ]] has no pipe.
+has_line() { [[ $'\n'"$1"$'\n' == *$'\n'"$2"$'\n'* ]]; }
 for n in $names; do
-  echo "$documented" | grep -qx -- "$n" || fail "table $n is not named in docs/PERFORMANCE.md"
+  has_line "$documented" "$n" || fail "table $n is not named in docs/PERFORMANCE.md"
 done
 for n in $documented; do
-  echo "$names" | grep -qx -- "$n" || fail "docs/PERFORMANCE.md names tools/perf-report $n, not in --list"
+  has_line "$names" "$n" || fail "docs/PERFORMANCE.md names tools/perf-report $n, not in --list"
 done
 
 out=$("$report" --dry-run kinematics 2>&1) || fail "--dry-run kinematics: exit status $?"
-echo "$out" | grep -q '^+ cmake --build --preset release --target zenith_controller_kinematics_bench' ||
+grep -q '^+ cmake --build --preset release --target zenith_controller_kinematics_bench' <<<"$out" ||
   fail "--dry-run kinematics builds nothing: $out"
-echo "$out" | grep -q '^+ build/release/controller/kinematics/zenith_controller_kinematics_bench' ||
+grep -q '^+ build/release/controller/kinematics/zenith_controller_kinematics_bench' <<<"$out" ||
   fail "--dry-run kinematics runs no benchmark: $out"
 out=$("$report" --dry-run --no-build control 2>&1)
-echo "$out" | grep -q 'cmake' && fail "--no-build still builds: $out"
+grep -q 'cmake' <<<"$out" && fail "--no-build still builds: $out"
 
 expect_usage_error() {  # expect_usage_error PATTERN ARGS...
   local pattern=$1 err rc
@@ -34,7 +37,7 @@ expect_usage_error() {  # expect_usage_error PATTERN ARGS...
   err=$("$report" "$@" 2>&1 >/dev/null)
   rc=$?
   [ "$rc" -eq 2 ] || fail "perf-report $*: exit status $rc, expected 2"
-  echo "$err" | grep -q "$pattern" || fail "perf-report $*: stderr '$err' lacks '$pattern'"
+  grep -q "$pattern" <<<"$err" || fail "perf-report $*: stderr '$err' lacks '$pattern'"
 }
 expect_usage_error 'which table' 
 expect_usage_error "no table 'nope'" nope
