@@ -34,6 +34,7 @@
 #include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
+#include "tools/process/heap_trimmer.hpp"
 #include "tools/process/stop_signal.hpp"
 
 namespace {
@@ -282,7 +283,12 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
       }
     }
 
-    // After the DDS threads exist, so that only the loop thread gets the real-time policy.
+    // Bounds what the DDS threads' arenas keep when memory is not locked (virtual time, the
+    // soak); a locked process prefaulted its heap instead (tools/process/heap_trimmer.hpp).
+    std::optional<process::HeapTrimmer> heap_trimmer;
+    if (!config.loop.lock_memory) heap_trimmer.emplace();
+
+    // After the other threads exist, so that only the loop thread gets the real-time policy.
     apply_loop_realtime(config, o.quiet);
 
     ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,
@@ -302,6 +308,7 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     }
     fault_log.stop();  // its last lines before the summary
     if (!o.quiet) print_summary(loop, core, end, dds.get());
+    if (!o.quiet && heap_trimmer) process::print_heap_trims("zenith-acu", heap_trimmer->stats());
     return exit_status(end);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "zenith-acu: %s\n", e.what());

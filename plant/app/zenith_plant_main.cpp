@@ -25,6 +25,7 @@
 #include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
+#include "tools/process/heap_trimmer.hpp"
 #include "tools/process/memory_lock.hpp"
 #include "tools/process/stop_signal.hpp"
 
@@ -140,6 +141,9 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
                    o.wait_readers);
       return 1;
     }
+    // Bounds what the truth writer's arena keeps when memory is not locked (the soak).
+    std::optional<process::HeapTrimmer> heap_trimmer;
+    if (!o.lock_memory) heap_trimmer.emplace();
     plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
     const plant::RunEnd end = runner.run(
         o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : plant::kNever);
@@ -148,6 +152,7 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     if (!o.quiet) {
       print_end(end, static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
                 runner.stats(), flushed);
+      if (heap_trimmer) process::print_heap_trims("zenith-plant", heap_trimmer->stats());
     }
     return end == plant::RunEnd::kBusError ? 1 : 0;
   } catch (const std::invalid_argument& e) {
