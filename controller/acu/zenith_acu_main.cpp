@@ -257,6 +257,11 @@ int exit_status(ctl::LoopEnd end) {
 int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> domain) {
   try {
     process::install_stop_handlers();
+    // Bounds what the DDS threads' heap keeps when memory is not locked (virtual time, the
+    // soak); a locked process prefaulted its heap instead. Before any other thread starts
+    // (tools/process/heap_trimmer.hpp).
+    std::optional<process::HeapTrimmer> heap_trimmer;
+    if (!config.loop.lock_memory) heap_trimmer.emplace();
     ctl::AcuCore core(config);
     can::BusOptions options;
     options.client_name = "acu";
@@ -283,12 +288,7 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
       }
     }
 
-    // Bounds what the DDS threads' arenas keep when memory is not locked (virtual time, the
-    // soak); a locked process prefaulted its heap instead (tools/process/heap_trimmer.hpp).
-    std::optional<process::HeapTrimmer> heap_trimmer;
-    if (!config.loop.lock_memory) heap_trimmer.emplace();
-
-    // After the other threads exist, so that only the loop thread gets the real-time policy.
+    // After the DDS threads exist, so that only the loop thread gets the real-time policy.
     apply_loop_realtime(config, o.quiet);
 
     ctl::AcuLoop loop(core, *bus, dds.get(), domain ? &commands : nullptr, &snapshot,

@@ -121,6 +121,10 @@ void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& 
 int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int> domain) {
   try {
     process::install_stop_handlers();
+    // Bounds what the truth writer's heap keeps when memory is not locked (the soak); before
+    // any other thread starts (tools/process/heap_trimmer.hpp).
+    std::optional<process::HeapTrimmer> heap_trimmer;
+    if (!o.lock_memory) heap_trimmer.emplace();
     can::BusOptions options;
     options.client_name = "plant";
     options.filters = receive_filters(setup.nodes);
@@ -141,9 +145,6 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
                    o.wait_readers);
       return 1;
     }
-    // Bounds what the truth writer's arena keeps when memory is not locked (the soak).
-    std::optional<process::HeapTrimmer> heap_trimmer;
-    if (!o.lock_memory) heap_trimmer.emplace();
     plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
     const plant::RunEnd end = runner.run(
         o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : plant::kNever);

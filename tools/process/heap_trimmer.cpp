@@ -30,6 +30,7 @@ void print_heap_trims(const char* program, const HeapTrimmerStats& stats) {
 }
 
 HeapTrimmer::HeapTrimmer(HeapTrimmerOptions options) : options_(options) {
+  ::mallopt(M_ARENA_MAX, 1);
   baseline_ = resident_bytes();
   thread_ = std::thread([this] { run(); });
 }

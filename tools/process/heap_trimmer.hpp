@@ -8,6 +8,11 @@
 // flat. A trim only when the growth passes `slack_bytes` bounds that, and costs a few page
 // faults per trim, not one per sample as glibc's own trimming did.
 //
+// One malloc arena for the whole process (M_ARENA_MAX 1): malloc_trim releases the free pages
+// inside every arena but the top of the main arena's only, and a thread arena's top is where a
+// drifting heap grows. The threads that allocate are the DDS ones; the loop never does, so the
+// one arena's lock costs it nothing.
+//
 // Only for processes whose memory is not locked: madvise cannot release locked pages, and a
 // real-time process prefaults its heap once instead.
 #pragma once
@@ -47,7 +52,8 @@ void print_heap_trims(const char* program, const HeapTrimmerStats& stats);
 
 class HeapTrimmer {
  public:
-  /// Starts the thread; its first look sets the baseline.
+  /// Sets one arena and starts the thread; its first look sets the baseline. Construct it
+  /// before the process starts other threads (a thread keeps the arena it first allocated in).
   explicit HeapTrimmer(HeapTrimmerOptions options = {});
   ~HeapTrimmer();  ///< stops and joins the thread
   HeapTrimmer(const HeapTrimmer&) = delete;

@@ -62,15 +62,15 @@ int main() {
     if (trimmer.check_once()) return failed("a second trim without growth");
     std::free(kept);
   }
+  // One arena: the churn's blocks all freed merge into the heap's top, which the trim returns.
   zenith::process::HeapTrimmer trimmer({std::chrono::milliseconds(20), kMiB});
-  void* kept = churn();
+  std::free(churn());
   for (int i = 0; i < 500 && trimmer.stats().trims == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::printf("the thread: %llu checks, %llu trims\n",
               static_cast<unsigned long long>(trimmer.stats().checks),
               static_cast<unsigned long long>(trimmer.stats().trims));
-  std::free(kept);
   if (trimmer.stats().trims == 0) return failed("the thread did not trim within 10 s");
   return 0;
 }
