@@ -34,7 +34,6 @@
 #include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
-#include "tools/process/heap_trimmer.hpp"
 #include "tools/process/stop_signal.hpp"
 
 namespace {
@@ -257,11 +256,6 @@ int exit_status(ctl::LoopEnd end) {
 int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> domain) {
   try {
     process::install_stop_handlers();
-    // Bounds what the DDS threads' heap keeps when memory is not locked (virtual time, the
-    // soak); a locked process prefaulted its heap instead. Before any other thread starts
-    // (tools/process/heap_trimmer.hpp).
-    std::optional<process::HeapTrimmer> heap_trimmer;
-    if (!config.loop.lock_memory) heap_trimmer.emplace();
     ctl::AcuCore core(config);
     can::BusOptions options;
     options.client_name = "acu";
@@ -308,7 +302,6 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     }
     fault_log.stop();  // its last lines before the summary
     if (!o.quiet) print_summary(loop, core, end, dds.get());
-    if (!o.quiet && heap_trimmer) process::print_heap_trims("zenith-acu", heap_trimmer->stats());
     return exit_status(end);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "zenith-acu: %s\n", e.what());
@@ -323,6 +316,8 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
 
 int main(int argc, char** argv) {
   zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
+  // Before any thread: the heap's high-water mark reached now, not hours into a run.
+  zenith::process::reserve_heap(zenith::process::kHeapReserveBytes);
 #if ZENITH_MUTANTS
   if (asks_for_mutant_list(argc, argv)) {
     std::fputs(mutant_list().c_str(), stdout);

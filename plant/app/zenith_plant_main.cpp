@@ -25,7 +25,6 @@
 #include "tools/cli/parse_command_line.hpp"
 #include "tools/dds/participant.hpp"
 #include "tools/process/heap_retention.hpp"
-#include "tools/process/heap_trimmer.hpp"
 #include "tools/process/memory_lock.hpp"
 #include "tools/process/stop_signal.hpp"
 
@@ -121,10 +120,6 @@ void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& 
 int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int> domain) {
   try {
     process::install_stop_handlers();
-    // Bounds what the truth writer's heap keeps when memory is not locked (the soak); before
-    // any other thread starts (tools/process/heap_trimmer.hpp).
-    std::optional<process::HeapTrimmer> heap_trimmer;
-    if (!o.lock_memory) heap_trimmer.emplace();
     can::BusOptions options;
     options.client_name = "plant";
     options.filters = receive_filters(setup.nodes);
@@ -153,7 +148,6 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     if (!o.quiet) {
       print_end(end, static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
                 runner.stats(), flushed);
-      if (heap_trimmer) process::print_heap_trims("zenith-plant", heap_trimmer->stats());
     }
     return end == plant::RunEnd::kBusError ? 1 : 0;
   } catch (const std::invalid_argument& e) {
@@ -169,6 +163,8 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
 
 int main(int argc, char** argv) {
   zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
+  // Before any thread: the heap's high-water mark reached now, not hours into a run.
+  zenith::process::reserve_heap(zenith::process::kHeapReserveBytes);
   CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
   PlantOptions o;
   add_options(app, o);

@@ -1,8 +1,10 @@
-// heap_retention_probe retain|plain: the DDS writer's allocation pattern in a thread's own arena
-// (4 MiB of 64 KiB blocks allocated, touched and freed, 20 times), with or without
-// retain_freed_heap. Prints the thread's minor page faults after the first round; exits 0 when
-// under 100, 1 when more, 2 when mallopt refused. Built without sanitizers: their allocators
-// ignore mallopt, and the test wants glibc's.
+// heap_retention_probe retain|plain|reserve: the DDS writer's allocation pattern in a thread of
+// its own (4 MiB of 64 KiB blocks allocated, touched and freed, 20 times), with
+// retain_freed_heap, without it, or with retain_freed_heap and reserve_heap(8 MiB). Prints the
+// thread's minor page faults in the first round and after it. Exits 0 when the rounds after the
+// first (reserve: every round, the first too) fault under 100 times, 1 when more, 2 when a
+// setting was refused. Built without sanitizers: their allocators ignore mallopt, and the test
+// wants glibc's.
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -15,17 +17,20 @@
 #include "tools/process/heap_retention.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2 || (std::string(argv[1]) != "retain" && std::string(argv[1]) != "plain")) {
-    std::fprintf(stderr, "usage: heap_retention_probe retain|plain\n");
+  const std::string mode = argc == 2 ? argv[1] : "";
+  if (mode != "retain" && mode != "plain" && mode != "reserve") {
+    std::fprintf(stderr, "usage: heap_retention_probe retain|plain|reserve\n");
     return 3;
   }
-  if (std::string(argv[1]) == "retain" && !zenith::process::retain_freed_heap()) return 2;
-  long faults = -1;
+  if (mode != "plain" && !zenith::process::retain_freed_heap()) return 2;
+  if (mode == "reserve" && !zenith::process::reserve_heap(8u << 20)) return 2;
+  long first_faults = -1, faults = -1;
   std::thread t([&] {
     constexpr int kBlocks = 64, kRounds = 20;
     constexpr std::size_t kBlock = 64 << 10;
     std::vector<void*> blocks(kBlocks);
-    rusage before{};
+    rusage start{}, before{};
+    getrusage(RUSAGE_THREAD, &start);
     for (int round = 0; round < kRounds; ++round) {
       if (round == 1) getrusage(RUSAGE_THREAD, &before);
       for (auto& b : blocks) {
@@ -36,9 +41,11 @@ int main(int argc, char** argv) {
     }
     rusage after{};
     getrusage(RUSAGE_THREAD, &after);
+    first_faults = before.ru_minflt - start.ru_minflt;
     faults = after.ru_minflt - before.ru_minflt;
   });
   t.join();
-  std::printf("%ld page faults after the first round\n", faults);
-  return faults < 100 ? 0 : 1;
+  std::printf("%ld page faults in the first round, %ld after it\n", first_faults, faults);
+  const long judged = mode == "reserve" ? first_faults + faults : faults;
+  return judged < 100 ? 0 : 1;
 }
