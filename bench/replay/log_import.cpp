@@ -162,7 +162,8 @@ ImportedCase import_log(const RecordedLog& log, const std::string& name) {
   }
   for (const auto& [node, times] : heartbeats) {
     const can::NodeInfo who = can::find_node(nodes, node);
-    if (who.role == can::NodeRole::kUnknown) continue;
+    // The fault timeline stops heartbeats of drives and encoders only.
+    if (who.role != can::NodeRole::kDrive && who.role != can::NodeRole::kEncoder) continue;
     const std::string target =
         fmt::format("{}_{}", who.role == can::NodeRole::kDrive ? "drive" : "encoder", who.leg);
     gaps(times, log_end, target, "heartbeat_stop", fmt::format("{} heartbeats", target), c.faults);

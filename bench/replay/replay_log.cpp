@@ -45,7 +45,7 @@ Side classify(const can::CanFrame& frame, const BusRoles& roles) noexcept {
   const bool plant_node = role != can::NodeRole::kUnknown;
   switch (can::function_code_of(frame.id)) {
     case can::kIdEmcyBase:
-    case can::kIdTpdo1Base:  // encoder position or drive status
+    case can::kIdTpdo1Base:  // encoder position, drive status or receiver level
     case can::kIdSdoServerToClientBase:
       return plant_node ? Side::kPlant : Side::kUnknown;
     case can::kIdTpdo2Base:

@@ -31,6 +31,7 @@ zenith_add_test(zenith_can_frames_test
     test/frame_table_test.cpp
     test/malformed_input_test.cpp
     test/no_allocation_test.cpp
+    test/receiver_level_test.cpp
     test/round_trip_test.cpp
     test/scaling_test.cpp
   LIBS zenith_can_frames zenith_allocation_counter

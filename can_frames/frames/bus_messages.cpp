@@ -17,6 +17,7 @@ std::vector<RoleNode> nodes_in_bus_order(const NodeMap& nodes) {
   std::vector<RoleNode> out;
   for (std::uint8_t n : nodes.drive_nodes) out.push_back({kRoleDrives, n});
   for (std::uint8_t n : nodes.encoder_nodes) out.push_back({kRoleEncoders, n});
+  out.push_back({kRoleReceiver, nodes.receiver_node});
   return out;
 }
 

@@ -16,7 +16,7 @@ namespace zenith::can {
 inline constexpr const char* kAcuNodeName = "ACU";
 
 struct BusMessage {
-  std::string name;  ///< "SYNC", "ENC1_POSITION"
+  std::string name;  ///< "SYNC", "ENC1_POSITION", "RCV_LEVEL"
   std::uint32_t id = 0;
   std::uint8_t node = 0;                 ///< 0 for fixed identifiers
   std::uint8_t dlc = 0;                  ///< the largest length of its frame types
@@ -28,7 +28,7 @@ struct BusMessage {
 /// Every message, sorted by identifier.
 std::vector<BusMessage> bus_messages(const NodeMap& nodes);
 
-/// Node names in BU_ order: ACU, then drives and encoders of legs 1..3.
+/// Node names in BU_ order: ACU, then drives and encoders of legs 1..3, then the receiver.
 std::vector<std::string> bus_node_names(const NodeMap& nodes);
 
 }  // namespace zenith::can

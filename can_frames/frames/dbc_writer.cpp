@@ -149,6 +149,9 @@ std::string dbc_text(const NodeMap& nodes) {
         "node {}\";\n",
         leg, leg, leg, nodes.encoder_nodes[leg - 1]);
   }
+  out += fmt::format(
+      "CM_ BU_ {} \"tracking receiver: beacon level, C/N0 and lock on SYNC, node {}\";\n",
+      kReceiverNodeName, nodes.receiver_node);
   for (const BusMessage& m : messages) {
     out += fmt::format("CM_ BO_ {} \"{}\";\n", m.id, message_comment(m));
     for (const DbcSignal& d : dbc_signals(m)) {

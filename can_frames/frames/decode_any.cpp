@@ -53,6 +53,7 @@ std::optional<FrameType> classify(const CanFrame& frame, const NodeMap& nodes) n
     case kIdTpdo1Base:
       if (role == NodeRole::kEncoder) return FrameType::kEncoderPosition;
       if (role == NodeRole::kDrive) return FrameType::kDriveStatus;
+      if (role == NodeRole::kReceiver) return FrameType::kReceiverLevel;
       break;
     case kIdRpdo1Base:
       if (role == NodeRole::kDrive) return FrameType::kDriveCommand;
@@ -136,6 +137,9 @@ AnyFrame decode_any(const CanFrame& frame, const NodeMap& nodes) noexcept {
       break;
     case FrameType::kDriveVelocity:
       decode_into<DriveVelocity>(frame, any);
+      break;
+    case FrameType::kReceiverLevel:
+      decode_into<ReceiverLevel>(frame, any);
       break;
   }
   return any;

@@ -25,7 +25,7 @@ namespace zenith::can {
 using FrameValue =
     std::variant<std::monostate, NmtFrame, Sync, Emergency, Heartbeat, SdoDownloadRequest,
                  SdoUploadRequest, SdoUploadResponse, SdoDownloadResponse, SdoAbort,
-                 EncoderPosition, DriveCommand, DriveStatus, DriveVelocity>;
+                 EncoderPosition, DriveCommand, DriveStatus, DriveVelocity, ReceiverLevel>;
 
 struct AnyFrame {
   bool known = false;     ///< the identifier is one of the frame types'

@@ -114,6 +114,15 @@ struct Describer {
                        drive_deg(v.velocity_actual_pu_s), signal_text(kError, v.following_error_pu),
                        drive_deg(v.following_error_pu));
   }
+  std::string operator()(const ReceiverLevel& v) const {
+    constexpr const SignalSpec& kLevel = signal_of(FrameType::kReceiverLevel, "level");
+    constexpr const SignalSpec& kCn0 = signal_of(FrameType::kReceiverLevel, "cn0");
+    return fmt::format(
+        "level={:.2f} {} cn0={:.2f} {} locked={} level_valid={} interference={} "
+        "counter={}",
+        v.level_centi_dbm * kLevel.scale, kLevel.unit, v.cn0_centi_dbhz * kCn0.scale, kCn0.unit,
+        int{v.locked}, int{v.level_valid}, int{v.interference}, v.counter);
+  }
 };
 
 }  // namespace

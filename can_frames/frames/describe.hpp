@@ -3,6 +3,7 @@
 // real-time path).
 //   "ENC1_POSITION position=12345 counts (67.81°)"
 //   "DRIVE2_HEARTBEAT state=operational"
+//   "RCV_LEVEL level=-85.23 dBm cn0=45.67 dB-Hz locked=1 level_valid=1 interference=0 counter=17"
 //   "DRIVE1_SDO_SERVER abort index=0x6060 subindex=0x00 abort_code=0x06020000
 //   (object_does_not_exist)" "DRIVE1_STATUS wrong_length: 4 bytes 37 02 00 00" "unknown id=0x123
 //   len=2 data=01 02"

@@ -34,8 +34,16 @@ std::string_view direction_text(Direction d) {
 }
 
 std::string roles_text(std::uint8_t roles) {
-  if (roles == kRoleAllNodes) return "drives and encoders";
-  return roles == kRoleDrives ? "drives" : "encoders";
+  std::vector<std::string_view> names;
+  if ((roles & kRoleDrives) != 0) names.push_back("drives");
+  if ((roles & kRoleEncoders) != 0) names.push_back("encoders");
+  if ((roles & kRoleReceiver) != 0) names.push_back("the receiver");
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
+    out += names[i];
+  }
+  return out;
 }
 
 std::string length_text(const FrameSpec& f) {
@@ -88,6 +96,9 @@ void write_nodes(std::string& out, const CanConfig& config) {
     out += fmt::format("| {} | CiA 406 encoder of upper joint β{} | {} | {} (0x{:02X}) |\n",
                        node_name(config.nodes, n), i + 1, i + 1, n, n);
   }
+  const std::uint8_t r = config.nodes.receiver_node;
+  out += fmt::format("| {} | tracking receiver: beacon level, C/N0 and lock | | {} (0x{:02X}) |\n",
+                     node_name(config.nodes, r), r, r);
   out += "\nNode ids must be 1..127 and distinct (`validate(NodeMap)`).\n\n";
 }
 

@@ -25,8 +25,9 @@ enum class FrameType : std::uint8_t {
   kDriveCommand,     ///< drive RPDO1
   kDriveStatus,      ///< drive TPDO1
   kDriveVelocity,    ///< drive TPDO2
+  kReceiverLevel,    ///< tracking receiver TPDO1
 };
-inline constexpr std::size_t kFrameTypeCount = 14;
+inline constexpr std::size_t kFrameTypeCount = 15;
 
 /// A named value of an enumerated signal (NMT command, NMT state, SDO specifier, abort code).
 struct ValueName {
@@ -62,13 +63,15 @@ enum class Direction : std::uint8_t {
 /// Node roles (bit mask) a frame type applies to.
 inline constexpr std::uint8_t kRoleDrives = 0x1;
 inline constexpr std::uint8_t kRoleEncoders = 0x2;
-inline constexpr std::uint8_t kRoleAllNodes = kRoleDrives | kRoleEncoders;
+inline constexpr std::uint8_t kRoleReceiver = 0x4;
+inline constexpr std::uint8_t kRoleAllNodes = kRoleDrives | kRoleEncoders | kRoleReceiver;
 
 struct FrameSpec {
   FrameType type{};
   std::string_view name = {};  ///< frame type, e.g. "SDO_UPLOAD_REQUEST"
   /// Message name on the bus (DBC BO_, describe()); node-addressed frames are prefixed with the
-  /// node's name, e.g. "ENC1_POSITION". Frame types sharing an identifier share this name.
+  /// node's name, e.g. "ENC1_POSITION", "RCV_LEVEL". Frame types sharing an identifier share this
+  /// name.
   std::string_view message_name = {};
   std::uint16_t id_base = 0;
   bool plus_node = false;  ///< id = id_base + node (1..127); otherwise id = id_base

@@ -222,6 +222,61 @@ inline constexpr std::array<SignalSpec, 2> kDriveVelocitySignals{{
      .description = "following error actual value: demand minus actual position"},
 }};
 
+// ---- Tracking receiver TPDO1: manufacturer-specific objects 0x2100..0x2103 (no CiA profile
+// covers beacon receivers). Level and C/N0 in 0.01 dB steps, little-endian. ----
+
+inline constexpr std::array<SignalSpec, 7> kReceiverLevelSignals{{
+    {.name = "level",
+     .start_bit = 0,
+     .length_bits = 16,
+     .is_signed = true,
+     .scale = 0.01,
+     .unit = "dBm",
+     .min = -327.68,
+     .max = 327.67,
+     .object_index = 0x2100,
+     .description = "beacon level at the receiver's input, averaged over the averaging time "
+                    "0x2110; saturates at the ends of its range, never wraps"},
+    {.name = "cn0",
+     .start_bit = 16,
+     .length_bits = 16,
+     .scale = 0.01,
+     .unit = "dB-Hz",
+     .max = 655.35,
+     .object_index = 0x2101,
+     .description = "estimated carrier to noise density ratio C/N0; saturates at 0 and 655.35"},
+    {.name = "locked",
+     .start_bit = 32,
+     .length_bits = 1,
+     .max = 1,
+     .object_index = 0x2102,
+     .description = "status bit 0: carrier lock, the level is the beacon's"},
+    {.name = "level_valid",
+     .start_bit = 33,
+     .length_bits = 1,
+     .max = 1,
+     .object_index = 0x2102,
+     .description = "status bit 1: locked for at least one whole averaging window"},
+    {.name = "interference",
+     .start_bit = 34,
+     .length_bits = 1,
+     .max = 1,
+     .object_index = 0x2102,
+     .description = "status bit 2: a second carrier detected in the receiver's band"},
+    {.name = "status_reserved",
+     .start_bit = 35,
+     .length_bits = 5,
+     .max = 0,
+     .object_index = 0x2102,
+     .description = "status bits 3..7: zero"},
+    {.name = "counter",
+     .start_bit = 40,
+     .length_bits = 8,
+     .max = kU8Max,
+     .object_index = 0x2103,
+     .description = "measurement counter: 1 more with each measurement sent, 255 then 0"},
+}};
+
 // ---- The table, in FrameType order ----
 
 inline constexpr std::array<FrameSpec, kFrameTypeCount> kFrameTable{{
@@ -244,11 +299,12 @@ inline constexpr std::array<FrameSpec, kFrameTypeCount> kFrameTable{{
      .min_len = 0,
      .max_len = 1,
      .direction = Direction::kAcuBroadcast,
-     .roles = kRoleDrives,
+     .roles = kRoleDrives | kRoleReceiver,
      .cycle_ms = 10,
      .reference = "CiA 301, SYNC",
      .description = "SYNC from the ACU every 10 ms (from the plant in lockstep); the drives "
-                    "apply RPDO1 and send their TPDOs on it. No data, or the 1-byte counter",
+                    "apply RPDO1 and send their TPDOs on it, the receiver its TPDO. No data, or "
+                    "the 1-byte counter",
      .signals = kSyncSignals},
     {.type = FrameType::kEmergency,
      .name = "EMCY",
@@ -407,6 +463,20 @@ inline constexpr std::array<FrameSpec, kFrameTypeCount> kFrameTable{{
      .reference = "CiA 402 (TPDO2)",
      .description = "drive TPDO2, transmission type 1: sent after every SYNC",
      .signals = kDriveVelocitySignals},
+    {.type = FrameType::kReceiverLevel,
+     .name = "RECEIVER_LEVEL",
+     .message_name = "LEVEL",
+     .id_base = kIdTpdo1Base,
+     .plus_node = true,
+     .min_len = 6,
+     .max_len = 6,
+     .direction = Direction::kNodeToAcu,
+     .roles = kRoleReceiver,
+     .cycle_ms = 10,
+     .reference = "CiA 301 (TPDO1), manufacturer-specific objects 0x2100..0x2103",
+     .description = "tracking receiver TPDO1, transmission type n = 1..240 (default 1): one "
+                    "measurement sent after every n-th SYNC",
+     .signals = kReceiverLevelSignals},
 }};
 
 constexpr const FrameSpec& frame_spec(FrameType type) noexcept {

@@ -13,6 +13,8 @@ std::string node_name(const NodeMap& nodes, std::uint8_t node) {
       return fmt::format("DRIVE{}", info.leg);
     case NodeRole::kEncoder:
       return fmt::format("ENC{}", info.leg);
+    case NodeRole::kReceiver:
+      return kReceiverNodeName;
     case NodeRole::kUnknown:
       break;
   }
@@ -24,11 +26,12 @@ std::string validate(const NodeMap& nodes) {
     std::string field;
     std::uint8_t id;
   };
-  std::array<Entry, 2 * kLegCount> entries;
+  std::array<Entry, 2 * kLegCount + 1> entries;
   for (int i = 0; i < kLegCount; ++i) {
     entries[i] = {fmt::format("drive_nodes[{}]", i), nodes.drive_nodes[i]};
     entries[kLegCount + i] = {fmt::format("encoder_nodes[{}]", i), nodes.encoder_nodes[i]};
   }
+  entries[2 * kLegCount] = {"receiver_node", nodes.receiver_node};
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (!is_node_id(entries[i].id)) {
       return fmt::format("{}: node id {} is outside {}..{}", entries[i].field, entries[i].id,

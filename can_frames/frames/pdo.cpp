@@ -21,6 +21,14 @@ constexpr const SignalSpec& kVelocityActual =
     signal_of(FrameType::kDriveVelocity, "velocity_actual");
 constexpr const SignalSpec& kFollowingError =
     signal_of(FrameType::kDriveVelocity, "following_error");
+
+constexpr const FrameSpec& kReceiver = frame_spec(FrameType::kReceiverLevel);
+constexpr const SignalSpec& kLevel = signal_of(FrameType::kReceiverLevel, "level");
+constexpr const SignalSpec& kCn0 = signal_of(FrameType::kReceiverLevel, "cn0");
+constexpr const SignalSpec& kLocked = signal_of(FrameType::kReceiverLevel, "locked");
+constexpr const SignalSpec& kLevelValid = signal_of(FrameType::kReceiverLevel, "level_valid");
+constexpr const SignalSpec& kInterference = signal_of(FrameType::kReceiverLevel, "interference");
+constexpr const SignalSpec& kCounter = signal_of(FrameType::kReceiverLevel, "counter");
 }  // namespace
 
 CanFrame encode(const EncoderPosition& position) noexcept {
@@ -86,6 +94,31 @@ DecodeResult decode(const CanFrame& frame, DriveVelocity& out) noexcept {
   out.node = node;
   out.velocity_actual_pu_s = static_cast<std::int32_t>(get_value(frame, kVelocityActual));
   out.following_error_pu = static_cast<std::int32_t>(get_value(frame, kFollowingError));
+  return r;
+}
+
+CanFrame encode(const ReceiverLevel& level) noexcept {
+  CanFrame f = detail::frame_for(kReceiver, level.node);
+  put_value(f, kLevel, level.level_centi_dbm);
+  put_raw(f, kCn0, level.cn0_centi_dbhz);
+  put_raw(f, kLocked, level.locked ? 1 : 0);
+  put_raw(f, kLevelValid, level.level_valid ? 1 : 0);
+  put_raw(f, kInterference, level.interference ? 1 : 0);
+  put_raw(f, kCounter, level.counter);
+  return f;
+}
+
+DecodeResult decode(const CanFrame& frame, ReceiverLevel& out) noexcept {
+  std::uint8_t node = 0;
+  const DecodeResult r = detail::check_frame(frame, kReceiver, node);
+  if (!r.ok()) return r;
+  out.node = node;
+  out.level_centi_dbm = static_cast<std::int16_t>(get_value(frame, kLevel));
+  out.cn0_centi_dbhz = static_cast<std::uint16_t>(get_raw(frame, kCn0));
+  out.locked = get_raw(frame, kLocked) != 0;
+  out.level_valid = get_raw(frame, kLevelValid) != 0;
+  out.interference = get_raw(frame, kInterference) != 0;
+  out.counter = static_cast<std::uint8_t>(get_raw(frame, kCounter));
   return r;
 }
 

@@ -4,7 +4,8 @@
 // reserved bits are dropped), and decode_any agrees with the type's own decoder.
 //
 // Input: id (u16 LE; bits above 11 test the id check), flags (low 3 bits), len (any byte, so
-// len > 8 too), 8 data bytes, then optionally a configuration (node ids and scaling).
+// len > 8 too), 8 data bytes, then optionally a configuration (node ids and scaling, then the
+// receiver's node id).
 // Build and run with can_frames/fuzz/run_frames_fuzz.sh.
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +57,7 @@ CanConfig config_from(const std::uint8_t* data, std::size_t size) {
   if (size < 6 + 4 + 4 + 1 + 4) return config;
   for (int i = 0; i < 3; ++i) config.nodes.drive_nodes[i] = data[i];
   for (int i = 0; i < 3; ++i) config.nodes.encoder_nodes[i] = data[3 + i];
+  if (size > 19) config.nodes.receiver_node = data[19];
   std::uint32_t cpr, zero, pu;
   std::memcpy(&cpr, data + 6, 4);
   std::memcpy(&zero, data + 10, 4);
@@ -103,6 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check_decoder<DriveCommand>(frame, any, true);
     check_decoder<DriveStatus>(frame, any, true);
     check_decoder<DriveVelocity>(frame, any, true);
+    check_decoder<ReceiverLevel>(frame, any, true);
   }
 
   require(!describe(frame, kDefaultNodeMap).empty());

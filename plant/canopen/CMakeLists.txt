@@ -1,5 +1,5 @@
 # CANopen slaves of the plant emulator: CiA 301 node (NMT, heartbeat, SDO server, EMCY), CiA 406
-# encoders and CiA 402 drives in CSP. Pure logic: frames in, frames out, time passed in.
+# encoders, CiA 402 drives in CSP and the tracking receiver. Pure logic: frames in, frames out, time passed in.
 add_library(zenith_plant_canopen
   cia402_state_machine.cpp
   drive_node.cpp
@@ -7,6 +7,7 @@ add_library(zenith_plant_canopen
   error_state.cpp
   object_table.cpp
   object_dictionary.cpp
+  receiver_node.cpp
   sdo_server.cpp
   slave_node.cpp)
 target_include_directories(zenith_plant_canopen PUBLIC ${PROJECT_SOURCE_DIR})
@@ -24,6 +25,7 @@ zenith_add_test(zenith_plant_canopen_test
     test/no_allocation_test.cpp
     test/object_dictionary_test.cpp
     test/object_table_test.cpp
+    test/receiver_node_test.cpp
     test/sdo_server_test.cpp
     test/slave_nmt_test.cpp
   LIBS zenith_plant_canopen zenith_allocation_counter

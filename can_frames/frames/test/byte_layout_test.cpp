@@ -86,6 +86,11 @@ const LayoutCase kCases[] = {
      make_frame(0x181, {0xFF, 0xFF, 0x00, 0x00, 0x00, 0x80})},
     {"drive_velocity", DriveVelocity{2, -2, 0x01020304},
      make_frame(0x282, {0xFE, 0xFF, 0xFF, 0xFF, 0x04, 0x03, 0x02, 0x01})},
+    // -85.23 dBm, 45.67 dB-Hz, locked and valid, measurement 17.
+    {"receiver_level", ReceiverLevel{0x21, 17, -8523, 4567, true, true, false},
+     make_frame(0x1A1, {0xB5, 0xDE, 0xD7, 0x11, 0x03, 0x11})},
+    {"receiver_level_extremes", ReceiverLevel{0x21, 255, INT16_MIN, 0xFFFF, false, false, true},
+     make_frame(0x1A1, {0x00, 0x80, 0xFF, 0xFF, 0x04, 0xFF})},
 };
 
 void PrintTo(const LayoutCase& c, std::ostream* os) { *os << c.name; }

@@ -23,9 +23,9 @@ def main(path):
             return None, {}
         return frame, {k: v.raw_value for k, v in frame.decode(bytearray(data)).items()}
 
-    check("message count", len(db.frames), 38)
+    check("message count", len(db.frames), 43)
     check("nodes", sorted(ecu.name for ecu in db.ecus),
-          ["ACU", "DRIVE1", "DRIVE2", "DRIVE3", "ENC1", "ENC2", "ENC3"])
+          ["ACU", "DRIVE1", "DRIVE2", "DRIVE3", "ENC1", "ENC2", "ENC3", "RCV"])
     for frame in db.frames:
         if not frame.signals:
             failures.append(f"{frame.name} has no signals")
@@ -41,6 +41,12 @@ def main(path):
     check("DRIVE2_COMMAND", values, {"controlword": 15, "target_position": -1})
     _, values = decode(0x283, [0xFE, 0xFF, 0xFF, 0xFF, 0x04, 0x03, 0x02, 0x01])
     check("DRIVE3_VELOCITY", values, {"velocity_actual": -2, "following_error": 0x01020304})
+    frame, values = decode(0x1A1, [0xB5, 0xDE, 0xD7, 0x11, 0x03, 0x11])
+    check("0x1A1 name", frame and frame.name, "RCV_LEVEL")
+    check("RCV_LEVEL", values, {"level": -8523, "cn0": 4567, "locked": 1, "level_valid": 1,
+                                "interference": 0, "status_reserved": 0, "counter": 17})
+    level = frame.signal_by_name("level") if frame else None
+    check("RCV_LEVEL level factor", level and float(level.factor), 0.01)
     _, values = decode(0x000, [0x81, 0x03])
     check("NMT", values, {"command": 0x81, "node": 3})
     _, values = decode(0x711, [0x00])

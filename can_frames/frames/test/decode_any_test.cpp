@@ -34,6 +34,22 @@ const ClassifyCase kCases[] = {
      2,
      {}},
     {"heartbeat_any_node", make_frame(0x740, {0x05}), FrameType::kHeartbeat, 0x40, {}},
+    {"receiver_level",
+     make_frame(0x1A1, {0xB5, 0xDE, 0xD7, 0x11, 0x03, 0x11}),
+     FrameType::kReceiverLevel,
+     0x21,
+     {}},
+    {"receiver_heartbeat", make_frame(0x721, {0x05}), FrameType::kHeartbeat, 0x21, {}},
+    {"receiver_emcy",
+     make_frame(0x0A1, {0, 0xFF, 0x81, 0, 0, 0, 0, 0}),
+     FrameType::kEmergency,
+     0x21,
+     {}},
+    {"receiver_sdo_upload_response",
+     make_frame(0x5A1, {0x4B, 0x10, 0x21, 0, 0x64, 0, 0, 0}),
+     FrameType::kSdoUploadResponse,
+     0x21,
+     {}},
     {"sdo_download_request",
      make_frame(0x611, {0x2F, 0x00, 0x62, 0, 10, 0, 0, 0}),
      FrameType::kSdoDownloadRequest,
@@ -106,12 +122,24 @@ const ClassifyCase kCases[] = {
      1,
      {DecodeStatus::kWrongLength}},
     {"sync_bad_counter", make_frame(0x080, {0}), FrameType::kSync, 0, {DecodeStatus::kBadValue, 0}},
+    {"receiver_short",
+     make_frame(0x1A1, {0, 0, 0, 0, 0}),
+     FrameType::kReceiverLevel,
+     0x21,
+     {DecodeStatus::kWrongLength}},
+    {"receiver_reserved_status_bit",
+     make_frame(0x1A1, {0, 0, 0, 0, 0x08, 0}),
+     FrameType::kReceiverLevel,
+     0x21,
+     {DecodeStatus::kBadValue, 4}},
     // Unknown.
     {"time_stamp", make_frame(0x100, {0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
     {"nmt_function_with_node", make_frame(0x001, {0x01, 0x00}), std::nullopt, 0, {}},
     {"tpdo1_of_unmapped_node", make_frame(0x184, {0, 0, 0, 0}), std::nullopt, 0, {}},
     {"rpdo1_of_an_encoder", make_frame(0x211, {0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
     {"tpdo2_of_an_encoder", make_frame(0x291, {0, 0, 0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
+    {"rpdo1_of_the_receiver", make_frame(0x221, {0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
+    {"tpdo2_of_the_receiver", make_frame(0x2A1, {0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
     {"tpdo3", make_frame(0x381, {0}), std::nullopt, 0, {}},
     {"sdo_node_0", make_frame(0x600, {0x40, 0, 0, 0, 0, 0, 0, 0}), std::nullopt, 0, {}},
     {"heartbeat_node_0", make_frame(0x700, {0x05}), std::nullopt, 0, {}},
@@ -147,7 +175,10 @@ TEST(DecodeAnyNodeMap, PdoRolesFollowTheMap) {
   NodeMap nodes;
   nodes.drive_nodes = {0x21, 0x22, 0x23};
   nodes.encoder_nodes = {0x01, 0x02, 0x03};
+  nodes.receiver_node = 0x05;
   EXPECT_EQ(classify(make_frame(0x181, {0, 0, 0, 0}), nodes), FrameType::kEncoderPosition);
+  EXPECT_EQ(classify(make_frame(0x185, {0, 0, 0, 0, 0, 0}), nodes), FrameType::kReceiverLevel);
+  EXPECT_EQ(classify(make_frame(0x1A1, {0, 0, 0, 0, 0, 0}), nodes), FrameType::kDriveStatus);
   EXPECT_EQ(classify(make_frame(0x1A1, {0, 0, 0, 0, 0, 0}), nodes), FrameType::kDriveStatus);
   EXPECT_EQ(classify(make_frame(0x201, {0, 0, 0, 0, 0, 0}), nodes), std::nullopt);
   EXPECT_EQ(classify(make_frame(0x2A3, {0, 0, 0, 0, 0, 0, 0, 0}), nodes),

@@ -21,7 +21,7 @@ inline CanFrame make_frame(std::uint32_t id, std::initializer_list<std::uint8_t>
 }
 
 /// A valid frame of each type, all values zero where zero is allowed; PDOs use the default
-/// node map's nodes (leg 1), the others node 1.
+/// node map's nodes (leg 1, the receiver), the others node 1.
 inline FrameValue base_value(FrameType type) {
   switch (type) {
     case FrameType::kNmt:
@@ -52,6 +52,8 @@ inline FrameValue base_value(FrameType type) {
       return DriveStatus{kDefaultNodeMap.drive_nodes[0], 0, 0};
     case FrameType::kDriveVelocity:
       return DriveVelocity{kDefaultNodeMap.drive_nodes[0], 0, 0};
+    case FrameType::kReceiverLevel:
+      return ReceiverLevel{.node = kDefaultNodeMap.receiver_node};
   }
   return {};
 }
@@ -94,6 +96,8 @@ inline DecodeResult decode_as(FrameType type, const CanFrame& frame) {
       return decode_with<DriveStatus>(frame);
     case FrameType::kDriveVelocity:
       return decode_with<DriveVelocity>(frame);
+    case FrameType::kReceiverLevel:
+      return decode_with<ReceiverLevel>(frame);
   }
   return {DecodeStatus::kUnsupported};
 }
@@ -113,6 +117,7 @@ inline constexpr FrameType kAllFrameTypes[] = {
     FrameType::kDriveCommand,
     FrameType::kDriveStatus,
     FrameType::kDriveVelocity,
+    FrameType::kReceiverLevel,
 };
 static_assert(std::size(kAllFrameTypes) == kFrameTypeCount);
 

@@ -42,6 +42,7 @@ TEST(FrameTable, LengthsAreTheOnesCanopenFixes) {
       {FrameType::kDriveCommand, {6, 6}},
       {FrameType::kDriveStatus, {6, 6}},
       {FrameType::kDriveVelocity, {8, 8}},
+      {FrameType::kReceiverLevel, {6, 6}},
   };
   for (const auto& [type, len] : expected) {
     EXPECT_EQ(frame_spec(type).min_len, len.first) << frame_spec(type).name;
@@ -57,26 +58,37 @@ TEST(FrameTable, ObjectIndicesOfThePdos) {
   EXPECT_EQ(signal_of(FrameType::kDriveStatus, "position_actual").object_index, 0x6064);
   EXPECT_EQ(signal_of(FrameType::kDriveVelocity, "velocity_actual").object_index, 0x606C);
   EXPECT_EQ(signal_of(FrameType::kDriveVelocity, "following_error").object_index, 0x60F4);
+  EXPECT_EQ(signal_of(FrameType::kReceiverLevel, "level").object_index, 0x2100);
+  EXPECT_EQ(signal_of(FrameType::kReceiverLevel, "cn0").object_index, 0x2101);
+  EXPECT_EQ(signal_of(FrameType::kReceiverLevel, "locked").object_index, 0x2102);
+  EXPECT_EQ(signal_of(FrameType::kReceiverLevel, "counter").object_index, 0x2103);
 }
 
 TEST(FrameTable, BusMessagesHaveUniqueIdentifiersAndNames) {
   std::set<std::uint32_t> ids;
   std::set<std::string> names;
   const std::vector<BusMessage> messages = bus_messages(kDefaultNodeMap);
-  // NMT, SYNC; EMCY, heartbeat, 2 SDO channels on 6 nodes; 1 encoder and 3 drive PDOs x 3.
-  EXPECT_EQ(messages.size(), 2u + 4u * 6u + 4u * 3u);
+  // NMT, SYNC; EMCY, heartbeat, 2 SDO channels on 7 nodes; 1 encoder and 3 drive PDOs x 3;
+  // the receiver's PDO.
+  EXPECT_EQ(messages.size(), 2u + 4u * 7u + 4u * 3u + 1u);
   for (const BusMessage& m : messages) {
     EXPECT_TRUE(ids.insert(m.id).second) << m.name;
     EXPECT_TRUE(names.insert(m.name).second) << m.name;
   }
   EXPECT_TRUE(names.count("ENC1_POSITION"));
   EXPECT_TRUE(names.count("DRIVE3_VELOCITY"));
+  EXPECT_TRUE(names.count("RCV_LEVEL"));
+  EXPECT_TRUE(names.count("RCV_HEARTBEAT"));
+}
+
+/// The raw value of a physical one.
+std::int64_t raw_of(const SignalSpec& s, double physical) {
+  return std::llround((physical - s.offset) / s.scale);
 }
 
 /// Raw values to write: min and max, and every value of an exhaustive table.
 std::vector<std::int64_t> boundary_values(const SignalSpec& s) {
-  std::vector<std::int64_t> raws{static_cast<std::int64_t>(s.min),
-                                 static_cast<std::int64_t>(s.max)};
+  std::vector<std::int64_t> raws{raw_of(s, s.min), raw_of(s, s.max)};
   if (s.values_exhaustive) {
     for (const ValueName& v : s.values) raws.push_back(v.value);
   }
@@ -108,7 +120,7 @@ TEST(FrameTable, EverySignalRoundTripsAtItsBoundaries) {
       }
     }
   }
-  EXPECT_EQ(checked, 79);  // 2 per signal, + exhaustive tables, - e = 0
+  EXPECT_EQ(checked, 93);  // 2 per signal, + exhaustive tables, - e = 0
 }
 
 TEST(FrameTable, OneStepOutsideASignalsRangeIsABadValueAtItsByte) {
@@ -119,8 +131,10 @@ TEST(FrameTable, OneStepOutsideASignalsRangeIsABadValueAtItsByte) {
       const double raw_max = std::ldexp(1.0, s.length_bits - (s.is_signed ? 1 : 0)) - 1.0;
       const double raw_min = s.is_signed ? -raw_max - 1.0 : 0.0;
       std::vector<std::int64_t> outside;
-      if (s.min > raw_min) outside.push_back(static_cast<std::int64_t>(s.min) - 1);
-      if (s.max < raw_max) outside.push_back(static_cast<std::int64_t>(s.max) + 1);
+      const std::int64_t min = raw_of(s, s.min);
+      const std::int64_t max = raw_of(s, s.max);
+      if (static_cast<double>(min) > raw_min) outside.push_back(min - 1);
+      if (static_cast<double>(max) < raw_max) outside.push_back(max + 1);
       if (s.values_exhaustive) {  // gaps inside [min, max]
         for (auto raw = static_cast<std::int64_t>(s.min); raw <= static_cast<std::int64_t>(s.max);
              ++raw) {
@@ -142,8 +156,9 @@ TEST(FrameTable, OneStepOutsideASignalsRangeIsABadValueAtItsByte) {
       }
     }
   }
-  // NMT command (below, above, gap), NMT node, SYNC counter (both), heartbeat (above, gap).
-  EXPECT_EQ(checked, 8);
+  // NMT command (below, above, gap), NMT node, SYNC counter (both), heartbeat (above, gap),
+  // receiver status bits 3..7.
+  EXPECT_EQ(checked, 9);
 }
 
 }  // namespace

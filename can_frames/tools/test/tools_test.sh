@@ -16,21 +16,23 @@ wait_for_socket() { for _ in $(seq 100); do [ -S "$1" ] && return 0; sleep 0.05;
 # --- real time: dump, send, decode, log ---------------------------------------------------
 "$B/sim/zenith-canbus" --socket "$d/rt.sock" 2>/dev/null & pids+=($!)
 wait_for_socket "$d/rt.sock" || fail "daemon did not start"
-"$B/tools/zenith-candump" "sim:$d/rt.sock" --count 4 --decode --log "$d/out.log" >"$d/dump.txt" 2>"$d/dump.err" &
+"$B/tools/zenith-candump" "sim:$d/rt.sock" --count 5 --decode --log "$d/out.log" >"$d/dump.txt" 2>"$d/dump.err" &
 dump=$!
 sleep 0.3
-"$B/tools/zenith-cansend" "sim:$d/rt.sock" 080#01 191#39300000 611#4000600000000000 701#05 || fail "cansend exit $?"
+"$B/tools/zenith-cansend" "sim:$d/rt.sock" 080#01 191#39300000 1A1#B5DED7110311 611#4000600000000000 701#05 || fail "cansend exit $?"
 wait $dump || fail "candump exit $?"
-[ "$(wc -l <"$d/out.log")" -eq 4 ] || fail "log has $(wc -l <"$d/out.log") lines, expected 4"
+[ "$(wc -l <"$d/out.log")" -eq 5 ] || fail "log has $(wc -l <"$d/out.log") lines, expected 5"
 grep -q "SYNC counter=1" "$d/dump.txt" || fail "decode lacks SYNC: $(cat "$d/dump.txt")"
 grep -q "ENC1_POSITION position=12345" "$d/dump.txt" || fail "decode lacks ENC1_POSITION"
+grep -q "RCV_LEVEL level=-85.23 dBm cn0=45.67 dB-Hz locked=1 level_valid=1 interference=0 counter=17" \
+  "$d/dump.txt" || fail "decode lacks RCV_LEVEL: $(cat "$d/dump.txt")"
 grep -qE '^\([0-9]{10}\.[0-9]{6}\) sim0 191#39300000$' "$d/out.log" || fail "log line format: $(sed -n 2p "$d/out.log")"
 
 # python-can reads the log.
 /usr/bin/python3 - "$d/out.log" <<'PY' || fail "python-can could not read the log"
 import sys, can
 msgs = list(can.CanutilsLogReader(sys.argv[1]))
-assert [m.arbitration_id for m in msgs] == [0x080, 0x191, 0x611, 0x701], msgs
+assert [m.arbitration_id for m in msgs] == [0x080, 0x191, 0x1A1, 0x611, 0x701], msgs
 assert bytes(msgs[1].data) == bytes.fromhex("39300000")
 PY
 

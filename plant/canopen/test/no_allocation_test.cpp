@@ -3,6 +3,7 @@
 
 #include "plant/canopen/drive_node.hpp"
 #include "plant/canopen/encoder_node.hpp"
+#include "plant/canopen/receiver_node.hpp"
 #include "plant/canopen/test/scripted_master.hpp"
 #include "tools/testing/allocation_counter.hpp"
 
@@ -85,6 +86,52 @@ TEST(NoAllocation, EncoderAndDriveThroughAWholeSession) {
   }
   EXPECT_EQ(zenith::testing::allocation_count(), before);
   EXPECT_GT(frames, 900u);  // TPDOs, heartbeats, SDO answers and EMCYs: the session ran
+  EXPECT_EQ(out.dropped(), 0u);
+}
+
+struct SweepSource final : ReceiverSource {
+  ReceiverReading reading_at(std::int64_t t_ns) noexcept override {
+    const double x = static_cast<double>(t_ns % 1'000'000'000) * 1e-9;
+    return {-500.0 + 600.0 * x, 700.0 * x - 50.0, x > 0.3, x > 0.5, x > 0.9};  // saturates too
+  }
+};
+
+TEST(NoAllocation, ReceiverThroughASession) {
+  SweepSource source;
+  ReceiverConfig rc;
+  rc.heartbeat_ms = 100;
+  ReceiverNode receiver(rc, source);
+  static ArrayFrameSink<64> out;
+
+  const long before = zenith::testing::allocation_count();
+  std::size_t frames = 0;
+  receiver.power_on(0, out);
+  const auto sdo = [&](std::initializer_list<std::uint8_t> bytes, std::int64_t t) {
+    deliver(receiver, make_frame(0x600u + receiver.node_id(), bytes), t, out);
+  };
+  sdo({0x40, 0x00, 0x21, 0, 0, 0, 0, 0}, 1 * kMs);   // read the level
+  sdo({0x2B, 0x10, 0x21, 0, 0, 0, 0, 0}, 1 * kMs);   // averaging time 0: too low
+  sdo({0x2B, 0x10, 0x21, 0, 20, 0, 0, 0}, 1 * kMs);  // averaging time 20 ms
+  sdo({0x2F, 0x00, 0x18, 2, 2, 0, 0, 0}, 1 * kMs);   // every 2nd SYNC
+  deliver(receiver, can::encode(can::NmtFrame{can::NmtCommand::kStart, 0}), 2 * kMs, out);
+  for (int cycle = 1; cycle <= 300; ++cycle) {
+    const std::int64_t t = cycle * 10 * kMs;
+    receiver.advance(t, out);
+    deliver(receiver, can::encode(can::Sync{}), t, out);
+    if (cycle == 100) receiver.set_pdo_silent(true);
+    if (cycle == 120) receiver.set_pdo_silent(false);
+    if (cycle == 150) receiver.raise_error(0xFF00, t, out);
+    if (cycle == 160) receiver.clear_error(0xFF00, t, out);
+    if (cycle == 250) {
+      deliver(receiver, can::encode(can::NmtFrame{can::NmtCommand::kResetNode, 0}), t, out);
+      deliver(receiver, can::encode(can::NmtFrame{can::NmtCommand::kStart, 0}), t, out);
+    }
+    frames += out.size();
+    out.clear();
+  }
+  EXPECT_EQ(zenith::testing::allocation_count(), before);
+  EXPECT_GT(frames, 180u);  // TPDOs and heartbeats: the session ran
+  EXPECT_GT(receiver.saturated_readings(), 0u);
   EXPECT_EQ(out.dropped(), 0u);
 }
 

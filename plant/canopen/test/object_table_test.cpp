@@ -8,12 +8,17 @@
 
 #include "plant/canopen/drive_node.hpp"
 #include "plant/canopen/encoder_node.hpp"
+#include "plant/canopen/receiver_node.hpp"
 
 namespace zenith::plant::canopen {
 namespace {
 
 struct NoSource final : EncoderSource {
   std::uint32_t position_counts(std::int64_t) noexcept override { return 0; }
+};
+
+struct NoReceiverSource final : ReceiverSource {
+  ReceiverReading reading_at(std::int64_t) noexcept override { return {}; }
 };
 
 std::string read_doc() {
@@ -47,6 +52,15 @@ TEST(ObjectTable, DocumentHoldsTheEncoderAndDriveDictionaries) {
   const std::string drive_table = object_table_markdown(drive.object_dictionary());
   EXPECT_NE(doc.find(encoder_table), std::string::npos) << "encoder table:\n" << encoder_table;
   EXPECT_NE(doc.find(drive_table), std::string::npos) << "drive table:\n" << drive_table;
+}
+
+TEST(ObjectTable, DocumentHoldsTheReceiverDictionary) {
+  const std::string doc = read_doc();
+  ASSERT_FALSE(doc.empty()) << "cannot read " << ZENITH_PLANT_CANOPEN_DOC;
+  NoReceiverSource source;
+  const ReceiverNode receiver(ReceiverConfig{}, source);
+  const std::string table = object_table_markdown(receiver.object_dictionary());
+  EXPECT_NE(doc.find(table), std::string::npos) << "receiver table:\n" << table;
 }
 
 }  // namespace
