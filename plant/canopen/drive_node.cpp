@@ -7,16 +7,6 @@
 namespace zenith::plant::canopen {
 namespace {
 
-SlaveConfig slave_config(const DriveConfig& c) {
-  SlaveConfig s;
-  s.node_id = c.node_id;
-  s.device_type = kDriveDeviceType;
-  s.identity = c.identity;
-  s.heartbeat_ms = c.heartbeat_ms;
-  s.clock_drift_ppm = c.clock_drift_ppm;
-  return s;
-}
-
 std::uint32_t raw(std::int32_t v) noexcept { return static_cast<std::uint32_t>(v); }
 
 std::int64_t magnitude(std::int32_t v) noexcept {
@@ -26,7 +16,8 @@ std::int64_t magnitude(std::int32_t v) noexcept {
 
 }  // namespace
 
-DriveNode::DriveNode(const DriveConfig& config) : SlaveNode(slave_config(config)) {
+DriveNode::DriveNode(const DriveConfig& config)
+    : SlaveNode(slave_config_of(config, kDriveDeviceType)) {
   if (config.quick_stop_option_code < 0 || config.quick_stop_option_code > 8 ||
       config.fault_reaction_option_code < 0 || config.fault_reaction_option_code > 2 ||
       config.abort_connection_option_code < 0 || config.abort_connection_option_code > 3) {

@@ -7,22 +7,12 @@
 namespace zenith::plant::canopen {
 namespace {
 
-SlaveConfig slave_config(const EncoderConfig& c) {
-  SlaveConfig s;
-  s.node_id = c.node_id;
-  s.device_type = kEncoderDeviceType;
-  s.identity = c.identity;
-  s.heartbeat_ms = c.heartbeat_ms;
-  s.clock_drift_ppm = c.clock_drift_ppm;
-  return s;
-}
-
 bool is_cyclic_type(std::uint32_t type) noexcept { return type == 254 || type == 255; }
 
 }  // namespace
 
 EncoderNode::EncoderNode(const EncoderConfig& config, EncoderSource& source)
-    : SlaveNode(slave_config(config)),
+    : SlaveNode(slave_config_of(config, kEncoderDeviceType)),
       source_(source),
       physical_counts_per_rev_(config.physical_counts_per_rev) {
   if (config.physical_counts_per_rev == 0 || config.counts_per_rev == 0 ||

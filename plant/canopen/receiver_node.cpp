@@ -10,16 +10,6 @@ namespace {
 
 constexpr double kCentiPerUnit = 100.0;
 
-SlaveConfig slave_config(const ReceiverConfig& c) {
-  SlaveConfig s;
-  s.node_id = c.node_id;
-  s.device_type = kReceiverDeviceType;
-  s.identity = c.identity;
-  s.heartbeat_ms = c.heartbeat_ms;
-  s.clock_drift_ppm = c.clock_drift_ppm;
-  return s;
-}
-
 /// value · 100 rounded to nearest (halves away from zero), saturated to [lo, hi]; NaN goes to
 /// lo. Sets `saturated` when the value did not fit.
 long to_centi(double value, long lo, long hi, bool& saturated) noexcept {
@@ -38,7 +28,7 @@ long to_centi(double value, long lo, long hi, bool& saturated) noexcept {
 }  // namespace
 
 ReceiverNode::ReceiverNode(const ReceiverConfig& config, ReceiverSource& source)
-    : SlaveNode(slave_config(config)), source_(source) {
+    : SlaveNode(slave_config_of(config, kReceiverDeviceType)), source_(source) {
   if (config.averaging_time_ms < kMinAveragingTimeMs ||
       config.averaging_time_ms > kMaxAveragingTimeMs) {
     throw std::invalid_argument("receiver: averaging time must be 1..1000 ms");

@@ -38,6 +38,18 @@ struct SlaveConfig {
   double clock_drift_ppm = 0.0;    ///< the node's oscillator against the bus clock
 };
 
+/// The CiA 301 part of a device's configuration (EncoderConfig, DriveConfig, ReceiverConfig).
+template <class DeviceConfig>
+SlaveConfig slave_config_of(const DeviceConfig& c, std::uint32_t device_type) {
+  SlaveConfig s;
+  s.node_id = c.node_id;
+  s.device_type = device_type;
+  s.identity = c.identity;
+  s.heartbeat_ms = c.heartbeat_ms;
+  s.clock_drift_ppm = c.clock_drift_ppm;
+  return s;
+}
+
 /// Handles of one PDO's communication parameters (0x1400+n / 0x1800+n).
 struct PdoParameters {
   EntryHandle cob_id;

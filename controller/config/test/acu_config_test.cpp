@@ -177,7 +177,7 @@ TEST(AcuConfig, ExampleFileIsTheDefaults) {
 
 TEST(AcuConfig, CanopenSection) {
   const AcuConfig c = parse(R"(canopen:
-  nodes: {drives: [4, 5, 6], encoders: [0x21, 0x22, 0x23]}
+  nodes: {drives: [4, 5, 6], encoders: [0x31, 0x32, 0x33]}
   encoders:
     - {counts_per_rev: 4096, zero_offset_counts: 100}
     - {counts_per_rev: 131072, zero_offset_counts: 0x10000, range: zero_to_two_pi}
@@ -209,7 +209,7 @@ TEST(AcuConfig, CanopenSection) {
 )");
   const auto& m = c.canopen;
   EXPECT_EQ(m.can.nodes.drive_nodes, (std::array<std::uint8_t, 3>{4, 5, 6}));
-  EXPECT_EQ(m.can.nodes.encoder_nodes, (std::array<std::uint8_t, 3>{0x21, 0x22, 0x23}));
+  EXPECT_EQ(m.can.nodes.encoder_nodes, (std::array<std::uint8_t, 3>{0x31, 0x32, 0x33}));
   EXPECT_EQ(m.can.encoders[0].counts_per_rev, 4096u);
   EXPECT_EQ(m.can.encoders[0].zero_offset_counts, 100u);
   EXPECT_EQ(m.can.encoders[0].range, can::AngleRange::kPlusMinusPi);
