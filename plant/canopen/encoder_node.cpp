@@ -83,11 +83,7 @@ void EncoderNode::on_reset_communication(std::int64_t) noexcept {
 void EncoderNode::on_power_off() noexcept { cyclic_timer_.stop(); }
 
 void EncoderNode::on_sync(const can::TimedFrame& sync, FrameSink& out) noexcept {
-  const std::uint32_t type = object_dictionary().get(tpdo1_.transmission_type);
-  if (!operational() || type < 1 || type > 240) return;
-  if (++syncs_since_transmit_ < type) return;
-  syncs_since_transmit_ = 0;
-  transmit(sync.t_ns, out);
+  if (sync_transmission_due(tpdo1_, syncs_since_transmit_)) transmit(sync.t_ns, out);
 }
 
 std::int64_t EncoderNode::next_profile_deadline_ns() const noexcept {

@@ -92,11 +92,7 @@ void ReceiverNode::on_nmt_transition(can::NmtState, can::NmtState, std::int64_t,
 void ReceiverNode::on_reset_communication(std::int64_t) noexcept { syncs_since_transmit_ = 0; }
 
 void ReceiverNode::on_sync(const can::TimedFrame& sync, FrameSink& out) noexcept {
-  const std::uint32_t type = object_dictionary().get(tpdo1_.transmission_type);
-  if (!operational() || type < 1 || type > 240) return;
-  if (++syncs_since_transmit_ < type) return;
-  syncs_since_transmit_ = 0;
-  transmit(sync.t_ns, out);
+  if (sync_transmission_due(tpdo1_, syncs_since_transmit_)) transmit(sync.t_ns, out);
 }
 
 void ReceiverNode::after_write(const ObjectEntry& entry, std::int64_t now_ns,

@@ -214,6 +214,15 @@ void SlaveNode::emit_tpdo(const PdoParameters& pdo, const can::CanFrame& frame, 
   out.emit_at(frame, due_ns);
 }
 
+bool SlaveNode::sync_transmission_due(const PdoParameters& pdo,
+                                      unsigned& syncs_since_transmit) const noexcept {
+  const std::uint32_t type = od_.get(pdo.transmission_type);
+  if (!operational() || type < 1 || type > 240) return false;
+  if (++syncs_since_transmit < type) return false;
+  syncs_since_transmit = 0;
+  return true;
+}
+
 void SlaveNode::raise_error(std::uint16_t error_code, std::int64_t now_ns, FrameSink& out,
                             const std::array<std::uint8_t, 5>& manufacturer_data) noexcept {
   if (!powered_ || !errors_.raise(error_code)) return;

@@ -116,6 +116,10 @@ class SlaveNode : protected ObjectAccess {
     return (od_.get(pdo.cob_id) & kCobIdInvalid) == 0;
   }
   void clear_all_errors(std::int64_t now_ns, FrameSink& out) noexcept;
+  /// For a TPDO sent on SYNC (transmission type n = 1..240), at a SYNC: true on every n-th one
+  /// in operational, counting in `syncs_since_transmit` (which the profile resets).
+  bool sync_transmission_due(const PdoParameters& pdo,
+                             unsigned& syncs_since_transmit) const noexcept;
 
   // Building the dictionary (constructors only).
   PdoParameters add_tpdo(int number, std::uint8_t transmission_type, std::uint16_t event_timer_ms,
