@@ -128,7 +128,7 @@ std::vector<DocRow> canopen_rows(const canopen::MasterConfig& m) {
   std::vector<DocRow> rows = {
       {"nodes.drives", ids_range, ids_text(m.can.nodes.drive_nodes, false), "legs 1..3"},
       {"nodes.encoders", ids_range, ids_text(m.can.nodes.encoder_nodes, true),
-       "legs 1..3; all six ids distinct"},
+       "legs 1..3; all six ids distinct, none the tracking receiver's 0x21"},
       {"encoders", "a list of 3 mappings (legs 1..3) or one mapping for all three", "",
        "each leg's encoder"}};
   // The docs give the first encoder's values: the defaults are alike.
