@@ -7,22 +7,12 @@
 namespace zenith::plant::canopen {
 namespace {
 
-SlaveConfig slave_config(const EncoderConfig& c) {
-  SlaveConfig s;
-  s.node_id = c.node_id;
-  s.device_type = kEncoderDeviceType;
-  s.identity = c.identity;
-  s.heartbeat_ms = c.heartbeat_ms;
-  s.clock_drift_ppm = c.clock_drift_ppm;
-  return s;
-}
-
 bool is_cyclic_type(std::uint32_t type) noexcept { return type == 254 || type == 255; }
 
 }  // namespace
 
 EncoderNode::EncoderNode(const EncoderConfig& config, EncoderSource& source)
-    : SlaveNode(slave_config(config)),
+    : SlaveNode(slave_config_of(config, kEncoderDeviceType)),
       source_(source),
       physical_counts_per_rev_(config.physical_counts_per_rev) {
   if (config.physical_counts_per_rev == 0 || config.counts_per_rev == 0 ||
@@ -93,11 +83,7 @@ void EncoderNode::on_reset_communication(std::int64_t) noexcept {
 void EncoderNode::on_power_off() noexcept { cyclic_timer_.stop(); }
 
 void EncoderNode::on_sync(const can::TimedFrame& sync, FrameSink& out) noexcept {
-  const std::uint32_t type = object_dictionary().get(tpdo1_.transmission_type);
-  if (!operational() || type < 1 || type > 240) return;
-  if (++syncs_since_transmit_ < type) return;
-  syncs_since_transmit_ = 0;
-  transmit(sync.t_ns, out);
+  if (sync_transmission_due(tpdo1_, syncs_since_transmit_)) transmit(sync.t_ns, out);
 }
 
 std::int64_t EncoderNode::next_profile_deadline_ns() const noexcept {

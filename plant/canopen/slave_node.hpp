@@ -38,6 +38,18 @@ struct SlaveConfig {
   double clock_drift_ppm = 0.0;    ///< the node's oscillator against the bus clock
 };
 
+/// The CiA 301 part of a device's configuration (EncoderConfig, DriveConfig, ReceiverConfig).
+template <class DeviceConfig>
+SlaveConfig slave_config_of(const DeviceConfig& c, std::uint32_t device_type) {
+  SlaveConfig s;
+  s.node_id = c.node_id;
+  s.device_type = device_type;
+  s.identity = c.identity;
+  s.heartbeat_ms = c.heartbeat_ms;
+  s.clock_drift_ppm = c.clock_drift_ppm;
+  return s;
+}
+
 /// Handles of one PDO's communication parameters (0x1400+n / 0x1800+n).
 struct PdoParameters {
   EntryHandle cob_id;
@@ -104,6 +116,10 @@ class SlaveNode : protected ObjectAccess {
     return (od_.get(pdo.cob_id) & kCobIdInvalid) == 0;
   }
   void clear_all_errors(std::int64_t now_ns, FrameSink& out) noexcept;
+  /// For a TPDO sent on SYNC (transmission type n = 1..240), at a SYNC: true on every n-th one
+  /// in operational, counting in `syncs_since_transmit` (which the profile resets).
+  bool sync_transmission_due(const PdoParameters& pdo,
+                             unsigned& syncs_since_transmit) const noexcept;
 
   // Building the dictionary (constructors only).
   PdoParameters add_tpdo(int number, std::uint8_t transmission_type, std::uint16_t event_timer_ms,
