@@ -1,6 +1,7 @@
 // The receiver's per-step history and its detector window (see the header and docs/plant-rf.md).
 #include "plant/rf/receiver_model.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
