@@ -6,7 +6,7 @@ target_include_directories(zenith_plant_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_plant_core
   PUBLIC zenith_plant_canopen zenith_plant_physics zenith_plant_faults zenith_dds_contract_types
          zenith_can_frames
-  PRIVATE zenith_yaml_reader fmt::fmt zenith_warnings)
+  PRIVATE zenith_plant_rf zenith_yaml_reader fmt::fmt zenith_warnings)
 
 # Writes docs/plant.md's parameter tables from the plant's parameter tables (the model's and the
 # process file's).

@@ -1,7 +1,7 @@
 // zenith-plant-config-docs DOCS.md: rewrites the generated parameter tables of docs/plant.md from
-// the plant's parameter tables (the model's, plant_config_docs.hpp, and the process file's,
-// setup_param_tables.hpp); --check only says whether they differ
-// (exit 1).
+// the plant's parameter tables (the model's, plant_config_docs.hpp, the RF sections',
+// plant/rf/rf_param_tables.hpp, and the process file's, setup_param_tables.hpp); --check only
+// says whether they differ (exit 1).
 #include <fmt/format.h>
 
 #include <cstring>

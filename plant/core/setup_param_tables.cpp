@@ -9,6 +9,7 @@
 
 #include "plant/kinematics/geometry_param_tables.hpp"
 #include "plant/physics/plant_config_docs.hpp"
+#include "plant/rf/rf_param_tables.hpp"
 #include "tools/config/param_docs.hpp"
 
 namespace zenith::plant::params {
@@ -63,7 +64,7 @@ std::vector<DocRow> setup_rows(std::string_view section, const PlantSetup& s) {
 }
 
 std::string generated_plant_page(std::string_view docs_text) {
-  std::string text = generated_plant_docs(docs_text);
+  std::string text = rf::params::generated_rf_docs(generated_plant_docs(docs_text));
   const PlantSetup defaults = default_plant_setup();
   for (const std::string_view section : kSetupSections) {
     const std::string name = fmt::format("plant {}", section);

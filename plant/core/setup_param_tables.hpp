@@ -29,8 +29,8 @@ inline constexpr std::array<std::string_view, 3> kSetupSections = {"geometry", "
 /// `s`; throws std::invalid_argument for another name.
 std::vector<DocRow> setup_rows(std::string_view section, const PlantSetup& s);
 
-/// The page with all its generated tables (the plant model's and the process file's) as the
-/// tables give them.
+/// The page with all its generated tables (the plant model's, the RF sections' and the process
+/// file's) as the tables give them.
 std::string generated_plant_page(std::string_view docs_text);
 
 }  // namespace zenith::plant::params

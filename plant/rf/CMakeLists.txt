@@ -30,3 +30,7 @@ zenith_add_test(zenith_plant_rf_test
 zenith_add_benchmark(zenith_plant_rf_bench
   SOURCES bench/rf_bench.cpp
   LIBS zenith_plant_rf)
+if(TARGET zenith_plant_rf_test)
+  target_compile_definitions(zenith_plant_rf_test PRIVATE
+    ZENITH_PLANT_DOCS="${PROJECT_SOURCE_DIR}/docs/plant.md")
+endif()

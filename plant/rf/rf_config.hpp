@@ -3,7 +3,7 @@
 // `beacon.kind: track` needs `track:`, a list of [t_s, az_deg, el_deg] rows with t_s strictly
 // increasing. Unknown or duplicate keys, wrong types and values out of range are errors that
 // name the file, line and key:
-//   plant.yaml:12: receiver.cn0_dbhz: expected a number in 0..120, got 130
+//   plant.yaml:12: receiver.cn0_dbhz: expected a number in [0, 120], got "130"
 // Throws config::ConfigError.
 #pragma once
 

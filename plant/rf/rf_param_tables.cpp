@@ -80,7 +80,7 @@ std::vector<DocRow> rf_rows(std::string_view section, const RfConfig& c) {
   if (section == "antenna") {
     append_rows(rows, antenna_params(), c.antenna, "");
   } else if (section == "beacon") {
-    rows.push_back({"kind", "`geostationary` | `track`",
+    rows.push_back({"kind", "`geostationary` \\| `track`",
                     c.beacon.kind == BeaconKind::track ? "track" : "geostationary",
                     "a satellite on its orbit, or the table below"});
     append_rows(rows, geo_beacon_params(), c.beacon.geostationary, "");

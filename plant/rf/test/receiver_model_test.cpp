@@ -51,7 +51,7 @@ TEST(ReceiverModel, LevelNoiseIsTheDetectorsFormula) {
         levels.push_back(r.level_dbm);
       }
       const Stats s = stats_of(levels);
-      const double expected = ReceiverModel::level_sigma_db(cn0, t_ms * 1e-3);
+      const double expected = ReceiverModel::level_sigma_db(cn0, static_cast<double>(t_ms) * 1e-3);
       // 4000 samples: the measured σ within 1/√(2 × 4000) = 1.1 % (1σ) of the true one.
       EXPECT_NEAR(s.sigma / expected, 1.0, 0.04) << cn0 << " dB-Hz, " << t_ms << " ms";
       EXPECT_NEAR(s.mean, c.receiver.beacon_level_dbm, 4 * expected / std::sqrt(4000.0));
