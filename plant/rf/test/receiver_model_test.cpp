@@ -90,6 +90,26 @@ TEST(ReceiverModel, AStepOffAxisShowsExactlyTheLatencyLater) {
   EXPECT_NEAR(rig.model.truth().gain_db, -10 * std::log10(2.0), 1e-6);
 }
 
+TEST(ReceiverModel, AScanAcrossTheBeamShowsTheNullAndTheSidelobe) {
+  // What makes a false peak possible: off axis by the first sidelobe's angle the receiver sees
+  // a local maximum, 22.9 dB down, past a null where it loses the carrier.
+  RfConfig c = still_config();
+  c.receiver.cn0_dbhz = 100.0;  // 77 dB-Hz on the sidelobe: σ 0.003 dB
+  c.receiver.lock_threshold_dbhz = 30.0;
+  ReceiverRig rig(c);
+  const AntennaPattern& a = rig.model.antenna();
+  const auto level_at = [&](double off_axis_rad) {
+    rig.run_to(rig.t_next_ns + 200 * kMs, off_axis_rad);
+    return rig.model.reading_at(rig.t_next_ns - kStepNs);
+  };
+  const canopen::ReceiverReading on_lobe = level_at(a.first_sidelobe_rad());
+  EXPECT_TRUE(on_lobe.level_valid);
+  EXPECT_NEAR(on_lobe.level_dbm, c.receiver.beacon_level_dbm + a.first_sidelobe_db(), 0.01);
+  EXPECT_LT(level_at(a.first_sidelobe_rad() * 0.97).level_dbm, on_lobe.level_dbm);
+  EXPECT_LT(level_at(a.first_sidelobe_rad() * 1.03).level_dbm, on_lobe.level_dbm);
+  EXPECT_FALSE(level_at(a.first_null_rad()).locked);  // 100 − 100 dB: nothing there
+}
+
 TEST(ReceiverModel, LocksAfterReacquisitionAndValidAfterAWholeWindow) {
   RfConfig c = still_config();
   c.receiver.cn0_dbhz = 50.0;
