@@ -155,6 +155,22 @@ TEST(ReceiverModel, LockThresholdAndAveragingTimeAreSettable) {
   EXPECT_EQ(rig.model.averaging_time_ms(), 1);
 }
 
+TEST(ReceiverModel, TheHistoryHoldsTheLongestWindowAfterTheLongestLatency) {
+  RfConfig c = still_config();
+  c.receiver.averaging_time_ms = kMaxAveragingTimeMs;
+  c.receiver.latency_ms = kMaxLatencyMs;
+  ReceiverRig rig(c);
+  rig.run_to(10'000 * kMs);
+  const canopen::ReceiverReading r = rig.model.reading_at(10'000 * kMs);
+  EXPECT_TRUE(r.level_valid);
+  EXPECT_NEAR(r.level_dbm, c.receiver.beacon_level_dbm, 0.01);
+  // A history too short for the window (the first second) is not valid.
+  ReceiverRig young(c);
+  young.run_to(1200 * kMs);
+  EXPECT_TRUE(young.model.reading_at(1200 * kMs).locked);
+  EXPECT_FALSE(young.model.reading_at(1200 * kMs).level_valid);
+}
+
 TEST(ReceiverModel, ScintillationHasItsSigmaAndCorner) {
   Scintillation s(0.3, 0.5, 99);
   const double dt = 1e-3;
