@@ -1,5 +1,5 @@
 // The tracking receiver's signal model (docs/plant-rf.md, "Receiver"): the plant's RF physics
-// behind the receiver's CANopen node. Every physics step the plant core calls
+// behind the receiver's CANopen node. Every physics step its caller (the plant core) calls
 // update(t, boresight_site): the beacon's direction, the true off-axis angle, the pattern's gain,
 // the fades, scintillation, the detector's noise and the lock state go into a fixed ring, one
 // entry per step. The node calls reading_at(transmit_ns): the detector's average over the window
