@@ -1,6 +1,7 @@
 add_subdirectory(mutation)
 add_subdirectory(kinematics)
 add_subdirectory(control)
+add_subdirectory(tracking)
 add_subdirectory(canopen)
 add_subdirectory(supervision)
 add_subdirectory(config)
