@@ -1,8 +1,10 @@
 # zenith-acu's configuration: one YAML file onto the master, control, supervision and loop
 # structs (docs/acu-config.md).
 zenith_controller_library(zenith_acu_config
-  SOURCES acu_config.cpp acu_params.cpp canopen_params.cpp canopen_section.cpp config_docs.cpp control_section.cpp yaml_fields.cpp
+  SOURCES acu_config.cpp acu_params.cpp canopen_params.cpp canopen_section.cpp config_docs.cpp control_section.cpp tracking_section.cpp
+    yaml_fields.cpp
   PUBLIC zenith_controller_canopen zenith_controller_control zenith_controller_supervision
+    zenith_controller_tracking
   PRIVATE zenith_yaml_reader fmt::fmt)
 
 # Writes the generated parts of docs/acu-config.md and examples/acu.yaml from the parameter

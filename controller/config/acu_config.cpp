@@ -100,6 +100,7 @@ AcuConfig from_yaml(const YAML::Node& root, const std::string& source) {
                          [&](const Entry& e) {
                            acu_yaml::read_control(f, e, c.control, c.loop.initial_mode);
                          }),
+          f.section("tracking", acu_yaml::read_tracking, c.tracking),
           f.section("supervision", acu_yaml::read_supervision, c.supervision),
           Fields::custom("loop", [&](const Entry& e) {
             acu_yaml::read_loop(f, e, c.loop, c.control.cycle_ns);
@@ -121,6 +122,7 @@ std::string validate(const AcuConfig& c) {
     return "canopen: " + e;
   }
   if (const std::string e = validate(c.control); !e.empty()) return "control: " + e;
+  if (std::string e = tracking::validate(c.tracking); !e.empty()) return e;
   if (const std::string e = check(c.supervision); !e.empty()) return "supervision: " + e;
   if (std::string e = validate_loop(c.loop, c.control.cycle_ns); !e.empty()) return e;
   return params::check_ranges(params::loop_params(), c.loop, "loop.");

@@ -5,6 +5,8 @@
 //                 start-up values and timeouts
 //   control:      the control law (controller/control/control_config.hpp): mode, limits, gains,
 //                 site alignment, stow
+//   tracking:     the tracking modes (controller/tracking/tracking_config.hpp); absent: program
+//                 track alone
 //   supervision:  the safety rules (controller/supervision/supervisor.hpp)
 //   loop:         the 10 ms loop: real-time scheduling, input window, start-up behaviour
 //
@@ -20,6 +22,7 @@
 #include "controller/canopen/master_config.hpp"
 #include "controller/control/control_config.hpp"
 #include "controller/supervision/supervisor.hpp"
+#include "controller/tracking/tracking_config.hpp"
 
 namespace zenith::ctl {
 
@@ -47,6 +50,7 @@ struct AcuConfig {
   std::string source = "<defaults>";  ///< the file it came from
   canopen::MasterConfig canopen;
   ControlConfig control;
+  tracking::TrackingConfig tracking;
   SupervisionConfig supervision;
   LoopConfig loop;
 };

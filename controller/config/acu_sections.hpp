@@ -10,6 +10,8 @@ namespace zenith::ctl::acu_yaml {
 void read_canopen(const Fields& f, const Entry& section, canopen::MasterConfig& out);
 /// `mode` is LoopConfig::initial_mode; the cycle comes from loop.cycle_ms (read_loop).
 void read_control(const Fields& f, const Entry& section, ControlConfig& out, ControlMode& mode);
+/// tracking: the mode by name, the rest from the table (tracking_params.hpp).
+void read_tracking(const Fields& f, const Entry& section, tracking::TrackingConfig& out);
 void read_supervision(const Fields& f, const Entry& section, SupervisionConfig& out);
 /// Also sets control_cycle_ns: the control law runs at the loop's cycle.
 void read_loop(const Fields& f, const Entry& section, LoopConfig& out,

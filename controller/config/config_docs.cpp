@@ -10,6 +10,7 @@
 #include "controller/config/acu_params.hpp"
 #include "controller/config/canopen_params.hpp"
 #include "controller/control/control_params.hpp"
+#include "controller/tracking/tracking_params.hpp"
 #include "tools/config/param_docs.hpp"
 
 namespace zenith::ctl {
@@ -64,6 +65,27 @@ std::string control_docs_table() {
   return docs_table(rows);
 }
 
+std::string tracking_docs_table() {
+  const tracking::TrackingConfig defaults = default_acu_config().tracking;
+  std::vector<params::DocRow> rows = {{"mode", "`program` \\| `conical` \\| `cross` \\| `step`",
+                                       fmt::format("`{}`", tracking::to_string(defaults.mode)),
+                                       "the tracking mode at start"}};
+  for (params::DocRow& row : tracking::params::tracking_rows(defaults)) {
+    rows.push_back(std::move(row));
+  }
+  return docs_table(rows);
+}
+
+std::string tracking_example_yaml() {
+  const tracking::TrackingConfig defaults = default_acu_config().tracking;
+  std::vector<params::DocRow> rows = {
+      {"mode", "", std::string(tracking::to_string(defaults.mode)), ""}};
+  for (params::DocRow& row : tracking::params::tracking_rows(defaults)) {
+    rows.push_back(std::move(row));
+  }
+  return nested_example("tracking", rows);
+}
+
 std::string supervision_docs_table() {
   return docs_table(params::supervision_rows(default_acu_config().supervision));
 }
@@ -101,9 +123,10 @@ struct Generated {
   std::string (*table)();
   std::string (*example)();
 };
-constexpr std::array<Generated, 4> kGenerated{{
+constexpr std::array<Generated, 5> kGenerated{{
     {"canopen", canopen_docs_table, canopen_example_yaml},
     {"control", control_docs_table, control_example_yaml},
+    {"tracking", tracking_docs_table, tracking_example_yaml},
     {"supervision", supervision_docs_table, supervision_example_yaml},
     {"loop", loop_docs_table, loop_example_yaml},
 }};

@@ -15,7 +15,9 @@ std::string canopen_example_yaml();
 std::string control_docs_table();
 /// The control: section of the example file, every key at its default.
 std::string control_example_yaml();
-/// The same for supervision: and loop:.
+/// The same for tracking:, supervision: and loop:.
+std::string tracking_docs_table();
+std::string tracking_example_yaml();
 std::string supervision_docs_table();
 std::string supervision_example_yaml();
 std::string loop_docs_table();

@@ -31,14 +31,11 @@ class ConicalScan {
   double radius_rad_;
   double beamwidth_rad_;
   double curvature_;  ///< k in dB per (beamwidth)², positions being fitted in beamwidths
-  std::int64_t period_ns_;
-  double min_valid_fraction_;
+  ScanPeriod period_;
   ScanCorrection correction_;
   PlaneFit fit_;
   Vec2 anchor_rad_ = Vec2::Zero();  ///< the correction at the period's start
   Vec2 estimate_rad_ = Vec2::Zero();
-  std::int64_t period_start_ns_ = 0;
-  std::int64_t cycles_ = 0;  ///< in this period
   std::uint32_t estimates_ = 0;
 };
 

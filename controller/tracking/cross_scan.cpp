@@ -7,8 +7,7 @@ namespace zenith::ctl::tracking {
 CrossScan::CrossScan(const TrackingConfig& config) noexcept
     : amplitude_rad_(sweep_amplitude_rad(config)),
       beamwidth_rad_(config.beamwidth_rad),
-      sweep_ns_(std::llround(config.cross_axis_time_s * 1e9)),
-      min_valid_fraction_(config.min_valid_fraction),
+      sweep_(config.cross_axis_time_s, config.min_valid_fraction),
       correction_(config, config.cross_axis_time_s) {}
 
 void CrossScan::reset(std::int64_t now_ns, const Vec2& correction_rad) noexcept {
@@ -17,17 +16,13 @@ void CrossScan::reset(std::int64_t now_ns, const Vec2& correction_rad) noexcept 
   axis_ = 0;
   anchor_rad_ = beacon_rad_ = correction_rad;
   estimate_rad_.setZero();
-  sweep_start_ns_ = now_ns;
-  cycles_ = 0;
+  sweep_.reset(now_ns);
   estimates_ = 0;
 }
 
 void CrossScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept {
-  while (sample.now_ns - sweep_start_ns_ >= sweep_ns_) {
-    sweep_start_ns_ += sweep_ns_;
-    end_sweep(sweep_start_ns_);
-  }
-  ++cycles_;
+  while (sweep_.ended(sample.now_ns)) end_sweep(sweep_.start_ns());
+  sweep_.count_cycle();
   if (sample.usable) {
     // The across-axis part of the loss, k (q − d⊥)², removed with the other axis's estimate:
     // the correction ramping during the sweep moves q, and would bias the vertex otherwise.
@@ -36,21 +31,15 @@ void CrossScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept {
     const double q = s(across) - (beacon_rad_(across) - anchor_rad_(across)) / beamwidth_rad_;
     fit_.add(s(axis_), sample.level_dbm + 12.0 * q * q);
   }
-  const double phase_rad = 2.0 * kPi * static_cast<double>(sample.now_ns - sweep_start_ns_) /
-                           static_cast<double>(sweep_ns_);
-  const Vec2 correction = correction_.advance(sample.now_ns, sample.dt_s);
+  const double phase_rad = sweep_.phase_rad(sample.now_ns);
+  correction_.advance(sample.now_ns, sample.dt_s);
   Vec2 sweep = Vec2::Zero();
   sweep(axis_) = amplitude_rad_ * std::sin(phase_rad);
-  out.correction_rad = correction;
-  out.offset_rad = correction + sweep;
-  out.estimated_offset_rad = estimate_rad_;
-  out.state = correction_.state(sample.now_ns);
-  out.scan_phase_rad = phase_rad;
-  out.estimates = estimates_;
+  correction_.report(sample.now_ns, sweep, phase_rad, estimate_rad_, estimates_, out);
 }
 
 void CrossScan::end_sweep(std::int64_t now_ns) noexcept {
-  if (static_cast<double>(fit_.count()) >= min_valid_fraction_ * static_cast<double>(cycles_)) {
+  if (sweep_.enough(fit_.count())) {
     // A vertex beyond twice the sweep is an extrapolation, not a measurement.
     const auto peak = fit_.peak();
     if (peak && std::abs(*peak * beamwidth_rad_) <= 2.0 * amplitude_rad_) {
@@ -64,7 +53,6 @@ void CrossScan::end_sweep(std::int64_t now_ns) noexcept {
     }
   }
   fit_.clear();
-  cycles_ = 0;
   axis_ = 1 - axis_;
   anchor_rad_ = correction_.current();
 }

@@ -26,16 +26,13 @@ class CrossScan {
 
   double amplitude_rad_;
   double beamwidth_rad_;
-  std::int64_t sweep_ns_;
-  double min_valid_fraction_;
+  ScanPeriod sweep_;
   ScanCorrection correction_;
   ParabolaFit fit_;
   int axis_ = 0;  ///< 0: tangent x, 1: tangent y
   Vec2 anchor_rad_ = Vec2::Zero();
   Vec2 estimate_rad_ = Vec2::Zero();
   Vec2 beacon_rad_ = Vec2::Zero();  ///< each axis's last measured beacon position
-  std::int64_t sweep_start_ns_ = 0;
-  std::int64_t cycles_ = 0;
   std::uint32_t estimates_ = 0;
 };
 

@@ -65,8 +65,6 @@ std::string check_tracking_ranges(const C& c) {
 
 std::vector<DocRow> tracking_rows(const C& c) {
   std::vector<DocRow> rows;
-  rows.push_back({"mode", "program, conical, cross, step", std::string(to_string(c.mode)),
-                  "tracking mode at start; absent section: program"});
   append_rows(rows, tracking_params(), c, "");
   return rows;
 }

@@ -18,7 +18,7 @@ std::span<const Param<TrackingConfig>> tracking_params();
 
 /// The problem of the first out-of-range parameter, as "tracking.<key>: expected ...", or empty.
 std::string check_tracking_ranges(const TrackingConfig& c);
-/// The docs rows, with `c`'s values as defaults, mode first.
+/// The docs rows of the numeric keys, with `c`'s values as defaults.
 std::vector<DocRow> tracking_rows(const TrackingConfig& c);
 
 }  // namespace zenith::ctl::tracking::params

@@ -94,6 +94,32 @@ control:
   max_track_points: 100000
 # end of the generated control
 
+# generated from the parameter tables: tracking
+tracking:
+  mode: program
+  beamwidth_deg: 1.458
+  scan_loss_db: 0.2
+  scan_period_s: 2
+  cross_axis_time_s: 4
+  min_valid_fraction: 0.8
+  correction_filter_s: 10
+  scan_memory_time_s: 30
+  correction_decay_s: 10
+  step_fraction: 0.05
+  settle_time_s: 0.3
+  dwell_time_s: 1
+  hysteresis_db: 0.02
+  fade_margin_db: 3
+  step_memory_time_s: 1800
+  memory_window_s: 1800
+  sidelobe_guard_db: 0
+  expected_peak_dbm: -60
+  search_pitch_fraction: 0.5
+  search_radius_fraction: 3
+  search_speed_deg_s: 0.5
+  receiver_latency_ms: 20
+# end of the generated tracking
+
 # generated from the parameter tables: supervision
 supervision:
   encoder_missing_hold_cycles: 3

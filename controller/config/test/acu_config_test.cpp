@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "controller/tracking/tracking_params.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::ctl {
@@ -138,10 +139,19 @@ void expect_same_loop(const LoopConfig& la, const LoopConfig& lb) {
   EXPECT_EQ(la.telemetry_ring_samples, lb.telemetry_ring_samples);
 }
 
+// Every key of the table, through it.
+void expect_same_tracking(const tracking::TrackingConfig& ta, const tracking::TrackingConfig& tb) {
+  EXPECT_EQ(ta.mode, tb.mode);
+  for (const auto& p : tracking::params::tracking_params()) {
+    expect_near(p.stored(ta), p.stored(tb), std::string(p.key).c_str());
+  }
+}
+
 // Every field, section by section.
 void expect_same(const AcuConfig& a, const AcuConfig& b) {
   expect_same_canopen(a.canopen, b.canopen);
   expect_same_control(a.control, b.control);
+  expect_same_tracking(a.tracking, b.tracking);
   expect_same_supervision(a.supervision, b.supervision);
   expect_same_loop(a.loop, b.loop);
 }
@@ -352,6 +362,25 @@ TEST(AcuConfig, SupervisionSectionInRadians) {
   EXPECT_EQ(s.command_limited_cycles, 0);
 }
 
+TEST(AcuConfig, TrackingSectionInRadiansAndNanoseconds) {
+  const AcuConfig c = parse(R"(tracking:
+  mode: conical
+  beamwidth_deg: 0.5
+  scan_period_s: 1.5
+  receiver_latency_ms: 35
+  sidelobe_guard_db: 12
+)");
+  const auto& t = c.tracking;
+  EXPECT_EQ(t.mode, tracking::TrackingMode::kConicalScan);
+  EXPECT_NEAR(t.beamwidth_rad, 0.008726646259971648, kTol);
+  EXPECT_EQ(t.scan_period_s, 1.5);
+  EXPECT_EQ(t.receiver_latency_ns, 35'000'000);
+  EXPECT_EQ(t.sidelobe_guard_db, 12.0);
+  EXPECT_EQ(t.step_fraction, tracking::TrackingConfig{}.step_fraction);
+  // Absent: program track alone.
+  EXPECT_EQ(parse("").tracking.mode, tracking::TrackingMode::kProgram);
+}
+
 TEST(AcuConfig, LoopSectionSetsTheControlCycleToo) {
   const AcuConfig c = parse(R"(loop:
   cycle_ms: 20
@@ -379,7 +408,11 @@ TEST(AcuConfig, LoopSectionSetsTheControlCycleToo) {
 TEST(AcuConfigErrors, UnknownKeys) {
   EXPECT_THAT(error_of("canopen: {}\nplant: {}\n"),
               StartsWith("acu.yaml:2: plant: unknown key (expected one of: canopen, control, "
-                         "supervision, loop)"));
+                         "tracking, supervision, loop)"));
+  EXPECT_THAT(error_of("tracking: {mode: monopulse}\n"),
+              StartsWith("acu.yaml:1: tracking.mode: expected one of"));
+  EXPECT_THAT(error_of("tracking: {beamwidth_deg: 0}\n"),
+              StartsWith("acu.yaml:1: tracking.beamwidth_deg: expected a number"));
   EXPECT_THAT(error_of("control:\n  joints:\n    min_deg: 5\n    max_degs: 60\n"),
               StartsWith("acu.yaml:4: control.joints.max_degs: unknown key"));
   // produce_sync is the process's decision, not the file's.
@@ -487,6 +520,12 @@ TEST(AcuConfigValidate, PrefixesEachSection) {
   c.supervision.encoder_missing_hold_cycles = 0;
   EXPECT_EQ(validate(c),
             "supervision: encoder_missing_hold_cycles: expected a number in [1, 1000000], got 0");
+}
+
+TEST(AcuConfigValidate, TrackingChecks) {
+  AcuConfig c = default_acu_config();
+  c.tracking.dwell_time_s = 0.0;
+  EXPECT_EQ(validate(c), "tracking.dwell_time_s: expected a number in (0, 600], got 0");
 }
 
 TEST(AcuConfigValidate, LoopChecks) {

@@ -43,9 +43,9 @@ TEST(TrackingConfig, ModeNamesRoundTrip) {
 
 TEST(TrackingConfig, DocRowsCoverEveryKey) {
   const auto rows = params::tracking_rows(TrackingConfig{});
-  EXPECT_EQ(rows.size(), params::tracking_params().size() + 1);
-  EXPECT_EQ(rows.front().key, "mode");
-  EXPECT_EQ(rows.front().default_text, "program");
+  ASSERT_EQ(rows.size(), params::tracking_params().size());
+  EXPECT_EQ(rows.front().key, "beamwidth_deg");
+  EXPECT_EQ(rows.front().default_text, "1.458");
 }
 
 TEST(Tracker, ProgramTrackAddsNothing) {
