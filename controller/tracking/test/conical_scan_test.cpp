@@ -88,6 +88,28 @@ TEST(ConicalScan, CorrectsAHeadingErrorOnAPass) {
   EXPECT_NEAR(rad_to_deg(conical.estimate_rad.norm()), 0.3, 0.03);
 }
 
+TEST(ConicalScan, HoldsThroughAFadeInAPassAndRecovers) {
+  LoopParams p = conical_params(BeamPattern::kAiry);
+  TrackingLoop loop(p, test::pass_reference, test::pass_beacon(deg_to_rad(0.3)));
+  const std::int64_t period_ns = std::llround(p.tracking.scan_period_s * 1e9);
+  loop.run_until(90 * kSecondNs);
+  // Ten seconds without lock: the correction held, the scan centre stays near the beacon.
+  loop.beam().set_lock_lost(true);
+  ScanCentreStats during(period_ns, loop.now_ns() + period_ns);
+  bool held = false;
+  loop.run_until(100 * kSecondNs, [&](const TrackingLoop& l) {
+    during.add(l);
+    held = held || l.outputs().state == TrackingState::kHolding;
+  });
+  loop.beam().set_lock_lost(false);
+  ScanCentreStats after(period_ns, 110 * kSecondNs);
+  loop.run_until(180 * kSecondNs, [&](const TrackingLoop& l) { after.add(l); });
+  EXPECT_TRUE(held);
+  EXPECT_LT(rad_to_deg(during.rms_rad()), 0.03);
+  EXPECT_EQ(loop.outputs().state, TrackingState::kTracking);
+  EXPECT_LT(rad_to_deg(after.rms_rad()), 0.02);
+}
+
 TEST(ConicalScan, HoldsWithoutSignalThenDecaysToProgramTrack) {
   const LoopParams p = conical_params();
   const Vec2 offset_rad(deg_to_rad(0.2), 0.0);
