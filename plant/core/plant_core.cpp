@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "plant/core/truth_sample.hpp"
+#include "plant/physics/assembly_draw.hpp"
 
 namespace zenith::plant {
 namespace {
@@ -61,6 +62,39 @@ class PlantCore::EncoderAdapter final : public canopen::EncoderSource {
   const std::int64_t& t0_ns_;
 };
 
+// The receiver node's source: the RF model, with the node's averaging time and lock threshold
+// (0x2110, 0x2111, writable by SDO) handed to it before each reading.
+class PlantCore::ReceiverAdapter final : public canopen::ReceiverSource {
+ public:
+  explicit ReceiverAdapter(rf::ReceiverModel& model) : model_(model) {}
+  void attach(const canopen::ReceiverNode& node) noexcept { node_ = &node; }
+  canopen::ReceiverReading reading_at(std::int64_t transmit_ns) noexcept override {
+    if (node_ != nullptr) {
+      model_.set_averaging_time_ms(node_->averaging_time_ms());
+      model_.set_lock_threshold_dbhz(node_->lock_threshold_dbhz());
+    }
+    return model_.reading_at(transmit_ns);
+  }
+
+ private:
+  rf::ReceiverModel& model_;
+  const canopen::ReceiverNode* node_ = nullptr;
+};
+
+namespace {
+
+canopen::ReceiverConfig receiver_config(const PlantSetup& setup) {
+  canopen::ReceiverConfig c;
+  c.node_id = setup.nodes.receiver_node;
+  c.heartbeat_ms = setup.canopen.heartbeat_ms;
+  c.averaging_time_ms = static_cast<std::uint16_t>(setup.rf->receiver.averaging_time_ms);
+  c.lock_threshold_centi_dbhz =
+      static_cast<std::uint16_t>(std::lround(setup.rf->receiver.lock_threshold_dbhz * 100.0));
+  return c;
+}
+
+}  // namespace
+
 PlantCore::PlantCore(const PlantSetup& setup, PlantFrameOutput& frames, TruthOutput* truth)
     : setup_(setup),
       frames_(frames),
@@ -76,6 +110,14 @@ PlantCore::PlantCore(const PlantSetup& setup, PlantFrameOutput& frames, TruthOut
     encoders_[i] =
         std::make_unique<canopen::EncoderNode>(encoder_config(setup, sensor, leg), *sources_[i]);
     drives_[i] = std::make_unique<canopen::DriveNode>(drive_config(setup, leg));
+  }
+  if (setup.rf) {
+    rx_model_ = std::make_unique<rf::ReceiverModel>(
+        *setup.rf, plant_stream_seed(setup.params, PlantStream::receiver),
+        model_->physics().step_ns());
+    rx_source_ = std::make_unique<ReceiverAdapter>(*rx_model_);
+    receiver_ = std::make_unique<canopen::ReceiverNode>(receiver_config(setup), *rx_source_);
+    rx_source_->attach(*receiver_);
   }
 }
 
@@ -97,6 +139,7 @@ void PlantCore::power_on() {
   next_truth_ns_ = t0_ns_ + truth_period_ns_;
   for (auto& node : drives_) node->power_on(t0_ns_, sink_);
   for (auto& node : encoders_) node->power_on(t0_ns_, sink_);
+  if (receiver_) receiver_->power_on(t0_ns_, sink_);
   flush();
 }
 
@@ -104,6 +147,7 @@ std::int64_t PlantCore::next_deadline_ns() const noexcept {
   std::int64_t t = faults_.next_change_ns();
   for (const auto& node : drives_) t = std::min(t, node->next_deadline_ns());
   for (const auto& node : encoders_) t = std::min(t, node->next_deadline_ns());
+  if (receiver_) t = std::min(t, receiver_->next_deadline_ns());
   return t;
 }
 
@@ -115,6 +159,7 @@ void PlantCore::on_frame(const can::TimedFrame& frame) {
   feedback_to_nodes();
   for (auto& node : drives_) node->on_frame(frame, sink_);
   for (auto& node : encoders_) node->on_frame(frame, sink_);
+  if (receiver_) receiver_->on_frame(frame, sink_);
   demands_to_physics();
   flush();
 }
@@ -125,6 +170,7 @@ void PlantCore::on_deadline(std::int64_t now_ns) {
   feedback_to_nodes();
   for (auto& node : drives_) node->advance(now_ns, sink_);
   for (auto& node : encoders_) node->advance(now_ns, sink_);
+  if (receiver_) receiver_->advance(now_ns, sink_);
   demands_to_physics();
   flush();
 }
@@ -145,12 +191,20 @@ void PlantCore::advance_model(std::int64_t t_ns) {
   while (physics.time_ns() < target) {
     physics.step();
     ++stats_.physics_steps;
+    if (rx_model_) update_receiver_model();
     if (t0_ns_ + physics.time_ns() >= next_truth_ns_) {
       publish_truth();
       next_truth_ns_ += truth_period_ns_;
     }
   }
   publish_model_events();
+}
+
+void PlantCore::update_receiver_model() {
+  // The true boresight on the sky, through the true site, as the truth's (truth_sample.cpp).
+  const MechanismTruth mt = model_->physics().truth();
+  const SitePointing sky = model_->site().pointing(mt.boresight.direction_base);
+  rx_model_->update(t0_ns_ + mt.time_ns, sky.direction_site);
 }
 
 void PlantCore::feedback_to_nodes() {

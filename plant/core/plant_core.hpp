@@ -1,5 +1,6 @@
-// The plant's pure part: six CANopen slaves wired to the plant model, with the fault timeline and
-// the ground truth. Frames and time go in, frames and truth come out; no bus, no DDS, no clock.
+// The plant's pure part: six CANopen slaves wired to the plant model (and a seventh, the tracking
+// receiver, wired to the RF model when the setup has one), with the fault timeline and the
+// ground truth. Frames and time go in, frames and truth come out; no bus, no DDS, no clock.
 // zenith-plant (plant/app) runs it over a bus; the controller's in-process tests and tuning
 // tools run it over a simulated link (controller/acu/test/in_process_plant.hpp).
 //
@@ -19,10 +20,12 @@
 #include "plant/canopen/drive_node.hpp"
 #include "plant/canopen/encoder_node.hpp"
 #include "plant/canopen/frame_sink.hpp"
+#include "plant/canopen/receiver_node.hpp"
 #include "plant/core/plant_outputs.hpp"
 #include "plant/core/plant_setup.hpp"
 #include "plant/faults/fault_timeline.hpp"
 #include "plant/physics/plant_model.hpp"
+#include "plant/rf/receiver_model.hpp"
 
 namespace zenith::plant {
 
@@ -84,11 +87,16 @@ class PlantCore {
   const canopen::EncoderNode& encoder(int leg) const noexcept {
     return *encoders_[static_cast<std::size_t>(leg)];
   }
+  /// The tracking receiver and its RF model; null without `rf` in the setup.
+  const canopen::ReceiverNode* receiver() const noexcept { return receiver_.get(); }
+  const rf::ReceiverModel* receiver_model() const noexcept { return rx_model_.get(); }
 
  private:
   class EncoderAdapter;
+  class ReceiverAdapter;
 
   void advance_model(std::int64_t t_ns);
+  void update_receiver_model();
   void feedback_to_nodes();
   void demands_to_physics();
   void apply_due_faults(std::int64_t now_ns);
@@ -107,6 +115,9 @@ class PlantCore {
   std::array<std::unique_ptr<EncoderAdapter>, 3> sources_;
   std::array<std::unique_ptr<canopen::EncoderNode>, 3> encoders_;
   std::array<std::unique_ptr<canopen::DriveNode>, 3> drives_;
+  std::unique_ptr<rf::ReceiverModel> rx_model_;
+  std::unique_ptr<ReceiverAdapter> rx_source_;
+  std::unique_ptr<canopen::ReceiverNode> receiver_;
   canopen::ArrayFrameSink<64> sink_;
   FaultTimeline faults_;
   std::int64_t t0_ns_ = 0;

@@ -10,6 +10,7 @@
 #include "plant/core/setup_param_tables.hpp"
 #include "plant/faults/fault_file.hpp"
 #include "plant/physics/plant_config.hpp"
+#include "plant/rf/rf_config.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::plant {
@@ -20,7 +21,11 @@ using config::YamlReader;
 
 can::NodeMap parse_nodes(const YamlReader& r, const YAML::Node& node, const Loc& loc) {
   can::NodeMap nodes = can::kDefaultNodeMap;
-  for (const auto& e : r.mapping(node, loc, {"drives", "encoders"})) {
+  for (const auto& e : r.mapping(node, loc, {"drives", "encoders", "receiver"})) {
+    if (e.key == "receiver") {
+      nodes.receiver_node = static_cast<std::uint8_t>(r.integer(e.value, e.loc, 1, 127));
+      continue;
+    }
     auto& ids = e.key == "drives" ? nodes.drive_nodes : nodes.encoder_nodes;
     const auto items = r.list(e.value, e.loc);
     if (items.size() != ids.size()) r.expected(e.value, e.loc, "a list of 3 node ids");
@@ -84,8 +89,9 @@ PlantSetup parse_plant_setup_string(const std::string& yaml_text, const std::str
   PlantSetup setup;
   setup.source = source_name;
   // The plant-model keys are read by their own parser, which rejects anything else but ours.
-  setup.params = parse_plant_model_node(root, source_name,
-                                        {"geometry", "nodes", "canopen", "truth", "faults"});
+  setup.params = parse_plant_model_node(
+      root, source_name,
+      {"geometry", "nodes", "canopen", "truth", "faults", "antenna", "beacon", "receiver"});
   if (!root.IsMap()) return setup;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
@@ -100,6 +106,9 @@ PlantSetup parse_plant_setup_string(const std::string& yaml_text, const std::str
       read_truth(r, it->second, loc, setup);
     } else if (key == "faults") {
       setup.faults = parse_faults_node(r, it->second, loc);
+    } else if (rf::is_rf_section(key)) {
+      if (!setup.rf) setup.rf.emplace();
+      rf::read_rf_section(r, key, it->second, loc, *setup.rf);
     }
   }
   return setup;

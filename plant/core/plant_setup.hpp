@@ -5,7 +5,9 @@
 //   sensors, loads
 //   site:                                      where the mount stands (SiteParams, same parser)
 //   geometry:                                  the mechanism (plant/kinematics/geometry_file.hpp)
-//   nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13]}     CANopen node ids, legs 1..3
+//   nodes: {drives: [1, 2, 3], encoders: [0x11, 0x12, 0x13], receiver: 0x21}   CANopen node ids
+//   antenna:, beacon:, receiver:               the tracking receiver and its RF model
+//                                              (plant/rf/, docs/plant-rf.md); absent: none
 //   canopen: {...}                             power-on values of the slaves' objects
 //   truth: {rate_hz: ...}                      ground truth over DDS
 //                    (their keys, ranges and defaults: setup_param_tables.cpp, docs/plant.md)
@@ -18,6 +20,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +29,7 @@
 #include "plant/faults/fault_timeline.hpp"
 #include "plant/kinematics/geometry_file.hpp"
 #include "plant/physics/plant_params.hpp"
+#include "plant/rf/rf_params.hpp"
 
 namespace zenith::plant {
 
@@ -47,6 +51,8 @@ struct PlantSetup {
   CanopenSettings canopen;
   double truth_rate_hz = 100.0;
   std::vector<FaultSpec> faults;
+  /// The tracking receiver (node nodes.receiver_node) and its RF model; absent: no receiver.
+  std::optional<rf::RfConfig> rf;
 };
 
 /// The defaults: typical profile, nominal geometry, default node ids, no faults.

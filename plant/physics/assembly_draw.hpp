@@ -25,6 +25,7 @@ enum class PlantStream : std::uint64_t {
   encoder_phases = 5,    ///< per upper encoder: eccentricity phase, second-harmonic phase
   joint_clearance = 6,   ///< per middle joint: radial clearance
   encoder_mounting = 7,  ///< per upper encoder: radial offset, its direction, tilt, its direction
+  receiver = 8,          ///< the tracking receiver's scintillation and detector noise
   upper_encoder_0 = 16,  ///< + leg
 };
 
