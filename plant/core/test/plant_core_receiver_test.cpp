@@ -49,7 +49,7 @@ can::TimedFrame frame_at(std::int64_t t_ns, std::uint32_t id, std::vector<std::u
   f.t_ns = t_ns;
   f.frame.id = id;
   f.frame.len = static_cast<std::uint8_t>(data.size());
-  std::memcpy(f.frame.data.data(), data.data(), data.size());
+  if (!data.empty()) std::memcpy(f.frame.data.data(), data.data(), data.size());
   return f;
 }
 
