@@ -17,6 +17,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 namespace {
 
+// truth.csv's receiver columns, after every other: empty without a receiver.
+std::string receiver_columns(const zenith_plant_ReceiverTruth& r) {
+  if (!r.present) return ",,,,,,,,";
+  return fmt::format("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}", r.beacon_az_deg,
+                     r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db, r.level_dbm, r.cn0_dbhz,
+                     r.locked ? 1 : 0, r.interference ? 1 : 0);
+}
+
 void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
   {
     AtomicFile file(dir / "bus.log");
@@ -58,7 +66,8 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
   truth.write(
       "seq,t_s,x,y,z,az_deg,el_deg,site_x,site_y,site_z,site_az_deg,site_el_deg,"
       "target_az_deg,target_el_deg,pointing_error_deg,alpha1_rad,alpha2_rad,alpha3_rad,"
-      "beta1_rad,beta2_rad,beta3_rad,active_faults\n");
+      "beta1_rad,beta2_rad,beta3_rad,active_faults,beacon_az_deg,beacon_el_deg,off_axis_deg,"
+      "rx_gain_db,rx_fade_db,rx_level_dbm,rx_cn0_dbhz,rx_locked,rx_interference\n");
   for (const auto& p : d.truth) {
     // The target and the error as the metrics see them; nan before the trajectory starts.
     double target_az_deg = kNaN, target_el_deg = kNaN, error_deg = kNaN;
@@ -71,12 +80,12 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
     fmt::print(
         truth.file(),
         "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},"
-        "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{}\n",
+        "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{}\n",
         p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
         p.boresight_base[2], p.boresight_az_deg, p.boresight_el_deg, p.boresight_site[0],
         p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,
         target_el_deg, error_deg, p.alpha_rad[0], p.alpha_rad[1], p.alpha_rad[2], p.beta_rad[0],
-        p.beta_rad[1], p.beta_rad[2], p.active_faults);
+        p.beta_rad[1], p.beta_rad[2], p.active_faults, receiver_columns(p.receiver));
   }
   truth.commit();
 }

@@ -297,11 +297,42 @@ void PlantCore::apply_fault(const FaultTransition& tr) {
     case FaultKind::kBusDelay:
     case FaultKind::kBusCorrupt:
       break;  // the bus applies them (the caller installs them); recorded here for the truth
+    case FaultKind::kRainFade:
+    case FaultKind::kBlockage:
+    case FaultKind::kInterference:
+    case FaultKind::kReceiverUnlock:
+      apply_receiver_fault(f, on, tr.t_ns);
+      break;
   }
   model_->encoder(leg).set_faults(enc);
   physics.set_drive_faults(leg, drv);
   event(tr.t_ns, on ? "fault_start" : "fault_end", to_string(f.target),
         std::string(to_string(f.kind)).c_str(), detail, f.value);
+}
+
+void PlantCore::apply_receiver_fault(const FaultSpec& f, bool on, std::int64_t t_ns) {
+  if (!rx_model_) return;  // refused at load and on command; nothing to act on
+  switch (f.kind) {
+    case FaultKind::kRainFade:
+      // At its end the fade clears over the same ramp, from wherever it has got to.
+      rx_model_->set_fade(t_ns, on ? f.value : 0.0, std::llround(f.value2 * 1e9));
+      break;
+    case FaultKind::kBlockage:
+      rx_model_->set_blockage_db(on ? f.value : 0.0);
+      break;
+    case FaultKind::kInterference:
+      if (on) {
+        rx_model_->set_interference_db(f.value);
+      } else {
+        rx_model_->clear_interference();
+      }
+      break;
+    case FaultKind::kReceiverUnlock:
+      rx_model_->set_forced_unlock(on);
+      break;
+    default:
+      break;
+  }
 }
 
 void PlantCore::command_fault(const FaultCommandSample& c, std::int64_t now_ns) {
@@ -312,12 +343,17 @@ void PlantCore::command_fault(const FaultCommandSample& c, std::int64_t now_ns) 
           "unknown kind or target, or a bus fault (give those in the config)", c.value);
     return;
   }
+  if (target->type == TargetType::kReceiver && !rx_model_) {
+    event(now_ns, "fault_rejected", c.target, c.kind, "the plant has no receiver", c.value);
+    return;
+  }
   FaultSpec f;
   f.kind = *kind;
   f.target = *target;
   f.start_ns = t0_ns_ + c.at_ns;
   f.end_ns = c.duration_ns > 0 ? f.start_ns + c.duration_ns : kNever;
   f.value = *kind == FaultKind::kDriveFault ? static_cast<double>(c.code) : c.value;
+  // The command has one magnitude: a commanded rain fade is a step (ramp 0).
   faults_.add(f, now_ns);
 }
 

@@ -101,6 +101,7 @@ class PlantCore {
   void demands_to_physics();
   void apply_due_faults(std::int64_t now_ns);
   void apply_fault(const FaultTransition& transition);
+  void apply_receiver_fault(const FaultSpec& fault, bool on, std::int64_t t_ns);
   void publish_truth();
   void publish_model_events();
   void event(std::int64_t t_ns, const char* kind, const std::string& target, const char* fault,

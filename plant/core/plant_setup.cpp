@@ -111,6 +111,15 @@ PlantSetup parse_plant_setup_string(const std::string& yaml_text, const std::str
       rf::read_rf_section(r, key, it->second, loc, *setup.rf);
     }
   }
+  // After the loop: the RF sections may come after the faults.
+  for (std::size_t i = 0; i < setup.faults.size(); ++i) {
+    const FaultSpec& f = setup.faults[i];
+    if (f.target.type == TargetType::kReceiver && !setup.rf) {
+      r.fail({f.source_line, fmt::format("faults[{}].target", i)},
+             fmt::format("a {} fault needs the receiver: give antenna:, beacon: or receiver:",
+                         to_string(f.kind)));
+    }
+  }
   return setup;
 }
 

@@ -30,7 +30,33 @@ static_assert(bit(FaultKind::kStuck) == zenith_plant_kActiveFaultStuck &&
               bit(FaultKind::kBusDrop) == zenith_plant_kActiveFaultBusDrop &&
               bit(FaultKind::kBusDelay) == zenith_plant_kActiveFaultBusDelay &&
               bit(FaultKind::kBusCorrupt) == zenith_plant_kActiveFaultBusCorrupt &&
-              kFaultKindCount == 14);
+              bit(FaultKind::kRainFade) == zenith_plant_kActiveFaultRainFade &&
+              bit(FaultKind::kBlockage) == zenith_plant_kActiveFaultBlockage &&
+              bit(FaultKind::kInterference) == zenith_plant_kActiveFaultInterference &&
+              bit(FaultKind::kReceiverUnlock) == zenith_plant_kActiveFaultReceiverUnlock &&
+              kFaultKindCount == 18);
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+zenith_plant_ReceiverTruth receiver_truth(const rf::ReceiverModel* model) {
+  zenith_plant_ReceiverTruth r{};
+  if (model == nullptr) return r;
+  const rf::RfTruth& rt = model->truth();
+  r.present = true;
+  for (std::size_t i = 0; i < 3; ++i)
+    r.beacon_site[i] = rt.beacon_site[static_cast<Eigen::Index>(i)];
+  const SitePointing beacon = site_pointing(rt.beacon_site);
+  r.beacon_az_deg = beacon.azimuth_deg;
+  r.beacon_el_deg = beacon.elevation_deg;
+  r.off_axis_deg = rt.off_axis_rad * kDegPerRad;
+  r.gain_db = rt.gain_db;
+  r.fade_db = rt.fade_db;
+  r.level_dbm = rt.level_dbm;
+  r.cn0_dbhz = rt.cn0_dbhz;
+  r.locked = rt.locked;
+  r.interference = rt.interference;
+  return r;
+}
 
 }  // namespace
 
@@ -83,6 +109,7 @@ TruthSample truth_sample(const PlantCore& core) {
   t.active_faults = core.faults().active_mask();
   t.solver_status = static_cast<std::uint8_t>(mt.solver_status);
   t.solver_rcond = mt.solver_rcond;
+  t.receiver = receiver_truth(core.receiver_model());
   return t;
 }
 

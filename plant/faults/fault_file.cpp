@@ -29,11 +29,14 @@ FaultSpec parse_one(const config::YamlReader& r, const YAML::Node& node, const c
   const FaultKindInfo& ki = info(*kind);
   std::vector<std::string_view> allowed = {"at_s", "duration_s", "target", "kind"};
   if (!ki.parameter.empty()) allowed.push_back(ki.parameter);
+  const FaultSecondParameter* second = second_parameter(*kind);
+  if (second != nullptr) allowed.push_back(second->name);
 
   FaultSpec f;
   f.kind = *kind;
   f.source_line = loc.line;
   f.value = ki.parameter_default;
+  if (second != nullptr) f.value2 = second->default_value;
   bool have_at = false, have_target = false, have_parameter = false;
   std::optional<double> duration_s;
   for (const auto& e : r.mapping(node, loc, allowed)) {
@@ -50,7 +53,7 @@ FaultSpec parse_one(const config::YamlReader& r, const YAML::Node& node, const c
       const auto target =
           e.value.IsScalar() ? fault_target_from_string(e.value.Scalar()) : std::nullopt;
       if (!target) {
-        r.expected(e.value, e.loc, "encoder_1..3, drive_1..3, leg_1..3 or mechanism");
+        r.expected(e.value, e.loc, "encoder_1..3, drive_1..3, leg_1..3, mechanism or receiver");
       }
       if (!accepts(ki, *target)) {
         r.fail(e.loc, fmt::format("a {} fault cannot apply to {}", ki.name, to_string(*target)));
@@ -59,6 +62,8 @@ FaultSpec parse_one(const config::YamlReader& r, const YAML::Node& node, const c
       have_target = true;
     } else if (e.key == "kind") {
       // read above
+    } else if (second != nullptr && e.key == second->name) {
+      f.value2 = r.number_in(e.value, e.loc, second->min, second->max);
     } else {  // the kind's parameter
       f.value = (f.kind == FaultKind::kDriveFault || f.kind == FaultKind::kBusCorrupt)
                     ? static_cast<double>(r.integer(e.value, e.loc,

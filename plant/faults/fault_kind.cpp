@@ -21,6 +21,8 @@ std::string to_string(const FaultTarget& target) {
       return fmt::format("drive_{}", target.index + 1);
     case TargetType::kLeg:
       return fmt::format("leg_{}", target.index + 1);
+    case TargetType::kReceiver:
+      return "receiver";
     case TargetType::kMechanism:
       break;
   }
@@ -29,6 +31,7 @@ std::string to_string(const FaultTarget& target) {
 
 std::optional<FaultTarget> fault_target_from_string(std::string_view name) noexcept {
   if (name == "mechanism") return FaultTarget{TargetType::kMechanism, 0};
+  if (name == "receiver") return FaultTarget{TargetType::kReceiver, 0};
   struct Prefix {
     std::string_view text;
     TargetType type;
@@ -55,6 +58,8 @@ bool accepts(const FaultKindInfo& kind, const FaultTarget& target) noexcept {
       return kind.leg;
     case TargetType::kMechanism:
       return kind.mechanism;
+    case TargetType::kReceiver:
+      return kind.receiver;
   }
   return false;
 }

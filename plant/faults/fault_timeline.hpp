@@ -20,6 +20,7 @@ struct FaultSpec {
   std::int64_t start_ns = 0;
   std::int64_t end_ns = kNever;  ///< kNever: until the end of the run
   double value = 0.0;            ///< the kind's parameter (fault_kind.hpp), in its unit
+  double value2 = 0.0;           ///< its second parameter (second_parameter()), if it has one
   int source_line = 0;           ///< where it was given (0: at run time)
 };
 

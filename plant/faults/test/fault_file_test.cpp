@@ -55,7 +55,8 @@ TEST(FaultFile, ErrorsNameLineAndField) {
   EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: encoder_1, kind: wobble}\n"),
             "plant.yaml:2: faults[0].kind: expected a fault kind (stuck, dropout, noise_burst, "
             "jump, added_latency, heartbeat_stop, drive_fault, stall, following_error, jam, "
-            "wind_gust, bus_drop, bus_delay, bus_corrupt), got \"wobble\"");
+            "wind_gust, bus_drop, bus_delay, bus_corrupt, rain_fade, blockage, interference, "
+            "receiver_unlock), got \"wobble\"");
   EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: drive_1, kind: dropout}\n"),
             "plant.yaml:2: faults[0].target: a dropout fault cannot apply to drive_1");
   EXPECT_EQ(error_of("faults:\n  - {at_s: 1, kind: noise_burst, target: encoder_1}\n"),
@@ -67,6 +68,44 @@ TEST(FaultFile, ErrorsNameLineAndField) {
   EXPECT_EQ(error_of("faults:\n  - {at_s: -1, target: encoder_1, kind: dropout}\n"),
             "plant.yaml:2: faults[0].at_s: expected a number in [0, 1000000], got \"-1\"");
   EXPECT_EQ(error_of("faults:\n  - {target: encoder_9, kind: dropout, at_s: 1}\n"),
-            "plant.yaml:2: faults[0].target: expected encoder_1..3, drive_1..3, leg_1..3 or "
-            "mechanism, got \"encoder_9\"");
+            "plant.yaml:2: faults[0].target: expected encoder_1..3, drive_1..3, leg_1..3, "
+            "mechanism or receiver, got \"encoder_9\"");
+}
+
+TEST(FaultFile, ReceiverFaultsTakeTheirParameters) {
+  const auto f = parse(
+      "faults:\n"
+      "  - {at_s: 10, duration_s: 30, target: receiver, kind: rain_fade, depth_db: 8, ramp_s: 5}\n"
+      "  - {at_s: 11, target: receiver, kind: rain_fade, depth_db: 3}\n"
+      "  - {at_s: 12, target: receiver, kind: blockage, depth_db: 25}\n"
+      "  - {at_s: 13, target: receiver, kind: interference, level_db: -6}\n"
+      "  - {at_s: 14, target: receiver, kind: receiver_unlock}\n");
+  ASSERT_EQ(f.size(), 5u);
+  EXPECT_EQ(f[0].kind, FaultKind::kRainFade);
+  EXPECT_EQ(f[0].target.type, TargetType::kReceiver);
+  EXPECT_EQ(f[0].value, 8.0);
+  EXPECT_EQ(f[0].value2, 5.0);
+  EXPECT_EQ(f[1].value2, 0.0) << "no ramp: a step";
+  EXPECT_EQ(f[2].kind, FaultKind::kBlockage);
+  EXPECT_EQ(f[2].value, 25.0);
+  EXPECT_EQ(f[3].kind, FaultKind::kInterference);
+  EXPECT_EQ(f[3].value, -6.0);
+  EXPECT_EQ(f[4].kind, FaultKind::kReceiverUnlock);
+}
+
+TEST(FaultFile, ReceiverFaultMistakesNameLineAndField) {
+  EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: encoder_1, kind: blockage, depth_db: 3}\n"),
+            "plant.yaml:2: faults[0].target: a blockage fault cannot apply to encoder_1");
+  EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: receiver, kind: dropout}\n"),
+            "plant.yaml:2: faults[0].target: a dropout fault cannot apply to receiver");
+  EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: receiver, kind: rain_fade}\n"),
+            "plant.yaml:2: faults[0]: missing key 'depth_db' for a rain_fade fault");
+  EXPECT_EQ(error_of("faults:\n  - {at_s: 1, target: receiver, kind: rain_fade, depth_db: 3, "
+                     "ramp_s: -2}\n"),
+            "plant.yaml:2: faults[0].ramp_s: expected a number in [0, 3600], got \"-2\"");
+  EXPECT_EQ(
+      error_of("faults:\n  - {at_s: 1, target: receiver, kind: blockage, depth_db: 3, "
+               "ramp_s: 2}\n"),
+      "plant.yaml:2: faults[0].ramp_s: unknown key (expected one of: at_s, duration_s, target, "
+      "kind, depth_db)");
 }

@@ -113,7 +113,9 @@ TEST(DdsContract, FaultBitsAreDistinctAndPinned) {
       zenith_plant_kActiveFaultDriveFault,     zenith_plant_kActiveFaultStall,
       zenith_plant_kActiveFaultFollowingError, zenith_plant_kActiveFaultJam,
       zenith_plant_kActiveFaultWindGust,       zenith_plant_kActiveFaultBusDrop,
-      zenith_plant_kActiveFaultBusDelay,       zenith_plant_kActiveFaultBusCorrupt};
+      zenith_plant_kActiveFaultBusDelay,       zenith_plant_kActiveFaultBusCorrupt,
+      zenith_plant_kActiveFaultRainFade,       zenith_plant_kActiveFaultBlockage,
+      zenith_plant_kActiveFaultInterference,   zenith_plant_kActiveFaultReceiverUnlock};
   for (std::size_t i = 0; i < std::size(plant); ++i) {
     EXPECT_EQ(plant[i], 1u << i) << "plant bit " << i;
   }
