@@ -3,7 +3,8 @@ add_library(zenith_bench_app process_configs.cpp campaign.cpp campaign_run.cpp)
 target_include_directories(zenith_bench_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_app
   PUBLIC zenith_bench_cases
-  PRIVATE zenith_bench_run zenith_plant_core zenith_yaml_reader fmt::fmt zenith_warnings)
+  PRIVATE zenith_bench_run zenith_bench_oracle zenith_plant_core zenith_yaml_reader fmt::fmt
+          zenith_warnings)
 
 add_executable(zenith-bench zenith_bench_main.cpp replay_command.cpp
                             import_command.cpp report_tool.cpp)
@@ -29,7 +30,7 @@ endif()
 
 zenith_add_test(zenith_bench_app_test
   SOURCES test/process_configs_test.cpp test/campaign_test.cpp
-  LIBS zenith_bench_app zenith_yaml_reader
+  LIBS zenith_bench_app zenith_bench_oracle zenith_yaml_reader
   LABELS unit)
 if(ZENITH_BUILD_TESTS)
   target_compile_definitions(zenith_bench_app_test PRIVATE ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>")

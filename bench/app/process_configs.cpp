@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -11,12 +12,35 @@
 #include <stdexcept>
 #include <thread>
 
+#include "bench/cases/plant_beacon.hpp"
+#include "bench/oracle/trajectory_table.hpp"
 #include "bench/run/child_process.hpp"
 #include "plant/core/plant_setup.hpp"
 #include "tools/config/yaml_reader.hpp"
 
 namespace zenith::bench {
 namespace {
+
+// plant.beacon.from: trajectory becomes the beacon's track: the case's target, sampled
+// (the loader has checked the option: bench/cases/plant_beacon.hpp).
+void beacon_along_trajectory(const TestCase& c, YAML::Node& root) {
+  YAML::Node beacon = root["beacon"];
+  beacon.remove("from");
+  std::vector<TablePoint> rows = expand_trajectory(c, kBeaconTrackStepS);
+  // A fixed direction is one row; the track wants two.
+  if (rows.size() == 1)
+    rows.push_back({std::max(c.duration_s, rows[0].t_s + 1.0), rows[0].az_deg, rows[0].el_deg});
+  YAML::Node track(YAML::NodeType::Sequence);
+  for (const TablePoint& p : rows) {
+    YAML::Node row(YAML::NodeType::Sequence);
+    row.SetStyle(YAML::EmitterStyle::Flow);
+    row.push_back(p.t_s);
+    row.push_back(p.az_deg);
+    row.push_back(p.el_deg);
+    track.push_back(row);
+  }
+  beacon["track"] = track;
+}
 
 std::string emit(const YAML::Node& node) {
   YAML::Emitter out;
@@ -40,6 +64,7 @@ std::string plant_config_yaml(const TestCase& c) {
     if (f.site == FaultSite::kPlant) faults.push_back(YAML::Clone(f.node.node));
   }
   if (faults.size() > 0) root["faults"] = faults;
+  if (c.beacon_from_trajectory) beacon_along_trajectory(c, root);
   return emit(root);
 }
 

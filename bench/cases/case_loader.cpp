@@ -11,6 +11,7 @@
 #include "bench/cases/case_fields.hpp"
 #include "bench/cases/excerpt.hpp"
 #include "bench/cases/input_file.hpp"
+#include "bench/cases/plant_beacon.hpp"
 #include "bench/cases/trajectory_loader.hpp"
 
 namespace zenith::bench {
@@ -403,6 +404,7 @@ void read_processes(const YamlReader& r, const Fields& f, TestCase& tc) {
   if (const Entry* e = f.find("plant")) {
     if (!e->value.IsNull() && !e->value.IsMap()) r.expected(e->value, e->loc, "a mapping");
     tc.plant = {e->value, e->loc.line};
+    tc.beacon_from_trajectory = read_beacon_from(r, e->value, e->loc, tc);
     if (e->value.IsMap()) {
       if (const YAML::Node p = e->value["profile"]) {
         tc.plant_profile = r.choice(p, e->loc.child("profile", YamlReader::line_of(p, e->loc.line)),

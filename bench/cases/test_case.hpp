@@ -264,6 +264,7 @@ struct TestCase {
   Trajectory trajectory;
   int trajectory_line = 0;
   OpaqueNode plant;  ///< zenith-plant configuration
+  bool beacon_from_trajectory = false;  ///< plant.beacon.from: trajectory (plant_beacon.hpp)
   std::optional<std::string> plant_profile;
   std::optional<std::int64_t> plant_seed;
   std::vector<Fault> faults;
