@@ -13,6 +13,15 @@ namespace {
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
+/// r' = Exp_r(o); the rates stay as they are in the tangent basis (o changes slowly). A zero
+/// offset returns r untouched, bit for bit.
+ReferenceSample offset_reference(const ReferenceSample& r, const Vec2& offset_rad) noexcept {
+  if (offset_rad.x() == 0.0 && offset_rad.y() == 0.0) return r;
+  ReferenceSample moved = r;
+  moved.boresight = offset_boresight(r.boresight, offset_rad);
+  return moved;
+}
+
 const ControlConfig& checked(const ControlConfig& config) {
   if (auto error = validate(config); !error.empty()) {
     throw std::invalid_argument("ControlConfig: " + error);
@@ -143,10 +152,12 @@ void ControlLaw::step(const ControlInputs& in, ControlOutputs& out) noexcept {
       started_ ? std::clamp(seconds(in.sync_ns - last_sync_ns_), 0.5 * cycle_s_, 2.0 * cycle_s_)
                : cycle_s_;
 
-  const ReferenceSample now = trajectory_.evaluate(in.sync_ns);
-  const ReferenceSample ahead = trajectory_.evaluate(in.sync_ns + config_.target_lead_ns);
-  out.commanded = now;
-  out.commanded_mount = pointing_from_boresight(now.boresight);
+  const ReferenceSample planned = trajectory_.evaluate(in.sync_ns);
+  out.commanded = planned;
+  out.commanded_mount = pointing_from_boresight(planned.boresight);
+  const ReferenceSample now = offset_reference(planned, in.reference_offset_rad);
+  const ReferenceSample ahead = offset_reference(
+      trajectory_.evaluate(in.sync_ns + config_.target_lead_ns), in.reference_offset_rad);
   out.trajectory = trajectory_.kind();
 
   const MeasuredError measured = measure(in, now, joint_rates_rad_s(in, dt_s), out);

@@ -3,7 +3,9 @@
 //
 // Per cycle (docs/control-tuning.md has the block diagram and the tuning):
 //   1. reference r(t_sync) for the error and r(t_sync + lead) for the targets (the drives reach
-//      a target two SYNCs after it is computed, see ControlConfig::target_lead_ns);
+//      a target two SYNCs after it is computed, see ControlConfig::target_lead_ns); a tracking
+//      offset o (ControlInputs::reference_offset_rad) moves both to r' = Exp_r(o), their
+//      tangent-plane rates kept (o changes slowly);
 //   2. estimates: the patent's from β (each sample carried forward to the SYNC, beta_samples.hpp)
 //      and the prior art's from the drives' position actual through β = α;
 //   3. error e = Log_r(b̂_β) in the tangent plane at r (boresight.hpp);
@@ -33,6 +35,9 @@ struct ControlInputs {
   BetaSamples beta{};              ///< newest sample of each upper encoder
   JointAngles alpha_actual_rad{};  ///< drives' position actual (0x6064) at the SYNC, joint rad
   bool alpha_actual_valid = false;
+  /// The tracker's offset o, tangent plane at r (rad): the law points at r' = Exp_r(o). Zero
+  /// (program track) leaves the reference exactly as the trajectory gives it.
+  Vec2 reference_offset_rad = Vec2::Zero();
 };
 
 struct ControlFlags {
@@ -53,7 +58,7 @@ struct ControlOutputs {
   JointAngles target_velocity_rad_s{};  ///< their rate
   ControlMode mode = ControlMode::kJoint;
   TrajectoryKind trajectory = TrajectoryKind::kHold;
-  ReferenceSample commanded;              ///< r(t_sync), mount frame
+  ReferenceSample commanded;              ///< r(t_sync), mount frame, before the tracking offset
   Pointing commanded_mount;               ///< the same in mount az/el (telemetry)
   Vec3 target_boresight = Vec3::UnitZ();  ///< corrected pointing the targets stand for (t + lead)
   Vec3 beta_estimate = Vec3::UnitZ();     ///< patent estimate at the SYNC (when valid)

@@ -72,6 +72,40 @@ TEST(ControlLaw, StartsWithoutMoving) {
   }
 }
 
+// The tracking offset o moves the pointing to r' = Exp_r(o): the β estimate settles o away from
+// the trajectory's r (which the outputs still report), and a zero offset changes nothing.
+TEST(ControlLaw, ReferenceOffsetMovesThePointingByIt) {
+  ControlConfig c;
+  SimpleMountModelParams p = with_drive_offsets();
+  p.drive.backlash_rad = 0.0;
+  const Vec2 offset_rad{deg_to_rad(0.2), deg_to_rad(-0.1)};
+  Vec2 settled_rad[2];
+  for (int run = 0; run < 2; ++run) {
+    SimpleMountModel model(p);
+    JointAngles start{};
+    ASSERT_EQ(solve_ik(c.geometry, c.workspace, {1.0, 0.8}, start), KinStatus::kOk);
+    model.reset(start, -2 * c.cycle_ns);
+    model.sync(-c.cycle_ns);
+    MountReadings r = model.sync(0);
+    ControlLaw law(c);
+    law.reset({r.sync_ns, r.beta, r.alpha_actual_rad, true});
+    const Vec3 held = law.trajectory().evaluate(0).boresight;
+    ControlOutputs out;
+    for (int k = 1; k <= 1000; ++k) {
+      r = model.sync(k * c.cycle_ns);
+      ControlInputs in{r.sync_ns, r.beta, r.alpha_actual_rad, true};
+      if (run == 1 && k > 100) in.reference_offset_rad = offset_rad;
+      law.step(in, out);
+      model.set_targets(out.target_rad);
+      EXPECT_EQ(out.commanded.boresight, held);
+    }
+    settled_rad[run] = pointing_error_rad(held, out.beta_estimate);
+  }
+  EXPECT_LT(rad_to_deg(settled_rad[0].norm()), kRestBoundDeg);
+  EXPECT_LT(rad_to_deg((settled_rad[1] - offset_rad).norm()), kRestBoundDeg);
+  EXPECT_GT(rad_to_deg((settled_rad[1] - settled_rad[0]).norm()), 0.15);
+}
+
 // Switch modes in the middle of a track with drive offsets (the correction is 0.1°): the
 // targets keep their position and their rate, and the joint acceleration stays as small as the
 // track's own.
