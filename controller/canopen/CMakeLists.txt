@@ -16,6 +16,7 @@ zenith_controller_library(zenith_controller_canopen
     node_slots.cpp
     pdo_input.cpp
     pdo_output.cpp
+    receiver_link.cpp
     sdo_client.cpp
     shutdown_sequence.cpp
     startup_plan.cpp
@@ -32,6 +33,7 @@ zenith_add_test(zenith_controller_canopen_test
     test/no_allocation_test.cpp
     test/operation_test.cpp
     test/pdo_test.cpp
+    test/receiver_link_test.cpp
     test/recovery_test.cpp
     test/sdo_client_test.cpp
     test/shutdown_test.cpp

@@ -74,6 +74,7 @@ CanopenMaster::CanopenMaster(const MasterConfig& config)
       heartbeats_(slots_, events_),
       emcys_(slots_, events_),
       pdo_(slots_, events_, config_.cycle.pdo_missing_limit_cycles),
+      receiver_(config_.receiver, config_.can.nodes.receiver_node, events_),
       startup_(slots_, config_, heartbeats_, events_),
       drives_(make_drives(slots_, config_.drive, events_)),
       shutdown_(config_.shutdown, config_.cycle.pdo_missing_limit_cycles, slots_, events_),
@@ -95,6 +96,7 @@ bool CanopenMaster::start(std::int64_t now_ns, FrameOutput& out) noexcept {
   isolated_ = nmt_stop_sent_ = nmt_start_due_ = false;
   state_ = MasterState::kStartingUp;
   startup_.begin(now_ns, o);
+  receiver_.start(now_ns, o);  // beside the start-up, which does not wait for it
   return true;
 }
 
@@ -127,6 +129,7 @@ void CanopenMaster::on_frame(const can::TimedFrame& timed, FrameOutput& out) noe
     ++counters_.rx_master_ids;
     return;
   }
+  if (CountingOutput ro(out, counters_); receiver_.on_frame(timed, ro)) return;
   if (f.id == can::kIdSync) {
     ++counters_.rx_sync;
     return;
@@ -304,6 +307,7 @@ void CanopenMaster::cycle(std::int64_t now_ns, FrameOutput& out) noexcept {
   CountingOutput o(out, counters_);
   pdo_.end_cycle(now_ns, state_ == MasterState::kOperational);
   heartbeats_.check(now_ns);
+  receiver_.cycle(now_ns);
   if (state_ == MasterState::kStartingUp || state_ == MasterState::kStartupFailed) {
     startup_.advance(now_ns, o);
     follow_startup();

@@ -25,6 +25,7 @@
 #include "controller/canopen/node_slots.hpp"
 #include "controller/canopen/pdo_input.hpp"
 #include "controller/canopen/pdo_output.hpp"
+#include "controller/canopen/receiver_link.hpp"
 #include "controller/canopen/shutdown_sequence.hpp"
 
 namespace zenith::ctl::canopen {
@@ -115,6 +116,8 @@ class CanopenMaster {
   const NodeSlots& nodes() const noexcept { return slots_; }
   const NetworkStartup& startup() const noexcept { return startup_; }
   const PdoInput& inputs() const noexcept { return pdo_; }
+  /// The tracking receiver, when MasterConfig::receiver.expected (receiver_link.hpp).
+  const ReceiverLink& receiver() const noexcept { return receiver_; }
   const DriveCommander& drive(int leg_index) const noexcept {
     return drives_[static_cast<unsigned>(leg_index)];
   }
@@ -147,6 +150,7 @@ class CanopenMaster {
   HeartbeatMonitor heartbeats_;
   EmcyMonitor emcys_;
   PdoInput pdo_;
+  ReceiverLink receiver_;
   NetworkStartup startup_;
   DriveCommanders drives_;
   ShutdownSequence shutdown_;

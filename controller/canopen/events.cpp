@@ -59,6 +59,10 @@ std::string_view to_string(EventKind kind) noexcept {
       return "shutdown_forced";
     case EventKind::kForeignRpdo:
       return "foreign_rpdo";
+    case EventKind::kReceiverLost:
+      return "receiver_lost";
+    case EventKind::kReceiverResumed:
+      return "receiver_resumed";
   }
   return "unknown";
 }

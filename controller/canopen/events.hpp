@@ -43,6 +43,9 @@ enum class EventKind : std::uint8_t {
   kShutdownForced,  ///< a drive did not confirm switch on disabled in time
   // other masters
   kForeignRpdo,  ///< a frame on a drive's RPDO COB-ID not sent by this master; code: COB-ID
+  // tracking receiver (receiver_link.hpp): events, never a node fault
+  kReceiverLost,     ///< no TPDO for the timeout; code: timeout in ms
+  kReceiverResumed,  ///< TPDOs again after a loss
 };
 
 std::string_view to_string(EventKind kind) noexcept;

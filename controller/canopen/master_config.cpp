@@ -6,6 +6,7 @@ namespace zenith::ctl::canopen {
 
 std::string validate(const MasterConfig& c) {
   if (std::string e = can::validate(c.can); !e.empty()) return "can." + e;
+  if (c.receiver.lost_timeout_ns <= 0) return "receiver.lost_timeout_ns: must be > 0";
   const StartupConfig& s = c.startup;
   if (s.sdo.response_timeout_ns <= 0) return "startup.sdo.response_timeout_ns: must be > 0";
   if (s.sdo.retries < 0 || s.sdo.retries > 10) return "startup.sdo.retries: must be 0..10";

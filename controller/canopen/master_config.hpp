@@ -8,6 +8,7 @@
 
 #include "can_frames/frames/can_config.hpp"
 #include "controller/canopen/drive_commander.hpp"
+#include "controller/canopen/receiver_link.hpp"
 #include "controller/canopen/sdo_client.hpp"
 
 namespace zenith::ctl::canopen {
@@ -72,6 +73,8 @@ struct MasterConfig {
   DriveCommanderConfig drive;
   ShutdownConfig shutdown;
   NodeFaultReaction node_fault_reaction = NodeFaultReaction::kQuickStopDrives;
+  /// The tracking receiver on can.nodes.receiver_node (default: none expected).
+  ReceiverLinkConfig receiver;
 };
 
 /// Empty when usable, else a message naming the field ("startup.heartbeat_producer_ms: ...").

@@ -123,6 +123,10 @@ std::string validate(const AcuConfig& c) {
   }
   if (const std::string e = validate(c.control); !e.empty()) return "control: " + e;
   if (std::string e = tracking::validate(c.tracking); !e.empty()) return e;
+  if (c.tracking.mode != tracking::TrackingMode::kProgram && !c.canopen.receiver.expected) {
+    return "tracking.mode: " + std::string(tracking::to_string(c.tracking.mode)) +
+           " needs the tracking receiver (canopen.receiver.expected: true)";
+  }
   if (const std::string e = check(c.supervision); !e.empty()) return "supervision: " + e;
   if (std::string e = validate_loop(c.loop, c.control.cycle_ns); !e.empty()) return e;
   return params::check_ranges(params::loop_params(), c.loop, "loop.");

@@ -98,6 +98,19 @@ const std::array<Param<Sh>, 3> kShutdown{{
      &Sh::disable_timeout_ns},
 }};
 
+using Rx = canopen::ReceiverLinkConfig;
+const std::array<Param<Rx>, 2> kReceiver{{
+    {"expected",
+     Unit::kFlag,
+     {},
+     "a tracking receiver on nodes.receiver: NMT-started beside the start-up (which does not wait "
+     "for it), its TPDO1 decoded for the tracker",
+     &Rx::expected},
+    {"lost_timeout_ms", Unit::kMsAsNs, kTimeout,
+     "no TPDO for this long: receiver lost (program track), not a node fault",
+     &Rx::lost_timeout_ns},
+}};
+
 std::string ids_text(const std::array<std::uint8_t, can::kLegCount>& ids, bool hex) {
   return hex ? fmt::format("[0x{:02X}, 0x{:02X}, 0x{:02X}]", ids[0], ids[1], ids[2])
              : fmt::format("[{}, {}, {}]", ids[0], ids[1], ids[2]);
@@ -122,6 +135,7 @@ std::span<const Param<canopen::DriveCommanderConfig>> drive_commander_params() {
   return kDriveCommander;
 }
 std::span<const Param<canopen::ShutdownConfig>> shutdown_params() { return kShutdown; }
+std::span<const Param<canopen::ReceiverLinkConfig>> receiver_params() { return kReceiver; }
 
 std::vector<DocRow> canopen_rows(const canopen::MasterConfig& m) {
   const std::string ids_range = fmt::format("3 node ids, {}..{}", kMinNodeId, kMaxNodeId);
@@ -129,6 +143,9 @@ std::vector<DocRow> canopen_rows(const canopen::MasterConfig& m) {
       {"nodes.drives", ids_range, ids_text(m.can.nodes.drive_nodes, false), "legs 1..3"},
       {"nodes.encoders", ids_range, ids_text(m.can.nodes.encoder_nodes, true),
        "legs 1..3; all six ids distinct, none the tracking receiver's 0x21"},
+      {"nodes.receiver", fmt::format("node id, {}..{}", kMinNodeId, kMaxNodeId),
+       fmt::format("0x{:02X}", m.can.nodes.receiver_node),
+       "the tracking receiver's (used when receiver.expected)"},
       {"encoders", "a list of 3 mappings (legs 1..3) or one mapping for all three", "",
        "each leg's encoder"}};
   // The docs give the first encoder's values: the defaults are alike.
@@ -142,6 +159,7 @@ std::vector<DocRow> canopen_rows(const canopen::MasterConfig& m) {
   append_rows(rows, cycle_params(), m.cycle, "cycle.");
   append_rows(rows, drive_commander_params(), m.drive, "drive_commander.");
   append_rows(rows, shutdown_params(), m.shutdown, "shutdown.");
+  append_rows(rows, receiver_params(), m.receiver, "receiver.");
   rows.push_back({"node_fault_reaction", "`quick_stop_drives` \\| `report_only`",
                   std::string(reaction_name(m.node_fault_reaction)),
                   "a node lost or rebooted while running"});
@@ -160,7 +178,8 @@ std::string check_canopen_ranges(const canopen::MasterConfig& m) {
                         check_ranges(startup_params(), m.startup, "startup."),
                         check_ranges(cycle_params(), m.cycle, "cycle."),
                         check_ranges(drive_commander_params(), m.drive, "drive_commander."),
-                        check_ranges(shutdown_params(), m.shutdown, "shutdown.")}) {
+                        check_ranges(shutdown_params(), m.shutdown, "shutdown."),
+                        check_ranges(receiver_params(), m.receiver, "receiver.")}) {
     if (!e.empty()) return e;
   }
   return {};

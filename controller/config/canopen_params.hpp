@@ -27,6 +27,7 @@ std::span<const Param<canopen::StartupConfig>> startup_params();
 std::span<const Param<canopen::CycleConfig>> cycle_params();
 std::span<const Param<canopen::DriveCommanderConfig>> drive_commander_params();
 std::span<const Param<canopen::ShutdownConfig>> shutdown_params();
+std::span<const Param<canopen::ReceiverLinkConfig>> receiver_params();
 
 /// Every row of the section, keys below canopen: ("startup.sdo.retries").
 std::vector<DocRow> canopen_rows(const canopen::MasterConfig& m);

@@ -30,12 +30,16 @@ void read_nodes(const Fields& f, const Entry& section, can::NodeMap& nodes) {
   const YamlReader& r = f.reader();
   IdLocs drive_locs;
   IdLocs encoder_locs;
-  f.read(section,
-         {Fields::custom("drives",
-                         [&](const Entry& e) { read_ids(r, e, nodes.drive_nodes, drive_locs); }),
-          Fields::custom("encoders", [&](const Entry& e) {
-            read_ids(r, e, nodes.encoder_nodes, encoder_locs);
-          })});
+  f.read(
+      section,
+      {Fields::custom("drives",
+                      [&](const Entry& e) { read_ids(r, e, nodes.drive_nodes, drive_locs); }),
+       Fields::custom("encoders",
+                      [&](const Entry& e) { read_ids(r, e, nodes.encoder_nodes, encoder_locs); }),
+       Fields::custom("receiver", [&](const Entry& e) {
+         nodes.receiver_node = static_cast<std::uint8_t>(
+             r.integer(e.value, e.loc, params::kMinNodeId, params::kMaxNodeId));
+       })});
   struct Node {
     std::uint8_t id;
     std::string path;
@@ -128,6 +132,10 @@ void read_shutdown(const Fields& f, const Entry& section, canopen::ShutdownConfi
   f.read(section, f.params(params::shutdown_params(), s));
 }
 
+void read_receiver(const Fields& f, const Entry& section, canopen::ReceiverLinkConfig& c) {
+  f.read(section, f.params(params::receiver_params(), c));
+}
+
 }  // namespace
 
 void read_canopen(const Fields& f, const Entry& section, canopen::MasterConfig& m) {
@@ -139,6 +147,7 @@ void read_canopen(const Fields& f, const Entry& section, canopen::MasterConfig& 
           f.section("startup", read_startup, m.startup), f.section("cycle", read_cycle, m.cycle),
           f.section("drive_commander", read_drive_commander, m.drive),
           f.section("shutdown", read_shutdown, m.shutdown),
+          f.section("receiver", read_receiver, m.receiver),
           Fields::custom("node_fault_reaction", [&](const Entry& e) {
             m.node_fault_reaction =
                 r.choice(e.value, e.loc, {"quick_stop_drives", "report_only"}) == "report_only"

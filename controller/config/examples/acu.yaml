@@ -7,6 +7,7 @@ canopen:
   nodes:
     drives: [1, 2, 3]
     encoders: [0x11, 0x12, 0x13]
+    receiver: 0x21
   encoders:
     counts_per_rev: 65536
     zero_offset_counts: 0
@@ -42,6 +43,9 @@ canopen:
     standstill_velocity_pu_s: 1024
     standstill_timeout_ms: 2000
     disable_timeout_ms: 1500
+  receiver:
+    expected: false
+    lost_timeout_ms: 500
   node_fault_reaction: quick_stop_drives
 # end of the generated canopen
 

@@ -363,7 +363,10 @@ TEST(AcuConfig, SupervisionSectionInRadians) {
 }
 
 TEST(AcuConfig, TrackingSectionInRadiansAndNanoseconds) {
-  const AcuConfig c = parse(R"(tracking:
+  const AcuConfig c = parse(R"(canopen:
+  nodes: {receiver: 0x22}
+  receiver: {expected: true, lost_timeout_ms: 300}
+tracking:
   mode: conical
   beamwidth_deg: 0.5
   scan_period_s: 1.5
@@ -377,8 +380,12 @@ TEST(AcuConfig, TrackingSectionInRadiansAndNanoseconds) {
   EXPECT_EQ(t.receiver_latency_ns, 35'000'000);
   EXPECT_EQ(t.sidelobe_guard_db, 12.0);
   EXPECT_EQ(t.step_fraction, tracking::TrackingConfig{}.step_fraction);
-  // Absent: program track alone.
+  EXPECT_EQ(c.canopen.can.nodes.receiver_node, 0x22);
+  EXPECT_TRUE(c.canopen.receiver.expected);
+  EXPECT_EQ(c.canopen.receiver.lost_timeout_ns, 300'000'000);
+  // Absent: program track alone, and no receiver expected.
   EXPECT_EQ(parse("").tracking.mode, tracking::TrackingMode::kProgram);
+  EXPECT_FALSE(parse("").canopen.receiver.expected);
 }
 
 TEST(AcuConfig, LoopSectionSetsTheControlCycleToo) {
@@ -411,6 +418,8 @@ TEST(AcuConfigErrors, UnknownKeys) {
                          "tracking, supervision, loop)"));
   EXPECT_THAT(error_of("tracking: {mode: monopulse}\n"),
               StartsWith("acu.yaml:1: tracking.mode: expected one of"));
+  EXPECT_THAT(error_of("tracking: {mode: conical}\n"),
+              HasSubstr("tracking.mode: conical needs the tracking receiver"));
   EXPECT_THAT(error_of("tracking: {beamwidth_deg: 0}\n"),
               StartsWith("acu.yaml:1: tracking.beamwidth_deg: expected a number"));
   EXPECT_THAT(error_of("control:\n  joints:\n    min_deg: 5\n    max_degs: 60\n"),
