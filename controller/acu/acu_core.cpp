@@ -38,7 +38,9 @@ AcuCore::AcuCore(const AcuConfig& config)
     : config_(checked(config)),
       master_(loop_master_config(config)),
       law_(config.control),
-      supervisor_(config.supervision) {
+      supervisor_(config.supervision),
+      tracker_(config.tracking),
+      tracking_enabled_(config.canopen.receiver.expected) {
   for (int leg = 0; leg < 3; ++leg) {
     // The encoders truncate (a count covers [n, n+1) LSB): the middle of the count is the
     // unbiased reading.
@@ -316,6 +318,28 @@ void AcuCore::watch_foreign_rpdos() noexcept {
   }
 }
 
+Vec2 AcuCore::track() noexcept {
+  if (!tracking_enabled_) return Vec2::Zero();
+  if (!tracker_running_) {
+    // A fresh start on the pose the law was reset to: nothing from before the enable.
+    tracker_.reset(sync_ns_);
+    tracker_out_ = {};
+    tracker_running_ = true;
+    return Vec2::Zero();
+  }
+  const canopen::ReceiverLink& rx = master_.receiver();
+  const canopen::ReceiverSample& s = rx.sample();
+  tracking::TrackerInputs in;
+  in.sync_ns = law_step_sync_ns_;
+  in.receiver = {s.received_ns, s.level_dbm, s.cn0_dbhz, s.locked && rx.alive(),
+                 s.level_valid && rx.alive()};
+  in.reference = outputs_.commanded.boresight;
+  in.boresight = outputs_.beta_estimate;
+  in.boresight_valid = !outputs_.flags.estimate_invalid;
+  tracker_.step(in, tracker_out_);
+  return tracker_out_.offset_rad;
+}
+
 void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept {
   ++counters_.cycles;
   target_sent_ = {};
@@ -342,8 +366,11 @@ void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept
     enabling_ = false;
     acu_faults_ |= kFaultDriveNotEnabled;
   }
+  if (!law_running_) tracker_running_ = false;  // restarts with the law
+  inputs_.reference_offset_rad = law_running_ ? track() : Vec2(Vec2::Zero());
   if (law_running_) {
     law_.step(inputs_, outputs_);
+    law_step_sync_ns_ = inputs_.sync_ns;
   } else if (inputs_.alpha_actual_valid) {
     // Drives off: keep the law on the present pose, so that the estimates reach the telemetry
     // and an enable starts from where the mount is.

@@ -5,7 +5,12 @@
 // One cycle, at its deadline t (bus clock):
 //   begin_cycle(t)   timeouts, drive sequences, SYNC out
 //   on_frame(...)    until inputs_complete() (every drive TPDO of this SYNC) or the window ends
-//   end_cycle(now)   commands due, estimate, control law, supervision, drive RPDOs out
+//   end_cycle(now)   commands due, estimate, tracker, control law, supervision, drive RPDOs out
+// With a tracking receiver (canopen.receiver.expected) a Tracker runs beside the law: each cycle
+// it takes the receiver's newest TPDO and the previous cycle's reference and β estimate, and its
+// offset goes to the law (ControlInputs::reference_offset_rad). A lost receiver (no TPDO for
+// receiver.lost_timeout_ms) is a signal without lock for the tracker, which holds, then decays
+// to program track; it is no drive fault. Without a receiver the offset is zero.
 // Between cycles every frame goes to on_frame (encoder samples, heartbeats, EMCY, SDO).
 #pragma once
 
@@ -18,6 +23,7 @@
 #include "controller/config/acu_config.hpp"
 #include "controller/control/control_law.hpp"
 #include "controller/supervision/supervisor.hpp"
+#include "controller/tracking/tracker.hpp"
 
 namespace zenith::ctl {
 
@@ -87,11 +93,17 @@ class AcuCore {
   canopen::CanopenMaster& master() noexcept { return master_; }
   const Supervisor& supervisor() const noexcept { return supervisor_; }
   const ControlLaw& law() const noexcept { return law_; }
+  /// Whether a Tracker runs (a receiver configured), and its outputs of this cycle.
+  bool tracking_enabled() const noexcept { return tracking_enabled_; }
+  const tracking::Tracker& tracker() const noexcept { return tracker_; }
+  const tracking::TrackerOutputs& tracker_outputs() const noexcept { return tracker_out_; }
   const AcuConfig& config() const noexcept { return config_; }
   const AcuCounters& counters() const noexcept { return counters_; }
 
  private:
   void read_inputs() noexcept;
+  /// The tracker's step on the previous cycle's law outputs; its offset for this cycle's law.
+  Vec2 track() noexcept;
   void follow_network(std::int64_t now_ns, canopen::FrameOutput& out) noexcept;
   Reaction supervise() noexcept;
   void follow_fault_reset(std::int64_t now_ns) noexcept;
@@ -107,6 +119,11 @@ class AcuCore {
   canopen::CanopenMaster master_;
   ControlLaw law_;
   Supervisor supervisor_;
+  tracking::Tracker tracker_;
+  tracking::TrackerOutputs tracker_out_{};
+  bool tracking_enabled_ = false;
+  bool tracker_running_ = false;       ///< reset since the law started running
+  std::int64_t law_step_sync_ns_ = 0;  ///< SYNC of the law's last step (outputs_)
   double beta_half_lsb_rad_[3] = {};
 
   AcuPhase phase_ = AcuPhase::kInit;

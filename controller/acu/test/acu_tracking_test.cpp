@@ -1,0 +1,132 @@
+// The ACU core with a tracking receiver, against the real plant running one (in_process_plant.hpp):
+// the receiver brought up beside the network, its levels reaching the tracker, and a conical scan
+// that moves the pointing onto a beacon the program track misses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "controller/acu/acu_core.hpp"
+#include "controller/acu/test/in_process_plant.hpp"
+
+namespace zenith::ctl {
+namespace {
+
+using testing::InProcessPlant;
+using testing::kSec;
+
+constexpr int kCyclesPerSecond = 100;
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return rad_to_deg(std::atan2(a.cross(b).norm(), a.dot(b)));
+}
+
+plant::PlantSetup ideal_plant() {
+  plant::PlantSetup s = plant::default_plant_setup();
+  s.params = plant::profile("ideal");
+  return s;
+}
+
+AcuConfig tracking_acu(tracking::TrackingMode mode) {
+  AcuConfig c = default_acu_config();
+  c.canopen.receiver.expected = true;
+  c.tracking.mode = mode;
+  return c;
+}
+
+/// Where the mount holds after its boot, on the sky (site frame).
+plant::SitePointing hold_on_the_sky() {
+  AcuCore core(default_acu_config());
+  InProcessPlant plant(ideal_plant(), core);
+  plant.power_on();
+  plant.start_core();
+  plant.run_cycles_until([&] { return core.phase() == AcuPhase::kHolding; }, kCyclesPerSecond);
+  plant.cycles(kCyclesPerSecond);
+  return plant.model().site().pointing(plant.true_boresight());
+}
+
+struct TrackingRun {
+  double before_deg = 0.0;  ///< boresight to beacon once holding
+  double after_deg = 0.0;   ///< ... after 60 s
+  double correction_deg = 0.0;
+  std::uint32_t estimates = 0;
+  std::uint64_t samples = 0;
+  bool alive = false, locked = false;
+  std::uint64_t bad_frames = 0, unknown_ids = 0;
+  std::uint32_t faults = 0;
+};
+
+/// Holding for 60 s in `mode` with a beacon 0.3° above the hold, where program track never looks.
+TrackingRun hold_beside_a_beacon(tracking::TrackingMode mode) {
+  const plant::SitePointing hold = hold_on_the_sky();
+  plant::PlantSetup setup = ideal_plant();
+  plant::rf::RfConfig rf;
+  rf.beacon.kind = plant::rf::BeaconKind::track;
+  const double el_deg = hold.elevation_deg + 0.3;
+  rf.beacon.track = {{0.0, hold.azimuth_deg, el_deg}, {10000.0, hold.azimuth_deg, el_deg}};
+  setup.rf = rf;
+  const double az = deg_to_rad(hold.azimuth_deg), el = deg_to_rad(el_deg);
+  const Eigen::Vector3d beacon(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el),
+                               std::sin(el));  // ENU, azimuth clockwise from north
+
+  AcuCore core(tracking_acu(mode));
+  InProcessPlant plant(setup, core);
+  plant.power_on();
+  plant.start_core();
+  TrackingRun r;
+  if (!plant.run_cycles_until([&] { return core.phase() == AcuPhase::kHolding; },
+                              kCyclesPerSecond)) {
+    return r;
+  }
+  const auto off_beacon_deg = [&] {
+    return angle_deg(plant.model().site().pointing(plant.true_boresight()).direction_site, beacon);
+  };
+  r.before_deg = off_beacon_deg();
+  plant.cycles(60 * kCyclesPerSecond);
+  r.after_deg = off_beacon_deg();
+  const canopen::ReceiverLink& rx = core.master().receiver();
+  r.alive = rx.alive();
+  r.locked = rx.sample().locked;
+  r.samples = rx.sample().count;
+  r.bad_frames = rx.counters().bad_frames;
+  r.unknown_ids = core.master().counters().rx_unknown_id;
+  r.correction_deg = rad_to_deg(core.tracker_outputs().correction_rad.norm());
+  r.estimates = core.tracker_outputs().estimates;
+  r.faults = core.faults();
+  return r;
+}
+
+TEST(AcuTracking, ConicalScanOnTheReceiverMovesThePointingOntoTheBeacon) {
+  const TrackingRun conical = hold_beside_a_beacon(tracking::TrackingMode::kConicalScan);
+  EXPECT_NEAR(conical.before_deg, 0.3, 0.02);
+  EXPECT_TRUE(conical.alive);
+  EXPECT_TRUE(conical.locked);
+  EXPECT_GT(conical.samples, 50u * 60u) << "a TPDO on every SYNC";
+  EXPECT_EQ(conical.bad_frames, 0u);
+  EXPECT_EQ(conical.unknown_ids, 0u) << "the receiver's frames are the link's";
+  EXPECT_GT(conical.estimates, 10u);
+  EXPECT_GT(conical.correction_deg, 0.15) << "a correction towards the beacon";
+  EXPECT_EQ(conical.faults, 0u);
+  // The scan circles the beacon: the boresight stays about the scan radius from it.
+  const double radius_deg = rad_to_deg(tracking::scan_radius_rad(tracking::TrackingConfig{}));
+  EXPECT_LT(conical.after_deg, radius_deg + 0.05);
+
+  // Program track with the same receiver: levels come, nothing moves.
+  const TrackingRun program = hold_beside_a_beacon(tracking::TrackingMode::kProgram);
+  EXPECT_GT(program.samples, 50u * 60u);
+  EXPECT_EQ(program.correction_deg, 0.0);
+  EXPECT_NEAR(program.after_deg, 0.3, 0.02);
+}
+
+TEST(AcuTracking, WithoutAReceiverNothingTracksAndTheBusIsAsBefore) {
+  AcuCore core(default_acu_config());
+  InProcessPlant plant(ideal_plant(), core);
+  plant.power_on();
+  plant.start_core();
+  plant.cycles(2 * kCyclesPerSecond);
+  EXPECT_FALSE(core.tracking_enabled());
+  EXPECT_EQ(core.master().receiver().sample().count, 0u);
+  EXPECT_EQ(core.inputs().reference_offset_rad, Vec2::Zero());
+}
+
+}  // namespace
+}  // namespace zenith::ctl
