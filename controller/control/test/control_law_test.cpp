@@ -37,6 +37,15 @@ ProgramTrackCommand ramp(std::int64_t t0, int seconds, double az_deg = 200.0) {
 
 Vec3 mount(const SitePointing& site) { return mount_boresight_from_site({}, site); }
 
+/// The model at rest pointing at (1.0, 0.8) rad (start: its joints), run up to t = 0; the
+/// readings there.
+MountReadings at_rest(const ControlConfig& c, SimpleMountModel& model, JointAngles& start) {
+  EXPECT_EQ(solve_ik(c.geometry, c.workspace, {1.0, 0.8}, start), KinStatus::kOk);
+  model.reset(start, -2 * c.cycle_ns);
+  model.sync(-c.cycle_ns);
+  return model.sync(0);
+}
+
 TEST(ControlLaw, RejectsAnUnusableConfig) {
   ControlConfig c;
   c.cycle_ns = 0;
@@ -50,10 +59,7 @@ TEST(ControlLaw, StartsWithoutMoving) {
     p.drive.backlash_rad = 0.0;
     SimpleMountModel model(p);
     JointAngles start{};
-    ASSERT_EQ(solve_ik(c.geometry, c.workspace, {1.0, 0.8}, start), KinStatus::kOk);
-    model.reset(start, -2 * c.cycle_ns);
-    model.sync(-c.cycle_ns);
-    MountReadings r = model.sync(0);
+    MountReadings r = at_rest(c, model, start);
     ControlLaw law(c);
     ASSERT_TRUE(law.command(ModeCommand{mode}, AcuState::kDisabled, 0).accepted);
     law.reset({r.sync_ns, r.beta, r.alpha_actual_rad, true});
@@ -83,10 +89,7 @@ TEST(ControlLaw, ReferenceOffsetMovesThePointingByIt) {
   for (int run = 0; run < 2; ++run) {
     SimpleMountModel model(p);
     JointAngles start{};
-    ASSERT_EQ(solve_ik(c.geometry, c.workspace, {1.0, 0.8}, start), KinStatus::kOk);
-    model.reset(start, -2 * c.cycle_ns);
-    model.sync(-c.cycle_ns);
-    MountReadings r = model.sync(0);
+    MountReadings r = at_rest(c, model, start);
     ControlLaw law(c);
     law.reset({r.sync_ns, r.beta, r.alpha_actual_rad, true});
     const Vec3 held = law.trajectory().evaluate(0).boresight;
