@@ -40,6 +40,7 @@ AcuCore::AcuCore(const AcuConfig& config)
       law_(config.control),
       supervisor_(config.supervision),
       tracker_(config.tracking),
+      tracking_mode_(config.tracking.mode),
       tracking_enabled_(config.canopen.receiver.expected) {
   for (int leg = 0; leg < 3; ++leg) {
     // The encoders truncate (a count covers [n, n+1) LSB): the middle of the count is the
@@ -119,6 +120,11 @@ CommandResult AcuCore::execute(LoopCommand& command, std::int64_t now_ns) noexce
       (void)law_.apply(std::move(command.prepared), sync_ns_);
       break;
     }
+    case LoopAction::kTrackingMode:
+      if (!tracking_enabled_) return refuse("kind: no tracking receiver configured");
+      tracking_mode_ = command.tracking_mode;
+      if (tracker_running_) tracker_.set_mode(tracking_mode_, sync_ns_);
+      break;
     case LoopAction::kStop:
       if (phase_ == AcuPhase::kInit) return refuse("state: the network is not up yet");
       if (phase_ == AcuPhase::kFault) {
@@ -323,6 +329,7 @@ Vec2 AcuCore::track() noexcept {
   if (!tracker_running_) {
     // A fresh start on the pose the law was reset to: nothing from before the enable.
     tracker_.reset(sync_ns_);
+    tracker_.set_mode(tracking_mode_, sync_ns_);
     tracker_out_ = {};
     tracker_running_ = true;
     return Vec2::Zero();

@@ -120,6 +120,7 @@ class AcuCore {
   ControlLaw law_;
   Supervisor supervisor_;
   tracking::Tracker tracker_;
+  tracking::TrackingMode tracking_mode_;  ///< configured, then as commanded
   tracking::TrackerOutputs tracker_out_{};
   bool tracking_enabled_ = false;
   bool tracker_running_ = false;       ///< reset since the law started running

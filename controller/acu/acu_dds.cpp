@@ -16,6 +16,7 @@ CommandContext LoopSnapshot::load(const ControlConfig& control) const noexcept {
   c.phase = static_cast<AcuPhase>(phase.load(std::memory_order_acquire));
   c.now_ns = sync_ns.load(std::memory_order_relaxed);
   c.faults = faults.load(std::memory_order_relaxed);
+  c.receiver_expected = receiver_expected.load(std::memory_order_relaxed);
   Vec3 b(boresight[0].load(std::memory_order_relaxed), boresight[1].load(std::memory_order_relaxed),
          boresight[2].load(std::memory_order_relaxed));
   c.current_boresight = b.norm() > 0.5 ? Vec3(b.normalized()) : Vec3(Vec3::UnitZ());

@@ -47,7 +47,8 @@ struct LoopSnapshot {
   std::atomic<std::uint8_t> phase{0};
   std::atomic<std::int64_t> sync_ns{0};
   std::atomic<double> boresight[3] = {0.0, 0.0, 1.0};
-  std::atomic<std::uint32_t> faults{0};  ///< AcuStatus.faults: named in a state rejection
+  std::atomic<std::uint32_t> faults{0};        ///< AcuStatus.faults: named in a state rejection
+  std::atomic<bool> receiver_expected{false};  ///< set once by the loop: tracking modes accepted
 
   void store(AcuPhase p, std::int64_t t_ns, const Vec3& b, std::uint32_t fault_mask) noexcept;
   CommandContext load(const ControlConfig& control) const noexcept;

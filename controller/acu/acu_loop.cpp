@@ -65,6 +65,7 @@ AcuLoop::AcuLoop(AcuCore& core, can::Bus& bus, AcuDds* dds, AcuCommandRing* comm
       fault_events_(fault_events),
       out_(bus, 0),
       timing_(core.config().loop.cycle_ns) {
+  if (snapshot_ != nullptr) snapshot_->receiver_expected.store(core.tracking_enabled());
   if (mutant_active(Mutant::kPagePerCycle)) {
     void* page =
         mmap(nullptr, kPageBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

@@ -37,10 +37,33 @@ const char* command_kind_name(std::uint8_t kind) noexcept {
       return "enable";
     case zenith_acu_kCommandFaultReset:
       return "fault_reset";
+    case zenith_acu_kCommandTrackingMode:
+      return "tracking_mode";
     default:
       return "unknown";
   }
 }
+
+namespace {
+
+DecodedCommand decode_tracking_mode(std::uint8_t mode, const CommandContext& ctx,
+                                    DecodedCommand& d) {
+  if (!ctx.receiver_expected) {
+    return reject("kind: a tracking mode needs the tracking receiver (canopen.receiver.expected)");
+  }
+  if (mode > zenith_acu_kTrackingStep) {
+    return reject(
+        fmt::format("mode: {} is not a tracking mode (0 program, 1 conical, 2 cross, "
+                    "3 step)",
+                    mode));
+  }
+  d.command.action = LoopAction::kTrackingMode;
+  d.command.tracking_mode = static_cast<tracking::TrackingMode>(mode);
+  d.ok = true;
+  return std::move(d);
+}
+
+}  // namespace
 
 DecodedCommand decode_command(const zenith_acu_AcuCommand& s, const CommandContext& ctx) {
   if (s.at_ns < 0) return reject(fmt::format("at_ns: {} is negative", s.at_ns));
@@ -62,6 +85,8 @@ DecodedCommand decode_command(const zenith_acu_AcuCommand& s, const CommandConte
       d.command.action = LoopAction::kFaultReset;
       d.ok = true;
       return d;
+    case zenith_acu_kCommandTrackingMode:
+      return decode_tracking_mode(s.mode, ctx, d);
     case zenith_acu_kCommandHold:
       law_command = HoldCommand{};
       break;
@@ -92,7 +117,7 @@ DecodedCommand decode_command(const zenith_acu_AcuCommand& s, const CommandConte
       break;
     }
     default:
-      return reject(fmt::format("kind: {} is not a command (0..7)", s.kind));
+      return reject(fmt::format("kind: {} is not a command (0..8)", s.kind));
   }
   if (ctx.control == nullptr) return reject("context: no control configuration");
   d.command.action = LoopAction::kLaw;

@@ -25,6 +25,7 @@ struct CommandContext {
   std::int64_t now_ns = 0;                 ///< the loop's last SYNC
   Vec3 current_boresight = Vec3::UnitZ();  ///< commanded now, mount frame
   std::uint32_t faults = 0;                ///< latched (AcuStatus.faults), named when in fault
+  bool receiver_expected = false;          ///< tracking modes are accepted
 };
 
 DecodedCommand decode_command(const zenith_acu_AcuCommand& sample, const CommandContext& context);

@@ -11,14 +11,16 @@
 #include <utility>
 
 #include "controller/control/control_law.hpp"
+#include "controller/tracking/tracking_config.hpp"
 
 namespace zenith::ctl {
 
 enum class LoopAction : std::uint8_t {
-  kLaw,         ///< a control-law command: hold, point-to, stow, program track, mode
-  kStop,        ///< stop motion, then disable the drives
-  kEnable,      ///< enable the drives and hold
-  kFaultReset,  ///< clear latched faults whose cause is gone, then re-enable
+  kLaw,           ///< a control-law command: hold, point-to, stow, program track, mode
+  kStop,          ///< stop motion, then disable the drives
+  kEnable,        ///< enable the drives and hold
+  kFaultReset,    ///< clear latched faults whose cause is gone, then re-enable
+  kTrackingMode,  ///< the tracker's mode (only with the tracking receiver)
 };
 
 struct LoopCommand {
@@ -27,7 +29,8 @@ struct LoopCommand {
   std::uint8_t kind = 0;      ///< AcuCommand.kind, for the acks
   std::int64_t at_ns = 0;     ///< applied at the first cycle whose SYNC is at or after it
   LoopAction action = LoopAction::kLaw;
-  PreparedCommand prepared;  ///< kLaw only
+  PreparedCommand prepared;                                                 ///< kLaw only
+  tracking::TrackingMode tracking_mode = tracking::TrackingMode::kProgram;  ///< kTrackingMode
 };
 
 template <std::size_t Capacity>

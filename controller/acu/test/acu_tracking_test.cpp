@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "controller/acu/acu_core.hpp"
 #include "controller/acu/test/in_process_plant.hpp"
@@ -126,6 +127,31 @@ TEST(AcuTracking, WithoutAReceiverNothingTracksAndTheBusIsAsBefore) {
   EXPECT_FALSE(core.tracking_enabled());
   EXPECT_EQ(core.master().receiver().sample().count, 0u);
   EXPECT_EQ(core.inputs().reference_offset_rad, Vec2::Zero());
+}
+
+TEST(AcuTracking, TrackingModeCommandNeedsTheReceiver) {
+  for (bool expected : {false, true}) {
+    AcuConfig config = default_acu_config();
+    config.canopen.receiver.expected = expected;
+    AcuCore core(config);
+    InProcessPlant plant(ideal_plant(), core);
+    plant.power_on();
+    plant.start_core();
+    ASSERT_TRUE(plant.run_cycles_until([&] { return core.phase() == AcuPhase::kHolding; },
+                                       kCyclesPerSecond));
+    LoopCommand c;
+    c.action = LoopAction::kTrackingMode;
+    c.tracking_mode = tracking::TrackingMode::kStepTrack;
+    const std::optional<CommandResult> r = plant.cycle(&c);
+    ASSERT_TRUE(r.has_value());
+    EXPECT_EQ(r->outcome, expected ? CommandOutcome::kApplied : CommandOutcome::kRefused);
+    plant.cycles(2);
+    EXPECT_EQ(core.tracker().mode(),
+              expected ? tracking::TrackingMode::kStepTrack : tracking::TrackingMode::kProgram);
+    if (expected) {
+      EXPECT_EQ(core.tracker_outputs().mode, tracking::TrackingMode::kStepTrack);
+    }
+  }
 }
 
 }  // namespace

@@ -53,5 +53,30 @@ TEST(CommandDecode, ARejectionOutsideFaultSaysOnlyWhy) {
   EXPECT_EQ(d.reason, "state: point-to is not accepted in state initialising");
 }
 
+TEST(CommandDecode, TrackingModeOnlyWithTheReceiver) {
+  const ControlConfig control;
+  CommandContext ctx;
+  ctx.control = &control;
+  ctx.phase = AcuPhase::kHolding;
+  zenith_acu_AcuCommand s{};
+  s.seq = 3;
+  s.kind = zenith_acu_kCommandTrackingMode;
+  s.mode = zenith_acu_kTrackingConical;
+  DecodedCommand d = decode_command(s, ctx);
+  EXPECT_FALSE(d.ok);
+  EXPECT_EQ(d.reason,
+            "kind: a tracking mode needs the tracking receiver (canopen.receiver.expected)");
+  ctx.receiver_expected = true;
+  d = decode_command(s, ctx);
+  ASSERT_TRUE(d.ok) << d.reason;
+  EXPECT_EQ(d.command.action, LoopAction::kTrackingMode);
+  EXPECT_EQ(d.command.tracking_mode, tracking::TrackingMode::kConicalScan);
+  s.mode = 4;
+  d = decode_command(s, ctx);
+  EXPECT_FALSE(d.ok);
+  EXPECT_EQ(d.reason.rfind("mode: 4 is not a tracking mode", 0), 0u) << d.reason;
+  EXPECT_STREQ(command_kind_name(zenith_acu_kCommandTrackingMode), "tracking_mode");
+}
+
 }  // namespace
 }  // namespace zenith::ctl

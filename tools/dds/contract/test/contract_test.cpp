@@ -79,6 +79,11 @@ TEST(DdsContract, AcuCodes) {
   EXPECT_EQ(zenith_acu_kAckRefused, 3);
   EXPECT_EQ(zenith_acu_kCommandHold, 0);
   EXPECT_EQ(zenith_acu_kCommandFaultReset, 7);
+  EXPECT_EQ(zenith_acu_kCommandTrackingMode, 8);
+  EXPECT_EQ(zenith_acu_kTrackingProgram, 0);
+  EXPECT_EQ(zenith_acu_kTrackingConical, 1);
+  EXPECT_EQ(zenith_acu_kTrackingCross, 2);
+  EXPECT_EQ(zenith_acu_kTrackingStep, 3);
   EXPECT_EQ(zenith_acu_kModeJoint, 0);
   EXPECT_EQ(zenith_acu_kModeWorkspace, 1);
   EXPECT_EQ(zenith_acu_kReactionNone, 0);
