@@ -53,7 +53,7 @@ def truth_rows(folder, window):
             v = line.strip().split(",")
             t = float(v[col["t_s"]])
             if window[0] <= t < window[1]:
-                yield {n: float(v[i]) for n, i in col.items()}
+                yield {n: float(v[i]) for n, i in col.items() if v[i] != ""}
 
 
 def enu(az_deg, el_deg):
