@@ -69,8 +69,24 @@ std::string plant_config_yaml(const TestCase& c) {
 }
 
 std::string controller_config_yaml(const TestCase& c) {
-  if (!c.controller_config.node.IsMap()) return {};
-  return emit(c.controller_config.node);
+  if (!c.tracking) {
+    if (!c.controller_config.node.IsMap()) return {};
+    return emit(c.controller_config.node);
+  }
+  // A case that commands a tracking mode tells the controller to expect the plant's receiver,
+  // unless its own configuration says otherwise.
+  YAML::Node root = c.controller_config.node.IsMap() ? YAML::Clone(c.controller_config.node)
+                                                     : YAML::Node(YAML::NodeType::Map);
+  YAML::Node canopen = root["canopen"];
+  if (canopen && !canopen.IsMap()) return emit(root);  // the controller names the error
+  if (!canopen) canopen = YAML::Node(YAML::NodeType::Map);
+  YAML::Node receiver = canopen["receiver"];
+  if (receiver && !receiver.IsMap()) return emit(root);
+  if (!receiver) receiver = YAML::Node(YAML::NodeType::Map);
+  if (!receiver["expected"]) receiver["expected"] = true;
+  canopen["receiver"] = receiver;
+  root["canopen"] = canopen;
+  return emit(root);
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include "bench/cases/case_fields.hpp"
 #include "bench/cases/excerpt.hpp"
 #include "bench/cases/input_file.hpp"
+#include "bench/cases/case_tracking.hpp"
 #include "bench/cases/plant_beacon.hpp"
 #include "bench/cases/trajectory_loader.hpp"
 
@@ -487,7 +488,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
   const Fields f(r, root, {1, ""},
                  {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
                   "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
-                  "xfail", "monte_carlo"});
+                  "xfail", "monte_carlo", "tracking"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -530,6 +531,8 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
     }
   }
   read_criteria(r, f, tc);
+  read_tracking(r, f, tc);
+  check_tracking_needs(r, tc);
   return tc;
 }
 

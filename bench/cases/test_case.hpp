@@ -153,7 +153,15 @@ inline constexpr auto kMetricNames = std::to_array<std::string_view>(
      "targets_outside_limits",
      // the case's commands, as the controller answered them (judged max 0 unless a criterion
      // says otherwise)
-     "commands_refused"});
+     "commands_refused",
+     // on the beacon, against the plant's true beacon direction (a case with the tracking
+     // receiver: case_tracking.hpp): the scan centre's error, the pattern's loss, the times to
+     // acquire and to recover, and the controller's estimate of its offset against the truth
+     "beacon_centre_error_rms_deg", "beacon_centre_error_max_deg", "beacon_loss_mean_db",
+     "beacon_loss_p99_db", "acquisition_s", "recovery_s", "offset_estimate_error_rms_deg"});
+
+/// Whether a metric is judged on the plant's tracking receiver and beacon (its RF truth).
+bool is_beacon_metric(std::string_view metric) noexcept;
 
 /// The OS-floor metric a timing metric is compared with by `max_ratio_to_os`: the same
 /// statistic (p50, p99, p999, max) of the operating system's latency; empty when none.
@@ -253,6 +261,20 @@ struct MonteCarlo {
   int line = 0;
 };
 
+/// What a case asks of the controller's tracking (its `tracking:` section): the mode the bench
+/// commands (kCommandTrackingMode) and how the bench judges a scanning antenna's pointing.
+struct CaseTracking {
+  std::string mode;                  ///< program, conical, cross or step
+  double at_s = 0.0;                 ///< when the bench commands it (default: start_s)
+  double centre_period_s = 0.0;      ///< the scan centre's period; 0: the boresight itself
+  int line = 0;
+};
+
+/// The scan centre's period for a mode, when the case gives none: the controller's default scan
+/// (docs/acu-config.md, `tracking:`): conical one circle (2 s), cross two axes out and back
+/// (2 × 4 s); step and program track do not scan.
+double default_centre_period_s(std::string_view mode) noexcept;
+
 struct TestCase {
   std::filesystem::path source;  ///< the case file
   std::string name;
@@ -265,6 +287,7 @@ struct TestCase {
   int trajectory_line = 0;
   OpaqueNode plant;  ///< zenith-plant configuration
   bool beacon_from_trajectory = false;  ///< plant.beacon.from: trajectory (plant_beacon.hpp)
+  std::optional<CaseTracking> tracking;  ///< the `tracking:` section (case_tracking.hpp)
   std::optional<std::string> plant_profile;
   std::optional<std::int64_t> plant_seed;
   std::vector<Fault> faults;

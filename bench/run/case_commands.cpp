@@ -10,6 +10,15 @@ namespace {
 
 std::int64_t to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
+std::uint8_t tracking_code(const std::string& mode) {
+  if (mode == "conical") return zenith_acu_kTrackingConical;
+  if (mode == "cross") return zenith_acu_kTrackingCross;
+  if (mode == "step") return zenith_acu_kTrackingStep;
+  return zenith_acu_kTrackingProgram;
+}
+
+bool is_tracking(const Command& c) { return c.kind == zenith_acu_kCommandTrackingMode; }
+
 }  // namespace
 
 std::vector<Command> commands_for(const TestCase& c) {
@@ -39,19 +48,35 @@ std::vector<Command> commands_for(const TestCase& c) {
     }
     if (track.points.size() >= 2) out.push_back(std::move(track));
   }
+  // The tracking mode among the pointing commands, in time order (after one at the same time).
+  if (c.tracking) {
+    Command mode{zenith_acu_kCommandTrackingMode, to_ns(c.tracking->at_s), 0, 0, {}};
+    mode.mode = tracking_code(c.tracking->mode);
+    out.insert(std::upper_bound(out.begin(), out.end(), mode.at_ns,
+                                [](std::int64_t t, const Command& x) { return t < x.at_ns; }),
+               std::move(mode));
+  }
   return out;
 }
 
 std::vector<Command> commands_after_restart(const std::vector<Command>& commands,
                                             std::int64_t now_ns, std::int64_t resume_ns) {
   std::vector<Command> out;
-  std::size_t in_effect = commands.size();
+  // The pointing command in effect, and apart from it the tracking mode in effect (a restarted
+  // controller starts in its configured one).
+  std::size_t in_effect = commands.size(), tracking_in_effect = commands.size();
   for (std::size_t i = 0; i < commands.size(); ++i) {
-    if (commands[i].at_ns <= now_ns) {
-      in_effect = i;
-    } else {
+    if (commands[i].at_ns > now_ns) {
       out.push_back(commands[i]);
+    } else if (is_tracking(commands[i])) {
+      tracking_in_effect = i;
+    } else {
+      in_effect = i;
     }
+  }
+  if (tracking_in_effect < commands.size()) {
+    out.insert(out.begin(), commands[tracking_in_effect]);
+    out.front().at_ns = resume_ns;
   }
   // A program track joins its table where the clock is (an acquisition slew first), so the
   // same table serves again.

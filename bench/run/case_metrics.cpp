@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "bench/run/sample_stats.hpp"
+#include "bench/run/tracking_metrics.hpp"
 #include "can_frames/sim/frame_timing.hpp"
 
 namespace zenith::bench {
@@ -23,15 +25,6 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::min(i == 0 ? 0 : i - 1, v.size() - 1)];
-}
-double max_of(const std::vector<double>& v) {
-  return v.empty() ? kNaN : *std::max_element(v.begin(), v.end());
-}
 
 bool operational(const zenith_acu_AcuTelemetry& t) {
   return t.state == zenith_acu_kStateHolding || t.state == zenith_acu_kStateTracking;
@@ -79,13 +72,6 @@ CommandPointing command_pointing(const Collected& d, std::int64_t from, std::int
     }
   }
   return p;
-}
-
-double rms(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double sum = 0;
-  for (const double x : v) sum += x * x;
-  return std::sqrt(sum / static_cast<double>(v.size()));
 }
 
 // Each controller run numbers its telemetry from 0: a gap within a run is a lost sample.
@@ -404,9 +390,12 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
   m["estimation_error_rms_deg"] = rms(cmd.estimation_errors);
   track_error(d, target, from, to, m);
   // Settled: the error on the sky stays below 0.02° from then on, counted from the last command.
-  if (!d.commands.empty()) {
-    std::int64_t last = d.commands.front().at_ns;
-    for (const Command& c : d.commands) last = std::max(last, c.at_ns);
+  // A tracking-mode command does not move the target.
+  std::int64_t last = -1;
+  for (const Command& c : d.commands) {
+    if (c.kind != zenith_acu_kCommandTrackingMode) last = std::max(last, c.at_ns);
+  }
+  if (last >= 0) {
     const SkyPointing after = sky_pointing(d, target, last, to);
     if (!after.errors.empty()) {
       std::int64_t last_above = last;
@@ -462,6 +451,7 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     }
   }
   if (any_truth) m["targets_outside_limits"] = outside;
+  beacon_metrics(d, plant.tracking, from, to, m);
   return m;
 }
 

@@ -32,9 +32,18 @@ struct Collected {
   std::vector<std::int64_t> fault_ns;     ///< when each fault of the case began
 };
 
-/// What the metrics need to know of the plant: the drives' node ids and their joint ranges.
+/// What the beacon metrics need to know of the case (bench/run/tracking_metrics.hpp).
+struct TrackingFacts {
+  std::int64_t centre_period_ns = 0;  ///< the scan centre's period; 0: the boresight itself
+  std::int64_t acquire_from_ns = -1;  ///< the tracking-mode command; -1: none
+  std::int64_t signal_back_ns = -1;   ///< the end of the last receiver fault; -1: none
+};
+
+/// What the metrics need to know of the plant (the drives' node ids and their joint ranges) and
+/// of the case's tracking.
 struct PlantFacts {
   can::NodeMap nodes = can::kDefaultNodeMap;
+  TrackingFacts tracking{};
   std::array<double, 3> min_joint_rad{};
   std::array<double, 3> max_joint_rad{};
 };

@@ -43,6 +43,16 @@ RunFacts plant_facts(const TestCase& c) {
     f.min_joint_rad[leg] = setup.params.drives[leg].min_joint_rad;
     f.max_joint_rad[leg] = setup.params.drives[leg].max_joint_rad;
   }
+  if (c.tracking) {
+    f.tracking.centre_period_ns = to_ns(c.tracking->centre_period_s);
+    f.tracking.acquire_from_ns = to_ns(c.tracking->at_s);
+  }
+  // Recovery counts from the end of the last receiver fault that ends.
+  for (const Fault& fault : c.faults) {
+    if (fault.target != "receiver" || !fault.duration_s) continue;
+    f.tracking.signal_back_ns =
+        std::max(f.tracking.signal_back_ns, to_ns(fault.at_s + *fault.duration_s));
+  }
   return f;
 }
 

@@ -21,7 +21,7 @@ CommandSender::Answer CommandSender::send(const Command& c, std::int64_t offset_
   s.at_ns = c.at_ns + offset_ns;
   s.az_deg = c.az_deg;
   s.el_deg = c.el_deg;
-  s.mode = zenith_acu_kModeWorkspace;  // read only by a mode command, which cases send none of
+  s.mode = c.mode;  // read by mode and tracking-mode commands only
   std::vector<zenith_acu_TrackPoint> points = c.points;
   for (auto& p : points) p.t_ns += offset_ns;
   s.points._buffer = points.data();
