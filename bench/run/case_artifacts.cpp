@@ -25,6 +25,16 @@ std::string receiver_columns(const zenith_plant_ReceiverTruth& r) {
                      r.locked ? 1 : 0, r.interference ? 1 : 0);
 }
 
+// telemetry.csv's tracking columns, after every other: the controller's tracker and receiver
+// (0 without a receiver), its offsets on the sky (cross-elevation, elevation).
+std::string tracking_columns(const zenith_acu_AcuTelemetry& t) {
+  return fmt::format("{},{},{:.2f},{:.2f},{},{:.6f},{:.6f},{:.6f},{:.6f},{}", t.tracking_mode,
+                     t.tracking_state, t.receiver_level_dbm, t.receiver_cn0_dbhz,
+                     t.receiver_locked ? 1 : 0, t.tracking_offset_xel_deg, t.tracking_offset_el_deg,
+                     t.tracking_correction_xel_deg, t.tracking_correction_el_deg,
+                     t.tracking_estimates);
+}
+
 void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
   {
     AtomicFile file(dir / "bus.log");
@@ -39,7 +49,10 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
       "seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,est_x,est_y,est_z,"
       "est_valid,error_norm_deg,target1_rad,target2_rad,target3_rad,alpha1_rad,alpha2_rad,"
       "alpha3_rad,beta1_rad,beta2_rad,beta3_rad,faults,reaction,compute_ns,input_wait_ns,"
-      "wake_latency_ns,beta_age_ns,sync_bus_s,acu_sync_bus_s,page_faults\n");
+      "wake_latency_ns,beta_age_ns,sync_bus_s,acu_sync_bus_s,page_faults,tracking_mode,"
+      "tracking_state,receiver_level_dbm,receiver_cn0_dbhz,receiver_locked,"
+      "tracking_offset_xel_deg,tracking_offset_el_deg,tracking_correction_xel_deg,"
+      "tracking_correction_el_deg,tracking_estimates\n");
   // The bus time of the SYNC each cycle sent, as the bench's recorder saw it (empty: lost), and
   // as the controller stamped it (empty: it did not see it on the bus).
   const std::vector<std::int64_t> sync = sync_bus_times(d);
@@ -48,7 +61,7 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
     fmt::print(
         tel.file(),
         "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},{:.9f},"
-        "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{},{},{}\n",
+        "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{},{},{},{}\n",
         t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
         t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
         t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
@@ -59,7 +72,7 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
         sync[i] < 0 ? std::string() : fmt::format("{:.6f}", static_cast<double>(sync[i]) * 1e-9),
         t.sync_bus_ns == 0 ? std::string()
                            : fmt::format("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9),
-        t.page_faults);
+        t.page_faults, tracking_columns(t));
   }
   tel.commit();
   AtomicFile truth(dir / "truth.csv");

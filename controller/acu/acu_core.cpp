@@ -373,7 +373,10 @@ void AcuCore::end_cycle(std::int64_t now_ns, canopen::FrameOutput& out) noexcept
     enabling_ = false;
     acu_faults_ |= kFaultDriveNotEnabled;
   }
-  if (!law_running_) tracker_running_ = false;  // restarts with the law
+  if (!law_running_) {  // the tracker restarts with the law; meanwhile it applies nothing
+    tracker_running_ = false;
+    tracker_out_ = {};
+  }
   inputs_.reference_offset_rad = law_running_ ? track() : Vec2(Vec2::Zero());
   if (law_running_) {
     law_.step(inputs_, outputs_);

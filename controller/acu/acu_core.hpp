@@ -93,10 +93,13 @@ class AcuCore {
   canopen::CanopenMaster& master() noexcept { return master_; }
   const Supervisor& supervisor() const noexcept { return supervisor_; }
   const ControlLaw& law() const noexcept { return law_; }
-  /// Whether a Tracker runs (a receiver configured), and its outputs of this cycle.
+  /// Whether a Tracker runs (a receiver configured), and its outputs of this cycle (all zero,
+  /// state program, while it does not run: drives off, or no receiver).
   bool tracking_enabled() const noexcept { return tracking_enabled_; }
   const tracking::Tracker& tracker() const noexcept { return tracker_; }
   const tracking::TrackerOutputs& tracker_outputs() const noexcept { return tracker_out_; }
+  /// The tracking mode selected: configured, then as commanded (applied when the tracker runs).
+  tracking::TrackingMode tracking_mode() const noexcept { return tracking_mode_; }
   const AcuConfig& config() const noexcept { return config_; }
   const AcuCounters& counters() const noexcept { return counters_; }
 

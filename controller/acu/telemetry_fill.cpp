@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "controller/control/site_frame.hpp"
+#include "controller/control/site_tangent.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -33,6 +34,19 @@ static_assert(kFaultStartupFailed == zenith_acu_kFaultStartupFailed &&
               kFaultDriveNotEnabled == zenith_acu_kFaultDriveNotEnabled &&
               kFaultForeignRpdo == zenith_acu_kFaultForeignRpdo);
 
+using tracking::TrackingMode;
+using tracking::TrackingState;
+static_assert(static_cast<int>(TrackingMode::kProgram) == zenith_acu_kTrackingProgram &&
+              static_cast<int>(TrackingMode::kConicalScan) == zenith_acu_kTrackingConical &&
+              static_cast<int>(TrackingMode::kCrossScan) == zenith_acu_kTrackingCross &&
+              static_cast<int>(TrackingMode::kStepTrack) == zenith_acu_kTrackingStep);
+static_assert(static_cast<int>(TrackingState::kProgram) == zenith_acu_kTrackingStateProgram &&
+              static_cast<int>(TrackingState::kAcquiring) == zenith_acu_kTrackingStateAcquiring &&
+              static_cast<int>(TrackingState::kTracking) == zenith_acu_kTrackingStateTracking &&
+              static_cast<int>(TrackingState::kHolding) == zenith_acu_kTrackingStateHolding &&
+              static_cast<int>(TrackingState::kDecaying) == zenith_acu_kTrackingStateDecaying &&
+              static_cast<int>(TrackingState::kSearching) == zenith_acu_kTrackingStateSearching);
+
 void put3(double (&dst)[3], const Vec3& v) noexcept {
   for (int i = 0; i < 3; ++i) dst[i] = v[i];
 }
@@ -41,6 +55,31 @@ std::uint32_t flag_bits(const ControlFlags& f) noexcept {
   return (f.rate_limited ? 1u : 0u) | (f.accel_limited ? 2u : 0u) |
          (f.workspace_limited ? 4u : 0u) | (f.joint_limited ? 8u : 0u) |
          (f.integrator_clamped ? 16u : 0u) | (f.estimate_invalid ? 32u : 0u);
+}
+
+// The tracker's outputs and the receiver's newest sample; its tangent-plane offsets (at the
+// reference r, mount frame) as the site's cross-elevation and elevation at r's site direction.
+void fill_tracking(const AcuCore& core, AcuTelemetrySample& t) noexcept {
+  const tracking::TrackerOutputs& tr = core.tracker_outputs();
+  t.tracking_mode = static_cast<std::uint8_t>(core.tracking_mode());
+  t.tracking_state = static_cast<std::uint8_t>(tr.state);
+  t.tracking_estimates = tr.estimates;
+  const canopen::ReceiverLink& rx = core.master().receiver();
+  t.receiver_level_dbm = rx.sample().level_dbm;
+  t.receiver_cn0_dbhz = rx.sample().cn0_dbhz;
+  t.receiver_locked = rx.sample().locked && rx.alive();  // as the tracker is given it
+  t.receiver_received_ns = rx.sample().received_ns;
+  Vec2 offset_rad = Vec2::Zero(), correction_rad = Vec2::Zero();
+  if (core.tracking_enabled()) {
+    const Eigen::Matrix2d to_site = site_axes_from_mount_tangent(
+        core.config().control.alignment, core.outputs().commanded.boresight);
+    offset_rad = to_site * tr.estimated_offset_rad;
+    correction_rad = to_site * tr.correction_rad;
+  }
+  t.tracking_offset_xel_deg = rad_to_deg(offset_rad[0]);
+  t.tracking_offset_el_deg = rad_to_deg(offset_rad[1]);
+  t.tracking_correction_xel_deg = rad_to_deg(correction_rad[0]);
+  t.tracking_correction_el_deg = rad_to_deg(correction_rad[1]);
 }
 
 }  // namespace
@@ -136,6 +175,7 @@ void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopC
   t.tx_superseded = counters.tx_superseded;
   t.tx_aborted = counters.tx_aborted;
   t.tx_echo_lost = counters.tx_echo_lost;
+  fill_tracking(core, t);
 }
 
 void fill_status(const AcuCore& core, const LoopCounters& counters, AcuStatusSample& s) noexcept {

@@ -13,6 +13,7 @@ zenith_controller_library(zenith_controller_control MUTATION_POINTS
     reference_sample.cpp
     simple_mount_model.cpp
     site_frame.cpp
+    site_tangent.cpp
     slew_profile.cpp
     tangent_pi.cpp
     trajectory.cpp
@@ -39,6 +40,7 @@ zenith_add_test(zenith_controller_control_test
     test/loop_parts_test.cpp
     test/simple_mount_model_test.cpp
     test/site_frame_test.cpp
+    test/site_tangent_test.cpp
     test/trajectory_test.cpp
   LIBS zenith_controller_control_sim zenith_allocation_counter
   LABELS unit)

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "controller/acu/acu_core.hpp"
+#include "controller/acu/telemetry_fill.hpp"
 #include "controller/acu/test/in_process_plant.hpp"
 
 namespace zenith::ctl {
@@ -54,7 +55,14 @@ struct TrackingRun {
   bool alive = false, locked = false;
   std::uint64_t bad_frames = 0, unknown_ids = 0;
   std::uint32_t faults = 0;
+  AcuTelemetrySample telemetry{};  ///< the telemetry of the last cycle
 };
+
+AcuTelemetrySample telemetry_of(const AcuCore& core) {
+  AcuTelemetrySample t{};
+  fill_telemetry(core, CycleFigures{}, LoopCounters{}, t);
+  return t;
+}
 
 /// Holding for 60 s in `mode` with a beacon 0.3° above the hold, where program track never looks.
 TrackingRun hold_beside_a_beacon(tracking::TrackingMode mode) {
@@ -93,6 +101,7 @@ TrackingRun hold_beside_a_beacon(tracking::TrackingMode mode) {
   r.correction_deg = rad_to_deg(core.tracker_outputs().correction_rad.norm());
   r.estimates = core.tracker_outputs().estimates;
   r.faults = core.faults();
+  r.telemetry = telemetry_of(core);
   return r;
 }
 
@@ -111,10 +120,31 @@ TEST(AcuTracking, ConicalScanOnTheReceiverMovesThePointingOntoTheBeacon) {
   const double radius_deg = rad_to_deg(tracking::scan_radius_rad(tracking::TrackingConfig{}));
   EXPECT_LT(conical.after_deg, radius_deg + 0.05);
 
+  // The telemetry on the sky: the beacon is straight above the hold, so the correction is along
+  // the elevation, and it is the tracker's, rotated.
+  const AcuTelemetrySample& t = conical.telemetry;
+  EXPECT_EQ(t.tracking_mode, zenith_acu_kTrackingConical);
+  EXPECT_EQ(t.tracking_state, zenith_acu_kTrackingStateTracking);
+  EXPECT_EQ(t.tracking_estimates, conical.estimates);
+  EXPECT_TRUE(t.receiver_locked);
+  EXPECT_GT(t.receiver_received_ns, 0);
+  EXPECT_GT(t.receiver_cn0_dbhz, 30.0);
+  EXPECT_LT(t.receiver_level_dbm, 0.0);
+  EXPECT_GT(t.tracking_correction_el_deg, 0.15);
+  EXPECT_LT(std::abs(t.tracking_correction_xel_deg), 0.1 * t.tracking_correction_el_deg);
+  EXPECT_NEAR(std::hypot(t.tracking_correction_xel_deg, t.tracking_correction_el_deg),
+              conical.correction_deg, 1e-9);
+  // One period's estimate (noisy) of the beacon from the scan centre: well inside the 0.3°.
+  EXPECT_LT(std::hypot(t.tracking_offset_xel_deg, t.tracking_offset_el_deg), 0.1);
+
   // Program track with the same receiver: levels come, nothing moves.
   const TrackingRun program = hold_beside_a_beacon(tracking::TrackingMode::kProgram);
   EXPECT_GT(program.samples, 50u * 60u);
   EXPECT_EQ(program.correction_deg, 0.0);
+  EXPECT_EQ(program.telemetry.tracking_mode, zenith_acu_kTrackingProgram);
+  EXPECT_EQ(program.telemetry.tracking_state, zenith_acu_kTrackingStateProgram);
+  EXPECT_TRUE(program.telemetry.receiver_locked);
+  EXPECT_EQ(program.telemetry.tracking_correction_el_deg, 0.0);
   EXPECT_NEAR(program.after_deg, 0.3, 0.02);
 }
 
@@ -127,6 +157,17 @@ TEST(AcuTracking, WithoutAReceiverNothingTracksAndTheBusIsAsBefore) {
   EXPECT_FALSE(core.tracking_enabled());
   EXPECT_EQ(core.master().receiver().sample().count, 0u);
   EXPECT_EQ(core.inputs().reference_offset_rad, Vec2::Zero());
+  const AcuTelemetrySample t = telemetry_of(core);
+  EXPECT_EQ(t.tracking_mode, zenith_acu_kTrackingProgram);
+  EXPECT_EQ(t.tracking_state, zenith_acu_kTrackingStateProgram);
+  EXPECT_EQ(t.tracking_estimates, 0u);
+  EXPECT_FALSE(t.receiver_locked);
+  EXPECT_EQ(t.receiver_received_ns, 0);
+  for (const double v :
+       {t.receiver_level_dbm, t.receiver_cn0_dbhz, t.tracking_offset_xel_deg,
+        t.tracking_offset_el_deg, t.tracking_correction_xel_deg, t.tracking_correction_el_deg}) {
+    EXPECT_EQ(v, 0.0);
+  }
 }
 
 TEST(AcuTracking, TrackingModeCommandNeedsTheReceiver) {

@@ -2,6 +2,7 @@
 // bench, and with recorded campaigns: a change here breaks a reader, so each is pinned.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <iterator>
 
@@ -84,6 +85,12 @@ TEST(DdsContract, AcuCodes) {
   EXPECT_EQ(zenith_acu_kTrackingConical, 1);
   EXPECT_EQ(zenith_acu_kTrackingCross, 2);
   EXPECT_EQ(zenith_acu_kTrackingStep, 3);
+  EXPECT_EQ(zenith_acu_kTrackingStateProgram, 0);
+  EXPECT_EQ(zenith_acu_kTrackingStateAcquiring, 1);
+  EXPECT_EQ(zenith_acu_kTrackingStateTracking, 2);
+  EXPECT_EQ(zenith_acu_kTrackingStateHolding, 3);
+  EXPECT_EQ(zenith_acu_kTrackingStateDecaying, 4);
+  EXPECT_EQ(zenith_acu_kTrackingStateSearching, 5);
   EXPECT_EQ(zenith_acu_kModeJoint, 0);
   EXPECT_EQ(zenith_acu_kModeWorkspace, 1);
   EXPECT_EQ(zenith_acu_kReactionNone, 0);
@@ -123,6 +130,26 @@ TEST(DdsContract, FaultBitsAreDistinctAndPinned) {
       zenith_plant_kActiveFaultInterference,   zenith_plant_kActiveFaultReceiverUnlock};
   for (std::size_t i = 0; i < std::size(plant); ++i) {
     EXPECT_EQ(plant[i], 1u << i) << "plant bit " << i;
+  }
+}
+
+// Fields are added at the end of AcuTelemetry, in this order: what was there keeps its place.
+TEST(DdsContract, TrackingTelemetryComesAfterTheEarlierFields) {
+  using T = zenith_acu_AcuTelemetry;
+  const std::size_t in_order[] = {offsetof(T, tx_echo_lost),
+                                  offsetof(T, tracking_mode),
+                                  offsetof(T, tracking_state),
+                                  offsetof(T, receiver_level_dbm),
+                                  offsetof(T, receiver_cn0_dbhz),
+                                  offsetof(T, receiver_locked),
+                                  offsetof(T, receiver_received_ns),
+                                  offsetof(T, tracking_offset_xel_deg),
+                                  offsetof(T, tracking_offset_el_deg),
+                                  offsetof(T, tracking_correction_xel_deg),
+                                  offsetof(T, tracking_correction_el_deg),
+                                  offsetof(T, tracking_estimates)};
+  for (std::size_t i = 1; i < std::size(in_order); ++i) {
+    EXPECT_GT(in_order[i], in_order[i - 1]) << "field " << i;
   }
 }
 
