@@ -179,6 +179,17 @@ void expect_same_sample(const zenith_acu_AcuTelemetry& a, const zenith_acu_AcuTe
   EXPECT_SAME_FIELD(telemetry_dropped);
   EXPECT_SAME_FIELD(commands_applied);
   EXPECT_SAME_FIELD(events);
+  EXPECT_SAME_FIELD(tracking_mode);
+  EXPECT_SAME_FIELD(tracking_state);
+  EXPECT_SAME_FIELD(receiver_level_dbm);
+  EXPECT_SAME_FIELD(receiver_cn0_dbhz);
+  EXPECT_SAME_FIELD(receiver_locked);
+  EXPECT_SAME_FIELD(receiver_received_ns);
+  EXPECT_SAME_FIELD(tracking_offset_xel_deg);
+  EXPECT_SAME_FIELD(tracking_offset_el_deg);
+  EXPECT_SAME_FIELD(tracking_correction_xel_deg);
+  EXPECT_SAME_FIELD(tracking_correction_el_deg);
+  EXPECT_SAME_FIELD(tracking_estimates);
 }
 
 TEST(AcuMutantProcess, WithNoMutantTheTelemetryIsProductions) {

@@ -1,6 +1,6 @@
 // The ACU core with a tracking receiver, against the real plant running one (in_process_plant.hpp):
 // the receiver brought up beside the network, its levels reaching the tracker, and a conical scan
-// that moves the pointing onto a beacon the program track misses.
+// that moves the pointing onto a beacon the program track misses, and its telemetry on the sky.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "controller/acu/acu_core.hpp"
 #include "controller/acu/telemetry_fill.hpp"
 #include "controller/acu/test/in_process_plant.hpp"
+#include "tools/testing/allocation_counter.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -56,6 +57,7 @@ struct TrackingRun {
   std::uint64_t bad_frames = 0, unknown_ids = 0;
   std::uint32_t faults = 0;
   AcuTelemetrySample telemetry{};  ///< the telemetry of the last cycle
+  long allocations = -1;           ///< in the core and the telemetry over the last 5 s, tracking
 };
 
 AcuTelemetrySample telemetry_of(const AcuCore& core) {
@@ -90,7 +92,18 @@ TrackingRun hold_beside_a_beacon(tracking::TrackingMode mode) {
     return angle_deg(plant.model().site().pointing(plant.true_boresight()).direction_site, beacon);
   };
   r.before_deg = off_beacon_deg();
-  plant.cycles(60 * kCyclesPerSecond);
+  plant.cycles(55 * kCyclesPerSecond);
+  // The last 5 s as the loop runs them: a cycle, then its telemetry.
+  AcuTelemetrySample t{};
+  plant.core_allocations = 0;
+  long telemetry_allocations = 0;
+  for (int i = 0; i < 5 * kCyclesPerSecond; ++i) {
+    plant.cycle();
+    const long before = zenith::testing::allocation_count();
+    fill_telemetry(core, CycleFigures{}, LoopCounters{}, t);
+    telemetry_allocations += zenith::testing::allocation_count() - before;
+  }
+  r.allocations = plant.core_allocations + telemetry_allocations;
   r.after_deg = off_beacon_deg();
   const canopen::ReceiverLink& rx = core.master().receiver();
   r.alive = rx.alive();
@@ -101,7 +114,7 @@ TrackingRun hold_beside_a_beacon(tracking::TrackingMode mode) {
   r.correction_deg = rad_to_deg(core.tracker_outputs().correction_rad.norm());
   r.estimates = core.tracker_outputs().estimates;
   r.faults = core.faults();
-  r.telemetry = telemetry_of(core);
+  r.telemetry = t;
   return r;
 }
 
@@ -116,6 +129,7 @@ TEST(AcuTracking, ConicalScanOnTheReceiverMovesThePointingOntoTheBeacon) {
   EXPECT_GT(conical.estimates, 10u);
   EXPECT_GT(conical.correction_deg, 0.15) << "a correction towards the beacon";
   EXPECT_EQ(conical.faults, 0u);
+  EXPECT_EQ(conical.allocations, 0) << "the tracker and its telemetry, cycle after cycle";
   // The scan circles the beacon: the boresight stays about the scan radius from it.
   const double radius_deg = rad_to_deg(tracking::scan_radius_rad(tracking::TrackingConfig{}));
   EXPECT_LT(conical.after_deg, radius_deg + 0.05);
