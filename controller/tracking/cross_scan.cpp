@@ -45,7 +45,10 @@ void CrossScan::end_sweep(std::int64_t now_ns) noexcept {
     if (peak && std::abs(*peak * beamwidth_rad_) <= 2.0 * amplitude_rad_) {
       beacon_rad_(axis_) = anchor_rad_(axis_) + *peak * beamwidth_rad_;
       estimate_rad_(axis_) = beacon_rad_(axis_) - correction_.current()(axis_);
-      correction_.update_axis(now_ns, axis_, beacon_rad_(axis_));
+      // The other axis's filtered value stays as it is.
+      Vec2 update_rad = correction_.target();
+      update_rad(axis_) = beacon_rad_(axis_);
+      correction_.update(now_ns, update_rad);
       ++estimates_;
     }
   }

@@ -1,9 +1,6 @@
-// The correction the scans apply to the program track: a fading-memory filter of degree one (an
-// α-β filter: position and rate) on their estimates of the beacon's position (tangent plane at
-// r), so that an offset that drifts as the pass goes on (the heading error seen from a moving
-// pointing) is followed without lag. Between estimates the correction moves on at the filtered
-// rate, reached by a blend over one scan period so that the reference never steps. Without
-// signal the rate is followed for at most τ, the correction then held for the memory time and
+// The correction the scans apply to the program track: a first-order filter on their estimates
+// of the beacon's position (tangent plane at r), the filtered value reached by a ramp over one
+// scan period so that the reference never steps; held without signal for the memory time, then
 // decayed to zero (program track alone).
 #pragma once
 
@@ -46,11 +43,8 @@ class ScanCorrection {
 
   /// Starts from `correction_rad` with no estimate.
   void reset(std::int64_t now_ns, const Vec2& correction_rad) noexcept;
-  /// A new estimate of the beacon's position, measured over the period that ends now (so at its
-  /// middle): filtered, then blended to over the next period.
+  /// A new estimate of the beacon's position: filtered, then ramped to over the next period.
   void update(std::int64_t now_ns, const Vec2& beacon_rad) noexcept;
-  /// The same for one axis of the tangent plane (a cross scan's sweep); the other goes on.
-  void update_axis(std::int64_t now_ns, int axis, double beacon_rad) noexcept;
   /// Advances to now (the decay once the memory time has passed); returns the correction.
   Vec2 advance(std::int64_t now_ns, double dt_s) noexcept;
 
@@ -59,23 +53,15 @@ class ScanCorrection {
               std::uint32_t estimates, TrackerOutputs& out) const noexcept;
 
   Vec2 current() const noexcept { return current_rad_; }
-  /// The filtered correction at now: its position moved on at its rate (for at most τ).
-  Vec2 target(std::int64_t now_ns) const noexcept;
-  Vec2 rate_rad_s() const noexcept { return rate_rad_s_; }
+  Vec2 target() const noexcept { return filtered_rad_; }
   TrackingState state(std::int64_t now_ns) const noexcept;
 
  private:
-  void update_axes(std::int64_t now_ns, const Vec2& beacon_rad, const Vec2& measured_axes) noexcept;
-
-  double alpha_;  ///< position gain 1 − θ², θ = exp(−period / τ)
-  double beta_;   ///< rate gain (1 − θ)²
-  double extrapolate_s_;  ///< τ: how long the rate is followed past the last estimate
+  double gain_;  ///< 1 − exp(−period / τ)
   std::int64_t ramp_ns_;
   std::int64_t memory_ns_;
   double decay_s_;
-  Vec2 filtered_rad_ = Vec2::Zero();  ///< at last_update_ns_
-  Vec2 rate_rad_s_ = Vec2::Zero();
-  Vec2 estimated_axes_ = Vec2::Zero();  ///< 1 on an axis once an estimate of it came
+  Vec2 filtered_rad_ = Vec2::Zero();
   Vec2 ramp_from_rad_ = Vec2::Zero();
   Vec2 current_rad_ = Vec2::Zero();
   std::int64_t ramp_start_ns_ = 0;
