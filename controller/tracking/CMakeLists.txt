@@ -6,6 +6,7 @@ zenith_controller_library(zenith_controller_tracking MUTATION_POINTS
     beam_model.cpp
     boresight_history.cpp
     conical_scan.cpp
+    fade_guard.cpp
     cross_scan.cpp
     level_fits.cpp
     memory_track.cpp

@@ -11,11 +11,13 @@ ConicalScan::ConicalScan(const TrackingConfig& config) noexcept
       beamwidth_rad_(config.beamwidth_rad),
       curvature_(12.0),
       period_(config.scan_period_s, config.min_valid_fraction),
-      correction_(config, config.scan_period_s) {}
+      correction_(config, config.scan_period_s),
+      fade_(config, config.scan_period_s) {}
 
 void ConicalScan::reset(std::int64_t now_ns, const Vec2& correction_rad) noexcept {
   correction_.reset(now_ns, correction_rad);
   fit_.clear();
+  fade_.reset();
   period_.reset(now_ns);
   anchor_rad_ = correction_rad;
   estimate_rad_.setZero();
@@ -27,7 +29,9 @@ void ConicalScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept 
   period_.count_cycle();
   if (sample.usable) {
     const Vec2 s = (sample.position_rad - anchor_rad_) / beamwidth_rad_;
-    fit_.add(s, sample.level_dbm + curvature_ * s.squaredNorm());
+    const double t_s = static_cast<double>(sample.measured_ns - period_.start_ns()) * 1e-9;
+    fade_.add(sample.level_dbm);
+    fit_.add(s, t_s, sample.level_dbm + curvature_ * s.squaredNorm());
   }
   const double phase_rad = period_.phase_rad(sample.now_ns);
   correction_.advance(sample.now_ns, sample.dt_s);
@@ -36,7 +40,7 @@ void ConicalScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept 
 }
 
 void ConicalScan::end_period(std::int64_t now_ns) noexcept {
-  if (period_.enough(fit_.count())) {
+  if (const bool level_ok = fade_.accept(now_ns); level_ok && period_.enough(fit_.count())) {
     if (const auto slope = fit_.slope()) {
       Vec2 d_rad = *slope / (2.0 * curvature_) * beamwidth_rad_;
       if (mutant_active(Mutant::kScanDemodSign)) d_rad = -d_rad;

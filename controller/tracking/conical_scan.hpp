@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "controller/tracking/fade_guard.hpp"
 #include "controller/tracking/level_fits.hpp"
 #include "controller/tracking/scan_correction.hpp"
 #include "controller/tracking/tracking_io.hpp"
@@ -34,6 +35,7 @@ class ConicalScan {
   ScanPeriod period_;
   ScanCorrection correction_;
   PlaneFit fit_;
+  FadeGuard fade_;
   Vec2 anchor_rad_ = Vec2::Zero();  ///< the correction at the period's start
   Vec2 estimate_rad_ = Vec2::Zero();
   std::uint32_t estimates_ = 0;

@@ -8,11 +8,13 @@ CrossScan::CrossScan(const TrackingConfig& config) noexcept
     : amplitude_rad_(sweep_amplitude_rad(config)),
       beamwidth_rad_(config.beamwidth_rad),
       sweep_(config.cross_axis_time_s, config.min_valid_fraction),
-      correction_(config, config.cross_axis_time_s) {}
+      correction_(config, config.cross_axis_time_s),
+      fade_(config, config.cross_axis_time_s) {}
 
 void CrossScan::reset(std::int64_t now_ns, const Vec2& correction_rad) noexcept {
   correction_.reset(now_ns, correction_rad);
   fit_.clear();
+  fade_.reset();
   axis_ = 0;
   anchor_rad_ = beacon_rad_ = correction_rad;
   estimate_rad_.setZero();
@@ -29,7 +31,9 @@ void CrossScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept {
     const Vec2 s = (sample.position_rad - anchor_rad_) / beamwidth_rad_;
     const int across = 1 - axis_;
     const double q = s(across) - (beacon_rad_(across) - anchor_rad_(across)) / beamwidth_rad_;
-    fit_.add(s(axis_), sample.level_dbm + 12.0 * q * q);
+    const double t_s = static_cast<double>(sample.measured_ns - sweep_.start_ns()) * 1e-9;
+    fade_.add(sample.level_dbm);
+    fit_.add(s(axis_), t_s, sample.level_dbm + 12.0 * q * q);
   }
   const double phase_rad = sweep_.phase_rad(sample.now_ns);
   correction_.advance(sample.now_ns, sample.dt_s);
@@ -39,7 +43,7 @@ void CrossScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept {
 }
 
 void CrossScan::end_sweep(std::int64_t now_ns) noexcept {
-  if (sweep_.enough(fit_.count())) {
+  if (const bool level_ok = fade_.accept(now_ns); level_ok && sweep_.enough(fit_.count())) {
     // A vertex beyond twice the sweep is an extrapolation, not a measurement.
     const auto peak = fit_.peak();
     if (peak && std::abs(*peak * beamwidth_rad_) <= 2.0 * amplitude_rad_) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "controller/tracking/fade_guard.hpp"
 #include "controller/tracking/level_fits.hpp"
 #include "controller/tracking/scan_correction.hpp"
 #include "controller/tracking/tracking_io.hpp"
@@ -29,6 +30,7 @@ class CrossScan {
   ScanPeriod sweep_;
   ScanCorrection correction_;
   ParabolaFit fit_;
+  FadeGuard fade_;
   int axis_ = 0;  ///< 0: tangent x, 1: tangent y
   Vec2 anchor_rad_ = Vec2::Zero();
   Vec2 estimate_rad_ = Vec2::Zero();

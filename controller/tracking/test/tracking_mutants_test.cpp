@@ -25,7 +25,8 @@ double conical_error_deg() {
 TEST(TrackingMutants, WrongDemodulationSignDiverges) {
   EXPECT_LT(conical_error_deg(), 0.01);
   ScopedMutant m(Mutant::kScanDemodSign);
-  EXPECT_GT(conical_error_deg(), 1.0);
+  // Pushed away from the beacon until the fade guard stops it, some 3 dB down: far off the beam.
+  EXPECT_GT(conical_error_deg(), 0.5);
 }
 
 // The loss after ten minutes of step track, the beacon fixed 0.1° off.
