@@ -122,8 +122,12 @@ void CampaignRuns::run(std::size_t i) {
     r.started_utc = r.ended_utc = utc_now();
     return;
   }
-  say(i, fmt::format(" ({:.0f} s {}, bus {}: {}) ...", c.duration_s, time_name(time), o.bus,
-                     bus_reason));
+  // A record that keeps less: say so before a long run starts.
+  const std::string kept =
+      (c.record.every_s ? fmt::format(", a sample kept per {} s", *c.record.every_s) : "") +
+      std::string(c.record.bus_log ? "" : ", no bus.log");
+  say(i, fmt::format(" ({:.0f} s {}, bus {}: {}{}) ...", c.duration_s, time_name(time), o.bus,
+                     bus_reason, kept));
   const std::string started = utc_now();
   r = run_attempts(i, o, time);
   r.started_utc = started;

@@ -2,7 +2,7 @@
 # bench's target from a case is bench/oracle/.
 add_library(zenith_bench_cases case_fields.cpp case_loader.cpp ephemeris_csv.cpp excerpt.cpp
                                input_file.cpp line_reader.cpp plant_beacon.cpp requirement_set.cpp
-                               trajectory_loader.cpp)
+                               trajectory_loader.cpp record_loader.cpp)
 target_include_directories(zenith_bench_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_cases
   PUBLIC zenith_yaml_reader

@@ -11,14 +11,25 @@ namespace zenith::bench {
 /// nodes and touches its memory once); a case needs at least one second more to judge them.
 inline constexpr double kMinCaseDurationS = 2.0;
 
+/// What a run reserves for its recording per second of case (bench/run/case_session.cpp):
+/// about 13 frames per 10 ms cycle (more with bus load), and telemetry and truth at 100 Hz.
+inline constexpr std::size_t kFramesPerSecondReserved = 1400;
+inline constexpr std::size_t kSamplesPerSecondReserved = 105;
+
 /// A run reserves its recording up front: per second of case 1400 bus frames of 32 bytes and
-/// 105 telemetry (568 bytes) and truth (432 bytes) samples each, 149 800 bytes, 1.08 GB at two
+/// 105 telemetry and truth samples each (sizes in docs/test-cases.md, "Bounds"), 1.15 GB at two
 /// hours. The budget is 2 GiB per case: the other half is room for what grows with the case
-/// (the samples as the interface gains fields, the metrics' own arrays). Every other time of a
-/// case (a step, a dwell, a fault's length, a row's time) is bounded by it too, so that no
-/// instant comes near the 9.2e9 s where nanoseconds overflow an int64.
+/// (the samples as the interface gains fields, the metrics' own arrays).
 inline constexpr double kMaxCaseDurationS = 7200.0;
 inline constexpr std::size_t kRecordingBudgetBytes = std::size_t{2} << 30;
+
+/// A virtual-time case that keeps no bus frames and at most one sample per kMinLongCaseEveryS
+/// (`record:`, case_record.hpp) may last a day: 11 samples a second reserved for 86 400 s are
+/// fewer than 105 for two hours. Every other time of a case (a step, a dwell, a fault's length,
+/// a row's time) is bounded by it too, so that no instant comes near the 9.2e9 s where
+/// nanoseconds overflow an int64, not even a table's 100 000 rows summed (8.64e9 s).
+inline constexpr double kMaxLongCaseDurationS = 86'400.0;
+inline constexpr double kMinLongCaseEveryS = 0.1;
 
 /// Rows of a trajectory table the case gives itself (an ephemeris's rows, a points list): the
 /// controller's default max_track_points (docs/acu-config.md). A longer table the controller

@@ -52,10 +52,10 @@ double non_negative(const YamlReader& r, const Entry& e) {
 namespace {
 
 double within_longest_case(const YamlReader& r, const Entry& e, double v) {
-  if (v > kMaxCaseDurationS) {
+  if (v > kMaxLongCaseDurationS) {
     r.expected(e.value, e.loc,
                fmt::format("at most {} s (the longest case; docs/test-cases.md, \"Bounds\")",
-                           kMaxCaseDurationS));
+                           kMaxLongCaseDurationS));
   }
   return v;
 }
@@ -70,7 +70,7 @@ double non_negative_time(const YamlReader& r, const Entry& e) {
   return within_longest_case(r, e, non_negative(r, e));
 }
 
-double case_duration(const YamlReader& r, const Entry& e) {
+double case_duration(const YamlReader& r, const Entry& e, bool long_record) {
   const double v = r.number(e.value, e.loc);
   if (v < kMinCaseDurationS) {
     r.fail(e.loc, fmt::format("expected at least {} s, got {}: the timing metrics leave out the "
@@ -78,12 +78,19 @@ double case_duration(const YamlReader& r, const Entry& e) {
                               "\"Bounds\")",
                               kMinCaseDurationS, YamlReader::describe(e.value)));
   }
-  if (v > kMaxCaseDurationS) {
+  if (long_record && v > kMaxLongCaseDurationS) {
+    r.fail(e.loc, fmt::format("expected at most {} s, got {}: a day, the longest case, even "
+                              "decimated (docs/test-cases.md, \"Bounds\")",
+                              kMaxLongCaseDurationS, YamlReader::describe(e.value)));
+  }
+  if (!long_record && v > kMaxCaseDurationS) {
     r.fail(e.loc, fmt::format("expected at most {} s, got {}: a run reserves its recording up "
-                              "front, some 150 kB per second of case, within {} GiB "
-                              "(docs/test-cases.md, \"Bounds\")",
+                              "front, some 160 kB per second of case, within {} GiB; a "
+                              "virtual-time case with record: {{every_s: >= {}, bus_log: false}} "
+                              "may last {} s (docs/test-cases.md, \"Bounds\")",
                               kMaxCaseDurationS, YamlReader::describe(e.value),
-                              kRecordingBudgetBytes >> 30));
+                              kRecordingBudgetBytes >> 30, kMinLongCaseEveryS,
+                              kMaxLongCaseDurationS));
   }
   return v;
 }

@@ -49,10 +49,13 @@ double azimuth(const YamlReader& r, const Entry& e);    ///< [0, 360)
 double elevation(const YamlReader& r, const Entry& e);  ///< [-90, 90]
 double positive(const YamlReader& r, const Entry& e);
 double non_negative(const YamlReader& r, const Entry& e);
-/// A length of time in (0, kMaxCaseDurationS]: no time of a case goes beyond the longest case.
+/// A length of time in (0, kMaxLongCaseDurationS]: no time of a case goes beyond the longest
+/// case.
 double positive_time(const YamlReader& r, const Entry& e);
 double non_negative_time(const YamlReader& r, const Entry& e);
-double case_duration(const YamlReader& r, const Entry& e);
+/// In [kMinCaseDurationS, kMaxCaseDurationS], or up to kMaxLongCaseDurationS when the case's
+/// record allows it (`long_record`: long_record_allowed, case_record.hpp).
+double case_duration(const YamlReader& r, const Entry& e, bool long_record);
 /// A mapping {az_deg, el_deg}.
 SiteDeg site(const YamlReader& r, const Entry& e);
 /// An azimuth in [0, 360).

@@ -12,6 +12,7 @@
 #include "bench/cases/excerpt.hpp"
 #include "bench/cases/input_file.hpp"
 #include "bench/cases/plant_beacon.hpp"
+#include "bench/cases/record_loader.hpp"
 #include "bench/cases/trajectory_loader.hpp"
 
 namespace zenith::bench {
@@ -356,7 +357,8 @@ namespace {
 // duration_s, trajectory and start_s, and what they must agree on.
 void read_timing(const YamlReader& r, const Fields& f, const std::filesystem::path& path,
                  std::vector<std::string>& paths, TestCase& tc) {
-  tc.duration_s = case_duration(r, f.require("duration_s"));
+  tc.duration_s = case_duration(r, f.require("duration_s"),
+                                long_record_allowed(tc.record, tc.time == TimeMode::kVirtual));
   const Entry& t = f.require("trajectory");
   tc.trajectory_line = t.loc.line;
   bool culmination_given = false;
@@ -464,6 +466,9 @@ void read_criteria(const YamlReader& r, const Fields& f, TestCase& tc) {
           }
         }
       }
+      // Read above: a metric's name.
+      case_yaml::check_recorded(r, item.loc.child("metric", item.loc.line),
+                                item.value["metric"].Scalar(), tc.record);
     }
   }
   if (!tc.monte_carlo) {
@@ -487,7 +492,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
   const Fields f(r, root, {1, ""},
                  {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
                   "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
-                  "xfail", "monte_carlo"});
+                  "xfail", "monte_carlo", "record"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -502,6 +507,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
                   ? TimeMode::kVirtual
                   : TimeMode::kRealtime;
   }
+  if (const Entry* e = f.find("record")) tc.record = case_yaml::parse_record(r, *e);
   read_timing(r, f, path, paths, tc);
   read_processes(r, f, tc);
   if (const Entry* e = f.find("load")) tc.load = parse_load(r, *e);

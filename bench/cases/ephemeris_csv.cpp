@@ -88,9 +88,9 @@ class EphemerisParser {
     p.az_deg = parse_number(cells[1], source_, number, "az_deg");
     p.el_deg = parse_number(cells[2], source_, number, "el_deg");
     if (p.t_s < 0.0) fail(source_, number, "t_s", fmt::format("must be >= 0, got {}", p.t_s));
-    if (p.t_s > kMaxCaseDurationS) {
+    if (p.t_s > kMaxLongCaseDurationS) {
       fail(source_, number, "t_s",
-           fmt::format("must be at most {} (the longest case), got {}", kMaxCaseDurationS, p.t_s));
+           fmt::format("must be at most {} (the longest case), got {}", kMaxLongCaseDurationS, p.t_s));
     }
     if (!points_.empty() && !(p.t_s > points_.back().t_s)) {
       fail(source_, number, "t_s",

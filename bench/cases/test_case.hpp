@@ -13,6 +13,8 @@
 #include <variant>
 #include <vector>
 
+#include "bench/cases/case_record.hpp"
+
 namespace zenith::bench {
 
 /// A site direction in degrees: azimuth clockwise from north in [0, 360), elevation above the
@@ -268,6 +270,7 @@ struct TestCase {
   std::optional<std::string> plant_profile;
   std::optional<std::int64_t> plant_seed;
   std::vector<Fault> faults;
+  CaseRecord record;  ///< what the run keeps (case_record.hpp)
   ControllerMode controller_mode = ControllerMode::kWorkspace;
   OpaqueNode controller_config;  ///< zenith-acu configuration (docs/acu-config.md)
   std::vector<Criterion> criteria;

@@ -12,7 +12,7 @@ add_library(zenith_bench_run
   case_run.cpp case_verdict.cpp case_session.cpp case_commands.cpp case_metrics.cpp case_artifacts.cpp
   comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp
   os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp
-  atomic_file.cpp process_memory.cpp record_coverage.cpp)
+  atomic_file.cpp process_memory.cpp record_coverage.cpp sample_stream.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(zenith_bench_run PRIVATE
   ZENITH_LOOPBACK_PRELOAD="$<TARGET_FILE:zenith_loopback_preload>")

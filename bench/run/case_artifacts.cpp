@@ -26,7 +26,9 @@ std::string receiver_columns(const zenith_plant_ReceiverTruth& r) {
 }
 
 void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
-  {
+  if (!d.record.bus_log) {
+    std::filesystem::remove(dir / "bus.log");  // none kept: no older run's log left to mislead
+  } else {
     AtomicFile file(dir / "bus.log");
     {
       can::LogWriter log(file.file());

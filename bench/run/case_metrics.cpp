@@ -100,7 +100,8 @@ void telemetry_counts(const Collected& d, std::map<std::string, double>& m) {
     misses += static_cast<double>(last.overruns + last.skipped_cycles);
     run_start = i;
   }
-  m["telemetry_lost"] = lost;
+  // A decimated record counted the lost ones as it read them (the runs' ends are kept).
+  m["telemetry_lost"] = d.stream ? d.stream->telemetry_lost : lost;
   m["deadline_misses"] = misses;
 }
 
@@ -462,6 +463,10 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     }
   }
   if (any_truth) m["targets_outside_limits"] = outside;
+  // What the record did not keep, no metric is made of (bench/cases/case_record.hpp).
+  for (const auto name : kMetricNames) {
+    if (!record_loss_reason(name, d.record).empty()) m[std::string(name)] = kNaN;
+  }
   return m;
 }
 

@@ -17,6 +17,7 @@
 #include "bench/oracle/site_direction.hpp"
 #include "bench/oracle/target_oracle.hpp"
 #include "bench/run/case_commands.hpp"
+#include "bench/run/sample_stream.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/frames/node_map.hpp"
 #include "plant_truth.h"
@@ -30,6 +31,10 @@ struct Collected {
   std::vector<Command> commands;          ///< the commands the controller accepted (case time)
   std::vector<Command> refused_commands;  ///< those it refused
   std::vector<std::int64_t> fault_ns;     ///< when each fault of the case began
+  /// What the run kept (the case's record:); the metrics it cannot give are NaN.
+  CaseRecord record;
+  /// A decimated record: what was counted of every sample read (telemetry lost, truth gaps).
+  std::optional<StreamCounts> stream;
 };
 
 /// What the metrics need to know of the plant: the drives' node ids and their joint ranges.

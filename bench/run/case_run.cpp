@@ -62,6 +62,17 @@ std::int64_t crash_time(std::int64_t at_ns, std::int64_t now, bool virtual_time)
   return std::max(now, first_lost_cycle - kCycleNs / 2);
 }
 
+/// What a run that keeps less than everything keeps, in words.
+std::string record_note(const CaseRecord& r) {
+  return fmt::format(
+      "record: {}; {} (the metrics they would give are null: docs/test-cases.md, \"record\")",
+      r.every_s ? fmt::format("every telemetry and truth sample read and counted, one per {} s "
+                              "of case time kept",
+                              *r.every_s)
+                : std::string("every sample kept"),
+      r.bus_log ? "the bus frames kept (bus.log)" : "no bus frames kept, no bus.log written");
+}
+
 /// Drives the session through the case: commands at their times, the controller crashes and
 /// restarts of the fault timeline, then the rest of the duration.
 void play(const TestCase& c, CaseSession& s, bool virtual_time, std::vector<std::string>& notes) {
@@ -256,6 +267,11 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time,
   const dds::DomainLease lease;
   SessionOptions so = session_options(o, time, lease);
   so.acu_config = write_case_inputs(c, o.out_dir);
+  so.truth_period_ns = facts.truth_period_ns;
+  if (c.record.decimates() || !c.record.bus_log) {
+    out.record = c.record;
+    out.notes.push_back(record_note(c.record));
+  }
 
   CaseSession s(c, so);
   const auto started = std::chrono::steady_clock::now();

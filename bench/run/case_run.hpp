@@ -82,6 +82,8 @@ struct CaseOutcome {
   double pointing_rms_deg = std::numeric_limits<double>::quiet_NaN();
   double pointing_max_deg = std::numeric_limits<double>::quiet_NaN();
   std::optional<Window> pointing_window;
+  /// What the run kept when it was not everything (the case's record:, case_record.hpp).
+  std::optional<CaseRecord> record;
   std::vector<std::string> notes;   ///< what happened that the metrics do not say
   std::optional<OsFloor> os_floor;  ///< real time: cyclictest beside the controller
   /// Each process's memory over the run (CaseSession::memory), by name.

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "bench/cases/case_bounds.hpp"
 #include "bench/run/huge_pages.hpp"
 #include "bench/run/interrupt.hpp"
 #include "bench/run/placement.hpp"
@@ -26,9 +27,9 @@ constexpr std::int64_t kS = 1'000'000'000;
 // frames) cannot overflow meanwhile: the bus wakes it when the queue is half full. Each of its
 // wake-ups holds time for everybody (a 100 ms chunk cost a 640 s pass 6400 of them).
 constexpr std::int64_t kRecordChunkNs = 10'000 * kMs;
-// What a run records per second, about: 13 frames per 10 ms cycle (more with bus load), and
-// telemetry and truth at 100 Hz.
-constexpr std::size_t kFramesPerSecondReserved = 1400, kSamplesPerSecondReserved = 105;
+// A long run says how far it has come this often (wall time): a day in virtual time takes
+// a quarter of an hour or more.
+constexpr auto kProgressPeriod = std::chrono::seconds(60);
 // Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
 // and the controller (their --dds-batch): 100 ms of case time, a few milliseconds of wall time.
 constexpr int kVirtualDdsBatch = 10;
@@ -101,10 +102,18 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   // holds and unmaps the old block, whose TLB shoot-down interrupts the plant and the
   // controller on the other CPU (a profile of a 200 s pass: page faults and shoot-downs,
   // 5 % of the bench's samples).
+  // A decimated record keeps a sample per every_s, and bus_log: false no frame.
   const auto seconds = static_cast<std::size_t>(std::max(0.0, c.duration_s)) + 5;
-  data_.frames.reserve(seconds * kFramesPerSecondReserved);
-  telemetry_raw_.reserve(seconds * kSamplesPerSecondReserved);
-  truth_raw_.reserve(seconds * kSamplesPerSecondReserved);
+  if (c.record.bus_log) data_.frames.reserve(seconds * kFramesPerSecondReserved);
+  telemetry_raw_.reserve(seconds * kept_samples_per_s(c.record));
+  truth_raw_.reserve(seconds * kept_samples_per_s(c.record));
+  data_.record = c.record;
+  if (c.record.decimates()) {
+    const std::int64_t end =
+        virtual_ ? t0_ns_ + static_cast<std::int64_t>(std::llround(c.duration_s * 1e9)) : INT64_MAX;
+    streams_.emplace(c.record.every_ns(), t0_ns_, end, o.truth_period_ns);
+  }
+  started_ = last_progress_ = steady_clock::now();
   advise_huge_pages(data_.frames);
   advise_huge_pages(telemetry_raw_);
   advise_huge_pages(truth_raw_);
@@ -249,6 +258,7 @@ void CaseSession::capture_loop(const std::stop_token& stop) {
       if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
       bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
       f.t_ns -= t0_ns_;
+      if (!case_.record.bus_log) continue;
       const std::lock_guard<std::mutex> lock(frames_mutex_);
       data_.frames.push_back(f);
     } else if (st != can::BusStatus::kTimeout) {
@@ -266,8 +276,28 @@ void CaseSession::dds_take_loop(const std::stop_token& stop) {
 
 void CaseSession::take_dds() {
   const std::lock_guard<std::mutex> lock(dds_mutex_);
-  telemetry_.take(telemetry_raw_, 1'000'000);
-  truth_.take(truth_raw_, 1'000'000);
+  if (!streams_) {
+    telemetry_.take(telemetry_raw_, 1'000'000);
+    truth_.take(truth_raw_, 1'000'000);
+    return;
+  }
+  // Every sample read and counted, only the decimated ones kept.
+  telemetry_read_.clear();
+  truth_read_.clear();
+  telemetry_.take(telemetry_read_, 1'000'000);
+  truth_.take(truth_read_, 1'000'000);
+  streams_->add_telemetry(telemetry_read_, telemetry_raw_);
+  streams_->add_truth(truth_read_, truth_raw_);
+}
+
+void CaseSession::report_progress() {
+  const auto wall = steady_clock::now();
+  if (wall - last_progress_ < kProgressPeriod) return;
+  last_progress_ = wall;
+  const double case_s = static_cast<double>(now()) * 1e-9;
+  const double wall_s = std::chrono::duration<double>(wall - started_).count();
+  fmt::print(stderr, "zenith-bench: {}: {:.0f} s of {:.0f} s of case time after {:.0f} s ({:.0f}x)\n",
+             case_.name, case_s, case_.duration_s, wall_s, case_s / wall_s);
 }
 
 void CaseSession::wait_for_plant() {
@@ -379,7 +409,7 @@ void CaseSession::run_until(std::int64_t t) {
       if (interrupted()) throw Interrupted();
       const auto st = keeper_->receive(f, deadline);
       if (st == can::BusStatus::kOk) {
-        data_.frames.push_back(f);
+        if (case_.record.bus_log) data_.frames.push_back(f);
         continue;
       }
       if (st != can::BusStatus::kTimeout) {
@@ -389,6 +419,7 @@ void CaseSession::run_until(std::int64_t t) {
       if (!shutting_down_) {
         throw_if_exited("while the case ran");
         warm_memory();
+        report_progress();
       }
       if (deadline >= t) break;
       deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
@@ -403,6 +434,7 @@ void CaseSession::run_until(std::int64_t t) {
     if (interrupted()) throw Interrupted();
     throw_if_exited("while the case ran");
     warm_memory();
+    report_progress();
     const std::int64_t remaining = t - now();
     if (remaining <= 0) return;
     clock.sleep_until(bus_now() + std::min<std::int64_t>(remaining, 100 * kMs));
@@ -499,19 +531,23 @@ Collected& CaseSession::finish(bool complete_run) {
   // Virtual time: the clock stands at the end, so every sample before it was published; wait
   // for the last of them (the series' own period before the end), not for "about there", and
   // keep none at or after the end: the same record every run. Real time: within 20 ms.
-  const auto covers_end = [&](const auto& samples) {
-    if (samples.size() < 2) return false;
-    const std::int64_t period_ns = samples.back().t_ns - samples[samples.size() - 2].t_ns;
-    return samples.back().t_ns + (virtual_ ? period_ns : 20 * kMs) >= end;
+  // A decimated record: the last two samples read, not kept.
+  const auto covers_end = [&](const auto& samples, const auto* read) {
+    if (read == nullptr && samples.size() < 2) return false;
+    const std::int64_t last = read ? read->last_ns() : samples.back().t_ns;
+    const std::int64_t before = read ? read->previous_ns() : samples[samples.size() - 2].t_ns;
+    if (before < 0) return false;
+    return last + (virtual_ ? last - before : 20 * kMs) >= end;
   };
   for (;;) {
     take_dds();
     bool complete = false;
     {
       const std::lock_guard<std::mutex> lock(dds_mutex_);
-      const bool t_ok = !acu_alive || covers_end(telemetry_raw_);
+      const bool t_ok =
+          !acu_alive || covers_end(telemetry_raw_, streams_ ? &streams_->telemetry() : nullptr);
       // The controller still produces SYNC, so the plant has published up to the last cycle.
-      const bool p_ok = covers_end(truth_raw_);
+      const bool p_ok = covers_end(truth_raw_, streams_ ? &streams_->truth() : nullptr);
       complete = t_ok && p_ok;
     }
     if (complete || steady_clock::now() > deadline) break;
@@ -519,6 +555,10 @@ Collected& CaseSession::finish(bool complete_run) {
   }
   {
     const std::lock_guard<std::mutex> lock(dds_mutex_);
+    if (streams_) {
+      streams_->flush(telemetry_raw_, truth_raw_);
+      data_.stream = streams_->counts();
+    }
     // Moved, not copied: 80 MB for a 640 s pass, and a page fault per 4 KiB of the copy.
     data_.telemetry = std::move(telemetry_raw_);
     data_.truth = std::move(truth_raw_);

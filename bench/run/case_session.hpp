@@ -8,6 +8,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "bench/run/command_sender.hpp"
 #include "bench/run/load_processes.hpp"
 #include "bench/run/process_memory.hpp"
+#include "bench/run/sample_stream.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -43,6 +45,7 @@ struct SessionOptions {
   std::filesystem::path dir;  ///< the case's run folder, holding plant.yaml (and acu.yaml)
   int dds_domain = 0;
   bool acu_config = false;  ///< dir/acu.yaml exists
+  std::int64_t truth_period_ns = 10'000'000;  ///< the plant's (a decimated record's truth gaps)
 };
 
 /// A child the bench did not end has ended: the run is no test of the case.
@@ -106,6 +109,8 @@ class CaseSession {
   void warm_memory();
   /// Each process's memory now, as the start (0), warm (1) or end (2) of its MemoryTrace.
   void sample_memory(int instant);
+  /// A line on the console every kProgressPeriod of wall time: how far the case has come.
+  void report_progress();
   void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
 
@@ -141,6 +146,12 @@ class CaseSession {
   std::mutex dds_mutex_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;
   std::vector<zenith_plant_PlantTruth> truth_raw_;
+  // A decimated record (record.every_s): the streams, and what a take reads before them.
+  std::optional<RecordStreams> streams_;
+  std::vector<zenith_acu_AcuTelemetry> telemetry_read_;
+  std::vector<zenith_plant_PlantTruth> truth_read_;
+  // Progress on the console while a long case runs (wall time).
+  std::chrono::steady_clock::time_point started_, last_progress_;
   Collected data_;
   // Last, so that they stop (jthread: stop, then join) before what they use goes, also when the
   // constructor throws. Real time: the recording thread. Virtual time: a thread that takes truth

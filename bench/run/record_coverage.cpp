@@ -13,11 +13,6 @@ constexpr std::int64_t kCycleNs = 10'000'000;
 // reading a little after it: two cycles' slack.
 constexpr std::int64_t kTailSlackNs = 2 * kCycleNs;
 
-double missing_samples(std::int64_t gap_ns, std::int64_t period_ns) {
-  return std::max(0.0,
-                  std::round(static_cast<double>(gap_ns) / static_cast<double>(period_ns)) - 1);
-}
-
 }  // namespace
 
 RecordCoverage record_coverage(const Collected& d, std::int64_t end_ns,
@@ -30,24 +25,23 @@ RecordCoverage record_coverage(const Collected& d, std::int64_t end_ns,
     c.truth_lost = std::floor(static_cast<double>(end_ns) / static_cast<double>(truth_period_ns));
     c.truth_gap_max_ms = static_cast<double>(end_ns) * 1e-6;
   } else {
-    std::int64_t worst_gap = 0, worst_at = 0;
-    for (std::size_t i = 1; i < d.truth.size(); ++i) {
-      const std::int64_t gap = d.truth[i].t_ns - d.truth[i - 1].t_ns;
-      if (gap > truth_period_ns + truth_period_ns / 2)
-        c.truth_lost += missing_samples(gap, truth_period_ns);
-      if (gap > worst_gap) {
-        worst_gap = gap;
-        worst_at = d.truth[i - 1].t_ns;
-      }
+    // A decimated record counted the gaps as it read every sample; a full one has them all.
+    GapCount gaps;
+    if (d.stream) {
+      gaps = d.stream->truth;
+    } else {
+      gaps.period_ns = truth_period_ns;
+      for (const auto& s : d.truth) gaps.add(s.t_ns);
     }
-    const std::int64_t last = d.truth.back().t_ns;
+    c.truth_lost = gaps.lost;
+    const std::int64_t last = gaps.last_ns;
     const std::int64_t tail = end_ns - last;
-    if (tail > kTailSlackNs) c.truth_lost += missing_samples(tail, truth_period_ns);
-    c.truth_gap_max_ms = static_cast<double>(std::max(worst_gap, tail)) * 1e-6;
-    if (worst_gap > kMaxTruthGapNs) {
+    if (tail > kTailSlackNs) c.truth_lost += gaps.missing(tail);
+    c.truth_gap_max_ms = static_cast<double>(std::max(gaps.worst_gap_ns, tail)) * 1e-6;
+    if (gaps.worst_gap_ns > kMaxTruthGapNs) {
       c.problems.push_back(fmt::format("the plant's truth has a {:.0f} ms gap from {:.3f} s",
-                                       static_cast<double>(worst_gap) * 1e-6,
-                                       static_cast<double>(worst_at) * 1e-9));
+                                       static_cast<double>(gaps.worst_gap_ns) * 1e-6,
+                                       static_cast<double>(gaps.worst_at_ns) * 1e-9));
     }
     if (tail > kMaxTruthGapNs) {
       c.problems.push_back(fmt::format("the plant's truth ends at {:.3f} s of the {} s case",
@@ -55,7 +49,8 @@ RecordCoverage record_coverage(const Collected& d, std::int64_t end_ns,
     }
   }
   if (controller_up_at_end) {
-    const std::int64_t last = d.telemetry.empty() ? 0 : d.telemetry.back().t_ns;
+    std::int64_t last = d.telemetry.empty() ? 0 : d.telemetry.back().t_ns;
+    if (d.stream) last = std::max<std::int64_t>(0, d.stream->telemetry_last_ns);
     const std::int64_t tail = end_ns - last;
     if (tail > kTailSlackNs)
       c.telemetry_tail_lost = static_cast<double>((tail - kTailSlackNs) / kCycleNs);

@@ -46,6 +46,11 @@ void write_case_fields(std::ostream& out, const CaseOutcome& c) {
     out << ", \"draw\": " << c.draw << ", \"plant_seed\": " << c.plant_seed
         << ", \"folder\": " << quoted(c.folder);
   }
+  if (c.record) {
+    out << ", \"record\": {\"every_s\": "
+        << (c.record->every_s ? number(*c.record->every_s) : std::string("null"))
+        << ", \"bus_log\": " << (c.record->bus_log ? "true" : "false") << "}";
+  }
   if (!c.notes.empty()) {
     out << ", \"notes\": [";
     for (std::size_t j = 0; j < c.notes.size(); ++j) out << (j ? ", " : "") << quoted(c.notes[j]);
