@@ -111,6 +111,12 @@ if(ZENITH_BUILD_TESTS)
         set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
       endif()
     endif()
+    if("long" IN_LIST labels)
+      # A case of hours of case time (a day: a quarter of an hour or more): in no suite of
+      # tools/test, sanitizer or release. Listed by `ctest -N -L long`; its figures come from
+      # `zenith-bench run` (test_cases/README.md, "Long cases").
+      set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
+    endif()
     if(case_text MATCHES "\ntime: realtime")
       # Its timing, unshared. A real-time case's timing verdict is a figure of this machine, not
       # an assert: the test checks that the case runs in real time and gives a verdict (no

@@ -84,13 +84,13 @@ double case_duration(const YamlReader& r, const Entry& e, bool long_record) {
                               kMaxLongCaseDurationS, YamlReader::describe(e.value)));
   }
   if (!long_record && v > kMaxCaseDurationS) {
-    r.fail(e.loc, fmt::format("expected at most {} s, got {}: a run reserves its recording up "
-                              "front, some 160 kB per second of case, within {} GiB; a "
-                              "virtual-time case with record: {{every_s: >= {}, bus_log: false}} "
-                              "may last {} s (docs/test-cases.md, \"Bounds\")",
-                              kMaxCaseDurationS, YamlReader::describe(e.value),
-                              kRecordingBudgetBytes >> 30, kMinLongCaseEveryS,
-                              kMaxLongCaseDurationS));
+    r.fail(e.loc,
+           fmt::format("expected at most {} s, got {}: a run reserves its recording up "
+                       "front, some 160 kB per second of case, within {} GiB; a "
+                       "virtual-time case with record: {{every_s: >= {}, bus_log: false}} "
+                       "may last {} s (docs/test-cases.md, \"Bounds\")",
+                       kMaxCaseDurationS, YamlReader::describe(e.value),
+                       kRecordingBudgetBytes >> 30, kMinLongCaseEveryS, kMaxLongCaseDurationS));
   }
   return v;
 }

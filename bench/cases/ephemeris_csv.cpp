@@ -90,7 +90,8 @@ class EphemerisParser {
     if (p.t_s < 0.0) fail(source_, number, "t_s", fmt::format("must be >= 0, got {}", p.t_s));
     if (p.t_s > kMaxLongCaseDurationS) {
       fail(source_, number, "t_s",
-           fmt::format("must be at most {} (the longest case), got {}", kMaxLongCaseDurationS, p.t_s));
+           fmt::format("must be at most {} (the longest case), got {}", kMaxLongCaseDurationS,
+                       p.t_s));
     }
     if (!points_.empty() && !(p.t_s > points_.back().t_s)) {
       fail(source_, number, "t_s",

@@ -22,12 +22,16 @@ constexpr auto kBusMetrics = std::to_array<std::string_view>(
 // per-cycle timing figure, the SYNC matched to consecutive cycles, a fault's timing in
 // milliseconds, a count of samples.
 constexpr auto kEverySampleMetrics = std::to_array<std::string_view>(
-    {"pointing_error_max_deg", "settle_time_s", "command_error_max_deg", "track_error_max_deg",
+    {// extremes, and the settling time (the last excursion)
+     "pointing_error_max_deg", "settle_time_s", "command_error_max_deg", "track_error_max_deg",
+     // per cycle, and the SYNC of consecutive cycles
      "sync_period_mean_us", "sync_period_p50_us", "sync_jitter_p50_us", "sync_jitter_p99_us",
      "sync_jitter_p999_us", "sync_jitter_max_us", "sync_lost", "sync_stamp_missing",
      "sync_stamp_error_max_us", "targets_missed", "wake_latency_p99_us", "wake_latency_max_us",
-     "compute_p99_us", "compute_max_us", "fault_detect_ms", "safe_state_ms", "drives_stopped_ms",
-     "fault_latches", "targets_outside_limits"});
+     "compute_p99_us", "compute_max_us",
+     // a fault's timing in milliseconds, and counts of samples
+     "fault_detect_ms", "safe_state_ms", "drives_stopped_ms", "fault_latches",
+     "targets_outside_limits"});
 
 bool listed(std::string_view metric, const auto& list) {
   return std::find(list.begin(), list.end(), metric) != list.end();

@@ -296,7 +296,8 @@ void CaseSession::report_progress() {
   last_progress_ = wall;
   const double case_s = static_cast<double>(now()) * 1e-9;
   const double wall_s = std::chrono::duration<double>(wall - started_).count();
-  fmt::print(stderr, "zenith-bench: {}: {:.0f} s of {:.0f} s of case time after {:.0f} s ({:.0f}x)\n",
+  fmt::print(stderr,
+             "zenith-bench: {}: {:.0f} s of {:.0f} s of case time after {:.0f} s ({:.0f}x)\n",
              case_.name, case_s, case_.duration_s, wall_s, case_s / wall_s);
 }
 

@@ -44,7 +44,7 @@ struct SessionOptions {
   std::string controller_path, plant_path, canbus_path;
   std::filesystem::path dir;  ///< the case's run folder, holding plant.yaml (and acu.yaml)
   int dds_domain = 0;
-  bool acu_config = false;  ///< dir/acu.yaml exists
+  bool acu_config = false;                    ///< dir/acu.yaml exists
   std::int64_t truth_period_ns = 10'000'000;  ///< the plant's (a decimated record's truth gaps)
 };
 

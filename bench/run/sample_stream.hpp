@@ -39,8 +39,8 @@ struct GapCount {
     ++samples;
   }
   double missing(std::int64_t gap_ns) const {
-    return std::max(
-        0.0, std::round(static_cast<double>(gap_ns) / static_cast<double>(period_ns)) - 1);
+    return std::max(0.0,
+                    std::round(static_cast<double>(gap_ns) / static_cast<double>(period_ns)) - 1);
   }
 };
 

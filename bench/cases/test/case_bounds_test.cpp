@@ -32,13 +32,13 @@ std::string with_duration(const std::string& duration, const std::string& rest =
 TEST(CaseBounds, TheLongestCaseIsRecordedWithinTheBudget) {
   // bench/run/case_session.cpp reserves 1400 frames and 105 telemetry and truth samples per
   // second of case, and 5 s more.
-  const std::size_t bytes_per_s =
-      1400 * sizeof(can::TimedFrame) +
-      105 * (sizeof(zenith_acu_AcuTelemetry) + sizeof(zenith_plant_PlantTruth));
+  const std::size_t bytes_per_s = kFramesPerSecondReserved * sizeof(can::TimedFrame) +
+                                  kSamplesPerSecondReserved * (sizeof(zenith_acu_AcuTelemetry) +
+                                                               sizeof(zenith_plant_PlantTruth));
   EXPECT_LE((kMaxCaseDurationS + 5) * static_cast<double>(bytes_per_s),
             static_cast<double>(kRecordingBudgetBytes));
   // No time of a case comes near the int64 nanoseconds' end (9.2e9 s), even summed over a table.
-  EXPECT_LT(kMaxCaseDurationS * static_cast<double>(kMaxTableRows) * 1e9, 9.2e18);
+  EXPECT_LT(kMaxLongCaseDurationS * static_cast<double>(kMaxTableRows) * 1e9, 9.2e18);
   EXPECT_EQ(kMaxBusFaults, can::sim::kMaxFaultRules);
 }
 
@@ -83,12 +83,12 @@ TEST(CaseBounds, AFaultMustActWithinTheCase) {
                             with_duration("20",
                                           "faults:\n  - {at_s: 5, target: controller, kind: "
                                           "crash, restart_after_s: 1e12}\n"))),
-      HasSubstr(":6: faults[0].restart_after_s: expected at most 7200 s"));
+      HasSubstr(":6: faults[0].restart_after_s: expected at most 86400 s"));
   EXPECT_THAT(load_error(write_file(dir / "bus.yaml",
                                     with_duration("20",
                                                   "faults:\n  - {at_s: 5, duration_s: 1e300, "
                                                   "target: bus, kind: frame_loss}\n"))),
-              HasSubstr(":6: faults[0].duration_s: expected at most 7200 s"));
+              HasSubstr(":6: faults[0].duration_s: expected at most 86400 s"));
 }
 
 TEST(CaseBounds, AtMostAsManyBusFaultsAsTheBusHasRuleSlots) {
@@ -136,19 +136,19 @@ TEST(CaseBounds, TrajectoryTimesStayWithinTheLongestCase) {
   };
   EXPECT_THAT(error("{kind: step, from: {az_deg: 0, el_deg: 40}, to: {az_deg: 0, el_deg: 45}, "
                     "at_s: 1e300}"),
-              HasSubstr(":4: trajectory.at_s: expected at most 7200 s"));
+              HasSubstr(":4: trajectory.at_s: expected at most 86400 s"));
   EXPECT_THAT(error("{kind: step, from: {az_deg: 0, el_deg: 40}, to: {az_deg: 0, el_deg: 45}, "
                     "at_s: 19}"),
               HasSubstr(":4: trajectory.at_s: the step comes at 20 s of case time (start_s 1 + "
                         "at_s 19), not before the case ends (duration_s 20)"));
   EXPECT_THAT(error("{kind: points, points: [{az_deg: 0, el_deg: 40, dwell_s: 1e20}]}"),
-              HasSubstr("trajectory.points[0].dwell_s: expected at most 7200 s"));
+              HasSubstr("trajectory.points[0].dwell_s: expected at most 86400 s"));
   EXPECT_THAT(error("{kind: scan, start: {az_deg: 0, el_deg: 40}, rate_deg_s: {az: 0, el: 0}, "
                     "duration_s: 1e10}"),
-              HasSubstr("trajectory.duration_s: expected at most 7200 s"));
+              HasSubstr("trajectory.duration_s: expected at most 86400 s"));
   EXPECT_THAT(
       error("{kind: ephemeris, file: t.csv}", "t_s,az_deg,el_deg\n1,1,45\n1e12,1,45\n"),
-      HasSubstr("t.csv:3: t_s: must be at most 7200 (the longest case), got 1000000000000"));
+      HasSubstr("t.csv:3: t_s: must be at most 86400 (the longest case), got 1000000000000"));
   EXPECT_THAT(error("{kind: ephemeris, file: t.csv}", "t_s,az_deg,el_deg\n30,1,45\n40,1,45\n"),
               HasSubstr(":4: trajectory.file: the table's first row is at 30 s, not before the "
                         "case ends (duration_s 20): the case would have no target"));
