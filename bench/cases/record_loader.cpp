@@ -29,9 +29,8 @@ constexpr auto kEverySampleMetrics = std::to_array<std::string_view>(
      "sync_jitter_p999_us", "sync_jitter_max_us", "sync_lost", "sync_stamp_missing",
      "sync_stamp_error_max_us", "targets_missed", "wake_latency_p99_us", "wake_latency_max_us",
      "compute_p99_us", "compute_max_us",
-     // a fault's timing in milliseconds, and counts of samples
-     "fault_detect_ms", "safe_state_ms", "drives_stopped_ms", "fault_latches",
-     "targets_outside_limits"});
+     // a fault's timing in milliseconds, and a count of samples
+     "fault_detect_ms", "safe_state_ms", "drives_stopped_ms", "targets_outside_limits"});
 
 bool listed(std::string_view metric, const auto& list) {
   return std::find(list.begin(), list.end(), metric) != list.end();

@@ -445,6 +445,11 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     if (fault && !in_fault) ++latches;
     in_fault = fault;
   }
+  if (d.stream) {  // a decimated record: the stays its stream saw, those in the window
+    latches = 0;
+    for (const auto& [first, last] : d.stream->fault_spans_ns)
+      latches += first < to && last >= from ? 1 : 0;
+  }
   if (!d.telemetry.empty()) m["fault_latches"] = latches;
   // Of the whole case, whatever the window: a refused command leaves the case without its
   // trajectory.

@@ -13,6 +13,11 @@ void RecordStreams::add_telemetry(const std::vector<zenith_acu_AcuTelemetry>& re
   for (const auto& s : read) {
     if (!telemetry_.wanted(s)) continue;
     telemetry_.add(s, telemetry_seq_.add(s.seq), kept);
+    const bool fault = s.state == zenith_acu_kStateFault;
+    const std::int64_t t = s.t_ns - t0_ns_;
+    if (fault && !in_fault_) fault_spans_ns_.emplace_back(t, t);
+    if (fault) fault_spans_ns_.back().second = t;
+    in_fault_ = fault;
   }
 }
 
@@ -36,6 +41,7 @@ StreamCounts RecordStreams::counts() const {
   c.telemetry_lost = telemetry_seq_.lost;
   c.telemetry_last_ns = telemetry_.last_ns() < 0 ? -1 : telemetry_.last_ns() - t0_ns_;
   c.truth = truth_gaps_;
+  c.fault_spans_ns = fault_spans_ns_;
   return c;
 }
 

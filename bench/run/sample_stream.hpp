@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "acu.h"
@@ -67,6 +68,8 @@ struct StreamCounts {
   double telemetry_lost = 0;
   std::int64_t telemetry_last_ns = -1;  ///< the last telemetry read; -1: none
   GapCount truth;
+  /// The controller's stays in its fault state: the first and last sample of each.
+  std::vector<std::pair<std::int64_t, std::int64_t>> fault_spans_ns;
 };
 
 /// Keeps the first sample at or after each multiple of `every_ns` (case time) and the last
@@ -137,6 +140,8 @@ class RecordStreams {
   Decimator<zenith_plant_PlantTruth> truth_;
   SeqLoss telemetry_seq_;
   GapCount truth_gaps_;
+  std::vector<std::pair<std::int64_t, std::int64_t>> fault_spans_ns_;
+  bool in_fault_ = false;
 };
 
 }  // namespace zenith::bench

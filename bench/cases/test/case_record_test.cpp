@@ -117,8 +117,8 @@ TEST(CaseRecord, ACriterionOnWhatIsNotKeptIsRefusedAtItsLine) {
   std::tie(path, e) = error("record: {every_s: 1}\n", "targets_missed");
   EXPECT_THAT(e, HasSubstr(":8: criteria[1].metric: targets_missed cannot be judged"));
   // What the kept samples or the counts give stays judged.
-  for (const char* kept :
-       {"telemetry_lost", "loop_page_faults", "sync_late", "command_error_rms_deg"}) {
+  for (const char* kept : {"telemetry_lost", "fault_latches", "loop_page_faults", "sync_late",
+                           "command_error_rms_deg"}) {
     EXPECT_EQ(error("record: {every_s: 1, bus_log: false}\n", kept).second, "no error") << kept;
   }
   // A bus metric with the bus kept, decimated telemetry or not.

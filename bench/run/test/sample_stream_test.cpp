@@ -112,6 +112,32 @@ TEST(SampleStream, CountsEveryLostSampleBeforeDecimating) {
   EXPECT_TRUE(coverage.problems.empty());
 }
 
+TEST(SampleStream, AFaultLatchBetweenKeptSamplesIsCounted) {
+  RecordStreams streams(1 * kS, 0, INT64_MAX, 10 * kMs);
+  std::vector<zenith_acu_AcuTelemetry> kept;
+  std::vector<zenith_plant_PlantTruth> kept_truth;
+  auto telemetry = telemetry_run(0, 400);
+  for (int i = 0; i < 400; ++i) telemetry[i].state = zenith_acu_kStateHolding;
+  for (int i = 120; i < 123; ++i) telemetry[i].state = zenith_acu_kStateFault;  // 30 ms
+  for (int i = 250; i < 310; ++i) telemetry[i].state = zenith_acu_kStateFault;  // over 3 s
+  streams.add_telemetry(telemetry, kept);
+  streams.flush(kept, kept_truth);
+  Collected d;
+  d.telemetry = kept;
+  d.stream = streams.counts();
+  d.record.every_s = 1.0;
+  const auto latches = [&](std::int64_t from, std::int64_t to) {
+    return metrics_of(d, PlantFacts{}, TargetOracle(TestCase{}), from, to).at("fault_latches");
+  };
+  EXPECT_EQ(latches(0, 4 * kS), 2);
+  EXPECT_EQ(latches(0, 2 * kS), 1);
+  EXPECT_EQ(latches(2900 * kMs, 4 * kS), 1);  // in its fault state when the window opens
+  EXPECT_EQ(latches(3200 * kMs, 4 * kS), 0);
+  // Of the kept samples alone, the 30 ms one is not there.
+  d.stream.reset();
+  EXPECT_EQ(latches(0, 4 * kS), 1);
+}
+
 TEST(SampleStream, SamplesFromTheEndOnAreNeitherReadNorKept) {
   RecordStreams streams(1 * kS, 0, 2 * kS, 10 * kMs);
   std::vector<zenith_acu_AcuTelemetry> kept;
