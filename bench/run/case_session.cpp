@@ -27,8 +27,7 @@ constexpr std::int64_t kS = 1'000'000'000;
 // frames) cannot overflow meanwhile: the bus wakes it when the queue is half full. Each of its
 // wake-ups holds time for everybody (a 100 ms chunk cost a 640 s pass 6400 of them).
 constexpr std::int64_t kRecordChunkNs = 10'000 * kMs;
-// A long run says how far it has come this often (wall time): a day in virtual time takes
-// a quarter of an hour or more.
+// A long run says how far it has come this often (wall time).
 constexpr auto kProgressPeriod = std::chrono::seconds(60);
 // Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
 // and the controller (their --dds-batch): 100 ms of case time, a few milliseconds of wall time.
@@ -67,6 +66,7 @@ std::string locked_memory_text(pid_t pid) {
 CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     : case_(c),
       options_(o),
+      progress_(c.name, c.duration_s, kProgressPeriod),
       virtual_(o.time == TimeMode::kVirtual),
       participant_(o.dds_domain),
       commands_(participant_),
@@ -98,25 +98,7 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     static_cast<can::sim::SimBus&>(*keeper_).set_wake_filters({&never, 1});
   }
   t0_ns_ = virtual_ ? 0 : keeper_->clock().now_ns();
-  // Room for the whole run up front: a vector that doubles while the run goes copies all it
-  // holds and unmaps the old block, whose TLB shoot-down interrupts the plant and the
-  // controller on the other CPU (a profile of a 200 s pass: page faults and shoot-downs,
-  // 5 % of the bench's samples).
-  // A decimated record keeps a sample per every_s, and bus_log: false no frame.
-  const auto seconds = static_cast<std::size_t>(std::max(0.0, c.duration_s)) + 5;
-  if (c.record.bus_log) data_.frames.reserve(seconds * kFramesPerSecondReserved);
-  telemetry_raw_.reserve(seconds * kept_samples_per_s(c.record));
-  truth_raw_.reserve(seconds * kept_samples_per_s(c.record));
-  data_.record = c.record;
-  if (c.record.decimates()) {
-    const std::int64_t end =
-        virtual_ ? t0_ns_ + static_cast<std::int64_t>(std::llround(c.duration_s * 1e9)) : INT64_MAX;
-    streams_.emplace(c.record.every_ns(), t0_ns_, end, o.truth_period_ns);
-  }
-  started_ = last_progress_ = steady_clock::now();
-  advise_huge_pages(data_.frames);
-  advise_huge_pages(telemetry_raw_);
-  advise_huge_pages(truth_raw_);
+  reserve_record();
   if (virtual_) {
     dds_taker_ = std::jthread([this](const std::stop_token& stop) { dds_take_loop(stop); });
   } else {
@@ -162,6 +144,27 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     notes_.push_back(fmt::format("load: a flooding node keeps the bus at {:.0f} % with id 0x{:03X}",
                                  c.load.bus_load * 100, c.load.bus_flood_id));
   }
+}
+
+void CaseSession::reserve_record() {
+  // Room for the whole run up front (a decimated record: a sample per every_s; bus_log false:
+  // no frame): a vector that doubles while the run goes copies all it holds and unmaps the old
+  // block, whose TLB shoot-down interrupts the plant and the controller on the other CPU (a
+  // profile of a 200 s pass: page faults and shoot-downs, 5 % of the bench's samples).
+  const auto seconds = static_cast<std::size_t>(std::max(0.0, case_.duration_s)) + 5;
+  if (case_.record.bus_log) data_.frames.reserve(seconds * kFramesPerSecondReserved);
+  telemetry_raw_.reserve(seconds * kept_samples_per_s(case_.record));
+  truth_raw_.reserve(seconds * kept_samples_per_s(case_.record));
+  data_.record = case_.record;
+  if (case_.record.decimates()) {
+    const std::int64_t end =
+        virtual_ ? t0_ns_ + static_cast<std::int64_t>(std::llround(case_.duration_s * 1e9))
+                 : INT64_MAX;
+    streams_.emplace(case_.record.every_ns(), t0_ns_, end, options_.truth_period_ns);
+  }
+  advise_huge_pages(data_.frames);
+  advise_huge_pages(telemetry_raw_);
+  advise_huge_pages(truth_raw_);
 }
 
 void CaseSession::place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& p) {
@@ -290,17 +293,6 @@ void CaseSession::take_dds() {
   streams_->add_truth(truth_read_, truth_raw_);
 }
 
-void CaseSession::report_progress() {
-  const auto wall = steady_clock::now();
-  if (wall - last_progress_ < kProgressPeriod) return;
-  last_progress_ = wall;
-  const double case_s = static_cast<double>(now()) * 1e-9;
-  const double wall_s = std::chrono::duration<double>(wall - started_).count();
-  fmt::print(stderr,
-             "zenith-bench: {}: {:.0f} s of {:.0f} s of case time after {:.0f} s ({:.0f}x)\n",
-             case_.name, case_s, case_.duration_s, wall_s, case_s / wall_s);
-}
-
 void CaseSession::wait_for_plant() {
   const auto deadline = steady_clock::now() + std::chrono::seconds(30);
   while (heartbeats_.load() == 0) {
@@ -420,7 +412,7 @@ void CaseSession::run_until(std::int64_t t) {
       if (!shutting_down_) {
         throw_if_exited("while the case ran");
         warm_memory();
-        report_progress();
+        progress_.report(now());
       }
       if (deadline >= t) break;
       deadline = std::min(t, keeper_->clock().now_ns() + kRecordChunkNs);
@@ -435,7 +427,7 @@ void CaseSession::run_until(std::int64_t t) {
     if (interrupted()) throw Interrupted();
     throw_if_exited("while the case ran");
     warm_memory();
-    report_progress();
+    progress_.report(now());
     const std::int64_t remaining = t - now();
     if (remaining <= 0) return;
     clock.sleep_until(bus_now() + std::min<std::int64_t>(remaining, 100 * kMs));

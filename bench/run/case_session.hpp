@@ -8,7 +8,6 @@
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "bench/run/command_sender.hpp"
 #include "bench/run/load_processes.hpp"
 #include "bench/run/process_memory.hpp"
+#include "bench/run/progress_line.hpp"
 #include "bench/run/sample_stream.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
@@ -109,13 +109,14 @@ class CaseSession {
   void warm_memory();
   /// Each process's memory now, as the start (0), warm (1) or end (2) of its MemoryTrace.
   void sample_memory(int instant);
-  /// A line on the console every kProgressPeriod of wall time: how far the case has come.
-  void report_progress();
+  /// Room for the whole record up front (what the case's record keeps), and its streams.
+  void reserve_record();
   void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
 
   const TestCase& case_;
   SessionOptions options_;
+  ProgressLine progress_;  ///< how far a long case has come, on the console
   bool virtual_;
   dds::Participant participant_;
   std::unique_ptr<can::sim::DaemonProcess> daemon_;
@@ -150,8 +151,6 @@ class CaseSession {
   std::optional<RecordStreams> streams_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_read_;
   std::vector<zenith_plant_PlantTruth> truth_read_;
-  // Progress on the console while a long case runs (wall time).
-  std::chrono::steady_clock::time_point started_, last_progress_;
   Collected data_;
   // Last, so that they stop (jthread: stop, then join) before what they use goes, also when the
   // constructor throws. Real time: the recording thread. Virtual time: a thread that takes truth
