@@ -2,7 +2,7 @@
 # bench's target from a case is bench/oracle/.
 add_library(zenith_bench_cases case_fields.cpp case_loader.cpp case_tracking.cpp ephemeris_csv.cpp excerpt.cpp
                                input_file.cpp line_reader.cpp plant_beacon.cpp requirement_set.cpp
-                               trajectory_loader.cpp)
+                               trajectory_loader.cpp record_loader.cpp)
 target_include_directories(zenith_bench_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_cases
   PUBLIC zenith_yaml_reader
@@ -14,6 +14,7 @@ target_link_libraries(zenith_bench_cases
 zenith_add_test(zenith_bench_cases_test
   SOURCES test/case_loader_test.cpp test/docs_examples_test.cpp test/requirement_set_test.cpp
           test/case_bounds_test.cpp test/input_file_test.cpp test/excerpt_test.cpp
+          test/case_record_test.cpp
   LIBS zenith_bench_cases zenith_bench_oracle zenith_dds_contract fmt::fmt
   LABELS unit)
 if(ZENITH_BUILD_TESTS)

@@ -36,7 +36,9 @@ std::string tracking_columns(const zenith_acu_AcuTelemetry& t) {
 }
 
 void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
-  {
+  if (!d.record.bus_log) {
+    std::filesystem::remove(dir / "bus.log");  // none kept: no older run's log left to mislead
+  } else {
     AtomicFile file(dir / "bus.log");
     {
       can::LogWriter log(file.file());

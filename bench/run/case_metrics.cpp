@@ -86,7 +86,8 @@ void telemetry_counts(const Collected& d, std::map<std::string, double>& m) {
     misses += static_cast<double>(last.overruns + last.skipped_cycles);
     run_start = i;
   }
-  m["telemetry_lost"] = lost;
+  // A decimated record counted the lost ones as it read them (the runs' ends are kept).
+  m["telemetry_lost"] = d.stream ? d.stream->telemetry_lost : lost;
   m["deadline_misses"] = misses;
 }
 
@@ -433,6 +434,11 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
     if (fault && !in_fault) ++latches;
     in_fault = fault;
   }
+  if (d.stream) {  // a decimated record: the stays its stream saw, those in the window
+    latches = 0;
+    for (const auto& [first, last] : d.stream->fault_spans_ns)
+      latches += first < to && last >= from ? 1 : 0;
+  }
   if (!d.telemetry.empty()) m["fault_latches"] = latches;
   // Of the whole case, whatever the window: a refused command leaves the case without its
   // trajectory.
@@ -452,6 +458,10 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
   }
   if (any_truth) m["targets_outside_limits"] = outside;
   beacon_metrics(d, plant.tracking, from, to, m);
+  // What the record did not keep, no metric is made of (bench/cases/case_record.hpp).
+  for (const auto name : kMetricNames) {
+    if (!record_loss_reason(name, d.record).empty()) m[std::string(name)] = kNaN;
+  }
   return m;
 }
 

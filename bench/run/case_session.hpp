@@ -27,6 +27,8 @@
 #include "bench/run/command_sender.hpp"
 #include "bench/run/load_processes.hpp"
 #include "bench/run/process_memory.hpp"
+#include "bench/run/progress_line.hpp"
+#include "bench/run/sample_stream.hpp"
 #include "can_frames/bus/bus.hpp"
 #include "can_frames/sim/daemon_process.hpp"
 #include "can_frames/sim/sim_bus.hpp"
@@ -42,7 +44,8 @@ struct SessionOptions {
   std::string controller_path, plant_path, canbus_path;
   std::filesystem::path dir;  ///< the case's run folder, holding plant.yaml (and acu.yaml)
   int dds_domain = 0;
-  bool acu_config = false;  ///< dir/acu.yaml exists
+  bool acu_config = false;                    ///< dir/acu.yaml exists
+  std::int64_t truth_period_ns = 10'000'000;  ///< the plant's (a decimated record's truth gaps)
 };
 
 /// A child the bench did not end has ended: the run is no test of the case.
@@ -106,11 +109,14 @@ class CaseSession {
   void warm_memory();
   /// Each process's memory now, as the start (0), warm (1) or end (2) of its MemoryTrace.
   void sample_memory(int instant);
+  /// Room for the whole record up front (what the case's record keeps), and its streams.
+  void reserve_record();
   void place(const char* who, pid_t pid, const std::optional<ProcessPlacement>& placement);
   std::int64_t bus_now();
 
   const TestCase& case_;
   SessionOptions options_;
+  ProgressLine progress_;  ///< how far a long case has come, on the console
   bool virtual_;
   dds::Participant participant_;
   std::unique_ptr<can::sim::DaemonProcess> daemon_;
@@ -141,6 +147,10 @@ class CaseSession {
   std::mutex dds_mutex_;
   std::vector<zenith_acu_AcuTelemetry> telemetry_raw_;
   std::vector<zenith_plant_PlantTruth> truth_raw_;
+  // A decimated record (record.every_s): the streams, and what a take reads before them.
+  std::optional<RecordStreams> streams_;
+  std::vector<zenith_acu_AcuTelemetry> telemetry_read_;
+  std::vector<zenith_plant_PlantTruth> truth_read_;
   Collected data_;
   // Last, so that they stop (jthread: stop, then join) before what they use goes, also when the
   // constructor throws. Real time: the recording thread. Virtual time: a thread that takes truth
