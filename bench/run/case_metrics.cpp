@@ -392,18 +392,18 @@ std::map<std::string, double> metrics_of(const Collected& d, const PlantFacts& p
   track_error(d, target, from, to, m);
   // Settled: the error on the sky stays below 0.02° from then on, counted from the last command.
   // A tracking-mode command does not move the target.
-  std::int64_t last = -1;
+  std::int64_t last_command = -1;
   for (const Command& c : d.commands) {
-    if (c.kind != zenith_acu_kCommandTrackingMode) last = std::max(last, c.at_ns);
+    if (c.kind != zenith_acu_kCommandTrackingMode) last_command = std::max(last_command, c.at_ns);
   }
-  if (last >= 0) {
-    const SkyPointing after = sky_pointing(d, target, last, to);
+  if (last_command >= 0) {
+    const SkyPointing after = sky_pointing(d, target, last_command, to);
     if (!after.errors.empty()) {
-      std::int64_t last_above = last;
+      std::int64_t last_above = last_command;
       for (std::size_t i = 0; i < after.errors.size(); ++i) {
         if (after.errors[i] > kSettledDeg) last_above = after.t_ns[i];
       }
-      m["settle_time_s"] = static_cast<double>(last_above - last) * 1e-9;
+      m["settle_time_s"] = static_cast<double>(last_above - last_command) * 1e-9;
     }
   }
   telemetry_counts(d, m);

@@ -7,7 +7,7 @@
 namespace zenith::ctl {
 namespace {
 
-constexpr std::array<MutantInfo, 19> kCatalogue{{
+constexpr std::array<MutantInfo, 21> kCatalogue{{
     {Mutant::kHeadingOff, "heading-off", "mount heading used 0.5 deg off the configured one"},
     {Mutant::kTiltSign, "tilt-sign",
      "sign of the levelling tilt about mount x flipped in the site-mount rotation"},
@@ -41,6 +41,10 @@ constexpr std::array<MutantInfo, 19> kCatalogue{{
      "loop thread left at normal priority (SCHED_OTHER) instead of the configured SCHED_FIFO"},
     {Mutant::kPagePerCycle, "page-per-cycle",
      "memory not locked and a fresh page touched every cycle (a page fault per cycle)"},
+    {Mutant::kScanDemodSign, "scan-demod-sign",
+     "conical scan's demodulated offset used with the wrong sign"},
+    {Mutant::kStepNoReversal, "step-no-reversal",
+     "step track never reverses: a step that lowered the level is kept"},
 }};
 
 }  // namespace

@@ -42,9 +42,7 @@ enum class Mutant : std::uint8_t {
   kRelativeDeadline,
   kNormalPriority,
   kPagePerCycle,
-  // Hooked in controller/tracking and reached by its unit tests, but not yet in the catalogue
-  // (mutant.cpp) that zenith-acu-mutant and tools/mutants run: the ACU loop does not run the
-  // tracker yet, so no case could catch them.
+  // The tracker's (controller/tracking): the cases tagged tracking catch them.
   kScanDemodSign,   ///< conical scan's demodulated offset used with the wrong sign
   kStepNoReversal,  ///< step track never reverses: a step that lowered the level is kept
 };

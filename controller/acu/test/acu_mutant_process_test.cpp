@@ -40,7 +40,9 @@ const std::vector<std::string> kMutantNames = {"heading-off",
                                                "compute-3ms",
                                                "relative-deadline",
                                                "normal-priority",
-                                               "page-per-cycle"};
+                                               "page-per-cycle",
+                                               "scan-demod-sign",
+                                               "step-no-reversal"};
 
 struct ProcessResult {
   int status = -1;

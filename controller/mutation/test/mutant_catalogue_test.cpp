@@ -32,7 +32,9 @@ TEST(MutantCatalogue, HoldsTheNamesInEnumOrder) {
                                              "compute-3ms",
                                              "relative-deadline",
                                              "normal-priority",
-                                             "page-per-cycle"};
+                                             "page-per-cycle",
+                                             "scan-demod-sign",
+                                             "step-no-reversal"};
   const auto catalogue = mutant_catalogue();
   ASSERT_EQ(catalogue.size(), expected.size());
   for (std::size_t i = 0; i < catalogue.size(); ++i) {
