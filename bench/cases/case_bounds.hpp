@@ -29,7 +29,7 @@ inline constexpr std::size_t kRecordingBudgetBytes = std::size_t{2} << 30;
 /// a row's time) is bounded by it too, so that no instant comes near the 9.2e9 s where
 /// nanoseconds overflow an int64, not even a table's 100 000 rows summed (8.64e9 s).
 inline constexpr double kMaxLongCaseDurationS = 86'400.0;
-inline constexpr double kMinLongCaseEveryS = 0.1;
+inline constexpr double kMinLongCaseEveryS = 0.2;
 
 /// Rows of a trajectory table the case gives itself (an ephemeris's rows, a points list): the
 /// controller's default max_track_points (docs/acu-config.md). A longer table the controller

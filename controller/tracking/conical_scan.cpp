@@ -29,9 +29,8 @@ void ConicalScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept 
   period_.count_cycle();
   if (sample.usable) {
     const Vec2 s = (sample.position_rad - anchor_rad_) / beamwidth_rad_;
-    const double t_s = static_cast<double>(sample.measured_ns - period_.start_ns()) * 1e-9;
     fade_.add(sample.level_dbm);
-    fit_.add(s, t_s, sample.level_dbm + curvature_ * s.squaredNorm());
+    fit_.add(s, sample.level_dbm + curvature_ * s.squaredNorm());
   }
   const double phase_rad = period_.phase_rad(sample.now_ns);
   correction_.advance(sample.now_ns, sample.dt_s);

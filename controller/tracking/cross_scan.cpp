@@ -31,9 +31,8 @@ void CrossScan::step(const CycleSample& sample, TrackerOutputs& out) noexcept {
     const Vec2 s = (sample.position_rad - anchor_rad_) / beamwidth_rad_;
     const int across = 1 - axis_;
     const double q = s(across) - (beacon_rad_(across) - anchor_rad_(across)) / beamwidth_rad_;
-    const double t_s = static_cast<double>(sample.measured_ns - sweep_.start_ns()) * 1e-9;
     fade_.add(sample.level_dbm);
-    fit_.add(s(axis_), t_s, sample.level_dbm + 12.0 * q * q);
+    fit_.add(s(axis_), sample.level_dbm + 12.0 * q * q);
   }
   const double phase_rad = sweep_.phase_rad(sample.now_ns);
   correction_.advance(sample.now_ns, sample.dt_s);

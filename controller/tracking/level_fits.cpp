@@ -7,10 +7,10 @@ namespace zenith::ctl::tracking {
 namespace {
 
 // Solves the normal equations when they are well conditioned enough to mean something.
-std::optional<Eigen::Vector4d> solve(const Eigen::Matrix4d& normal, const Eigen::Vector4d& rhs,
+std::optional<Eigen::Vector3d> solve(const Eigen::Matrix3d& normal, const Eigen::Vector3d& rhs,
                                      std::size_t count) noexcept {
-  if (count < 4) return std::nullopt;
-  const Eigen::LDLT<Eigen::Matrix4d> ldlt(normal);
+  if (count < 3) return std::nullopt;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
   const auto d = ldlt.vectorD();
   const double largest = d.cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || !(d.minCoeff() > 1e-12 * largest)) return std::nullopt;
@@ -19,8 +19,8 @@ std::optional<Eigen::Vector4d> solve(const Eigen::Matrix4d& normal, const Eigen:
 
 }  // namespace
 
-void PlaneFit::add(const Vec2& s, double t_s, double y) noexcept {
-  const Eigen::Vector4d row(1.0, s.x(), s.y(), t_s);
+void PlaneFit::add(const Vec2& s, double y) noexcept {
+  const Eigen::Vector3d row(1.0, s.x(), s.y());
   normal_.noalias() += row * row.transpose();
   rhs_ += y * row;
   ++count_;
@@ -32,8 +32,8 @@ std::optional<Vec2> PlaneFit::slope() const noexcept {
   return Vec2((*p)(1), (*p)(2));
 }
 
-void ParabolaFit::add(double x, double t_s, double y) noexcept {
-  const Eigen::Vector4d row(1.0, x, x * x, t_s);
+void ParabolaFit::add(double x, double y) noexcept {
+  const Eigen::Vector3d row(1.0, x, x * x);
   normal_.noalias() += row * row.transpose();
   rhs_ += y * row;
   ++count_;

@@ -63,9 +63,9 @@ TEST(CaseRecord, ADayNeedsVirtualTimeADecimatedRecordAndNoBusLog) {
   EXPECT_NO_THROW(load_case(
       write_file(dir / "day.yaml", a_case(day, "record: {every_s: 1, bus_log: false}\n"))));
   EXPECT_NO_THROW(load_case(
-      write_file(dir / "tenth.yaml", a_case(day, "record: {every_s: 0.1, bus_log: false}\n"))));
+      write_file(dir / "fifth.yaml", a_case(day, "record: {every_s: 0.2, bus_log: false}\n"))));
   const char* refused[] = {"", "record: {every_s: 1}\n", "record: {bus_log: false}\n",
-                           "record: {every_s: 0.05, bus_log: false}\n",
+                           "record: {every_s: 0.1, bus_log: false}\n",
                            "time: realtime\nrecord: {every_s: 1, bus_log: false}\n"};
   for (const char* record : refused) {
     const auto path = write_file(dir / "c.yaml", a_case(day, record));
@@ -73,7 +73,7 @@ TEST(CaseRecord, ADayNeedsVirtualTimeADecimatedRecordAndNoBusLog) {
                 HasSubstr(path.string() + ":3: duration_s: expected at most 7200 s, got \"86400\": "
                                           "a run reserves its recording up front"))
         << record;
-    EXPECT_THAT(load_error(path), HasSubstr("record: {every_s: >= 0.1, bus_log: false}"));
+    EXPECT_THAT(load_error(path), HasSubstr("record: {every_s: >= 0.2, bus_log: false}"));
   }
   const auto longer =
       write_file(dir / "long.yaml", a_case("86400.5", "record: {every_s: 1, bus_log: false}\n"));
@@ -87,11 +87,11 @@ TEST(CaseRecord, ADayIsReservedWithinTheBudget) {
   r.bus_log = false;
   EXPECT_TRUE(long_record_allowed(r, true));
   EXPECT_FALSE(long_record_allowed(r, false));
-  // No frames: only the kept samples, at most 11 a second, for the day and 5 s.
+  // No frames: only the kept samples, at most 6 a second, for the day and 5 s.
   const double bytes =
       (kMaxLongCaseDurationS + 5) * static_cast<double>(kept_samples_per_s(r)) *
       static_cast<double>(sizeof(zenith_acu_AcuTelemetry) + sizeof(zenith_plant_PlantTruth));
-  EXPECT_EQ(kept_samples_per_s(r), 11u);
+  EXPECT_EQ(kept_samples_per_s(r), 6u);
   EXPECT_LE(bytes, static_cast<double>(kRecordingBudgetBytes) / 2);
 }
 
