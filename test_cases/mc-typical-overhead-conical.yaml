@@ -1,7 +1,7 @@
 name: mc-typical-overhead-conical
 description: "Program track corrected by a conical scan on the beacon, 20 typical mounts on a 500 km pass through zenith"
 tags: [tracking, pass, as-built, monte-carlo]
-xfail: "over 20 typical mounts the p95 of the scan centre's RMS error is 0.025 deg (TRK-1 0.02; 0.015 to 0.025, 5 mounts within it) and draw 8 never holds 0.02 for 10 s (TRK-4): the receiver's scintillation (0.1 dB, corner 0.5 Hz, the scan's own frequency) scatters each circle's estimate; program track alone on the same mounts: p95 0.121, the mean ratio 0.38 (TRK-7 0.5)"
+xfail: "over 20 typical mounts the p95 of the scan centre's RMS error is 0.025 deg (TRK-1 0.02; median 0.019, 11 mounts within it): the receiver's scintillation (0.1 dB, corner 0.5 Hz, the scan's own frequency) scatters each circle's estimate; program track alone on the same mounts: mean 0.066, p95 0.121; the mean ratio 0.37 (TRK-7 0.5); acquired within 41 s on every mount (TRK-4 60)"
 duration_s: 70
 trajectory: {kind: pass, max_elevation_deg: 90, heading_deg: 30, culmination_s: 39}
 # Draw j is plant seed 1000 + j, the same mount as in the other typical cases: its heading,

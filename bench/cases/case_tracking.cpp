@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-
 namespace zenith::bench {
 
 using case_yaml::Entry;

@@ -143,8 +143,7 @@ inline constexpr auto kMetricNames = std::to_array<std::string_view>(
      "sync_stamp_error_max_us", "target_latency_p99_us", "target_latency_max_us", "targets_missed",
      // the controller's own supervision of the bus: its SYNCs late on the bus, and frames of
      // another node on its drives' RPDOs
-     "sync_late", "foreign_rpdo_frames",
-     "encoder_age_p99_us", "encoder_age_max_us", "bus_load",
+     "sync_late", "foreign_rpdo_frames", "encoder_age_p99_us", "encoder_age_max_us", "bus_load",
      // timing, from the controller's telemetry
      "wake_latency_p99_us", "wake_latency_max_us", "compute_p99_us", "compute_max_us",
      "deadline_misses", "telemetry_lost", "loop_page_faults",
@@ -266,9 +265,9 @@ struct MonteCarlo {
 /// What a case asks of the controller's tracking (its `tracking:` section): the mode the bench
 /// commands (kCommandTrackingMode) and how the bench judges a scanning antenna's pointing.
 struct CaseTracking {
-  std::string mode;                  ///< program, conical, cross or step
-  double at_s = 0.0;                 ///< when the bench commands it (default: start_s)
-  double centre_period_s = 0.0;      ///< the scan centre's period; 0: the boresight itself
+  std::string mode;              ///< program, conical, cross or step
+  double at_s = 0.0;             ///< when the bench commands it (default: start_s)
+  double centre_period_s = 0.0;  ///< the scan centre's period; 0: the boresight itself
   int line = 0;
 };
 
@@ -287,8 +286,8 @@ struct TestCase {
   double start_s = 1.0;  ///< trajectory start, seconds from case start (not for ephemeris)
   Trajectory trajectory;
   int trajectory_line = 0;
-  OpaqueNode plant;  ///< zenith-plant configuration
-  bool beacon_from_trajectory = false;  ///< plant.beacon.from: trajectory (plant_beacon.hpp)
+  OpaqueNode plant;                      ///< zenith-plant configuration
+  bool beacon_from_trajectory = false;   ///< plant.beacon.from: trajectory (plant_beacon.hpp)
   std::optional<CaseTracking> tracking;  ///< the `tracking:` section (case_tracking.hpp)
   std::optional<std::string> plant_profile;
   std::optional<std::int64_t> plant_seed;

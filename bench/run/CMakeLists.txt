@@ -28,5 +28,6 @@ zenith_add_test(zenith_bench_run_test
           test/bus_choice_test.cpp test/os_floor_test.cpp test/load_placement_test.cpp
           test/huge_pages_test.cpp test/monte_carlo_test.cpp
           test/record_coverage_test.cpp test/atomic_file_test.cpp test/sample_stream_test.cpp
+          test/tracking_metrics_test.cpp
   LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)

@@ -25,7 +25,6 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
 }
 
-
 bool operational(const zenith_acu_AcuTelemetry& t) {
   return t.state == zenith_acu_kStateHolding || t.state == zenith_acu_kStateTracking;
 }

@@ -13,7 +13,8 @@ struct Command {
   std::int64_t at_ns = 0;
   double az_deg = 0, el_deg = 0;
   std::vector<zenith_acu_TrackPoint> points;  ///< program track, t_ns in case time
-  std::uint8_t mode = zenith_acu_kModeWorkspace;  ///< a tracking-mode command's zenith_acu_kTracking*
+  std::uint8_t mode =
+      zenith_acu_kModeWorkspace;  ///< a tracking-mode command's zenith_acu_kTracking*
 };
 
 }  // namespace zenith::bench

@@ -20,6 +20,7 @@ struct BeaconSeries {
   std::vector<Eigen::Vector3d> boresight, beacon;
   std::vector<double> gain_db;
   std::vector<double> centre_error_deg;  ///< NaN where the scan centre is not judged
+  std::vector<Eigen::Vector3d> centre;   ///< the scan centre where judged
 };
 
 BeaconSeries beacon_series(const Collected& d, std::int64_t period_ns) {
@@ -32,6 +33,7 @@ BeaconSeries beacon_series(const Collected& d, std::int64_t period_ns) {
     s.gain_db.push_back(t.receiver.gain_db);
   }
   s.centre_error_deg.assign(s.t_ns.size(), std::numeric_limits<double>::quiet_NaN());
+  s.centre = s.boresight;
   if (s.t_ns.empty()) return s;
   if (period_ns <= 0) {
     for (std::size_t i = 0; i < s.t_ns.size(); ++i) {
@@ -41,7 +43,9 @@ BeaconSeries beacon_series(const Collected& d, std::int64_t period_ns) {
   }
   const std::vector<ScanCentre> c = scan_centres(s.t_ns, s.boresight, period_ns, kMaxCentreGapNs);
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (c[i].valid) s.centre_error_deg[i] = angle_between_deg(c[i].direction, s.beacon[i]);
+    if (!c[i].valid) continue;
+    s.centre[i] = c[i].direction;
+    s.centre_error_deg[i] = angle_between_deg(c[i].direction, s.beacon[i]);
   }
   return s;
 }
@@ -73,10 +77,45 @@ double time_to_acquire_s(const BeaconSeries& s, std::int64_t from_ns, std::int64
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// The beacon less the scan centre on the site's local axes at the centre: cross-elevation (along
+// increasing azimuth) and elevation, degrees (the telemetry's tracking_offset_*_deg).
+Eigen::Vector2d offset_on_sky_deg(const Eigen::Vector3d& centre, const Eigen::Vector3d& beacon) {
+  const double az = std::atan2(centre.x(), centre.y());
+  const double el = std::asin(std::clamp(centre.z(), -1.0, 1.0));
+  const Eigen::Vector3d xel(std::cos(az), -std::sin(az), 0.0);
+  const Eigen::Vector3d up(-std::sin(az) * std::sin(el), -std::cos(az) * std::sin(el),
+                           std::cos(el));
+  const Eigen::Vector3d d = beacon - centre;
+  return Eigen::Vector2d(d.dot(xel), d.dot(up)) * 180.0 / M_PI;
+}
+
+// While a scan tracks: the controller's estimated offset (beacon less its scan centre, on the
+// sky) against the true one at the nearest judged truth sample.
+double offset_estimate_error_rms_deg(const Collected& d, const BeaconSeries& s, std::int64_t from,
+                                     std::int64_t to) {
+  std::vector<double> errors;
+  for (const auto& t : d.telemetry) {
+    if (t.t_ns < from || t.t_ns >= to || t.tracking_state != zenith_acu_kTrackingStateTracking) {
+      continue;
+    }
+    if (t.tracking_mode != zenith_acu_kTrackingConical &&
+        t.tracking_mode != zenith_acu_kTrackingCross) {
+      continue;
+    }
+    const auto it = std::lower_bound(s.t_ns.begin(), s.t_ns.end(), t.t_ns);
+    if (it == s.t_ns.end() || *it - t.t_ns > kTruthMatchNs) continue;
+    const auto i = static_cast<std::size_t>(it - s.t_ns.begin());
+    if (std::isnan(s.centre_error_deg[i])) continue;
+    const Eigen::Vector2d estimated(t.tracking_offset_xel_deg, t.tracking_offset_el_deg);
+    errors.push_back((estimated - offset_on_sky_deg(s.centre[i], s.beacon[i])).norm());
+  }
+  return rms(errors);
+}
+
 }  // namespace
 
-void beacon_metrics(const Collected& d, const TrackingFacts& f, std::int64_t from,
-                    std::int64_t to, std::map<std::string, double>& m) {
+void beacon_metrics(const Collected& d, const TrackingFacts& f, std::int64_t from, std::int64_t to,
+                    std::map<std::string, double>& m) {
   const BeaconSeries s = beacon_series(d, f.centre_period_ns);
   if (s.t_ns.empty()) return;
   std::vector<double> errors, losses;
@@ -91,6 +130,7 @@ void beacon_metrics(const Collected& d, const TrackingFacts& f, std::int64_t fro
   m["beacon_loss_p99_db"] = quantile(losses, 0.99);
   if (f.acquire_from_ns >= 0) m["acquisition_s"] = time_to_acquire_s(s, f.acquire_from_ns, to);
   if (f.signal_back_ns >= 0) m["recovery_s"] = time_to_acquire_s(s, f.signal_back_ns, to);
+  m["offset_estimate_error_rms_deg"] = offset_estimate_error_rms_deg(d, s, from, to);
 }
 
 }  // namespace zenith::bench

@@ -68,5 +68,28 @@ TEST(CaseCommands, ARestartResendsTheCommandInEffectThenTheRest) {
   EXPECT_EQ(commands_after_restart(cmds, 0, 1 * kS).size(), 3u);  // none in effect yet
 }
 
+// The tracking mode goes out among the pointing commands in time order, and a restart sends the
+// pointing and the tracking mode in effect again, both: the restarted controller has neither.
+TEST(CaseCommands, TheTrackingModeGoesOutInOrderAndAgainAfterARestart) {
+  TestCase c;
+  c.start_s = 1.0;
+  c.duration_s = 10.0;
+  c.trajectory = StepTrajectory{{10, 60}, {20, 50}, 6.0};
+  c.tracking = CaseTracking{"step", 3.0, 0.0, 1};
+  const auto cmds = commands_for(c);
+  ASSERT_EQ(cmds.size(), 3u);
+  EXPECT_EQ(cmds[1].kind, zenith_acu_kCommandTrackingMode);
+  EXPECT_EQ(cmds[1].mode, zenith_acu_kTrackingStep);
+  EXPECT_EQ(cmds[1].at_ns, 3 * kS);
+  EXPECT_EQ(cmds[2].at_ns, 7 * kS);
+  const auto after = commands_after_restart(cmds, 5 * kS, 6 * kS);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_EQ(after[0].kind, zenith_acu_kCommandPointTo);
+  EXPECT_EQ(after[0].at_ns, 6 * kS);
+  EXPECT_EQ(after[1].kind, zenith_acu_kCommandTrackingMode);
+  EXPECT_EQ(after[1].at_ns, 6 * kS);
+  EXPECT_EQ(after[2].at_ns, 7 * kS);
+}
+
 }  // namespace
 }  // namespace zenith::bench
