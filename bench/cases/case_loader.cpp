@@ -537,8 +537,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
     }
   }
   read_criteria(r, f, tc);
-  read_tracking(r, f, tc);
-  check_tracking_needs(r, tc);
+  read_tracking(r, f, tc);  // after the criteria: it checks theirs too
   return tc;
 }
 

@@ -33,7 +33,7 @@ bool plant_has_receiver(const TestCase& tc) {
 
 void read_tracking(const YamlReader& r, const Fields& f, TestCase& tc) {
   const Entry* e = f.find("tracking");
-  if (e == nullptr) return;
+  if (e == nullptr) return check_tracking_needs(r, tc);
   const Fields tf(r, e->value, e->loc, {"mode", "at_s", "centre_period_s"});
   CaseTracking t;
   t.line = e->loc.line;
@@ -51,6 +51,7 @@ void read_tracking(const YamlReader& r, const Fields& f, TestCase& tc) {
     t.centre_period_s = r.number_in(c->value, c->loc, 0.0, kMaxCentrePeriodS);
   }
   tc.tracking = t;
+  check_tracking_needs(r, tc);
 }
 
 void check_tracking_needs(const YamlReader& r, const TestCase& tc) {

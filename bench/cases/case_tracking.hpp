@@ -9,7 +9,8 @@
 
 namespace zenith::bench {
 
-/// Reads `tracking:` into tc.tracking when given; errors name file, line and field.
+/// Reads `tracking:` into tc.tracking when given, then check_tracking_needs (call it after the
+/// plant and the criteria are read); errors name file, line and field.
 void read_tracking(const config::YamlReader& reader, const case_yaml::Fields& case_fields,
                    TestCase& tc);
 
