@@ -13,6 +13,12 @@ namespace {
 
 constexpr double kMaxCentrePeriodS = 600.0;
 
+// Whether the case's plant runs the tracking receiver (any of its RF sections).
+bool plant_has_receiver(const TestCase& tc) {
+  const YAML::Node& p = tc.plant.node;
+  return p.IsMap() && (p["antenna"] || p["beacon"] || p["receiver"]);
+}
+
 }  // namespace
 
 double default_centre_period_s(std::string_view mode) noexcept {
@@ -24,11 +30,6 @@ double default_centre_period_s(std::string_view mode) noexcept {
 bool is_beacon_metric(std::string_view metric) noexcept {
   return metric.starts_with("beacon_") || metric == "acquisition_s" || metric == "recovery_s" ||
          metric == "offset_estimate_error_rms_deg";
-}
-
-bool plant_has_receiver(const TestCase& tc) {
-  const YAML::Node& p = tc.plant.node;
-  return p.IsMap() && (p["antenna"] || p["beacon"] || p["receiver"]);
 }
 
 void read_tracking(const YamlReader& r, const Fields& f, TestCase& tc) {

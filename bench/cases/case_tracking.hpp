@@ -18,7 +18,9 @@ void read_tracking(const config::YamlReader& reader, const case_yaml::Fields& ca
 /// tracking receiver: one of the plant's `antenna:`, `beacon:`, `receiver:` sections.
 void check_tracking_needs(const config::YamlReader& reader, const TestCase& tc);
 
-/// Whether the case's plant runs the tracking receiver (any of its RF sections).
-bool plant_has_receiver(const TestCase& tc);
+/// The scan centre's period for a mode, when the case gives none: the controller's default scan
+/// (docs/acu-config.md, `tracking:`): conical one circle (2 s), cross two axes out and back
+/// (2 × 4 s); step and program track do not scan.
+double default_centre_period_s(std::string_view mode) noexcept;
 
 }  // namespace zenith::bench

@@ -271,11 +271,6 @@ struct CaseTracking {
   int line = 0;
 };
 
-/// The scan centre's period for a mode, when the case gives none: the controller's default scan
-/// (docs/acu-config.md, `tracking:`): conical one circle (2 s), cross two axes out and back
-/// (2 × 4 s); step and program track do not scan.
-double default_centre_period_s(std::string_view mode) noexcept;
-
 struct TestCase {
   std::filesystem::path source;  ///< the case file
   std::string name;

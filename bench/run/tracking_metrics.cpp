@@ -80,11 +80,11 @@ double time_to_acquire_s(const BeaconSeries& s, std::int64_t from_ns, std::int64
 // The beacon less the scan centre on the site's local axes at the centre: cross-elevation (along
 // increasing azimuth) and elevation, degrees (the telemetry's tracking_offset_*_deg).
 Eigen::Vector2d offset_on_sky_deg(const Eigen::Vector3d& centre, const Eigen::Vector3d& beacon) {
-  const double az = std::atan2(centre.x(), centre.y());
-  const double el = std::asin(std::clamp(centre.z(), -1.0, 1.0));
-  const Eigen::Vector3d xel(std::cos(az), -std::sin(az), 0.0);
-  const Eigen::Vector3d up(-std::sin(az) * std::sin(el), -std::cos(az) * std::sin(el),
-                           std::cos(el));
+  // ENU: along increasing azimuth (cos az, −sin az, 0), and up the elevation circle: xel × centre.
+  // At the zenith itself, azimuth 0's.
+  const Eigen::Vector3d h(centre.y(), -centre.x(), 0.0);
+  const Eigen::Vector3d xel = h.norm() > 0.0 ? h.normalized() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d up = xel.cross(centre);
   const Eigen::Vector3d d = beacon - centre;
   return Eigen::Vector2d(d.dot(xel), d.dot(up)) * 180.0 / M_PI;
 }
