@@ -4,6 +4,8 @@ zenith_controller_library(zenith_controller_kinematics MUTATION_POINTS
     boresight.cpp
     estimator.cpp
     forward_conditioning.cpp
+    full_geometry.cpp
+    full_pose_solver.cpp
     inverse_kinematics.cpp
     mount_geometry.cpp
   PUBLIC Eigen3::Eigen
@@ -14,6 +16,7 @@ zenith_add_test(zenith_controller_kinematics_test
     test/boresight_test.cpp
     test/estimator_test.cpp
     test/forward_conditioning_test.cpp
+    test/full_pose_solver_test.cpp
     test/inverse_kinematics_test.cpp
     test/no_allocation_test.cpp
   LIBS zenith_controller_kinematics zenith_allocation_counter

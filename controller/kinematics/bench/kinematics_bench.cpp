@@ -6,6 +6,7 @@
 
 #include "controller/kinematics/estimator.hpp"
 #include "controller/kinematics/forward_conditioning.hpp"
+#include "controller/kinematics/full_pose_solver.hpp"
 #include "controller/kinematics/inverse_kinematics.hpp"
 
 namespace zenith::ctl {
@@ -102,6 +103,77 @@ void BM_PointingError(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PointingError);
+
+// The full-geometry pose on a mount as built (hinges 1 mm, axes 0.3°, links 0.5 mm off), from
+// its true β: once from the patent's closed form, once from the last cycle's pose (the loop's
+// case: a pose 10 ms away on a 1°/s pass).
+FullGeometryParams built_mount() {
+  FullGeometryParams p = nominal_full_geometry(kDefaultMountGeometry);
+  for (int i = 0; i < 3; ++i) {
+    const double s = i == 0 ? 1.0 : (i == 1 ? -0.6 : 0.3);
+    p.legs[i].lower_hinge_m += Vec3(1e-3, -0.5e-3, 0.3e-3) * s;
+    p.legs[i].upper_axis += Vec3(0.0, 0.0, deg_to_rad(0.3)) * s;
+    p.legs[i].upper_link_m += 0.5e-3 * s;
+  }
+  return p;
+}
+
+struct BuiltMountPoses {
+  FullGeometry geometry{built_mount()};
+  std::vector<JointAngles> betas;
+  std::vector<PlatformPose> poses;
+};
+
+const BuiltMountPoses& built_mount_poses() {
+  static const BuiltMountPoses out = [] {
+    BuiltMountPoses m;
+    for (int i = 0; i < 256; ++i) {
+      JointAngles alpha{};
+      solve_ik(kDefaultMountGeometry, {}, {deg_to_rad(0.01 * i), deg_to_rad(45.0 + 0.01 * i)},
+               alpha);
+      PlatformPose warm;
+      patent_pose(kDefaultMountGeometry, m.geometry, alpha, warm);
+      PoseSolution truth;
+      pose_from_alpha(m.geometry, alpha, warm, {}, truth);
+      JointAngles beta{};
+      for (int leg = 0; leg < 3; ++leg) {
+        const Vec3 g = truth.pose.rotation.transpose() *
+                       (m.geometry.lower_middle_joint_m(leg, alpha[leg]) - truth.pose.position_m);
+        beta[leg] = m.geometry.measured_beta_rad(leg, g);
+      }
+      m.betas.push_back(beta);
+      m.poses.push_back(truth.pose);
+    }
+    return m;
+  }();
+  return out;
+}
+
+void BM_FullPoseFromPatentStart(benchmark::State& state) {
+  const BuiltMountPoses& m = built_mount_poses();
+  size_t i = 0;
+  PoseSolution s;
+  for (auto _ : state) {
+    const JointAngles& beta = m.betas[i++ & 255];
+    PlatformPose warm;
+    benchmark::DoNotOptimize(patent_pose(kDefaultMountGeometry, m.geometry, beta, warm));
+    benchmark::DoNotOptimize(pose_from_beta(m.geometry, beta, warm, {}, s));
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_FullPoseFromPatentStart);
+
+void BM_FullPoseFromLastCycle(benchmark::State& state) {
+  const BuiltMountPoses& m = built_mount_poses();
+  size_t i = 1;
+  PoseSolution s;
+  for (auto _ : state) {
+    const size_t k = 1 + (i++ % 255);
+    benchmark::DoNotOptimize(pose_from_beta(m.geometry, m.betas[k], m.poses[k - 1], {}, s));
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_FullPoseFromLastCycle);
 
 }  // namespace
 }  // namespace zenith::ctl
