@@ -165,18 +165,23 @@ TEST(CalibrationFit, RefusesARequestItCannotFit) {
   }
 }
 
+// The default set, and the whole catalogue's identified part, from the nominal model.
+std::pair<FitResult, FitResult> fit_both_ways(std::span<const Sighting> sightings) {
+  FitSettings settings;
+  settings.fitted = default_fitted_set();
+  FitResult small = fit(nominal_model(kNominal), kNominal, sightings, settings);
+  settings.fitted = all_parameters();
+  settings.identified_part_only = true;
+  return {std::move(small), fit(nominal_model(kNominal), kNominal, sightings, settings)};
+}
+
 // What fitting leaves of typical mounts off in every parameter: the default set leaves the
 // geometry's share; the catalogue's identified part, almost nothing (docs/calibration.md).
 TEST(CalibrationFit, OnTypicalMountsTheIdentifiedCatalogueLeavesWhatTheDefaultSetCannot) {
   for (unsigned seed : {11u, 12u, 13u, 14u, 15u}) {
     const PointingModel truth = typical_mount(seed);
     const auto sightings = testing::workspace_sightings(truth, kNominal, 4, 8);
-    FitSettings settings;
-    settings.fitted = default_fitted_set();
-    const FitResult small = fit(nominal_model(kNominal), kNominal, sightings, settings);
-    settings.fitted = all_parameters();
-    settings.identified_part_only = true;
-    const FitResult whole = fit(nominal_model(kNominal), kNominal, sightings, settings);
+    const auto [small, whole] = fit_both_ways(sightings);
     std::printf(
         "mount %u: rms %.4f° before, %.4f° after the default set, %.6f° after the "
         "catalogue's %zu identified combinations\n",
@@ -207,12 +212,7 @@ TEST(CalibrationFit, FromNoisySightingsTheFittedModelPointsWellElsewhere) {
   for (unsigned seed : {21u, 22u, 23u}) {
     const PointingModel truth = typical_mount(seed);
     const auto sightings = testing::workspace_sightings(truth, kNominal, 6, 12, noise_rad, seed);
-    FitSettings settings;
-    settings.fitted = default_fitted_set();
-    const FitResult small = fit(nominal_model(kNominal), kNominal, sightings, settings);
-    settings.fitted = all_parameters();
-    settings.identified_part_only = true;
-    const FitResult whole = fit(nominal_model(kNominal), kNominal, sightings, settings);
+    const auto [small, whole] = fit_both_ways(sightings);
     const double before = validation_rms_rad(nominal_model(kNominal), truth);
     const double after_small = validation_rms_rad(small.model, truth);
     const double after_whole = validation_rms_rad(whole.model, truth);
