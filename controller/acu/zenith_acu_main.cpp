@@ -88,6 +88,12 @@ void print_setup(const ctl::AcuConfig& c, const std::string& uri, std::optional<
                n.drive_nodes[0], n.drive_nodes[1], n.drive_nodes[2], n.encoder_nodes[0],
                n.encoder_nodes[1], n.encoder_nodes[2], static_cast<double>(c.loop.cycle_ns) * 1e-6,
                domain ? fmt::format("domain {}", *domain).c_str() : "off");
+  if (c.calibration_path.empty()) {
+    std::fprintf(stderr, "zenith-acu: estimator: the patent's closed form (no calibration)\n");
+  } else {
+    std::fprintf(stderr, "zenith-acu: estimator: calibrated pose, %s: %s\n",
+                 c.calibration_path.c_str(), c.calibration_summary.c_str());
+  }
 }
 
 double us(std::int64_t ns) { return static_cast<double>(ns) * 1e-3; }
@@ -139,7 +145,7 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
 }
 
 struct AcuOptions {
-  std::string uri, config_path, mode;
+  std::string uri, config_path, calibration_path, mode;
   int dds_domain = 0, wait_readers = 0;
   bool no_dds = false, check_only = false, quiet = false, no_lock = false, no_tx_abort = false;
   std::optional<int> rt_priority;
@@ -155,6 +161,8 @@ struct AcuOptions {
 void add_options(CLI::App& app, AcuOptions& o) {
   app.add_option("--bus", o.uri, "socketcan:IFACE or sim:PATH (the built-in bus)")->required();
   app.add_option("--config", o.config_path, "ACU configuration (YAML, docs/acu-config.md)");
+  app.add_option("--calibration", o.calibration_path,
+                 "calibration.yaml (docs/calibration.md); overrides the configuration's");
   app.add_option("--dds-domain", o.dds_domain, "DDS domain of commands and telemetry (0..232)")
       ->check(CLI::Range(0, 232));
   app.add_flag("--no-dds", o.no_dds, "no commands, no telemetry (holds where it starts)");
@@ -200,6 +208,7 @@ void add_options(CLI::App& app, AcuOptions& o) {
 ctl::AcuConfig load_config(const AcuOptions& o) {
   ctl::AcuConfig config =
       o.config_path.empty() ? ctl::default_acu_config() : ctl::load_acu_config(o.config_path);
+  if (!o.calibration_path.empty()) ctl::apply_calibration(config, o.calibration_path);
   if (o.rt_priority) config.loop.rt_priority = *o.rt_priority;
   if (o.cpus) config.loop.cpus = *o.cpus;
   if (o.no_lock) config.loop.lock_memory = false;

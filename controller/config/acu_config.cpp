@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "controller/calibration/calibration_file.hpp"
 #include "controller/config/acu_params.hpp"
 #include "controller/config/acu_sections.hpp"
 #include "controller/config/canopen_params.hpp"
@@ -94,17 +95,24 @@ AcuConfig from_yaml(const YAML::Node& root, const std::string& source) {
   AcuConfig c = default_acu_config();
   c.source = source;
   const Fields f(r);
-  f.read(Entry{"", root, {1, ""}, 1},
-         {f.section("canopen", acu_yaml::read_canopen, c.canopen),
-          Fields::custom("control",
-                         [&](const Entry& e) {
-                           acu_yaml::read_control(f, e, c.control, c.loop.initial_mode);
-                         }),
-          f.section("tracking", acu_yaml::read_tracking, c.tracking),
-          f.section("supervision", acu_yaml::read_supervision, c.supervision),
-          Fields::custom("loop", [&](const Entry& e) {
-            acu_yaml::read_loop(f, e, c.loop, c.control.cycle_ns);
-          })});
+  f.read(
+      Entry{"", root, {1, ""}, 1},
+      {f.section("canopen", acu_yaml::read_canopen, c.canopen),
+       Fields::custom(
+           "control",
+           [&](const Entry& e) { acu_yaml::read_control(f, e, c.control, c.loop.initial_mode); }),
+       f.section("tracking", acu_yaml::read_tracking, c.tracking),
+       f.section("supervision", acu_yaml::read_supervision, c.supervision),
+       Fields::custom(
+           "loop", [&](const Entry& e) { acu_yaml::read_loop(f, e, c.loop, c.control.cycle_ns); }),
+       Fields::custom("calibration", [&](const Entry& e) {
+         const std::filesystem::path file = r.string(e.value, e.loc);
+         // Relative to the configuration's own folder, as a user writes it beside it.
+         const std::filesystem::path folder = std::filesystem::path(source).parent_path();
+         c.calibration_path = file.is_relative() && !folder.empty() ? folder / file : file;
+       })});
+  // After the control section: the calibration is checked against its geometry.
+  if (!c.calibration_path.empty()) apply_calibration(c, c.calibration_path);
   // What the sections cannot check alone (e.g. the integral gain against the cycle).
   if (const std::string problem = validate(c); !problem.empty()) {
     throw config::ConfigError(fmt::format("{}: {}", source, problem));
@@ -115,6 +123,14 @@ AcuConfig from_yaml(const YAML::Node& root, const std::string& source) {
 }  // namespace
 
 AcuConfig default_acu_config() { return AcuConfig{}; }
+
+void apply_calibration(AcuConfig& config, const std::filesystem::path& path) {
+  const calibration::Calibration cal = calibration::read_calibration(path, config.control.geometry);
+  config.calibration_path = path;
+  config.control.calibrated_geometry = cal.model.geometry;
+  config.control.alignment = cal.model.alignment;
+  config.calibration_summary = calibration::describe(cal);
+}
 
 std::string validate(const AcuConfig& c) {
   if (const std::string e = canopen::validate(c.canopen); !e.empty()) return "canopen: " + e;

@@ -9,6 +9,9 @@
 //                 track alone
 //   supervision:  the safety rules (controller/supervision/supervisor.hpp)
 //   loop:         the 10 ms loop: real-time scheduling, input window, start-up behaviour
+//   calibration:  a calibration.yaml (docs/calibration.md), relative to this file's folder:
+//                 the mount as built for the β estimate, and its site alignment, which
+//                 replaces control.alignment
 //
 // The schema, with every key, unit and default: docs/acu-config.md. Errors name file, line and
 // field (config::ConfigError).
@@ -53,7 +56,14 @@ struct AcuConfig {
   tracking::TrackingConfig tracking;
   SupervisionConfig supervision;
   LoopConfig loop;
+  std::filesystem::path calibration_path;  ///< empty: the patent's estimator, nominal mount
+  std::string calibration_summary;         ///< what the calibration gave, for the log
 };
+
+/// Reads the calibration at `path` into `config` (control.calibrated_geometry and
+/// control.alignment), checked against control.geometry. Throws config::ConfigError naming
+/// the calibration file, line and field.
+void apply_calibration(AcuConfig& config, const std::filesystem::path& path);
 
 /// The defaults (match zenith-plant's defaults).
 AcuConfig default_acu_config();

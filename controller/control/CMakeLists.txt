@@ -34,6 +34,7 @@ target_link_libraries(zenith-control-tuning PRIVATE zenith_controller_control_si
 
 zenith_add_test(zenith_controller_control_test
   SOURCES
+    test/calibrated_estimate_test.cpp
     test/closed_loop_test.cpp
     test/command_validation_test.cpp
     test/control_law_test.cpp

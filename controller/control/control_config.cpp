@@ -7,6 +7,10 @@
 namespace zenith::ctl {
 std::string validate(const ControlConfig& c) {
   if (auto error = validate(c.geometry); !error.empty()) return "geometry." + error;
+  if (c.calibrated_geometry) {
+    if (auto error = validate(*c.calibrated_geometry); !error.empty())
+      return "calibration." + error;
+  }
   // Each field's range is declared once, in its table (control_params.cpp).
   if (auto error = params::check_control_ranges(c); !error.empty()) return error;
   if (!(c.joints.min_rad < c.joints.max_rad)) {

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "controller/control/site_frame.hpp"
 #include "controller/control/slew_profile.hpp"
+#include "controller/kinematics/full_geometry.hpp"
 #include "controller/kinematics/mount_geometry.hpp"
 #include "controller/kinematics/workspace_limits.hpp"
 
@@ -58,6 +60,10 @@ struct LoopGains {
 
 struct ControlConfig {
   MountGeometry geometry = kDefaultMountGeometry;
+  /// The mount as built, from a calibration (controller/calibration/calibration_file.hpp): when
+  /// set, the β estimate is its pose solved by Newton (full_pose_solver.hpp) instead of the
+  /// patent's closed form, which stays the fallback for a cycle where Newton does not close.
+  std::optional<FullGeometryParams> calibrated_geometry;
   WorkspaceLimits workspace{};
   MountAlignment alignment{};
   JointLimits joints{};

@@ -33,6 +33,9 @@ const ControlConfig& checked(const ControlConfig& config) {
 
 ControlLaw::ControlLaw(const ControlConfig& config)
     : config_(checked(config)),
+      calibrated_(config_.calibrated_geometry
+                      ? std::optional<FullGeometry>(std::in_place, *config_.calibrated_geometry)
+                      : std::nullopt),
       cycle_s_(seconds(config.cycle_ns)),
       pi_(config.gains),
       limiter_(config.joints, seconds(config.cycle_ns)) {}
@@ -46,21 +49,23 @@ double ControlLaw::transfer_weight(std::int64_t sync_ns) const noexcept {
 void ControlLaw::reset(const ControlInputs& in) {
   mode_ = requested_mode_;
   const MountGeometry& g = config_.geometry;
-  PointingEstimate alpha_estimate, beta_estimate;
+  PointingEstimate alpha_estimate;
   const bool alpha_ok = in.alpha_actual_valid &&
                         estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
   const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
                                                    config_.max_beta_age_ns);
-  const bool beta_ok =
-      beta.valid && estimate_pointing(g, beta.beta_rad, beta_estimate) == KinStatus::kOk;
+  last_pose_valid_ = false;  // a restart: the pose is solved afresh from the closed form
+  Vec3 beta_boresight = Vec3::UnitZ();
+  bool fallback = false;
+  const bool beta_ok = beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, fallback);
 
   Vec3 hold = Vec3::UnitZ();
   if (mode_ == ControlMode::kWorkspace && beta_ok) {
-    hold = beta_estimate.boresight;
+    hold = beta_boresight;
   } else if (alpha_ok) {
     hold = alpha_estimate.boresight;
   } else if (beta_ok) {
-    hold = beta_estimate.boresight;
+    hold = beta_boresight;
   }
   trajectory_ = Trajectory::hold(hold);
 
@@ -189,9 +194,32 @@ JointAngles ControlLaw::joint_rates_rad_s(const ControlInputs& in, double dt_s) 
   return rate_rad_s;
 }
 
+bool ControlLaw::estimate_from_beta(const JointAngles& beta_rad, Vec3& boresight,
+                                    bool& fallback) noexcept {
+  fallback = false;
+  if (calibrated_) {
+    PoseSolution s;
+    PlatformPose warm = last_pose_;
+    if ((last_pose_valid_ ||
+         patent_pose(config_.geometry, *calibrated_, beta_rad, warm) == KinStatus::kOk) &&
+        pose_from_beta(*calibrated_, beta_rad, warm, {}, s) == KinStatus::kOk) {
+      last_pose_ = s.pose;
+      last_pose_valid_ = true;
+      boresight = rf_boresight(*calibrated_, s.pose);
+      return true;
+    }
+    last_pose_valid_ = false;
+    fallback = true;
+  }
+  PointingEstimate estimate;
+  if (estimate_pointing(config_.geometry, beta_rad, estimate) != KinStatus::kOk) return false;
+  boresight = estimate.boresight;
+  return true;
+}
+
 ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const ReferenceSample& now,
                                               const JointAngles& rate_rad_s,
-                                              ControlOutputs& out) const noexcept {
+                                              ControlOutputs& out) noexcept {
   const MountGeometry& g = config_.geometry;
   PointingEstimate alpha_estimate;
   out.alpha_estimate_valid =
@@ -202,13 +230,13 @@ ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const Ref
   const CompensatedBeta beta = compensate_beta_age(
       in.beta, rate_rad_s, in.sync_ns, config_.beta_latency_ns, config_.max_beta_age_ns);
   out.beta_age_ns = beta.oldest_age_ns;
-  PointingEstimate beta_estimate;
+  Vec3 beta_boresight = Vec3::UnitZ();
   MeasuredError measured;
   measured.valid =
-      beta.valid && estimate_pointing(g, beta.beta_rad, beta_estimate) == KinStatus::kOk;
+      beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, out.flags.estimate_fallback);
   if (measured.valid) {
-    measured.error_rad = pointing_error_rad(now.boresight, beta_estimate.boresight);
-    out.beta_estimate = beta_estimate.boresight;
+    measured.error_rad = pointing_error_rad(now.boresight, beta_boresight);
+    out.beta_estimate = beta_boresight;
     if (!(measured.error_rad.norm() <= config_.max_plausible_error_rad)) measured.valid = false;
   }
   out.flags.estimate_invalid = !measured.valid;

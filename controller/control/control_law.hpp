@@ -26,6 +26,7 @@
 #include "controller/control/joint_target_limiter.hpp"
 #include "controller/control/tangent_pi.hpp"
 #include "controller/control/trajectory.hpp"
+#include "controller/kinematics/full_pose_solver.hpp"
 #include "controller/kinematics/status.hpp"
 
 namespace zenith::ctl {
@@ -47,6 +48,8 @@ struct ControlFlags {
   bool joint_limited = false;       ///< a target was clamped to the joint position limits
   bool integrator_clamped = false;  ///< the integrator sits on its limit
   bool estimate_invalid = false;  ///< no usable β estimate this cycle (missing, stale, implausible)
+  /// The calibrated pose did not close this cycle: the estimate is the patent's closed form.
+  bool estimate_fallback = false;
 
   bool target_limited() const noexcept {
     return rate_limited || accel_limited || workspace_limited || joint_limited;
@@ -61,8 +64,9 @@ struct ControlOutputs {
   ReferenceSample commanded;              ///< r(t_sync), mount frame, before the tracking offset
   Pointing commanded_mount;               ///< the same in mount az/el (telemetry)
   Vec3 target_boresight = Vec3::UnitZ();  ///< corrected pointing the targets stand for (t + lead)
-  Vec3 beta_estimate = Vec3::UnitZ();     ///< patent estimate at the SYNC (when valid)
-  Vec3 alpha_estimate = Vec3::UnitZ();    ///< prior-art estimate, β = α
+  /// RF boresight from β at the SYNC (when valid): the calibrated pose's, else the patent's.
+  Vec3 beta_estimate = Vec3::UnitZ();
+  Vec3 alpha_estimate = Vec3::UnitZ();  ///< prior-art estimate, β = α
   bool alpha_estimate_valid = false;
   Vec2 pointing_error_rad = Vec2::Zero();  ///< Log_r(b̂_β): β estimate − command (when valid)
   Vec2 correction_rad = Vec2::Zero();      ///< u, tangent plane
@@ -127,7 +131,10 @@ class ControlLaw {
   JointAngles joint_rates_rad_s(const ControlInputs& in, double dt_s) const noexcept;
   /// The α and β estimates and the error (steps 2 and 3), into out.
   MeasuredError measure(const ControlInputs& in, const ReferenceSample& now,
-                        const JointAngles& rate_rad_s, ControlOutputs& out) const noexcept;
+                        const JointAngles& rate_rad_s, ControlOutputs& out) noexcept;
+  /// The boresight from β: the calibrated mount's pose, warm-started by the last cycle's (or the
+  /// closed form), else the patent's estimate with `fallback` set; false when neither is valid.
+  bool estimate_from_beta(const JointAngles& beta_rad, Vec3& boresight, bool& fallback) noexcept;
   /// Takes a requested mode change, bumplessly.
   void switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept;
   /// Step 4; the integrator update is committed by step() once the limiter has run.
@@ -139,6 +146,9 @@ class ControlLaw {
                       ControlOutputs& out) noexcept;
 
   ControlConfig config_;
+  std::optional<FullGeometry> calibrated_;  ///< config_.calibrated_geometry, ready to solve
+  PlatformPose last_pose_;                  ///< the calibrated pose of the last estimate
+  bool last_pose_valid_ = false;
   double cycle_s_;
   Trajectory trajectory_;
   TangentPi pi_;

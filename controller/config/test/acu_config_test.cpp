@@ -415,7 +415,7 @@ TEST(AcuConfig, LoopSectionSetsTheControlCycleToo) {
 TEST(AcuConfigErrors, UnknownKeys) {
   EXPECT_THAT(error_of("canopen: {}\nplant: {}\n"),
               StartsWith("acu.yaml:2: plant: unknown key (expected one of: canopen, control, "
-                         "tracking, supervision, loop)"));
+                         "tracking, supervision, loop, calibration)"));
   EXPECT_THAT(error_of("tracking: {mode: monopulse}\n"),
               StartsWith("acu.yaml:1: tracking.mode: expected one of"));
   EXPECT_THAT(error_of("tracking: {mode: conical}\n"),
