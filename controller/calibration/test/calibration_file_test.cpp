@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -89,6 +90,7 @@ TEST(CalibrationFile, AnotherMountsFileIsRefused) {
   Calibration far = c;
   far.model.geometry.legs[1].upper_hinge_m.x() += 8e-3;
   const std::string message = error_of(format_calibration(far));
+  std::printf("%s\n", message.c_str());  // the example of docs/calibration.md
   EXPECT_NE(message.find("legs[1].upper_hinge_m: its distance (m) from the nominal mount is"),
             std::string::npos)
       << message;
