@@ -7,6 +7,7 @@ target_link_libraries(zenith_allocation_counter PRIVATE zenith_warnings)
 add_library(zenith_workspace_analysis zenith_kin/workspace_analysis.cpp)
 target_link_libraries(zenith_workspace_analysis PUBLIC zenith_controller_kinematics PRIVATE zenith_warnings)
 
+add_subdirectory(calibrate)
 add_subdirectory(config)
 add_subdirectory(crosscheck)
 add_subdirectory(dds)

@@ -90,6 +90,75 @@ double rms(const VectorXd& r) {
   return r.size() == 0 ? 0.0 : std::sqrt(r.squaredNorm() / (static_cast<double>(r.size()) / 2.0));
 }
 
+// The problem as the minimiser sees it: the sightings' residuals, then, with a prior, one row per
+// fitted parameter w·x (w = the sightings' σ over the prior's σ, x in typical sizes): a ridge
+// that keeps what the sightings barely see near the nominal.
+struct Problem {
+  const PointingModel& start;
+  const MountGeometry& nominal;
+  std::span<const Sighting> sightings;
+  std::span<const int> fitted;
+  double prior_weight;
+};
+
+VectorXd stacked_residuals(const Problem& p, const VectorXd& x) {
+  const VectorXd r = residuals(moved(p.start, delta_of(p.fitted, x)), p.nominal, p.sightings);
+  if (p.prior_weight == 0.0) return r;
+  VectorXd out(r.size() + x.size());
+  out << r, p.prior_weight * x;
+  return out;
+}
+
+MatrixXd stacked_jacobian(const Problem& p, const VectorXd& x) {
+  const MatrixXd j =
+      jacobian(moved(p.start, delta_of(p.fitted, x)), p.nominal, p.sightings, p.fitted);
+  if (p.prior_weight == 0.0) return j;
+  MatrixXd out(j.rows() + j.cols(), j.cols());
+  out << j, p.prior_weight * MatrixXd::Identity(j.cols(), j.cols());
+  return out;
+}
+
+// Levenberg–Marquardt in the SVD's basis: each combination's Gauss–Newton step damped by
+// σ²/(σ² + λσ₀²), and combinations below the rank threshold left out. Returns the iterations.
+int minimise(const Problem& p, const FitSettings& settings, VectorXd& x) {
+  VectorXd r = stacked_residuals(p, x);
+  double cost = r.squaredNorm();
+  double lambda = 1e-3;
+  MatrixXd j = stacked_jacobian(p, x);
+  int iterations = 0;
+  for (; iterations < settings.max_iterations; ++iterations) {
+    const Eigen::JacobiSVD<MatrixXd> svd(j, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const VectorXd& sv = svd.singularValues();
+    const VectorXd projected = svd.matrixU().transpose() * r;
+    bool improved = false;
+    while (lambda < 1e12) {
+      VectorXd coefficients = VectorXd::Zero(sv.size());
+      for (Eigen::Index k = 0; k < sv.size(); ++k) {
+        if (sv(k) < settings.rank_threshold * sv(0)) continue;
+        coefficients(k) = -sv(k) / (sv(k) * sv(k) + lambda * sv(0) * sv(0)) * projected(k);
+      }
+      const VectorXd step = svd.matrixV() * coefficients;
+      const VectorXd trial_x = x + step;
+      const VectorXd trial_r = stacked_residuals(p, trial_x);
+      if (trial_r.squaredNorm() < cost) {
+        const double gain = (cost - trial_r.squaredNorm()) / std::max(cost, 1e-300);
+        x = trial_x;
+        r = trial_r;
+        cost = r.squaredNorm();
+        lambda = std::max(lambda / 10.0, 1e-12);
+        // Done when the sum of squares stops falling, or the step is below a millionth of a
+        // typical size (exact sightings take the sum towards zero by ever smaller shares).
+        improved = gain > settings.relative_tolerance && step.lpNorm<Eigen::Infinity>() > 1e-6;
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!improved) break;
+    j = stacked_jacobian(p, x);
+  }
+  return iterations;
+}
+
 void check_request(std::span<const Sighting> sightings, const FitSettings& settings) {
   if (settings.fitted.empty()) throw std::invalid_argument("no parameter to fit");
   for (int index : settings.fitted) {
@@ -159,51 +228,23 @@ FitResult fit(const PointingModel& start, const MountGeometry& nominal,
     throw std::invalid_argument("the sightings leave unidentified: " + names);
   }
   const Eigen::Index n = static_cast<Eigen::Index>(fitted.size());
+  const Problem problem{start, nominal, sightings, fitted,
+                        settings.prior_sigma_scales > 0.0
+                            ? settings.sighting_sigma_rad / settings.prior_sigma_scales
+                            : 0.0};
   VectorXd x = VectorXd::Zero(n);
-  VectorXd r = residuals(start, nominal, sightings);
-  result.rms_before_rad = rms(r);
-  double cost = r.squaredNorm();
-  double lambda = 1e-3;
-  MatrixXd j = jacobian(start, nominal, sightings, fitted);
-  for (result.iterations = 0; result.iterations < settings.max_iterations; ++result.iterations) {
-    // Levenberg–Marquardt in the SVD's basis: each combination's Gauss–Newton step damped by
-    // σ²/(σ² + λσ₀²), and combinations below the rank threshold left out.
-    const Eigen::JacobiSVD<MatrixXd> svd(j, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const VectorXd& sv = svd.singularValues();
-    const VectorXd projected = svd.matrixU().transpose() * r;
-    bool improved = false;
-    while (lambda < 1e12) {
-      VectorXd coefficients = VectorXd::Zero(sv.size());
-      for (Eigen::Index k = 0; k < sv.size(); ++k) {
-        if (sv(k) < settings.rank_threshold * sv(0)) continue;
-        coefficients(k) = -sv(k) / (sv(k) * sv(k) + lambda * sv(0) * sv(0)) * projected(k);
-      }
-      const VectorXd step = svd.matrixV() * coefficients;
-      const VectorXd trial_x = x + step;
-      const VectorXd trial_r =
-          residuals(moved(start, delta_of(fitted, trial_x)), nominal, sightings);
-      if (trial_r.squaredNorm() < cost) {
-        const double gain = (cost - trial_r.squaredNorm()) / std::max(cost, 1e-300);
-        x = trial_x;
-        r = trial_r;
-        cost = r.squaredNorm();
-        lambda = std::max(lambda / 10.0, 1e-12);
-        // Done when the sum of squares stops falling, or the step is below a millionth of a
-        // typical size (exact sightings take the sum towards zero by ever smaller shares).
-        improved = gain > settings.relative_tolerance && step.lpNorm<Eigen::Infinity>() > 1e-6;
-        break;
-      }
-      lambda *= 10.0;
-    }
-    if (!improved) break;
-    j = jacobian(moved(start, delta_of(fitted, x)), nominal, sightings, fitted);
-  }
+  result.rms_before_rad = rms(residuals(start, nominal, sightings));
+  result.iterations = minimise(problem, settings, x);
+  const VectorXd r = residuals(moved(start, delta_of(fitted, x)), nominal, sightings);
+  const VectorXd stacked = stacked_residuals(problem, x);
+  const double cost = stacked.squaredNorm();
+  const MatrixXd j = stacked_jacobian(problem, x);
   result.model = moved(start, delta_of(fitted, x));
   result.rms_after_rad = rms(r);
   for (Eigen::Index k = 0; k < r.size() / 2; ++k)
     result.residuals_rad.push_back(r.segment<2>(2 * k).norm());
   // Standard errors: σ² (JᵀJ)⁻¹ with σ² from the residuals, back in each parameter's unit.
-  const double dof = static_cast<double>(r.size() - n);
+  const double dof = static_cast<double>(stacked.size() - n);
   const double sigma2 = dof > 0 ? cost / dof : 0.0;
   // Over the fitted combinations only: V Σ⁻² Vᵀ, the pseudo-inverse of JᵀJ.
   const Eigen::JacobiSVD<MatrixXd> svd(j, Eigen::ComputeThinV);

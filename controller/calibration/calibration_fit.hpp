@@ -49,6 +49,11 @@ struct FitSettings {
   bool identified_part_only = false;
   /// Stop when an iteration lowers the sum of squares by less than this share.
   double relative_tolerance = 1e-12;
+  /// A prior on every fitted parameter, centred on the start, of this many typical sizes (0: no
+  /// prior), weighed against sightings of `sighting_sigma_rad` each: what the sightings barely
+  /// determine then stays near the nominal instead of soaking up their noise.
+  double prior_sigma_scales = 0.0;
+  double sighting_sigma_rad = 5e-4;
 };
 
 struct FitResult {

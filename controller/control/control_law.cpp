@@ -217,15 +217,27 @@ bool ControlLaw::estimate_from_beta(const JointAngles& beta_rad, Vec3& boresight
   return true;
 }
 
+bool ControlLaw::estimate_from_alpha(const JointAngles& alpha_rad, Vec3& boresight) noexcept {
+  PointingEstimate estimate;
+  if (estimate_pointing(config_.geometry, alpha_rad, estimate) != KinStatus::kOk) return false;
+  boresight = estimate.boresight;
+  if (!calibrated_) return true;
+  // The same mount as the β estimate's, so that what the supervision compares is the drives'
+  // side against the encoders' and not two models.
+  const PlatformPose warm = last_alpha_pose_valid_ ? last_alpha_pose_ : mirror_pose(estimate);
+  PoseSolution s;
+  last_alpha_pose_valid_ = pose_from_alpha(*calibrated_, alpha_rad, warm, {}, s) == KinStatus::kOk;
+  if (!last_alpha_pose_valid_) return false;
+  last_alpha_pose_ = s.pose;
+  boresight = rf_boresight(*calibrated_, s.pose);
+  return true;
+}
+
 ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const ReferenceSample& now,
                                               const JointAngles& rate_rad_s,
                                               ControlOutputs& out) noexcept {
-  const MountGeometry& g = config_.geometry;
-  PointingEstimate alpha_estimate;
   out.alpha_estimate_valid =
-      in.alpha_actual_valid &&
-      estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
-  if (out.alpha_estimate_valid) out.alpha_estimate = alpha_estimate.boresight;
+      in.alpha_actual_valid && estimate_from_alpha(in.alpha_actual_rad, out.alpha_estimate);
 
   const CompensatedBeta beta = compensate_beta_age(
       in.beta, rate_rad_s, in.sync_ns, config_.beta_latency_ns, config_.max_beta_age_ns);

@@ -66,7 +66,8 @@ struct ControlOutputs {
   Vec3 target_boresight = Vec3::UnitZ();  ///< corrected pointing the targets stand for (t + lead)
   /// RF boresight from β at the SYNC (when valid): the calibrated pose's, else the patent's.
   Vec3 beta_estimate = Vec3::UnitZ();
-  Vec3 alpha_estimate = Vec3::UnitZ();  ///< prior-art estimate, β = α
+  /// Prior-art estimate from the drives (β = α), on the calibrated mount when there is one.
+  Vec3 alpha_estimate = Vec3::UnitZ();
   bool alpha_estimate_valid = false;
   Vec2 pointing_error_rad = Vec2::Zero();  ///< Log_r(b̂_β): β estimate − command (when valid)
   Vec2 correction_rad = Vec2::Zero();      ///< u, tangent plane
@@ -135,6 +136,9 @@ class ControlLaw {
   /// The boresight from β: the calibrated mount's pose, warm-started by the last cycle's (or the
   /// closed form), else the patent's estimate with `fallback` set; false when neither is valid.
   bool estimate_from_beta(const JointAngles& beta_rad, Vec3& boresight, bool& fallback) noexcept;
+  /// The boresight from α: the patent's closed form with β = α on the nominal mount, or on the
+  /// calibrated mount its pose from the drives' side.
+  bool estimate_from_alpha(const JointAngles& alpha_rad, Vec3& boresight) noexcept;
   /// Takes a requested mode change, bumplessly.
   void switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept;
   /// Step 4; the integrator update is committed by step() once the limiter has run.
@@ -149,6 +153,8 @@ class ControlLaw {
   std::optional<FullGeometry> calibrated_;  ///< config_.calibrated_geometry, ready to solve
   PlatformPose last_pose_;                  ///< the calibrated pose of the last estimate
   bool last_pose_valid_ = false;
+  PlatformPose last_alpha_pose_;  ///< the calibrated pose from α of the last cycle
+  bool last_alpha_pose_valid_ = false;
   double cycle_s_;
   Trajectory trajectory_;
   TangentPi pi_;

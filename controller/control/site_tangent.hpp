@@ -17,6 +17,9 @@
 
 namespace zenith::ctl {
 
+/// The site's local axes at a direction, rows xel and el (ENU unit vectors).
+Eigen::Matrix<double, 2, 3> site_local_axes(const SitePointing& direction) noexcept;
+
 /// The matrix taking a tangent offset at `mount_direction` (tangent_basis, rad) to its site
 /// (cross-elevation, elevation) components, rad. Orthogonal with determinant −1: the site's
 /// azimuth runs clockwise seen from above, so (xel, el) turns the other way about the outward

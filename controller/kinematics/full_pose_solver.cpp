@@ -108,10 +108,16 @@ KinStatus patent_pose(const MountGeometry& nominal, const FullGeometry& geometry
   }
   PointingEstimate estimate;
   if (const KinStatus s = estimate_pointing(nominal, beta, estimate); s != KinStatus::kOk) return s;
+  pose = mirror_pose(estimate);
+  return KinStatus::kOk;
+}
+
+PlatformPose mirror_pose(const PointingEstimate& estimate) noexcept {
   const Vec3& n = estimate.mid_plane_normal;
+  PlatformPose pose;
   pose.rotation = (Mat3::Identity() - 2.0 * n * n.transpose()) * Vec3(1.0, 1.0, -1.0).asDiagonal();
   pose.position_m = estimate.platform_separation_m * n;
-  return KinStatus::kOk;
+  return pose;
 }
 
 KinStatus pose_from_beta(const FullGeometry& geometry, const JointAngles& beta_measured_rad,

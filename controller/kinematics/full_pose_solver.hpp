@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "controller/kinematics/estimator.hpp"
 #include "controller/kinematics/full_geometry.hpp"
 #include "controller/kinematics/status.hpp"
 
@@ -39,6 +40,10 @@ struct PoseSolution {
   int iterations = 0;
   double residual_m = 0.0;  ///< largest closure residual at the solution
 };
+
+/// The symmetric mechanism's pose of a closed-form estimate: the base reflected through its
+/// mid-plane, R = (I − 2nnᵀ) diag(1, 1, −1), C = H n.
+PlatformPose mirror_pose(const PointingEstimate& estimate) noexcept;
 
 /// The patent's closed-form pose from β (zero offsets removed): the upper platform is the base
 /// reflected through the mid-plane, R = (I − 2nnᵀ) diag(1, 1, −1), C = H n. kOk or the

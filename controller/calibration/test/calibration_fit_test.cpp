@@ -226,5 +226,39 @@ TEST(CalibrationFit, FromNoisySightingsTheFittedModelPointsWellElsewhere) {
   }
 }
 
+// Sightings as noisy as the scan's (0.03°): without a prior the fit spends the noise on what
+// the sightings barely see, and the mount's hinges wander by millimetres; with one they stay
+// near the nominal and the model points better elsewhere.
+TEST(CalibrationFit, APriorKeepsWhatTheSightingsBarelySeeNearTheNominal) {
+  const double noise_rad = deg_to_rad(0.03);
+  const PointingModel truth = typical_mount(31);
+  const auto sightings = testing::workspace_sightings(truth, kNominal, 6, 12, noise_rad, 31);
+  FitSettings settings;
+  settings.fitted = all_parameters();
+  settings.identified_part_only = true;
+  const FitResult free_fit = fit(nominal_model(kNominal), kNominal, sightings, settings);
+  settings.prior_sigma_scales = 1.0;
+  settings.sighting_sigma_rad = noise_rad;
+  const FitResult ridge = fit(nominal_model(kNominal), kNominal, sightings, settings);
+  const auto largest_hinge_m = [](const FitResult& r) {
+    double out = 0.0;
+    for (std::size_t k = 0; k < r.fitted.size(); ++k) {
+      if (parameters()[r.fitted[k]].name.find("hinge_m") != std::string::npos) {
+        out = std::max(out, std::abs(r.values[k]));
+      }
+    }
+    return out;
+  };
+  const double free_elsewhere = validation_rms_rad(free_fit.model, truth);
+  const double ridge_elsewhere = validation_rms_rad(ridge.model, truth);
+  std::printf(
+      "0.03° sightings: hinges up to %.3f mm without a prior, %.3f mm with; elsewhere "
+      "%.4f° and %.4f°\n",
+      largest_hinge_m(free_fit) * 1e3, largest_hinge_m(ridge) * 1e3, rad_to_deg(free_elsewhere),
+      rad_to_deg(ridge_elsewhere));
+  EXPECT_LT(largest_hinge_m(ridge), largest_hinge_m(free_fit) / 3.0);
+  EXPECT_LT(ridge_elsewhere, free_elsewhere);
+}
+
 }  // namespace
 }  // namespace zenith::ctl::calibration
