@@ -8,6 +8,7 @@ namespace zenith::calibrate {
 namespace {
 
 using ctl::deg_to_rad;
+using ctl::Vec2;
 using ctl::Vec3;
 
 // The telemetry's codes (tools/dds/contract/acu.idl): AcuState tracking, kTrackingStateTracking.
@@ -15,10 +16,14 @@ constexpr double kStateTracking = 2.0;
 constexpr double kTrackingStateTracking = 2.0;
 
 struct Columns {
-  std::size_t state, est_valid, az, el, b1, b2, b3, tracking_state, xel, el_offset, estimates;
+  std::size_t state, est_valid, x, y, z, az, el, b1, b2, b3, tracking_state, xel, el_offset,
+      estimates;
   explicit Columns(const CsvTable& t)
       : state(t.column("state")),
         est_valid(t.column("est_valid")),
+        x(t.column("cmd_x")),
+        y(t.column("cmd_y")),
+        z(t.column("cmd_z")),
         az(t.column("commanded_az_deg")),
         el(t.column("commanded_el_deg")),
         b1(t.column("beta1_rad")),
@@ -30,14 +35,23 @@ struct Columns {
         estimates(t.column("tracking_estimates")) {}
 };
 
-// The beacon's direction moved by −(xel, el) on the sky's local axes there (site_tangent.hpp).
-Vec3 scan_centre(double az_deg, double el_deg, double xel_deg, double el_offset_deg) {
-  const double a = deg_to_rad(az_deg), e = deg_to_rad(el_deg);
-  const Vec3 s = ctl::site_vector_from_pointing({a, e});
-  const Vec3 t = -(ctl::site_local_axes({a, e}).transpose() *
-                   ctl::Vec2(deg_to_rad(xel_deg), deg_to_rad(el_offset_deg)));
-  const double angle = t.norm();
-  return angle < 1e-15 ? s : (std::cos(angle) * s + std::sin(angle) / angle * t).normalized();
+Vec3 command(const CsvTable& t, const Columns& c, std::size_t row) {
+  return Vec3(t.at(row, c.x), t.at(row, c.y), t.at(row, c.z)).normalized();
+}
+
+// The scan's centre on the site: the beacon at the period's middle moved back by the estimate
+// (on row `estimate`), read on the sky's axes at the period's last row and carried in the
+// tracker's basis. The estimate's own row is the next period's first: one cycle later, where the
+// sky's axes have turned by no more than the azimuth does in 10 ms.
+Vec3 scan_centre(const CsvTable& t, const Columns& c, std::size_t mid, std::size_t estimate,
+                 std::size_t last, const ctl::MountAlignment& alignment) {
+  const Vec2 estimate_site(deg_to_rad(t.at(estimate, c.xel)),
+                           deg_to_rad(t.at(estimate, c.el_offset)));
+  // site_axes_from_mount_tangent is orthogonal: its inverse is its transpose.
+  const Vec2 estimate_tangent =
+      ctl::site_axes_from_mount_tangent(alignment, command(t, c, last)).transpose() * estimate_site;
+  const Vec3 centre_mount = ctl::offset_boresight(command(t, c, mid), -estimate_tangent);
+  return ctl::site_from_mount_rotation(alignment) * centre_mount;
 }
 
 }  // namespace
@@ -58,15 +72,12 @@ std::vector<ctl::calibration::Sighting> sightings_from_telemetry(const CsvTable&
     if (period_ended) {
       ++stats.periods;
       const std::size_t n = row - start;
-      // Near the zenith the sky's local axes turn with the azimuth within a period, and the
-      // estimate, on the axes of the period's end, no longer belongs to its middle.
-      const bool below_zenith = t.at(start + n / 2, c.el) <= options.max_elevation_deg;
-      if (clean && n > 0 && below_zenith && t.at(row, c.estimates) > options.skip_estimates) {
+      const bool low_enough = t.at(start + n / 2, c.el) <= options.max_elevation_deg;
+      if (clean && n > 0 && low_enough && t.at(row, c.estimates) > options.skip_estimates) {
         ctl::calibration::Sighting s;
         for (int i = 0; i < 3; ++i) s.beta_measured_rad[i] = beta_sum[i] / static_cast<double>(n);
         const std::size_t mid = start + n / 2;
-        s.target_site =
-            scan_centre(t.at(mid, c.az), t.at(mid, c.el), t.at(row, c.xel), t.at(row, c.el_offset));
+        s.target_site = scan_centre(t, c, mid, row, row - 1, options.alignment);
         out.push_back(s);
         ++stats.accepted;
       }

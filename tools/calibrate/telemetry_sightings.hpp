@@ -4,10 +4,13 @@
 // the tracker's estimate (tracking_offset_xel_deg, _el_deg) is where the beacon is from the scan's
 // centre; so the centre, where the RF boresight truly pointed on average, is the beacon moved back
 // by that estimate. Its readings are the encoders' (beta1_rad..beta3_rad) averaged over the period.
+// The estimate is taken back from the sky's axes at the period's end to the tracker's own basis
+// (transported from the mount's zenith, smooth through it; site_tangent.hpp) with the
+// controller's alignment, and applied at the period's middle (cmd_x..cmd_z, the mount frame).
 //
 // A period counts when the controller tracked throughout (state tracking, tracking state
 // tracking, a valid estimate every cycle), after the first `skip_estimates` estimates (the
-// correction converging), and below `max_elevation_deg`.
+// correction converging), and up to `max_elevation_deg`.
 #pragma once
 
 #include <vector>
@@ -18,8 +21,10 @@
 namespace zenith::calibrate {
 
 struct SightingOptions {
-  int skip_estimates = 10;
-  double max_elevation_deg = 80.0;  ///< above, the period's sky axes turn too fast
+  int skip_estimates =
+      2;  // the first, partial period and one more; the offset is linear from the start
+  double max_elevation_deg = 90.0;  ///< periods above it are left out
+  ctl::MountAlignment alignment;    ///< the controller's, as in its acu.yaml
 };
 
 struct SightingStats {

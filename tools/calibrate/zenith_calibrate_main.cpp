@@ -95,10 +95,12 @@ int run_fit(const Options& o) {
                                          ? zenith::ctl::load_acu_config(acu_path)
                                          : zenith::ctl::default_acu_config();
   std::vector<cal::Sighting> sightings;
+  zenith::calibrate::SightingOptions sighting_options = o.sightings;
+  sighting_options.alignment = acu.control.alignment;
   for (const fs::path& f : files) {
     zenith::calibrate::SightingStats stats;
     const auto some = zenith::calibrate::sightings_from_telemetry(
-        zenith::calibrate::CsvTable::read(f), o.sightings, stats);
+        zenith::calibrate::CsvTable::read(f), sighting_options, stats);
     std::printf("%s: %d scan periods, %d sightings\n", f.c_str(), stats.periods, stats.accepted);
     sightings.insert(sightings.end(), some.begin(), some.end());
   }
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
                   "scan estimates skipped at the start of each run (acquisition)")
       ->capture_default_str();
   fit->add_option("--max-elevation-deg", o.sightings.max_elevation_deg,
-                  "periods above it are not used (the sky's axes turn too fast)")
+                  "periods above it are not used")
       ->capture_default_str();
   if (const auto exit = zenith::cli::parse_command_line(app, argc, argv, "zenith-calibrate")) {
     return *exit;

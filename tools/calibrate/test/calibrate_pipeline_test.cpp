@@ -22,8 +22,9 @@ using ctl::Vec3;
 // estimate says so on the next period's first row.
 std::string telemetry_of(const std::vector<cal::Sighting>& sightings) {
   std::string text =
-      "t_s,state,est_valid,commanded_az_deg,commanded_el_deg,beta1_rad,beta2_rad,beta3_rad,"
-      "tracking_state,tracking_offset_xel_deg,tracking_offset_el_deg,tracking_estimates\n";
+      "t_s,state,est_valid,cmd_x,cmd_y,cmd_z,commanded_az_deg,commanded_el_deg,beta1_rad,"
+      "beta2_rad,beta3_rad,tracking_state,tracking_offset_xel_deg,tracking_offset_el_deg,"
+      "tracking_estimates\n";
   const double xel = 0.02, el = -0.01;
   int row = 0;
   for (std::size_t k = 0; k <= sightings.size(); ++k) {
@@ -37,11 +38,13 @@ std::string telemetry_of(const std::vector<cal::Sighting>& sightings) {
                    .normalized();
     }
     const ctl::SitePointing b = ctl::site_pointing_from_vector(beacon);
+    const Vec3 m = ctl::mount_boresight_from_site({}, b);
     for (int r = 0; r < (k == sightings.size() ? 1 : 10); ++r, ++row) {
-      text += fmt::format("{:.2f},2,1,{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},2,{},{},{}\n",
-                          0.01 * row, rad_to_deg(b.az_rad), rad_to_deg(b.el_rad),
-                          s.beta_measured_rad[0], s.beta_measured_rad[1], s.beta_measured_rad[2],
-                          r == 0 && k > 0 ? xel : 0.0, r == 0 && k > 0 ? el : 0.0, k);
+      text += fmt::format(
+          "{:.2f},2,1,{:.12f},{:.12f},{:.12f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},2,{},{},{}\n",
+          0.01 * row, m.x(), m.y(), m.z(), rad_to_deg(b.az_rad), rad_to_deg(b.el_rad),
+          s.beta_measured_rad[0], s.beta_measured_rad[1], s.beta_measured_rad[2],
+          r == 0 && k > 0 ? xel : 0.0, r == 0 && k > 0 ? el : 0.0, k);
     }
   }
   return text;
@@ -56,7 +59,7 @@ TEST(CalibratePipeline, TelemetryOfAKnownMountGivesItsModelBack) {
   delta(*cal::parameter_index("legs[0].upper_hinge_m.y")) = 4e-5;
   const cal::PointingModel truth = cal::moved(cal::nominal_model(nominal), delta);
   // Without the grid's zenith sighting: there the sky's axes are those of azimuth 0, and the
-  // beacon's own azimuth is another (telemetry_sightings.hpp leaves such periods out).
+  // beacon moved off it has another azimuth, so that this generator cannot place it.
   auto sightings = cal::testing::workspace_sightings(truth, nominal, 4, 8);
   sightings.erase(sightings.begin());
   SightingOptions options;

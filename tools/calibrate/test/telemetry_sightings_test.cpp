@@ -14,8 +14,14 @@ namespace {
 using ctl::deg_to_rad;
 
 const char* kHeader =
-    "t_s,state,est_valid,commanded_az_deg,commanded_el_deg,beta1_rad,beta2_rad,beta3_rad,"
-    "tracking_state,tracking_offset_xel_deg,tracking_offset_el_deg,tracking_estimates\n";
+    "t_s,state,est_valid,cmd_x,cmd_y,cmd_z,commanded_az_deg,commanded_el_deg,beta1_rad,beta2_rad,"
+    "beta3_rad,tracking_state,tracking_offset_xel_deg,tracking_offset_el_deg,tracking_estimates\n";
+
+// The commanded direction in the mount frame of a level site with heading 0.
+std::string command(double az_deg, double el_deg) {
+  const ctl::Vec3 m = ctl::mount_boresight_from_site({}, {deg_to_rad(az_deg), deg_to_rad(el_deg)});
+  return fmt::format("{:.12f},{:.12f},{:.12f}", m.x(), m.y(), m.z());
+}
 
 struct Period {
   double el_deg = 30.0;
@@ -34,9 +40,9 @@ std::string telemetry(const std::vector<Period>& periods) {
     for (int k = 0; k < 20; ++k, ++row) {
       const bool first = k == 0 && p > 0;
       const double b = 0.5 + 0.001 * row;
-      text += fmt::format("{:.2f},2,1,90.0,{},{},{},{},{},{},0,{}\n", 0.01 * row, now.el_deg, b,
-                          b + 0.1, b + 0.2, now.tracked || k > 5 ? 2 : 3,
-                          first ? last.xel_offset_deg : 0.0, p);
+      text += fmt::format("{:.2f},2,1,{},90.0,{},{},{},{},{},{},0,{}\n", 0.01 * row,
+                          command(90.0, now.el_deg), now.el_deg, b, b + 0.1, b + 0.2,
+                          now.tracked || k > 5 ? 2 : 3, first ? last.xel_offset_deg : 0.0, p);
       if (p == periods.size()) break;
     }
   }
@@ -68,6 +74,7 @@ TEST(TelemetrySightings, EachTrackedPeriodIsTheBeaconMovedBackByTheEstimate) {
 TEST(TelemetrySightings, UntrackedHighAndAcquisitionPeriodsAreLeftOut) {
   SightingOptions options;
   options.skip_estimates = 1;  // the first period's estimate: acquisition
+  options.max_elevation_deg = 80.0;
   SightingStats stats;
   const auto s = sightings_from_telemetry(
       CsvTable::parse(telemetry({{30.0, 0.1}, {30.0, 0.1, false}, {85.0, 0.1}, {40.0, 0.1}}),
@@ -80,7 +87,7 @@ TEST(TelemetrySightings, UntrackedHighAndAcquisitionPeriodsAreLeftOut) {
 
 TEST(TelemetrySightings, ABadFileIsNamedWithItsLineAndColumn) {
   try {
-    CsvTable::parse(std::string(kHeader) + "0.00,2,1,90.0,abc,0,0,0,2,0,0,0\n", "t.csv");
+    CsvTable::parse(std::string(kHeader) + "0.00,2,1,0,0,1,90.0,abc,0,0,0,2,0,0,0\n", "t.csv");
     FAIL();
   } catch (const CsvError& e) {
     EXPECT_EQ(std::string(e.what()), "t.csv:2: commanded_el_deg: expected a number, got \"abc\"");
