@@ -65,9 +65,13 @@ Recording record(ControlMode mode) {
   return r;
 }
 
-void BM_Step(benchmark::State& state, ControlMode mode) {
+void BM_Step(benchmark::State& state, ControlMode mode, bool calibrated) {
   const Recording r = record(mode);
-  ControlLaw law{ControlConfig{}};
+  ControlConfig config;
+  // A calibration of the nominal mount: the same inputs, each estimate (β and α) solved by
+  // Newton from the last cycle's pose.
+  if (calibrated) config.calibrated_geometry = nominal_full_geometry(config.geometry);
+  ControlLaw law{config};
   law.command(ModeCommand{mode}, AcuState::kOperational, r.start.sync_ns);
   law.reset(r.start);
   law.command(r.table, AcuState::kOperational, r.start.sync_ns);
@@ -80,8 +84,9 @@ void BM_Step(benchmark::State& state, ControlMode mode) {
   }
   state.counters["cycles_recorded"] = static_cast<double>(r.inputs.size());
 }
-BENCHMARK_CAPTURE(BM_Step, workspace, ControlMode::kWorkspace);
-BENCHMARK_CAPTURE(BM_Step, joint, ControlMode::kJoint);
+BENCHMARK_CAPTURE(BM_Step, workspace, ControlMode::kWorkspace, false);
+BENCHMARK_CAPTURE(BM_Step, joint, ControlMode::kJoint, false);
+BENCHMARK_CAPTURE(BM_Step, workspace_calibrated, ControlMode::kWorkspace, true);
 
 // The control law and the simple model together: what a closed-loop test costs per cycle.
 void BM_ClosedLoopCycle(benchmark::State& state) {
