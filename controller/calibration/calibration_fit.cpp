@@ -119,8 +119,14 @@ MatrixXd stacked_jacobian(const Problem& p, const VectorXd& x) {
 }
 
 // Levenberg–Marquardt in the SVD's basis: each combination's Gauss–Newton step damped by
-// σ²/(σ² + λσ₀²), and combinations below the rank threshold left out. Returns the iterations.
-int minimise(const Problem& p, const FitSettings& settings, VectorXd& x) {
+// σ²/(σ² + λσ₀²), and combinations below the rank threshold left out.
+struct Minimum {
+  int iterations = 0;
+  VectorXd residuals;  ///< stacked, at the solution
+  MatrixXd jacobian;   ///< stacked, at the solution
+};
+
+Minimum minimise(const Problem& p, const FitSettings& settings, VectorXd& x) {
   VectorXd r = stacked_residuals(p, x);
   double cost = r.squaredNorm();
   double lambda = 1e-3;
@@ -156,7 +162,7 @@ int minimise(const Problem& p, const FitSettings& settings, VectorXd& x) {
     if (!improved) break;
     j = stacked_jacobian(p, x);
   }
-  return iterations;
+  return {iterations, std::move(r), std::move(j)};
 }
 
 void check_request(std::span<const Sighting> sightings, const FitSettings& settings) {
@@ -234,15 +240,13 @@ FitResult fit(const PointingModel& start, const MountGeometry& nominal,
                             : 0.0};
   VectorXd x = VectorXd::Zero(n);
   result.rms_before_rad = rms(residuals(start, nominal, sightings));
-  result.iterations = minimise(problem, settings, x);
-  const VectorXd r = residuals(moved(start, delta_of(fitted, x)), nominal, sightings);
-  const VectorXd stacked = stacked_residuals(problem, x);
+  const Minimum m = minimise(problem, settings, x);
+  result.iterations = m.iterations;
+  const VectorXd& stacked = m.residuals;  // the sightings' rows first
   const double cost = stacked.squaredNorm();
-  const MatrixXd j = stacked_jacobian(problem, x);
+  const MatrixXd& j = m.jacobian;
   result.model = moved(start, delta_of(fitted, x));
-  result.rms_after_rad = rms(r);
-  for (Eigen::Index k = 0; k < r.size() / 2; ++k)
-    result.residuals_rad.push_back(r.segment<2>(2 * k).norm());
+  result.rms_after_rad = rms(stacked.head(2 * static_cast<Eigen::Index>(sightings.size())));
   // Standard errors: σ² (JᵀJ)⁻¹ with σ² from the residuals, back in each parameter's unit.
   const double dof = static_cast<double>(stacked.size() - n);
   const double sigma2 = dof > 0 ? cost / dof : 0.0;

@@ -63,7 +63,6 @@ struct FitResult {
   std::vector<double> standard_errors;  ///< each fitted parameter's, its unit
   double rms_before_rad = 0.0;
   double rms_after_rad = 0.0;
-  std::vector<double> residuals_rad;  ///< per sighting, the great-circle error after the fit
   int iterations = 0;
   Identifiability catalogue;  ///< over every parameter, at the solution
   Identifiability fitted_set;

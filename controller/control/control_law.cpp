@@ -54,7 +54,8 @@ void ControlLaw::reset(const ControlInputs& in) {
                         estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
   const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
                                                    config_.max_beta_age_ns);
-  last_pose_valid_ = false;  // a restart: the pose is solved afresh from the closed form
+  // A restart: both poses are solved afresh from the closed form.
+  last_pose_valid_ = last_alpha_pose_valid_ = false;
   Vec3 beta_boresight = Vec3::UnitZ();
   bool fallback = false;
   const bool beta_ok = beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, fallback);

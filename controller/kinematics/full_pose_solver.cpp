@@ -141,6 +141,17 @@ KinStatus pose_from_alpha(const FullGeometry& geometry, const JointAngles& alpha
   return KinStatus::kOk;
 }
 
+JointAngles beta_readings(const FullGeometry& geometry, const JointAngles& alpha_rad,
+                          const PlatformPose& pose) noexcept {
+  JointAngles beta{};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 middle_upper = pose.rotation.transpose() *
+                              (geometry.lower_middle_joint_m(i, alpha_rad[i]) - pose.position_m);
+    beta[i] = geometry.measured_beta_rad(i, middle_upper);
+  }
+  return beta;
+}
+
 Vec3 rf_boresight(const FullGeometry& geometry, const PlatformPose& pose) noexcept {
   return pose.rotation * geometry.boresight_upper();
 }

@@ -63,6 +63,11 @@ KinStatus pose_from_alpha(const FullGeometry& geometry, const JointAngles& alpha
                           const PlatformPose& warm, const PoseSolverSettings& settings,
                           PoseSolution& solution) noexcept;
 
+/// What the upper encoders read at a pose the mount takes at α: each middle joint, from the
+/// lower link, taken to the upper frame (the inverse of pose_from_beta, for tests and tools).
+JointAngles beta_readings(const FullGeometry& geometry, const JointAngles& alpha_rad,
+                          const PlatformPose& pose) noexcept;
+
 /// The RF boresight of a pose, base (mount) frame.
 Vec3 rf_boresight(const FullGeometry& geometry, const PlatformPose& pose) noexcept;
 

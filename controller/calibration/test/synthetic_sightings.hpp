@@ -27,11 +27,7 @@ inline Sighting sight(const PointingModel& truth, const MountGeometry& nominal,
     throw std::invalid_argument("the mount as built closes no pose there");
   }
   Sighting s;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 middle_upper = pose.pose.rotation.transpose() *
-                              (g.lower_middle_joint_m(i, alpha[i]) - pose.pose.position_m);
-    s.beta_measured_rad[i] = g.measured_beta_rad(i, middle_upper);
-  }
+  s.beta_measured_rad = beta_readings(g, alpha, pose.pose);
   s.target_site = site_from_mount_rotation(truth.alignment) * rf_boresight(g, pose.pose);
   return s;
 }

@@ -38,11 +38,10 @@ ControlInputs readings(const FullGeometry& g, const Pointing& p, std::int64_t sy
       KinStatus::kOk);
   PoseSolution pose;
   EXPECT_EQ(pose_from_alpha(g, in.alpha_actual_rad, warm, {}, pose), KinStatus::kOk);
+  const JointAngles beta = beta_readings(g, in.alpha_actual_rad, pose.pose);
   for (int i = 0; i < 3; ++i) {
-    const Vec3 middle = pose.pose.rotation.transpose() *
-                        (g.lower_middle_joint_m(i, in.alpha_actual_rad[i]) - pose.pose.position_m);
     // Sampled at the SYNC (received beta_latency_ns later): nothing to extrapolate.
-    in.beta[i] = {g.measured_beta_rad(i, middle), sync_ns + 600'000, true};
+    in.beta[i] = {beta[i], sync_ns + 600'000, true};
   }
   true_boresight = rf_boresight(g, pose.pose);
   return in;

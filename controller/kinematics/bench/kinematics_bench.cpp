@@ -135,13 +135,7 @@ const BuiltMountPoses& built_mount_poses() {
       patent_pose(kDefaultMountGeometry, m.geometry, alpha, warm);
       PoseSolution truth;
       pose_from_alpha(m.geometry, alpha, warm, {}, truth);
-      JointAngles beta{};
-      for (int leg = 0; leg < 3; ++leg) {
-        const Vec3 g = truth.pose.rotation.transpose() *
-                       (m.geometry.lower_middle_joint_m(leg, alpha[leg]) - truth.pose.position_m);
-        beta[leg] = m.geometry.measured_beta_rad(leg, g);
-      }
-      m.betas.push_back(beta);
+      m.betas.push_back(beta_readings(m.geometry, alpha, truth.pose));
       m.poses.push_back(truth.pose);
     }
     return m;

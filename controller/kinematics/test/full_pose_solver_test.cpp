@@ -47,17 +47,6 @@ FullGeometryParams built_mount(std::mt19937_64& rng) {
   return p;
 }
 
-// The encoders' readings of a pose: each middle joint, taken to the upper frame.
-JointAngles readings(const FullGeometry& g, const JointAngles& alpha, const PlatformPose& pose) {
-  JointAngles beta{};
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 point_upper =
-        pose.rotation.transpose() * (g.lower_middle_joint_m(i, alpha[i]) - pose.position_m);
-    beta[i] = g.measured_beta_rad(i, point_upper);
-  }
-  return beta;
-}
-
 // The pose the mount takes at α, solved from the drives' side starting at the nominal pose of α.
 std::optional<PlatformPose> true_pose(const FullGeometry& g, const JointAngles& alpha) {
   PlatformPose nominal_pose;
@@ -105,7 +94,7 @@ TEST(FullPoseSolver, RecoversThePoseOfAMountAsBuiltFromBothSides) {
       ASSERT_EQ(solve_ik(kNominal, {}, random_pointing(rng), alpha), KinStatus::kOk);
       const auto truth = true_pose(g, alpha);
       ASSERT_TRUE(truth);
-      const auto s = solve_from_readings(g, readings(g, alpha, *truth));
+      const auto s = solve_from_readings(g, beta_readings(g, alpha, *truth));
       ASSERT_TRUE(s) << mount << " " << k;
       EXPECT_LE(s->iterations, 6);
       EXPECT_LT((s->pose.position_m - truth->position_m).norm(), 1e-10);
@@ -126,7 +115,7 @@ TEST(FullPoseSolver, RemovesWhatThePatentsEstimatorMissesOnAMountAsBuilt) {
     const auto truth = true_pose(g, alpha);
     ASSERT_TRUE(truth);
     const Vec3 true_boresight = rf_boresight(g, *truth);
-    const JointAngles beta = readings(g, alpha, *truth);
+    const JointAngles beta = beta_readings(g, alpha, *truth);
     PointingEstimate patent;
     ASSERT_EQ(estimate_pointing(kNominal, beta, patent), KinStatus::kOk);
     const auto s = solve_from_readings(g, beta);
@@ -198,7 +187,7 @@ TEST(FullPoseSolver, AllocatesNothing) {
   PoseSolution s;
   ASSERT_EQ(patent_pose(kNominal, g, alpha, warm), KinStatus::kOk);
   ASSERT_EQ(pose_from_alpha(g, alpha, warm, {}, s), KinStatus::kOk);
-  ASSERT_EQ(pose_from_beta(g, readings(g, alpha, s.pose), warm, {}, s), KinStatus::kOk);
+  ASSERT_EQ(pose_from_beta(g, beta_readings(g, alpha, s.pose), warm, {}, s), KinStatus::kOk);
   EXPECT_EQ(zenith::testing::allocation_count(), before);
 }
 
