@@ -15,10 +15,11 @@ target_compile_definitions(zenith-bench PRIVATE
   ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
   ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
   ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>"
+  ZENITH_CALIBRATE_PATH="$<TARGET_FILE:zenith-calibrate>"
   ZENITH_CATALOGUE_DIR="${PROJECT_SOURCE_DIR}/test_cases"
   ZENITH_REQUIREMENTS_FILE="${PROJECT_SOURCE_DIR}/docs/requirements.md"
   ZENITH_REPORT_TOOL="${PROJECT_SOURCE_DIR}/tools/report/zenith-report")
-add_dependencies(zenith-bench zenith-acu zenith-plant zenith-canbus)
+add_dependencies(zenith-bench zenith-acu zenith-plant zenith-canbus zenith-calibrate)
 
 # The whole catalogue must stay valid (schema, plant and controller sections), and every one of
 # its criteria must cite the requirement it checks (docs/requirements.md).
@@ -95,6 +96,7 @@ if(ZENITH_BUILD_TESTS)
     endif()
     add_test(NAME case.${case_name}
              COMMAND zenith-bench run ${case_file} --no-report ${extra_args}
+                     --calibration-cache ${CMAKE_BINARY_DIR}/calibration-cache
                      --out ${CMAKE_BINARY_DIR}/bench-out/${case_name})
     set_tests_properties(case.${case_name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
     if(case_text MATCHES "\nmonte_carlo:")

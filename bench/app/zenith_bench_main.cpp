@@ -123,9 +123,16 @@ void add_run(CLI::App& app, CommandLine& cl) {
   cl.options.controller_path = ZENITH_ACU_PATH;
   cl.options.plant_path = ZENITH_PLANT_PATH;
   cl.options.canbus_path = ZENITH_CANBUS_PATH;
+  cl.options.calibrate_path = ZENITH_CALIBRATE_PATH;
   run->add_option("--controller", cl.options.controller_path, "the controller binary under test")
       ->check(CLI::ExistingFile);
   run->add_option("--plant", cl.options.plant_path, "the plant emulator")->check(CLI::ExistingFile);
+  run->add_option("--calibrate", cl.options.calibrate_path,
+                  "the fit tool of `calibration: run` (default: the zenith-calibrate built here)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--calibration-cache", cl.options.calibration_cache,
+                  "where `calibration: run` keeps its calibrations (default: "
+                  "$XDG_CACHE_HOME/zenith/calibrations or ~/.cache/zenith/calibrations)");
   run->add_option("--out", cl.out_dir, "results folder (default: a new one under out/)");
   run->add_option("--jobs", cl.campaign.jobs,
                   "cases run in parallel (each with its own bus and DDS domain)")
@@ -268,6 +275,8 @@ int run_cases(CommandLine& cl, std::vector<bench::TestCase>& cases,
   campaign.run.controller_path = cl.options.controller_path;
   campaign.run.plant_path = cl.options.plant_path;
   campaign.run.canbus_path = cl.options.canbus_path;
+  campaign.run.calibrate_path = cl.options.calibrate_path;
+  campaign.run.calibration_cache = cl.options.calibration_cache;
   handle_interrupts();
   campaign.requirements = &requirements;
   std::vector<bench::CaseOutcome> outcomes;

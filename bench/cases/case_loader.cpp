@@ -8,10 +8,11 @@
 #include <system_error>
 
 #include "bench/cases/case_bounds.hpp"
+#include "bench/cases/case_calibration.hpp"
 #include "bench/cases/case_fields.hpp"
+#include "bench/cases/case_tracking.hpp"
 #include "bench/cases/excerpt.hpp"
 #include "bench/cases/input_file.hpp"
-#include "bench/cases/case_tracking.hpp"
 #include "bench/cases/plant_beacon.hpp"
 #include "bench/cases/record_loader.hpp"
 #include "bench/cases/trajectory_loader.hpp"
@@ -53,8 +54,7 @@ std::string metric_name(const YamlReader& r, const Entry& m) {
   return m.value.Scalar();
 }
 
-// The bench has a target for pointing from the trajectory's start on: a pointing window that
-// begins earlier would judge samples against nothing.
+// The bench's target starts with the trajectory: an earlier pointing window judges nothing.
 void check_pointing_window(const YamlReader& r, const Entry& w, const std::string& metric,
                            const Window& window, double target_start_s) {
   if (!is_sky_pointing_metric(metric) || window.from_s >= target_start_s) return;
@@ -401,8 +401,7 @@ void read_timing(const YamlReader& r, const Fields& f, const std::filesystem::pa
   }
 }
 
-// plant:, faults: and controller:, the processes' sections (checked by the processes themselves,
-// bench/app/process_configs.hpp).
+// plant:, faults: and controller:, checked by the processes themselves (process_configs.hpp).
 void read_processes(const YamlReader& r, const Fields& f, TestCase& tc) {
   if (const Entry* e = f.find("plant")) {
     if (!e->value.IsNull() && !e->value.IsMap()) r.expected(e->value, e->loc, "a mapping");
@@ -493,7 +492,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
   const Fields f(r, root, {1, ""},
                  {"name", "description", "tags", "time", "duration_s", "trajectory", "start_s",
                   "plant", "faults", "controller", "criteria", "load", "placement", "os_floor",
-                  "xfail", "monte_carlo", "tracking", "record"});
+                  "xfail", "monte_carlo", "tracking", "record", "calibration"});
   TestCase tc;
   tc.source = path;
   tc.name = identifier(r, f.require("name"), "-", "a name of [a-z0-9-]+");
@@ -538,6 +537,7 @@ TestCase read_case(const std::filesystem::path& path, std::vector<std::string>& 
   }
   read_criteria(r, f, tc);
   read_tracking(r, f, tc);  // after the criteria: it checks theirs too
+  read_calibration(r, f, tc);
   return tc;
 }
 

@@ -299,6 +299,11 @@ struct TestCase {
   std::optional<std::string> xfail;
   int xfail_line = 0;
   std::optional<MonteCarlo> monte_carlo;
+  /// `calibration: run`: the calibration procedure runs first on the case's plant draw (its
+  /// passes in virtual time, then zenith-calibrate's fit), and the case's controller loads its
+  /// calibration.yaml (bench/run/plant_calibration.hpp); 0 when absent, else its line.
+  int calibration_run_line = 0;
+  bool calibration_run() const noexcept { return calibration_run_line > 0; }
 };
 
 }  // namespace zenith::bench

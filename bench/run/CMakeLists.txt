@@ -12,7 +12,7 @@ add_library(zenith_bench_run
   case_run.cpp case_verdict.cpp case_session.cpp case_commands.cpp case_metrics.cpp tracking_metrics.cpp case_artifacts.cpp
   comparisons.cpp bus_choice.cpp placement.cpp load_processes.cpp
   os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp
-  atomic_file.cpp process_memory.cpp record_coverage.cpp sample_stream.cpp)
+  atomic_file.cpp process_memory.cpp record_coverage.cpp sample_stream.cpp plant_calibration.cpp)
 target_include_directories(zenith_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(zenith_bench_run PRIVATE
   ZENITH_LOOPBACK_PRELOAD="$<TARGET_FILE:zenith_loopback_preload>")
@@ -28,6 +28,6 @@ zenith_add_test(zenith_bench_run_test
           test/bus_choice_test.cpp test/os_floor_test.cpp test/load_placement_test.cpp
           test/huge_pages_test.cpp test/monte_carlo_test.cpp
           test/record_coverage_test.cpp test/atomic_file_test.cpp test/sample_stream_test.cpp
-          test/tracking_metrics_test.cpp
+          test/tracking_metrics_test.cpp test/plant_calibration_test.cpp
   LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)

@@ -13,6 +13,7 @@
 #include "bench/run/case_session.hpp"
 #include "bench/run/case_verdict.hpp"
 #include "bench/run/interrupt.hpp"
+#include "bench/run/plant_calibration.hpp"
 #include "bench/run/record_coverage.hpp"
 #include "plant/core/plant_setup.hpp"
 #include "tools/dds/domain_lease.hpp"
@@ -309,6 +310,23 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time,
   judge_case(c, d, facts, target, std::move(unjudged), out);
 }
 
+/// `calibration: run`: the case with its plant draw's calibration (made now or from the cache),
+/// which the run folder keeps beside the fit's report.
+TestCase calibrate_first(const TestCase& c, const RunOptions& o, CaseOutcome& out) {
+  const PlantCalibration cal = calibrate_plant(c, o);
+  create_out_dir(o.out_dir);
+  std::filesystem::copy_file(cal.file, o.out_dir / "calibration.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(cal.fit_report, o.out_dir / "calibration-fit.txt",
+                             std::filesystem::copy_options::overwrite_existing);
+  out.notes.push_back(
+      cal.from_cache
+          ? fmt::format("calibrated from the cache ({}): calibration.yaml", cal.key)
+          : fmt::format("calibrated first: {} passes and the fit in {:.0f} s (cached as {})",
+                        calibration_passes().size(), cal.made_wall_s, cal.key));
+  return with_calibration(c, cal.file);
+}
+
 }  // namespace
 
 const char* to_string(Verdict v) noexcept {
@@ -346,7 +364,12 @@ CaseOutcome run_case(const TestCase& c, const RunOptions& o) {
   out.time = time == TimeMode::kVirtual ? "virtual" : "realtime";
   out.bus = o.bus;
   try {
-    run_to_verdict(c, o, time, t0, out);
+    if (c.calibration_run()) {
+      const TestCase calibrated = calibrate_first(c, o, out);
+      run_to_verdict(calibrated, o, time, t0, out);
+    } else {
+      run_to_verdict(c, o, time, t0, out);
+    }
   } catch (const Interrupted&) {  // while the processes started
     out.verdict = Verdict::kInterrupted;
     out.error = "interrupted while the case started";

@@ -21,6 +21,9 @@ struct RunOptions {
   std::string controller_path;  ///< the controller binary under test
   std::string plant_path;
   std::string canbus_path;
+  std::string calibrate_path;  ///< zenith-calibrate, for `calibration: run`
+  /// Where `calibration: run` keeps what it made; empty: default_calibration_cache().
+  std::filesystem::path calibration_cache;
   std::filesystem::path out_dir;  ///< the case's private run directory (created)
   int dds_domain = 0;             ///< 0: lease a free one (tools/dds/domain_lease.hpp)
   std::optional<TimeMode> time;   ///< overrides the case's time mode

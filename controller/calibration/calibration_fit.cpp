@@ -1,4 +1,5 @@
 #include "controller/calibration/calibration_fit.hpp"
+#include "controller/mutation/mutant.hpp"
 
 #include <fmt/format.h>
 #include <Eigen/SVD>
@@ -225,6 +226,7 @@ FitResult fit(const PointingModel& start, const MountGeometry& nominal,
   // Refuse before fitting what the sightings cannot determine, at the start (the model is
   // near-linear over a calibration's corrections, so the answer does not depend on where).
   result.fitted_set = identifiability(start, nominal, sightings, fitted, settings.rank_threshold);
+  if (mutant_active(Mutant::kFitUnidentifiedSilent)) result.fitted_set.unidentified.clear();
   if (!result.fitted_set.unidentified.empty() && !settings.identified_part_only) {
     std::string names;
     for (const Combination& c : result.fitted_set.unidentified) {

@@ -6,6 +6,7 @@
 #include "controller/config/acu_params.hpp"
 #include "controller/config/acu_sections.hpp"
 #include "controller/config/canopen_params.hpp"
+#include "controller/mutation/mutant.hpp"
 
 namespace zenith::ctl {
 namespace acu_yaml {
@@ -128,6 +129,9 @@ void apply_calibration(AcuConfig& config, const std::filesystem::path& path) {
   const calibration::Calibration cal = calibration::read_calibration(path, config.control.geometry);
   config.calibration_path = path;
   config.control.calibrated_geometry = cal.model.geometry;
+  if (mutant_active(Mutant::kCalibrationSign)) {
+    config.control.calibrated_geometry->boresight_offset_rad *= -1.0;
+  }
   config.control.alignment = cal.model.alignment;
   config.calibration_summary = calibration::describe(cal);
 }

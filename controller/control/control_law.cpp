@@ -55,7 +55,7 @@ void ControlLaw::reset(const ControlInputs& in) {
   const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
                                                    config_.max_beta_age_ns);
   // A restart: both poses are solved afresh from the closed form.
-  last_pose_valid_ = last_alpha_pose_valid_ = false;
+  last_pose_valid_ = last_alpha_pose_valid_ = last_target_pose_valid_ = false;
   Vec3 beta_boresight = Vec3::UnitZ();
   bool fallback = false;
   const bool beta_ok = beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, fallback);
@@ -298,6 +298,36 @@ ControlLaw::LoopCorrection ControlLaw::loop_correction(std::int64_t sync_ns,
   return loop;
 }
 
+KinStatus ControlLaw::solve_targets(const Vec3& target, JointAngles& wanted) noexcept {
+  const KinStatus nominal =
+      solve_ik(config_.geometry, config_.workspace, pointing_from_boresight(target), wanted);
+  if (!calibrated_ || nominal != KinStatus::kOk) return nominal;
+  // The closed form's third degree of freedom is kept; only where the RF axis points is
+  // corrected. The mount's errors are small, so each pass leaves the square of the last miss.
+  constexpr int kPasses = 2;
+  Vec3 aim = target;
+  for (int k = 0; k < kPasses; ++k) {
+    PlatformPose warm = last_target_pose_;
+    if (!last_target_pose_valid_) {
+      PointingEstimate estimate;
+      if (estimate_pointing(config_.geometry, wanted, estimate) != KinStatus::kOk) break;
+      warm = mirror_pose(estimate);
+    }
+    PoseSolution s;
+    last_target_pose_valid_ = pose_from_alpha(*calibrated_, wanted, warm, {}, s) == KinStatus::kOk;
+    if (!last_target_pose_valid_) break;  // the closed form's targets, which the loop corrects
+    last_target_pose_ = s.pose;
+    aim = (aim + target - rf_boresight(*calibrated_, s.pose)).normalized();
+    JointAngles corrected{};
+    if (solve_ik(config_.geometry, config_.workspace, pointing_from_boresight(aim), corrected) !=
+        KinStatus::kOk) {
+      break;  // at the workspace's edge: the closed form's targets
+    }
+    wanted = corrected;
+  }
+  return KinStatus::kOk;
+}
+
 void ControlLaw::command_joints(const ReferenceSample& ahead, const Vec2& correction_rad,
                                 ControlOutputs& out) noexcept {
   const MountGeometry& g = config_.geometry;
@@ -308,8 +338,7 @@ void ControlLaw::command_joints(const ReferenceSample& ahead, const Vec2& correc
 
   JointAngles wanted{};
   JointAngles wanted_velocity{};
-  out.ik_status =
-      solve_ik(g, config_.workspace, pointing_from_boresight(out.target_boresight), wanted);
+  out.ik_status = solve_targets(out.target_boresight, wanted);
   if (out.ik_status == KinStatus::kOk) {
     last_valid_wanted_rad_ = wanted;
     const Vec3 normal = mid_plane_normal_from_boresight(out.target_boresight);

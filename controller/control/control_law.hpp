@@ -145,6 +145,9 @@ class ControlLaw {
   LoopCorrection loop_correction(std::int64_t sync_ns, const ReferenceSample& now,
                                  const MeasuredError& measured, double dt_s,
                                  ControlOutputs& out) noexcept;
+  /// Step 5's inverse kinematics: the patent's closed form; on a calibrated mount, of an aim
+  /// moved until the calibrated mount's pose at those α points the RF boresight at `target`.
+  KinStatus solve_targets(const Vec3& target, JointAngles& wanted) noexcept;
   /// Steps 5 and 6: the drive targets, into out.
   void command_joints(const ReferenceSample& ahead, const Vec2& correction_rad,
                       ControlOutputs& out) noexcept;
@@ -155,6 +158,8 @@ class ControlLaw {
   bool last_pose_valid_ = false;
   PlatformPose last_alpha_pose_;  ///< the calibrated pose from α of the last cycle
   bool last_alpha_pose_valid_ = false;
+  PlatformPose last_target_pose_;  ///< the calibrated pose at the last cycle's targets
+  bool last_target_pose_valid_ = false;
   double cycle_s_;
   Trajectory trajectory_;
   TangentPi pi_;

@@ -12,6 +12,7 @@ endif()
 zenith_add_test(zenith_controller_mutant_test
   SOURCES
     test/acu_core_mutants_test.cpp
+    test/calibration_mutants_test.cpp
     test/control_mutants_test.cpp
     test/kinematics_mutants_test.cpp
     test/mutant_catalogue_test.cpp

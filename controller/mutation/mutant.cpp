@@ -7,7 +7,7 @@
 namespace zenith::ctl {
 namespace {
 
-constexpr std::array<MutantInfo, 21> kCatalogue{{
+constexpr std::array<MutantInfo, 23> kCatalogue{{
     {Mutant::kHeadingOff, "heading-off", "mount heading used 0.5 deg off the configured one"},
     {Mutant::kTiltSign, "tilt-sign",
      "sign of the levelling tilt about mount x flipped in the site-mount rotation"},
@@ -45,6 +45,10 @@ constexpr std::array<MutantInfo, 21> kCatalogue{{
      "conical scan's demodulated offset used with the wrong sign"},
     {Mutant::kStepNoReversal, "step-no-reversal",
      "step track never reverses: a step that lowered the level is kept"},
+    {Mutant::kCalibrationSign, "calibration-sign",
+     "calibration.yaml applied with the reflector's boresight offset negated"},
+    {Mutant::kFitUnidentifiedSilent, "fit-unidentified-silent",
+     "the fit reports every combination identified: an unidentified set is fitted, not refused"},
 }};
 
 }  // namespace

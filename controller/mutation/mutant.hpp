@@ -45,6 +45,11 @@ enum class Mutant : std::uint8_t {
   // The tracker's (controller/tracking): the cases tagged tracking catch them.
   kScanDemodSign,   ///< conical scan's demodulated offset used with the wrong sign
   kStepNoReversal,  ///< step track never reverses: a step that lowered the level is kept
+  // The calibration's (controller/calibration).
+  kCalibrationSign,  ///< calibration applied with the reflector's boresight offset negated
+  /// The fit tool's, not the controller's (zenith-calibrate; zenith-acu never fits): every
+  /// combination reported identified, so nothing is refused or left at nominal.
+  kFitUnidentifiedSilent,
 };
 
 #if defined(ZENITH_MUTANTS) && ZENITH_MUTANTS

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace zenith::calibrate {
@@ -49,6 +50,11 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
                                  number, t.names_.size(), cells.size()));
     }
     for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (cells[c].empty()) {  // not known: a column the run did not record (sync_bus_s without
+                               // bus.log)
+        t.cells_.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
       double v = 0.0;
       const auto [end, ec] = std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), v);
       if (ec != std::errc() || end != cells[c].data() + cells[c].size()) {

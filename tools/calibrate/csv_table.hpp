@@ -1,5 +1,6 @@
 // A numeric CSV file with a header row, as the bench writes telemetry.csv and truth.csv: columns
-// by name, every cell a number. Errors name the file, the line and the column.
+// by name, every cell a number or empty (NaN: not known). Errors name the file, the line and the
+// column.
 #pragma once
 
 #include <filesystem>
@@ -18,7 +19,7 @@ class CsvError : public std::runtime_error {
 class CsvTable {
  public:
   /// Reads the whole file. Throws CsvError: a missing file, no header, a row whose cell count
-  /// differs from the header's, a cell that is not a number.
+  /// differs from the header's, a cell that is neither a number nor empty.
   static CsvTable read(const std::filesystem::path& path);
   static CsvTable parse(const std::string& text, const std::string& source_name);
 

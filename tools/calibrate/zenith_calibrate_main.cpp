@@ -29,7 +29,7 @@ using zenith::ctl::rad_to_deg;
 
 struct Options {
   std::vector<std::string> paths;
-  std::string acu, out = "calibration.yaml", fit = "identified";
+  std::string acu, out = "calibration.yaml", fit = "identified", report;
   double prior_sigma = 1.0, sighting_sigma_deg = 0.03;
   zenith::calibrate::SightingOptions sightings;
 };
@@ -88,6 +88,10 @@ void print_fit(const cal::FitResult& r, bool named_set) {
 }
 
 int run_fit(const Options& o) {
+  // The bench's `calibration: run` keeps the report beside the calibration it explains.
+  if (!o.report.empty() && std::freopen(o.report.c_str(), "w", stdout) == nullptr) {
+    throw std::invalid_argument("--report " + o.report + ": cannot write it");
+  }
   const std::vector<fs::path> files = telemetry_files(o.paths);
   const fs::path acu_path =
       o.acu.empty() ? files.front().parent_path() / "acu.yaml" : fs::path(o.acu);
@@ -101,7 +105,12 @@ int run_fit(const Options& o) {
     zenith::calibrate::SightingStats stats;
     const auto some = zenith::calibrate::sightings_from_telemetry(
         zenith::calibrate::CsvTable::read(f), sighting_options, stats);
-    std::printf("%s: %d scan periods, %d sightings\n", f.c_str(), stats.periods, stats.accepted);
+    // Below a folder given: the path from it (the run's name), not where the folder was.
+    const fs::path shown = o.paths.size() == 1 && fs::is_directory(o.paths.front())
+                               ? f.lexically_relative(o.paths.front())
+                               : f;
+    std::printf("%s: %d scan periods, %d sightings\n", shown.c_str(), stats.periods,
+                stats.accepted);
     sightings.insert(sightings.end(), some.begin(), some.end());
   }
   cal::FitSettings settings;
@@ -135,6 +144,7 @@ int main(int argc, char** argv) {
   fit->add_option("--acu", o.acu,
                   "the controller's acu.yaml (default: beside the first telemetry)");
   fit->add_option("--out", o.out, "the calibration written")->capture_default_str();
+  fit->add_option("--report", o.report, "the fit's report to this file (default: stdout)");
   fit->add_option("--fit", o.fit,
                   "identified: the catalogue's identified part; default: the reduced set")
       ->check(CLI::IsMember({"identified", "default"}))

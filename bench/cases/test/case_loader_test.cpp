@@ -206,6 +206,21 @@ TEST(CaseLoaderErrors, UnknownKeys) {
               HasSubstr("ctl.yaml:5: controller.gain: unknown key"));
 }
 
+TEST(CaseLoader, CalibrationRun) {
+  const auto dir = test_dir();
+  const std::string body = std::string(kHeader) + "trajectory: {kind: hold}\n";
+  EXPECT_FALSE(load_case(write_file(dir / "plain.yaml", body)).calibration_run());
+  const TestCase c = load_case(write_file(dir / "run.yaml", body + "calibration: run\n"));
+  EXPECT_TRUE(c.calibration_run());
+  EXPECT_EQ(c.calibration_run_line, 5);
+  EXPECT_THAT(load_error(write_file(dir / "other.yaml", body + "calibration: yes\n")),
+              HasSubstr("other.yaml:5: calibration: expected one of run, got \"yes\""));
+  EXPECT_THAT(load_error(write_file(dir / "both.yaml",
+                                    body + "controller: {config: {calibration: cal.yaml}}\n"
+                                           "calibration: run\n")),
+              HasSubstr("both.yaml:6: calibration: controller.config has a calibration file too"));
+}
+
 TEST(CaseLoaderErrors, BadKind) {
   const auto dir = test_dir();
   EXPECT_THAT(load_error(write_file(dir / "case.yaml",

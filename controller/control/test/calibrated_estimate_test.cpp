@@ -76,6 +76,43 @@ TEST(CalibratedEstimate, IsThePoseOfTheMountAsBuiltWhereThePatentMissesIt) {
   }
 }
 
+// The drives' targets: the mount as built, put at them, points the RF axis where the law aimed
+// it (the calibrated joint loop's premise); the patent's closed form alone misses by the mount's
+// errors.
+TEST(CalibratedEstimate, TheTargetsPointTheMountAsBuiltWhereAimed) {
+  ControlConfig calibrated;
+  calibrated.calibrated_geometry = as_built();
+  const FullGeometry g(*calibrated.calibrated_geometry);
+  ControlLaw law(calibrated);
+  Vec3 truth;
+  law.reset(readings(g, {1.0, 0.8}, 0, truth));
+  int checked = 0;
+  for (int k = 1; k <= 50; ++k) {
+    ControlOutputs out;
+    const long before = zenith::testing::allocation_count();
+    law.step(readings(g, {1.0 + 1e-4 * k, 0.8 - 5e-5 * k}, k * 10'000'000, truth), out);
+    EXPECT_EQ(zenith::testing::allocation_count(), before);
+    ASSERT_EQ(out.ik_status, KinStatus::kOk);
+    if (out.flags.target_limited()) continue;  // held back: not the inverse's answer
+    PlatformPose warm;
+    ASSERT_EQ(patent_pose(kDefaultMountGeometry, g, out.target_rad, warm), KinStatus::kOk);
+    PoseSolution at_targets;
+    ASSERT_EQ(pose_from_alpha(g, out.target_rad, warm, {}, at_targets), KinStatus::kOk);
+    // Two corrections of the aim: what is left is of the order of the errors cubed (0.2 µrad).
+    EXPECT_LT(great_circle_rad(rf_boresight(g, at_targets.pose), out.target_boresight), 1e-6);
+    JointAngles nominal{};
+    ASSERT_EQ(
+        solve_ik(kDefaultMountGeometry, {}, pointing_from_boresight(out.target_boresight), nominal),
+        KinStatus::kOk);
+    PoseSolution at_nominal;
+    ASSERT_EQ(pose_from_alpha(g, nominal, warm, {}, at_nominal), KinStatus::kOk);
+    EXPECT_GT(great_circle_rad(rf_boresight(g, at_nominal.pose), out.target_boresight),
+              deg_to_rad(0.02));
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);  // the rest were held back by the limiter
+}
+
 TEST(CalibratedEstimate, ACalibrationOfTheNominalMountChangesNothing) {
   ControlConfig plain;
   ControlConfig calibrated;

@@ -34,7 +34,9 @@ TEST(MutantCatalogue, HoldsTheNamesInEnumOrder) {
                                              "normal-priority",
                                              "page-per-cycle",
                                              "scan-demod-sign",
-                                             "step-no-reversal"};
+                                             "step-no-reversal",
+                                             "calibration-sign",
+                                             "fit-unidentified-silent"};
   const auto catalogue = mutant_catalogue();
   ASSERT_EQ(catalogue.size(), expected.size());
   for (std::size_t i = 0; i < catalogue.size(); ++i) {

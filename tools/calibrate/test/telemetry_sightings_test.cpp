@@ -85,6 +85,15 @@ TEST(TelemetrySightings, UntrackedHighAndAcquisitionPeriodsAreLeftOut) {
   EXPECT_NEAR(ctl::rad_to_deg(ctl::site_pointing_from_vector(s[0].target_site).el_rad), 40.0, 1e-4);
 }
 
+TEST(TelemetrySightings, AnEmptyCellIsNotKnown) {
+  // A run without bus.log leaves sync_bus_s empty; the rest of the row is still read.
+  const CsvTable t = CsvTable::parse("t_s,sync_bus_s,state\n0.01,,2\n0.02,0.02,3\n", "t.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_TRUE(std::isnan(t.at(0, t.column("sync_bus_s"))));
+  EXPECT_EQ(t.at(0, t.column("state")), 2.0);
+  EXPECT_EQ(t.at(1, t.column("sync_bus_s")), 0.02);
+}
+
 TEST(TelemetrySightings, ABadFileIsNamedWithItsLineAndColumn) {
   try {
     CsvTable::parse(std::string(kHeader) + "0.00,2,1,0,0,1,90.0,abc,0,0,0,2,0,0,0\n", "t.csv");

@@ -1,0 +1,16 @@
+name: mc-ideal-overhead-workspace
+description: "Ideal mounts (no build, assembly or site error; the typical profile's drives and encoders), a 500 km pass through zenith, workspace mode: 20 draws"
+tags: [accuracy, pass, monte-carlo, ideal-mount]
+duration_s: 70
+trajectory: {kind: pass, max_elevation_deg: 90, heading_deg: 30, culmination_s: 39}
+# Draw j has the typical cases' seed 1000 + j: their drives, encoders and wind, without the
+# build, assembly and site errors. What calibrated typical mounts are compared with (CAL-2).
+monte_carlo: {draws: 20, seed: 1000}
+plant: {profile: typical, ideal_mount: true}
+controller: {mode: workspace}
+criteria:
+  - {metric: pointing_error_rms_deg, max: 0.02, window: {from_s: 20, to_s: 60}, over_draws: p95, req: PNT-2}
+  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 20, to_s: 60}, over_draws: p95, req: PNT-1}
+  - {metric: track_error_max_deg, max: 0.01, window: {from_s: 20, to_s: 60}, req: PNT-4}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: fault_latches, max: 0, req: SAF-3}

@@ -1,0 +1,23 @@
+name: mc-typical-low-calibrated
+description: "Mounts built within their tolerances, each calibrated first by the calibration procedure, a 500 km pass culminating at 30 deg, workspace mode: 20 draws"
+tags: [accuracy, pass, monte-carlo, as-built, calibrated]
+duration_s: 90
+trajectory: {kind: pass, max_elevation_deg: 30, heading_deg: 135, culmination_s: 44}
+# Draw j is plant seed 1000 + j, the mount of the other typical cases' draw j; the bench runs
+# the calibration procedure on it first (its passes are not this one: docs/calibration.md).
+monte_carlo: {draws: 20, seed: 1000}
+plant: {profile: typical}
+calibration: run
+controller: {mode: workspace}
+criteria:
+  - {metric: pointing_error_rms_deg, max: 0.012, window: {from_s: 20, to_s: 70}, over_draws: p95, req: CAL-1}
+  - {metric: pointing_error_max_deg, max: 0.146, window: {from_s: 20, to_s: 70}, over_draws: p95, req: PNT-1}
+  # Draw by draw against the same pass on an ideal mount (same seed: the same noise and wind).
+  - {metric: pointing_error_rms_deg, against: mc-ideal-low-workspace, max_ratio: 1.5,
+     window: {from_s: 20, to_s: 70}, over_draws: p95, req: CAL-2}
+  # The patent's claim, calibrated: against the drives' own loops on the same mount.
+  - {metric: pointing_error_rms_deg, against: mc-typical-low-joint, max_ratio: 0.2,
+     window: {from_s: 20, to_s: 70}, over_draws: p95, req: PNT-8}
+  - {metric: track_error_max_deg, max: 0.01, window: {from_s: 20, to_s: 70}, req: PNT-4}
+  - {metric: telemetry_lost, max: 0, req: TEL-1}
+  - {metric: fault_latches, max: 0, req: SAF-3}
