@@ -38,6 +38,7 @@ zenith_add_test(zenith_controller_control_test
     test/closed_loop_test.cpp
     test/command_validation_test.cpp
     test/control_law_test.cpp
+    test/fusion_test.cpp
     test/loop_parts_test.cpp
     test/simple_mount_model_test.cpp
     test/site_frame_test.cpp

@@ -86,6 +86,10 @@ struct ControlConfig {
   /// Time constant with which the workspace correction is bled out after switching to joint
   /// mode (bumpless transfer).
   double mode_transfer_time_s = 1.0;
+  /// α/β fusion (ControlLaw's estimate): the β estimate's difference from the α estimate,
+  /// low-passed with this time constant, added to the α estimate; restarted at β when a drive
+  /// reverses (its backlash changes sides). 0: the β estimate alone.
+  double fusion_crossover_s = 0.0;
   std::size_t max_track_points = 100'000;
 };
 

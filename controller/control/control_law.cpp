@@ -55,7 +55,8 @@ void ControlLaw::reset(const ControlInputs& in) {
   const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
                                                    config_.max_beta_age_ns);
   // A restart: both poses are solved afresh from the closed form.
-  last_pose_valid_ = last_alpha_pose_valid_ = last_target_pose_valid_ = false;
+  last_pose_valid_ = last_alpha_pose_valid_ = last_target_pose_valid_ = fusion_valid_ = false;
+  drive_direction_ = {};
   Vec3 beta_boresight = Vec3::UnitZ();
   bool fallback = false;
   const bool beta_ok = beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, fallback);
@@ -248,6 +249,7 @@ ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const Ref
   measured.valid =
       beta.valid && estimate_from_beta(beta.beta_rad, beta_boresight, out.flags.estimate_fallback);
   if (measured.valid) {
+    beta_boresight = fused_estimate(beta_boresight, out, rate_rad_s);
     measured.error_rad = pointing_error_rad(now.boresight, beta_boresight);
     out.beta_estimate = beta_boresight;
     if (!(measured.error_rad.norm() <= config_.max_plausible_error_rad)) measured.valid = false;
@@ -255,6 +257,36 @@ ControlLaw::MeasuredError ControlLaw::measure(const ControlInputs& in, const Ref
   out.flags.estimate_invalid = !measured.valid;
   if (measured.valid) out.pointing_error_rad = measured.error_rad;
   return measured;
+}
+
+Vec3 ControlLaw::fused_estimate(const Vec3& beta_boresight, const ControlOutputs& out,
+                                const JointAngles& rate_rad_s) noexcept {
+  if (config_.fusion_crossover_s <= 0.0 || !out.alpha_estimate_valid) {
+    fusion_valid_ = false;
+    return beta_boresight;
+  }
+  // A drive that reverses takes up its backlash: the α side's relation to the platform moves.
+  constexpr double kMovingRadS = deg_to_rad(0.01);
+  bool reversed = false;
+  for (int j = 0; j < 3; ++j) {
+    if (std::abs(rate_rad_s[j]) < kMovingRadS) continue;
+    const std::int8_t direction = rate_rad_s[j] > 0.0 ? 1 : -1;
+    reversed = reversed || direction == -drive_direction_[j];
+    drive_direction_[j] = direction;
+  }
+  // Four counts of a 16-bit encoder at the boresight, twice what the three encoders'
+  // quantisation gives there: beyond it the mount moved against the drives (the load across
+  // the backlash, compliance), which β sees at once and α never.
+  constexpr double kJumpRad = 4.0 * 2.0 * kPi / 65536.0;
+  const Vec3 difference = beta_boresight - out.alpha_estimate;
+  if (!fusion_valid_ || reversed || (difference - fusion_difference_).norm() > kJumpRad) {
+    fusion_difference_ = difference;
+  } else {
+    fusion_difference_ +=
+        std::min(1.0, cycle_s_ / config_.fusion_crossover_s) * (difference - fusion_difference_);
+  }
+  fusion_valid_ = true;
+  return (out.alpha_estimate + fusion_difference_).normalized();
 }
 
 void ControlLaw::switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept {

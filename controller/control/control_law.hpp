@@ -17,6 +17,7 @@
 //      update of this cycle is dropped (anti-windup).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "controller/control/beta_samples.hpp"
@@ -139,6 +140,10 @@ class ControlLaw {
   /// The boresight from α: the patent's closed form with β = α on the nominal mount, or on the
   /// calibrated mount its pose from the drives' side.
   bool estimate_from_alpha(const JointAngles& alpha_rad, Vec3& boresight) noexcept;
+  /// α/β fusion (ControlConfig::fusion_crossover_s): the estimate the loop uses, from the β
+  /// estimate and this cycle's α estimate in out.
+  Vec3 fused_estimate(const Vec3& beta_boresight, const ControlOutputs& out,
+                      const JointAngles& rate_rad_s) noexcept;
   /// Takes a requested mode change, bumplessly.
   void switch_mode(std::int64_t sync_ns, const MeasuredError& measured) noexcept;
   /// Step 4; the integrator update is committed by step() once the limiter has run.
@@ -158,6 +163,9 @@ class ControlLaw {
   bool last_pose_valid_ = false;
   PlatformPose last_alpha_pose_;  ///< the calibrated pose from α of the last cycle
   bool last_alpha_pose_valid_ = false;
+  Vec3 fusion_difference_ = Vec3::Zero();  ///< β estimate − α estimate, low-passed
+  bool fusion_valid_ = false;
+  std::array<std::int8_t, 3> drive_direction_{};  ///< each drive's last direction of motion
   PlatformPose last_target_pose_;  ///< the calibrated pose at the last cycle's targets
   bool last_target_pose_valid_ = false;
   double cycle_s_;

@@ -96,7 +96,7 @@ const std::array<Param<W>, 5> kWorkspace{{
 }};
 
 using C = ControlConfig;
-const std::array<Param<C>, 6> kControl{{
+const std::array<Param<C>, 7> kControl{{
     {"target_lead_ms", Unit::kMsAsNs, Range::at_least(0.0, kMaxDurationMs),
      "how far ahead of SYNC the targets are meant for", &C::target_lead_ns},
     {"beta_latency_ms", Unit::kMsAsNs, Range::at_least(0.0, kMaxDurationMs),
@@ -107,6 +107,8 @@ const std::array<Param<C>, 6> kControl{{
      "an estimate further from the command is not fed back", &C::max_plausible_error_rad},
     {"mode_transfer_time_s", Unit::kSecond, Range::above(0.0, kMaxDurationS),
      "bleed-out of the correction after switching to joint mode", &C::mode_transfer_time_s},
+    {"fusion_crossover_s", Unit::kSecond, Range::at_least(0.0, kMaxDurationS),
+     "alpha/beta fusion's time constant; 0: the beta estimate alone", &C::fusion_crossover_s},
     {"max_track_points", Unit::kCount, Range::at_least(2.0, 10'000'000.0), "longest program track",
      &C::max_track_points},
 }};

@@ -95,6 +95,7 @@ control:
   max_beta_age_ms: 30
   max_plausible_error_deg: 2
   mode_transfer_time_s: 1
+  fusion_crossover_s: 0
   max_track_points: 100000
 # end of the generated control
 
