@@ -113,6 +113,11 @@ if(ZENITH_BUILD_TESTS)
         set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
       endif()
     endif()
+    if(case_text MATCHES "\ncalibration: run" AND ZENITH_SANITIZE)
+      # Ten calibration passes before the case: from the release build, in tools/test's
+      # release stage with the Monte Carlo cases' smoke runs (several times slower here).
+      set_tests_properties(case.${case_name} PROPERTIES DISABLED ON)
+    endif()
     if("long" IN_LIST labels)
       # A case of hours of case time (a day: a quarter of an hour or more): in no suite of
       # tools/test, sanitizer or release. Listed by `ctest -N -L long`; its figures come from

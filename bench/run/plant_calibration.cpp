@@ -28,10 +28,11 @@ namespace fs = std::filesystem;
 
 // Changes whenever the procedure does (its passes, how they run, the fit's options): a cached
 // calibration made otherwise is not this procedure's.
-constexpr std::string_view kProcedureVersion = "zenith calibration procedure 1";
+constexpr std::string_view kProcedureVersion = "zenith calibration procedure 2";
 constexpr int kPassDurationS = 70;
 constexpr int kPassCulminationS = 39;
 constexpr auto kFitTimeout = std::chrono::minutes(5);
+constexpr double kPassBetaAlphaThresholdDeg = 2.0;
 
 // What the tracker needs to know of the plant's antenna and receiver (their defaults).
 YAML::Node tracking_settings() {
@@ -124,9 +125,16 @@ void run_passes(const TestCase& c, const RunOptions& o, const fs::path& work) {
       throw std::runtime_error(fmt::format("calibration: {}: {}", passes[k].name, p.error));
     }
     if (p.verdict == Verdict::kFail) {
+      std::string failed;
+      for (const CriterionResult& r : p.criteria) {
+        if (!r.passed)
+          failed += fmt::format("{}{}={:g} (max {:g})", failed.empty() ? "" : ", ", r.metric,
+                                r.value, r.limit);
+      }
       throw std::runtime_error(
-          fmt::format("calibration: {} lost telemetry (see {}): its sightings would be incomplete",
-                      passes[k].name, (work / "runs" / passes[k].name).string()));
+          fmt::format("calibration: {} failed: {}: its sightings would be incomplete (see "
+                      "{}/controller.stderr)",
+                      passes[k].name, failed, (work / "runs" / passes[k].name).string()));
     }
   }
 }
@@ -199,16 +207,25 @@ std::string calibration_pass_yaml(const TestCase& c, std::size_t k) {
   YAML::Node config = c.controller_config.node.IsMap() ? YAML::Clone(c.controller_config.node)
                                                        : YAML::Node(YAML::NodeType::Map);
   if (!config["tracking"]) config["tracking"] = tracking_settings();
+  // Before its calibration a mount's β and α estimates are two nominal models of it, which a
+  // misassembled mount sets up to a degree apart: the supervision's check of the two (a slipping
+  // gear) would stop the procedure on the mount that needs it most.
+  if (!config["supervision"] || !config["supervision"]["beta_alpha_threshold_deg"]) {
+    config["supervision"]["beta_alpha_threshold_deg"] = kPassBetaAlphaThresholdDeg;
+  }
   controller["config"] = config;
   root["controller"] = controller;
   YAML::Node record = flow_map();
   record["bus_log"] = false;
   root["record"] = record;
-  YAML::Node criterion = flow_map();
-  criterion["metric"] = "telemetry_lost";
-  criterion["max"] = 0;
-  criterion["req"] = "TEL-1";
-  root["criteria"].push_back(criterion);
+  for (const auto& [metric, req] :
+       {std::pair{"telemetry_lost", "TEL-1"}, {"fault_latches", "SAF-3"}}) {
+    YAML::Node criterion = flow_map();
+    criterion["metric"] = metric;
+    criterion["max"] = 0;
+    criterion["req"] = req;
+    root["criteria"].push_back(criterion);
+  }
   YAML::Emitter out;
   out << root;
   return std::string(out.c_str()) + "\n";

@@ -61,6 +61,8 @@ TEST(PlantCalibration, EachPassIsACaseOnThePlantDrawWithTheTrackedBeacon) {
     EXPECT_EQ(pass.controller_config.node["control"]["alignment"]["heading_deg"].as<double>(),
               12.0);
     EXPECT_TRUE(pass.controller_config.node["tracking"]["beamwidth_deg"]);
+    EXPECT_EQ(pass.controller_config.node["supervision"]["beta_alpha_threshold_deg"].as<double>(),
+              2.0);
     EXPECT_FALSE(pass.record.bus_log);
     EXPECT_FALSE(pass.calibration_run());
     const auto& trajectory = std::get<PassTrajectory>(pass.trajectory);
