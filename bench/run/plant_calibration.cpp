@@ -6,13 +6,11 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -101,24 +99,20 @@ void run_passes(const TestCase& c, const RunOptions& o, const fs::path& work) {
     write_file_atomically(file, calibration_pass_yaml(c, k));
     passes.push_back(load_case(file));
   }
-  std::vector<CaseOutcome> outcomes(passes.size());
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t k = next++; k < passes.size(); k = next++) {
-      RunOptions po = o;
-      po.out_dir = work / "runs" / passes[k].name;
-      po.time = TimeMode::kVirtual;
-      po.bus = "sim";
-      po.dds_domain = 0;
-      po.extra_windows.clear();
-      outcomes[k] = run_case(passes[k], po);
-    }
-  };
-  // Two at a time: the machine's two cores (virtual time: the figures do not depend on it).
-  std::thread helper(worker);
-  worker();
-  helper.join();
-  for (std::size_t k = 0; k < passes.size(); ++k) {
+  // One at a time: a virtual-time case runs in lock step with its three processes, and two
+  // side by side run each several times slower (docs/PERFORMANCE.md, "The catalogue").
+  std::vector<CaseOutcome> outcomes;
+  for (const TestCase& pass : passes) {
+    RunOptions po = o;
+    po.out_dir = work / "runs" / pass.name;
+    po.time = TimeMode::kVirtual;
+    po.bus = "sim";
+    po.dds_domain = 0;
+    po.extra_windows.clear();
+    outcomes.push_back(run_case(pass, po));
+    if (outcomes.back().verdict != Verdict::kPass) break;  // the rest would be in vain
+  }
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
     const CaseOutcome& p = outcomes[k];
     if (p.verdict == Verdict::kInterrupted) throw Interrupted();
     if (p.verdict == Verdict::kError) {
