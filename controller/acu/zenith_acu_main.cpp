@@ -340,6 +340,10 @@ int main(int argc, char** argv) {
     return *exit;
   }
 
+#if ZENITH_MUTANTS
+  // Before the configuration: a mutant may act on how it is applied (calibration-sign).
+  ctl::set_active_mutant(*ctl::find_mutant(o.mutant_name));
+#endif
   ctl::AcuConfig config;
   try {
     config = load_config(o);
@@ -350,7 +354,6 @@ int main(int argc, char** argv) {
   const std::optional<int> domain = o.no_dds ? std::nullopt : std::optional<int>(o.dds_domain);
   if (!o.quiet || o.check_only) print_setup(config, o.uri, domain);
 #if ZENITH_MUTANTS
-  ctl::set_active_mutant(*ctl::find_mutant(o.mutant_name));  // before any controller thread
   if (!o.quiet || o.check_only) {
     std::fprintf(stderr, "zenith-acu: mutant %s\n", o.mutant_name.c_str());
   }
