@@ -1,7 +1,7 @@
 name: mc-ideal-overhead-workspace
 description: "Ideal mounts (no build, assembly or site error; the typical profile's drives and encoders), a 500 km pass through zenith, workspace mode: 20 draws"
 tags: [accuracy, pass, monte-carlo, ideal-mount]
-xfail: "over 20 ideal mounts with the typical profile's drives, encoders and wind the p95 of the RMS error is 0.0438 deg (PNT-2 0.02; median 0.030): a steady offset over the pass, most likely the upper encoders' eccentricity (0.01 deg each, at a drawn phase) acting as a zero offset, amplified by the estimator"
+xfail: "over 20 ideal mounts with the typical profile's drives, encoders and wind the p95 of the RMS error is 0.0438 deg (PNT-2 0.02; median 0.030): a steady offset over the pass, from the upper encoders' eccentricity (0.01 deg each, at a drawn phase) acting as a zero offset, amplified by the estimator: through the zenith, without it the first 5 draws give 0.006-0.014 deg instead of 0.014-0.038 (docs/calibration.md)"
 duration_s: 70
 trajectory: {kind: pass, max_elevation_deg: 90, heading_deg: 30, culmination_s: 39}
 # Draw j has the typical cases' seed 1000 + j: their drives, encoders and wind, without the
