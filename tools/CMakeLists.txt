@@ -49,11 +49,13 @@ endif()
 # mutants (about two minutes on two cores); alone, since it holds real-time cases.
 # `ctest -L mutation` runs it by itself. A sanitizer build leaves the timing mutants out: its
 # controller cannot lock its memory (AddressSanitizer intercepts mlockall) and is no release
-# to judge the timing of; tools/test runs them from the release build (its timing stage).
+# to judge the timing of; tools/test runs them from the release build (its timing stage). It
+# leaves the calibration's mutants out too (--no-calibration): their case calibrates a mount
+# first, ten passes several times slower here; tools/test runs them from the release build.
 if(ZENITH_BUILD_TESTS)
   set(mutants_scope)
   if(ZENITH_SANITIZE)
-    set(mutants_scope --virtual-only)
+    set(mutants_scope --virtual-only --no-calibration)
   endif()
   add_test(NAME mutants
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutants --build-dir ${CMAKE_BINARY_DIR} --no-build

@@ -42,7 +42,9 @@ const std::vector<std::string> kMutantNames = {"heading-off",
                                                "normal-priority",
                                                "page-per-cycle",
                                                "scan-demod-sign",
-                                               "step-no-reversal"};
+                                               "step-no-reversal",
+                                               "calibration-sign",
+                                               "fit-unidentified-silent"};
 
 struct ProcessResult {
   int status = -1;
