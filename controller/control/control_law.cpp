@@ -54,7 +54,8 @@ void ControlLaw::reset(const ControlInputs& in) {
                         estimate_pointing(g, in.alpha_actual_rad, alpha_estimate) == KinStatus::kOk;
   const CompensatedBeta beta = compensate_beta_age(in.beta, {}, in.sync_ns, config_.beta_latency_ns,
                                                    config_.max_beta_age_ns);
-  // A restart: both poses are solved afresh from the closed form.
+  // A restart: every calibrated pose is solved afresh from the closed form, and the fusion
+  // starts again at β.
   last_pose_valid_ = last_alpha_pose_valid_ = last_target_pose_valid_ = fusion_valid_ = false;
   drive_direction_ = {};
   Vec3 beta_boresight = Vec3::UnitZ();
