@@ -397,8 +397,12 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time, CaseO
     if (f.site != FaultSite::kController) d.fault_ns.push_back(to_ns(f.at_s));
   }
   const TargetOracle target = case_target(c, d, out.notes);
-  write_artifacts(o.out_dir, d, target);
-  out.phases.write_s = laps.lap();
+  // The record is written beside the judging: both only read it (joined before either goes).
+  std::future<double> written = std::async(std::launch::async, [&] {
+    Laps writing;
+    write_artifacts(o.out_dir, d, target);
+    return writing.lap();
+  });
   if (cut.why.empty()) {
     std::vector<std::string> unjudged = measure(c, o, d, facts, target, controller_up_at_end, out);
     judge_case(c, d, facts, target, std::move(unjudged), out);
@@ -407,6 +411,7 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time, CaseO
     out.verdict = cut.interrupted ? Verdict::kInterrupted : Verdict::kError;
     out.error = cut.why;
   }
+  out.phases.write_s = written.get();
   out.phases.shutdown_s = shutdown.get();
 }
 
@@ -479,7 +484,7 @@ std::string phases_text(const CasePhases& p) {
     if (s <= 0.0 && std::string_view(name) == "calibrate") continue;
     text += fmt::format("{}{} {:.3f} s", text.empty() ? "" : ", ", name, s);
   }
-  return text + " (shutdown beside write and judge)";
+  return text + " (write, judge and shutdown side by side)";
 }
 
 CaseOutcome run_case(const TestCase& c, const RunOptions& o) {

@@ -67,7 +67,8 @@ enum class Verdict { kPass, kFail, kError, kSkipped, kXfail, kXpass, kInterrupte
 const char* to_string(Verdict verdict) noexcept;
 
 /// Where a case's wall time went, seconds: each phase in the order it runs; their sum is the
-/// case's wall_s but for the bench's own bookkeeping between them.
+/// case's wall_s but for the bench's own bookkeeping between them, and for the three phases
+/// after the drain, which run side by side (shutdown, write, judge).
 struct CasePhases {
   double calibrate_s = 0;  ///< `calibration: run`: the procedure, or the cache's copy
   double prepare_s = 0;    ///< the run folder's inputs, a DDS domain
@@ -75,7 +76,7 @@ struct CasePhases {
   double run_s = 0;        ///< the case's duration, commanded and recorded
   double drain_s = 0;      ///< the last samples in flight taken
   double shutdown_s = 0;   ///< the processes ended (beside write and judge: see case_run.cpp)
-  double write_s = 0;      ///< telemetry.csv, truth.csv, bus.log
+  double write_s = 0;      ///< telemetry.csv, truth.csv, bus.log (beside judge)
   double judge_s = 0;      ///< metrics, coverage and criteria
   CasePhases& operator+=(const CasePhases& o) noexcept;
 };
@@ -97,8 +98,8 @@ struct CaseOutcome {
   /// overlapped another can be checked from summary.json.
   std::string started_utc, ended_utc;
   CasePhases phases;  ///< of wall_s, phase by phase (a Monte Carlo case: its draws' sums)
-  std::string time;         ///< "virtual" or "realtime"
-  std::string bus;          ///< "sim" or "socketcan:IFACE"
+  std::string time;   ///< "virtual" or "realtime"
+  std::string bus;    ///< "sim" or "socketcan:IFACE"
   /// The metrics over each of RunOptions::extra_windows.
   std::vector<std::pair<Window, std::map<std::string, double>>> windows;
   /// The pointing figures the console shows: over the window of the case's first pointing

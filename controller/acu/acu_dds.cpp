@@ -34,6 +34,8 @@ AcuDds::AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRi
       status_writer_(dds::contract::make_writer(participant_, dds::contract::kAcuStatus)),
       ack_writer_(dds::contract::make_writer(participant_, dds::contract::kAcuAck)),
       command_reader_(dds::contract::make_reader(participant_, dds::contract::kAcuCommand)),
+      stop_guard_(dds::check(dds_create_guardcondition(DDS_CYCLONEDDS_HANDLE),
+                             "the ACU's DDS stop guard condition")),
       telemetry_(std::make_unique<dds::AsyncWriter<AcuTelemetrySample>>(
           telemetry_writer_.get(), telemetry_ring_samples, dds::DrainMode::kThread,
           telemetry_batch)),
@@ -44,6 +46,7 @@ AcuDds::AcuDds(dds_domainid_t domain, const ControlConfig& control, AcuCommandRi
 
 AcuDds::~AcuDds() {
   stop_.store(true);
+  dds_set_guardcondition(stop_guard_.get(), true);
   if (thread_.joinable()) thread_.join();
   telemetry_.reset();
   status_.reset();
@@ -141,6 +144,7 @@ void AcuDds::command_thread() noexcept {
   dds::Entity waitset(dds_create_waitset(DDS_CYCLONEDDS_HANDLE));
   dds::Entity cond(dds_create_readcondition(command_reader_.get(), DDS_ANY_STATE));
   dds_waitset_attach(waitset.get(), cond.get(), 0);
+  dds_waitset_attach(waitset.get(), stop_guard_.get(), 0);
   while (!stop_.load()) {
     if (dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(100)) <= 0) continue;
     for (;;) {

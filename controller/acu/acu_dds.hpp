@@ -115,6 +115,9 @@ class AcuDds {
   const LoopSnapshot& snapshot_;
   dds::Participant participant_;
   dds::Entity telemetry_writer_, status_writer_, ack_writer_, command_reader_;
+  // Triggered by the destructor: the command thread's wait ends at once instead of at its
+  // timeout (which an exit otherwise waited out, the largest part of a case's shutdown).
+  dds::Entity stop_guard_;
   std::unique_ptr<dds::AsyncWriter<AcuTelemetrySample>> telemetry_;
   std::unique_ptr<dds::AsyncWriter<AcuStatusSample>> status_;
   std::unique_ptr<dds::AsyncWriter<AcuAckSample>> acks_;

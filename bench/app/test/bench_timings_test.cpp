@@ -77,6 +77,8 @@ Campaign run_two_holds(const std::string& extra) {
       EXPECT_GE(p.value(phase, -1.0), 0.0) << phase;
       sum += p.value(phase, 0.0);
     }
+    // Write and judge run side by side: the longer of the two counts.
+    sum -= std::min(p.value("write", 0.0), p.value("judge", 0.0));
     EXPECT_GT(p["start"].get<double>(), 0.0);
     EXPECT_GT(p["run"].get<double>(), 0.0);
     EXPECT_GT(p["shutdown"].get<double>(), 0.0);
