@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -274,8 +275,12 @@ void CaseSession::capture_loop(const std::stop_token& stop) {
 }
 
 void CaseSession::dds_take_loop(const std::stop_token& stop) {
-  while (!stop.stop_requested()) {
-    std::this_thread::sleep_for(kVirtualDdsTakePeriod);
+  // A wait that the stop request ends: the session's end does not wait out a period.
+  std::mutex m;
+  std::condition_variable_any woken;
+  std::unique_lock lock(m);
+  while (!woken.wait_for(lock, stop, kVirtualDdsTakePeriod, [] { return false; })) {
+    if (stop.stop_requested()) return;
     take_dds();
   }
 }

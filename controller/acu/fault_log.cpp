@@ -85,7 +85,11 @@ FaultLog::FaultLog(FaultEventRing& ring, std::FILE* out, Mode mode) : ring_(ring
 FaultLog::~FaultLog() { stop(); }
 
 void FaultLog::stop() {
-  stop_.store(true);
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  stopping_.notify_all();
   if (thread_.joinable()) thread_.join();
   drain();
 }
@@ -109,9 +113,12 @@ std::size_t FaultLog::drain() {
 }
 
 void FaultLog::run() {
-  while (!stop_.load()) {
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    lock.unlock();
     drain();
-    std::this_thread::sleep_for(std::chrono::milliseconds(kPollMs));
+    lock.lock();
+    stopping_.wait_for(lock, std::chrono::milliseconds(kPollMs), [this] { return stop_; });
   }
 }
 

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -51,7 +53,10 @@ class FaultLog {
   std::FILE* out_;
   std::uint64_t lost_reported_ = 0;
   std::atomic<std::uint64_t> written_{0};
-  std::atomic<bool> stop_{false};
+  // The thread's wait between drains, which stop() ends at once (an exit waits for no poll).
+  std::mutex mutex_;
+  std::condition_variable stopping_;
+  bool stop_ = false;
   std::thread thread_;
 };
 
