@@ -521,17 +521,20 @@ Collected& CaseSession::finish(bool complete_run) {
   };
   for (;;) {
     take_dds();
-    bool complete = false;
+    bool t_ok = false, p_ok = false;
     {
       const std::lock_guard<std::mutex> lock(dds_mutex_);
-      const bool t_ok =
-          !acu_alive || covers_end(telemetry_raw_, streams_ ? &streams_->telemetry() : nullptr);
+      t_ok = !acu_alive || covers_end(telemetry_raw_, streams_ ? &streams_->telemetry() : nullptr);
       // The controller still produces SYNC, so the plant has published up to the last cycle.
-      const bool p_ok = covers_end(truth_raw_, streams_ ? &streams_->truth() : nullptr);
-      complete = t_ok && p_ok;
+      p_ok = covers_end(truth_raw_, streams_ ? &streams_->truth() : nullptr);
     }
-    if (complete || steady_clock::now() > deadline) break;
-    telemetry_.wait(std::chrono::milliseconds(20));
+    if ((t_ok && p_ok) || steady_clock::now() > deadline) break;
+    // On the series still short of the end: the other has nothing more to come.
+    if (t_ok) {
+      truth_.wait(std::chrono::milliseconds(20));
+    } else {
+      telemetry_.wait(std::chrono::milliseconds(20));
+    }
   }
   {
     const std::lock_guard<std::mutex> lock(dds_mutex_);
