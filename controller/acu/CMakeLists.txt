@@ -58,7 +58,7 @@ endif()
 if(ZENITH_BUILD_TESTS)
   zenith_add_test(zenith_acu_core_test
     SOURCES test/acu_core_test.cpp test/acu_tracking_test.cpp test/bus_transmitter_test.cpp
-            test/command_decode_test.cpp test/fault_log_test.cpp
+            test/command_decode_test.cpp test/control_flag_bits_test.cpp test/fault_log_test.cpp
     LIBS zenith_acu zenith_plant_core zenith_allocation_counter
     LABELS unit)
 endif()

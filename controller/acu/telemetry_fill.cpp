@@ -52,12 +52,6 @@ void put3(double (&dst)[3], const Vec3& v) noexcept {
   for (int i = 0; i < 3; ++i) dst[i] = v[i];
 }
 
-std::uint32_t flag_bits(const ControlFlags& f) noexcept {
-  return (f.rate_limited ? 1u : 0u) | (f.accel_limited ? 2u : 0u) |
-         (f.workspace_limited ? 4u : 0u) | (f.joint_limited ? 8u : 0u) |
-         (f.integrator_clamped ? 16u : 0u) | (f.estimate_invalid ? 32u : 0u);
-}
-
 // The tracker's outputs and the receiver's newest sample; its tangent-plane offsets (at the
 // reference r, mount frame) as the site's cross-elevation and elevation at r's site direction.
 void fill_tracking(const AcuCore& core, AcuTelemetrySample& t) noexcept {
@@ -84,6 +78,13 @@ void fill_tracking(const AcuCore& core, AcuTelemetrySample& t) noexcept {
 }
 
 }  // namespace
+
+std::uint32_t control_flag_bits(const ControlFlags& f) noexcept {
+  return (f.rate_limited ? 1u : 0u) | (f.accel_limited ? 2u : 0u) |
+         (f.workspace_limited ? 4u : 0u) | (f.joint_limited ? 8u : 0u) |
+         (f.integrator_clamped ? 16u : 0u) | (f.estimate_invalid ? 32u : 0u) |
+         (f.estimate_fallback ? 64u : 0u);
+}
 
 std::uint8_t phase_code(AcuPhase phase) noexcept {
   switch (phase) {
@@ -156,7 +157,7 @@ void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopC
   t.beta_age_ns = o.beta_age_ns;
   t.faults = core.faults();
   t.reaction = static_cast<std::uint8_t>(core.reaction());
-  t.control_flags = flag_bits(o.flags);
+  t.control_flags = control_flag_bits(o.flags);
   t.wake_latency_ns = timing.wake_latency_ns;
   t.compute_ns = timing.compute_ns;
   t.period_ns = timing.period_ns;

@@ -28,6 +28,11 @@ struct LoopCounters {
 
 std::uint8_t phase_code(AcuPhase phase) noexcept;
 
+/// AcuTelemetry.control_flags: bit 0 rate limited, 1 acceleration limited, 2 workspace limited,
+/// 3 joint limited, 4 integrator clamped, 5 estimate invalid, 6 the calibrated pose did not
+/// close (the estimate is the patent's closed form).
+std::uint32_t control_flag_bits(const ControlFlags& flags) noexcept;
+
 void fill_telemetry(const AcuCore& core, const CycleFigures& timing, const LoopCounters& counters,
                     AcuTelemetrySample& out) noexcept;
 
