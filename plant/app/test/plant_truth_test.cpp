@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <utility>
 
 #include "can_frames/frames/nmt.hpp"
 #include "can_frames/sim/daemon_process.hpp"
@@ -53,7 +55,16 @@ TruthRun run_plant(dds_domainid_t domain, const std::string& config) {
   return run;
 }
 
-std::string write_config() {
+// A configuration in the test's temporary folder, removed when it goes out of scope.
+struct ConfigFile {
+  std::string path;
+  explicit ConfigFile(std::string p) : path(std::move(p)) {}
+  ConfigFile(const ConfigFile&) = delete;
+  ConfigFile& operator=(const ConfigFile&) = delete;
+  ~ConfigFile() { std::remove(path.c_str()); }
+};
+
+ConfigFile write_config() {
   const std::string path =
       ::testing::TempDir() + "/plant_truth_" + std::to_string(getpid()) + ".yaml";
   std::ofstream out(path);
@@ -62,12 +73,12 @@ std::string write_config() {
          "faults:\n"
          "  - {at_s: 0.2, duration_s: 0.1, target: encoder_2, kind: dropout}\n"
          "  - {at_s: 0.25, target: drive_3, kind: drive_fault, emcy_code: 0x7121}\n";
-  return path;
+  return ConfigFile(path);
 }
 
 constexpr std::uint64_t kSiteSeed = 9;
 
-std::string write_site_config() {
+ConfigFile write_site_config() {
   const std::string path =
       ::testing::TempDir() + "/plant_truth_site_" + std::to_string(getpid()) + ".yaml";
   std::ofstream out(path);
@@ -77,7 +88,7 @@ std::string write_site_config() {
       << "}\n"
          "site: {heading_deg: 90, tilt_about_x_deg: -0.2, tilt_about_y_deg: 0.5,\n"
          "       latitude_deg: 48.1, longitude_deg: 11.6, height_m: 520}\n";
-  return path;
+  return ConfigFile(path);
 }
 
 // site_from_mount written out here from the documented convention (docs/plant-model.md), apart
@@ -111,7 +122,7 @@ dds_domainid_t domain_for(int) {
 }  // namespace
 
 TEST(PlantTruth, EverySampleAtTheTruthRateWithFaultEventsAndConsistentEncoders) {
-  const TruthRun run = run_plant(domain_for(0), write_config());
+  const TruthRun run = run_plant(domain_for(0), write_config().path);
   EXPECT_EQ(run.exit_status, 0);
   // The plant ran on after the master left (until SIGTERM): at least 0.5 s of samples.
   ASSERT_GE(run.truth.size(), 50u);
@@ -145,7 +156,7 @@ TEST(PlantTruth, EverySampleAtTheTruthRateWithFaultEventsAndConsistentEncoders) 
 }
 
 TEST(PlantTruth, BoresightOnTheSkyThroughTheTrueSite) {
-  const TruthRun run = run_plant(domain_for(2), write_site_config());
+  const TruthRun run = run_plant(domain_for(2), write_site_config().path);
   EXPECT_EQ(run.exit_status, 0);
   ASSERT_GE(run.truth.size(), 50u);
   // The true site: the given values plus the draw of the typical profile with this seed.
@@ -188,9 +199,9 @@ TEST(PlantTruth, BoresightOnTheSkyThroughTheTrueSite) {
 }
 
 TEST(PlantTruth, SameSeedSameTruthBitForBit) {
-  const std::string config = write_config();
-  const TruthRun a = run_plant(domain_for(1), config);
-  const TruthRun b = run_plant(domain_for(1), config);
+  const ConfigFile config = write_config();
+  const TruthRun a = run_plant(domain_for(1), config.path);
+  const TruthRun b = run_plant(domain_for(1), config.path);
   const std::size_t n = std::min(a.truth.size(), b.truth.size());
   ASSERT_GE(n, 50u);
   for (std::size_t i = 0; i < n; ++i) {
