@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 
 #include "controller/acu/acu_phase.hpp"
 #include "controller/canopen/node_slots.hpp"
@@ -79,17 +81,14 @@ std::string format_fault_event(const FaultEvent& e) {
 }
 
 FaultLog::FaultLog(FaultEventRing& ring, std::FILE* out, Mode mode) : ring_(ring), out_(out) {
-  if (mode == Mode::kThread) thread_ = std::thread([this] { run(); });
+  if (mode == Mode::kThread)
+    thread_ = std::jthread([this](const std::stop_token& stop) { run(stop); });
 }
 
 FaultLog::~FaultLog() { stop(); }
 
 void FaultLog::stop() {
-  {
-    const std::lock_guard lock(mutex_);
-    stop_ = true;
-  }
-  stopping_.notify_all();
+  thread_.request_stop();
   if (thread_.joinable()) thread_.join();
   drain();
 }
@@ -112,13 +111,14 @@ std::size_t FaultLog::drain() {
   return n;
 }
 
-void FaultLog::run() {
-  std::unique_lock lock(mutex_);
-  while (!stop_) {
-    lock.unlock();
+void FaultLog::run(const std::stop_token& stop) {
+  // A wait between drains that stop() ends at once: an exit waits for no poll.
+  std::mutex m;
+  std::condition_variable_any woken;
+  std::unique_lock lock(m);
+  while (!stop.stop_requested()) {
     drain();
-    lock.lock();
-    stopping_.wait_for(lock, std::chrono::milliseconds(kPollMs), [this] { return stop_; });
+    woken.wait_for(lock, stop, std::chrono::milliseconds(kPollMs), [] { return false; });
   }
 }
 

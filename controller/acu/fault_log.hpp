@@ -9,11 +9,10 @@
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <mutex>
+#include <stop_token>
 #include <string>
 #include <thread>
 
@@ -47,17 +46,13 @@ class FaultLog {
   std::uint64_t written() const noexcept { return written_.load(std::memory_order_relaxed); }
 
  private:
-  void run();
+  void run(const std::stop_token& stop);
 
   FaultEventRing& ring_;
   std::FILE* out_;
   std::uint64_t lost_reported_ = 0;
   std::atomic<std::uint64_t> written_{0};
-  // The thread's wait between drains, which stop() ends at once (an exit waits for no poll).
-  std::mutex mutex_;
-  std::condition_variable stopping_;
-  bool stop_ = false;
-  std::thread thread_;
+  std::jthread thread_;
 };
 
 }  // namespace zenith::ctl
