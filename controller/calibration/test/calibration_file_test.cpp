@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 #include "tools/config/yaml_reader.hpp"
 
@@ -117,9 +120,12 @@ TEST(CalibrationFile, AMissingFileSaysSo) {
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/calibration.yaml: cannot open the file");
   }
-  const std::string path = ::testing::TempDir() + "calibration.yaml";
+  const std::string path =
+      ::testing::TempDir() + "/calibration_file_test-" + std::to_string(::getpid()) + ".yaml";
   std::ofstream(path) << format_calibration(example());
-  EXPECT_EQ(read_calibration(path, kNominal).fit.sightings, 73);
+  const int sightings = read_calibration(path, kNominal).fit.sightings;
+  std::remove(path.c_str());
+  EXPECT_EQ(sightings, 73);
 }
 
 }  // namespace

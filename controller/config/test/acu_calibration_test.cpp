@@ -8,6 +8,7 @@
 #include "controller/calibration/calibration_file.hpp"
 #include "controller/config/acu_config.hpp"
 #include "tools/config/yaml_reader.hpp"
+#include "tools/testing/test_dir.hpp"
 
 namespace zenith::ctl {
 namespace {
@@ -24,23 +25,18 @@ calibration::Calibration example() {
   return c;
 }
 
-fs::path folder() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "acu_calibration_test";
-  fs::create_directories(dir);
-  return dir;
-}
-
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(AcuCalibration, TheFileBesideTheConfigurationGivesTheGeometryAndTheAlignment) {
-  write(folder() / "cal.yaml", calibration::format_calibration(example()));
-  write(folder() / "acu.yaml", "control:\n  alignment: {heading_deg: 10}\ncalibration: cal.yaml\n");
-  const AcuConfig c = load_acu_config(folder() / "acu.yaml");
+  const fs::path dir = zenith::testing::fresh_test_dir("acu_calibration");  // one per test
+  write(dir / "cal.yaml", calibration::format_calibration(example()));
+  write(dir / "acu.yaml", "control:\n  alignment: {heading_deg: 10}\ncalibration: cal.yaml\n");
+  const AcuConfig c = load_acu_config(dir / "acu.yaml");
   ASSERT_TRUE(c.control.calibrated_geometry);
   EXPECT_NEAR(c.control.calibrated_geometry->boresight_offset_rad.x(), 8e-4, 1e-15);
   EXPECT_NEAR(c.control.calibrated_geometry->legs[1].beta_zero_offset_rad, 1e-4, 1e-15);
   EXPECT_NEAR(c.control.alignment.heading_rad, deg_to_rad(12.5), 1e-12);  // the calibration's
-  EXPECT_EQ(c.calibration_path, folder() / "cal.yaml");
+  EXPECT_EQ(c.calibration_path, dir / "cal.yaml");
   EXPECT_NE(c.calibration_summary.find("heading 12.5000°"), std::string::npos)
       << c.calibration_summary;
   // Without the key: the patent's estimator, the configured alignment.
@@ -51,27 +47,26 @@ TEST(AcuCalibration, TheFileBesideTheConfigurationGivesTheGeometryAndTheAlignmen
 }
 
 TEST(AcuCalibration, AFileThatDoesNotFitIsRefusedNamingIt) {
-  write(folder() / "cal.yaml", calibration::format_calibration(example()));
+  const fs::path dir = zenith::testing::fresh_test_dir("acu_calibration");  // one per test
+  write(dir / "cal.yaml", calibration::format_calibration(example()));
   // The controller's mount is another one: the calibration's own line says so.
-  write(folder() / "other.yaml",
-        "control:\n  geometry: {link_length_m: 0.32}\ncalibration: cal.yaml\n");
+  write(dir / "other.yaml", "control:\n  geometry: {link_length_m: 0.32}\ncalibration: cal.yaml\n");
   try {
-    load_acu_config(folder() / "other.yaml");
+    load_acu_config(dir / "other.yaml");
     FAIL();
   } catch (const config::ConfigError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find((folder() / "cal.yaml").string() + ":3: mount.link_length_m: this calibration "
-                                                        "is of a mount with 0.3 m"),
+    EXPECT_NE(m.find((dir / "cal.yaml").string() + ":3: mount.link_length_m: this calibration "
+                                                   "is of a mount with 0.3 m"),
               std::string::npos)
         << m;
   }
-  write(folder() / "missing.yaml", "calibration: nowhere.yaml\n");
+  write(dir / "missing.yaml", "calibration: nowhere.yaml\n");
   try {
-    load_acu_config(folder() / "missing.yaml");
+    load_acu_config(dir / "missing.yaml");
     FAIL();
   } catch (const config::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (folder() / "nowhere.yaml").string() + ": cannot open the file");
+    EXPECT_EQ(std::string(e.what()), (dir / "nowhere.yaml").string() + ": cannot open the file");
   }
 }
 

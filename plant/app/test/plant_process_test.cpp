@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <string>
+
+#include <unistd.h>
 
 #include "can_frames/frames/emcy.hpp"
 #include "can_frames/frames/nmt.hpp"
@@ -22,6 +25,11 @@ using namespace zenith::plant::test;
 using can::CanFrame;
 
 namespace {
+
+// A configuration file of this process: ctest runs this file's tests side by side.
+std::string temp_config(const std::string& stem) {
+  return ::testing::TempDir() + "/" + stem + "-" + std::to_string(::getpid()) + ".yaml";
+}
 
 struct Rig {
   can::sim::DaemonProcess daemon{ZENITH_CANBUS_PATH, true};
@@ -189,7 +197,7 @@ TEST(PlantProcess, EnablesTracksCspTargetsAndQuickStopsOnRpdoTimeout) {
 }
 
 TEST(PlantProcess, FaultTimelineSilencesAnEncoderForItsDuration) {
-  const std::string config = ::testing::TempDir() + "/plant_dropout.yaml";
+  const std::string config = temp_config("plant_dropout");
   {
     std::ofstream out(config);
     out << "profile: typical\n"
@@ -212,6 +220,7 @@ TEST(PlantProcess, FaultTimelineSilencesAnEncoderForItsDuration) {
   EXPECT_GE(after, 25);
   EXPECT_GE(other_during, 19) << "the other encoders carry on";
   EXPECT_EQ(rig.finish(), 0);
+  std::remove(config.c_str());
 }
 
 TEST(PlantProcess, SameSeedSameFramesBitForBit) {
@@ -242,20 +251,21 @@ TEST(PlantProcess, SameSeedSameFramesBitForBit) {
 }
 
 TEST(PlantProcess, BadConfigNamesFileLineAndField) {
-  const std::string config = ::testing::TempDir() + "/plant_bad.yaml";
+  const std::string config = temp_config("plant_bad");
   {
     std::ofstream out(config);
     out << "profile: typical\nfaults:\n  - {at_s: 1, target: drive_1, kind: dropout}\n";
   }
   PlantProcess plant({"--bus", "sim:/nonexistent", "--config", config});
   EXPECT_EQ(plant.wait_exit(std::chrono::seconds(10)), 2);
+  std::remove(config.c_str());
 }
 
 namespace {
 
 // zenith-plant --check-config's stderr: the summary, the mount's line and the site's line.
 std::string check_config_output(const std::string& yaml, int& status) {
-  const std::string config = ::testing::TempDir() + "/plant_check_config.yaml";
+  const std::string config = temp_config("plant_check_config");
   {
     std::ofstream out(config);
     out << yaml;
@@ -270,6 +280,7 @@ std::string check_config_output(const std::string& yaml, int& status) {
   while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
   const int st = pclose(pipe);
   status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::remove(config.c_str());
   return output;
 }
 
