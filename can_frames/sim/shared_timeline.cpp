@@ -28,6 +28,16 @@ constexpr std::size_t kObserverRingFill = kSlotRxCapacity / 8;
 // frames).
 constexpr std::size_t kParticipantRingFill = kSlotRxCapacity / 2;
 
+bool is_quiet(const TimelineSlot& s, const CanFrame& f) noexcept {
+  for (std::uint16_t i = 0; i < s.n_quiet; ++i) {
+    const QuietFrame& q = s.quiet[i];
+    if ((f.id & q.mask) == (q.id & q.mask) && f.len == q.len && f.len >= 1 &&
+        f.data[0] == q.data0 && (f.flags & (kFlagRtr | kFlagError | kFlagExtended)) == 0)
+      return true;
+  }
+  return false;
+}
+
 bool any_match(const CanFilter* filters, std::uint16_t n, std::uint32_t id) noexcept {
   for (std::uint16_t i = 0; i < n; ++i) {
     if ((id & filters[i].mask) == (filters[i].id & filters[i].mask)) return true;
@@ -73,6 +83,7 @@ std::uint32_t SharedTimeline::join(std::uint32_t client_id, const WireMessage& h
     s.n_filters = std::min<std::uint16_t>(hello.n, kMaxFilters);
     std::copy(hello.filters, hello.filters + s.n_filters, s.filters);
     s.n_wake_filters = 0;
+    s.n_quiet = 0;
     s.blocked.store(0, std::memory_order_relaxed);
     s.wake_ns = 0;
     s.wake_on_frame = 0;
@@ -321,7 +332,8 @@ void SharedTimeline::finish_transmission() noexcept {
     if (!receives(s, done.client_id, done.frame)) continue;
     const bool wakes =
         s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 && s.wake_on_frame != 0 &&
-        (s.n_wake_filters == 0 || any_match(s.wake_filters, s.n_wake_filters, done.frame.id));
+        (s.n_wake_filters == 0 || any_match(s.wake_filters, s.n_wake_filters, done.frame.id)) &&
+        (s.n_quiet == 0 || s.client_id == done.client_id || !is_quiet(s, done.frame));
     deliver(s, done.frame, done.ready_ns,
             (wakes ? kRxWakes : 0u) | (s.client_id == done.client_id ? kRxOwn : 0u));
     if (wakes || (s.participant() && s.blocked.load(std::memory_order_relaxed) != 0 &&

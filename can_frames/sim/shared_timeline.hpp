@@ -35,7 +35,7 @@
 namespace zenith::can::sim {
 
 inline constexpr std::uint32_t kTimelineMagic = 0x4C54495A;  // "ZITL"
-inline constexpr std::uint32_t kTimelineVersion = 1;
+inline constexpr std::uint32_t kTimelineVersion = 2;
 inline constexpr std::uint32_t kMaxSlots = 32;
 inline constexpr std::uint32_t kNoSlot = 0xFFFFFFFF;
 /// Frames a client can have waiting for the bus (a CAN controller's transmit FIFO, generously).
@@ -52,6 +52,18 @@ inline constexpr std::uint32_t kDaemonLockTag = 0xFFFF;
 constexpr std::uint32_t client_lock_tag(std::uint32_t client_id) noexcept {
   return 0x10000u + client_id;
 }
+
+/// A frame that never wakes its receiver in virtual time, even when a wake filter matches it:
+/// its identifier under `mask`, its length and its first data byte. Lets a node sleep through
+/// frames that only confirm what it knows (a heartbeat saying operational), read with their
+/// timestamps at its next wake-up.
+struct QuietFrame {
+  std::uint32_t id = 0;
+  std::uint32_t mask = 0x7FF;
+  std::uint8_t len = 1;
+  std::uint8_t data0 = 0;
+};
+inline constexpr std::size_t kMaxQuietFrames = 8;
 
 struct TxEntry {
   CanFrame frame;
@@ -91,6 +103,8 @@ struct alignas(64) TimelineSlot {
   std::uint64_t tx_frames = 0, rx_frames = 0, overruns = 0, dropped = 0;
   CanFilter filters[kMaxFilters] = {};
   CanFilter wake_filters[kMaxFilters] = {};  ///< none: every delivered frame wakes
+  std::uint16_t n_quiet = 0;
+  QuietFrame quiet[kMaxQuietFrames] = {};  ///< others' frames that never wake (own ones do)
   Doorbell bell;  ///< rung when it is woken (participant) or has frames to read (observer)
   PodRing<TxEntry, kSlotTxCapacity> tx;
   PodRing<RxEntry, kSlotRxCapacity> rx;

@@ -442,14 +442,18 @@ BusStatus SimBus::set_filters(std::span<const CanFilter> filters) noexcept {
   return s;
 }
 
-BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters) noexcept {
-  if (filters.size() > kMaxFilters) return BusStatus::kInvalidFrame;
+BusStatus SimBus::set_wake_filters(std::span<const CanFilter> filters,
+                                   std::span<const QuietFrame> quiet) noexcept {
+  if (filters.size() > kMaxFilters || quiet.size() > kMaxQuietFrames)
+    return BusStatus::kInvalidFrame;
   if (closed_) return BusStatus::kClosed;
   if (!virtual_) return BusStatus::kOk;
   const TimelineLock lock(timeline_, client_lock_tag(client_id_));
   TimelineSlot& s = my_slot();
   s.n_wake_filters = static_cast<std::uint16_t>(filters.size());
   std::copy(filters.begin(), filters.end(), s.wake_filters);
+  s.n_quiet = static_cast<std::uint16_t>(quiet.size());
+  std::copy(quiet.begin(), quiet.end(), s.quiet);
   return BusStatus::kOk;
 }
 

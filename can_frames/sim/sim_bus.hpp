@@ -59,7 +59,11 @@ class SimBus final : public Bus {
   /// (still subject to set_filters) queue and are returned first, in order, once something
   /// wakes it or its deadline passes. Saves a wake-up per frame for a node that acts on SYNC
   /// only. Empty (the default): every frame wakes. No effect in real time.
-  BusStatus set_wake_filters(std::span<const CanFilter> filters) noexcept;
+  /// `quiet`: other nodes' frames that never wake it even when a filter matches them
+  /// (QuietFrame: identifier, length, first data byte), at most kMaxQuietFrames; they queue
+  /// likewise. Each call sets both.
+  BusStatus set_wake_filters(std::span<const CanFilter> filters,
+                             std::span<const QuietFrame> quiet = {}) noexcept;
 
  private:
   class SimClock final : public Clock {

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -74,9 +75,21 @@ struct EchoWake {
   std::vector<can::CanFilter> quiet, with_echoes;
 };
 
+// A heartbeat saying operational only refreshes the consumer's time, which it takes from the
+// frame's timestamp (CanopenMaster::on_heartbeat): read at the next wake-up, it gives the same
+// frames, and saves two hand-overs each time a node's 100 ms heartbeat falls between cycles.
+// Any other state, or a boot-up, still wakes the loop. Not while frames wait for an echo: any
+// frame of another node can then move them (BusTransmitter::on_other_frame).
+constexpr std::array<can::sim::QuietFrame, 1> kQuietHeartbeats = {
+    can::sim::QuietFrame{0x700, 0x780, 1, static_cast<std::uint8_t>(can::NmtState::kOperational)}};
+
 void set_echo_wake(void* context, bool on) noexcept {
   auto& w = *static_cast<EchoWake*>(context);
-  (void)w.bus->set_wake_filters(on ? w.with_echoes : w.quiet);
+  if (on) {
+    (void)w.bus->set_wake_filters(w.with_echoes);
+  } else {
+    (void)w.bus->set_wake_filters(w.quiet, kQuietHeartbeats);
+  }
 }
 
 void print_setup(const ctl::AcuConfig& c, const std::string& uri, std::optional<int> domain) {
@@ -231,7 +244,7 @@ void set_up_echo_wake(can::Bus& bus, const can::NodeMap& nodes, EchoWake& echo_w
   echo_wake.quiet = wake_filters(nodes);
   echo_wake.with_echoes = echo_wake.quiet;
   for (const auto& f : own_frame_filters(nodes)) echo_wake.with_echoes.push_back(f);
-  sim->set_wake_filters(echo_wake.quiet);
+  sim->set_wake_filters(echo_wake.quiet, kQuietHeartbeats);
 }
 
 // The loop thread's real-time policy, from the calling thread (which becomes the loop thread).

@@ -34,9 +34,14 @@ long futex(std::atomic<int>* word, int op, int value) {
   return ::syscall(SYS_futex, reinterpret_cast<int*>(word), op, value, nullptr, nullptr, 0);
 }
 
+// How the one whose turn it is not waits: asleep in FUTEX_WAIT, spinning, or giving its CPU
+// away with sched_yield until its turn comes (what two processes pinned to one CPU can do).
+enum class Wait { kFutex, kSpin, kYield };
+
 // Two processes take turns `rounds` times each: the parent on odd values, the child on even.
 // Returns microseconds per hand-over, or a negative value when fork fails.
-double ping_pong(bool sleep_in_futex, int cpu_parent, int cpu_child, int rounds) {
+double ping_pong(Wait wait, int cpu_parent, int cpu_child, int rounds, bool batch = false) {
+  const bool sleep_in_futex = wait == Wait::kFutex;
   void* page = ::mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (page == MAP_FAILED) return -1;
   auto* turn = new (page) std::atomic<int>(0);
@@ -44,12 +49,17 @@ double ping_pong(bool sleep_in_futex, int cpu_parent, int cpu_child, int rounds)
   if (child < 0) return -1;
   const int me = child == 0 ? 0 : 1;
   pin(child == 0 ? cpu_child : cpu_parent);
+  if (batch) {
+    const sched_param none{};
+    ::sched_setscheduler(0, SCHED_BATCH, &none);
+  }
   const double start = now_s();
   for (int i = 0; i < rounds; ++i) {
     for (;;) {
       const int v = turn->load(std::memory_order_acquire);
       if ((v & 1) == me) break;
       if (sleep_in_futex) futex(turn, FUTEX_WAIT, v);
+      if (wait == Wait::kYield) ::sched_yield();
     }
     turn->fetch_add(1, std::memory_order_release);
     if (sleep_in_futex) futex(turn, FUTEX_WAKE, 1);
@@ -89,12 +99,19 @@ int main(int argc, char** argv) {
   std::printf("a system call (getppid): %.2f us\n", (now_s() - start) / calls * 1e6);
   std::printf("a page fault on fresh memory: %.2f us\n", page_fault_us());
   const int cpus = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
-  std::printf("futex ping-pong, one CPU: %.2f us per hand-over\n", ping_pong(true, 0, 0, rounds));
+  std::printf("futex ping-pong, one CPU: %.2f us per hand-over\n",
+              ping_pong(Wait::kFutex, 0, 0, rounds));
+  std::printf("futex ping-pong, one CPU, SCHED_BATCH: %.2f us per hand-over\n",
+              ping_pong(Wait::kFutex, 0, 0, rounds, true));
+  std::printf("sched_yield ping-pong, one CPU: %.2f us per hand-over\n",
+              ping_pong(Wait::kYield, 0, 0, rounds));
+  std::printf("sched_yield ping-pong, one CPU, SCHED_BATCH: %.2f us per hand-over\n",
+              ping_pong(Wait::kYield, 0, 0, rounds, true));
   if (cpus >= 2) {
     std::printf("futex ping-pong, two CPUs: %.2f us per hand-over\n",
-                ping_pong(true, 0, 1, rounds));
+                ping_pong(Wait::kFutex, 0, 1, rounds));
     std::printf("spinning ping-pong, two CPUs: %.2f us per hand-over\n",
-                ping_pong(false, 0, 1, rounds));
+                ping_pong(Wait::kSpin, 0, 1, rounds));
   }
   return 0;
 }

@@ -289,6 +289,45 @@ TEST(SimBusVirtualTime, WakeFiltersQueueOtherFramesWithoutWaking) {
   t.join();
 }
 
+// Quiet frames: a heartbeat saying operational queues though the wake filters take heartbeats;
+// one saying pre-operational, of the same identifier, wakes. The quiet one comes out first,
+// with its own time.
+TEST(SimBusVirtualTime, QuietFramesQueueEvenWhenAWakeFilterMatches) {
+  TestDaemon daemon(true);
+  SimBusControl control(daemon.socket_path());
+  SimBus acu(daemon.socket_path(), named("acu")), drive(daemon.socket_path(), named("drive"));
+  const CanFilter heartbeats[] = {{0x700, 0x780}};
+  const QuietFrame operational[] = {{0x700, 0x780, 1, 0x05}};
+  ASSERT_EQ(acu.set_wake_filters(heartbeats, operational), BusStatus::kOk);
+  control.start(2);
+  std::thread t([&] {
+    drive.send(frame(0x701, {0x05}));
+    drive.clock().sleep_until(3 * kMs);
+    drive.send(frame(0x701, {0x05, 0x00}));  // another length: not quiet
+    drive.clock().sleep_until(6 * kMs);
+    drive.send(frame(0x701, {0x7F}));
+    drive.clock().sleep_until(20 * kMs);
+  });
+  TimedFrame f;
+  ASSERT_EQ(acu.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.data[0], 0x05);
+  EXPECT_LT(f.t_ns, 1 * kMs);
+  EXPECT_GT(acu.clock().now_ns(), 3 * kMs) << "woken by the two-byte frame, not the first";
+  EXPECT_LT(acu.clock().now_ns(), 4 * kMs);
+  ASSERT_EQ(acu.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.len, 2);
+  ASSERT_EQ(acu.receive(f, 10 * kMs), BusStatus::kOk);
+  EXPECT_EQ(f.frame.data[0], 0x7F);
+  EXPECT_GT(acu.clock().now_ns(), 6 * kMs);
+  EXPECT_LT(acu.clock().now_ns(), 7 * kMs) << "a heartbeat of another state wakes";
+  // Setting the wake filters again without quiet frames ends them.
+  ASSERT_EQ(acu.set_wake_filters(heartbeats), BusStatus::kOk);
+  const QuietFrame too_many[kMaxQuietFrames + 1] = {};
+  EXPECT_EQ(acu.set_wake_filters(heartbeats, too_many), BusStatus::kInvalidFrame);
+  acu.clock().sleep_until(20 * kMs);
+  t.join();
+}
+
 // A recorder that no frame wakes and whose deadline lies far ahead still loses nothing: the bus
 // wakes it when its queue (8192 frames) is half full. Twenty thousand frames, one every 200 µs;
 // the recorder's clock shows it was woken early, and so is a sleep_until (which sleeps on).
