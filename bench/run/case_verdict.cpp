@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace zenith::bench {
 namespace {
@@ -63,10 +66,21 @@ void check_stated_criteria(const TestCase& c, const Collected& d, const PlantFac
                            const TargetOracle& target, std::vector<std::string>& unjudged,
                            CaseOutcome& out) {
   bool pointing_judged = false;
+  // Criteria often share a window (a pass's RMS, maximum and tracking error): its metrics are
+  // computed once. Keyed by the window's bounds in ns, as metrics_of takes them.
+  std::vector<std::pair<std::pair<std::int64_t, std::int64_t>, std::map<std::string, double>>>
+      by_window;
+  by_window.reserve(c.criteria.size());  // no reallocation: the references handed out hold
+  const auto window_metrics = [&](const Window& w) -> const std::map<std::string, double>& {
+    const std::pair<std::int64_t, std::int64_t> key{to_ns(w.from_s), to_ns(w.to_s)};
+    for (const auto& [k, m] : by_window) {
+      if (k == key) return m;
+    }
+    by_window.emplace_back(key, metrics_of(d, facts, target, key.first, key.second));
+    return by_window.back().second;
+  };
   for (const Criterion& cr : c.criteria) {
-    const auto m =
-        cr.window ? metrics_of(d, facts, target, to_ns(cr.window->from_s), to_ns(cr.window->to_s))
-                  : out.metrics;
+    const std::map<std::string, double>& m = cr.window ? window_metrics(*cr.window) : out.metrics;
     check(cr, m, out.metrics, out.criteria);
     // The console's pointing figures: the first pointing criterion's window (none: no figure,
     // since a whole case's figure mixes in the slew from zenith).
