@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string_view>
 #include <system_error>
+#include <utility>
 
 #include "bench/run/atomic_file.hpp"
 #include "can_frames/log/log_writer.hpp"
@@ -17,20 +20,51 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 namespace {
 
+// The rows of a CSV file, formatted into memory and written in large pieces: a row's many
+// small writes through stdio cost more than its formatting.
+class RowBuffer {
+ public:
+  explicit RowBuffer(AtomicFile& file) : file_(file) {}
+  ~RowBuffer() { flush(); }
+  RowBuffer(const RowBuffer&) = delete;
+  RowBuffer& operator=(const RowBuffer&) = delete;
+  template <typename... Args>
+  void add(fmt::format_string<Args...> format, Args&&... args) {
+    fmt::format_to(std::back_inserter(buf_), format, std::forward<Args>(args)...);
+  }
+  void add(std::string_view text) { buf_.append(text); }
+  void end_row() {
+    buf_.push_back('\n');
+    if (buf_.size() >= kFlushBytes) flush();
+  }
+  void flush() {
+    file_.write(std::string_view(buf_.data(), buf_.size()));
+    buf_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kFlushBytes = 256 * 1024;
+  AtomicFile& file_;
+  fmt::memory_buffer buf_;
+};
+
 // truth.csv's receiver columns, after every other: empty without a receiver.
-std::string receiver_columns(const zenith_plant_ReceiverTruth& r) {
-  if (!r.present) return ",,,,,,,,";
-  return fmt::format("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}", r.beacon_az_deg,
-                     r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db, r.level_dbm, r.cn0_dbhz,
-                     r.locked ? 1 : 0, r.interference ? 1 : 0);
+void add_receiver_columns(RowBuffer& row, const zenith_plant_ReceiverTruth& r) {
+  if (!r.present) {
+    row.add(",,,,,,,,");
+    return;
+  }
+  row.add("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}", r.beacon_az_deg,
+          r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db, r.level_dbm, r.cn0_dbhz,
+          r.locked ? 1 : 0, r.interference ? 1 : 0);
 }
 
 // telemetry.csv's tracking columns: the controller's tracker and receiver (0 without a
 // receiver), its offsets on the sky (cross-elevation, elevation); then the β its estimate is
 // made of, carried to the SYNC; then the estimate as a site direction. Each group after the
 // ones before it, so older columns keep their places.
-std::string tracking_columns(const zenith_acu_AcuTelemetry& t) {
-  return fmt::format(
+void add_tracking_columns(RowBuffer& row, const zenith_acu_AcuTelemetry& t) {
+  row.add(
       "{},{},{:.2f},{:.2f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f}",
       t.tracking_mode, t.tracking_state, t.receiver_level_dbm, t.receiver_cn0_dbhz,
       t.receiver_locked ? 1 : 0, t.tracking_offset_xel_deg, t.tracking_offset_el_deg,
@@ -80,23 +114,27 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
   // The bus time of the SYNC each cycle sent, as the bench's recorder saw it (empty: lost), and
   // as the controller stamped it (empty: it did not see it on the bus).
   const std::vector<std::int64_t> sync = sync_bus_times(d);
-  for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
-    const auto& t = d.telemetry[i];
-    fmt::print(
-        tel.file(),
-        "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},{:.9f},"
-        "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},{},{},{},{}\n",
-        t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
-        t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
-        t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
-        t.beta_estimate_valid ? 1 : 0, t.pointing_error_norm_deg, t.target_rad[0], t.target_rad[1],
-        t.target_rad[2], t.alpha_rad[0], t.alpha_rad[1], t.alpha_rad[2], t.beta_rad[0],
-        t.beta_rad[1], t.beta_rad[2], t.faults, t.reaction, t.compute_ns, t.input_wait_ns,
-        t.wake_latency_ns, t.beta_age_ns,
-        sync[i] < 0 ? std::string() : fmt::format("{:.6f}", static_cast<double>(sync[i]) * 1e-9),
-        t.sync_bus_ns == 0 ? std::string()
-                           : fmt::format("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9),
-        t.page_faults, tracking_columns(t));
+  {
+    RowBuffer row(tel);
+    for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
+      const auto& t = d.telemetry[i];
+      row.add(
+          "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},"
+          "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},",
+          t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
+          t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
+          t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
+          t.beta_estimate_valid ? 1 : 0, t.pointing_error_norm_deg, t.target_rad[0],
+          t.target_rad[1], t.target_rad[2], t.alpha_rad[0], t.alpha_rad[1], t.alpha_rad[2],
+          t.beta_rad[0], t.beta_rad[1], t.beta_rad[2], t.faults, t.reaction, t.compute_ns,
+          t.input_wait_ns, t.wake_latency_ns, t.beta_age_ns);
+      if (sync[i] >= 0) row.add("{:.6f}", static_cast<double>(sync[i]) * 1e-9);
+      row.add(",");
+      if (t.sync_bus_ns != 0) row.add("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9);
+      row.add(",{},", t.page_faults);
+      add_tracking_columns(row, t);
+      row.end_row();
+    }
   }
   tel.commit();
   AtomicFile truth(dir / "truth.csv");
@@ -105,24 +143,28 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
       "target_az_deg,target_el_deg,pointing_error_deg,alpha1_rad,alpha2_rad,alpha3_rad,"
       "beta1_rad,beta2_rad,beta3_rad,active_faults,beacon_az_deg,beacon_el_deg,off_axis_deg,"
       "rx_gain_db,rx_fade_db,rx_level_dbm,rx_cn0_dbhz,rx_locked,rx_interference\n");
-  for (const auto& p : d.truth) {
-    // The target and the error as the metrics see them; nan before the trajectory starts.
-    double target_az_deg = kNaN, target_el_deg = kNaN, error_deg = kNaN;
-    if (const auto want = target.target_at(p.t_ns)) {
-      const SiteDeg wanted = site_deg(*want);
-      target_az_deg = wanted.az_deg;
-      target_el_deg = wanted.el_deg;
-      error_deg = angle_between_deg(site_boresight(p), *want);
+  {
+    RowBuffer row(truth);
+    for (const auto& p : d.truth) {
+      // The target and the error as the metrics see them; nan before the trajectory starts.
+      double target_az_deg = kNaN, target_el_deg = kNaN, error_deg = kNaN;
+      if (const auto want = target.target_at(p.t_ns)) {
+        const SiteDeg wanted = site_deg(*want);
+        target_az_deg = wanted.az_deg;
+        target_el_deg = wanted.el_deg;
+        error_deg = angle_between_deg(site_boresight(p), *want);
+      }
+      row.add(
+          "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},"
+          "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},",
+          p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
+          p.boresight_base[2], p.boresight_az_deg, p.boresight_el_deg, p.boresight_site[0],
+          p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,
+          target_el_deg, error_deg, p.alpha_rad[0], p.alpha_rad[1], p.alpha_rad[2], p.beta_rad[0],
+          p.beta_rad[1], p.beta_rad[2], p.active_faults);
+      add_receiver_columns(row, p.receiver);
+      row.end_row();
     }
-    fmt::print(
-        truth.file(),
-        "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},"
-        "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{}\n",
-        p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
-        p.boresight_base[2], p.boresight_az_deg, p.boresight_el_deg, p.boresight_site[0],
-        p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,
-        target_el_deg, error_deg, p.alpha_rad[0], p.alpha_rad[1], p.alpha_rad[2], p.beta_rad[0],
-        p.beta_rad[1], p.beta_rad[2], p.active_faults, receiver_columns(p.receiver));
   }
   truth.commit();
   if (!d.station.empty()) write_station_csv(dir / "station.csv", d.station);
