@@ -21,13 +21,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 namespace {
 
 // The rows of a CSV file, formatted into memory and written in large pieces: a row's many
-// small writes through stdio cost more than its formatting.
+// small writes through stdio cost more than its formatting. flush() at the end: what is left
+// when it is not called (a write failed) goes with the file, which is not committed.
 class RowBuffer {
  public:
   explicit RowBuffer(AtomicFile& file) : file_(file) {}
-  ~RowBuffer() { flush(); }
-  RowBuffer(const RowBuffer&) = delete;
-  RowBuffer& operator=(const RowBuffer&) = delete;
   template <typename... Args>
   void add(fmt::format_string<Args...> format, Args&&... args) {
     fmt::format_to(std::back_inserter(buf_), format, std::forward<Args>(args)...);
@@ -135,6 +133,7 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
       add_tracking_columns(row, t);
       row.end_row();
     }
+    row.flush();
   }
   tel.commit();
   AtomicFile truth(dir / "truth.csv");
@@ -165,6 +164,7 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
       add_receiver_columns(row, p.receiver);
       row.end_row();
     }
+    row.flush();
   }
   truth.commit();
   if (!d.station.empty()) write_station_csv(dir / "station.csv", d.station);

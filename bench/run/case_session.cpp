@@ -187,11 +187,15 @@ CaseSession::~CaseSession() {
   if (acu_ && !acu_->exited()) {
     acu_->signal(SIGTERM);
     if (virtual_) {
-      // The controller shuts down in virtual time: keep the clock running until it is gone.
+      // The controller shuts down in virtual time: keep the clock running until it has left
+      // the bus. Its DDS goodbyes after that need no clock, and the plant, told to stop then,
+      // says its own beside them.
       try {
-        for (int i = 0; i < 1000 && !acu_->exited(); ++i) run_until(now() + 10 * kMs);
+        for (int i = 0; i < 1000 && !acu_->exited() && controller_on_bus(); ++i)
+          run_until(now() + 10 * kMs);
       } catch (const std::exception&) {  // interrupted or the bus ended: stop it below
       }
+      if (plant_ && !plant_->exited()) plant_->signal(SIGTERM);
     }
     acu_->stop();
   }
@@ -367,6 +371,13 @@ void CaseSession::start_controller() {
                     pl.controller->cpus.empty() ? "any" : cpu_list_text(pl.controller->cpus),
                     pl.controller->priority, describe_threads(acu_->pid())));
   }
+}
+
+bool CaseSession::controller_on_bus() {
+  for (const auto& cl : control_->statistics().clients) {
+    if (cl.name == "acu") return true;
+  }
+  return false;
 }
 
 void CaseSession::wait_for_controller() {

@@ -106,6 +106,8 @@ class CaseSession {
  private:
   void wait_for_plant();
   void wait_for_controller();
+  /// Virtual time: the daemon still lists the controller among its clients.
+  bool controller_on_bus();
   /// zenith-rotctld beside the controller (a case with `rotctld:`), and the station's client.
   void start_rotctld();
   /// One exchange of the station, recorded; rotctld's stderr named when it fails.

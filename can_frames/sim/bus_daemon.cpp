@@ -120,7 +120,11 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
   // On one CPU a spinner only delays the one it waits for.
   if (usable_cpus() < 2) options_.spin_ns = 0;
   if (options_.virtual_time) {
-    timeline_memory_ = SharedMemory::create("zenith-canbus-timeline", SharedTimeline::bytes());
+    // Not populated: its 11 MiB are mostly receive and transmit rings of slots nobody takes,
+    // and in virtual time a page fault costs throughput only. Populating it cost the daemon
+    // and every client about 6 ms at start.
+    timeline_memory_ =
+        SharedMemory::create("zenith-canbus-timeline", SharedTimeline::bytes(), false);
     timeline_ =
         SharedTimeline::create(timeline_memory_.data(), options_.bitrate_bps, options_.spin_ns);
   }

@@ -43,8 +43,9 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  // Ready when the socket accepts a connection.
-  for (int i = 0; i < 500; ++i) {
+  // Ready when the socket accepts a connection: it comes up in about 5 ms, and each case
+  // waits for it, so the look is taken every millisecond.
+  for (int i = 0; i < 5000; ++i) {
     const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
@@ -52,7 +53,7 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
     const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
     ::close(fd);
     if (ok) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   ::kill(pid_, SIGKILL);
   ::waitpid(pid_, nullptr, 0);

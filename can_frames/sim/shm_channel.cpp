@@ -30,7 +30,7 @@ std::uint8_t* at(const SharedMemory& mem, std::size_t offset) {
 
 }  // namespace
 
-SharedMemory SharedMemory::create(const char* what, std::size_t bytes) {
+SharedMemory SharedMemory::create(const char* what, std::size_t bytes, bool populate) {
   SharedMemory m;
   m.fd_ = ::memfd_create(what, MFD_CLOEXEC | MFD_ALLOW_SEALING);
   if (m.fd_ < 0) {
@@ -45,7 +45,8 @@ SharedMemory SharedMemory::create(const char* what, std::size_t bytes) {
   }
   // Populated at once: a real-time client must not take a page fault per 4 KiB of frames as
   // its ring fills for the first time (measured: about 25 a second for the controller).
-  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, m.fd_, 0);
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                   MAP_SHARED | (populate ? MAP_POPULATE : 0), m.fd_, 0);
   if (p == MAP_FAILED) {
     throw BusError(fmt::format("zenith-canbus: cannot map shared memory for {} ({} bytes): {}",
                                what, bytes, std::strerror(errno)));
@@ -55,7 +56,8 @@ SharedMemory SharedMemory::create(const char* what, std::size_t bytes) {
   return m;
 }
 
-SharedMemory SharedMemory::map(int fd, std::size_t min_bytes, const std::string& what) {
+SharedMemory SharedMemory::map(int fd, std::size_t min_bytes, const std::string& what,
+                               bool populate) {
   SharedMemory m;
   m.fd_ = fd;
   struct stat st {};
@@ -68,7 +70,8 @@ SharedMemory SharedMemory::map(int fd, std::size_t min_bytes, const std::string&
     throw BusError(fmt::format("{}: the bus's shared memory has {} bytes, expected at least {}",
                                what, bytes, min_bytes));
   }
-  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);
+  void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                   MAP_SHARED | (populate ? MAP_POPULATE : 0), fd, 0);
   if (p == MAP_FAILED) {
     throw BusError(fmt::format("{}: cannot map the bus's shared memory ({} bytes): {}", what, bytes,
                                std::strerror(errno)));

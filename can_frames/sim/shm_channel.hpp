@@ -57,9 +57,11 @@ class SharedMemory {
   SharedMemory() = default;
   /// A new sealed memfd (it cannot shrink: a peer's ftruncate would make our reads fault) of
   /// `bytes`, mapped read-write and zeroed. Throws BusError naming `what` and the cause.
-  static SharedMemory create(const char* what, std::size_t bytes);
+  /// Populated (every page present at once) unless told otherwise.
+  static SharedMemory create(const char* what, std::size_t bytes, bool populate = true);
   /// Maps a memfd we were given; checks its size is at least `min_bytes`. Takes `fd`.
-  static SharedMemory map(int fd, std::size_t min_bytes, const std::string& what);
+  static SharedMemory map(int fd, std::size_t min_bytes, const std::string& what,
+                          bool populate = true);
   ~SharedMemory();
   SharedMemory(SharedMemory&& o) noexcept;
   SharedMemory& operator=(SharedMemory&& o) noexcept;

@@ -104,8 +104,8 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
     }
     bell_memory_ = SharedMemory::map(std::exchange(fds[0], -1), sizeof(BellPage), uri_);
     if ((welcome.arg & 1) != 0) {
-      timeline_memory_ =
-          SharedMemory::map(std::exchange(fds[1], -1), SharedTimeline::bytes(), uri_);
+      timeline_memory_ =  // not populated: see BusDaemon
+          SharedMemory::map(std::exchange(fds[1], -1), SharedTimeline::bytes(), uri_, false);
       timeline_ = SharedTimeline::attach(timeline_memory_.data(), timeline_memory_.size(), uri_);
       slot_ = welcome.reserved;
       client_id_ = static_cast<std::uint32_t>(welcome.arg >> 32);

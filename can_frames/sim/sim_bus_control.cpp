@@ -29,7 +29,7 @@ SimBusControl::SimBusControl(const std::string& socket_path) : path_(socket_path
           SharedMemory::map(std::exchange(fds[0], -1), sizeof(BellPage), "sim:" + socket_path);
     if (nfds >= 2 && (welcome.arg & 1) != 0) {
       timeline_memory_ = SharedMemory::map(std::exchange(fds[1], -1), SharedTimeline::bytes(),
-                                           "sim:" + socket_path);
+                                           "sim:" + socket_path, false);
       timeline_ = SharedTimeline::attach(timeline_memory_.data(), timeline_memory_.size(),
                                          "sim:" + socket_path);
       client_id_ = static_cast<std::uint32_t>(welcome.arg >> 32);

@@ -282,7 +282,7 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     can::BusOptions options;
     options.client_name = "acu";
     options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
-    const std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
+    std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
     EchoWake echo_wake;
     set_up_echo_wake(*bus, config.canopen.can.nodes, echo_wake);
     // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
@@ -319,6 +319,10 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     }
     const ctl::LoopEnd end = loop.run(
         o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : ctl::AcuLoop::kNever);
+    // Off the bus before the DDS goodbyes (the loop has handed over its last frames, and is not
+    // run again): in virtual time a participant that is not blocked holds everybody's clock.
+    echo_wake.bus = nullptr;
+    bus.reset();
     if (dds && !dds->flush(std::chrono::seconds(2)) && !o.quiet) {
       std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
     }
