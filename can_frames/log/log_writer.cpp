@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -43,29 +42,21 @@ bool LogWriter::put(std::string_view text) {
 bool LogWriter::write(std::int64_t t_ns, std::string_view iface, const CanFrame& frame) {
   const LogTimestampText t = format_log_timestamp(t_ns);
   const FrameText f = format_frame_text(frame);
-  // One line, one write: the stdio calls' locking cost more than the formatting.
+  // One line, one write: the stdio calls' locking cost more than the formatting. A line too
+  // long for the buffer (a long interface name) goes in its parts.
+  const std::string_view parts[] = {t.view(), " ", iface, " ", f.view(), "\n"};
   char line[128];
   std::size_t n = 0;
-  const auto add = [&](std::string_view text) {
-    const std::size_t k = std::min(text.size(), sizeof(line) - n);
-    std::memcpy(line + n, text.data(), k);
-    n += k;
-  };
-  if (t.view().size() + iface.size() + f.view().size() + 3 <= sizeof(line)) {
-    add(t.view());
-    add(" ");
-    add(iface);
-    add(" ");
-    add(f.view());
-    add("\n");
+  for (const std::string_view p : parts) n += p.size();
+  if (n <= sizeof(line)) {
+    n = 0;
+    for (const std::string_view p : parts) {
+      std::memcpy(line + n, p.data(), p.size());
+      n += p.size();
+    }
     put(std::string_view(line, n));
-  } else {  // an interface name too long for the line buffer
-    put(t.view());
-    put(" ");
-    put(iface);
-    put(" ");
-    put(f.view());
-    put("\n");
+  } else {
+    for (const std::string_view p : parts) put(p);
   }
   ++lines_;
   // Flush the first line at once (a reader sees the log has started), then every interval; a

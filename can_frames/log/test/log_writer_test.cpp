@@ -49,6 +49,17 @@ class TempLog {
   std::filesystem::path path_;
 };
 
+// A line longer than the writer's line buffer (a long interface name) is written whole.
+TEST(LogWriter, ALineLongerThanItsBufferIsWrittenWhole) {
+  const std::string iface(150, 'x');
+  std::ostringstream out;
+  LogWriter writer(out);
+  EXPECT_TRUE(writer.write(1'700'000'000'123'456'789, iface, frame(0x185, 0, {0x45, 0x23})));
+  EXPECT_TRUE(writer.write(1'700'000'000'123'456'790, "can0", frame(0x185, 0, {0x45})));
+  EXPECT_EQ(out.str(),
+            "(1700000000.123456) " + iface + " 185#4523\n(1700000000.123456) can0 185#45\n");
+}
+
 TEST(LogWriter, WritesCandumpLinesToAStream) {
   std::ostringstream out;
   LogWriter writer(out);
