@@ -283,6 +283,11 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     options.client_name = "acu";
     options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
     std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
+    {
+      // Before any thread (DDS's, the fault log's).
+      const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
+      process::reserve_heap(process::heap_reserve_bytes(sim != nullptr && sim->virtual_time()));
+    }
     EchoWake echo_wake;
     set_up_echo_wake(*bus, config.canopen.can.nodes, echo_wake);
     // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
@@ -342,8 +347,6 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
 
 int main(int argc, char** argv) {
   zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
-  // Before any thread: the heap's high-water mark reached now, not hours into a run.
-  zenith::process::reserve_heap(zenith::process::kHeapReserveBytes);
 #if ZENITH_MUTANTS
   if (asks_for_mutant_list(argc, argv)) {
     std::fputs(mutant_list().c_str(), stdout);

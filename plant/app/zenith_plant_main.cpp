@@ -124,6 +124,11 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     options.client_name = "plant";
     options.filters = receive_filters(setup.nodes);
     const std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
+    {
+      // Before any thread (DDS's, the fault log's).
+      const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
+      process::reserve_heap(process::heap_reserve_bytes(sim != nullptr && sim->virtual_time()));
+    }
     std::unique_ptr<can::sim::SimBusControl> control;
     if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
       const auto wake = wake_filters(setup.nodes);
@@ -163,8 +168,6 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
 
 int main(int argc, char** argv) {
   zenith::process::retain_freed_heap();  // no page faults from a trimmed heap (its header)
-  // Before any thread: the heap's high-water mark reached now, not hours into a run.
-  zenith::process::reserve_heap(zenith::process::kHeapReserveBytes);
   CLI::App app{"zenith-plant: CANopen encoders and drives over an emulated 3RSR mount"};
   PlantOptions o;
   add_options(app, o);

@@ -13,5 +13,6 @@ if(ZENITH_BUILD_TESTS)
     LABELS unit)
   target_compile_definitions(zenith_process_test
     PRIVATE ZENITH_HEAP_PROBE="$<TARGET_FILE:heap_retention_probe>")
+  target_link_libraries(zenith_process_test PRIVATE zenith_process)
   add_dependencies(zenith_process_test heap_retention_probe)
 endif()

@@ -26,6 +26,12 @@ bool retain_freed_heap() noexcept;
 /// two-hour soak case (the controller's, 8.2 MB).
 inline constexpr std::size_t kHeapReserveBytes = 16u << 20;
 
+/// The reserve a process takes: none in virtual time, where no page fault is timed and making
+/// 16 MiB resident cost 3-4 ms of each case's start on the development VM (docs/PERFORMANCE.md).
+constexpr std::size_t heap_reserve_bytes(bool virtual_time) noexcept {
+  return virtual_time ? 0 : kHeapReserveBytes;
+}
+
 /// One malloc arena for every thread (M_ARENA_MAX 1), and `bytes` of it made resident now
 /// (MADV_POPULATE_WRITE, or a write to each page on kernels before 5.14) and freed, so that
 /// the heap grows into pages it already has. After retain_freed_heap (which keeps the block

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "tools/process/heap_retention.hpp"
+
 namespace {
 
 int probe(const char* mode) {
@@ -38,6 +40,11 @@ TEST(HeapRetention, WithoutAReserveANewThreadFaultsItsFirstRoundIn) {
 TEST(HeapRetention, WithoutItGlibcTrimsAndTheSamePagesFaultAgain) {
   // The reason for the setting: if glibc stops trimming by itself, the setting can go.
   EXPECT_EQ(probe("plain"), 1);
+}
+
+TEST(HeapRetention, OnlyARealTimeRunReservesTheHeap) {
+  EXPECT_EQ(zenith::process::heap_reserve_bytes(false), zenith::process::kHeapReserveBytes);
+  EXPECT_EQ(zenith::process::heap_reserve_bytes(true), 0u);
 }
 
 }  // namespace
