@@ -5,7 +5,7 @@ add_library(zenith_bench_session child_process.cpp command_sender.cpp bus_flood.
 target_include_directories(zenith_bench_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_bench_session
   PUBLIC zenith_dds_contract zenith_can_bus zenith_can_sim zenith_dds
-  PRIVATE fmt::fmt zenith_warnings)
+  PRIVATE fmt::fmt zenith_process zenith_warnings)
 
 # Running a case: processes, the clock, DDS, metrics and the verdict.
 add_library(zenith_bench_run

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <string_view>
@@ -88,17 +89,20 @@ void write_station_csv(const std::filesystem::path& path, const std::vector<Stat
   out.commit();
 }
 
-void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
+void write_bus_log(const std::filesystem::path& dir, const Collected& d) {
   if (!d.record.bus_log) {
     std::filesystem::remove(dir / "bus.log");  // none kept: no older run's log left to mislead
-  } else {
-    AtomicFile file(dir / "bus.log");
-    {
-      can::LogWriter log(file.file());
-      for (const auto& f : d.frames) log.write(f.t_ns, "zenith0", f.frame);
-    }
-    file.commit();
+    return;
   }
+  AtomicFile file(dir / "bus.log");
+  {
+    can::LogWriter log(file.file());
+    for (const auto& f : d.frames) log.write(f.t_ns, "zenith0", f.frame);
+  }
+  file.commit();
+}
+
+void write_telemetry(const std::filesystem::path& dir, const Collected& d) {
   AtomicFile tel(dir / "telemetry.csv");
   tel.write(
       "seq,t_s,state,mode,commanded_az_deg,commanded_el_deg,cmd_x,cmd_y,cmd_z,est_x,est_y,est_z,"
@@ -136,6 +140,9 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
     row.flush();
   }
   tel.commit();
+}
+
+void write_truth(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
   AtomicFile truth(dir / "truth.csv");
   truth.write(
       "seq,t_s,x,y,z,az_deg,el_deg,site_x,site_y,site_z,site_az_deg,site_el_deg,"
@@ -167,6 +174,17 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
     row.flush();
   }
   truth.commit();
+}
+
+void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
+  // Three files, each formatted on a thread of its own: on two CPUs beside the judging, the
+  // record of a 70 s pass takes 35-40 ms instead of 55 ms. The futures are joined on every
+  // path (their destructors wait); get() hands on a writer's error.
+  std::future<void> bus_log = std::async(std::launch::async, [&] { write_bus_log(dir, d); });
+  std::future<void> truth = std::async(std::launch::async, [&] { write_truth(dir, d, target); });
+  write_telemetry(dir, d);
+  bus_log.get();
+  truth.get();
   if (!d.station.empty()) write_station_csv(dir / "station.csv", d.station);
 }
 

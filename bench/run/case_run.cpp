@@ -384,9 +384,12 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time, CaseO
   for (const auto& [who, m] : s->memory()) out.memory.push_back({who, m});
   out.notes.insert(out.notes.begin(), s->notes().begin(), s->notes().end());
   const bool controller_up_at_end = s->controller_meant_up();
-  // Nothing below needs the processes: they end (the controller's shutdown runs in virtual
-  // time, the DDS participants leave) while the bench writes and judges what they recorded.
-  // The future is joined before the domain's lease ends, on every path out.
+  // Nothing below needs the processes. The controller's shutdown in virtual time goes first,
+  // alone on the CPUs (beside the writing and the judging it took 10-30 times longer); then
+  // the processes end (the DDS participants leave) while the bench writes and judges what
+  // they recorded. The future is joined before the domain's lease ends, on every path out.
+  s->begin_shutdown();
+  const double shutdown_begun_s = laps.lap();
   std::future<double> shutdown = std::async(std::launch::async, [session = std::move(s)]() mutable {
     Laps ended;
     session.reset();
@@ -412,7 +415,7 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time, CaseO
     out.error = cut.why;
   }
   out.phases.write_s = written.get();
-  out.phases.shutdown_s = shutdown.get();
+  out.phases.shutdown_s = shutdown_begun_s + shutdown.get();
 }
 
 /// `calibration: run`: the case with its plant draw's calibration (made now or from the cache),

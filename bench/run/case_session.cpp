@@ -178,27 +178,31 @@ void CaseSession::place(const char* who, pid_t pid, const std::optional<ProcessP
                                describe_threads(pid)));
 }
 
-CaseSession::~CaseSession() {
+void CaseSession::begin_shutdown() {
+  if (shutdown_begun_) return;
+  shutdown_begun_ = true;
   flood_.reset();
   load_.reset();
   shutting_down_ = true;  // what ends now, the bench ends
   station_.reset();
   rotctld_.reset();  // SIGTERM (then SIGKILL)
-  if (acu_ && !acu_->exited()) {
-    acu_->signal(SIGTERM);
-    if (virtual_) {
-      // The controller shuts down in virtual time: keep the clock running until it has left
-      // the bus. Its DDS goodbyes after that need no clock, and the plant, told to stop then,
-      // says its own beside them.
-      try {
-        for (int i = 0; i < 1000 && !acu_->exited() && controller_on_bus(); ++i)
-          run_until(now() + 10 * kMs);
-      } catch (const std::exception&) {  // interrupted or the bus ended: stop it below
-      }
-      if (plant_ && !plant_->exited()) plant_->signal(SIGTERM);
-    }
-    acu_->stop();
+  if (!acu_ || acu_->exited()) return;
+  acu_->signal(SIGTERM);
+  if (!virtual_) return;
+  // The controller shuts down in virtual time: keep the clock running until it has left the
+  // bus. Its DDS goodbyes after that need no clock, and the plant, told to stop then, says its
+  // own beside them.
+  try {
+    for (int i = 0; i < 1000 && !acu_->exited() && controller_on_bus(); ++i)
+      run_until(now() + 10 * kMs);
+  } catch (const std::exception&) {  // interrupted or the bus ended: stop it below
   }
+  if (plant_ && !plant_->exited()) plant_->signal(SIGTERM);
+}
+
+CaseSession::~CaseSession() {
+  begin_shutdown();
+  if (acu_ && !acu_->exited()) acu_->stop();
   for (std::jthread* t : {&capture_, &dds_taker_}) {
     t->request_stop();
     if (t->joinable()) t->join();
@@ -395,7 +399,8 @@ void CaseSession::wait_for_controller() {
       if (steady_clock::now() > deadline) {
         throw std::runtime_error("the plant and the controller did not join the bus within 30 s");
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      // Every case waits here for both to come up: a look each millisecond.
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   }
   // Real time: up once its telemetry says it is ready for commands.

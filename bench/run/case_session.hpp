@@ -95,6 +95,12 @@ class CaseSession {
   /// Names the process, how it ended, when the record last heard of it, and its last stderr
   /// lines.
   std::string ended_children(const char* when);
+  /// The end, begun: the load and the station stopped, the controller told to stop and, in
+  /// virtual time, its shutdown run on the clock until it has left the bus, then the plant told
+  /// to stop. What is left (the processes' exits, their DDS goodbyes) is the destructor's. Once;
+  /// the destructor calls it when nobody did. Alone on the CPUs the controller's 70 ms of
+  /// virtual shutdown take about 1 ms; beside the record's writing and judging, 7-30 ms.
+  void begin_shutdown();
   /// What happened that the metrics do not show: placement applied or refused, load started.
   const std::vector<std::string>& notes() const { return notes_; }
   /// The controller is meant to be running now: not down after a crash of the fault timeline.
@@ -152,6 +158,7 @@ class CaseSession {
   int acu_starts_ = 0;
   bool acu_killed_ = false;     ///< down after a crash fault, until it restarts
   bool shutting_down_ = false;  ///< in the destructor: the children's ends are the bench's
+  bool shutdown_begun_ = false;
   bool memory_warm_ = false;
   std::int64_t controller_warm_at_ns_ = -1;  ///< a restarted controller's warm sample, case time
   std::vector<std::pair<std::string, MemoryTrace>> memory_;

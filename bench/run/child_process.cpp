@@ -1,5 +1,7 @@
 #include "bench/run/child_process.hpp"
 
+#include "tools/process/child_exit.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -100,12 +102,9 @@ void ChildProcess::signal(int sig) const {
 }
 
 bool ChildProcess::wait_exited(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!exited()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
+  if (exited()) return true;
+  (void)process::wait_child_exit(pid_, timeout);
+  return exited();
 }
 
 void ChildProcess::stop(std::chrono::milliseconds grace) {

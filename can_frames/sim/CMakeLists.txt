@@ -16,7 +16,7 @@ add_library(zenith_can_sim
   sim_bus_control.cpp
   wire_protocol.cpp)
 target_include_directories(zenith_can_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(zenith_can_sim PUBLIC zenith_can_clock fmt::fmt PRIVATE zenith_warnings)
+target_link_libraries(zenith_can_sim PUBLIC zenith_can_clock fmt::fmt PRIVATE zenith_process zenith_warnings)
 
 add_executable(zenith-canbus canbus_main.cpp)
 target_link_libraries(zenith-canbus PRIVATE zenith_can_sim zenith_process CLI11::CLI11 zenith_warnings)

@@ -1,6 +1,7 @@
 #include "can_frames/sim/daemon_process.hpp"
 
 #include "can_frames/bus/bus.hpp"
+#include "tools/process/child_exit.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>
@@ -70,11 +71,9 @@ int DaemonProcess::poll_exit() {
 }
 
 int DaemonProcess::wait_exit(int timeout_ms) {
-  for (int waited = 0; waited < timeout_ms; waited += 5) {
-    if (const int st = poll_exit(); st >= 0) return st;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return -1;
+  if (const int st = poll_exit(); st >= 0 || pid_ <= 0) return st;
+  (void)process::wait_child_exit(pid_, std::chrono::milliseconds(timeout_ms));
+  return poll_exit();
 }
 
 DaemonProcess::~DaemonProcess() {
