@@ -1,5 +1,7 @@
 #include "bench/run/case_artifacts.hpp"
 
+#include <sched.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -176,15 +178,30 @@ void write_truth(const std::filesystem::path& dir, const Collected& d, const Tar
   truth.commit();
 }
 
+// More than one CPU for this thread (the case's slot, inherited by the threads it starts).
+bool cpus_to_spare() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof(set), &set) == 0 && CPU_COUNT(&set) > 1;
+}
+
 void write_all(const std::filesystem::path& dir, const Collected& d, const TargetOracle& target) {
-  // Three files, each formatted on a thread of its own: on two CPUs beside the judging, the
-  // record of a 70 s pass takes 35-40 ms instead of 55 ms. The futures are joined on every
-  // path (their destructors wait); get() hands on a writer's error.
-  std::future<void> bus_log = std::async(std::launch::async, [&] { write_bus_log(dir, d); });
-  std::future<void> truth = std::async(std::launch::async, [&] { write_truth(dir, d, target); });
-  write_telemetry(dir, d);
-  bus_log.get();
-  truth.get();
+  // Three files, each formatted on a thread of its own where the case has CPUs to spare: on
+  // two CPUs beside the judging, a draw of a 70 s pass is written in 43-47 ms instead of
+  // 53-57 ms. On one CPU the threads would only take turns with the judging (which then took
+  // 85 ms instead of 50). The futures are joined on every path (their destructors wait); get()
+  // hands on a writer's error.
+  if (!cpus_to_spare()) {
+    write_bus_log(dir, d);
+    write_telemetry(dir, d);
+    write_truth(dir, d, target);
+  } else {
+    std::future<void> bus_log = std::async(std::launch::async, [&] { write_bus_log(dir, d); });
+    std::future<void> truth = std::async(std::launch::async, [&] { write_truth(dir, d, target); });
+    write_telemetry(dir, d);
+    bus_log.get();
+    truth.get();
+  }
   if (!d.station.empty()) write_station_csv(dir / "station.csv", d.station);
 }
 
