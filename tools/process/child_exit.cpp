@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <thread>
 
 namespace zenith::process {
@@ -12,9 +13,11 @@ namespace {
 
 bool ended(pid_t pid) noexcept {
   siginfo_t info{};
-  // WNOWAIT: looked at, left for the caller to reap.
-  return ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-         info.si_pid == pid;
+  // WNOWAIT: looked at, left for the caller to reap. Not a child (reaped already): nothing to
+  // wait for.
+  if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0)
+    return errno == ECHILD;
+  return info.si_pid == pid;
 }
 
 }  // namespace

@@ -42,6 +42,11 @@ TEST(ChildExit, AChildStillRunningAtTheTimeoutIsNotEnded) {
 TEST(ChildExit, NoChildIsEnded) {
   EXPECT_TRUE(zenith::process::wait_child_exit(0, milliseconds(1)));
   EXPECT_TRUE(zenith::process::wait_child_exit(-1, milliseconds(1)));
+  // A child reaped already is not waited for (a minute's timeout would fail the test's own).
+  const pid_t pid = child_sleeping(0);
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::waitpid(pid, nullptr, 0), pid);
+  EXPECT_TRUE(zenith::process::wait_child_exit(pid, milliseconds(60'000)));
 }
 
 }  // namespace
