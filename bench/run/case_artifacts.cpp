@@ -191,17 +191,12 @@ void write_all(const std::filesystem::path& dir, const Collected& d, const Targe
   // 53-57 ms. On one CPU the threads would only take turns with the judging (which then took
   // 85 ms instead of 50). The futures are joined on every path (their destructors wait); get()
   // hands on a writer's error.
-  if (!cpus_to_spare()) {
-    write_bus_log(dir, d);
-    write_telemetry(dir, d);
-    write_truth(dir, d, target);
-  } else {
-    std::future<void> bus_log = std::async(std::launch::async, [&] { write_bus_log(dir, d); });
-    std::future<void> truth = std::async(std::launch::async, [&] { write_truth(dir, d, target); });
-    write_telemetry(dir, d);
-    bus_log.get();
-    truth.get();
-  }
+  const auto policy = cpus_to_spare() ? std::launch::async : std::launch::deferred;
+  std::future<void> bus_log = std::async(policy, [&] { write_bus_log(dir, d); });
+  std::future<void> truth = std::async(policy, [&] { write_truth(dir, d, target); });
+  write_telemetry(dir, d);
+  bus_log.get();  // deferred: written here, one after the other
+  truth.get();
   if (!d.station.empty()) write_station_csv(dir / "station.csv", d.station);
 }
 

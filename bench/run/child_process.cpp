@@ -12,7 +12,6 @@
 #include <deque>
 #include <fstream>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
