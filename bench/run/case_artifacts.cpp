@@ -2,6 +2,7 @@
 
 #include <sched.h>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,7 +32,13 @@ class RowBuffer {
   explicit RowBuffer(AtomicFile& file) : file_(file) {}
   template <typename... Args>
   void add(fmt::format_string<Args...> format, Args&&... args) {
-    fmt::format_to(std::back_inserter(buf_), format, std::forward<Args>(args)...);
+    fmt::format_to(fmt::appender(buf_), format, std::forward<Args>(args)...);
+  }
+  /// A format made at compile time (FMT_COMPILE): the rows' long formats are not parsed again
+  /// for every row, which cost more than formatting their numbers.
+  template <typename S, typename... Args>
+  void add_compiled(const S& format, const Args&... args) {
+    fmt::format_to(fmt::appender(buf_), format, args...);
   }
   void add(std::string_view text) { buf_.append(text); }
   void end_row() {
@@ -55,9 +62,9 @@ void add_receiver_columns(RowBuffer& row, const zenith_plant_ReceiverTruth& r) {
     row.add(",,,,,,,,");
     return;
   }
-  row.add("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}", r.beacon_az_deg,
-          r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db, r.level_dbm, r.cn0_dbhz,
-          r.locked ? 1 : 0, r.interference ? 1 : 0);
+  row.add_compiled(FMT_COMPILE("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}"),
+                   r.beacon_az_deg, r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db,
+                   r.level_dbm, r.cn0_dbhz, r.locked ? 1 : 0, r.interference ? 1 : 0);
 }
 
 // telemetry.csv's tracking columns: the controller's tracker and receiver (0 without a
@@ -65,13 +72,13 @@ void add_receiver_columns(RowBuffer& row, const zenith_plant_ReceiverTruth& r) {
 // made of, carried to the SYNC; then the estimate as a site direction. Each group after the
 // ones before it, so older columns keep their places.
 void add_tracking_columns(RowBuffer& row, const zenith_acu_AcuTelemetry& t) {
-  row.add(
-      "{},{},{:.2f},{:.2f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f}",
-      t.tracking_mode, t.tracking_state, t.receiver_level_dbm, t.receiver_cn0_dbhz,
-      t.receiver_locked ? 1 : 0, t.tracking_offset_xel_deg, t.tracking_offset_el_deg,
-      t.tracking_correction_xel_deg, t.tracking_correction_el_deg, t.tracking_estimates,
-      t.beta_at_sync_rad[0], t.beta_at_sync_rad[1], t.beta_at_sync_rad[2], t.estimated_az_deg,
-      t.estimated_el_deg);
+  row.add_compiled(FMT_COMPILE("{},{},{:.2f},{:.2f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.9f},{:.9f}"
+                               ",{:.9f},{:.6f},{:.6f}"),
+                   t.tracking_mode, t.tracking_state, t.receiver_level_dbm, t.receiver_cn0_dbhz,
+                   t.receiver_locked ? 1 : 0, t.tracking_offset_xel_deg, t.tracking_offset_el_deg,
+                   t.tracking_correction_xel_deg, t.tracking_correction_el_deg,
+                   t.tracking_estimates, t.beta_at_sync_rad[0], t.beta_at_sync_rad[1],
+                   t.beta_at_sync_rad[2], t.estimated_az_deg, t.estimated_el_deg);
 }
 
 // station.csv: what the bench as a station sent zenith-rotctld and was answered, in order. A
@@ -122,9 +129,10 @@ void write_telemetry(const std::filesystem::path& dir, const Collected& d) {
     RowBuffer row(tel);
     for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
       const auto& t = d.telemetry[i];
-      row.add(
-          "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},"
-          "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},",
+      row.add_compiled(
+          FMT_COMPILE(
+              "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},"
+              "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},"),
           t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
           t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
           t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
@@ -162,9 +170,10 @@ void write_truth(const std::filesystem::path& dir, const Collected& d, const Tar
         target_el_deg = wanted.el_deg;
         error_deg = angle_between_deg(site_boresight(p), *want);
       }
-      row.add(
-          "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},"
-          "{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},",
+      row.add_compiled(
+          FMT_COMPILE(
+              "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},"
+              "{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},"),
           p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
           p.boresight_base[2], p.boresight_az_deg, p.boresight_el_deg, p.boresight_site[0],
           p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,

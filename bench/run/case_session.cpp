@@ -273,7 +273,8 @@ void CaseSession::capture_loop(const std::stop_token& stop) {
     const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
     if (st == can::BusStatus::kOk) {
       if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
-      bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
+      // For the flooding node's top-up only (real time): 50 ns a frame, 91 000 frames a pass.
+      if (!virtual_ && case_.load.bus_load > 0) bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
       f.t_ns -= t0_ns_;
       if (!case_.record.bus_log) continue;
       const std::lock_guard<std::mutex> lock(frames_mutex_);
