@@ -7,6 +7,7 @@
 
 #include <dds/dds.h>
 #include <linux/futex.h>
+#include <sys/mman.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -16,8 +17,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <ctime>
+#include <new>
 #include <thread>
-#include <vector>
+#include <type_traits>
 
 namespace zenith::dds {
 
@@ -32,6 +34,41 @@ struct AsyncWriterStats {
 enum class DrainMode : std::uint8_t {
   kThread,  ///< a thread drains the ring (production)
   kManual,  ///< the owner calls drain() (tests and single-threaded tools)
+};
+
+/// The ring's slots: an anonymous mapping, zero (value-initialized, for the C structs the
+/// writers carry) and populated in one call, on huge pages where the kernel has them. In a
+/// vector the zero-filling faulted them in page by page: a truth ring of 8192 samples is 1 000
+/// pages, and a page fault costs 8-10 µs here, most of it the trap.
+template <class T>
+class RingSlots {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_default_constructible_v<T>,
+                "zero bytes are a value-initialized sample");
+
+ public:
+  explicit RingSlots(std::size_t n) : n_(n), bytes_(page_round(n * sizeof(T))) {
+    void* p = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    (void)::madvise(p, bytes_, MADV_HUGEPAGE);
+    // Linux 5.14 on; before it (or if refused) the pages fault in as the ring is used.
+    (void)::madvise(p, bytes_, MADV_POPULATE_WRITE);
+    data_ = static_cast<T*>(p);
+  }
+  ~RingSlots() { ::munmap(data_, bytes_); }
+  RingSlots(const RingSlots&) = delete;
+  RingSlots& operator=(const RingSlots&) = delete;
+
+  T& operator[](std::size_t i) noexcept { return data_[i]; }
+  std::size_t size() const noexcept { return n_; }
+
+ private:
+  static std::size_t page_round(std::size_t bytes) {
+    const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    return (std::max<std::size_t>(bytes, 1) + page - 1) / page * page;
+  }
+  std::size_t n_;
+  std::size_t bytes_;
+  T* data_ = nullptr;
 };
 
 template <class T>
@@ -170,7 +207,7 @@ class AsyncWriter {
   static_assert(sizeof(std::atomic<std::uint32_t>) == 4, "a futex word");
 
   dds_entity_t writer_;
-  std::vector<T> slots_;
+  RingSlots<T> slots_;
   std::size_t mask_;
   std::size_t wake_batch_;
   alignas(64) std::atomic<std::uint64_t> head_{0};
