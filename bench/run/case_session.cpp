@@ -32,7 +32,7 @@ constexpr std::int64_t kRecordChunkNs = 10'000 * kMs;
 constexpr auto kProgressPeriod = std::chrono::seconds(60);
 // Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
 // and the controller (their --dds-batch): 1 s of case time, about 5 ms of wall time, which the
-// writers' own 5 ms wake-up bounds anyway. A pinned pass runs 9 % faster than with 10 (each
+// writers' own 5 ms wake-up bounds anyway. A pinned pass runs 7 % faster than with 10 (each
 // batch is a round of packets, a wake-up of the bench's receive thread and acknowledgements).
 constexpr int kVirtualDdsBatch = 100;
 // Virtual time: how often the DDS thread takes truth and telemetry out of the readers (wall
