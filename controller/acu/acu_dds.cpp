@@ -167,14 +167,10 @@ void AcuDds::command_thread() noexcept {
   }
 }
 
-bool AcuDds::wait_for_readers(int count, std::chrono::milliseconds timeout) {
+bool AcuDds::wait_for_readers(int count, std::chrono::milliseconds timeout, dds::StopCheck stop) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (const dds_entity_t w : {telemetry_writer_.get(), status_writer_.get(), ack_writer_.get()}) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (!dds::wait_for_matches(w, count, left.count() > 0 ? left : std::chrono::milliseconds(0))) {
-      return false;
-    }
+    if (!dds::wait_for_matches(w, count, dds::time_left(deadline), stop)) return false;
   }
   return true;
 }
@@ -183,6 +179,13 @@ bool AcuDds::flush(std::chrono::milliseconds timeout) {
   const bool a = acks_->flush(timeout);
   const bool s = status_->flush(timeout);
   return telemetry_->flush(timeout) && a && s;
+}
+
+bool AcuDds::finish(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const bool a = acks_->finish(timeout);
+  const bool s = status_->finish(dds::time_left(deadline));
+  return telemetry_->finish(dds::time_left(deadline)) && a && s;
 }
 
 AcuDdsStats AcuDds::stats() const noexcept {

@@ -81,10 +81,15 @@ class AcuDds {
   bool publish_ack(std::uint64_t arrival, std::uint64_t command_seq, std::uint8_t kind,
                    std::uint8_t result, std::int64_t t_ns, const char* reason) noexcept;
 
-  /// Waits until `count` readers matched telemetry, status and acks. False on timeout.
-  bool wait_for_readers(int count, std::chrono::milliseconds timeout);
+  /// Waits until `count` readers matched telemetry, status and acks. False on timeout or once
+  /// `stop` returns true.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout,
+                        dds::StopCheck stop = nullptr);
   /// Waits until everything queued reached every reader (or the timeout passed).
   bool flush(std::chrono::milliseconds timeout);
+  /// The end of the streams (dds::AsyncWriter::finish), all within `timeout`: what could not be
+  /// delivered by then is abandoned and counted. True when everything was acknowledged.
+  bool finish(std::chrono::milliseconds timeout);
   AcuDdsStats stats() const noexcept;
   std::uint64_t telemetry_published() const noexcept { return telemetry_seq_; }
   /// The last arrival whose "accepted" the DDS thread has sent and marked sent. A reader can

@@ -150,8 +150,12 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
                static_cast<unsigned long long>(core.master().foreign_rpdos().frames));
   if (dds != nullptr) {
     const auto s = dds->stats();
-    std::fprintf(stderr, "zenith-acu: DDS: %llu telemetry written, %llu commands (%llu rejected)\n",
+    std::fprintf(stderr,
+                 "zenith-acu: DDS: %llu telemetry written (%llu abandoned at the end), %llu "
+                 "commands (%llu rejected)\n",
                  static_cast<unsigned long long>(s.telemetry.written),
+                 static_cast<unsigned long long>(s.telemetry.abandoned + s.status.abandoned +
+                                                 s.acks.abandoned),
                  static_cast<unsigned long long>(s.commands_received),
                  static_cast<unsigned long long>(s.commands_rejected));
   }
@@ -302,7 +306,12 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
       if (o.dds_batch > 1) dds::set_write_batching(true);
       dds = std::make_unique<ctl::AcuDds>(*domain, core.config().control, commands, snapshot,
                                           config.loop.telemetry_ring_samples, o.dds_batch);
-      if (o.wait_readers > 0 && !dds->wait_for_readers(o.wait_readers, std::chrono::seconds(20))) {
+      if (o.wait_readers > 0 &&
+          !dds->wait_for_readers(o.wait_readers, std::chrono::seconds(20), &stop_requested)) {
+        if (stop_requested()) {  // before the drives were touched: nothing to disable
+          if (!o.quiet) std::fprintf(stderr, "zenith-acu: stopped before its readers appeared\n");
+          return 0;
+        }
         std::fprintf(stderr, "zenith-acu: %d telemetry reader(s) did not appear within 20 s\n",
                      o.wait_readers);
         return 1;
@@ -328,8 +337,10 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     // run again): in virtual time a participant that is not blocked holds everybody's clock.
     echo_wake.bus = nullptr;
     bus.reset();
-    if (dds && !dds->flush(std::chrono::seconds(2)) && !o.quiet) {
-      std::fprintf(stderr, "zenith-acu: not every telemetry sample was acknowledged\n");
+    // What cannot be delivered within 2 s is abandoned (counted in the summary): a reader
+    // that died without a goodbye (a killed bench) acknowledges nothing until its lease ends.
+    if (dds && !dds->finish(std::chrono::seconds(2)) && !o.quiet) {
+      std::fprintf(stderr, "zenith-acu: not every DDS sample was acknowledged\n");
     }
     fault_log.stop();  // its last lines before the summary
     if (!o.quiet) print_summary(loop, core, end, dds.get());

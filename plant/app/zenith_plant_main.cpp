@@ -101,10 +101,12 @@ void add_options(CLI::App& app, PlantOptions& o) {
                "mlockall: no page faults under memory pressure (a refusal is a warning)");
 }
 
-void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& st, bool flushed) {
+void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& st,
+               std::uint64_t abandoned, bool flushed) {
   std::fprintf(stderr,
                "zenith-plant: %s after %.3f s: %llu frames in, %llu out, %llu send failures, "
-               "%llu physics steps, %llu wake-ups, %llu truth samples (%llu dropped%s)\n",
+               "%llu physics steps, %llu wake-ups, %llu truth samples (%llu dropped, %llu "
+               "abandoned at the end%s)\n",
                plant::to_string(end), elapsed_s,
                static_cast<unsigned long long>(st.frames_received),
                static_cast<unsigned long long>(st.frames_sent),
@@ -113,7 +115,7 @@ void print_end(plant::RunEnd end, double elapsed_s, const plant::PlantRunStats& 
                static_cast<unsigned long long>(st.wakeups),
                static_cast<unsigned long long>(st.core.truth_samples),
                static_cast<unsigned long long>(st.core.truth_dropped),
-               flushed ? "" : ", not all acknowledged");
+               static_cast<unsigned long long>(abandoned), flushed ? "" : ", not all acknowledged");
 }
 
 // Opens the bus and the truth publisher and runs the plant until it ends; the exit status.
@@ -140,7 +142,12 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     if (o.dds_batch > 1) dds::set_write_batching(true);
     if (domain) truth = std::make_unique<plant::TruthPublisher>(*domain, 8192, o.dds_batch);
     if (truth && o.wait_readers > 0 &&
-        !truth->wait_for_readers(o.wait_readers, std::chrono::seconds(20))) {
+        !truth->wait_for_readers(o.wait_readers, std::chrono::seconds(20),
+                                 &process::stop_requested)) {
+      if (process::stop_requested()) {
+        if (!o.quiet) std::fprintf(stderr, "zenith-plant: stopped before its readers appeared\n");
+        return 0;
+      }
       std::fprintf(stderr, "zenith-plant: %d truth reader(s) did not appear within 20 s\n",
                    o.wait_readers);
       return 1;
@@ -148,11 +155,18 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     plant::PlantRunner runner(setup, *bus, truth.get(), control.get());
     const plant::RunEnd end = runner.run(
         o.duration_s > 0 ? static_cast<std::int64_t>(o.duration_s * 1e9) : plant::kNever);
+    // What cannot be delivered within 2 s is abandoned and counted: a reader that died without
+    // a goodbye (a killed bench) acknowledges nothing until its lease ends.
     bool flushed = true;
-    if (truth) flushed = truth->flush(std::chrono::seconds(2));
+    std::uint64_t abandoned = 0;
+    if (truth) {
+      flushed = truth->finish(std::chrono::seconds(2));
+      const auto s = truth->stats();
+      abandoned = s.truth.abandoned + s.events.abandoned;
+    }
     if (!o.quiet) {
       print_end(end, static_cast<double>(bus->clock().now_ns() - runner.start_ns()) * 1e-9,
-                runner.stats(), flushed);
+                runner.stats(), abandoned, flushed);
     }
     return end == plant::RunEnd::kBusError ? 1 : 0;
   } catch (const std::invalid_argument& e) {

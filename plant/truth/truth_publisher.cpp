@@ -46,18 +46,22 @@ std::vector<FaultCommandSample> TruthPublisher::take_fault_commands() {
   return out;
 }
 
-bool TruthPublisher::wait_for_readers(int count, std::chrono::milliseconds timeout) {
+bool TruthPublisher::wait_for_readers(int count, std::chrono::milliseconds timeout,
+                                      dds::StopCheck stop) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  if (!dds::wait_for_matches(truth_writer_.get(), count, timeout)) return false;
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-      deadline - std::chrono::steady_clock::now());
-  return dds::wait_for_matches(event_writer_.get(), count,
-                               left.count() > 0 ? left : std::chrono::milliseconds(0));
+  if (!dds::wait_for_matches(truth_writer_.get(), count, timeout, stop)) return false;
+  return dds::wait_for_matches(event_writer_.get(), count, dds::time_left(deadline), stop);
 }
 
 bool TruthPublisher::flush(std::chrono::milliseconds timeout) {
   const bool events_ok = events_->flush(timeout);
   return truth_->flush(timeout) && events_ok;
+}
+
+bool TruthPublisher::finish(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const bool events_ok = events_->finish(timeout);
+  return truth_->finish(dds::time_left(deadline)) && events_ok;
 }
 
 TruthPublisherStats TruthPublisher::stats() const noexcept {

@@ -45,11 +45,15 @@ class TruthPublisher {
   std::vector<FaultCommandSample> take_fault_commands();
 
   /// Waits until `count` readers matched both the truth and the event topic (so that nothing
-  /// published from now on is missed). False on timeout.
-  bool wait_for_readers(int count, std::chrono::milliseconds timeout);
+  /// published from now on is missed). False on timeout or once `stop` returns true.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout,
+                        dds::StopCheck stop = nullptr);
 
   /// Waits until everything queued reached every reader (or the timeout passed).
   bool flush(std::chrono::milliseconds timeout);
+  /// The end of the streams (dds::AsyncWriter::finish), both within `timeout`: what could not be
+  /// delivered by then is abandoned and counted. True when everything was acknowledged.
+  bool finish(std::chrono::milliseconds timeout);
   TruthPublisherStats stats() const noexcept;
   std::uint64_t truth_published() const noexcept { return truth_seq_; }
   std::uint64_t events_published() const noexcept { return event_seq_; }

@@ -28,8 +28,16 @@ struct AsyncWriterStats {
   std::uint64_t written = 0;       ///< handed to DDS successfully
   std::uint64_t dropped_full = 0;  ///< refused: the ring was full
   std::uint64_t write_errors = 0;  ///< dds_write failed (timeout or error)
+  std::uint64_t abandoned = 0;     ///< still queued when the owner gave up on them (finish())
   std::uint64_t drains = 0;        ///< rounds that took samples from the ring
 };
+
+/// What is left of `timeout` that began at `deadline - timeout`, never negative.
+inline std::chrono::milliseconds time_left(std::chrono::steady_clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      deadline - std::chrono::steady_clock::now());
+  return left.count() > 0 ? left : std::chrono::milliseconds(0);
+}
 
 enum class DrainMode : std::uint8_t {
   kThread,  ///< a thread drains the ring (production)
@@ -127,6 +135,12 @@ class AsyncWriter {
         if (n > 0) dds_write_flush(writer_);
         return n;
       }
+      if (abandon_.load(std::memory_order_relaxed)) {
+        const std::uint64_t tail = tail_.load(std::memory_order_acquire);
+        abandoned_.fetch_add(tail - head, std::memory_order_relaxed);
+        head_.store(tail, std::memory_order_release);
+        continue;
+      }
       if (dds_write(writer_, &slots_[head & mask_]) == DDS_RETCODE_OK) {
         written_.fetch_add(1, std::memory_order_relaxed);
       } else {
@@ -147,16 +161,38 @@ class AsyncWriter {
       if (std::chrono::steady_clock::now() >= deadline) return false;
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    return dds_wait_for_acks(writer_, DDS_MSECS(left.count() > 0 ? left.count() : 0)) ==
-           DDS_RETCODE_OK;
+    return dds_wait_for_acks(writer_, DDS_MSECS(time_left(deadline).count())) == DDS_RETCODE_OK;
+  }
+
+  /// The end of the stream: flush(timeout), and when that fails, what is still queued is
+  /// abandoned (counted, not written). Without it a process whose reader died unannounced (a
+  /// killed bench) wrote out its whole ring, each dds_write waiting out the writer's
+  /// max_blocking_time for acknowledgements that never came, until the reader's lease
+  /// expired; a bench started meanwhile in the same domain kept it going. True when all was
+  /// delivered and acknowledged.
+  bool finish(std::chrono::milliseconds timeout) {
+    if (flush(timeout)) return true;
+    abandon_.store(true, std::memory_order_relaxed);
+    if (!thread_.joinable()) {
+      drain();
+      return false;
+    }
+    // The thread counts them once its dds_write in progress returns (max_blocking_time at
+    // most); waited for, so that stats() counts them.
+    wake();
+    while (head_.load(std::memory_order_acquire) != tail_.load(std::memory_order_acquire)) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    return false;
   }
 
   AsyncWriterStats stats() const noexcept {
-    return {published_.load(std::memory_order_relaxed), written_.load(std::memory_order_relaxed),
+    return {published_.load(std::memory_order_relaxed),
+            written_.load(std::memory_order_relaxed),
             dropped_full_.load(std::memory_order_relaxed),
-            write_errors_.load(std::memory_order_relaxed), drains_.load(std::memory_order_relaxed)};
+            write_errors_.load(std::memory_order_relaxed),
+            abandoned_.load(std::memory_order_relaxed),
+            drains_.load(std::memory_order_relaxed)};
   }
 
   std::size_t capacity() const noexcept { return slots_.size(); }
@@ -215,8 +251,9 @@ class AsyncWriter {
   alignas(64) std::atomic<bool> sleeping_{false};
   std::atomic<std::uint32_t> signal_{0};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> abandon_{false};
   std::atomic<std::uint64_t> published_{0}, written_{0}, dropped_full_{0}, write_errors_{0},
-      drains_{0};
+      abandoned_{0}, drains_{0};
   std::thread thread_;
 };
 

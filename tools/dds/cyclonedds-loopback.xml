@@ -10,7 +10,11 @@
      would take over the dead one's ports.
      HeartbeatInterval 5 ms (default 100 ms): a writer's flush waits for its readers' acks, which
      answer its heartbeats; at the default a process's exit waited up to 0.2 s for them, the
-     largest fixed cost of a virtual-time case. Loopback carries the extra heartbeats freely. -->
+     largest fixed cost of a virtual-time case. Loopback carries the extra heartbeats freely.
+     WriterLingerDuration 200 ms (default 1 s): how long a writer deleted with unacknowledged
+     samples stays to deliver them. Zenith's processes wait for acknowledgements (up to 2 s)
+     before deleting their writers; what is unacknowledged after that went to a reader that died
+     without a goodbye (a killed bench), and each writer's full second delayed the exit. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
@@ -29,6 +33,7 @@
     </Discovery>
     <Internal>
       <HeartbeatInterval min="1 ms" minsched="1 ms">5 ms</HeartbeatInterval>
+      <WriterLingerDuration>200 ms</WriterLingerDuration>
     </Internal>
   </Domain>
 </CycloneDDS>

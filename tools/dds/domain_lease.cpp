@@ -17,18 +17,18 @@
 namespace zenith::dds {
 namespace {
 
-// Cyclone's standard port mapping: participant index 0 of domain d takes unicast discovery on
-// 7400 + 250 d + 10 (and data on the next port).
-int discovery_port(dds_domainid_t id) { return 7400 + 250 * static_cast<int>(id) + 10; }
+// Cyclone's standard port mapping: participant index i of domain d takes unicast discovery on
+// 7400 + 250 d + 10 + 2 i (and data on the next port).
+int discovery_port(dds_domainid_t id, int index) {
+  return 7400 + 250 * static_cast<int>(id) + 10 + 2 * index;
+}
 
-// Whether some process (another user's, or one that took no lease) already listens on the
-// domain's first discovery port: then the domain is in use, lease or not.
-bool domain_port_taken(dds_domainid_t id) {
+bool port_taken(int port) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return false;
   sockaddr_in a{};
   a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(discovery_port(id)));
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   const bool taken =
       ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0 && errno == EADDRINUSE;
@@ -37,6 +37,13 @@ bool domain_port_taken(dds_domainid_t id) {
 }
 
 }  // namespace
+
+bool domain_port_taken(dds_domainid_t id) {
+  for (int index = 0; index <= kMaxParticipantIndex; ++index) {
+    if (port_taken(discovery_port(id, index))) return true;
+  }
+  return false;
+}
 
 std::string lease_directory() {
   return private_directory(fmt::format("/tmp/zenith-dds-domains-{}", ::geteuid()));

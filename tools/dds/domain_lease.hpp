@@ -3,8 +3,10 @@
 // picking one from the pid alone collides now and then under `ctest -j`. A lease is an exclusive
 // flock on /tmp/zenith-dds-domains-UID/<id>.lock (a folder per user, mode 0700, its owner
 // checked, lock files opened without following links), held while the object lives and
-// released by the kernel if the process dies. A domain whose first discovery port is already
-// bound (another user's run, or a process without a lease) is skipped.
+// released by the kernel if the process dies. A domain with any participant's discovery port
+// already bound is skipped: another user's run, a process without a lease, or the children of a
+// run that died and took its lease along (they outlive it by the seconds their shutdown takes,
+// and a new run in their domain would match their writers).
 #pragma once
 
 #include <dds/dds.h>
@@ -12,6 +14,14 @@
 #include <string>
 
 namespace zenith::dds {
+
+/// The highest participant index the configuration admits (MaxAutoParticipantIndex in
+/// cyclonedds-loopback.xml; a test holds the two equal).
+inline constexpr int kMaxParticipantIndex = 60;
+
+/// Whether a socket on loopback holds the unicast discovery port of any participant index
+/// (0..kMaxParticipantIndex) of domain `id`: some process is in that domain.
+bool domain_port_taken(dds_domainid_t id);
 
 /// This user's lock folder (/tmp/zenith-dds-domains-UID) through private_directory.
 std::string lease_directory();

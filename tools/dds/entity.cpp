@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <thread>
 
 namespace zenith::dds {
@@ -32,13 +33,36 @@ int matched_count(dds_entity_t reader_or_writer) noexcept {
   return -1;
 }
 
-bool wait_for_matches(dds_entity_t reader_or_writer, int count, std::chrono::milliseconds timeout) {
+bool wait_for_matches(dds_entity_t reader_or_writer, int count, std::chrono::milliseconds timeout,
+                      StopCheck stop) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (matched_count(reader_or_writer) < count) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    if (std::chrono::steady_clock::now() >= deadline || (stop != nullptr && stop())) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return true;
+}
+
+bool wait_for_writer_on(Participant& participant, const char* topic,
+                        std::chrono::milliseconds timeout) {
+  const Entity publications(check(
+      dds_create_reader(participant.handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+      fmt::format("DDS reader of the publications in domain {}", participant.domain_id())));
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    void* samples[8] = {};
+    dds_sample_info_t infos[8];
+    const int n = dds_take(publications.get(), samples, infos, 8, 8);
+    bool seen = false;
+    for (int i = 0; i < n; ++i) {
+      const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      seen = seen || (infos[i].valid_data && std::strcmp(ep->topic_name, topic) == 0);
+    }
+    if (n > 0) dds_return_loan(publications.get(), samples, n);
+    if (seen) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 }  // namespace zenith::dds

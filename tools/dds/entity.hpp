@@ -52,8 +52,20 @@ Entity make_reader(Participant& participant, const dds_topic_descriptor_t& type,
 /// Number of matched readers of a writer (or writers of a reader); negative on error.
 int matched_count(dds_entity_t reader_or_writer) noexcept;
 
-/// Waits until `reader_or_writer` has at least `count` matches. False on timeout.
-bool wait_for_matches(dds_entity_t reader_or_writer, int count, std::chrono::milliseconds timeout);
+/// Asked while waiting: true ends the wait (a stop request of the process).
+using StopCheck = bool (*)() noexcept;
+
+/// Waits until `reader_or_writer` has at least `count` matches. False on timeout, or as soon as
+/// `stop` (if given) returns true: a process stopped while it waits for its readers (its bench
+/// killed during start-up) must not wait out the timeout first.
+bool wait_for_matches(dds_entity_t reader_or_writer, int count, std::chrono::milliseconds timeout,
+                      StopCheck stop = nullptr);
+
+/// Waits until some participant of `participant`'s domain has a writer on `topic` (DDS's
+/// built-in publication topic: it matches nobody, unlike a reader of the topic). False on
+/// timeout.
+bool wait_for_writer_on(Participant& participant, const char* topic,
+                        std::chrono::milliseconds timeout);
 
 /// Typed reader for fixed-size IDL types (no unbounded strings or sequences): take() copies the
 /// valid samples out of a loan and returns it.

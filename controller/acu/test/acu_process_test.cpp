@@ -264,6 +264,25 @@ TEST(AcuProcess, SigtermDisablesTheDrivesBeforeExiting) {
   EXPECT_EQ(bench.statuses().back().state, zenith_acu_kStateStopped);
 }
 
+// An ACU whose bench dies while it waits for its readers gets SIGTERM: it must end then, before
+// touching the drives, not wait out the 20 s first (it outlived its parent by that much).
+TEST(AcuProcess, AStopWhileWaitingForReadersEndsTheWaitAtOnce) {
+  const dds::DomainLease lease;
+  dds::Participant participant(lease.id());
+  can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
+  ChildProcess acu(ZENITH_ACU_PATH,
+                   {"--bus", daemon.uri(), "--dds-domain", std::to_string(lease.id()),
+                    "--wait-for-readers", "1", "--no-lock-memory"},
+                   "");
+  ASSERT_TRUE(dds::wait_for_writer_on(participant, dds::contract::kAcuTelemetry.name,
+                                      std::chrono::seconds(15)))
+      << "the ACU's telemetry writer never appeared (no reader matches it)";
+  acu.signal(SIGTERM);
+  // The wait for readers took 20 s.
+  ASSERT_TRUE(acu.wait_exited(std::chrono::seconds(10)));
+  EXPECT_EQ(exit_status(acu), 0) << "a stop request, not a failed wait for readers (status 1)";
+}
+
 TEST(AcuProcess, RestartMidRunFindsQuickStoppedDrivesAndBringsThemBack) {
   AcuBench bench;
   bench.run_until(1005 * kMs);

@@ -155,6 +155,21 @@ TEST(PlantTruth, EverySampleAtTheTruthRateWithFaultEventsAndConsistentEncoders) 
   EXPECT_NEAR(run.truth.back().boresight_el_deg, 90.0, 0.2) << "the mount rests near home";
 }
 
+// A plant whose bench dies while the plant waits for its truth readers gets SIGTERM: it must
+// end then, not wait out the 20 s first (the bench's death left it running past its parent).
+TEST(PlantTruth, AStopWhileWaitingForReadersEndsTheWaitAtOnce) {
+  const dds_domainid_t domain = domain_for(3);
+  dds::Participant participant(domain);
+  can::sim::DaemonProcess daemon(ZENITH_CANBUS_PATH, true);
+  const ConfigFile config = write_config();
+  PlantProcess plant({"--bus", daemon.uri(), "--dds-domain", std::to_string(domain), "--config",
+                      config.path, "--wait-for-truth-readers", "1"});
+  ASSERT_TRUE(dds::wait_for_writer_on(participant, plant::kTruthTopic, std::chrono::seconds(15)))
+      << "the plant's truth writer never appeared (no reader matches it)";
+  // stop() allows 10 s before SIGKILL (status -1); the wait for readers took 20 s.
+  EXPECT_EQ(plant.stop(), 0) << "a stop request, not a failed wait for readers (status 1)";
+}
+
 TEST(PlantTruth, BoresightOnTheSkyThroughTheTrueSite) {
   const TruthRun run = run_plant(domain_for(2), write_site_config().path);
   EXPECT_EQ(run.exit_status, 0);

@@ -1,7 +1,10 @@
 // The DDS layer on Zenith's loopback configuration: participants, a reliable stream in one
 // process and between two, the non-blocking writer's accounting, and clear set-up errors.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -117,6 +120,29 @@ TEST(DdsAsyncWriter, AFullRingRefusesAndCountsInsteadOfBlocking) {
   EXPECT_EQ(async.stats().published, 9u);
 }
 
+// A reader that takes nothing and has room for four samples stands for one that stopped
+// acknowledging (its process killed, its lease not yet ended): each write then waits out the
+// writer's max_blocking_time. finish() gives up on the rest at its timeout, and counts it.
+TEST(DdsAsyncWriter, FinishAbandonsWhatAStalledReaderWillNotTakeAndCountsIt) {
+  zd::Participant pub(test_domain());
+  zd::Participant sub(test_domain());
+  const auto writer_qos = zd::reliable_stream_qos(20);
+  const auto reader_qos = zd::reliable_stream_qos();
+  dds_qset_resource_limits(reader_qos.get(), 4, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  zd::Reader<Ping> stalled(sub, zenith_ddstest_Ping_desc, "stalled", reader_qos.get());
+  zd::Entity writer = zd::make_writer(pub, zenith_ddstest_Ping_desc, "stalled", writer_qos.get());
+  ASSERT_TRUE(zd::wait_for_matches(writer.get(), 1, std::chrono::seconds(10)));
+
+  constexpr std::uint64_t kCount = 2000;
+  zd::AsyncWriter<Ping> async(writer.get(), 4096);
+  for (std::uint64_t i = 0; i < kCount; ++i) ASSERT_TRUE(async.publish(make_ping(i)));
+  EXPECT_FALSE(async.finish(std::chrono::milliseconds(200)));
+  const zd::AsyncWriterStats s = async.stats();
+  EXPECT_GT(s.abandoned, 0u);
+  EXPECT_EQ(s.written + s.write_errors + s.abandoned, kCount) << "every sample accounted for";
+  EXPECT_TRUE(async.publish(make_ping(kCount)));  // what comes after is abandoned too
+}
+
 TEST(DdsAsyncWriter, ABatchIsWrittenInOneRoundAndAShortOneStillGoesOut) {
   zd::Participant pub(test_domain());
   const auto qos = zd::reliable_stream_qos();
@@ -192,4 +218,39 @@ TEST(DomainLease, LeasesAreExclusiveUntilReleased) {
   const zd::DomainLease c(freed, freed);
   EXPECT_EQ(c.id(), freed);
   EXPECT_THROW(zd::DomainLease(b.id(), b.id()), zd::DdsError) << "taken";
+}
+
+// A domain's lease dies with the process that held it, not with the children it started in
+// that domain: a participant at any index still bound makes the domain taken.
+TEST(DomainLease, ADomainWithAnyParticipantStillBoundIsSkipped) {
+  std::optional<zd::DomainLease> a(std::in_place, 224, 226);
+  const dds_domainid_t id = a->id();
+  a.reset();
+  for (const int index : {1, 7, zd::kMaxParticipantIndex}) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(7400 + 250 * id + 10 + 2 * index));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)), 0) << index;
+    EXPECT_TRUE(zd::domain_port_taken(id)) << "participant index " << index;
+    {
+      const zd::DomainLease b(224, 226);
+      EXPECT_NE(b.id(), id) << "participant index " << index;
+    }
+    ::close(fd);
+  }
+  EXPECT_FALSE(zd::domain_port_taken(id));
+  EXPECT_EQ(zd::DomainLease(id, id).id(), id);
+}
+
+TEST(DomainLease, TheParticipantIndexLimitIsTheConfigurations) {
+  std::ifstream in(zd::config_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(fmt::format("<MaxAutoParticipantIndex>{}</MaxAutoParticipantIndex>",
+                                        zd::kMaxParticipantIndex)),
+            std::string::npos)
+      << zd::config_path();
 }
