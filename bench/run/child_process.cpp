@@ -1,10 +1,9 @@
 #include "bench/run/child_process.hpp"
 
 #include "tools/process/child_exit.hpp"
+#include "tools/process/spawn.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,10 +11,9 @@
 #include <deque>
 #include <fstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <fmt/format.h>
-
-extern char** environ;
 
 namespace zenith::bench {
 
@@ -54,34 +52,18 @@ std::string log_tail(const std::filesystem::path& path, int lines, std::size_t m
 ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args,
                            const std::filesystem::path& stderr_log, bool append_log,
                            const std::vector<std::string>& env) {
-  std::vector<std::string> all{path};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::vector<std::string> env_copy = env;
-  std::vector<char*> envp;
-  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
-  for (auto& e : env_copy) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  const pid_t parent = getpid();
-  pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("fork failed");
-  if (pid_ == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);  // the bench died before the signal was armed
-    const int flags = O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC);
-    const int fd = stderr_log.empty() ? -1 : ::open(stderr_log.c_str(), flags, 0644);
-    if (fd >= 0) {
-      dup2(fd, 2);
-      close(fd);
-    }
-    // Only stdio goes along: the bench's DDS sockets, inherited, would be shared with the
-    // child and swallow discovery traffic meant for the bench.
-    close_range(3, ~0U, 0);
-    // A name without a slash is looked up in PATH (stress-ng, ddsperf).
-    execvpe(argv[0], argv.data(), envp.data());
-    _exit(127);
+  // Not fork(): it would copy the bench's page tables and write-protect its pages
+  // (tools/process/spawn.hpp). A name without a slash is looked up in PATH (stress-ng, ddsperf).
+  process::SpawnSpec spec;
+  spec.program = path;
+  spec.args = args;
+  spec.extra_env = env;
+  spec.stderr_path = stderr_log.string();
+  spec.append_stderr = append_log;
+  try {
+    pid_ = process::spawn(spec);
+  } catch (const std::system_error& e) {
+    throw std::runtime_error(fmt::format("cannot start {}: {}", path, e.what()));
   }
 }
 

@@ -2,9 +2,9 @@
 
 #include "can_frames/bus/bus.hpp"
 #include "tools/process/child_exit.hpp"
+#include "tools/process/spawn.hpp"
 
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <sys/wait.h>
@@ -16,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 namespace zenith::can::sim {
@@ -29,20 +30,16 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
   std::vector<std::string> args = {daemon_path, "--socket", socket_};
   if (virtual_time) args.push_back("--virtual-time");
   args.insert(args.end(), extra_args.begin(), extra_args.end());
-  const pid_t parent = ::getpid();
-  pid_ = ::fork();
-  if (pid_ == 0) {
-    // A test killed at its timeout must not leave its bus behind.
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(127);
-    // Only stdio goes along: an inherited socket (the parent's DDS ports) would be shared with
-    // the daemon and could swallow the parent's traffic.
-    ::close_range(3, ~0U, 0);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
+  // Not fork(): a test's or the bench's page tables copied and its pages write-protected for
+  // each case (tools/process/spawn.hpp). Only stdio goes along: an inherited socket (the
+  // parent's DDS ports) would be shared with the daemon and could swallow the parent's traffic.
+  process::SpawnSpec spec;
+  spec.program = daemon_path;
+  spec.args.assign(args.begin() + 1, args.end());
+  try {
+    pid_ = process::spawn(spec);
+  } catch (const std::system_error& e) {
+    throw BusError(daemon_path + ": " + e.what());
   }
   // Ready when the socket accepts a connection: it comes up in about 5 ms, and each case
   // waits for it, so the look is taken every millisecond.

@@ -1,4 +1,5 @@
-add_library(zenith_process stop_signal.cpp memory_lock.cpp heap_retention.cpp child_exit.cpp)
+add_library(zenith_process stop_signal.cpp memory_lock.cpp heap_retention.cpp child_exit.cpp
+                           spawn.cpp)
 target_include_directories(zenith_process PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zenith_process PRIVATE zenith_warnings)
 
@@ -9,7 +10,7 @@ if(ZENITH_BUILD_TESTS)
   target_compile_options(heap_retention_probe PRIVATE -fno-sanitize=all)
   target_link_options(heap_retention_probe PRIVATE -fno-sanitize=all)
   zenith_add_test(zenith_process_test
-    SOURCES test/heap_retention_test.cpp test/child_exit_test.cpp
+    SOURCES test/heap_retention_test.cpp test/child_exit_test.cpp test/spawn_test.cpp
     LABELS unit)
   target_compile_definitions(zenith_process_test
     PRIVATE ZENITH_HEAP_PROBE="$<TARGET_FILE:heap_retention_probe>")

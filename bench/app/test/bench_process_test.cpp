@@ -109,16 +109,21 @@ TEST(BenchProcess, InterruptedItStopsItsChildrenAndStillWritesTheSummary) {
       << text.str();
 }
 
+// Killed as its children start (they may still wait for its readers) and mid-case (their
+// streams' readers gone without a goodbye): the parent-death signal must end them either way.
 TEST(BenchProcess, KilledItLeavesNoChildBehind) {
-  const auto dir = test_dir();
-  write_file(dir / "long.yaml", kLongCase);
-  const pid_t bench = spawn_bench(dir);
-  const auto kids = wait_for_children(bench);
-  ASSERT_GE(kids.size(), 3u);
-  kill(bench, SIGKILL);
-  int status = 0;
-  ASSERT_EQ(waitpid(bench, &status, 0), bench);
-  EXPECT_TRUE(all_gone(kids, 20s));
+  for (const auto after : {0ms, 500ms}) {
+    const auto dir = test_dir();
+    write_file(dir / "long.yaml", kLongCase);
+    const pid_t bench = spawn_bench(dir);
+    const auto kids = wait_for_children(bench);
+    ASSERT_GE(kids.size(), 3u);
+    std::this_thread::sleep_for(after);
+    kill(bench, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(waitpid(bench, &status, 0), bench);
+    EXPECT_TRUE(all_gone(kids, 20s)) << "killed " << after.count() << " ms after its children";
+  }
 }
 
 TEST(BenchProcess, APlantThatCannotStartIsTheCasesErrorInBothTimeModes) {
