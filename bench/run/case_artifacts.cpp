@@ -30,10 +30,6 @@ namespace {
 class RowBuffer {
  public:
   explicit RowBuffer(AtomicFile& file) : file_(file) {}
-  template <typename... Args>
-  void add(fmt::format_string<Args...> format, Args&&... args) {
-    fmt::format_to(fmt::appender(buf_), format, std::forward<Args>(args)...);
-  }
   /// A format made at compile time (FMT_COMPILE): the rows' long formats are not parsed again
   /// for every row, which cost more than formatting their numbers.
   template <typename S, typename... Args>
@@ -140,10 +136,13 @@ void write_telemetry(const std::filesystem::path& dir, const Collected& d) {
           t.target_rad[1], t.target_rad[2], t.alpha_rad[0], t.alpha_rad[1], t.alpha_rad[2],
           t.beta_rad[0], t.beta_rad[1], t.beta_rad[2], t.faults, t.reaction, t.compute_ns,
           t.input_wait_ns, t.wake_latency_ns, t.beta_age_ns);
-      if (sync[i] >= 0) row.add("{:.6f}", static_cast<double>(sync[i]) * 1e-9);
+      if (sync[i] >= 0)
+        row.add_compiled(FMT_COMPILE("{:.6f}"), static_cast<double>(sync[i]) * 1e-9);
       row.add(",");
-      if (t.sync_bus_ns != 0) row.add("{:.6f}", static_cast<double>(t.sync_bus_ns) * 1e-9);
-      row.add(",{},", t.page_faults);
+      if (t.sync_bus_ns != 0) {
+        row.add_compiled(FMT_COMPILE("{:.6f}"), static_cast<double>(t.sync_bus_ns) * 1e-9);
+      }
+      row.add_compiled(FMT_COMPILE(",{},"), t.page_faults);
       add_tracking_columns(row, t);
       row.end_row();
     }

@@ -142,7 +142,7 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
   start_controller();
   if (c.rotctld) start_rotctld();
   sample_memory(0);
-  if (!virtual_ && c.load.bus_load > 0) {
+  if (floods_bus()) {
     flood_ = std::make_unique<BusFlood>(bus_uri_, c.load.bus_load, c.load.bus_flood_id, 1'000'000,
                                         bus_bits_);
     notes_.push_back(fmt::format("load: a flooding node keeps the bus at {:.0f} % with id 0x{:03X}",
@@ -273,8 +273,8 @@ void CaseSession::capture_loop(const std::stop_token& stop) {
     const auto st = keeper_->receive(f, keeper_->clock().now_ns() + 50 * kMs);
     if (st == can::BusStatus::kOk) {
       if ((f.frame.id & 0x780) == 0x700) heartbeats_.fetch_add(1);
-      // For the flooding node's top-up only (real time): 50 ns a frame, 91 000 frames a pass.
-      if (!virtual_ && case_.load.bus_load > 0) bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
+      // For the flooding node's top-up only: 50 ns a frame, 91 000 frames a pass.
+      if (floods_bus()) bus_bits_.fetch_add(can::sim::frame_bits(f.frame));
       f.t_ns -= t0_ns_;
       if (!case_.record.bus_log) continue;
       const std::lock_guard<std::mutex> lock(frames_mutex_);

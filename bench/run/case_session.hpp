@@ -118,6 +118,9 @@ class CaseSession {
   void start_rotctld();
   /// One exchange of the station, recorded; rotctld's stderr named when it fails.
   std::string station_exchange(StationExchange x, int lines = 1);
+  /// A real-time case with a bus load: a flooding node tops the bus up to it, from the bits
+  /// the recorder counts.
+  bool floods_bus() const noexcept { return !virtual_ && case_.load.bus_load > 0; }
   void capture_loop(const std::stop_token& stop);
   void dds_take_loop(const std::stop_token& stop);
   /// Appends what the truth and telemetry readers hold (under dds_mutex_).
