@@ -78,8 +78,10 @@ bool ChildProcess::exited() {
   return false;
 }
 
-void ChildProcess::signal(int sig) const {
-  if (pid_ > 0) kill(pid_, sig);
+void ChildProcess::signal(int sig) {
+  if (pid_ <= 0) return;
+  kill(pid_, sig);
+  terminated_ = terminated_ || sig == SIGTERM;
 }
 
 bool ChildProcess::wait_exited(std::chrono::milliseconds timeout) {
@@ -90,7 +92,7 @@ bool ChildProcess::wait_exited(std::chrono::milliseconds timeout) {
 
 void ChildProcess::stop(std::chrono::milliseconds grace) {
   if (exited()) return;
-  kill(pid_, SIGTERM);
+  if (!terminated_) signal(SIGTERM);
   if (wait_exited(grace)) return;
   kill(pid_, SIGKILL);
   int st = 0;

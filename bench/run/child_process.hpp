@@ -37,14 +37,17 @@ class ChildProcess {
   bool wait_exited(std::chrono::milliseconds timeout);
   /// The wait status once exited(), else -1.
   int wait_status() const { return status_; }
-  void signal(int sig) const;
-  /// SIGTERM, then SIGKILL when it has not exited after `grace`.
+  void signal(int sig);
+  /// SIGTERM (unless signal() sent it already), then SIGKILL when it has not exited after
+  /// `grace`. A second SIGTERM would end a Zenith process at once (tools/process/stop_signal.hpp),
+  /// in the middle of the shutdown the first one asked for: its end summary unwritten.
   void stop(std::chrono::milliseconds grace = std::chrono::seconds(5));
   pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_ = -1;
   int status_ = -1;
+  bool terminated_ = false;  ///< SIGTERM sent
 };
 
 }  // namespace zenith::bench
