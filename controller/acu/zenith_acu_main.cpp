@@ -151,8 +151,8 @@ void print_summary(const ctl::AcuLoop& loop, const ctl::AcuCore& core, ctl::Loop
   if (dds != nullptr) {
     const auto s = dds->stats();
     std::fprintf(stderr,
-                 "zenith-acu: DDS: %llu telemetry written (%llu abandoned at the end), %llu "
-                 "commands (%llu rejected)\n",
+                 "zenith-acu: DDS: %llu telemetry written, %llu samples of any stream abandoned "
+                 "at the end, %llu commands (%llu rejected)\n",
                  static_cast<unsigned long long>(s.telemetry.written),
                  static_cast<unsigned long long>(s.telemetry.abandoned + s.status.abandoned +
                                                  s.acks.abandoned),
