@@ -217,9 +217,11 @@ void bus_timing(const Collected& d, const PlantFacts& plant, std::int64_t from, 
   std::vector<double> age_us;
   std::array<std::int64_t, 3> last_encoder{-1, -1, -1};
   std::int64_t bits = 0, first_frame = -1, last_frame = -1;
-  for (const auto& f : d.frames) {
+  const bool counted = d.frame_bits.size() == d.frames.size();
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    const can::TimedFrame& f = d.frames[i];
     if (f.t_ns < from || f.t_ns >= to) continue;
-    bits += can::sim::frame_bits(f.frame);
+    bits += counted ? d.frame_bits[i] : can::sim::frame_bits(f.frame);
     if (first_frame < 0) first_frame = f.t_ns;
     last_frame = f.t_ns;
     for (int leg = 0; leg < 3; ++leg) {
@@ -333,6 +335,13 @@ double drives_stopped_ms(const std::vector<zenith_plant_PlantTruth>& truth, std:
 }  // namespace
 
 Eigen::Vector3d site_boresight(const zenith_plant_PlantTruth& t) { return vec(t.boresight_site); }
+
+void count_frame_bits(Collected& d) {
+  d.frame_bits.resize(d.frames.size());
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    d.frame_bits[i] = static_cast<std::uint8_t>(can::sim::frame_bits(d.frames[i].frame));
+  }
+}
 
 std::vector<std::int64_t> sync_bus_times(const Collected& d) {
   std::vector<std::int64_t> syncs;

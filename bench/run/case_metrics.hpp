@@ -29,6 +29,10 @@ struct Collected {
   std::vector<zenith_acu_AcuTelemetry> telemetry;  ///< every controller run, in order
   std::vector<zenith_plant_PlantTruth> truth;
   std::vector<can::TimedFrame> frames;
+  /// Each frame's length on the wire in bits (stuffing included), parallel to `frames` once
+  /// count_frame_bits() has run; empty, the metrics count them themselves. Counted once: every
+  /// window's bus load needs them, and a 70 s pass has 70 000 frames.
+  std::vector<std::uint8_t> frame_bits;
   std::vector<Command> commands;          ///< the commands the controller accepted (case time)
   std::vector<Command> refused_commands;  ///< those it refused
   std::vector<std::int64_t> fault_ns;     ///< when each fault of the case began
@@ -62,6 +66,9 @@ inline constexpr std::int64_t kTruthMatchNs = 5'000'000;
 /// A cycle's SYNC is on the bus before the next cycle begins: the controller sends it first in
 /// the cycle, at the highest priority but NMT's.
 inline constexpr std::int64_t kSyncMatchNs = 10'000'000;
+
+/// Fills data.frame_bits from data.frames.
+void count_frame_bits(Collected& data);
 
 /// For each telemetry sample, the bus time of the SYNC its cycle sent: the first SYNC on the bus
 /// from its wake-up on, before the next sample's wake-up and within kSyncMatchNs; -1 when the

@@ -407,6 +407,8 @@ void run_to_verdict(const TestCase& c, const RunOptions& o, TimeMode time, CaseO
     return writing.lap();
   });
   if (cut.why.empty()) {
+    // The writer reads the frames beside this, not their bits.
+    count_frame_bits(d);
     std::vector<std::string> unjudged = measure(c, o, d, facts, target, controller_up_at_end, out);
     judge_case(c, d, facts, target, std::move(unjudged), out);
     out.phases.judge_s = laps.lap();

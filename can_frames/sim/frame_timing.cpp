@@ -6,7 +6,7 @@ namespace zenith::can::sim {
 namespace {
 
 // The daemon times every frame, so this is on its per-frame path: the bits go into one
-// 128-bit word, the CRC takes 8 bits a step (a table), stuffing 4 bits a step (a state table).
+// 128-bit word, the CRC and the stuffing take 8 bits a step (a table; a state table).
 // Both tables are generated from the bit-serial rules below, which crc15() keeps as written.
 __extension__ using Bits128 = unsigned __int128;
 
@@ -49,18 +49,22 @@ struct Run {
 struct StuffStep {
   std::uint8_t state, stuffed;
 };
-constexpr std::array<std::array<StuffStep, 16>, 9> kStuffTable = [] {
-  std::array<std::array<StuffStep, 16>, 9> t{};
+// A step of `width` bits from each state.
+template <int width>
+constexpr std::array<std::array<StuffStep, 1u << width>, 9> stuff_table() {
+  std::array<std::array<StuffStep, 1u << width>, 9> t{};
   for (int state = 0; state < 9; ++state) {
-    for (unsigned nibble = 0; nibble < 16; ++nibble) {
+    for (unsigned chunk = 0; chunk < (1u << width); ++chunk) {
       Run run(state);
-      for (int b = 3; b >= 0; --b) run.add(static_cast<int>((nibble >> b) & 1u));
-      t[state][nibble] = {static_cast<std::uint8_t>(run.state()),
-                          static_cast<std::uint8_t>(run.stuffed)};
+      for (int b = width - 1; b >= 0; --b) run.add(static_cast<int>((chunk >> b) & 1u));
+      t[state][chunk] = {static_cast<std::uint8_t>(run.state()),
+                         static_cast<std::uint8_t>(run.stuffed)};
     }
   }
   return t;
-}();
+}
+constexpr auto kStuffByte = stuff_table<8>();
+constexpr auto kStuffNibble = stuff_table<4>();
 
 struct BitString {
   Bits128 bits = 0;
@@ -69,30 +73,49 @@ struct BitString {
     bits = (bits << width) | value;
     count += width;
   }
-  // `width` bits starting at bit `from` (0 = the first pushed), MSB first.
-  unsigned take(int from, int width) const noexcept {
-    return static_cast<unsigned>(bits >> (count - from - width)) & ((1u << width) - 1);
-  }
+  // The bits from the first pushed on, at the top of the word: each step takes the top bits and
+  // shifts by a constant (a variable 128-bit shift per step cost a third of the time).
+  Bits128 aligned() const noexcept { return bits << (128 - count); }
   std::uint16_t crc() const noexcept {
     std::uint16_t crc = 0;
-    int i = 0;
-    for (; i + 8 <= count; i += 8) {
-      crc = static_cast<std::uint16_t>(((crc << 8) ^ kCrcTable[((crc >> 7) ^ take(i, 8)) & 0xFF]) &
-                                       0x7FFF);
+    Bits128 a = aligned();
+    int left = count;
+    for (; left >= 8; left -= 8, a <<= 8) {
+      const unsigned byte = static_cast<unsigned>(a >> 120);
+      crc =
+          static_cast<std::uint16_t>(((crc << 8) ^ kCrcTable[((crc >> 7) ^ byte) & 0xFF]) & 0x7FFF);
     }
-    for (; i < count; ++i) crc = crc_step(crc, take(i, 1));
+    for (; left > 0; --left, a <<= 1) crc = crc_step(crc, static_cast<unsigned>(a >> 127));
     return crc;
   }
-  int stuff_bits() const noexcept {
-    int stuffed = 0, state = 0, i = 0;
-    for (; i + 4 <= count; i += 4) {
-      const StuffStep s = kStuffTable[state][take(i, 4)];
-      state = s.state;
-      stuffed += s.stuffed;
+};
+
+// The stuff bits of a bit string, a byte a step.
+struct Stuffing {
+  int state = 0, stuffed = 0;
+  // The `left` bits at the top of `a`.
+  void add(Bits128 a, int left) noexcept {
+    int st = state, n = 0;  // locals: the fields would go through memory each step
+    for (; left >= 8; left -= 8, a <<= 8) {
+      const StuffStep s = kStuffByte[st][static_cast<unsigned>(a >> 120)];
+      st = s.state;
+      n += s.stuffed;
     }
-    Run tail(state);  // the last 1..3 bits, one at a time
-    for (; i < count; ++i) tail.add(static_cast<int>(take(i, 1)));
-    return stuffed + tail.stuffed;
+    if (left >= 4) {
+      const StuffStep s = kStuffNibble[st][static_cast<unsigned>(a >> 124)];
+      st = s.state;
+      n += s.stuffed;
+      left -= 4;
+      a <<= 4;
+    }
+    if (left > 0) {
+      Run tail(st);  // the last 1..3 bits, one at a time
+      for (; left > 0; --left, a <<= 1) tail.add(static_cast<int>(a >> 127));
+      st = tail.state();
+      n += tail.stuffed;
+    }
+    state = st;
+    stuffed += n;
   }
 };
 
@@ -124,9 +147,12 @@ int frame_bits(const CanFrame& f) noexcept {
   }
   s.push(f.len > 8 ? 8 : f.len, 4);
   for (int i = 0; i < data_bytes; ++i) s.push(f.data[i], 8);
-  s.push(s.crc(), 15);
   // Stuffed region SOF..CRC, then CRC delimiter, ACK slot and delimiter, 7 EOF, 3 intermission.
-  return s.count + s.stuff_bits() + 1 + 2 + 7 + 3;
+  // The stuffing of the bits before the CRC does not wait for the CRC: the two run side by side.
+  s.push(s.crc(), 15);
+  Stuffing stuffing;
+  stuffing.add(s.aligned(), s.count);
+  return s.count + stuffing.stuffed + 1 + 2 + 7 + 3;
 }
 
 std::int64_t bits_to_ns(int bits, std::int64_t bitrate_bps) noexcept {

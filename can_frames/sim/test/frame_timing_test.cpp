@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace zenith::can::sim {
 namespace {
 
@@ -41,6 +44,66 @@ TEST(FrameTiming, StuffingStaysWithinItsBounds) {
       EXPECT_LE(bits, unstuffed + (34 + 8 * len - 1) / 4);
     }
   }
+}
+
+// The frame bit by bit, as ISO 11898-1 lays it out: what the table-driven frame_bits must agree
+// with on every frame.
+int bit_serial_frame_bits(const CanFrame& f) {
+  std::vector<std::uint8_t> bits;
+  const auto push = [&](std::uint32_t value, int width) {
+    for (int b = width - 1; b >= 0; --b)
+      bits.push_back(static_cast<std::uint8_t>((value >> b) & 1u));
+  };
+  const bool rtr = (f.flags & kFlagRtr) != 0;
+  push(0, 1);
+  if (f.flags & kFlagExtended) {
+    push((f.id >> 18) & 0x7FF, 11);
+    push(1, 1);
+    push(1, 1);
+    push(f.id & 0x3FFFF, 18);
+    push(rtr ? 1 : 0, 1);
+    push(0, 2);
+  } else {
+    push(f.id & 0x7FF, 11);
+    push(rtr ? 1 : 0, 1);
+    push(0, 2);
+  }
+  push(f.len > 8 ? 8 : f.len, 4);
+  for (int i = 0; i < (rtr ? 0 : std::min<int>(f.len, 8)); ++i) push(f.data[i], 8);
+  push(crc15(bits.data(), static_cast<int>(bits.size())), 15);
+  int stuffed = 0, run = 0, last = -1;
+  for (const std::uint8_t bit : bits) {
+    run = bit == last ? run + 1 : 1;
+    last = bit;
+    if (run == 5) {  // the stuff bit, the complement, starts the next run
+      ++stuffed;
+      last = 1 - last;
+      run = 1;
+    }
+  }
+  return static_cast<int>(bits.size()) + stuffed + 13;
+}
+
+TEST(FrameTiming, TheTablesAgreeWithTheBitSerialRulesOnEveryKindOfFrame) {
+  std::uint32_t x = 12345;
+  const auto next = [&] { return x = x * 1103515245u + 12345u; };
+  int checked = 0;
+  for (int k = 0; k < 20000; ++k) {
+    CanFrame f;
+    const std::uint32_t r = next();
+    f.flags = static_cast<std::uint8_t>((r & 1u ? kFlagExtended : 0) | (r & 6u ? 0 : kFlagRtr));
+    f.id = next() & (f.flags & kFlagExtended ? 0x1FFFFFFFu : 0x7FFu);
+    f.len = static_cast<std::uint8_t>(next() % 9);
+    // Runs of equal bits are what stuffing is about: bytes of all zeros and all ones often.
+    for (int i = 0; i < 8; ++i) {
+      const std::uint32_t b = next();
+      f.data[i] = static_cast<std::uint8_t>(b % 3 == 0 ? 0x00 : b % 3 == 1 ? 0xFF : b >> 9);
+    }
+    ASSERT_EQ(frame_bits(f), bit_serial_frame_bits(f))
+        << "id 0x" << std::hex << f.id << " flags " << int{f.flags} << " len " << int{f.len};
+    ++checked;
+  }
+  EXPECT_EQ(checked, 20000);
 }
 
 TEST(FrameTiming, Crc15OfKnownBits) {
