@@ -2,7 +2,6 @@
 
 #include <sched.h>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,9 +11,11 @@
 #include <limits>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
 #include "bench/run/atomic_file.hpp"
+#include "bench/run/fixed_format.hpp"
 #include "can_frames/log/log_writer.hpp"
 
 namespace zenith::bench {
@@ -30,13 +31,19 @@ namespace {
 class RowBuffer {
  public:
   explicit RowBuffer(AtomicFile& file) : file_(file) {}
-  /// A format made at compile time (FMT_COMPILE): the rows' long formats are not parsed again
-  /// for every row, which cost more than formatting their numbers.
-  template <typename S, typename... Args>
-  void add_compiled(const S& format, const Args&... args) {
-    fmt::format_to(fmt::appender(buf_), format, args...);
-  }
   void add(std::string_view text) { buf_.append(text); }
+  /// Fields, each followed by a comma: integers as "{}" writes them, Fixed as "{:.Nf}" does
+  /// (bench/run/fixed_format.hpp: fmt's own fixed precision took most of the writing).
+  template <typename... Fields>
+  void fields_each_then_comma(const Fields&... fields) {
+    ((put(fields), buf_.push_back(',')), ...);
+  }
+  /// Fields separated by commas, none after the last.
+  template <typename First, typename... Rest>
+  void fields(const First& first, const Rest&... rest) {
+    put(first);
+    ((buf_.push_back(','), put(rest)), ...);
+  }
   void end_row() {
     buf_.push_back('\n');
     if (buf_.size() >= kFlushBytes) flush();
@@ -47,6 +54,29 @@ class RowBuffer {
   }
 
  private:
+  void put(const Fixed& f) {
+    if (!fits_fixed(f.value, f.precision)) {
+      fmt::format_to(fmt::appender(buf_), "{:.{}f}", f.value, f.precision);
+      return;
+    }
+    const std::size_t at = buf_.size();
+    buf_.resize(at + 48);
+    char* end = write_fixed(buf_.data() + at, f.value, f.precision);
+    buf_.resize(static_cast<std::size_t>(end - buf_.data()));
+  }
+  template <typename I>
+  void put(I value) {
+    static_assert(std::is_integral_v<I> && !std::is_same_v<I, bool> && !std::is_same_v<I, char>,
+                  "a column is an integer (as \"{}\" writes it) or a Fixed");
+    if constexpr (std::is_signed_v<I>) {
+      const fmt::format_int text(static_cast<long long>(value));
+      buf_.append(text.data(), text.data() + text.size());
+    } else {
+      const fmt::format_int text(static_cast<unsigned long long>(value));
+      buf_.append(text.data(), text.data() + text.size());
+    }
+  }
+
   static constexpr std::size_t kFlushBytes = 256 * 1024;
   AtomicFile& file_;
   fmt::memory_buffer buf_;
@@ -58,9 +88,9 @@ void add_receiver_columns(RowBuffer& row, const zenith_plant_ReceiverTruth& r) {
     row.add(",,,,,,,,");
     return;
   }
-  row.add_compiled(FMT_COMPILE("{:.6f},{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{},{}"),
-                   r.beacon_az_deg, r.beacon_el_deg, r.off_axis_deg, r.gain_db, r.fade_db,
-                   r.level_dbm, r.cn0_dbhz, r.locked ? 1 : 0, r.interference ? 1 : 0);
+  row.fields(Fixed{r.beacon_az_deg, 6}, Fixed{r.beacon_el_deg, 6}, Fixed{r.off_axis_deg, 6},
+             Fixed{r.gain_db, 4}, Fixed{r.fade_db, 4}, Fixed{r.level_dbm, 4}, Fixed{r.cn0_dbhz, 4},
+             r.locked ? 1 : 0, r.interference ? 1 : 0);
 }
 
 // telemetry.csv's tracking columns: the controller's tracker and receiver (0 without a
@@ -68,13 +98,13 @@ void add_receiver_columns(RowBuffer& row, const zenith_plant_ReceiverTruth& r) {
 // made of, carried to the SYNC; then the estimate as a site direction. Each group after the
 // ones before it, so older columns keep their places.
 void add_tracking_columns(RowBuffer& row, const zenith_acu_AcuTelemetry& t) {
-  row.add_compiled(FMT_COMPILE("{},{},{:.2f},{:.2f},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.9f},{:.9f}"
-                               ",{:.9f},{:.6f},{:.6f}"),
-                   t.tracking_mode, t.tracking_state, t.receiver_level_dbm, t.receiver_cn0_dbhz,
-                   t.receiver_locked ? 1 : 0, t.tracking_offset_xel_deg, t.tracking_offset_el_deg,
-                   t.tracking_correction_xel_deg, t.tracking_correction_el_deg,
-                   t.tracking_estimates, t.beta_at_sync_rad[0], t.beta_at_sync_rad[1],
-                   t.beta_at_sync_rad[2], t.estimated_az_deg, t.estimated_el_deg);
+  row.fields(t.tracking_mode, t.tracking_state, Fixed{t.receiver_level_dbm, 2},
+             Fixed{t.receiver_cn0_dbhz, 2}, t.receiver_locked ? 1 : 0,
+             Fixed{t.tracking_offset_xel_deg, 6}, Fixed{t.tracking_offset_el_deg, 6},
+             Fixed{t.tracking_correction_xel_deg, 6}, Fixed{t.tracking_correction_el_deg, 6},
+             t.tracking_estimates, Fixed{t.beta_at_sync_rad[0], 9}, Fixed{t.beta_at_sync_rad[1], 9},
+             Fixed{t.beta_at_sync_rad[2], 9}, Fixed{t.estimated_az_deg, 6},
+             Fixed{t.estimated_el_deg, 6});
 }
 
 // station.csv: what the bench as a station sent zenith-rotctld and was answered, in order. A
@@ -125,24 +155,22 @@ void write_telemetry(const std::filesystem::path& dir, const Collected& d) {
     RowBuffer row(tel);
     for (std::size_t i = 0; i < d.telemetry.size(); ++i) {
       const auto& t = d.telemetry[i];
-      row.add_compiled(
-          FMT_COMPILE(
-              "{},{:.3f},{},{},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{:.6f},"
-              "{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},{},{},{},{},{},"),
-          t.seq, static_cast<double>(t.t_ns) * 1e-9, t.state, t.mode, t.commanded_az_deg,
-          t.commanded_el_deg, t.commanded_boresight[0], t.commanded_boresight[1],
-          t.commanded_boresight[2], t.beta_estimate[0], t.beta_estimate[1], t.beta_estimate[2],
-          t.beta_estimate_valid ? 1 : 0, t.pointing_error_norm_deg, t.target_rad[0],
-          t.target_rad[1], t.target_rad[2], t.alpha_rad[0], t.alpha_rad[1], t.alpha_rad[2],
-          t.beta_rad[0], t.beta_rad[1], t.beta_rad[2], t.faults, t.reaction, t.compute_ns,
-          t.input_wait_ns, t.wake_latency_ns, t.beta_age_ns);
-      if (sync[i] >= 0)
-        row.add_compiled(FMT_COMPILE("{:.6f}"), static_cast<double>(sync[i]) * 1e-9);
+      row.fields_each_then_comma(
+          t.seq, Fixed{static_cast<double>(t.t_ns) * 1e-9, 3}, t.state, t.mode,
+          Fixed{t.commanded_az_deg, 6}, Fixed{t.commanded_el_deg, 6},
+          Fixed{t.commanded_boresight[0], 9}, Fixed{t.commanded_boresight[1], 9},
+          Fixed{t.commanded_boresight[2], 9}, Fixed{t.beta_estimate[0], 9},
+          Fixed{t.beta_estimate[1], 9}, Fixed{t.beta_estimate[2], 9}, t.beta_estimate_valid ? 1 : 0,
+          Fixed{t.pointing_error_norm_deg, 6}, Fixed{t.target_rad[0], 9}, Fixed{t.target_rad[1], 9},
+          Fixed{t.target_rad[2], 9}, Fixed{t.alpha_rad[0], 9}, Fixed{t.alpha_rad[1], 9},
+          Fixed{t.alpha_rad[2], 9}, Fixed{t.beta_rad[0], 9}, Fixed{t.beta_rad[1], 9},
+          Fixed{t.beta_rad[2], 9}, t.faults, t.reaction, t.compute_ns, t.input_wait_ns,
+          t.wake_latency_ns, t.beta_age_ns);
+      if (sync[i] >= 0) row.fields(Fixed{static_cast<double>(sync[i]) * 1e-9, 6});
       row.add(",");
-      if (t.sync_bus_ns != 0) {
-        row.add_compiled(FMT_COMPILE("{:.6f}"), static_cast<double>(t.sync_bus_ns) * 1e-9);
-      }
-      row.add_compiled(FMT_COMPILE(",{},"), t.page_faults);
+      if (t.sync_bus_ns != 0) row.fields(Fixed{static_cast<double>(t.sync_bus_ns) * 1e-9, 6});
+      row.add(",");
+      row.fields_each_then_comma(t.page_faults);
       add_tracking_columns(row, t);
       row.end_row();
     }
@@ -169,15 +197,15 @@ void write_truth(const std::filesystem::path& dir, const Collected& d, const Tar
         target_el_deg = wanted.el_deg;
         error_deg = angle_between_deg(site_boresight(p), *want);
       }
-      row.add_compiled(
-          FMT_COMPILE(
-              "{},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},"
-              "{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{},"),
-          p.seq, static_cast<double>(p.t_ns) * 1e-9, p.boresight_base[0], p.boresight_base[1],
-          p.boresight_base[2], p.boresight_az_deg, p.boresight_el_deg, p.boresight_site[0],
-          p.boresight_site[1], p.boresight_site[2], p.site_az_deg, p.site_el_deg, target_az_deg,
-          target_el_deg, error_deg, p.alpha_rad[0], p.alpha_rad[1], p.alpha_rad[2], p.beta_rad[0],
-          p.beta_rad[1], p.beta_rad[2], p.active_faults);
+      row.fields_each_then_comma(
+          p.seq, Fixed{static_cast<double>(p.t_ns) * 1e-9, 6}, Fixed{p.boresight_base[0], 9},
+          Fixed{p.boresight_base[1], 9}, Fixed{p.boresight_base[2], 9},
+          Fixed{p.boresight_az_deg, 6}, Fixed{p.boresight_el_deg, 6}, Fixed{p.boresight_site[0], 9},
+          Fixed{p.boresight_site[1], 9}, Fixed{p.boresight_site[2], 9}, Fixed{p.site_az_deg, 6},
+          Fixed{p.site_el_deg, 6}, Fixed{target_az_deg, 6}, Fixed{target_el_deg, 6},
+          Fixed{error_deg, 9}, Fixed{p.alpha_rad[0], 9}, Fixed{p.alpha_rad[1], 9},
+          Fixed{p.alpha_rad[2], 9}, Fixed{p.beta_rad[0], 9}, Fixed{p.beta_rad[1], 9},
+          Fixed{p.beta_rad[2], 9}, p.active_faults);
       add_receiver_columns(row, p.receiver);
       row.end_row();
     }
