@@ -56,7 +56,7 @@ class RowBuffer {
  private:
   void put(const Fixed& f) {
     if (!fits_fixed(f.value, f.precision)) {
-      fmt::format_to(fmt::appender(buf_), "{:.{}f}", f.value, f.precision);
+      fmt::format_to(fmt::appender(buf_), "{}", f);  // fmt's own, through the formatter
       return;
     }
     const std::size_t at = buf_.size();
@@ -68,13 +68,9 @@ class RowBuffer {
   void put(I value) {
     static_assert(std::is_integral_v<I> && !std::is_same_v<I, bool> && !std::is_same_v<I, char>,
                   "a column is an integer (as \"{}\" writes it) or a Fixed");
-    if constexpr (std::is_signed_v<I>) {
-      const fmt::format_int text(static_cast<long long>(value));
-      buf_.append(text.data(), text.data() + text.size());
-    } else {
-      const fmt::format_int text(static_cast<unsigned long long>(value));
-      buf_.append(text.data(), text.data() + text.size());
-    }
+    using Wide = std::conditional_t<std::is_signed_v<I>, long long, unsigned long long>;
+    const fmt::format_int text(static_cast<Wide>(value));
+    buf_.append(text.data(), text.data() + text.size());
   }
 
   static constexpr std::size_t kFlushBytes = 256 * 1024;

@@ -31,7 +31,7 @@ struct Collected {
   std::vector<can::TimedFrame> frames;
   /// Each frame's length on the wire in bits (stuffing included), parallel to `frames` once
   /// count_frame_bits() has run; empty, the metrics count them themselves. Counted once: every
-  /// window's bus load needs them, and a 70 s pass has 70 000 frames.
+  /// window's bus load needs them, and a 70 s pass has about 95 000 frames.
   std::vector<std::uint8_t> frame_bits;
   std::vector<Command> commands;          ///< the commands the controller accepted (case time)
   std::vector<Command> refused_commands;  ///< those it refused

@@ -26,15 +26,13 @@ constexpr bool fits_fixed(double value, int precision) noexcept {
   return static_cast<int>((bits >> 52) & 0x7FF) < 1023 + 33 && precision >= 0 && precision <= 9;
 }
 
-/// Writes `value` as fmt's "{:.Nf}" would into `out` (at least 32 bytes) and returns the end;
-/// fits_fixed(value, precision) must hold.
-char* write_fixed(char* out, double value, int precision) noexcept;
-
 namespace detail {
 inline constexpr std::uint64_t kPow10[] = {1,      10,      100,      1000,      10000,
                                            100000, 1000000, 10000000, 100000000, 1000000000};
 }  // namespace detail
 
+/// Writes `value` as fmt's "{:.Nf}" would into `out` (at least 32 bytes) and returns the end;
+/// fits_fixed(value, precision) must hold.
 inline char* write_fixed(char* out, double value, int precision) noexcept {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
   const bool negative = (bits >> 63) != 0;

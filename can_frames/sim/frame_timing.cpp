@@ -88,34 +88,24 @@ struct BitString {
     for (; left > 0; --left, a <<= 1) crc = crc_step(crc, static_cast<unsigned>(a >> 127));
     return crc;
   }
-};
-
-// The stuff bits of a bit string, a byte a step.
-struct Stuffing {
-  int state = 0, stuffed = 0;
-  // The `left` bits at the top of `a`.
-  void add(Bits128 a, int left) noexcept {
-    int st = state, n = 0;  // locals: the fields would go through memory each step
+  int stuff_bits() const noexcept {
+    int stuffed = 0, state = 0, left = count;
+    Bits128 a = aligned();
     for (; left >= 8; left -= 8, a <<= 8) {
-      const StuffStep s = kStuffByte[st][static_cast<unsigned>(a >> 120)];
-      st = s.state;
-      n += s.stuffed;
+      const StuffStep s = kStuffByte[state][static_cast<unsigned>(a >> 120)];
+      state = s.state;
+      stuffed += s.stuffed;
     }
     if (left >= 4) {
-      const StuffStep s = kStuffNibble[st][static_cast<unsigned>(a >> 124)];
-      st = s.state;
-      n += s.stuffed;
+      const StuffStep s = kStuffNibble[state][static_cast<unsigned>(a >> 124)];
+      state = s.state;
+      stuffed += s.stuffed;
       left -= 4;
       a <<= 4;
     }
-    if (left > 0) {
-      Run tail(st);  // the last 1..3 bits, one at a time
-      for (; left > 0; --left, a <<= 1) tail.add(static_cast<int>(a >> 127));
-      st = tail.state();
-      n += tail.stuffed;
-    }
-    state = st;
-    stuffed += n;
+    Run tail(state);  // the last 0..3 bits, one at a time
+    for (; left > 0; --left, a <<= 1) tail.add(static_cast<int>(a >> 127));
+    return stuffed + tail.stuffed;
   }
 };
 
@@ -147,12 +137,9 @@ int frame_bits(const CanFrame& f) noexcept {
   }
   s.push(f.len > 8 ? 8 : f.len, 4);
   for (int i = 0; i < data_bytes; ++i) s.push(f.data[i], 8);
-  // Stuffed region SOF..CRC, then CRC delimiter, ACK slot and delimiter, 7 EOF, 3 intermission.
-  // The stuffing of the bits before the CRC does not wait for the CRC: the two run side by side.
   s.push(s.crc(), 15);
-  Stuffing stuffing;
-  stuffing.add(s.aligned(), s.count);
-  return s.count + stuffing.stuffed + 1 + 2 + 7 + 3;
+  // Stuffed region SOF..CRC, then CRC delimiter, ACK slot and delimiter, 7 EOF, 3 intermission.
+  return s.count + s.stuff_bits() + 1 + 2 + 7 + 3;
 }
 
 std::int64_t bits_to_ns(int bits, std::int64_t bitrate_bps) noexcept {
