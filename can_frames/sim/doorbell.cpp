@@ -26,6 +26,12 @@ constexpr std::int64_t kDescheduledNs = 30'000;
 // lost one is rare); with the guard such a loss costs this much and is counted.
 constexpr std::int64_t kSleepGuardNs = 20'000'000;
 std::atomic<std::uint64_t> g_late_wakeups{0};
+// A yield that comes back this soon ran nobody else: alone it takes about 0.8 µs here, one
+// that hands the CPU over and back two context switches, over 3 µs.
+constexpr std::int64_t kYieldAloneNs = 1'500;
+// Yielding stops after this long: a waiter that others keep off its CPU that long sleeps, and
+// its ringer pays the futex wake (a hand-over in virtual time is a few µs of work).
+constexpr std::int64_t kYieldForNs = 1'000'000;
 
 // Shared (not FUTEX_PRIVATE): the word is in a MAP_SHARED mapping of another process.
 std::uint32_t* futex_word(std::atomic<std::uint32_t>& a) noexcept {
@@ -74,6 +80,23 @@ Spin spin_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns,
   }
 }
 
+// Gives the CPU away until the bell rings, the clock reaches end_ns, or two yields in a row
+// come back at once (kDescheduled: nobody else here wants the CPU, so sleep).
+Spin yield_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns) noexcept {
+  const std::int64_t start = monotonic_now_ns();
+  const std::int64_t stop = end_ns - start < kYieldForNs ? end_ns : start + kYieldForNs;
+  std::int64_t before = start;
+  for (int alone = 0; alone < 2;) {
+    ::sched_yield();
+    if (bell.seq.load(std::memory_order_acquire) != key) return Spin::kRang;
+    const std::int64_t after = monotonic_now_ns();
+    if (after >= stop) return after >= end_ns ? Spin::kEnded : Spin::kDescheduled;
+    alone = after - before < kYieldAloneNs ? alone + 1 : 0;
+    before = after;
+  }
+  return Spin::kDescheduled;
+}
+
 // After a sleep: if a ringer claimed our wake-up, it counted it in `waking`; we have run now.
 void settle_after_sleep(Doorbell& bell, std::atomic<std::int32_t>* waking) noexcept {
   if (bell.sleeping.exchange(0, std::memory_order_seq_cst) == 0 && waking)
@@ -120,6 +143,10 @@ bool wait_spinning(Doorbell& bell, std::uint32_t key, std::int64_t deadline_ns,
   // woken thread, see `waking`).
   const bool shared =
       policy.ringer_cpu && policy.ringer_cpu->load(std::memory_order_relaxed) == current_cpu();
+  if (policy.yield_first) {
+    const Spin y = yield_until(bell, key, deadline_ns);
+    if (y != Spin::kDescheduled) return y == Spin::kRang;
+  }
   if (policy.spin_ns > 0 && !shared) {
     const std::int64_t spin_end =
         deadline_ns - start < policy.spin_ns ? deadline_ns : start + policy.spin_ns;

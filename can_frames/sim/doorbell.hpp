@@ -14,6 +14,13 @@
 // ringer often share one: each publishes the CPU it spins on, a waiter on its ringer's CPU
 // sleeps at once, and a ringer that spins where a waiter spins yields every round. A spinner
 // that finds itself descheduled (a gap in its clock) stops spinning.
+//
+// A waiter confined to one CPU with its ringer (virtual time on one CPU) can instead give the
+// CPU away with sched_yield before it sleeps (SpinPolicy::yield_first): the ringer then finds it
+// awake and makes no system call, and the hand-over is one yield instead of a futex wake and a
+// futex sleep (zenith-handover-bench: 1.9 µs against 3.4 µs here). It stops yielding and sleeps
+// as soon as its yields come back at once (nobody else wants the CPU, so the ringer is not
+// there to run).
 #pragma once
 
 #include <atomic>
@@ -42,6 +49,9 @@ struct SpinPolicy {
   const std::atomic<std::int32_t>* ringer_cpu = nullptr;
   /// Where this waiter spins, published for the ringer (-1 while it does not); may be null.
   std::atomic<std::int32_t>* spinning_cpu = nullptr;
+  /// Before any spin or sleep, yield the CPU while others on it run (see above), for at most
+  /// 1 ms.
+  bool yield_first = false;
 };
 
 /// Waits of this process that found their bell rung only when their 20 ms guard expired.

@@ -3,6 +3,7 @@
 #include "can_frames/bus/real_time_clock.hpp"
 
 #include <poll.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -22,6 +23,12 @@ namespace {
 constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
 // A dead daemon rings no bell: long waits look at its socket this often.
 constexpr std::int64_t kLivenessCheckNs = 100'000'000;
+
+bool confined_to_one_cpu() noexcept {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof(set), &set) == 0 && CPU_COUNT(&set) == 1;
+}
 
 void close_all(const int* fds, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -136,6 +143,8 @@ SimBus::SimBus(const std::string& socket_path, const BusOptions& options, bool o
   // An observer of virtual time holds nobody up: spinning, it would only take a CPU from
   // the participants.
   if ((welcome.arg & 1) != 0 && observer) spin_ns_ = 0;
+  // On one CPU the participant whose turn it is can only run there: hand it the CPU.
+  yield_wait_ = virtual_ && confined_to_one_cpu();
   virtual_now_ns_ = welcome.t_ns;
   if (timeline_.valid()) waking_ = &timeline_.header().waking;
   scratch_.type = MsgType::kSend;
@@ -255,6 +264,7 @@ void SimBus::wait_in_slot(std::uint32_t key, std::int64_t deadline_ns) noexcept 
   SpinPolicy policy;
   policy.spin_ns = virtual_ ? spin_ns_ : 0;  // an observer holds nobody up
   policy.waking = waking_;
+  policy.yield_first = yield_wait_;
   if (wait(my_slot().bell, key, std::min(deadline_ns, check), policy)) return;
   if (check < deadline_ns && daemon_gone()) closed_ = true;
 }

@@ -50,6 +50,9 @@ class SimBus final : public Bus {
   /// How long its waits spin before they sleep: the daemon's advice (zenith-canbus --spin-us;
   /// 0 for an observer, or on one CPU).
   std::int64_t spin_ns() const noexcept { return spin_ns_; }
+  /// Virtual time on one CPU (this thread's affinity when it opened the bus): its waits yield
+  /// the CPU to the participant whose turn it is before they sleep (doorbell.hpp).
+  bool yields_while_waiting() const noexcept { return yield_wait_; }
   Clock& clock() noexcept override { return clock_; }
   const std::string& uri() const noexcept override { return uri_; }
 
@@ -116,6 +119,7 @@ class SimBus final : public Bus {
   SharedTimeline timeline_;  ///< valid on a virtual-time bus (observers too)
   std::uint32_t slot_ = kNoSlot, client_id_ = 0;
   std::int64_t spin_ns_ = 0;
+  bool yield_wait_ = false;
   // Frames that arrived while we slept (virtual time): a fixed ring.
   static constexpr std::size_t kQueueCapacity = 8192;
   std::array<TimedFrame, kQueueCapacity> queue_{};

@@ -1,6 +1,7 @@
 // The shared-memory transport under the built-in bus: rings (wrap-around, full, corrupt
 // peers), doorbells between processes (no lost wake-up under stress), and shared memory errors.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -198,6 +199,104 @@ TEST(ShmDoorbell, NoLostWakeUpInAPingPongBetweenTwoProcesses) {
   if (late_wakeups() > 0)
     std::printf("late wake-ups (parent side): %llu\n",
                 static_cast<unsigned long long>(late_wakeups()));
+}
+
+// Pins the calling process to the first CPU it may use; false if it cannot.
+bool pin_to_first_cpu() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) != 0) return false;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (!CPU_ISSET(c, &set)) continue;
+    CPU_ZERO(&set);
+    CPU_SET(c, &set);
+    return ::sched_setaffinity(0, sizeof(set), &set) == 0;
+  }
+  return false;
+}
+
+struct YieldPingPong : PingPong {
+  std::atomic<std::uint64_t> rings{0}, found_asleep{0};
+};
+
+// Rings after noting whether the waiter had gone to sleep on its futex.
+void ring_noting(Doorbell& bell, YieldPingPong& pp) {
+  pp.rings.fetch_add(1, std::memory_order_relaxed);
+  if (bell.sleeping.load(std::memory_order_seq_cst) != 0)
+    pp.found_asleep.fetch_add(1, std::memory_order_relaxed);
+  ring(bell, &pp.waking);
+}
+
+// Two processes on one CPU, the waiters yielding first (virtual time on one CPU): nothing is
+// lost, and the ringer mostly finds the waiter awake, yielding, so that it rings without a
+// futex wake. Sleeping at once instead, it would find it asleep every round.
+TEST(ShmDoorbell, YieldingWaitersOnOneCpuLoseNothingAndAreFoundAwake) {
+  SharedMemory mem = SharedMemory::create("doorbell-test", 4096);
+  auto* pp = new (mem.data()) YieldPingPong;
+  constexpr std::uint64_t kRounds = 20000;
+  SpinPolicy yielding;
+  yielding.yield_first = true;
+  yielding.waking = &pp->waking;
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (!pin_to_first_cpu()) ::_exit(2);
+    for (std::uint64_t i = 1; i <= kRounds; ++i) {
+      if (!await(pp->to_child, pp->ping, i, yielding)) ::_exit(1);
+      pp->pong.store(i, std::memory_order_release);
+      ring_noting(pp->to_parent, *pp);
+    }
+    ::_exit(0);
+  }
+  ASSERT_TRUE(pin_to_first_cpu());
+  bool ok = true;
+  for (std::uint64_t i = 1; i <= kRounds && ok; ++i) {
+    pp->ping.store(i, std::memory_order_release);
+    ring_noting(pp->to_child, *pp);
+    ok = await(pp->to_parent, pp->pong, i, yielding);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(ok) << "the parent missed a wake-up at pong " << pp->pong.load();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child missed a wake-up";
+  EXPECT_EQ(pp->waking.load(), 0) << "every counted wake-up was settled";
+  EXPECT_EQ(pp->rings.load(), 2 * kRounds);
+  // A waiter kept off the CPU for 1 ms sleeps, as on this shared machine it now and then is.
+  EXPECT_LT(pp->found_asleep.load(), pp->rings.load() / 2)
+      << "the waiters slept instead of yielding to their ringer";
+}
+
+std::int64_t thread_cpu_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * kSecond + ts.tv_nsec;
+}
+
+// Alone on its CPU (its ringer asleep), a yielding waiter sleeps after two yields that came
+// back at once, not after its 1 ms of yielding: its wait costs it microseconds of CPU. A ring
+// still wakes it.
+TEST(ShmDoorbell, AYieldingWaiterWithNobodyToYieldToSleepsAtOnce) {
+  SharedMemory mem = SharedMemory::create("doorbell-test", 4096);
+  auto* pp = new (mem.data()) PingPong;
+  const std::uint32_t key = doorbell_key(pp->to_child);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    SpinPolicy yielding;
+    yielding.yield_first = true;
+    yielding.waking = &pp->waking;
+    const std::int64_t cpu_before = thread_cpu_ns();
+    const bool rang = wait(pp->to_child, key, monotonic_now_ns() + 30 * kSecond, yielding);
+    pp->counted.store(static_cast<std::uint64_t>(thread_cpu_ns() - cpu_before));
+    ::_exit(rang ? 0 : 1);
+  }
+  const std::int64_t give_up = monotonic_now_ns() + 10 * kSecond;
+  while (pp->to_child.sleeping.load() == 0 && monotonic_now_ns() < give_up) ::usleep(1000);
+  EXPECT_EQ(pp->to_child.sleeping.load(), 1u) << "still yielding after 10 s";
+  ring(pp->to_child, &pp->waking);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the ring did not wake it";
+  // 1 ms of yields would cost it about that much CPU; two, a few µs (the wake-up some more).
+  EXPECT_LT(pp->counted.load(), 300'000u) << "ns of CPU in the wait: it yielded on, alone";
 }
 
 TEST(ShmDoorbell, ManyRingersOneSleeperLoseNothing) {

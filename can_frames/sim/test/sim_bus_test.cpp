@@ -204,12 +204,16 @@ TEST(SimBusVirtualTime, SleepUntilAdvancesExactlyAndQueuesFrames) {
   ta.join();
 }
 
-// The bench's schedule in miniature, run twice: the same frames and timestamps, bit for bit.
-std::vector<TimedFrame> run_schedule() {
+// The bench's schedule in miniature: the same frames and timestamps, bit for bit, every run.
+// `yielding`: whether the participants' waits yield (virtual time on one CPU).
+std::vector<TimedFrame> run_schedule(bool* yielding = nullptr) {
   TestDaemon daemon(true);
   SimBusControl control(daemon.socket_path());
   SimBus master(daemon.socket_path(), named("master")), slave(daemon.socket_path(), named("slave")),
       monitor(daemon.socket_path(), named("monitor"), true);
+  if (yielding != nullptr)
+    *yielding = master.yields_while_waiting() && slave.yields_while_waiting();
+  EXPECT_FALSE(monitor.yields_while_waiting()) << "an observer holds nobody up";
   control.start(2);
   const std::int64_t end = 200 * kMs;
   std::thread t_master([&] {
@@ -256,6 +260,38 @@ TEST(SimBusVirtualTime, RunsAreDeterministic) {
   for (std::size_t i = 0; i < first.size(); ++i) {
     EXPECT_EQ(first[i].frame, second[i].frame) << i;
     EXPECT_EQ(first[i].t_ns, second[i].t_ns) << i;
+  }
+}
+
+// Confined to one CPU, the participants take turns by yielding it to each other
+// (yields_while_waiting); the run is the same, frame for frame.
+TEST(SimBusVirtualTime, OnOneCpuTheParticipantsYieldAndTheRunIsTheSame) {
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  ASSERT_EQ(sched_getaffinity(0, sizeof(all), &all), 0);
+  bool yielding = true;
+  const auto spread = run_schedule(&yielding);
+  if (CPU_COUNT(&all) > 1) {
+    EXPECT_FALSE(yielding) << "on several CPUs the waits do not yield";
+  }
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &all)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  }
+  // The daemon and the participants' threads are started after this, and inherit it.
+  ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
+  yielding = false;
+  const auto pinned = run_schedule(&yielding);
+  sched_setaffinity(0, sizeof(all), &all);
+  EXPECT_TRUE(yielding);
+  ASSERT_EQ(pinned.size(), spread.size());
+  for (std::size_t i = 0; i < pinned.size(); ++i) {
+    EXPECT_EQ(pinned[i].frame, spread[i].frame) << i;
+    EXPECT_EQ(pinned[i].t_ns, spread[i].t_ns) << i;
   }
 }
 
