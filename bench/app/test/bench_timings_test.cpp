@@ -1,6 +1,6 @@
 // The bench says where each run's wall time went (--timings, summary.json's phases_s), and
-// virtual-time cases take the machine's CPU slots: by default a CPU each, pinned; with
-// --cpus-per-case 2, a case at a time per two CPUs.
+// virtual-time cases take the machine's CPU slots: by default a CPU each, pinned, even one at a
+// time; with --cpus-per-case 2, a case at a time per two CPUs.
 #include <gtest/gtest.h>
 #include <sched.h>
 
@@ -45,8 +45,8 @@ struct Campaign {
   std::vector<std::pair<double, double>> spans;
 };
 
-// Two holds with --jobs 2 and `extra`; each run's phases checked against its wall time.
-Campaign run_two_holds(const std::string& extra) {
+// Two holds with --jobs `jobs` and `extra`; each run's phases checked against its wall time.
+Campaign run_two_holds(const std::string& extra, int jobs = 2) {
   const auto dir = test_dir();
   write_file(dir / "cases" / "a.yaml", hold_case("hold-a"));
   write_file(dir / "cases" / "b.yaml", hold_case("hold-b"));
@@ -55,8 +55,8 @@ Campaign run_two_holds(const std::string& extra) {
   // these cases run.
   const int status = run_command(
       "ZENITH_CPU_SLOTS_DIR=" + (dir / "slots").string() + " " + std::string(ZENITH_BENCH_PATH) +
-          " run --no-report --timings --jobs 2 " + extra + " " + (dir / "cases").string() +
-          " --out " + (dir / "out").string() + " 2>&1",
+          " run --no-report --timings --jobs " + std::to_string(jobs) + " " + extra + " " +
+          (dir / "cases").string() + " --out " + (dir / "out").string() + " 2>&1",
       console);
   EXPECT_EQ(status, 0) << console;
   EXPECT_EQ(count(console, ": phases: prepare "), 2u) << console;
@@ -101,6 +101,21 @@ TEST(BenchTimings, TwoRunsTakeACpuEachByDefault) {
   for (const auto& p : c.placements) {
     EXPECT_NE(p.find("of " + std::to_string(allowed_cpu_count()) + ")"), std::string::npos) << p;
   }
+}
+
+// One at a time, a case still takes one CPU: on it the participants yield to each other, which
+// beat spinning on two.
+TEST(BenchTimings, OneAtATimeEachCaseTakesOneCpu) {
+  const Campaign c = run_two_holds("", 1);
+  if (allowed_cpu_count() < 2) GTEST_SKIP() << "one CPU: one slot of it";
+  EXPECT_FALSE(c.placements.empty()) << c.summary.dump(1);
+  for (const auto& p : c.placements) {
+    EXPECT_NE(p.find("of " + std::to_string(allowed_cpu_count()) + ")"), std::string::npos) << p;
+  }
+  auto spans = c.spans;
+  std::sort(spans.begin(), spans.end());
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_LE(spans[0].second, spans[1].first + 0.002) << "one at a time: " << c.summary.dump(1);
 }
 
 TEST(BenchTimings, WithTwoCpusPerCaseOneCaseRunsAtATimeOnTwoCpus) {
