@@ -225,11 +225,17 @@ void CampaignRuns::write_progress() {
   }
 }
 
-// The CPUs a virtual-time case takes: `asked`, else one. On one CPU its participants hand the
-// CPU to each other by yielding it; that beat spinning on two CPUs even for a case alone, and
-// leaves the other CPUs to the bench's own work and to other cases (docs/bench.md, "CPU
-// slots").
-std::size_t slot_width(int asked) { return asked > 0 ? static_cast<std::size_t>(asked) : 1; }
+// The CPUs a virtual-time case takes: `asked`, or by default the machine shared among the runs
+// that can go at once (--jobs, else one per CPU): on two CPUs, two runs each pinned to its CPU,
+// where its participants yield the CPU to each other, finish sooner than one at a time on both,
+// and a run alone takes both, where they spin (docs/bench.md, "CPU slots").
+std::size_t slot_width(int asked, int jobs, std::size_t virtual_runs) {
+  if (asked > 0) return static_cast<std::size_t>(asked);
+  const std::size_t cpus = std::max<std::size_t>(1, allowed_cpus().size());
+  const std::size_t at_once = std::max<std::size_t>(
+      1, std::min(virtual_runs, jobs > 0 ? static_cast<std::size_t>(jobs) : cpus));
+  return std::max<std::size_t>(1, cpus / at_once);
+}
 
 // Virtual-time cases share the machine, --jobs at a time; real-time cases then run one at a
 // time with nothing else of the bench beside them (their timing is theirs alone).
@@ -242,7 +248,8 @@ void run_all(const std::vector<TestCase>& cases, const CampaignOptions& options,
   }
   std::atomic<std::size_t> next{0};
   const std::vector<int> cpus = allowed_cpus();
-  const auto slots = cpu_slots(cpus, slot_width(options.cpus_per_case));
+  const auto slots =
+      cpu_slots(cpus, slot_width(options.cpus_per_case, options.jobs, virtual_cases.size()));
   // Two jobs per slot by default: while a case runs in it, the last one's end (its processes'
   // goodbyes, the writing and judging of its results) overlaps.
   const int jobs =

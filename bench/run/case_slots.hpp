@@ -1,9 +1,8 @@
 // Where virtual-time cases run: a slot of the machine's CPUs per case, machine-wide.
 //
 // A case's participants take turns on one timeline. On two CPUs of its own the one waiting for
-// its turn spins, so that a hand-over costs 0.3 µs instead of a context switch (7.6 µs here,
-// docs/PERFORMANCE.md); pinned to one CPU it sleeps (the bus daemon sees one usable CPU and
-// turns the spin off) and every hand-over is a context switch. Two cases on the same CPUs, both
+// its turn spins, so that a hand-over costs 0.3 µs instead of a context switch; pinned to one
+// CPU it yields the CPU to the one whose turn it is (doorbell.hpp). Two cases on the same CPUs, both
 // spinning, ran at 9-17x each, their spinners taking the CPU from each other's next
 // participant. So each case takes a slot: `width` CPUs of those this process may use, each
 // CPU's lock (flock) in a folder every zenith-bench on the machine shares, held while the case

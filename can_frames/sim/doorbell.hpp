@@ -18,7 +18,7 @@
 // A waiter confined to one CPU with its ringer (virtual time on one CPU) can instead give the
 // CPU away with sched_yield before it sleeps (SpinPolicy::yield_first): the ringer then finds it
 // awake and makes no system call, and the hand-over is one yield instead of a futex wake and a
-// futex sleep (zenith-handover-bench: 1.9 µs against 3.4 µs here). It stops yielding and sleeps
+// futex sleep (zenith-handover-bench: 4.6 µs against 6.8 µs here). It stops yielding and sleeps
 // as soon as its yields come back at once (nobody else wants the CPU, so the ringer is not
 // there to run).
 #pragma once

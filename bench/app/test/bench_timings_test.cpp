@@ -1,6 +1,6 @@
 // The bench says where each run's wall time went (--timings, summary.json's phases_s), and
-// virtual-time cases take the machine's CPU slots: by default a CPU each, pinned, even one at a
-// time; with --cpus-per-case 2, a case at a time per two CPUs.
+// virtual-time cases take the machine's CPU slots: by default a CPU each, pinned, when two or more
+// go at once, every CPU for a case alone; with --cpus-per-case 2, a case at a time per two CPUs.
 #include <gtest/gtest.h>
 #include <sched.h>
 
@@ -103,15 +103,10 @@ TEST(BenchTimings, TwoRunsTakeACpuEachByDefault) {
   }
 }
 
-// One at a time, a case still takes one CPU: on it the participants yield to each other, which
-// beat spinning on two.
-TEST(BenchTimings, OneAtATimeEachCaseTakesOneCpu) {
+// One at a time, a case takes every CPU, where its participants spin; its end is unpinned.
+TEST(BenchTimings, OneAtATimeACaseTakesEveryCpu) {
   const Campaign c = run_two_holds("", 1);
-  if (allowed_cpu_count() < 2) GTEST_SKIP() << "one CPU: one slot of it";
-  EXPECT_FALSE(c.placements.empty()) << c.summary.dump(1);
-  for (const auto& p : c.placements) {
-    EXPECT_NE(p.find("of " + std::to_string(allowed_cpu_count()) + ")"), std::string::npos) << p;
-  }
+  EXPECT_TRUE(c.placements.empty()) << c.summary.dump(1);
   auto spans = c.spans;
   std::sort(spans.begin(), spans.end());
   ASSERT_EQ(spans.size(), 2u);
