@@ -30,6 +30,6 @@ zenith_add_test(zenith_bench_run_test
           test/record_coverage_test.cpp test/atomic_file_test.cpp test/sample_stream_test.cpp
           test/tracking_metrics_test.cpp test/plant_calibration_test.cpp test/case_slots_test.cpp
           test/station_metrics_test.cpp test/station_client_test.cpp test/outcome_json_test.cpp
-          test/fixed_format_test.cpp
+          test/fixed_format_test.cpp test/sample_stats_test.cpp
   LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)

@@ -25,11 +25,29 @@ LogTimestampText format_log_timestamp(std::int64_t t_ns) noexcept {
   const bool negative = t_ns < 0;
   const std::uint64_t magnitude_ns = negative ? std::uint64_t{0} - static_cast<std::uint64_t>(t_ns)
                                               : static_cast<std::uint64_t>(t_ns);
-  const std::uint64_t seconds = magnitude_ns / kNsPerSecond;
-  const std::uint64_t microseconds = (magnitude_ns % kNsPerSecond) / kNsPerMicrosecond;
-  const auto result = fmt::format_to_n(text.chars.data(), text.chars.size(), "({}{:010}.{:06})",
-                                       negative ? "-" : "", seconds, microseconds);
-  text.size = result.size;
+  std::uint64_t seconds = magnitude_ns / kNsPerSecond;
+  std::uint64_t microseconds = (magnitude_ns % kNsPerSecond) / kNsPerMicrosecond;
+  // The digits by hand, as "({}{:010}.{:06})" would give them: every bus.log line has one, and
+  // parsing that format at run time cost more than the digits.
+  char* p = text.chars.data();
+  *p++ = '(';
+  if (negative) *p++ = '-';
+  char reversed[20];
+  int n = 0;
+  do {
+    reversed[n++] = static_cast<char>('0' + seconds % 10);
+    seconds /= 10;
+  } while (seconds != 0);
+  for (int pad = n; pad < 10; ++pad) *p++ = '0';
+  while (n > 0) *p++ = reversed[--n];
+  *p++ = '.';
+  for (int i = 5; i >= 0; --i) {
+    p[i] = static_cast<char>('0' + microseconds % 10);
+    microseconds /= 10;
+  }
+  p += 6;
+  *p++ = ')';
+  text.size = static_cast<std::size_t>(p - text.chars.data());
   return text;
 }
 

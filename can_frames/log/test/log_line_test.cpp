@@ -1,8 +1,10 @@
 // Log lines and their timestamps: exact to the nanosecond, every writer's dialect accepted.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <string>
 
 #include "can_frames/log/frame_text.hpp"
@@ -53,6 +55,22 @@ TEST(LogTimestamp, FormatsLikeCandump) {
   for (const std::int64_t t : {std::int64_t{0}, std::int64_t{1'000}, std::int64_t{59'999'999'000},
                                std::int64_t{1'700'000'000'000'001'000}, std::int64_t{-7'000}}) {
     EXPECT_EQ(parsed_ns(format_log_timestamp(t).view()), t);
+  }
+}
+
+// The digits written by hand are fmt's "({}{:010}.{:06})" of the seconds and microseconds.
+TEST(LogTimestamp, TheSameTextAsTheFormatString) {
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 200000; ++i) {
+    const int shift = 1 + static_cast<int>(rng() % 63);  // 0 <= t <= INT64_MAX
+    const std::int64_t t = static_cast<std::int64_t>(rng() >> shift);
+    for (const std::int64_t v : {t, -t}) {
+      const std::uint64_t m =
+          v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+      const std::string want = fmt::format("({}{:010}.{:06})", v < 0 ? "-" : "", m / 1'000'000'000,
+                                           (m % 1'000'000'000) / 1'000);
+      ASSERT_EQ(format_log_timestamp(v).view(), want) << v;
+    }
   }
 }
 
