@@ -9,7 +9,7 @@ target_link_libraries(zenith_bench_session
 
 # Running a case: processes, the clock, DDS, metrics and the verdict.
 add_library(zenith_bench_run
-  case_run.cpp case_verdict.cpp case_session.cpp case_station.cpp case_crash.cpp case_commands.cpp case_metrics.cpp tracking_metrics.cpp station_metrics.cpp station_client.cpp outcome_json.cpp case_artifacts.cpp
+  case_run.cpp case_verdict.cpp case_session.cpp case_children.cpp case_station.cpp case_crash.cpp case_commands.cpp case_metrics.cpp tracking_metrics.cpp station_metrics.cpp station_client.cpp outcome_json.cpp case_artifacts.cpp
   comparisons.cpp bus_choice.cpp placement.cpp case_slots.cpp load_processes.cpp
   os_floor.cpp summary_json.cpp junit_xml.cpp huge_pages.cpp monte_carlo.cpp
   atomic_file.cpp process_memory.cpp record_coverage.cpp sample_stream.cpp plant_calibration.cpp)

@@ -30,26 +30,11 @@ constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kRecordChunkNs = 10'000 * kMs;
 // A long run says how far it has come this often (wall time).
 constexpr auto kProgressPeriod = std::chrono::seconds(60);
-// Virtual time: truth and telemetry samples per wake-up of the writers' threads in the plant
-// and the controller (their --dds-batch): 1 s of case time, about 5 ms of wall time, which the
-// writers' own 5 ms wake-up bounds anyway. A pinned pass runs 7 % faster than with 10 (each
-// batch is a round of packets, a wake-up of the bench's receive thread and acknowledgements).
-constexpr int kVirtualDdsBatch = 100;
 // Virtual time: how often the DDS thread takes truth and telemetry out of the readers (wall
 // time). Samples left in a reader until the end grow its cache by 85 MB per 640 s pass, page by
 // page, in Cyclone's receive thread; taken while the run goes, their memory is reused.
 constexpr auto kVirtualDdsTakePeriod = std::chrono::milliseconds(20);
 using std::chrono::steady_clock;
-
-// A process's memory is taken once warm after this much case time (or a tenth of a shorter
-// case): start-up has touched its buffers by then.
-constexpr std::int64_t kMemoryWarmNs = 60 * kS;
-
-// Ready for commands: pointing, which the controller does by itself once its drives are
-// enabled (in standby they may still be disabled, and point-to is refused there).
-bool operational(std::uint8_t state) {
-  return state == zenith_acu_kStateHolding || state == zenith_acu_kStateTracking;
-}
 
 // What the kernel says a process has locked (VmLck), as the case's notes put it.
 std::string locked_memory_text(pid_t pid) {
@@ -83,8 +68,15 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
     std::vector<std::string> daemon_args;
     if (!virtual_ && c.placement.lock_memory) daemon_args.emplace_back("--lock-memory");
     daemon_ = std::make_unique<can::sim::DaemonProcess>(o.canbus_path, virtual_, daemon_args);
-    control_ = std::make_unique<can::sim::SimBusControl>(daemon_->socket_path());
     bus_uri_ = daemon_->uri();
+    // Virtual time: nothing moves before the daemon has all three participants, so the plant
+    // and the controller start at once, beside the daemon (their exec and set-up took 16 ms
+    // after its 8 ms), and join when it is up.
+    if (virtual_) {
+      spawn_plant();
+      spawn_controller();
+    }
+    control_ = std::make_unique<can::sim::SimBusControl>(daemon_->socket_path());
   } else {
     if (virtual_) throw std::runtime_error("virtual time needs the built-in bus (--bus sim)");
     bus_uri_ = o.bus;
@@ -111,24 +103,10 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       notes_.insert(notes_.end(), load_->started().begin(), load_->started().end());
     }
   }
-  std::vector<std::string> plant_args{"--bus",
-                                      bus_uri_,
-                                      "--config",
-                                      (o.dir / "plant.yaml").string(),
-                                      "--dds-domain",
-                                      std::to_string(o.dds_domain),
-                                      "--wait-for-truth-readers",
-                                      "1"};
-  if (virtual_) {
-    plant_args.push_back("--dds-batch");
-    plant_args.push_back(std::to_string(kVirtualDdsBatch));
-  } else if (c.placement.lock_memory) {
-    plant_args.push_back("--lock-memory");
-  }
-  plant_ = std::make_unique<ChildProcess>(o.plant_path, plant_args, o.dir / "plant.stderr");
   // Real time: the controller configures the nodes as soon as it starts, so the plant must be
-  // up. Virtual time: nothing moves before the daemon has all three participants.
+  // up.
   if (!virtual_) {
+    spawn_plant();
     wait_for_plant();
     place("plant", plant_->pid(), c.placement.plant);
     if (c.placement.lock_memory) {
@@ -139,7 +117,11 @@ CaseSession::CaseSession(const TestCase& c, const SessionOptions& o)
       }
     }
   }
-  start_controller();
+  if (virtual_) {
+    finish_controller_start();
+  } else {
+    start_controller();
+  }
   if (c.rotctld) start_rotctld();
   sample_memory(0);
   if (floods_bus()) {
@@ -312,114 +294,6 @@ void CaseSession::take_dds() {
   streams_->add_telemetry(telemetry_read_, telemetry_raw_);
   streams_->add_truth(truth_read_, truth_raw_);
   if (!telemetry_read_.empty()) newest_telemetry_ns_ = telemetry_read_.back().t_ns;
-}
-
-void CaseSession::wait_for_plant() {
-  const auto deadline = steady_clock::now() + std::chrono::seconds(30);
-  while (heartbeats_.load() == 0) {
-    throw_if_exited("at start");
-    if (interrupted()) throw Interrupted();
-    if (steady_clock::now() > deadline) {
-      throw std::runtime_error("the plant sent no boot-up or heartbeat within 30 s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
-void CaseSession::start_controller() {
-  std::vector<std::string> args{
-      "--bus",
-      bus_uri_,
-      "--dds-domain",
-      std::to_string(options_.dds_domain),
-      "--wait-for-readers",
-      "1",
-      "--mode",
-      case_.controller_mode == ControllerMode::kJoint ? "joint" : "workspace"};
-  // Real time: the case's placement, which the controller applies to its loop itself.
-  const Placement& pl = case_.placement;
-  if (virtual_ || !pl.lock_memory) args.push_back("--no-lock-memory");
-  // Batched telemetry reaches rotctld up to a batch late: a station's get_pos would answer
-  // where the antenna was 10 cycles ago, which no controller in the field does.
-  if (virtual_ && !case_.rotctld) {
-    args.push_back("--dds-batch");
-    args.push_back(std::to_string(kVirtualDdsBatch));
-  }
-  if (!virtual_ && pl.controller) {
-    args.push_back("--rt-priority");
-    args.push_back(std::to_string(pl.controller->priority));
-    if (!pl.controller->cpus.empty()) {
-      args.push_back("--cpus");
-      args.push_back(cpu_list_text(pl.controller->cpus));
-    }
-  }
-  if (options_.acu_config) {
-    args.push_back("--config");
-    args.push_back((options_.dir / "acu.yaml").string());
-  }
-  // Before it can match: what matches from here on is the new controller's reader.
-  if (acu_starts_ > 0) commands_.expect_new_reader();
-  acu_ = std::make_unique<ChildProcess>(options_.controller_path, args,
-                                        options_.dir / "controller.stderr", acu_starts_ > 0);
-  acu_killed_ = false;
-  if (virtual_ && acu_starts_ == 0) control_->start(3);
-  ++acu_starts_;
-  wait_for_controller();
-  if (acu_starts_ > 1) {  // a restart: its memory is the new process's
-    const auto it = std::find_if(memory_.begin(), memory_.end(),
-                                 [](const auto& m) { return m.first == "controller"; });
-    if (it != memory_.end()) it->second = MemoryTrace{process_memory(acu_->pid()), {}, {}};
-    controller_warm_at_ns_ =
-        now() + std::min(kMemoryWarmNs, static_cast<std::int64_t>(case_.duration_s * 1e8));
-  }
-  if (!virtual_ && pl.controller) {
-    notes_.push_back(
-        fmt::format("placement: controller asked CPUs {} priority {} for its loop: {}",
-                    pl.controller->cpus.empty() ? "any" : cpu_list_text(pl.controller->cpus),
-                    pl.controller->priority, describe_threads(acu_->pid())));
-  }
-}
-
-bool CaseSession::controller_on_bus() {
-  for (const auto& cl : control_->statistics().clients) {
-    if (cl.name == "acu") return true;
-  }
-  return false;
-}
-
-void CaseSession::wait_for_controller() {
-  const auto deadline = steady_clock::now() + std::chrono::seconds(30);
-  if (virtual_) {
-    // Joined: the daemon lists it (the clock is held by us meanwhile).
-    for (;;) {
-      int n = 0;
-      for (const auto& cl : control_->statistics().clients) {
-        n += (cl.name == "plant" || cl.name == "acu" || cl.name == "test") ? 1 : 0;
-      }
-      if (n == 3) return;
-      throw_if_exited("at start");
-      if (interrupted()) throw Interrupted();
-      if (steady_clock::now() > deadline) {
-        throw std::runtime_error("the plant and the controller did not join the bus within 30 s");
-      }
-      // Every case waits here for both to come up: a look each millisecond.
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-  }
-  // Real time: up once its telemetry says it is ready for commands.
-  const std::size_t before = telemetry_raw_.size();
-  for (;;) {
-    telemetry_.take(telemetry_raw_, 1'000'000);
-    for (std::size_t i = before; i < telemetry_raw_.size(); ++i) {
-      if (operational(telemetry_raw_[i].state)) return;
-    }
-    throw_if_exited("at start");
-    if (interrupted()) throw Interrupted();
-    if (steady_clock::now() > deadline) {
-      throw std::runtime_error("the controller was not ready for commands within 30 s");
-    }
-    telemetry_.wait(std::chrono::milliseconds(20));
-  }
 }
 
 void CaseSession::run_until(std::int64_t t) {

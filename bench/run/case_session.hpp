@@ -110,7 +110,14 @@ class CaseSession {
   const std::vector<std::pair<std::string, MemoryTrace>>& memory() const { return memory_; }
 
  private:
+  // A process's memory is taken once warm after this much case time (or a tenth of a shorter
+  // case): start-up has touched its buffers by then.
+  static constexpr std::int64_t kMemoryWarmNs = 60'000'000'000;
+  void spawn_plant();
   void wait_for_plant();
+  // The controller's process, then its start seen through (start_controller does both).
+  void spawn_controller();
+  void finish_controller_start();
   void wait_for_controller();
   /// Virtual time: the daemon still lists the controller among its clients.
   bool controller_on_bus();

@@ -25,7 +25,8 @@ zenith_add_test(zenith_can_sim_test
   SOURCES test/bus_arbiter_test.cpp test/fault_probability_test.cpp test/frame_timing_test.cpp test/shm_transport_test.cpp
           test/shared_timeline_test.cpp test/sim_bus_abort_test.cpp test/sim_bus_test.cpp
           test/sim_bus_realtime_faults_test.cpp test/sim_bus_transport_test.cpp
-  LIBS zenith_can_sim zenith_can_bus
+          test/daemon_socket_test.cpp
+  LIBS zenith_can_sim zenith_can_bus zenith_process
   LABELS can)
 if(TARGET zenith_can_sim_test)
   target_compile_definitions(zenith_can_sim_test PRIVATE

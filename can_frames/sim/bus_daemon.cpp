@@ -2,6 +2,7 @@
 // shared-memory channels of participants and observers, and the loop that waits on the bell.
 #include "can_frames/sim/bus_daemon.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sched.h>
 #include <sys/socket.h>
@@ -88,31 +89,13 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
     throw BusError(fmt::format("zenith-canbus: socket path '{}' must be 1..{} characters",
                                options_.socket_path, sizeof(addr.sun_path) - 1));
   }
-  prepare_private_directory(options_.socket_path);
-  // A socket file left by a dead daemon is removed; a live daemon is an error.
-  {
-    const int probe = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, options_.socket_path.c_str(), sizeof(addr.sun_path) - 1);
-    if (probe >= 0 && ::connect(probe, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
-      ::close(probe);
-      throw BusError(
-          fmt::format("zenith-canbus: a bus is already running at {}", options_.socket_path));
-    }
-    if (probe >= 0) ::close(probe);
-    ::unlink(options_.socket_path.c_str());
+  if (options_.listen_fd >= 0) {
+    adopt_listening_socket();
+  } else {
+    listen_on_socket();
   }
   bell_memory_ = SharedMemory::create("zenith-canbus-bell", 4096);
   bell_page_ = new (bell_memory_.data()) BellPage;
-  listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-  if (listen_fd_ < 0 || ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
-      ::listen(listen_fd_, 64) != 0) {
-    const int e = errno;
-    if (listen_fd_ >= 0) ::close(listen_fd_);
-    throw BusError(
-        fmt::format("zenith-canbus: cannot listen on {}: {}", options_.socket_path, errno_text(e)));
-  }
-  ::chmod(options_.socket_path.c_str(), 0600);
   started_ = !options_.virtual_time;
   start_ns_ = options_.virtual_time ? 0 : real_now_ns();
   bus_ = RealTimeBus(options_.bitrate_bps, start_ns_);
@@ -128,6 +111,64 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
     timeline_ =
         SharedTimeline::create(timeline_memory_.data(), options_.bitrate_bps, options_.spin_ns);
   }
+}
+
+void BusDaemon::listen_on_socket() {
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, options_.socket_path.c_str(), sizeof(addr.sun_path) - 1);
+  prepare_private_directory(options_.socket_path);
+  // A socket file left by a dead daemon is removed; a live daemon is an error.
+  {
+    const int probe = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    if (probe >= 0 && ::connect(probe, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
+      ::close(probe);
+      throw BusError(
+          fmt::format("zenith-canbus: a bus is already running at {}", options_.socket_path));
+    }
+    if (probe >= 0) ::close(probe);
+    ::unlink(options_.socket_path.c_str());
+  }
+  listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  if (listen_fd_ < 0 || ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+      ::listen(listen_fd_, 64) != 0) {
+    const int e = errno;
+    if (listen_fd_ >= 0) ::close(listen_fd_);
+    listen_fd_ = -1;
+    throw BusError(
+        fmt::format("zenith-canbus: cannot listen on {}: {}", options_.socket_path, errno_text(e)));
+  }
+  ::chmod(options_.socket_path.c_str(), 0600);
+}
+
+void BusDaemon::adopt_listening_socket() {
+  const int fd = options_.listen_fd;
+  const auto refuse = [&](const std::string& what) {
+    throw BusError(fmt::format("zenith-canbus: --listen-fd {}: {}", fd, what));
+  };
+  int type = 0, accepting = 0;
+  socklen_t len = sizeof(type);
+  if (::getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &len) != 0) refuse(errno_text(errno));
+  len = sizeof(accepting);
+  if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &accepting, &len) != 0) {
+    refuse(errno_text(errno));
+  }
+  sockaddr_un bound{};
+  len = sizeof(bound);
+  if (::getsockname(fd, reinterpret_cast<sockaddr*>(&bound), &len) != 0) refuse(errno_text(errno));
+  if (bound.sun_family != AF_UNIX || type != SOCK_SEQPACKET || accepting == 0) {
+    refuse("not a listening Unix SOCK_SEQPACKET socket");
+  }
+  const std::string path(bound.sun_path, ::strnlen(bound.sun_path, sizeof(bound.sun_path)));
+  if (path != options_.socket_path) {
+    refuse(fmt::format("bound to '{}', not to --socket {}", path, options_.socket_path));
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0 ||
+      ::fcntl(fd, F_SETFD, FD_CLOEXEC) != 0) {
+    refuse(errno_text(errno));
+  }
+  listen_fd_ = fd;
 }
 
 BusDaemon::~BusDaemon() {

@@ -54,12 +54,16 @@ struct DaemonOptions {
   static constexpr std::int64_t kRealTimeSpinNs = 50'000, kVirtualTimeSpinNs = 200'000;
   /// Real time: wake this long before an end of transmission and spin to it (timer precision).
   std::int64_t timer_lead_ns = 40'000;
+  /// A socket already bound to `socket_path` and listening (SOCK_SEQPACKET), made by whoever
+  /// started the daemon: clients may connect before it is up, and wait in its backlog. -1: the
+  /// daemon makes its own.
+  int listen_fd = -1;
 };
 
 class BusDaemon {
  public:
-  /// Creates the socket (and its private directory, mode 0700). Throws BusError with a message
-  /// naming the path when it cannot.
+  /// Creates the socket (and its private directory, mode 0700), or takes the one in
+  /// `listen_fd`. Throws BusError with a message naming the path when it cannot.
   explicit BusDaemon(DaemonOptions options);
   ~BusDaemon();
   BusDaemon(const BusDaemon&) = delete;
@@ -77,6 +81,8 @@ class BusDaemon {
   std::int64_t real_now_ns() const noexcept;
   std::int64_t now_ns() const noexcept;
   void accept_client();
+  void listen_on_socket();        // binds options_.socket_path
+  void adopt_listening_socket();  // takes options_.listen_fd, checked
   bool poll_sockets();
   bool service_channels();
   void service_channel(Client& c);

@@ -1,5 +1,5 @@
 // zenith-canbus --socket PATH [--bitrate BPS] [--virtual-time] [--verbose] [--spin-us N]
-//               [--timer-lead-us N]
+//               [--timer-lead-us N] [--listen-fd N]
 // The built-in CAN bus daemon. Ends on SIGTERM/SIGINT or a control client's shutdown.
 #include <CLI/CLI.hpp>
 
@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
                "lockstep virtual time: a discrete-event scheduler that the participants run "
                "over a shared timeline the daemon lays out");
   app.add_flag("--verbose", options.verbose, "report clients joining and leaving on stderr");
+  app.add_option("--listen-fd", options.listen_fd,
+                 "serve on this inherited descriptor, a socket already bound to --socket and "
+                 "listening (clients may connect before the daemon is up)")
+      ->check(CLI::Range(0, 1 << 20));
   bool lock_memory = false;
   app.add_flag("--lock-memory", lock_memory,
                "mlockall: no page faults under memory pressure (a refusal is a warning)");

@@ -4,8 +4,10 @@
 #include "tools/process/child_exit.hpp"
 #include "tools/process/spawn.hpp"
 
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,32 +32,41 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
   std::vector<std::string> args = {daemon_path, "--socket", socket_};
   if (virtual_time) args.push_back("--virtual-time");
   args.insert(args.end(), extra_args.begin(), extra_args.end());
+  // The socket is ours, bound and listening before the daemon starts, and handed to it: a
+  // client may connect at once and waits in the backlog until the daemon is up (about 8 ms of
+  // exec and set-up, which a case's plant and controller now spend starting beside it).
+  const int listen_fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, socket_.c_str(), sizeof(addr.sun_path) - 1);
+  if (listen_fd < 0 || ::bind(listen_fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+      ::listen(listen_fd, 64) != 0) {
+    const int e = errno;
+    if (listen_fd >= 0) ::close(listen_fd);
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+    throw BusError(fmt::format("cannot listen on {}: {}", socket_, std::strerror(e)));
+  }
+  ::chmod(socket_.c_str(), 0600);
+  args.push_back("--listen-fd");
+  args.push_back("3");  // where spawn puts pass_fd
   // Not fork(): a test's or the bench's page tables copied and its pages write-protected for
-  // each case (tools/process/spawn.hpp). Only stdio goes along: an inherited socket (the
-  // parent's DDS ports) would be shared with the daemon and could swallow the parent's traffic.
+  // each case (tools/process/spawn.hpp). Only stdio and the socket go along: another inherited
+  // socket (the parent's DDS ports) would be shared with the daemon and could swallow the
+  // parent's traffic.
   process::SpawnSpec spec;
   spec.program = daemon_path;
   spec.args.assign(args.begin() + 1, args.end());
+  spec.pass_fd = listen_fd;
   try {
     pid_ = process::spawn(spec);
   } catch (const std::system_error& e) {
+    ::close(listen_fd);
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
     throw BusError(daemon_path + ": " + e.what());
   }
-  // Ready when the socket accepts a connection: it comes up in about 5 ms, and each case
-  // waits for it, so the look is taken every millisecond.
-  for (int i = 0; i < 5000; ++i) {
-    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, socket_.c_str(), sizeof(addr.sun_path) - 1);
-    const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0;
-    ::close(fd);
-    if (ok) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, nullptr, 0);
-  throw BusError(daemon_path + " did not come up at " + socket_);
+  ::close(listen_fd);  // the daemon's now: if it dies, connections waiting on it are refused
 }
 
 int DaemonProcess::poll_exit() {

@@ -11,8 +11,9 @@ namespace zenith::can::sim {
 
 class DaemonProcess {
  public:
-  /// Starts `daemon_path` (the zenith-canbus binary) and waits until its socket accepts
-  /// connections. Throws BusError when it does not come up within 5 s.
+  /// Starts `daemon_path` (the zenith-canbus binary) on a socket this makes, already listening:
+  /// clients may connect at once (they wait until the daemon is up; if it dies first, they are
+  /// refused). Throws BusError when the socket or the process cannot be made.
   DaemonProcess(const std::string& daemon_path, bool virtual_time,
                 std::vector<std::string> extra_args = {});
   ~DaemonProcess();

@@ -38,6 +38,7 @@ struct ChildContext {
   char* const* envp = nullptr;
   const char* stderr_path = nullptr;  // null: the parent's stderr
   int stderr_flags = 0;
+  int pass_fd = -1;  // becomes fd 3
   pid_t parent = 0;
   std::uint64_t mask = 0;  // the calling thread's signal mask, restored before exec
 };
@@ -71,9 +72,15 @@ __attribute__((no_sanitize("address", "undefined"))) int child_main(void* arg) {
       syscall(SYS_close, fd);
     }
   }
-  // Only stdio goes along: the parent's DDS sockets, inherited, would be shared with the child
-  // and swallow discovery traffic meant for the parent.
-  syscall(SYS_close_range, 3U, ~0U, 0U);
+  // Only stdio (and the descriptor passed) goes along: the parent's DDS sockets, inherited,
+  // would be shared with the child and swallow discovery traffic meant for the parent.
+  unsigned first_closed = 3;
+  if (c->pass_fd >= 0) {
+    if (c->pass_fd != 3 && syscall(SYS_dup2, c->pass_fd, 3) != 3) syscall(SYS_exit, 127);
+    syscall(SYS_fcntl, 3, F_SETFD, 0);  // a dup2 to itself keeps close-on-exec
+    first_closed = 4;
+  }
+  syscall(SYS_close_range, first_closed, ~0U, 0U);
   syscall(SYS_execve, c->path, c->argv, c->envp);
   syscall(SYS_exit, 127);
   return 127;
@@ -119,6 +126,13 @@ pid_t spawn(const SpawnSpec& spec) {
     c.stderr_path = spec.stderr_path.c_str();
     c.stderr_flags = O_WRONLY | O_CREAT | O_CLOEXEC | (spec.append_stderr ? O_APPEND : O_TRUNC);
   }
+  if (spec.pass_fd >= 0 && (spec.pass_fd <= 2 || ::fcntl(spec.pass_fd, F_GETFD) < 0)) {
+    throw std::system_error(EBADF, std::generic_category(),
+                            "spawn " + spec.program + ": descriptor " +
+                                std::to_string(spec.pass_fd) +
+                                " to pass is not an open one above 2");
+  }
+  c.pass_fd = spec.pass_fd;
   c.parent = ::getpid();
   const auto stack = std::make_unique<char[]>(kChildStackBytes);
 

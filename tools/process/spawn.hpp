@@ -24,13 +24,17 @@ struct SpawnSpec {
   /// The child's stderr (created 0644); empty: the parent's.
   std::string stderr_path;
   bool append_stderr = false;
+  /// A descriptor of the parent's (above 2, close-on-exec or not) the child gets as its fd 3,
+  /// not close-on-exec: a listening socket handed to a daemon. -1: none.
+  int pass_fd = -1;
 };
 
 /// Starts `spec.program` and returns its pid. In the child, before exec: the parent's signal
 /// handlers back to their defaults and the calling thread's signal mask (as fork gives it), the
 /// parent-death signal SIGTERM (tied to the calling thread, as with fork), stderr redirected,
-/// every descriptor above 2 closed. A program that cannot be executed (or a parent that died
-/// first) ends the child with status 127. Throws std::system_error when no child can be made.
+/// `pass_fd` made fd 3, every other descriptor above 2 closed. A program that cannot be executed
+/// (or a parent that died first) ends the child with status 127. Throws std::system_error when no
+/// child can be made.
 pid_t spawn(const SpawnSpec& spec);
 
 }  // namespace zenith::process

@@ -1,5 +1,6 @@
 #include "tools/process/spawn.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <signal.h>
@@ -104,6 +105,36 @@ TEST_F(Spawn, OnlyStdioGoesAlong) {
   ::close(fds[1]);
   ASSERT_EQ(exit_code(status), 0);
   EXPECT_EQ(read_file(out()), "closed\nclosed\n");
+}
+
+// The descriptor passed is the child's fd 3, even when it was close-on-exec; the rest stay shut.
+TEST_F(Spawn, ThePassedDescriptorIsTheChildsFd3) {
+  int fds[2];
+  ASSERT_EQ(::pipe2(fds, O_CLOEXEC), 0);
+  int other[2];
+  ASSERT_EQ(::pipe(other), 0);
+  SpawnSpec s =
+      shell("echo through >&3; if [ -e /proc/self/fd/" + std::to_string(other[1]) + " ] && [ " +
+            std::to_string(other[1]) + " != 3 ]; then echo open; else echo closed; fi > \"$1\"");
+  s.pass_fd = fds[1];
+  const int status = wait_for(spawn(s));
+  ::close(fds[1]);
+  ::close(other[0]);
+  ::close(other[1]);
+  char buf[32] = {};
+  const ssize_t n = ::read(fds[0], buf, sizeof(buf) - 1);
+  ::close(fds[0]);
+  ASSERT_EQ(exit_code(status), 0);
+  EXPECT_EQ(std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0), "through\n");
+  EXPECT_EQ(read_file(out()), "closed\n");
+}
+
+TEST_F(Spawn, APassedDescriptorThatIsNotOpenIsRefused) {
+  SpawnSpec s = shell("exit 0");
+  s.pass_fd = 1000;
+  EXPECT_THROW(spawn(s), std::system_error);
+  s.pass_fd = 2;
+  EXPECT_THROW(spawn(s), std::system_error);
 }
 
 TEST_F(Spawn, TheChildHasTheCallingThreadsSignalMask) {
