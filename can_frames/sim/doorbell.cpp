@@ -26,12 +26,6 @@ constexpr std::int64_t kDescheduledNs = 30'000;
 // lost one is rare); with the guard such a loss costs this much and is counted.
 constexpr std::int64_t kSleepGuardNs = 20'000'000;
 std::atomic<std::uint64_t> g_late_wakeups{0};
-// A yield that comes back this soon ran nobody else: alone it takes about 0.8 µs here, one
-// that hands the CPU over and back two context switches, over 3 µs.
-constexpr std::int64_t kYieldAloneNs = 1'500;
-// Yielding stops after this long: a waiter that others keep off its CPU that long sleeps, and
-// its ringer pays the futex wake (a hand-over in virtual time is a few µs of work).
-constexpr std::int64_t kYieldForNs = 1'000'000;
 
 // Shared (not FUTEX_PRIVATE): the word is in a MAP_SHARED mapping of another process.
 std::uint32_t* futex_word(std::atomic<std::uint32_t>& a) noexcept {
@@ -80,21 +74,21 @@ Spin spin_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns,
   }
 }
 
-// Gives the CPU away until the bell rings, the clock reaches end_ns, or two yields in a row
-// come back at once (kDescheduled: nobody else here wants the CPU, so sleep).
+// Gives the CPU away until the bell rings, or the run of yields ends (YieldRun).
 Spin yield_until(const Doorbell& bell, std::uint32_t key, std::int64_t end_ns) noexcept {
-  const std::int64_t start = monotonic_now_ns();
-  const std::int64_t stop = end_ns - start < kYieldForNs ? end_ns : start + kYieldForNs;
-  std::int64_t before = start;
-  for (int alone = 0; alone < 2;) {
+  YieldRun run(monotonic_now_ns(), end_ns);
+  for (;;) {
     ::sched_yield();
     if (bell.seq.load(std::memory_order_acquire) != key) return Spin::kRang;
-    const std::int64_t after = monotonic_now_ns();
-    if (after >= stop) return after >= end_ns ? Spin::kEnded : Spin::kDescheduled;
-    alone = after - before < kYieldAloneNs ? alone + 1 : 0;
-    before = after;
+    switch (run.next(monotonic_now_ns())) {
+      case YieldRun::Step::kYieldAgain:
+        break;
+      case YieldRun::Step::kDeadline:
+        return Spin::kEnded;
+      case YieldRun::Step::kSleep:
+        return Spin::kDescheduled;
+    }
   }
-  return Spin::kDescheduled;
 }
 
 // After a sleep: if a ringer claimed our wake-up, it counted it in `waking`; we have run now.
@@ -104,6 +98,18 @@ void settle_after_sleep(Doorbell& bell, std::atomic<std::int32_t>* waking) noexc
 }
 
 }  // namespace
+
+YieldRun::YieldRun(std::int64_t start_ns, std::int64_t end_ns) noexcept
+    : stop_ns_(end_ns - start_ns < kForNs ? end_ns : start_ns + kForNs),
+      end_ns_(end_ns),
+      before_ns_(start_ns) {}
+
+YieldRun::Step YieldRun::next(std::int64_t now_ns) noexcept {
+  if (now_ns >= stop_ns_) return now_ns >= end_ns_ ? Step::kDeadline : Step::kSleep;
+  alone_ = now_ns - before_ns_ < kAloneNs ? alone_ + 1 : 0;
+  before_ns_ = now_ns;
+  return alone_ >= 2 ? Step::kSleep : Step::kYieldAgain;
+}
 
 std::int32_t current_cpu() noexcept { return ::sched_getcpu(); }
 

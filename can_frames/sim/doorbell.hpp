@@ -54,6 +54,25 @@ struct SpinPolicy {
   bool yield_first = false;
 };
 
+/// A run of yields before a sleep (SpinPolicy::yield_first): after each yield that found the bell
+/// not rung, next() with the clock says whether to yield again. The run ends at the wait's
+/// deadline, 1 ms after its start (a waiter that others keep off its CPU that long sleeps, and its
+/// ringer pays the futex wake), or after two yields in a row that came back within 1.5 µs: alone
+/// a yield takes about 0.8 µs here, one that hands the CPU over and back two context switches, over
+/// 3 µs, so nobody else wanted the CPU and the one that will ring is not there to run.
+class YieldRun {
+ public:
+  static constexpr std::int64_t kForNs = 1'000'000;
+  static constexpr std::int64_t kAloneNs = 1'500;
+  enum class Step : std::uint8_t { kYieldAgain, kDeadline, kSleep };
+  YieldRun(std::int64_t start_ns, std::int64_t end_ns) noexcept;
+  Step next(std::int64_t now_ns) noexcept;
+
+ private:
+  std::int64_t stop_ns_, end_ns_, before_ns_;
+  int alone_ = 0;  // yields in a row that came back at once
+};
+
 /// Waits of this process that found their bell rung only when their 20 ms guard expired.
 std::uint64_t late_wakeups() noexcept;
 

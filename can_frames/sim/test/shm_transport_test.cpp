@@ -23,6 +23,7 @@ namespace zenith::can::sim {
 namespace {
 
 constexpr std::int64_t kSecond = 1'000'000'000;
+constexpr std::int64_t kNever = INT64_MAX;  // a wait without a deadline
 
 // A record whose bytes can be checked: its sequence number, then a pattern derived from it.
 std::vector<std::uint8_t> record(std::uint64_t seq, std::size_t len) {
@@ -265,16 +266,46 @@ TEST(ShmDoorbell, YieldingWaitersOnOneCpuLoseNothingAndAreFoundAwake) {
       << "the waiters slept instead of yielding to their ringer";
 }
 
-std::int64_t thread_cpu_ns() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * kSecond + ts.tv_nsec;
+// A run of yields ends after two in a row that came back at once (nobody else wanted the CPU),
+// at 1 ms (others keep it off its CPU: it sleeps) or at the wait's deadline, whichever first.
+TEST(YieldRun, TwoYieldsInARowThatCameBackAtOnceEndIt) {
+  YieldRun run(1'000'000, kNever);
+  EXPECT_EQ(run.next(1'000'800), YieldRun::Step::kYieldAgain);  // 0.8 µs: alone, once
+  EXPECT_EQ(run.next(1'001'600), YieldRun::Step::kSleep);       // twice in a row
 }
 
-// Alone on its CPU (its ringer asleep), a yielding waiter sleeps after two yields that came
-// back at once, not after its 1 ms of yielding: its wait costs it microseconds of CPU. A ring
+TEST(YieldRun, AYieldThatRanSomebodyElseStartsTheCountAgain) {
+  YieldRun run(0, kNever);
+  EXPECT_EQ(run.next(800), YieldRun::Step::kYieldAgain);    // alone
+  EXPECT_EQ(run.next(5'000), YieldRun::Step::kYieldAgain);  // 4.2 µs: somebody ran
+  EXPECT_EQ(run.next(5'800), YieldRun::Step::kYieldAgain);  // alone, once again
+  EXPECT_EQ(run.next(7'299), YieldRun::Step::kSleep);       // 1.499 µs: twice
+  YieldRun edge(0, kNever);
+  EXPECT_EQ(edge.next(YieldRun::kAloneNs), YieldRun::Step::kYieldAgain);  // not within
+  EXPECT_EQ(edge.next(2 * YieldRun::kAloneNs), YieldRun::Step::kYieldAgain);
+}
+
+TEST(YieldRun, OthersRunningKeepItYieldingFor1MsThenItSleeps) {
+  YieldRun run(0, kNever);
+  std::int64_t t = 0;
+  while (t + 5'000 < YieldRun::kForNs) {
+    t += 5'000;
+    ASSERT_EQ(run.next(t), YieldRun::Step::kYieldAgain) << t;
+  }
+  EXPECT_EQ(run.next(YieldRun::kForNs), YieldRun::Step::kSleep);
+}
+
+TEST(YieldRun, ItEndsAtTheWaitsDeadlineIfThatComesFirst) {
+  YieldRun run(0, 20'000);
+  EXPECT_EQ(run.next(10'000), YieldRun::Step::kYieldAgain);
+  EXPECT_EQ(run.next(20'000), YieldRun::Step::kDeadline);
+  YieldRun at_the_cap(0, YieldRun::kForNs);  // the deadline and the 1 ms cap together
+  EXPECT_EQ(at_the_cap.next(YieldRun::kForNs), YieldRun::Step::kDeadline);
+}
+
+// Alone on its CPU (its ringer asleep), a yielding waiter goes to sleep on its futex, and a ring
 // still wakes it.
-TEST(ShmDoorbell, AYieldingWaiterWithNobodyToYieldToSleepsAtOnce) {
+TEST(ShmDoorbell, AYieldingWaiterWithNobodyToYieldToSleepsAndARingWakesIt) {
   SharedMemory mem = SharedMemory::create("doorbell-test", 4096);
   auto* pp = new (mem.data()) PingPong;
   const std::uint32_t key = doorbell_key(pp->to_child);
@@ -283,9 +314,7 @@ TEST(ShmDoorbell, AYieldingWaiterWithNobodyToYieldToSleepsAtOnce) {
     SpinPolicy yielding;
     yielding.yield_first = true;
     yielding.waking = &pp->waking;
-    const std::int64_t cpu_before = thread_cpu_ns();
     const bool rang = wait(pp->to_child, key, monotonic_now_ns() + 30 * kSecond, yielding);
-    pp->counted.store(static_cast<std::uint64_t>(thread_cpu_ns() - cpu_before));
     ::_exit(rang ? 0 : 1);
   }
   const std::int64_t give_up = monotonic_now_ns() + 10 * kSecond;
@@ -295,8 +324,6 @@ TEST(ShmDoorbell, AYieldingWaiterWithNobodyToYieldToSleepsAtOnce) {
   int status = 0;
   ::waitpid(child, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the ring did not wake it";
-  // 1 ms of yields would cost it about that much CPU; two, a few µs (the wake-up some more).
-  EXPECT_LT(pp->counted.load(), 300'000u) << "ns of CPU in the wait: it yielded on, alone";
 }
 
 TEST(ShmDoorbell, ManyRingersOneSleeperLoseNothing) {
