@@ -84,10 +84,10 @@ BusDaemon::BusDaemon(DaemonOptions options) : options_(std::move(options)) {
       options_.timer_lead_ns > kMaxWaitTuningNs) {
     throw BusError("zenith-canbus: --spin-us and --timer-lead-us: expected 0..10000");
   }
-  sockaddr_un addr{};
-  if (options_.socket_path.empty() || options_.socket_path.size() >= sizeof(addr.sun_path)) {
+  constexpr std::size_t kPathBytes = sizeof(sockaddr_un::sun_path);
+  if (options_.socket_path.empty() || options_.socket_path.size() >= kPathBytes) {
     throw BusError(fmt::format("zenith-canbus: socket path '{}' must be 1..{} characters",
-                               options_.socket_path, sizeof(addr.sun_path) - 1));
+                               options_.socket_path, kPathBytes - 1));
   }
   if (options_.listen_fd >= 0) {
     adopt_listening_socket();
@@ -129,16 +129,11 @@ void BusDaemon::listen_on_socket() {
     if (probe >= 0) ::close(probe);
     ::unlink(options_.socket_path.c_str());
   }
-  listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-  if (listen_fd_ < 0 || ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
-      ::listen(listen_fd_, 64) != 0) {
-    const int e = errno;
-    if (listen_fd_ >= 0) ::close(listen_fd_);
-    listen_fd_ = -1;
-    throw BusError(
-        fmt::format("zenith-canbus: cannot listen on {}: {}", options_.socket_path, errno_text(e)));
+  listen_fd_ = listen_on_socket_path(options_.socket_path, true);
+  if (listen_fd_ < 0) {
+    throw BusError(fmt::format("zenith-canbus: cannot listen on {}: {}", options_.socket_path,
+                               errno_text(errno)));
   }
-  ::chmod(options_.socket_path.c_str(), 0600);
 }
 
 void BusDaemon::adopt_listening_socket() {

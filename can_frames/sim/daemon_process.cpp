@@ -1,14 +1,12 @@
 #include "can_frames/sim/daemon_process.hpp"
 
 #include "can_frames/bus/bus.hpp"
+#include "can_frames/sim/wire_protocol.hpp"
 #include "tools/process/child_exit.hpp"
 #include "tools/process/spawn.hpp"
 
 #include <fmt/format.h>
 #include <signal.h>
-#include <sys/socket.h>
-#include <sys/stat.h>
-#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,7 +17,6 @@
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 
 namespace zenith::can::sim {
 
@@ -35,19 +32,13 @@ DaemonProcess::DaemonProcess(const std::string& daemon_path, bool virtual_time,
   // The socket is ours, bound and listening before the daemon starts, and handed to it: a
   // client may connect at once and waits in the backlog until the daemon is up (about 8 ms of
   // exec and set-up, which a case's plant and controller now spend starting beside it).
-  const int listen_fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-  sockaddr_un addr{};
-  addr.sun_family = AF_UNIX;
-  std::strncpy(addr.sun_path, socket_.c_str(), sizeof(addr.sun_path) - 1);
-  if (listen_fd < 0 || ::bind(listen_fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
-      ::listen(listen_fd, 64) != 0) {
+  const int listen_fd = listen_on_socket_path(socket_, false);
+  if (listen_fd < 0) {
     const int e = errno;
-    if (listen_fd >= 0) ::close(listen_fd);
     std::error_code ec;
     std::filesystem::remove_all(dir_, ec);
     throw BusError(fmt::format("cannot listen on {}: {}", socket_, std::strerror(e)));
   }
-  ::chmod(socket_.c_str(), 0600);
   args.push_back("--listen-fd");
   args.push_back("3");  // where spawn puts pass_fd
   // Not fork(): a test's or the bench's page tables copied and its pages write-protected for

@@ -1,6 +1,8 @@
 #include "can_frames/sim/wire_protocol.hpp"
 
 #include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -185,6 +187,27 @@ int receive_message_with_fds(int fd, WireMessage& m, int* fds, std::size_t max_f
   if (r == 0) return ECONNRESET;
   if (!is_well_formed(m, static_cast<std::size_t>(r))) return EPROTO;
   return 0;
+}
+
+int listen_on_socket_path(const std::string& path, bool nonblocking) noexcept {
+  sockaddr_un addr{};
+  if (path.size() >= sizeof(addr.sun_path)) {
+    errno = ENAMETOOLONG;
+    return -1;
+  }
+  addr.sun_family = AF_UNIX;
+  std::memcpy(addr.sun_path, path.c_str(), path.size());
+  const int fd =
+      ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC | (nonblocking ? SOCK_NONBLOCK : 0), 0);
+  if (fd < 0) return -1;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 || ::listen(fd, 64) != 0 ||
+      ::chmod(path.c_str(), 0600) != 0) {
+    const int e = errno;
+    ::close(fd);
+    errno = e;
+    return -1;
+  }
+  return fd;
 }
 
 int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept {

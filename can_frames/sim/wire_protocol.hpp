@@ -162,4 +162,9 @@ int receive_message_with_fds(int fd, WireMessage& m, int* fds, std::size_t max_f
 /// orderly close, EPROTO for a malformed message, or the errno.
 int receive_message(int fd, WireMessage& m, bool nonblocking) noexcept;
 
+/// The daemon's socket: SOCK_SEQPACKET, close-on-exec, bound to `path` (mode 0600) and
+/// listening. Returns it, or -1 with errno set. Made by the daemon itself, or by whoever starts
+/// it and hands it over (zenith-canbus --listen-fd).
+int listen_on_socket_path(const std::string& path, bool nonblocking) noexcept;
+
 }  // namespace zenith::can::sim
