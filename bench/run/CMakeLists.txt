@@ -33,3 +33,16 @@ zenith_add_test(zenith_bench_run_test
           test/fixed_format_test.cpp test/sample_stats_test.cpp
   LIBS zenith_bench_run nlohmann_json::nlohmann_json
   LABELS unit)
+
+# A session with the real processes (its start and end; the cases run whole in bench/app).
+zenith_add_test(zenith_bench_session_test
+  SOURCES test/case_session_test.cpp
+  LIBS zenith_bench_run zenith_bench_app
+  LABELS integration)
+if(ZENITH_BUILD_TESTS)
+  target_compile_definitions(zenith_bench_session_test
+    PRIVATE ZENITH_ACU_PATH="$<TARGET_FILE:zenith-acu>"
+            ZENITH_PLANT_PATH="$<TARGET_FILE:zenith-plant>"
+            ZENITH_CANBUS_PATH="$<TARGET_FILE:zenith-canbus>")
+  add_dependencies(zenith_bench_session_test zenith-acu zenith-plant zenith-canbus)
+endif()

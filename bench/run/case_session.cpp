@@ -182,6 +182,11 @@ void CaseSession::begin_shutdown() {
   } catch (const std::exception&) {  // interrupted or the bus ended: stop it below
   }
   if (plant_ && !plant_->exited()) plant_->signal(SIGTERM);
+  // The recorder leaves the bus too (the record is taken): the plant, blocked in virtual time,
+  // sees its stop request only once time moves on, and a participant that is not blocked holds
+  // the clock. Kept on, it held the plant back until the controller had exited.
+  left_bus_at_ns_ = bus_now();
+  keeper_.reset();
 }
 
 CaseSession::~CaseSession() {
@@ -195,7 +200,9 @@ CaseSession::~CaseSession() {
   plant_.reset();
 }
 
-std::int64_t CaseSession::bus_now() { return keeper_->clock().now_ns(); }
+std::int64_t CaseSession::bus_now() {
+  return keeper_ ? keeper_->clock().now_ns() : left_bus_at_ns_;
+}
 std::int64_t CaseSession::now() { return bus_now() - t0_ns_; }
 
 std::string CaseSession::ended_children(const char* what) {

@@ -103,6 +103,8 @@ class CaseSession {
   void begin_shutdown();
   /// What happened that the metrics do not show: placement applied or refused, load started.
   const std::vector<std::string>& notes() const { return notes_; }
+  /// The controller's process id (0 before it is started).
+  pid_t controller_pid() const { return acu_ ? acu_->pid() : 0; }
   /// The controller is meant to be running now: not down after a crash of the fault timeline.
   bool controller_meant_up() const { return !acu_killed_; }
   /// Each process's memory when the case began, once warm and at the end (finish()), by name:
@@ -161,6 +163,7 @@ class CaseSession {
   dds::Reader<zenith_acu_AcuStatus> status_;
   dds::Reader<zenith_plant_PlantEvent> events_;
   std::unique_ptr<can::Bus> keeper_;
+  std::int64_t left_bus_at_ns_ = 0;  ///< the bus clock when the recorder left the bus
   std::unique_ptr<ChildProcess> plant_, acu_, rotctld_;
   int rotctld_port_ = 0;
   std::unique_ptr<StationClient> station_;
