@@ -132,6 +132,13 @@ class SimBus final : public Bus {
   std::int64_t timer_lead_ns_ = 0;
 };
 
+/// The bus is the built-in one in virtual time: a participant whose clock is the bus's, not the
+/// wall's (SocketCAN and the built-in bus in real time: false).
+inline bool in_virtual_time(const Bus& bus) noexcept {
+  const auto* sim = dynamic_cast<const SimBus*>(&bus);
+  return sim != nullptr && sim->virtual_time();
+}
+
 /// A control connection to zenith-canbus: start virtual time, inject faults, read statistics,
 /// shut the daemon down. Not a participant: it never holds back virtual time.
 class SimBusControl {

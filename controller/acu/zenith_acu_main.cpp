@@ -287,11 +287,8 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     options.client_name = "acu";
     options.receive_own_frames = true;  // the SYNC's echo stamps the telemetry with its bus time
     std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
-    {
-      // Before any thread (DDS's, the fault log's).
-      const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
-      process::reserve_heap(process::heap_reserve_bytes(sim != nullptr && sim->virtual_time()));
-    }
+    // Before any thread (DDS's, the fault log's).
+    process::reserve_heap(process::heap_reserve_bytes(can::sim::in_virtual_time(*bus)));
     EchoWake echo_wake;
     set_up_echo_wake(*bus, config.canopen.can.nodes, echo_wake);
     // Faults to stderr as they latch, from a thread of their own (the loop only queues them).
@@ -327,8 +324,7 @@ int run(const ctl::AcuConfig& config, const AcuOptions& o, std::optional<int> do
     if (echo_wake.bus != nullptr && echo_wake.bus->virtual_time()) {
       loop.set_echo_wake(&set_echo_wake, &echo_wake);
     }
-    if (const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
-        sim != nullptr && sim->virtual_time()) {
+    if (can::sim::in_virtual_time(*bus)) {
       loop.set_compute_clock(ctl::AcuLoop::ComputeClock::kThreadCpu);
     }
     const ctl::LoopEnd end = loop.run(

@@ -126,11 +126,8 @@ int run(const plant::PlantSetup& setup, const PlantOptions& o, std::optional<int
     options.client_name = "plant";
     options.filters = receive_filters(setup.nodes);
     const std::unique_ptr<can::Bus> bus = can::open_bus(o.uri, options);
-    {
-      // Before any thread (DDS's, the fault log's).
-      const auto* sim = dynamic_cast<const can::sim::SimBus*>(bus.get());
-      process::reserve_heap(process::heap_reserve_bytes(sim != nullptr && sim->virtual_time()));
-    }
+    // Before any thread (DDS's, the fault log's).
+    process::reserve_heap(process::heap_reserve_bytes(can::sim::in_virtual_time(*bus)));
     std::unique_ptr<can::sim::SimBusControl> control;
     if (auto* sim = dynamic_cast<can::sim::SimBus*>(bus.get())) {
       const auto wake = wake_filters(setup.nodes);

@@ -45,6 +45,7 @@ TEST(SimBus, BroadcastsToEveryOtherNodeInRealTime) {
   SimBus a(daemon.socket_path(), named("a")), b(daemon.socket_path(), named("b")),
       c(daemon.socket_path(), named("c", true));
   ASSERT_FALSE(a.virtual_time());
+  EXPECT_FALSE(in_virtual_time(a));
   ASSERT_EQ(c.send(frame(0x185, {1, 2, 3, 4})), BusStatus::kOk);
   TimedFrame got;
   ASSERT_EQ(a.receive(got, real_deadline(a, 2000)), BusStatus::kOk);
@@ -119,6 +120,7 @@ TEST(SimBusVirtualTime, ArbitrationOrderAndExactBitTiming) {
   SimBus a(daemon.socket_path(), named("a")), b(daemon.socket_path(), named("b")),
       rx(daemon.socket_path(), named("rx"));
   ASSERT_TRUE(rx.virtual_time());
+  EXPECT_TRUE(in_virtual_time(rx));
   control.start(3);
   const CanFrame f300 = frame(0x300, {1, 2}), f100 = frame(0x100, {3}), f200 = frame(0x200, {});
   std::thread ta([&] {
